@@ -1,0 +1,151 @@
+//! `cargo run --release -p fmu-build`: builds the quadfmu shared library in release, writes
+//! every modelDescription.xml into `modelDescription/`, lays out each FMU and zips it to
+//! `dist/fmi2/<modelIdentifier>.fmu` and `dist/fmi3/<modelIdentifier>.fmu`.
+
+use std::fs;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode};
+
+use anyhow::{Context, Result, bail};
+use quadfmu::description::{fmi2_model_description, fmi3_model_description};
+use quadfmu::fmus::registry;
+use zip::write::SimpleFileOptions;
+
+/// The repository root (the parent of this crate).
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| PathBuf::from("."))
+}
+
+fn build_library(root: &Path) -> Result<PathBuf> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned());
+    let status = Command::new(cargo)
+        .args(["build", "--release", "--lib", "-p", "quadfmu"])
+        .current_dir(root)
+        .status()
+        .context("running cargo build for the quadfmu library")?;
+    if !status.success() {
+        bail!("cargo build --release -p quadfmu failed ({status})");
+    }
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root.join("target"));
+    let library = target.join("release").join("libquadfmu.so");
+    if !library.is_file() {
+        bail!("the built library is not at {}", library.display());
+    }
+    Ok(library)
+}
+
+/// Writes `contents` to `path` only when it differs (keeps mtimes of unchanged files).
+fn write_if_changed(path: &Path, contents: &str) -> Result<()> {
+    if fs::read_to_string(path).ok().as_deref() == Some(contents) {
+        return Ok(());
+    }
+    if let Some(dir) = path.parent() {
+        fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    }
+    fs::write(path, contents).with_context(|| format!("writing {}", path.display()))
+}
+
+/// Every file under `dir`, relative paths, sorted (deterministic archives).
+fn files_under(dir: &Path) -> Result<Vec<PathBuf>> {
+    let mut out = Vec::new();
+    if !dir.is_dir() {
+        return Ok(out);
+    }
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(current) = stack.pop() {
+        for entry in fs::read_dir(&current).with_context(|| format!("reading {}", current.display()))? {
+            let path = entry?.path();
+            if path.is_dir() {
+                stack.push(path);
+            } else {
+                out.push(path.strip_prefix(dir)?.to_path_buf());
+            }
+        }
+    }
+    out.sort();
+    Ok(out)
+}
+
+fn pack(
+    fmu: &Path,
+    model_description: &str,
+    binary_dir: &str,
+    identifier: &str,
+    library: &[u8],
+    resources: &Path,
+) -> Result<()> {
+    if let Some(dir) = fmu.parent() {
+        fs::create_dir_all(dir)?;
+    }
+    let file = fs::File::create(fmu).with_context(|| format!("creating {}", fmu.display()))?;
+    let mut zip = zip::ZipWriter::new(file);
+    let options = SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated)
+        .unix_permissions(0o644);
+    zip.start_file("modelDescription.xml", options)?;
+    zip.write_all(model_description.as_bytes())?;
+    zip.start_file(
+        format!("binaries/{binary_dir}/{identifier}.so"),
+        options.unix_permissions(0o755),
+    )?;
+    zip.write_all(library)?;
+    for relative in files_under(resources)? {
+        let name = format!("resources/{}", relative.to_string_lossy().replace('\\', "/"));
+        zip.start_file(name, options)?;
+        zip.write_all(&fs::read(resources.join(&relative))?)?;
+    }
+    zip.finish()?;
+    Ok(())
+}
+
+fn run() -> Result<()> {
+    let root = root();
+    let library_path = build_library(&root)?;
+    let library = fs::read(&library_path).with_context(|| format!("reading {}", library_path.display()))?;
+    for info in registry() {
+        let id = info.identifier;
+        let xml2 = fmi2_model_description(info);
+        let xml3 = fmi3_model_description(info);
+        write_if_changed(&root.join("modelDescription/fmi2").join(format!("{id}.xml")), &xml2)?;
+        write_if_changed(&root.join("modelDescription/fmi3").join(format!("{id}.xml")), &xml3)?;
+        let resources = root.join("resources").join(id);
+        pack(
+            &root.join("dist/fmi2").join(format!("{id}.fmu")),
+            &xml2,
+            "linux64",
+            id,
+            &library,
+            &resources,
+        )?;
+        pack(
+            &root.join("dist/fmi3").join(format!("{id}.fmu")),
+            &xml3,
+            "x86_64-linux",
+            id,
+            &library,
+            &resources,
+        )?;
+        println!(
+            "packed dist/fmi2/{id}.fmu and dist/fmi3/{id}.fmu ({} variables, token {})",
+            info.variables.len(),
+            info.token
+        );
+    }
+    Ok(())
+}
+
+fn main() -> ExitCode {
+    match run() {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(error) => {
+            eprintln!("fmu-build: {error:#}");
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -1,0 +1,666 @@
+//! The FMI 2.0 C API (Model Exchange and Co-Simulation): null checks, slices, forwarding.
+#![allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
+
+use std::ffi::{c_char, c_int};
+
+use super::instance::{Instance, TypeTag};
+use super::logger::{Callback, Category, Logger};
+use super::resources::from_fmi2_uri;
+use super::sequence::{Mode, Op};
+use super::shim::{
+    self, get_strings, get_values, guarded, out, set_strings, set_values, slice, slice_mut, states, text, texts,
+    with_instance,
+};
+use super::types::*;
+use crate::fmus::by_token;
+use crate::model::Value;
+
+const FMI2_FALSE: fmi2Boolean = 0;
+
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi2GetVersion() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instanceName: fmi2String,
+    fmuType: fmi2Type,
+    fmuGUID: fmi2String,
+    fmuResourceLocation: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    loggingOn: fmi2Boolean,
+) -> fmi2Component {
+    guarded(std::ptr::null_mut(), || {
+        // SAFETY: the importer passes NULL or a valid callback struct.
+        let Some(functions) = (unsafe { functions.as_ref() }) else {
+            return std::ptr::null_mut();
+        };
+        // SAFETY: NULL or NUL-terminated strings, per the standard.
+        let name = unsafe { text(instanceName, "instanceName") }.ok().flatten();
+        let logger = Logger::new(
+            Callback::Fmi2 {
+                logger: functions.logger,
+                environment: functions.component_environment,
+            },
+            name.as_deref().unwrap_or("?"),
+            loggingOn != FMI2_FALSE,
+        );
+        let fail = |message: String| {
+            logger.log(
+                Status::Error,
+                Category::StatusError,
+                &format!("fmi2Instantiate: {message}"),
+            );
+            std::ptr::null_mut()
+        };
+        let Some(name) = name else {
+            return fail("instanceName is NULL or not UTF-8".to_owned());
+        };
+        // SAFETY: as above.
+        let token = match unsafe { text(fmuGUID, "fmuGUID") } {
+            Ok(Some(token)) => token,
+            _ => return fail("fmuGUID is NULL or not UTF-8".to_owned()),
+        };
+        let Some(info) = by_token(&token) else {
+            return fail(format!(
+                "fmuGUID {token} matches no model in this library: the modelDescription.xml and the binary are from different builds"
+            ));
+        };
+        let interface = match fmuType {
+            0 => Interface::ModelExchange,
+            1 => Interface::CoSimulation,
+            other => {
+                return fail(format!(
+                    "fmuType = {other}: must be 0 (fmi2ModelExchange) or 1 (fmi2CoSimulation)"
+                ));
+            }
+        };
+        // SAFETY: as above.
+        let resources = match unsafe { text(fmuResourceLocation, "fmuResourceLocation") } {
+            Ok(Some(uri)) => {
+                let path = from_fmi2_uri(&uri);
+                if path.is_none() {
+                    logger.log(Status::Warning, Category::StatusWarning, &format!("fmi2Instantiate: fmuResourceLocation \"{uri}\" is not a local file URI; resources are unavailable"));
+                }
+                path
+            }
+            _ => None,
+        };
+        let instance = Instance::new(info, Version::Fmi2, interface, &name, logger, resources);
+        instance.log(
+            Status::OK,
+            Category::Events,
+            &format!("instantiated {} ({interface:?})", info.identifier),
+        );
+        Box::into_raw(Box::new(instance)) as fmi2Component
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    guarded((), || {
+        // SAFETY: NULL or a handle from fmi2Instantiate.
+        if let Some(instance) = unsafe { shim::instance_mut(c) } {
+            instance.kill();
+            // SAFETY: the handle came from Box::into_raw in fmi2Instantiate.
+            drop(unsafe { Box::from_raw(c as *mut Instance) });
+        }
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: fmi2Component,
+    loggingOn: fmi2Boolean,
+    nCategories: usize,
+    categories: *const fmi2String,
+) -> Status {
+    unsafe {
+        with_instance(c, "fmi2SetDebugLogging", Some(Op::SetDebugLogging), |inst| {
+            let names = texts(categories, nCategories, "categories")?;
+            inst.logger.set_debug_logging(loggingOn != FMI2_FALSE, &names)?;
+            Ok(Status::OK)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    _toleranceDefined: fmi2Boolean,
+    _tolerance: fmi2Real,
+    startTime: fmi2Real,
+    stopTimeDefined: fmi2Boolean,
+    stopTime: fmi2Real,
+) -> Status {
+    unsafe {
+        with_instance(c, "fmi2SetupExperiment", Some(Op::SetupExperiment), |inst| {
+            inst.setup_experiment(startTime, (stopTimeDefined != FMI2_FALSE).then_some(stopTime))?;
+            Ok(Status::OK)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> Status {
+    unsafe {
+        with_instance(
+            c,
+            "fmi2EnterInitializationMode",
+            Some(Op::EnterInitializationMode),
+            |inst| {
+                inst.enter(Mode::InitializationMode);
+                Ok(Status::OK)
+            },
+        )
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> Status {
+    unsafe {
+        with_instance(
+            c,
+            "fmi2ExitInitializationMode",
+            Some(Op::ExitInitializationMode),
+            |inst| {
+                inst.exit_initialization()?;
+                Ok(Status::OK)
+            },
+        )
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> Status {
+    unsafe {
+        with_instance(c, "fmi2Terminate", Some(Op::Terminate), |inst| {
+            inst.enter(Mode::Terminated);
+            Ok(Status::OK)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> Status {
+    unsafe {
+        with_instance(c, "fmi2Reset", Some(Op::Reset), |inst| {
+            inst.reset();
+            Ok(Status::OK)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> Status {
+    unsafe {
+        with_instance(c, "fmi2GetReal", Some(Op::Get), |inst| {
+            get_values(inst, vr, nvr, value, TypeTag::Float64, shim::real)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> Status {
+    unsafe {
+        with_instance(c, "fmi2GetInteger", Some(Op::Get), |inst| {
+            get_values(inst, vr, nvr, value, TypeTag::Int32, shim::integer)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> Status {
+    unsafe {
+        with_instance(c, "fmi2GetBoolean", Some(Op::Get), |inst| {
+            get_values(inst, vr, nvr, value, TypeTag::Boolean, |v| {
+                c_int::from(shim::boolean(v))
+            })
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> Status {
+    unsafe {
+        with_instance(c, "fmi2GetString", Some(Op::Get), |inst| {
+            get_strings(inst, vr, nvr, value)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> Status {
+    unsafe {
+        with_instance(c, "fmi2SetReal", Some(Op::Set), |inst| {
+            set_values(inst, vr, nvr, value, TypeTag::Float64, Value::Real)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> Status {
+    unsafe {
+        with_instance(c, "fmi2SetInteger", Some(Op::Set), |inst| {
+            set_values(inst, vr, nvr, value, TypeTag::Int32, Value::Integer)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> Status {
+    unsafe {
+        with_instance(c, "fmi2SetBoolean", Some(Op::Set), |inst| {
+            set_values(inst, vr, nvr, value, TypeTag::Boolean, |b| {
+                Value::Boolean(b != FMI2_FALSE)
+            })
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> Status {
+    unsafe {
+        with_instance(c, "fmi2SetString", Some(Op::Set), |inst| {
+            set_strings(inst, vr, nvr, value)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> Status {
+    unsafe {
+        with_instance(c, "fmi2GetFMUstate", Some(Op::FmuState), |inst| {
+            states::get(inst, FMUstate)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> Status {
+    unsafe {
+        with_instance(c, "fmi2SetFMUstate", Some(Op::FmuState), |inst| {
+            states::set(inst, FMUstate)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> Status {
+    unsafe { with_instance(c, "fmi2FreeFMUstate", Some(Op::FmuState), |_| states::free(FMUstate)) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    size: *mut usize,
+) -> Status {
+    unsafe {
+        with_instance(c, "fmi2SerializedFMUstateSize", Some(Op::FmuState), |inst| {
+            states::size(inst, FMUstate, size)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    serializedState: *mut fmi2Byte,
+    size: usize,
+) -> Status {
+    unsafe {
+        with_instance(c, "fmi2SerializeFMUstate", Some(Op::FmuState), |inst| {
+            states::serialize(inst, FMUstate, serializedState as *mut u8, size)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    serializedState: *const fmi2Byte,
+    size: usize,
+    FMUstate: *mut fmi2FMUstate,
+) -> Status {
+    unsafe {
+        with_instance(c, "fmi2DeSerializeFMUstate", Some(Op::FmuState), |inst| {
+            states::deserialize(inst, serializedState as *const u8, size, FMUstate)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: fmi2Component,
+    vUnknown_ref: *const fmi2ValueReference,
+    nUnknown: usize,
+    vKnown_ref: *const fmi2ValueReference,
+    nKnown: usize,
+    dvKnown: *const fmi2Real,
+    dvUnknown: *mut fmi2Real,
+) -> Status {
+    unsafe {
+        with_instance(
+            c,
+            "fmi2GetDirectionalDerivative",
+            Some(Op::DirectionalDerivative),
+            |inst| {
+                let unknowns = slice(vUnknown_ref, nUnknown, "vUnknown_ref")?;
+                let knowns = slice(vKnown_ref, nKnown, "vKnown_ref")?;
+                let seed = slice(dvKnown, nKnown, "dvKnown")?;
+                let result = slice_mut(dvUnknown, nUnknown, "dvUnknown")?;
+                result.copy_from_slice(&inst.directional_derivative(unknowns, knowns, seed)?);
+                Ok(Status::OK)
+            },
+        )
+    }
+}
+
+// ---- Model Exchange ----
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> Status {
+    unsafe {
+        with_instance(c, "fmi2EnterEventMode", Some(Op::EnterEventMode), |inst| {
+            inst.last_step_time = inst.store.time();
+            inst.enter(Mode::EventMode);
+            Ok(Status::OK)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, eventInfo: *mut fmi2EventInfo) -> Status {
+    unsafe {
+        with_instance(c, "fmi2NewDiscreteStates", Some(Op::UpdateDiscreteStates), |_| {
+            let info = out(eventInfo, "fmi2EventInfo")?;
+            info.new_discrete_states_needed = FMI2_FALSE;
+            info.terminate_simulation = FMI2_FALSE;
+            info.nominals_of_continuous_states_changed = FMI2_FALSE;
+            info.values_of_continuous_states_changed = FMI2_FALSE;
+            info.next_event_time_defined = FMI2_FALSE;
+            info.next_event_time = 0.0;
+            Ok(Status::OK)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> Status {
+    unsafe {
+        with_instance(
+            c,
+            "fmi2EnterContinuousTimeMode",
+            Some(Op::EnterContinuousTimeMode),
+            |inst| {
+                inst.enter(Mode::ContinuousTimeMode);
+                Ok(Status::OK)
+            },
+        )
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+    c: fmi2Component,
+    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+    enterEventMode: *mut fmi2Boolean,
+    terminateSimulation: *mut fmi2Boolean,
+) -> Status {
+    unsafe {
+        with_instance(
+            c,
+            "fmi2CompletedIntegratorStep",
+            Some(Op::CompletedIntegratorStep),
+            |inst| {
+                let enter = out(enterEventMode, "enterEventMode")?;
+                let terminate = out(terminateSimulation, "terminateSimulation")?;
+                inst.last_step_time = inst.store.time();
+                *enter = FMI2_FALSE;
+                *terminate = FMI2_FALSE;
+                Ok(Status::OK)
+            },
+        )
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> Status {
+    unsafe {
+        with_instance(c, "fmi2SetTime", Some(Op::SetTime), |inst| {
+            inst.set_time(time)?;
+            Ok(Status::OK)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetContinuousStates(c: fmi2Component, x: *const fmi2Real, nx: usize) -> Status {
+    unsafe {
+        with_instance(c, "fmi2SetContinuousStates", Some(Op::SetContinuousStates), |inst| {
+            inst.set_continuous_states(slice(x, nx, "x")?)?;
+            Ok(Status::OK)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, derivatives: *mut fmi2Real, nx: usize) -> Status {
+    unsafe {
+        with_instance(c, "fmi2GetDerivatives", Some(Op::GetContinuousStateValues), |inst| {
+            inst.check_state_count(nx, "nx")?;
+            let target = slice_mut(derivatives, nx, "derivatives")?;
+            target.copy_from_slice(&inst.derivatives()?);
+            Ok(Status::OK)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetEventIndicators(c: fmi2Component, eventIndicators: *mut fmi2Real, ni: usize) -> Status {
+    unsafe {
+        with_instance(c, "fmi2GetEventIndicators", Some(Op::GetContinuousStateValues), |_| {
+            slice_mut(eventIndicators, ni, "eventIndicators")?;
+            if ni != 0 {
+                return Err(format!("ni = {ni}, but this FMU has no event indicators"));
+            }
+            Ok(Status::OK)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetContinuousStates(c: fmi2Component, x: *mut fmi2Real, nx: usize) -> Status {
+    unsafe {
+        with_instance(
+            c,
+            "fmi2GetContinuousStates",
+            Some(Op::GetContinuousStateValues),
+            |inst| {
+                inst.check_state_count(nx, "nx")?;
+                slice_mut(x, nx, "x")?.copy_from_slice(&inst.continuous_states());
+                Ok(Status::OK)
+            },
+        )
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+    c: fmi2Component,
+    x_nominal: *mut fmi2Real,
+    nx: usize,
+) -> Status {
+    unsafe {
+        with_instance(c, "fmi2GetNominalsOfContinuousStates", Some(Op::GetNominals), |inst| {
+            inst.check_state_count(nx, "nx")?;
+            slice_mut(x_nominal, nx, "x_nominal")?.copy_from_slice(&inst.nominals());
+            Ok(Status::OK)
+        })
+    }
+}
+
+// ---- Co-Simulation ----
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *const fmi2Real,
+) -> Status {
+    unsafe {
+        with_instance(c, "fmi2SetRealInputDerivatives", Some(Op::DoStep), |_| {
+            slice(vr, nvr, "vr")?;
+            if nvr == 0 {
+                Ok(Status::OK)
+            } else {
+                Err("input derivatives are not supported (canInterpolateInputs = false)".to_owned())
+            }
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *mut fmi2Real,
+) -> Status {
+    unsafe {
+        with_instance(c, "fmi2GetRealOutputDerivatives", Some(Op::DoStep), |_| {
+            slice(vr, nvr, "vr")?;
+            if nvr == 0 {
+                Ok(Status::OK)
+            } else {
+                Err("output derivatives are not provided (maxOutputDerivativeOrder = 0)".to_owned())
+            }
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2DoStep(
+    c: fmi2Component,
+    currentCommunicationPoint: fmi2Real,
+    communicationStepSize: fmi2Real,
+    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+) -> Status {
+    unsafe {
+        with_instance(c, "fmi2DoStep", Some(Op::DoStep), |inst| {
+            inst.do_step(currentCommunicationPoint, communicationStepSize)?;
+            Ok(Status::OK)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> Status {
+    unsafe {
+        with_instance(c, "fmi2CancelStep", None, |_| {
+            Err(
+                "illegal call sequence: doStep is synchronous and never pending, so there is no step to cancel"
+                    .to_owned(),
+            )
+        })
+    }
+}
+
+fn no_status(kind: fmi2StatusKind) -> String {
+    format!("status kind {kind} is not available: doStep is synchronous and never returns fmi2Pending")
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, _value: *mut Status) -> Status {
+    unsafe { with_instance(c, "fmi2GetStatus", Some(Op::GetStatus), |_| Err(no_status(s))) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> Status {
+    unsafe {
+        with_instance(c, "fmi2GetRealStatus", Some(Op::GetStatus), |inst| {
+            const LAST_SUCCESSFUL_TIME: fmi2StatusKind = 2;
+            if s != LAST_SUCCESSFUL_TIME {
+                return Err(no_status(s));
+            }
+            *out(value, "value")? = inst.store.time();
+            Ok(Status::OK)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, s: fmi2StatusKind, _value: *mut fmi2Integer) -> Status {
+    unsafe { with_instance(c, "fmi2GetIntegerStatus", Some(Op::GetStatus), |_| Err(no_status(s))) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Boolean) -> Status {
+    unsafe {
+        with_instance(c, "fmi2GetBooleanStatus", Some(Op::GetStatus), |_| {
+            const TERMINATED: fmi2StatusKind = 3;
+            if s != TERMINATED {
+                return Err(no_status(s));
+            }
+            *out(value, "value")? = FMI2_FALSE;
+            Ok(Status::OK)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind, _value: *mut fmi2String) -> Status {
+    unsafe { with_instance(c, "fmi2GetStringStatus", Some(Op::GetStatus), |_| Err(no_status(s))) }
+}

@@ -1,0 +1,1050 @@
+//! The FMI 3.0 C API (Model Exchange and Co-Simulation; Scheduled Execution answers Error):
+//! null checks, slices, forwarding.
+#![allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
+
+use std::ffi::c_char;
+
+use super::instance::{Instance, TypeTag};
+use super::logger::{Callback, Category, Logger};
+use super::resources::from_fmi3_path;
+use super::sequence::{Mode, Op};
+use super::shim::{
+    self, get_strings, get_values, guarded, out, set_strings, set_values, slice, slice_mut, states, text, texts,
+    with_instance,
+};
+use super::types::*;
+use crate::fmus::by_token;
+use crate::model::Value;
+
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi3GetVersion() -> *const c_char {
+    c"3.0".as_ptr()
+}
+
+/// Shared body of the instantiate functions.
+unsafe fn instantiate(
+    function: &str,
+    interface: Interface,
+    instanceName: fmi3String,
+    instantiationToken: fmi3String,
+    resourcePath: fmi3String,
+    loggingOn: fmi3Boolean,
+    instanceEnvironment: fmi3InstanceEnvironment,
+    logMessage: fmi3LogMessageCallback,
+    extra_check: Option<String>,
+) -> fmi3Instance {
+    guarded(std::ptr::null_mut(), || {
+        // SAFETY: NULL or NUL-terminated strings, per the standard.
+        let name = unsafe { text(instanceName, "instanceName") }.ok().flatten();
+        let logger = Logger::new(
+            Callback::Fmi3 {
+                log_message: logMessage,
+                environment: instanceEnvironment,
+            },
+            name.as_deref().unwrap_or("?"),
+            loggingOn,
+        );
+        let fail = |message: String| {
+            logger.log(Status::Error, Category::StatusError, &format!("{function}: {message}"));
+            std::ptr::null_mut()
+        };
+        if let Some(problem) = extra_check {
+            return fail(problem);
+        }
+        let Some(name) = name else {
+            return fail("instanceName is NULL or not UTF-8".to_owned());
+        };
+        // SAFETY: as above.
+        let token = match unsafe { text(instantiationToken, "instantiationToken") } {
+            Ok(Some(token)) => token,
+            _ => return fail("instantiationToken is NULL or not UTF-8".to_owned()),
+        };
+        let Some(info) = by_token(&token) else {
+            return fail(format!(
+                "instantiationToken {token} matches no model in this library: the modelDescription.xml and the binary are from different builds"
+            ));
+        };
+        // SAFETY: as above.
+        let resources = match unsafe { text(resourcePath, "resourcePath") } {
+            Ok(Some(path)) => from_fmi3_path(&path),
+            _ => None,
+        };
+        let instance = Instance::new(info, Version::Fmi3, interface, &name, logger, resources);
+        instance.log(
+            Status::OK,
+            Category::Events,
+            &format!("instantiated {} ({interface:?})", info.identifier),
+        );
+        Box::into_raw(Box::new(instance)) as fmi3Instance
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3InstantiateModelExchange(
+    instanceName: fmi3String,
+    instantiationToken: fmi3String,
+    resourcePath: fmi3String,
+    _visible: fmi3Boolean,
+    loggingOn: fmi3Boolean,
+    instanceEnvironment: fmi3InstanceEnvironment,
+    logMessage: fmi3LogMessageCallback,
+) -> fmi3Instance {
+    unsafe {
+        instantiate(
+            "fmi3InstantiateModelExchange",
+            Interface::ModelExchange,
+            instanceName,
+            instantiationToken,
+            resourcePath,
+            loggingOn,
+            instanceEnvironment,
+            logMessage,
+            None,
+        )
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
+    instanceName: fmi3String,
+    instantiationToken: fmi3String,
+    resourcePath: fmi3String,
+    _visible: fmi3Boolean,
+    loggingOn: fmi3Boolean,
+    eventModeUsed: fmi3Boolean,
+    _earlyReturnAllowed: fmi3Boolean,
+    _requiredIntermediateVariables: *const fmi3ValueReference,
+    nRequiredIntermediateVariables: usize,
+    instanceEnvironment: fmi3InstanceEnvironment,
+    logMessage: fmi3LogMessageCallback,
+    _intermediateUpdate: fmi3IntermediateUpdateCallback,
+) -> fmi3Instance {
+    let problem = if eventModeUsed {
+        Some("eventModeUsed = true, but this FMU declares hasEventMode = false".to_owned())
+    } else if nRequiredIntermediateVariables != 0 {
+        Some(
+            "intermediate variables were requested, but this FMU declares providesIntermediateUpdate = false"
+                .to_owned(),
+        )
+    } else {
+        None
+    };
+    unsafe {
+        instantiate(
+            "fmi3InstantiateCoSimulation",
+            Interface::CoSimulation,
+            instanceName,
+            instantiationToken,
+            resourcePath,
+            loggingOn,
+            instanceEnvironment,
+            logMessage,
+            problem,
+        )
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
+    instanceName: fmi3String,
+    _instantiationToken: fmi3String,
+    _resourcePath: fmi3String,
+    _visible: fmi3Boolean,
+    loggingOn: fmi3Boolean,
+    instanceEnvironment: fmi3InstanceEnvironment,
+    logMessage: fmi3LogMessageCallback,
+    _clockUpdate: fmi3ClockUpdateCallback,
+    _lockPreemption: fmi3PreemptionCallback,
+    _unlockPreemption: fmi3PreemptionCallback,
+) -> fmi3Instance {
+    guarded(std::ptr::null_mut(), || {
+        // SAFETY: NULL or a NUL-terminated string.
+        let name = unsafe { text(instanceName, "instanceName") }.ok().flatten();
+        let logger = Logger::new(
+            Callback::Fmi3 {
+                log_message: logMessage,
+                environment: instanceEnvironment,
+            },
+            name.as_deref().unwrap_or("?"),
+            loggingOn,
+        );
+        logger.log(Status::Error, Category::StatusError, "fmi3InstantiateScheduledExecution: Scheduled Execution is not declared by this FMU (only Model Exchange and Co-Simulation)");
+        std::ptr::null_mut()
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
+    guarded((), || {
+        // SAFETY: NULL or a handle from an instantiate function.
+        if let Some(inst) = unsafe { shim::instance_mut(instance) } {
+            inst.kill();
+            // SAFETY: the handle came from Box::into_raw.
+            drop(unsafe { Box::from_raw(instance as *mut Instance) });
+        }
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetDebugLogging(
+    instance: fmi3Instance,
+    loggingOn: fmi3Boolean,
+    nCategories: usize,
+    categories: *const fmi3String,
+) -> Status {
+    unsafe {
+        with_instance(instance, "fmi3SetDebugLogging", Some(Op::SetDebugLogging), |inst| {
+            let names = texts(categories, nCategories, "categories")?;
+            inst.logger.set_debug_logging(loggingOn, &names)?;
+            Ok(Status::OK)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3EnterInitializationMode(
+    instance: fmi3Instance,
+    _toleranceDefined: fmi3Boolean,
+    _tolerance: fmi3Float64,
+    startTime: fmi3Float64,
+    stopTimeDefined: fmi3Boolean,
+    stopTime: fmi3Float64,
+) -> Status {
+    unsafe {
+        with_instance(
+            instance,
+            "fmi3EnterInitializationMode",
+            Some(Op::EnterInitializationMode),
+            |inst| {
+                inst.setup_experiment(startTime, stopTimeDefined.then_some(stopTime))?;
+                inst.enter(Mode::InitializationMode);
+                Ok(Status::OK)
+            },
+        )
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> Status {
+    unsafe {
+        with_instance(
+            instance,
+            "fmi3ExitInitializationMode",
+            Some(Op::ExitInitializationMode),
+            |inst| {
+                inst.exit_initialization()?;
+                Ok(Status::OK)
+            },
+        )
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3EnterEventMode(instance: fmi3Instance) -> Status {
+    unsafe {
+        with_instance(instance, "fmi3EnterEventMode", Some(Op::EnterEventMode), |inst| {
+            inst.last_step_time = inst.store.time();
+            inst.enter(Mode::EventMode);
+            Ok(Status::OK)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3Terminate(instance: fmi3Instance) -> Status {
+    unsafe {
+        with_instance(instance, "fmi3Terminate", Some(Op::Terminate), |inst| {
+            inst.enter(Mode::Terminated);
+            Ok(Status::OK)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> Status {
+    unsafe {
+        with_instance(instance, "fmi3Reset", Some(Op::Reset), |inst| {
+            inst.reset();
+            Ok(Status::OK)
+        })
+    }
+}
+
+/// FMI 3 getters and setters carry nValues; for scalars it must equal nValueReferences.
+fn check_n_values(n_vr: usize, n_values: usize) -> Result<(), String> {
+    if n_vr == n_values {
+        Ok(())
+    } else {
+        Err(format!(
+            "nValues = {n_values}, but nValueReferences = {n_vr}: every variable of this FMU is a scalar"
+        ))
+    }
+}
+
+macro_rules! typed_access {
+    ($get:ident, $set:ident, $ty:ty, $tag:expr, $to_c:expr, $from_c:expr) => {
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $get(
+            instance: fmi3Instance,
+            vr: *const fmi3ValueReference,
+            nvr: usize,
+            values: *mut $ty,
+            nValues: usize,
+        ) -> Status {
+            unsafe {
+                with_instance(instance, stringify!($get), Some(Op::Get), |inst| {
+                    check_n_values(nvr, nValues)?;
+                    get_values(inst, vr, nvr, values, $tag, $to_c)
+                })
+            }
+        }
+
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $set(
+            instance: fmi3Instance,
+            vr: *const fmi3ValueReference,
+            nvr: usize,
+            values: *const $ty,
+            nValues: usize,
+        ) -> Status {
+            unsafe {
+                with_instance(instance, stringify!($set), Some(Op::Set), |inst| {
+                    check_n_values(nvr, nValues)?;
+                    set_values(inst, vr, nvr, values, $tag, $from_c)
+                })
+            }
+        }
+    };
+}
+
+typed_access!(
+    fmi3GetFloat64,
+    fmi3SetFloat64,
+    fmi3Float64,
+    TypeTag::Float64,
+    shim::real,
+    Value::Real
+);
+typed_access!(
+    fmi3GetInt32,
+    fmi3SetInt32,
+    fmi3Int32,
+    TypeTag::Int32,
+    shim::integer,
+    Value::Integer
+);
+// Booleans cross as bytes: reading a C `bool` the importer filled with another bit pattern
+// would be undefined behaviour in Rust.
+typed_access!(
+    fmi3GetBoolean,
+    fmi3SetBoolean,
+    u8,
+    TypeTag::Boolean,
+    |v| u8::from(shim::boolean(v)),
+    |b: u8| Value::Boolean(b != 0)
+);
+
+/// Types no variable of ours has: any value reference is the wrong type.
+macro_rules! absent_type {
+    ($get:ident, $set:ident, $ty:ty, $name:literal) => {
+        typed_access!(
+            $get,
+            $set,
+            $ty,
+            TypeTag::Other($name),
+            |_| <$ty>::default(),
+            |_| Value::Real(0.0)
+        );
+    };
+}
+
+absent_type!(fmi3GetFloat32, fmi3SetFloat32, fmi3Float32, "Float32");
+absent_type!(fmi3GetInt8, fmi3SetInt8, fmi3Int8, "Int8");
+absent_type!(fmi3GetUInt8, fmi3SetUInt8, fmi3UInt8, "UInt8");
+absent_type!(fmi3GetInt16, fmi3SetInt16, fmi3Int16, "Int16");
+absent_type!(fmi3GetUInt16, fmi3SetUInt16, fmi3UInt16, "UInt16");
+absent_type!(fmi3GetUInt32, fmi3SetUInt32, fmi3UInt32, "UInt32");
+absent_type!(fmi3GetInt64, fmi3SetInt64, fmi3Int64, "Int64");
+absent_type!(fmi3GetUInt64, fmi3SetUInt64, fmi3UInt64, "UInt64");
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetString(
+    instance: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *mut fmi3String,
+    nValues: usize,
+) -> Status {
+    unsafe {
+        with_instance(instance, "fmi3GetString", Some(Op::Get), |inst| {
+            check_n_values(nvr, nValues)?;
+            get_strings(inst, vr, nvr, values)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetString(
+    instance: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *const fmi3String,
+    nValues: usize,
+) -> Status {
+    unsafe {
+        with_instance(instance, "fmi3SetString", Some(Op::Set), |inst| {
+            check_n_values(nvr, nValues)?;
+            set_strings(inst, vr, nvr, values)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetBinary(
+    instance: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    _valueSizes: *mut usize,
+    _values: *mut fmi3Binary,
+    nValues: usize,
+) -> Status {
+    unsafe {
+        with_instance(instance, "fmi3GetBinary", Some(Op::Get), |inst| {
+            check_n_values(nvr, nValues)?;
+            inst.indices(slice(vr, nvr, "vr")?, TypeTag::Other("Binary"))?;
+            Ok(Status::OK)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetBinary(
+    instance: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    _valueSizes: *const usize,
+    _values: *const fmi3Binary,
+    nValues: usize,
+) -> Status {
+    unsafe {
+        with_instance(instance, "fmi3SetBinary", Some(Op::Set), |inst| {
+            check_n_values(nvr, nValues)?;
+            inst.indices(slice(vr, nvr, "vr")?, TypeTag::Other("Binary"))?;
+            Ok(Status::OK)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetClock(
+    instance: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    _values: *mut fmi3Clock,
+) -> Status {
+    unsafe {
+        with_instance(instance, "fmi3GetClock", Some(Op::Get), |inst| {
+            inst.indices(slice(vr, nvr, "vr")?, TypeTag::Other("Clock"))?;
+            Ok(Status::OK)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetClock(
+    instance: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    _values: *const fmi3Clock,
+) -> Status {
+    unsafe {
+        with_instance(instance, "fmi3SetClock", Some(Op::Set), |inst| {
+            inst.indices(slice(vr, nvr, "vr")?, TypeTag::Other("Clock"))?;
+            Ok(Status::OK)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
+    instance: fmi3Instance,
+    vr: fmi3ValueReference,
+    nDependencies: *mut usize,
+) -> Status {
+    unsafe {
+        with_instance(
+            instance,
+            "fmi3GetNumberOfVariableDependencies",
+            Some(Op::VariableDependencies),
+            |inst| {
+                let n = dependencies(inst, vr)?.len();
+                *out(nDependencies, "nDependencies")? = n;
+                Ok(Status::OK)
+            },
+        )
+    }
+}
+
+/// The knowns of unknown `vr` in the current mode's problem.
+fn dependencies(inst: &Instance, vr: fmi3ValueReference) -> Result<Vec<usize>, String> {
+    let index = inst.indices(&[vr], TypeTag::Float64).or_else(|_| {
+        if (vr as usize) < inst.info.variables.len() {
+            Ok(vec![vr as usize])
+        } else {
+            Err(format!("unknown value reference {vr}"))
+        }
+    })?[0];
+    let initialization = matches!(inst.mode, Mode::Instantiated | Mode::InitializationMode);
+    inst.info
+        .structure()
+        .dependencies_of(index, initialization)
+        .map(|d| d.knowns.clone())
+        .ok_or_else(|| {
+            format!(
+                "{} (value reference {vr}) is not an unknown in {:?}, so it has no dependencies to report",
+                inst.info.variables[index].name, inst.mode
+            )
+        })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetVariableDependencies(
+    instance: fmi3Instance,
+    dependent: fmi3ValueReference,
+    elementIndicesOfDependent: *mut usize,
+    independents: *mut fmi3ValueReference,
+    elementIndicesOfIndependents: *mut usize,
+    dependencyKinds: *mut fmi3DependencyKind,
+    nDependencies: usize,
+) -> Status {
+    unsafe {
+        with_instance(
+            instance,
+            "fmi3GetVariableDependencies",
+            Some(Op::VariableDependencies),
+            |inst| {
+                let knowns = dependencies(inst, dependent)?;
+                if knowns.len() != nDependencies {
+                    return Err(format!(
+                        "nDependencies = {nDependencies}, but {} has {} (ask fmi3GetNumberOfVariableDependencies)",
+                        inst.info.variables[dependent as usize].name,
+                        knowns.len()
+                    ));
+                }
+                let element_dependent =
+                    slice_mut(elementIndicesOfDependent, nDependencies, "elementIndicesOfDependent")?;
+                let independent = slice_mut(independents, nDependencies, "independents")?;
+                let element_independent = slice_mut(
+                    elementIndicesOfIndependents,
+                    nDependencies,
+                    "elementIndicesOfIndependents",
+                )?;
+                let kinds = slice_mut(dependencyKinds, nDependencies, "dependencyKinds")?;
+                const DEPENDENT: fmi3DependencyKind = 4;
+                for (i, &k) in knowns.iter().enumerate() {
+                    element_dependent[i] = 0;
+                    independent[i] = k as fmi3ValueReference;
+                    element_independent[i] = 0;
+                    kinds[i] = DEPENDENT;
+                }
+                Ok(Status::OK)
+            },
+        )
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetFMUState(instance: fmi3Instance, FMUState: *mut fmi3FMUState) -> Status {
+    unsafe {
+        with_instance(instance, "fmi3GetFMUState", Some(Op::FmuState), |inst| {
+            states::get(inst, FMUState)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetFMUState(instance: fmi3Instance, FMUState: fmi3FMUState) -> Status {
+    unsafe {
+        with_instance(instance, "fmi3SetFMUState", Some(Op::FmuState), |inst| {
+            states::set(inst, FMUState)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3FreeFMUState(instance: fmi3Instance, FMUState: *mut fmi3FMUState) -> Status {
+    unsafe {
+        with_instance(instance, "fmi3FreeFMUState", Some(Op::FmuState), |_| {
+            states::free(FMUState)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
+    instance: fmi3Instance,
+    FMUState: fmi3FMUState,
+    size: *mut usize,
+) -> Status {
+    unsafe {
+        with_instance(instance, "fmi3SerializedFMUStateSize", Some(Op::FmuState), |inst| {
+            states::size(inst, FMUState, size)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SerializeFMUState(
+    instance: fmi3Instance,
+    FMUState: fmi3FMUState,
+    serializedState: *mut fmi3Byte,
+    size: usize,
+) -> Status {
+    unsafe {
+        with_instance(instance, "fmi3SerializeFMUState", Some(Op::FmuState), |inst| {
+            states::serialize(inst, FMUState, serializedState, size)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3DeserializeFMUState(
+    instance: fmi3Instance,
+    serializedState: *const fmi3Byte,
+    size: usize,
+    FMUState: *mut fmi3FMUState,
+) -> Status {
+    unsafe {
+        with_instance(instance, "fmi3DeserializeFMUState", Some(Op::FmuState), |inst| {
+            states::deserialize(inst, serializedState, size, FMUState)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
+    instance: fmi3Instance,
+    unknowns: *const fmi3ValueReference,
+    nUnknowns: usize,
+    knowns: *const fmi3ValueReference,
+    nKnowns: usize,
+    seed: *const fmi3Float64,
+    nSeed: usize,
+    sensitivity: *mut fmi3Float64,
+    nSensitivity: usize,
+) -> Status {
+    unsafe {
+        with_instance(
+            instance,
+            "fmi3GetDirectionalDerivative",
+            Some(Op::DirectionalDerivative),
+            |inst| {
+                if nSeed != nKnowns || nSensitivity != nUnknowns {
+                    return Err(format!(
+                        "nSeed = {nSeed} must equal nKnowns = {nKnowns} and nSensitivity = {nSensitivity} must equal nUnknowns = {nUnknowns} (scalar variables)"
+                    ));
+                }
+                let result = inst.directional_derivative(
+                    slice(unknowns, nUnknowns, "unknowns")?,
+                    slice(knowns, nKnowns, "knowns")?,
+                    slice(seed, nSeed, "seed")?,
+                )?;
+                slice_mut(sensitivity, nSensitivity, "sensitivity")?.copy_from_slice(&result);
+                Ok(Status::OK)
+            },
+        )
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetAdjointDerivative(
+    instance: fmi3Instance,
+    unknowns: *const fmi3ValueReference,
+    nUnknowns: usize,
+    knowns: *const fmi3ValueReference,
+    nKnowns: usize,
+    seed: *const fmi3Float64,
+    nSeed: usize,
+    sensitivity: *mut fmi3Float64,
+    nSensitivity: usize,
+) -> Status {
+    unsafe {
+        with_instance(
+            instance,
+            "fmi3GetAdjointDerivative",
+            Some(Op::DirectionalDerivative),
+            |inst| {
+                if nSeed != nUnknowns || nSensitivity != nKnowns {
+                    return Err(format!(
+                        "nSeed = {nSeed} must equal nUnknowns = {nUnknowns} and nSensitivity = {nSensitivity} must equal nKnowns = {nKnowns} (scalar variables)"
+                    ));
+                }
+                let result = inst.adjoint_derivative(
+                    slice(unknowns, nUnknowns, "unknowns")?,
+                    slice(knowns, nKnowns, "knowns")?,
+                    slice(seed, nSeed, "seed")?,
+                )?;
+                slice_mut(sensitivity, nSensitivity, "sensitivity")?.copy_from_slice(&result);
+                Ok(Status::OK)
+            },
+        )
+    }
+}
+
+fn no_configuration() -> String {
+    "this FMU has no structural parameters, so there is no configuration mode".to_owned()
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3EnterConfigurationMode(instance: fmi3Instance) -> Status {
+    unsafe {
+        with_instance(
+            instance,
+            "fmi3EnterConfigurationMode",
+            None,
+            |_| Err(no_configuration()),
+        )
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3ExitConfigurationMode(instance: fmi3Instance) -> Status {
+    unsafe { with_instance(instance, "fmi3ExitConfigurationMode", None, |_| Err(no_configuration())) }
+}
+
+fn no_clocks(function: &str) -> String {
+    format!("{function}: this FMU has no clocks")
+}
+
+macro_rules! clock_function {
+    ($name:ident ( $($arg:ident : $ty:ty),* )) => {
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $name(instance: fmi3Instance, $($arg: $ty),*) -> Status {
+            $(let _ = $arg;)*
+            unsafe { with_instance(instance, stringify!($name), None, |_| Err(no_clocks(stringify!($name)))) }
+        }
+    };
+}
+
+clock_function!(fmi3GetIntervalDecimal(vr: *const fmi3ValueReference, nvr: usize, intervals: *mut fmi3Float64, qualifiers: *mut fmi3IntervalQualifier));
+clock_function!(fmi3GetIntervalFraction(vr: *const fmi3ValueReference, nvr: usize, counters: *mut fmi3UInt64, resolutions: *mut fmi3UInt64, qualifiers: *mut fmi3IntervalQualifier));
+clock_function!(fmi3GetShiftDecimal(vr: *const fmi3ValueReference, nvr: usize, shifts: *mut fmi3Float64));
+clock_function!(fmi3GetShiftFraction(vr: *const fmi3ValueReference, nvr: usize, counters: *mut fmi3UInt64, resolutions: *mut fmi3UInt64));
+clock_function!(fmi3SetIntervalDecimal(vr: *const fmi3ValueReference, nvr: usize, intervals: *const fmi3Float64));
+clock_function!(fmi3SetIntervalFraction(vr: *const fmi3ValueReference, nvr: usize, counters: *const fmi3UInt64, resolutions: *const fmi3UInt64));
+clock_function!(fmi3SetShiftDecimal(vr: *const fmi3ValueReference, nvr: usize, shifts: *const fmi3Float64));
+clock_function!(fmi3SetShiftFraction(vr: *const fmi3ValueReference, nvr: usize, counters: *const fmi3UInt64, resolutions: *const fmi3UInt64));
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(instance: fmi3Instance) -> Status {
+    unsafe {
+        with_instance(instance, "fmi3EvaluateDiscreteStates", None, |_| {
+            Err("providesEvaluateDiscreteStates is false".to_owned())
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
+    instance: fmi3Instance,
+    discreteStatesNeedUpdate: *mut fmi3Boolean,
+    terminateSimulation: *mut fmi3Boolean,
+    nominalsOfContinuousStatesChanged: *mut fmi3Boolean,
+    valuesOfContinuousStatesChanged: *mut fmi3Boolean,
+    nextEventTimeDefined: *mut fmi3Boolean,
+    nextEventTime: *mut fmi3Float64,
+) -> Status {
+    unsafe {
+        with_instance(
+            instance,
+            "fmi3UpdateDiscreteStates",
+            Some(Op::UpdateDiscreteStates),
+            |_| {
+                let flags = [
+                    discreteStatesNeedUpdate,
+                    terminateSimulation,
+                    nominalsOfContinuousStatesChanged,
+                    valuesOfContinuousStatesChanged,
+                    nextEventTimeDefined,
+                ];
+                let names = [
+                    "discreteStatesNeedUpdate",
+                    "terminateSimulation",
+                    "nominalsOfContinuousStatesChanged",
+                    "valuesOfContinuousStatesChanged",
+                    "nextEventTimeDefined",
+                ];
+                let time = out(nextEventTime, "nextEventTime")?;
+                let mut slots = Vec::with_capacity(flags.len());
+                for (flag, name) in flags.into_iter().zip(names) {
+                    slots.push(out(flag as *mut u8, name)?);
+                }
+                for slot in slots {
+                    *slot = 0;
+                }
+                *time = 0.0;
+                Ok(Status::OK)
+            },
+        )
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(instance: fmi3Instance) -> Status {
+    unsafe {
+        with_instance(
+            instance,
+            "fmi3EnterContinuousTimeMode",
+            Some(Op::EnterContinuousTimeMode),
+            |inst| {
+                inst.enter(Mode::ContinuousTimeMode);
+                Ok(Status::OK)
+            },
+        )
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
+    instance: fmi3Instance,
+    _noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
+    enterEventMode: *mut fmi3Boolean,
+    terminateSimulation: *mut fmi3Boolean,
+) -> Status {
+    unsafe {
+        with_instance(
+            instance,
+            "fmi3CompletedIntegratorStep",
+            Some(Op::CompletedIntegratorStep),
+            |inst| {
+                let enter = out(enterEventMode as *mut u8, "enterEventMode")?;
+                let terminate = out(terminateSimulation as *mut u8, "terminateSimulation")?;
+                inst.last_step_time = inst.store.time();
+                *enter = 0;
+                *terminate = 0;
+                Ok(Status::OK)
+            },
+        )
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetTime(instance: fmi3Instance, time: fmi3Float64) -> Status {
+    unsafe {
+        with_instance(instance, "fmi3SetTime", Some(Op::SetTime), |inst| {
+            inst.set_time(time)?;
+            Ok(Status::OK)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetContinuousStates(
+    instance: fmi3Instance,
+    continuousStates: *const fmi3Float64,
+    nContinuousStates: usize,
+) -> Status {
+    unsafe {
+        with_instance(
+            instance,
+            "fmi3SetContinuousStates",
+            Some(Op::SetContinuousStates),
+            |inst| {
+                inst.set_continuous_states(slice(continuousStates, nContinuousStates, "continuousStates")?)?;
+                Ok(Status::OK)
+            },
+        )
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
+    instance: fmi3Instance,
+    derivatives: *mut fmi3Float64,
+    nContinuousStates: usize,
+) -> Status {
+    unsafe {
+        with_instance(
+            instance,
+            "fmi3GetContinuousStateDerivatives",
+            Some(Op::GetContinuousStateValues),
+            |inst| {
+                inst.check_state_count(nContinuousStates, "nContinuousStates")?;
+                let target = slice_mut(derivatives, nContinuousStates, "derivatives")?;
+                target.copy_from_slice(&inst.derivatives()?);
+                Ok(Status::OK)
+            },
+        )
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetEventIndicators(
+    instance: fmi3Instance,
+    eventIndicators: *mut fmi3Float64,
+    nEventIndicators: usize,
+) -> Status {
+    unsafe {
+        with_instance(
+            instance,
+            "fmi3GetEventIndicators",
+            Some(Op::GetContinuousStateValues),
+            |_| {
+                slice_mut(eventIndicators, nEventIndicators, "eventIndicators")?;
+                if nEventIndicators != 0 {
+                    return Err(format!(
+                        "nEventIndicators = {nEventIndicators}, but this FMU has no event indicators"
+                    ));
+                }
+                Ok(Status::OK)
+            },
+        )
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetContinuousStates(
+    instance: fmi3Instance,
+    continuousStates: *mut fmi3Float64,
+    nContinuousStates: usize,
+) -> Status {
+    unsafe {
+        with_instance(
+            instance,
+            "fmi3GetContinuousStates",
+            Some(Op::GetContinuousStateValues),
+            |inst| {
+                inst.check_state_count(nContinuousStates, "nContinuousStates")?;
+                slice_mut(continuousStates, nContinuousStates, "continuousStates")?
+                    .copy_from_slice(&inst.continuous_states());
+                Ok(Status::OK)
+            },
+        )
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
+    instance: fmi3Instance,
+    nominals: *mut fmi3Float64,
+    nContinuousStates: usize,
+) -> Status {
+    unsafe {
+        with_instance(
+            instance,
+            "fmi3GetNominalsOfContinuousStates",
+            Some(Op::GetNominals),
+            |inst| {
+                inst.check_state_count(nContinuousStates, "nContinuousStates")?;
+                slice_mut(nominals, nContinuousStates, "nominals")?.copy_from_slice(&inst.nominals());
+                Ok(Status::OK)
+            },
+        )
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(
+    instance: fmi3Instance,
+    nEventIndicators: *mut usize,
+) -> Status {
+    unsafe {
+        with_instance(
+            instance,
+            "fmi3GetNumberOfEventIndicators",
+            Some(Op::CountStates),
+            |_| {
+                *out(nEventIndicators, "nEventIndicators")? = 0;
+                Ok(Status::OK)
+            },
+        )
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(
+    instance: fmi3Instance,
+    nContinuousStates: *mut usize,
+) -> Status {
+    unsafe {
+        with_instance(
+            instance,
+            "fmi3GetNumberOfContinuousStates",
+            Some(Op::CountStates),
+            |inst| {
+                *out(nContinuousStates, "nContinuousStates")? = inst.state_count();
+                Ok(Status::OK)
+            },
+        )
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3EnterStepMode(instance: fmi3Instance) -> Status {
+    unsafe {
+        with_instance(instance, "fmi3EnterStepMode", None, |_| {
+            Err("illegal call sequence: this FMU has no event mode in Co-Simulation (hasEventMode = false), so it is always in step mode after initialization".to_owned())
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetOutputDerivatives(
+    instance: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    _orders: *const fmi3Int32,
+    _values: *mut fmi3Float64,
+    _nValues: usize,
+) -> Status {
+    unsafe {
+        with_instance(instance, "fmi3GetOutputDerivatives", Some(Op::DoStep), |_| {
+            slice(vr, nvr, "vr")?;
+            if nvr == 0 {
+                Ok(Status::OK)
+            } else {
+                Err("output derivatives are not provided (maxOutputDerivativeOrder = 0)".to_owned())
+            }
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3DoStep(
+    instance: fmi3Instance,
+    currentCommunicationPoint: fmi3Float64,
+    communicationStepSize: fmi3Float64,
+    _noSetFMUStatePriorToCurrentCommunicationPoint: fmi3Boolean,
+    eventHandlingNeeded: *mut fmi3Boolean,
+    terminateSimulation: *mut fmi3Boolean,
+    earlyReturn: *mut fmi3Boolean,
+    lastSuccessfulTime: *mut fmi3Float64,
+) -> Status {
+    unsafe {
+        with_instance(instance, "fmi3DoStep", Some(Op::DoStep), |inst| {
+            let event = out(eventHandlingNeeded as *mut u8, "eventHandlingNeeded")?;
+            let terminate = out(terminateSimulation as *mut u8, "terminateSimulation")?;
+            let early = out(earlyReturn as *mut u8, "earlyReturn")?;
+            let last = out(lastSuccessfulTime, "lastSuccessfulTime")?;
+            let result = inst.do_step(currentCommunicationPoint, communicationStepSize);
+            *event = 0;
+            *terminate = 0;
+            *early = 0;
+            *last = inst.store.time();
+            result.map(|()| Status::OK)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3ActivateModelPartition(
+    instance: fmi3Instance,
+    _clockReference: fmi3ValueReference,
+    _activationTime: fmi3Float64,
+) -> Status {
+    unsafe {
+        with_instance(instance, "fmi3ActivateModelPartition", None, |_| {
+            Err("Scheduled Execution is not declared by this FMU".to_owned())
+        })
+    }
+}

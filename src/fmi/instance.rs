@@ -1,0 +1,567 @@
+//! One FMU instance, version-neutral: values, mode, logging, and every operation the shims
+//! forward. Operations validate everything before changing anything, so a rejected call
+//! (Error) leaves the instance exactly as it was.
+
+use std::ffi::CString;
+use std::path::PathBuf;
+
+use num_dual::Dual64;
+
+use super::logger::{Category, Logger};
+use super::sequence::{Mode, Op, is_allowed};
+use super::stepper::Rk4;
+use super::types::{Interface, Status, Version};
+use crate::model::{Causality, DynModel, Initial, Kind, ModelInfo, Store, Value, Variability};
+
+/// A rejected call: the message is logged under logStatusError and the call returns Error.
+pub type Rejection = String;
+
+/// The outcome of an operation.
+pub type Outcome<T = ()> = Result<T, Rejection>;
+
+const INSTANCE_COOKIE: u64 = 0x7175_6164_666d_7531; // "quadfmu1"
+
+/// Largest number of internal steps one doStep may take (a bound, so a huge step is an
+/// error rather than a hang).
+pub const MAX_SUBSTEPS: f64 = 1e7;
+
+/// The tolerance for comparing the importer's time with ours.
+pub fn time_tolerance(t: f64) -> f64 {
+    1e-9 * t.abs().max(1.0)
+}
+
+/// The typed views of variables the FMI getters and setters use.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TypeTag {
+    Float64,
+    Int32,
+    Boolean,
+    String,
+    /// A type none of our variables has (FMI 3 Float32, Int8, ..., Binary, Clock).
+    Other(&'static str),
+}
+
+impl TypeTag {
+    fn matches(self, kind: &Kind) -> bool {
+        matches!(
+            (self, kind),
+            (TypeTag::Float64, Kind::Real { .. })
+                | (TypeTag::Int32, Kind::Integer { .. })
+                | (TypeTag::Boolean, Kind::Boolean { .. })
+                | (TypeTag::String, Kind::String { .. })
+        )
+    }
+}
+
+/// Everything an instance holds.
+pub struct Instance {
+    cookie: u64,
+    pub version: Version,
+    pub interface: Interface,
+    pub name: String,
+    pub info: &'static ModelInfo,
+    pub model: Box<dyn DynModel>,
+    pub store: Store,
+    pub mode: Mode,
+    pub logger: Logger,
+    pub resources: Option<PathBuf>,
+    pub stop_time: Option<f64>,
+    /// The time of the last accepted integrator step (ME); time may not go back before it.
+    pub last_step_time: f64,
+    dirty: bool,
+    strings_out: Vec<CString>,
+    rk4: Rk4,
+}
+
+impl Instance {
+    /// A new instance in Instantiated mode with every start value.
+    pub fn new(
+        info: &'static ModelInfo,
+        version: Version,
+        interface: Interface,
+        name: &str,
+        logger: Logger,
+        resources: Option<PathBuf>,
+    ) -> Self {
+        let store = info.defaults();
+        let rk4 = Rk4::new(info.states.len(), store.reals.len());
+        Self {
+            cookie: INSTANCE_COOKIE,
+            version,
+            interface,
+            name: name.to_owned(),
+            info,
+            model: info.new_model(),
+            store,
+            mode: Mode::Instantiated,
+            logger,
+            resources,
+            stop_time: None,
+            last_step_time: 0.0,
+            dirty: true,
+            strings_out: Vec::new(),
+            rk4,
+        }
+    }
+
+    /// True when this looks like a live instance (guards against stale or foreign handles).
+    pub fn is_live(&self) -> bool {
+        self.cookie == INSTANCE_COOKIE
+    }
+
+    /// Marks the instance dead before its memory is released.
+    pub fn kill(&mut self) {
+        self.cookie = 0;
+    }
+
+    /// Logs under `category`.
+    pub fn log(&self, status: Status, category: Category, message: &str) {
+        self.logger.log(status, category, message);
+    }
+
+    /// Rejects `op` outside the modes the standard allows.
+    pub fn check_sequence(&self, op: Op, function: &str) -> Outcome {
+        if is_allowed(op, self.version, self.interface, self.mode) {
+            Ok(())
+        } else {
+            Err(format!(
+                "{function}: illegal call sequence: not allowed in {:?} ({:?}); the instance is unchanged",
+                self.mode, self.interface
+            ))
+        }
+    }
+
+    /// Moves to `mode`, logging the transition.
+    pub fn enter(&mut self, mode: Mode) {
+        if mode != self.mode {
+            self.log(Status::OK, Category::Events, &format!("{:?} -> {mode:?}", self.mode));
+            self.mode = mode;
+        }
+    }
+
+    /// Puts the instance where the standard sends it after an internal failure.
+    pub fn fail(&mut self) {
+        self.mode = match self.version {
+            Version::Fmi2 => Mode::Error,
+            Version::Fmi3 => Mode::Terminated,
+        };
+    }
+
+    fn variable_name(&self, index: usize) -> &'static str {
+        self.info.variables[index].name
+    }
+
+    /// The table index of `vr`, typed as `tag`.
+    fn lookup(&self, vr: u32, tag: TypeTag) -> Outcome<usize> {
+        let index = vr as usize;
+        let Some(variable) = self.info.variables.get(index) else {
+            return Err(format!(
+                "unknown value reference {vr} ({} has value references 0 to {})",
+                self.info.identifier,
+                self.info.variables.len() - 1
+            ));
+        };
+        if !tag.matches(&variable.kind) {
+            let (fmi3_name, fmi2_name) = variable.type_names();
+            let actual = if self.version == Version::Fmi3 {
+                fmi3_name
+            } else {
+                fmi2_name
+            };
+            return Err(format!(
+                "value reference {vr} ({}) is of type {actual}, not {tag:?}",
+                variable.name
+            ));
+        }
+        Ok(index)
+    }
+
+    /// Recomputes every calculated variable from the current knowns, if anything changed.
+    pub fn update(&mut self) {
+        if !self.dirty {
+            return;
+        }
+        let mut reals = std::mem::take(&mut self.store.reals);
+        self.model.equations_f64(&self.store, &mut reals);
+        self.store.reals = reals;
+        self.dirty = false;
+    }
+
+    /// The table indices of `vrs`, all of type `tag`.
+    pub fn indices(&self, vrs: &[u32], tag: TypeTag) -> Outcome<Vec<usize>> {
+        vrs.iter().map(|&vr| self.lookup(vr, tag)).collect()
+    }
+
+    /// Current values of `vrs` as type `tag`, after recomputing outputs.
+    pub fn get(&mut self, vrs: &[u32], tag: TypeTag) -> Outcome<Vec<Value>> {
+        let indices = self.indices(vrs, tag)?;
+        if self.mode != Mode::Instantiated {
+            self.update();
+        }
+        let mut values = Vec::with_capacity(indices.len());
+        for index in indices {
+            let value = if index == 0 {
+                Value::Real(self.store.time())
+            } else {
+                self.store.value(&self.info.variables, index)
+            };
+            if let Value::Real(x) = value
+                && !x.is_finite()
+            {
+                return Err(format!(
+                    "{} evaluated to {x}: the model left its valid range (check parameters and inputs)",
+                    self.variable_name(index)
+                ));
+            }
+            values.push(value);
+        }
+        Ok(values)
+    }
+
+    /// Copies string values into buffers that stay valid until the next GetString.
+    pub fn string_buffers(&mut self, values: Vec<Value>) -> &[CString] {
+        self.strings_out = values
+            .into_iter()
+            .map(|v| match v {
+                Value::String(s) => super::logger::c_string(&s),
+                _ => CString::default(),
+            })
+            .collect();
+        &self.strings_out
+    }
+
+    /// Why variable `index` cannot be set now, if it cannot.
+    fn settable(&self, index: usize) -> Outcome {
+        let v = &self.info.variables[index];
+        let input = v.causality == Causality::Input;
+        let tunable = v.causality == Causality::Parameter && v.variability == Variability::Tunable;
+        let is_state = self.info.states.iter().any(|&(s, _)| s == index);
+        let ok = v.variability != Variability::Constant
+            && v.causality != Causality::Independent
+            && match self.mode {
+                Mode::Instantiated => input || matches!(v.initial, Some(Initial::Exact | Initial::Approx)),
+                Mode::InitializationMode => input || v.initial == Some(Initial::Exact),
+                Mode::EventMode => input || tunable,
+                Mode::ContinuousTimeMode => (input && v.variability == Variability::Continuous) || is_state,
+                Mode::StepMode => input || tunable,
+                Mode::Terminated | Mode::Error => false,
+            };
+        if ok {
+            Ok(())
+        } else {
+            let what = if is_state {
+                "a continuous state".to_owned()
+            } else {
+                format!("causality {:?}, variability {:?}", v.causality, v.variability)
+            };
+            Err(format!(
+                "{} (value reference {index}) cannot be set in {:?}: it is {what}",
+                v.name, self.mode
+            ))
+        }
+    }
+
+    /// Checks one value against the variable's type rules and limits.
+    fn check_value(&self, index: usize, value: &Value) -> Outcome {
+        let v = &self.info.variables[index];
+        match (&v.kind, value) {
+            (Kind::Real { min, max, unit, .. }, Value::Real(x)) => {
+                if !x.is_finite() {
+                    return Err(format!("{} = {x}: not a finite number", v.name));
+                }
+                if let Some(min) = min
+                    && x < min
+                {
+                    return Err(format!("{} = {x} {unit}: below the minimum {min} {unit}", v.name));
+                }
+                if let Some(max) = max
+                    && x > max
+                {
+                    return Err(format!("{} = {x} {unit}: above the maximum {max} {unit}", v.name));
+                }
+                Ok(())
+            }
+            (Kind::Integer { min, max, .. }, Value::Integer(x)) => {
+                if min.is_some_and(|m| *x < m) || max.is_some_and(|m| *x > m) {
+                    return Err(format!("{} = {x}: outside [{min:?}, {max:?}]", v.name));
+                }
+                Ok(())
+            }
+            (Kind::Boolean { .. }, Value::Boolean(_)) | (Kind::String { .. }, Value::String(_)) => Ok(()),
+            _ => Err(format!("{}: value of the wrong type", v.name)),
+        }
+    }
+
+    /// Sets `vrs` to `values` (all checked first; nothing changes on a rejection).
+    pub fn set(&mut self, vrs: &[u32], tag: TypeTag, values: Vec<Value>) -> Outcome {
+        let indices = self.indices(vrs, tag)?;
+        for (&index, value) in indices.iter().zip(&values) {
+            self.settable(index)?;
+            self.check_value(index, value)?;
+        }
+        for (index, value) in indices.into_iter().zip(values) {
+            match value {
+                Value::Real(x) => self.store.reals[index] = x,
+                Value::Integer(x) => self.store.integers[index] = x,
+                Value::Boolean(x) => self.store.booleans[index] = x,
+                Value::String(x) => self.store.strings[index] = x,
+            }
+        }
+        self.dirty = true;
+        Ok(())
+    }
+
+    /// fmi2SetupExperiment / the arguments of fmi3EnterInitializationMode.
+    pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Outcome {
+        if !start_time.is_finite() {
+            return Err(format!("startTime = {start_time}: not a finite number"));
+        }
+        if let Some(stop) = stop_time
+            && !(stop.is_finite() && stop >= start_time)
+        {
+            return Err(format!(
+                "stopTime = {stop}: must be finite and not before startTime = {start_time}"
+            ));
+        }
+        self.store.set_time(start_time);
+        self.last_step_time = start_time;
+        self.stop_time = stop_time;
+        Ok(())
+    }
+
+    /// Leaves initialization mode: cross-parameter checks, model initialization, a first
+    /// evaluation that must be finite. On failure the instance stays in initialization mode.
+    pub fn exit_initialization(&mut self) -> Outcome {
+        self.model.check_parameters(&self.store).map_err(|e| e.to_string())?;
+        let mut model = self.model.clone_box();
+        let mut store = self.store.clone();
+        model.initialize(&mut store).map_err(|e| e.to_string())?;
+        let mut reals = std::mem::take(&mut store.reals);
+        model.equations_f64(&store, &mut reals);
+        store.reals = reals;
+        if let Some(index) = store.reals.iter().position(|x| !x.is_finite()) {
+            return Err(format!(
+                "{} is {} at the initial point: check the parameters",
+                self.variable_name(index),
+                store.reals[index]
+            ));
+        }
+        self.model = model;
+        self.store = store;
+        self.dirty = false;
+        self.last_step_time = self.store.time();
+        self.enter(match self.interface {
+            Interface::ModelExchange => Mode::EventMode,
+            Interface::CoSimulation => Mode::StepMode,
+        });
+        Ok(())
+    }
+
+    /// fmiXReset: back to Instantiated with every start value.
+    pub fn reset(&mut self) {
+        self.store = self.info.defaults();
+        self.model = self.info.new_model();
+        self.stop_time = None;
+        self.last_step_time = 0.0;
+        self.dirty = true;
+        self.enter(Mode::Instantiated);
+    }
+
+    /// The number of continuous states.
+    pub fn state_count(&self) -> usize {
+        self.info.states.len()
+    }
+
+    /// Checks a state-vector length given by the importer.
+    pub fn check_state_count(&self, n: usize, what: &str) -> Outcome {
+        if n == self.state_count() {
+            Ok(())
+        } else {
+            Err(format!(
+                "{what} = {n}, but {} has {} continuous states",
+                self.info.identifier,
+                self.state_count()
+            ))
+        }
+    }
+
+    /// ME: sets the time (not before the last completed integrator step).
+    pub fn set_time(&mut self, time: f64) -> Outcome {
+        if !time.is_finite() {
+            return Err(format!("time = {time}: not a finite number"));
+        }
+        if time < self.last_step_time - time_tolerance(self.last_step_time) {
+            return Err(format!(
+                "time = {time} goes backwards past the last completed step at {}",
+                self.last_step_time
+            ));
+        }
+        self.store.set_time(time);
+        self.dirty = true;
+        Ok(())
+    }
+
+    /// ME: the continuous state vector.
+    pub fn continuous_states(&self) -> Vec<f64> {
+        self.info.states.iter().map(|&(s, _)| self.store.reals[s]).collect()
+    }
+
+    /// ME: sets the continuous state vector (all finite, else nothing changes).
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> Outcome {
+        self.check_state_count(x.len(), "nx")?;
+        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+            return Err(format!(
+                "x[{i}] ({}) = {}: not a finite number",
+                self.variable_name(self.info.states[i].0),
+                x[i]
+            ));
+        }
+        for (&(s, _), &value) in self.info.states.iter().zip(x) {
+            self.store.reals[s] = value;
+        }
+        self.dirty = true;
+        Ok(())
+    }
+
+    /// ME: the state derivatives at the current time, states and inputs.
+    pub fn derivatives(&mut self) -> Outcome<Vec<f64>> {
+        self.update();
+        let derivatives: Vec<f64> = self.info.states.iter().map(|&(_, d)| self.store.reals[d]).collect();
+        if let Some(i) = derivatives.iter().position(|v| !v.is_finite()) {
+            return Err(format!(
+                "{} evaluated to {}: the state left the model's valid range",
+                self.variable_name(self.info.states[i].1),
+                derivatives[i]
+            ));
+        }
+        Ok(derivatives)
+    }
+
+    /// ME: nominal values of the continuous states.
+    pub fn nominals(&self) -> Vec<f64> {
+        self.info
+            .states
+            .iter()
+            .map(|&(s, _)| match self.info.variables[s].kind {
+                Kind::Real { nominal: Some(n), .. } => n,
+                _ => 1.0,
+            })
+            .collect()
+    }
+
+    /// CS: one communication step from `current` over `h`, with fixed RK4 substeps of the
+    /// `internal_step` parameter (a shorter last substep when h is not a multiple). The step
+    /// is computed on a copy and committed only if every value stays finite.
+    pub fn do_step(&mut self, current: f64, h: f64) -> Outcome {
+        let now = self.store.time();
+        if !(current.is_finite() && h.is_finite()) {
+            return Err(format!(
+                "doStep(currentCommunicationPoint = {current}, communicationStepSize = {h}): not finite"
+            ));
+        }
+        if h <= 0.0 {
+            return Err(format!("communicationStepSize = {h}: must be positive"));
+        }
+        if current < now - time_tolerance(now) {
+            return Err(format!(
+                "currentCommunicationPoint = {current} goes backwards: the FMU is at time {now}"
+            ));
+        }
+        if current > now + time_tolerance(now) {
+            return Err(format!(
+                "currentCommunicationPoint = {current} skips ahead: the FMU is at time {now}"
+            ));
+        }
+        if let Some(stop) = self.stop_time
+            && current + h > stop + time_tolerance(stop)
+        {
+            return Err(format!(
+                "a step to {} passes the stop time {stop} set at initialization",
+                current + h
+            ));
+        }
+        let dt = self.store.reals[1];
+        let ratio = h / dt;
+        if ratio > MAX_SUBSTEPS {
+            return Err(format!(
+                "communicationStepSize = {h} s needs {ratio:.3e} internal steps of {dt} s; the limit is {MAX_SUBSTEPS:e} per doStep"
+            ));
+        }
+        let mut work = self.store.clone();
+        work.set_time(current);
+        self.rk4
+            .integrate(self.model.as_ref(), &mut work, &self.info.states, h, dt);
+        work.set_time(current + h);
+        let mut reals = std::mem::take(&mut work.reals);
+        self.model.equations_f64(&work, &mut reals);
+        work.reals = reals;
+        if let Some(index) = work.reals.iter().position(|x| !x.is_finite()) {
+            return Err(format!(
+                "the step from t = {current} over {h} s made {} non-finite; the instance keeps its state at t = {now}",
+                self.variable_name(index)
+            ));
+        }
+        self.store = work;
+        self.dirty = false;
+        Ok(())
+    }
+
+    /// J v for the unknowns `unknowns` and the knowns `knowns` with seed `seed`, exactly, by
+    /// one forward-mode dual evaluation of the equations.
+    pub fn directional_derivative(&mut self, unknowns: &[u32], knowns: &[u32], seed: &[f64]) -> Outcome<Vec<f64>> {
+        let (unknowns, knowns) = self.derivative_indices(unknowns, knowns)?;
+        if let Some(i) = seed.iter().position(|v| !v.is_finite()) {
+            return Err(format!("seed[{i}] = {}: not a finite number", seed[i]));
+        }
+        let mut duals: Vec<Dual64> = self.store.reals.iter().map(|&x| Dual64::from(x)).collect();
+        for (&k, &s) in knowns.iter().zip(seed) {
+            duals[k].eps += s;
+        }
+        self.model.equations_dual(&self.store, &mut duals);
+        Ok(unknowns.iter().map(|&u| duals[u].eps).collect())
+    }
+
+    /// v^T J (FMI 3 adjoint derivatives): one dual evaluation per known.
+    pub fn adjoint_derivative(&mut self, unknowns: &[u32], knowns: &[u32], seed: &[f64]) -> Outcome<Vec<f64>> {
+        let (unknown_indices, known_indices) = self.derivative_indices(unknowns, knowns)?;
+        if let Some(i) = seed.iter().position(|v| !v.is_finite()) {
+            return Err(format!("seed[{i}] = {}: not a finite number", seed[i]));
+        }
+        let mut sensitivity = Vec::with_capacity(known_indices.len());
+        for &k in &known_indices {
+            let mut duals: Vec<Dual64> = self.store.reals.iter().map(|&x| Dual64::from(x)).collect();
+            duals[k].eps = 1.0;
+            self.model.equations_dual(&self.store, &mut duals);
+            sensitivity.push(unknown_indices.iter().zip(seed).map(|(&u, &s)| s * duals[u].eps).sum());
+        }
+        Ok(sensitivity)
+    }
+
+    fn derivative_indices(&self, unknowns: &[u32], knowns: &[u32]) -> Outcome<(Vec<usize>, Vec<usize>)> {
+        let unknown_indices = self.indices(unknowns, TypeTag::Float64)?;
+        let known_indices = self.indices(knowns, TypeTag::Float64)?;
+        for &k in &known_indices {
+            let v = &self.info.variables[k];
+            let is_state = self.info.states.iter().any(|&(s, _)| s == k);
+            if v.is_calculated() || v.causality == Causality::Independent {
+                return Err(format!(
+                    "{} (value reference {k}) is not a known: directional derivatives are taken with respect to states, inputs and parameters",
+                    v.name
+                ));
+            }
+            if !is_state && v.causality == Causality::Local {
+                return Err(format!("{} (value reference {k}) is not a known", v.name));
+            }
+        }
+        Ok((unknown_indices, known_indices))
+    }
+
+    /// Replaces the values and model state (FMU state restore).
+    pub fn restore(&mut self, store: Store, model: Box<dyn DynModel>, mode: Mode, last_step_time: f64) {
+        self.store = store;
+        self.model = model;
+        self.last_step_time = last_step_time;
+        self.dirty = true;
+        self.enter(mode);
+    }
+}

@@ -1,0 +1,381 @@
+//! What every exported function does first: find the instance behind the handle, check the
+//! call sequence, turn raw arrays into slices, and catch panics so none crosses the C ABI.
+
+use std::ffi::{CStr, c_char, c_void};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+use super::instance::{Instance, Outcome, TypeTag};
+use super::logger::Category;
+use super::sequence::Op;
+use super::snapshot::Snapshot;
+use super::types::Status;
+use crate::model::Value;
+
+/// The text of a caught panic.
+fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
+    if let Some(s) = payload.downcast_ref::<&str>() {
+        (*s).to_owned()
+    } else if let Some(s) = payload.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "unknown panic".to_owned()
+    }
+}
+
+/// The instance behind `handle`, if it is a live one.
+///
+/// # Safety
+/// `handle` must be NULL or a pointer returned by one of our instantiate functions.
+pub unsafe fn instance_mut<'a>(handle: *mut c_void) -> Option<&'a mut Instance> {
+    // SAFETY: by the contract above a non-NULL handle points to an Instance we boxed.
+    let instance = unsafe { (handle as *mut Instance).as_mut()? };
+    instance.is_live().then_some(instance)
+}
+
+/// Runs `body` on the instance behind `handle`: checks the handle and (if given) the call
+/// sequence, logs rejections under logStatusError, and turns a panic into a logged Error
+/// that moves the instance to the standard's error state.
+///
+/// # Safety
+/// As for [`instance_mut`].
+pub unsafe fn with_instance(
+    handle: *mut c_void,
+    function: &str,
+    op: Option<Op>,
+    body: impl FnOnce(&mut Instance) -> Outcome<Status>,
+) -> Status {
+    // SAFETY: forwarded contract.
+    let Some(instance) = (unsafe { instance_mut(handle) }) else {
+        return Status::Error;
+    };
+    instance.log(Status::OK, Category::All, function);
+    let outcome = catch_unwind(AssertUnwindSafe(|| {
+        if let Some(op) = op {
+            instance.check_sequence(op, function)?;
+        }
+        body(instance)
+    }));
+    match outcome {
+        Ok(Ok(status)) => status,
+        Ok(Err(message)) => {
+            instance.log(Status::Error, Category::StatusError, &format!("{function}: {message}"));
+            Status::Error
+        }
+        Err(payload) => {
+            let text = panic_text(payload.as_ref());
+            instance.fail();
+            instance.log(
+                Status::Error,
+                Category::StatusError,
+                &format!(
+                    "{function}: internal error ({text}); the instance is now in {:?}",
+                    instance.mode
+                ),
+            );
+            Status::Error
+        }
+    }
+}
+
+/// Runs `body` with panics caught (for functions without an instance).
+pub fn guarded<T>(fallback: T, body: impl FnOnce() -> T) -> T {
+    catch_unwind(AssertUnwindSafe(body)).unwrap_or(fallback)
+}
+
+/// A slice over an importer's array; NULL is fine only when `n` is 0.
+///
+/// # Safety
+/// A non-NULL `ptr` must point to `n` valid elements.
+pub unsafe fn slice<'a, T>(ptr: *const T, n: usize, name: &str) -> Outcome<&'a [T]> {
+    if n == 0 {
+        return Ok(&[]);
+    }
+    if ptr.is_null() {
+        return Err(format!("{name} is NULL but its count is {n}"));
+    }
+    // SAFETY: by the contract above.
+    Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
+}
+
+/// A mutable slice over an importer's array; NULL is fine only when `n` is 0.
+///
+/// # Safety
+/// A non-NULL `ptr` must point to `n` valid, writable elements.
+pub unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, name: &str) -> Outcome<&'a mut [T]> {
+    if n == 0 {
+        return Ok(&mut []);
+    }
+    if ptr.is_null() {
+        return Err(format!("{name} is NULL but its count is {n}"));
+    }
+    // SAFETY: by the contract above.
+    Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
+}
+
+/// A required output pointer.
+///
+/// # Safety
+/// `ptr` must be NULL or point to writable storage for one `T`.
+pub unsafe fn out<'a, T>(ptr: *mut T, name: &str) -> Outcome<&'a mut T> {
+    // SAFETY: by the contract above.
+    unsafe { ptr.as_mut() }.ok_or_else(|| format!("{name} is NULL"))
+}
+
+/// An importer's C string (NULL allowed where `None` is meaningful).
+///
+/// # Safety
+/// A non-NULL `ptr` must point to a NUL-terminated string.
+pub unsafe fn text(ptr: *const c_char, name: &str) -> Outcome<Option<String>> {
+    if ptr.is_null() {
+        return Ok(None);
+    }
+    // SAFETY: by the contract above.
+    let c = unsafe { CStr::from_ptr(ptr) };
+    c.to_str()
+        .map(|s| Some(s.to_owned()))
+        .map_err(|_| format!("{name} is not valid UTF-8"))
+}
+
+/// Every string of an importer's array of C strings.
+///
+/// # Safety
+/// A non-NULL `ptr` must point to `n` pointers, each NULL or NUL-terminated.
+pub unsafe fn texts(ptr: *const *const c_char, n: usize, name: &str) -> Outcome<Vec<String>> {
+    // SAFETY: forwarded contract.
+    let pointers = unsafe { slice(ptr, n, name)? };
+    pointers
+        .iter()
+        .enumerate()
+        // SAFETY: forwarded contract.
+        .map(|(i, &p)| unsafe { text(p, name) }?.ok_or_else(|| format!("{name}[{i}] is NULL")))
+        .collect()
+}
+
+/// The live FMU-state snapshot behind an importer's pointer.
+///
+/// # Safety
+/// `ptr` must be NULL or a pointer handed out by our get/deserialize FMU-state functions.
+pub unsafe fn snapshot_mut<'a>(ptr: *mut c_void) -> Outcome<&'a mut Snapshot> {
+    // SAFETY: by the contract above.
+    let snapshot = unsafe { (ptr as *mut Snapshot).as_mut() }.ok_or_else(|| "the FMU state is NULL".to_owned())?;
+    if snapshot.is_live() {
+        Ok(snapshot)
+    } else {
+        Err("the FMU state is not a live state of this FMU (freed, or foreign)".to_owned())
+    }
+}
+
+/// Hands a snapshot to the importer.
+pub fn into_handle(snapshot: Snapshot) -> *mut c_void {
+    Box::into_raw(Box::new(snapshot)) as *mut c_void
+}
+
+/// Frees a snapshot given back by the importer.
+///
+/// # Safety
+/// As for [`snapshot_mut`]; the pointer must not be used afterwards.
+pub unsafe fn free_snapshot(ptr: *mut c_void) -> Outcome {
+    if ptr.is_null() {
+        return Ok(());
+    }
+    // SAFETY: forwarded contract.
+    let snapshot = unsafe { snapshot_mut(ptr)? };
+    snapshot.kill();
+    // SAFETY: the pointer came from Box::into_raw in into_handle and is live.
+    drop(unsafe { Box::from_raw(ptr as *mut Snapshot) });
+    Ok(())
+}
+
+/// Reads `n` values of one type into the importer's array.
+///
+/// # Safety
+/// `vr` and `value` must point to `n` valid elements (or be NULL with n = 0).
+pub unsafe fn get_values<T>(
+    instance: &mut Instance,
+    vr: *const u32,
+    n: usize,
+    value: *mut T,
+    tag: TypeTag,
+    convert: fn(Value) -> T,
+) -> Outcome<Status> {
+    // SAFETY: forwarded contract.
+    let (vrs, out) = unsafe { (slice(vr, n, "vr")?, slice_mut(value, n, "values")?) };
+    let values = instance.get(vrs, tag)?;
+    for (slot, v) in out.iter_mut().zip(values) {
+        *slot = convert(v);
+    }
+    Ok(Status::OK)
+}
+
+/// Writes `n` values of one type from the importer's array.
+///
+/// # Safety
+/// `vr` and `value` must point to `n` valid elements (or be NULL with n = 0).
+pub unsafe fn set_values<T: Copy>(
+    instance: &mut Instance,
+    vr: *const u32,
+    n: usize,
+    value: *const T,
+    tag: TypeTag,
+    convert: fn(T) -> Value,
+) -> Outcome<Status> {
+    // SAFETY: forwarded contract.
+    let (vrs, input) = unsafe { (slice(vr, n, "vr")?, slice(value, n, "values")?) };
+    instance.set(vrs, tag, input.iter().map(|&x| convert(x)).collect())?;
+    Ok(Status::OK)
+}
+
+/// Reads strings; the returned pointers stay valid until the next string read.
+///
+/// # Safety
+/// `vr` and `value` must point to `n` valid elements (or be NULL with n = 0).
+pub unsafe fn get_strings(
+    instance: &mut Instance,
+    vr: *const u32,
+    n: usize,
+    value: *mut *const c_char,
+) -> Outcome<Status> {
+    // SAFETY: forwarded contract.
+    let (vrs, out) = unsafe { (slice(vr, n, "vr")?, slice_mut(value, n, "values")?) };
+    let values = instance.get(vrs, TypeTag::String)?;
+    for (slot, s) in out.iter_mut().zip(instance.string_buffers(values)) {
+        *slot = s.as_ptr();
+    }
+    Ok(Status::OK)
+}
+
+/// Writes strings.
+///
+/// # Safety
+/// `vr` and `value` must point to `n` valid elements (or be NULL with n = 0).
+pub unsafe fn set_strings(
+    instance: &mut Instance,
+    vr: *const u32,
+    n: usize,
+    value: *const *const c_char,
+) -> Outcome<Status> {
+    // SAFETY: forwarded contract.
+    let (vrs, strings) = unsafe { (slice(vr, n, "vr")?, texts(value, n, "values")?) };
+    instance.set(vrs, TypeTag::String, strings.into_iter().map(Value::String).collect())?;
+    Ok(Status::OK)
+}
+
+/// A real value from a [`Value`] (the getters only return the requested type).
+pub fn real(v: Value) -> f64 {
+    if let Value::Real(x) = v { x } else { 0.0 }
+}
+
+/// An integer value from a [`Value`].
+pub fn integer(v: Value) -> i32 {
+    if let Value::Integer(x) = v { x } else { 0 }
+}
+
+/// A Boolean value from a [`Value`].
+pub fn boolean(v: Value) -> bool {
+    matches!(v, Value::Boolean(true))
+}
+
+/// Snapshot-related operations shared by both standards.
+pub mod states {
+    use super::*;
+
+    /// Captures the instance into a new snapshot, or into `*state` when it already holds one.
+    ///
+    /// # Safety
+    /// `state` must be NULL or point to NULL or to a live snapshot pointer.
+    pub unsafe fn get(instance: &mut Instance, state: *mut *mut c_void) -> Outcome<Status> {
+        // SAFETY: forwarded contract.
+        let slot = unsafe { out(state, "FMUstate")? };
+        let snapshot = Snapshot::capture(instance);
+        if slot.is_null() {
+            *slot = into_handle(snapshot);
+        } else {
+            // SAFETY: forwarded contract.
+            let existing = unsafe { snapshot_mut(*slot)? };
+            *existing = snapshot;
+        }
+        Ok(Status::OK)
+    }
+
+    /// Restores a snapshot.
+    ///
+    /// # Safety
+    /// As for [`snapshot_mut`].
+    pub unsafe fn set(instance: &mut Instance, state: *mut c_void) -> Outcome<Status> {
+        // SAFETY: forwarded contract.
+        let snapshot = unsafe { snapshot_mut(state)? };
+        snapshot.restore_into(instance)?;
+        Ok(Status::OK)
+    }
+
+    /// Frees `*state` and sets it to NULL.
+    ///
+    /// # Safety
+    /// `state` must be NULL or point to NULL or to a live snapshot pointer.
+    pub unsafe fn free(state: *mut *mut c_void) -> Outcome<Status> {
+        // SAFETY: forwarded contract.
+        let slot = unsafe { out(state, "FMUstate")? };
+        // SAFETY: forwarded contract.
+        unsafe { free_snapshot(*slot)? };
+        *slot = std::ptr::null_mut();
+        Ok(Status::OK)
+    }
+
+    /// The serialized size of a snapshot.
+    ///
+    /// # Safety
+    /// As for [`snapshot_mut`]; `size` must be NULL or writable.
+    pub unsafe fn size(instance: &mut Instance, state: *mut c_void, size: *mut usize) -> Outcome<Status> {
+        // SAFETY: forwarded contract.
+        let snapshot = unsafe { snapshot_mut(state)? };
+        snapshot.check_fits(instance)?;
+        // SAFETY: forwarded contract.
+        *unsafe { out(size, "size")? } = snapshot.serialize(instance).len();
+        Ok(Status::OK)
+    }
+
+    /// Serializes a snapshot into the importer's buffer of `size` bytes.
+    ///
+    /// # Safety
+    /// As for [`snapshot_mut`]; `bytes` must point to `size` writable bytes.
+    pub unsafe fn serialize(
+        instance: &mut Instance,
+        state: *mut c_void,
+        bytes: *mut u8,
+        size: usize,
+    ) -> Outcome<Status> {
+        // SAFETY: forwarded contract.
+        let snapshot = unsafe { snapshot_mut(state)? };
+        snapshot.check_fits(instance)?;
+        let data = snapshot.serialize(instance);
+        if size != data.len() {
+            return Err(format!(
+                "size = {size}, but the serialized FMU state has {} bytes (ask SerializedFMUstateSize)",
+                data.len()
+            ));
+        }
+        // SAFETY: forwarded contract.
+        let buffer = unsafe { slice_mut(bytes, size, "serializedState")? };
+        buffer.copy_from_slice(&data);
+        Ok(Status::OK)
+    }
+
+    /// Parses serialized bytes into a new snapshot at `*state`.
+    ///
+    /// # Safety
+    /// `bytes` must point to `size` bytes; `state` must be NULL or writable.
+    pub unsafe fn deserialize(
+        instance: &mut Instance,
+        bytes: *const u8,
+        size: usize,
+        state: *mut *mut c_void,
+    ) -> Outcome<Status> {
+        // SAFETY: forwarded contract.
+        let data = unsafe { slice(bytes, size, "serializedState")? };
+        // SAFETY: forwarded contract.
+        let slot = unsafe { out(state, "FMUstate")? };
+        let snapshot = Snapshot::deserialize(instance, data)?;
+        *slot = into_handle(snapshot);
+        Ok(Status::OK)
+    }
+}

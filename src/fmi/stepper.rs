@@ -1,0 +1,104 @@
+//! The Co-Simulation solver: classic fixed-step RK4 over any model's continuous states,
+//! inputs held constant over the communication step (zero-order hold).
+
+use crate::model::{DynModel, Store};
+
+/// Reusable RK4 buffers (no allocation per step).
+pub struct Rk4 {
+    x0: Vec<f64>,
+    k: [Vec<f64>; 4],
+    reals: Vec<f64>,
+}
+
+impl Rk4 {
+    /// Buffers for `n_states` states and `n_vars` variables.
+    pub fn new(n_states: usize, n_vars: usize) -> Self {
+        Self {
+            x0: vec![0.0; n_states],
+            k: std::array::from_fn(|_| vec![0.0; n_states]),
+            reals: vec![0.0; n_vars],
+        }
+    }
+
+    /// The number of substeps and their length for a communication step `h` with internal
+    /// step `dt`: equal substeps when h is a multiple of dt (within 1e-9), otherwise full
+    /// steps of dt and a shorter last one.
+    pub fn substeps(h: f64, dt: f64) -> (usize, f64, f64) {
+        let ratio = h / dt;
+        let nearest = ratio.round();
+        if nearest >= 1.0 && (ratio - nearest).abs() < 1e-9 * nearest {
+            let n = nearest as usize;
+            (n, h / nearest, h / nearest)
+        } else {
+            let full = ratio.floor();
+            let last = h - full * dt;
+            (full as usize + 1, dt, last)
+        }
+    }
+
+    /// Evaluates the derivatives of the states in `self.reals` into `k[stage]`.
+    fn stage(&mut self, model: &dyn DynModel, store: &Store, states: &[(usize, usize)], stage: usize) {
+        model.equations_f64(store, &mut self.reals);
+        for (slot, &(_, der)) in self.k[stage].iter_mut().zip(states) {
+            *slot = self.reals[der];
+        }
+    }
+
+    fn set_states(&mut self, states: &[(usize, usize)], stage: Option<(usize, f64)>) {
+        for (i, &(s, _)) in states.iter().enumerate() {
+            self.reals[s] = match stage {
+                Some((k, a)) => self.x0[i] + a * self.k[k][i],
+                None => self.x0[i],
+            };
+        }
+    }
+
+    /// One RK4 step of length `h` on `store` (states and time advance in place).
+    pub fn step(&mut self, model: &dyn DynModel, store: &mut Store, states: &[(usize, usize)], h: f64) {
+        let t = store.time();
+        self.reals.copy_from_slice(&store.reals);
+        for (i, &(s, _)) in states.iter().enumerate() {
+            self.x0[i] = store.reals[s];
+        }
+        self.stage(model, store, states, 0);
+        self.reals[0] = t + 0.5 * h;
+        self.set_states(states, Some((0, 0.5 * h)));
+        self.stage(model, store, states, 1);
+        self.set_states(states, Some((1, 0.5 * h)));
+        self.stage(model, store, states, 2);
+        self.reals[0] = t + h;
+        self.set_states(states, Some((2, h)));
+        self.stage(model, store, states, 3);
+        for (i, &(s, _)) in states.iter().enumerate() {
+            let k = &self.k;
+            store.reals[s] = self.x0[i] + h / 6.0 * (k[0][i] + 2.0 * k[1][i] + 2.0 * k[2][i] + k[3][i]);
+        }
+        store.set_time(t + h);
+    }
+
+    /// Integrates over `h` with internal step `dt`.
+    pub fn integrate(&mut self, model: &dyn DynModel, store: &mut Store, states: &[(usize, usize)], h: f64, dt: f64) {
+        let (n, regular, last) = Self::substeps(h, dt);
+        for i in 0..n {
+            let step = if i + 1 == n { last } else { regular };
+            self.step(model, store, states, step);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn substeps_split_exactly() {
+        assert_eq!(Rk4::substeps(0.01, 0.001).0, 10);
+        let (n, regular, last) = Rk4::substeps(0.0105, 0.001);
+        assert_eq!(n, 11);
+        assert_eq!(regular, 0.001);
+        assert!((last - 0.0005).abs() < 1e-15);
+        let (n, _, last) = Rk4::substeps(0.0004, 0.001);
+        assert_eq!(n, 1);
+        assert!((last - 0.0004).abs() < 1e-18);
+    }
+}

@@ -1,0 +1,284 @@
+//! The `Quadrotor` FMU: the plant of ../shared/design/system.md (rigid body, four rotors with
+//! first-order motor lag, "+" mixer, gravity, linear drag against the wind, optional ground
+//! and ceiling effect, external wrench). Equations: [`crate::physics::quadrotor`].
+
+use nalgebra::{Quaternion, Vector3};
+
+use crate::model::{DefaultExperiment, Model, ModelError, Real, Store, Variable};
+use crate::physics::airframe::Airframe;
+use crate::physics::quadrotor::{QuadrotorInputs, QuadrotorParams, QuadrotorState, quadrotor_response};
+use crate::variable_table;
+
+const AF: Airframe = Airframe::IRIS;
+const G: f64 = 9.80665;
+
+/// Hover rotor speed of the default airframe, the default command and rotor speed start.
+fn hover() -> f64 {
+    AF.hover_speed(G)
+}
+
+variable_table! {
+    pub enum V {
+        mass = Variable::parameter("mass", AF.mass, "kg", "Vehicle mass (Iris, PX4 iris.sdf)").min(1e-3).max(1e3),
+        Ixx = Variable::parameter("Ixx", AF.inertia[0], "kg.m2", "Moment of inertia about body x (Iris, PX4 iris.sdf)").min(1e-9).max(1e3),
+        Iyy = Variable::parameter("Iyy", AF.inertia[1], "kg.m2", "Moment of inertia about body y (Iris, PX4 iris.sdf)").min(1e-9).max(1e3),
+        Izz = Variable::parameter("Izz", AF.inertia[2], "kg.m2", "Moment of inertia about body z (Iris, PX4 iris.sdf)").min(1e-9).max(1e3),
+        arm_length = Variable::parameter("arm_length", AF.arm_length, "m", "Distance l from the center to each rotor axis, '+' layout").min(1e-3).max(10.0),
+        k_f = Variable::parameter("k_f", AF.k_f, "N.s2/rad2", "Rotor thrust coefficient, T_i = k_f w_i^2 (PX4 motorConstant)").min(1e-12).max(1.0),
+        k_m = Variable::parameter("k_m", AF.k_m, "N.m.s2/rad2", "Rotor drag-torque coefficient, tau_i = k_m w_i^2 (PX4 momentConstant x k_f)").min(0.0).max(1.0),
+        tau_motor = Variable::parameter("tau_motor", AF.tau_motor, "s", "Motor time constant of the first-order speed lag (PX4 timeConstantUp)").min(1e-4).max(10.0),
+        w_min = Variable::parameter("w_min", AF.w_min, "rad/s", "Minimum rotor speed").min(0.0).max(1e5),
+        w_max = Variable::parameter("w_max", AF.w_max, "rad/s", "Maximum rotor speed (PX4 maxRotVelocity); must exceed w_min").min(0.0).max(1e5),
+        drag_x = Variable::parameter("drag_x", AF.drag[0], "N.s/m", "Linear air drag along body x (assumed value)").min(0.0).max(1e3),
+        drag_y = Variable::parameter("drag_y", AF.drag[1], "N.s/m", "Linear air drag along body y (assumed value)").min(0.0).max(1e3),
+        drag_z = Variable::parameter("drag_z", AF.drag[2], "N.s/m", "Linear air drag along body z (assumed value)").min(0.0).max(1e3),
+        g = Variable::parameter("g", G, "m/s2", "Gravitational acceleration (standard gravity)").min(0.0).max(100.0),
+        ground_effect = Variable::flag("ground_effect", false, "Apply seed 001's multirotor ground effect to the thrust"),
+        ceiling_effect = Variable::flag("ceiling_effect", false, "Apply seed 001's ceiling effect to the thrust"),
+        rotor_radius = Variable::parameter("rotor_radius", AF.rotor_radius, "m", "Rotor radius rho for ground/ceiling effect (10-inch propeller)").min(1e-3).max(5.0),
+        rotor_spacing = Variable::parameter("rotor_spacing", AF.rotor_spacing, "m", "Distance d between adjacent rotor centers for the ground effect").min(1e-3).max(10.0),
+        ceiling_height = Variable::parameter("ceiling_height", 10.0, "m", "Height of the ceiling for the ceiling effect (seed 001: 10 m)").min(0.0).max(1e4),
+        ceiling_k1 = Variable::parameter("ceiling_k1", 6.924, "1", "Ceiling-effect constant k1 (seed 001, Sanchez-Cuevas 2017)").min(1e-3).max(1e3),
+        ceiling_k2 = Variable::parameter("ceiling_k2", 3.782, "m", "Ceiling-effect constant k2 (seed 001, Sanchez-Cuevas 2017)").min(1e-3).max(1e3),
+        k_norm = Variable::parameter("k_norm", 1.0, "1/s", "Gain of the quaternion norm stabilization k_norm (1 - |q|^2) q").min(0.0).max(1e3),
+        rotor_speed_cmd_1 = Variable::input("rotor_speed_cmd_1", hover(), "rad/s", "Speed command of rotor 1 (front, clockwise)"),
+        rotor_speed_cmd_2 = Variable::input("rotor_speed_cmd_2", hover(), "rad/s", "Speed command of rotor 2 (left, counter-clockwise)"),
+        rotor_speed_cmd_3 = Variable::input("rotor_speed_cmd_3", hover(), "rad/s", "Speed command of rotor 3 (back, clockwise)"),
+        rotor_speed_cmd_4 = Variable::input("rotor_speed_cmd_4", hover(), "rad/s", "Speed command of rotor 4 (right, counter-clockwise)"),
+        force_ext_x = Variable::input("force_ext_x", 0.0, "N", "External force on the vehicle, world x (east)"),
+        force_ext_y = Variable::input("force_ext_y", 0.0, "N", "External force on the vehicle, world y (north)"),
+        force_ext_z = Variable::input("force_ext_z", 0.0, "N", "External force on the vehicle, world z (up)"),
+        torque_ext_x = Variable::input("torque_ext_x", 0.0, "N.m", "External torque, body x (forward)"),
+        torque_ext_y = Variable::input("torque_ext_y", 0.0, "N.m", "External torque, body y (left)"),
+        torque_ext_z = Variable::input("torque_ext_z", 0.0, "N.m", "External torque, body z (up)"),
+        wind_x = Variable::input("wind_x", 0.0, "m/s", "Wind velocity, world x"),
+        wind_y = Variable::input("wind_y", 0.0, "m/s", "Wind velocity, world y"),
+        wind_z = Variable::input("wind_z", 0.0, "m/s", "Wind velocity, world z"),
+        x = Variable::state_output("x", 0.0, "m", "Position, world x (east)"),
+        y = Variable::state_output("y", 0.0, "m", "Position, world y (north)"),
+        z = Variable::state_output("z", 1.5, "m", "Position, world z (up)"),
+        vx = Variable::state_output("vx", 0.0, "m/s", "Velocity, world x"),
+        vy = Variable::state_output("vy", 0.0, "m/s", "Velocity, world y"),
+        vz = Variable::state_output("vz", 0.0, "m/s", "Velocity, world z"),
+        qw = Variable::state_output("qw", 1.0, "1", "Attitude quaternion, scalar part (body FLU to world ENU)"),
+        qx = Variable::state_output("qx", 0.0, "1", "Attitude quaternion, x part"),
+        qy = Variable::state_output("qy", 0.0, "1", "Attitude quaternion, y part"),
+        qz = Variable::state_output("qz", 0.0, "1", "Attitude quaternion, z part"),
+        p = Variable::state_output("p", 0.0, "rad/s", "Body rate about body x (roll rate)").display("deg/s"),
+        q = Variable::state_output("q", 0.0, "rad/s", "Body rate about body y (pitch rate)").display("deg/s"),
+        r = Variable::state_output("r", 0.0, "rad/s", "Body rate about body z (yaw rate)").display("deg/s"),
+        rotor_speed_1 = Variable::state_output("rotor_speed_1", hover(), "rad/s", "Speed of rotor 1").nominal(1000.0),
+        rotor_speed_2 = Variable::state_output("rotor_speed_2", hover(), "rad/s", "Speed of rotor 2").nominal(1000.0),
+        rotor_speed_3 = Variable::state_output("rotor_speed_3", hover(), "rad/s", "Speed of rotor 3").nominal(1000.0),
+        rotor_speed_4 = Variable::state_output("rotor_speed_4", hover(), "rad/s", "Speed of rotor 4").nominal(1000.0),
+        der_x = Variable::derivative("der(x)", V::x.i(), "m/s", "Time derivative of x"),
+        der_y = Variable::derivative("der(y)", V::y.i(), "m/s", "Time derivative of y"),
+        der_z = Variable::derivative("der(z)", V::z.i(), "m/s", "Time derivative of z"),
+        der_vx = Variable::derivative("der(vx)", V::vx.i(), "m/s2", "Time derivative of vx"),
+        der_vy = Variable::derivative("der(vy)", V::vy.i(), "m/s2", "Time derivative of vy"),
+        der_vz = Variable::derivative("der(vz)", V::vz.i(), "m/s2", "Time derivative of vz"),
+        der_qw = Variable::derivative("der(qw)", V::qw.i(), "1/s", "Time derivative of qw"),
+        der_qx = Variable::derivative("der(qx)", V::qx.i(), "1/s", "Time derivative of qx"),
+        der_qy = Variable::derivative("der(qy)", V::qy.i(), "1/s", "Time derivative of qy"),
+        der_qz = Variable::derivative("der(qz)", V::qz.i(), "1/s", "Time derivative of qz"),
+        der_p = Variable::derivative("der(p)", V::p.i(), "rad/s2", "Time derivative of p"),
+        der_q = Variable::derivative("der(q)", V::q.i(), "rad/s2", "Time derivative of q"),
+        der_r = Variable::derivative("der(r)", V::r.i(), "rad/s2", "Time derivative of r"),
+        der_rotor_speed_1 = Variable::derivative("der(rotor_speed_1)", V::rotor_speed_1.i(), "rad/s2", "Time derivative of rotor_speed_1"),
+        der_rotor_speed_2 = Variable::derivative("der(rotor_speed_2)", V::rotor_speed_2.i(), "rad/s2", "Time derivative of rotor_speed_2"),
+        der_rotor_speed_3 = Variable::derivative("der(rotor_speed_3)", V::rotor_speed_3.i(), "rad/s2", "Time derivative of rotor_speed_3"),
+        der_rotor_speed_4 = Variable::derivative("der(rotor_speed_4)", V::rotor_speed_4.i(), "rad/s2", "Time derivative of rotor_speed_4"),
+        roll = Variable::output("roll", "rad", "Roll angle phi (ZYX Euler)").display("deg"),
+        pitch = Variable::output("pitch", "rad", "Pitch angle theta (ZYX Euler)").display("deg"),
+        yaw = Variable::output("yaw", "rad", "Yaw angle psi (ZYX Euler), in (-pi, pi]").display("deg"),
+        thrust = Variable::output("thrust", "N", "Total rotor thrust, including ground/ceiling effect"),
+        ax = Variable::output("ax", "m/s2", "Acceleration, world x"),
+        ay = Variable::output("ay", "m/s2", "Acceleration, world y"),
+        az = Variable::output("az", "m/s2", "Acceleration, world z"),
+    }
+}
+
+/// The plant model. All its data lives in the variable store.
+#[derive(Clone, Debug, Default)]
+pub struct Quadrotor;
+
+fn vec3<T: Real>(v: &[T], ex: V, ey: V, ez: V) -> Vector3<T> {
+    Vector3::new(v[ex.i()], v[ey.i()], v[ez.i()])
+}
+
+fn write3<T: Real>(v: &mut [T], slots: [V; 3], value: &Vector3<T>) {
+    for (slot, component) in slots.iter().zip(value.iter()) {
+        v[slot.i()] = *component;
+    }
+}
+
+impl Quadrotor {
+    fn params<T: Real>(store: &Store, v: &[T]) -> QuadrotorParams<T> {
+        QuadrotorParams {
+            mass: v[V::mass.i()],
+            inertia: vec3(v, V::Ixx, V::Iyy, V::Izz),
+            arm_length: v[V::arm_length.i()],
+            k_f: v[V::k_f.i()],
+            k_m: v[V::k_m.i()],
+            tau_motor: v[V::tau_motor.i()],
+            w_min: v[V::w_min.i()],
+            w_max: v[V::w_max.i()],
+            drag: vec3(v, V::drag_x, V::drag_y, V::drag_z),
+            gravity: v[V::g.i()],
+            ground_effect: store.booleans[V::ground_effect.i()],
+            ceiling_effect: store.booleans[V::ceiling_effect.i()],
+            rotor_radius: v[V::rotor_radius.i()],
+            rotor_spacing: v[V::rotor_spacing.i()],
+            ceiling_height: v[V::ceiling_height.i()],
+            ceiling_k1: v[V::ceiling_k1.i()],
+            ceiling_k2: v[V::ceiling_k2.i()],
+            k_norm: v[V::k_norm.i()],
+        }
+    }
+
+    fn state<T: Real>(v: &[T]) -> QuadrotorState<T> {
+        QuadrotorState {
+            position: vec3(v, V::x, V::y, V::z),
+            velocity: vec3(v, V::vx, V::vy, V::vz),
+            attitude: Quaternion::new(v[V::qw.i()], v[V::qx.i()], v[V::qy.i()], v[V::qz.i()]),
+            body_rates: vec3(v, V::p, V::q, V::r),
+            rotor_speeds: [V::rotor_speed_1, V::rotor_speed_2, V::rotor_speed_3, V::rotor_speed_4].map(|s| v[s.i()]),
+        }
+    }
+
+    fn inputs<T: Real>(v: &[T]) -> QuadrotorInputs<T> {
+        QuadrotorInputs {
+            rotor_speed_cmd: [
+                V::rotor_speed_cmd_1,
+                V::rotor_speed_cmd_2,
+                V::rotor_speed_cmd_3,
+                V::rotor_speed_cmd_4,
+            ]
+            .map(|s| v[s.i()]),
+            force_ext: vec3(v, V::force_ext_x, V::force_ext_y, V::force_ext_z),
+            torque_ext: vec3(v, V::torque_ext_x, V::torque_ext_y, V::torque_ext_z),
+            wind: vec3(v, V::wind_x, V::wind_y, V::wind_z),
+        }
+    }
+}
+
+impl Model for Quadrotor {
+    const IDENTIFIER: &'static str = "Quadrotor";
+    const DESCRIPTION: &'static str = "Quadrotor plant: rigid body, four rotors with first-order motor lag, '+' mixer, drag, wind, optional ground/ceiling effect";
+
+    fn variables() -> Vec<Variable> {
+        variable_table()
+    }
+
+    fn default_experiment() -> DefaultExperiment {
+        DefaultExperiment {
+            start_time: 0.0,
+            stop_time: 10.0,
+            tolerance: 1e-8,
+            step_size: 1e-3,
+        }
+    }
+
+    fn new() -> Self {
+        Self
+    }
+
+    fn check_parameters(&self, store: &Store) -> Result<(), ModelError> {
+        let r = &store.reals;
+        if r[V::w_max.i()] <= r[V::w_min.i()] {
+            return Err(ModelError::invalid(
+                "w_max",
+                r[V::w_max.i()],
+                format!("must exceed w_min = {}", r[V::w_min.i()]),
+            ));
+        }
+        Ok(())
+    }
+
+    fn initialize(&mut self, store: &mut Store) -> Result<(), ModelError> {
+        let slots = [V::qw, V::qx, V::qy, V::qz].map(V::i);
+        let norm = slots
+            .iter()
+            .map(|&i| store.reals[i] * store.reals[i])
+            .sum::<f64>()
+            .sqrt();
+        if norm.is_nan() || norm <= 1e-6 {
+            return Err(ModelError::invalid(
+                "qw",
+                store.reals[V::qw.i()],
+                format!("the attitude quaternion has norm {norm}; it must be non-zero"),
+            ));
+        }
+        for i in slots {
+            store.reals[i] /= norm;
+        }
+        Ok(())
+    }
+
+    fn equations<T: Real>(&self, store: &Store, v: &mut [T]) {
+        let params = Self::params(store, v);
+        let response = quadrotor_response(&params, &Self::state(v), &Self::inputs(v));
+        let d = response.derivative;
+        write3(v, [V::der_x, V::der_y, V::der_z], &d.position);
+        write3(v, [V::der_vx, V::der_vy, V::der_vz], &d.velocity);
+        write3(v, [V::ax, V::ay, V::az], &d.velocity);
+        v[V::der_qw.i()] = d.attitude.w;
+        write3(v, [V::der_qx, V::der_qy, V::der_qz], &d.attitude.imag());
+        write3(v, [V::der_p, V::der_q, V::der_r], &d.body_rates);
+        for (slot, w_dot) in [
+            V::der_rotor_speed_1,
+            V::der_rotor_speed_2,
+            V::der_rotor_speed_3,
+            V::der_rotor_speed_4,
+        ]
+        .iter()
+        .zip(d.rotor_speeds)
+        {
+            v[slot.i()] = w_dot;
+        }
+        write3(v, [V::roll, V::pitch, V::yaw], &response.euler);
+        v[V::thrust.i()] = response.thrust;
+    }
+
+    fn probe_points(defaults: &Store) -> Vec<Store> {
+        let mut rng = crate::model::ProbeRng::new(0x5eed_0001);
+        (0..3)
+            .map(|_| {
+                let mut s = defaults.clone();
+                s.booleans[V::ground_effect.i()] = true;
+                s.booleans[V::ceiling_effect.i()] = true;
+                let r = &mut s.reals;
+                for slot in [
+                    V::x,
+                    V::y,
+                    V::vx,
+                    V::vy,
+                    V::vz,
+                    V::p,
+                    V::q,
+                    V::r,
+                    V::wind_x,
+                    V::wind_y,
+                    V::wind_z,
+                    V::force_ext_x,
+                    V::force_ext_y,
+                    V::force_ext_z,
+                    V::torque_ext_x,
+                    V::torque_ext_y,
+                    V::torque_ext_z,
+                ] {
+                    r[slot.i()] = rng.uniform(-2.0, 2.0);
+                }
+                r[V::z.i()] = rng.uniform(0.3, 2.0);
+                for slot in [V::qw, V::qx, V::qy, V::qz] {
+                    r[slot.i()] = rng.uniform(-1.0, 1.0);
+                }
+                for i in 0..4 {
+                    r[V::rotor_speed_1.i() + i] = rng.uniform(200.0, 1000.0);
+                    r[V::rotor_speed_cmd_1.i() + i] = rng.uniform(200.0, 1000.0);
+                }
+                s
+            })
+            .collect()
+    }
+}

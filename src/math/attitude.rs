@@ -1,0 +1,109 @@
+//! Unit quaternions (w, x, y, z), rotation matrices and ZYX Euler angles.
+//!
+//! Convention (../shared/design/system.md): R = Rz(yaw) Ry(pitch) Rx(roll) maps body (FLU)
+//! vectors into the world (ENU) frame.
+
+use nalgebra::{Matrix3, Quaternion, Vector3};
+
+use crate::model::Real;
+
+/// The rotation matrix of the quaternion `q`, normalized first (so a slightly drifted
+/// quaternion still gives an orthonormal matrix).
+pub fn rotation_matrix<T: Real>(q: &Quaternion<T>) -> Matrix3<T> {
+    let n = q.norm();
+    let (w, x, y, z) = (q.w / n, q.i / n, q.j / n, q.k / n);
+    let one = T::one();
+    let two = T::from(2.0);
+    Matrix3::new(
+        one - two * (y * y + z * z),
+        two * (x * y - w * z),
+        two * (x * z + w * y),
+        two * (x * y + w * z),
+        one - two * (x * x + z * z),
+        two * (y * z - w * x),
+        two * (x * z - w * y),
+        two * (y * z + w * x),
+        one - two * (x * x + y * y),
+    )
+}
+
+/// ZYX Euler angles (roll, pitch, yaw) of `q`; pitch in [-pi/2, pi/2], roll and yaw in (-pi, pi].
+pub fn euler_zyx<T: Real>(q: &Quaternion<T>) -> Vector3<T> {
+    let n = q.norm();
+    let (w, x, y, z) = (q.w / n, q.i / n, q.j / n, q.k / n);
+    let one = T::one();
+    let two = T::from(2.0);
+    let roll = (two * (w * x + y * z)).atan2(one - two * (x * x + y * y));
+    let sin_pitch = (two * (w * y - z * x)).max(-one).min(one);
+    let pitch = sin_pitch.asin();
+    let yaw = (two * (w * z + x * y)).atan2(one - two * (y * y + z * z));
+    Vector3::new(roll, pitch, yaw)
+}
+
+/// The quaternion of ZYX Euler angles (roll, pitch, yaw).
+pub fn quaternion_from_euler<T: Real>(roll: T, pitch: T, yaw: T) -> Quaternion<T> {
+    let half = T::from(0.5);
+    let (sr, cr) = ((roll * half).sin(), (roll * half).cos());
+    let (sp, cp) = ((pitch * half).sin(), (pitch * half).cos());
+    let (sy, cy) = ((yaw * half).sin(), (yaw * half).cos());
+    Quaternion::new(
+        cr * cp * cy + sr * sp * sy,
+        sr * cp * cy - cr * sp * sy,
+        cr * sp * cy + sr * cp * sy,
+        cr * cp * sy - sr * sp * cy,
+    )
+}
+
+/// Quaternion kinematics with norm stabilization:
+/// q_dot = 1/2 q (x) (0, omega) + k_norm (1 - |q|^2) q.
+///
+/// The second term is zero on the unit sphere and pulls a drifted quaternion back to it
+/// (Baumgarte-style), so the norm stays 1 under any integrator without renormalization events.
+pub fn quaternion_derivative<T: Real>(q: &Quaternion<T>, omega_body: &Vector3<T>, k_norm: T) -> Quaternion<T> {
+    let half = T::from(0.5);
+    let rate = Quaternion::new(T::zero(), omega_body.x, omega_body.y, omega_body.z);
+    let kinematic = (q * rate) * half;
+    let correction = q * (k_norm * (T::one() - q.norm_squared()));
+    kinematic + correction
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use super::*;
+
+    #[test]
+    fn euler_round_trip_and_matrix_convention() {
+        let (roll, pitch, yaw) = (0.3_f64, -0.4, 2.5);
+        let q = quaternion_from_euler(roll, pitch, yaw);
+        let e = euler_zyx(&q);
+        assert!((e.x - roll).abs() < 1e-14 && (e.y - pitch).abs() < 1e-14 && (e.z - yaw).abs() < 1e-14);
+        let r = rotation_matrix(&q);
+        let rz = Matrix3::new(yaw.cos(), -yaw.sin(), 0.0, yaw.sin(), yaw.cos(), 0.0, 0.0, 0.0, 1.0);
+        let ry = Matrix3::new(
+            pitch.cos(),
+            0.0,
+            pitch.sin(),
+            0.0,
+            1.0,
+            0.0,
+            -pitch.sin(),
+            0.0,
+            pitch.cos(),
+        );
+        let rx = Matrix3::new(1.0, 0.0, 0.0, 0.0, roll.cos(), -roll.sin(), 0.0, roll.sin(), roll.cos());
+        assert!((r - rz * ry * rx).norm() < 1e-14);
+    }
+
+    #[test]
+    fn norm_correction_vanishes_on_unit_sphere_and_restores_drift() {
+        let q = quaternion_from_euler(0.1_f64, 0.2, 0.3);
+        let w = Vector3::new(0.5, -0.2, 0.1);
+        // d|q|^2/dt = 2 q.q_dot = 0 on the sphere
+        let qd = quaternion_derivative(&q, &w, 1.0);
+        assert!(q.coords.dot(&qd.coords).abs() < 1e-15);
+        let drifted = q * 1.01;
+        let qd = quaternion_derivative(&drifted, &w, 1.0);
+        assert!(drifted.coords.dot(&qd.coords) < 0.0);
+    }
+}

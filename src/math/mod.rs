@@ -1,0 +1,4 @@
+//! Attitude math shared by the physics and the controllers (generic over [`crate::model::Real`]).
+#![forbid(unsafe_code)]
+
+pub mod attitude;

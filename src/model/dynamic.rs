@@ -1,0 +1,112 @@
+//! Type erasure: the FMI layer drives every model through `dyn DynModel` and a static
+//! [`ModelInfo`], so it is written once and not monomorphized per FMU.
+
+use std::sync::OnceLock;
+
+use num_dual::Dual64;
+
+use super::structure::Structure;
+use super::token::interface_token;
+use super::variables::{Causality, DefaultExperiment, Variable};
+use super::{Model, ModelError, Store};
+
+/// The object-safe face of a [`Model`].
+pub trait DynModel: Send + Sync {
+    /// The equations in `f64`.
+    fn equations_f64(&self, store: &Store, reals: &mut [f64]);
+    /// The equations in forward-mode dual numbers (one direction per evaluation).
+    fn equations_dual(&self, store: &Store, reals: &mut [Dual64]);
+    /// See [`Model::check_parameters`].
+    fn check_parameters(&self, store: &Store) -> Result<(), ModelError>;
+    /// See [`Model::initialize`].
+    fn initialize(&mut self, store: &mut Store) -> Result<(), ModelError>;
+    /// A boxed copy (FMU state snapshots).
+    fn clone_box(&self) -> Box<dyn DynModel>;
+}
+
+impl<M: Model> DynModel for M {
+    fn equations_f64(&self, store: &Store, reals: &mut [f64]) {
+        self.equations(store, reals);
+    }
+    fn equations_dual(&self, store: &Store, reals: &mut [Dual64]) {
+        self.equations(store, reals);
+    }
+    fn check_parameters(&self, store: &Store) -> Result<(), ModelError> {
+        Model::check_parameters(self, store)
+    }
+    fn initialize(&mut self, store: &mut Store) -> Result<(), ModelError> {
+        Model::initialize(self, store)
+    }
+    fn clone_box(&self) -> Box<dyn DynModel> {
+        Box::new(self.clone())
+    }
+}
+
+/// Everything static about one model: its table, token, states and structure.
+pub struct ModelInfo {
+    pub identifier: &'static str,
+    pub description: &'static str,
+    pub variables: Vec<Variable>,
+    pub token: String,
+    pub default_experiment: DefaultExperiment,
+    /// (state index, derivative index) pairs, in table order of the derivatives.
+    pub states: Vec<(usize, usize)>,
+    /// Indices of the input variables.
+    pub inputs: Vec<usize>,
+    new_model: fn() -> Box<dyn DynModel>,
+    probe_points: fn(&Store) -> Vec<Store>,
+    structure: OnceLock<Structure>,
+}
+
+fn boxed_new<M: Model>() -> Box<dyn DynModel> {
+    Box::new(M::new())
+}
+
+impl ModelInfo {
+    /// The static description of model `M`.
+    pub fn of<M: Model>() -> Self {
+        let variables = M::variables();
+        let states = variables
+            .iter()
+            .enumerate()
+            .filter_map(|(i, v)| v.derivative_of().map(|state| (state, i)))
+            .collect();
+        let inputs = variables
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.causality == Causality::Input)
+            .map(|(i, _)| i)
+            .collect();
+        Self {
+            identifier: M::IDENTIFIER,
+            description: M::DESCRIPTION,
+            token: interface_token(M::IDENTIFIER, &variables),
+            variables,
+            default_experiment: M::default_experiment(),
+            states,
+            inputs,
+            new_model: boxed_new::<M>,
+            probe_points: M::probe_points,
+            structure: OnceLock::new(),
+        }
+    }
+
+    /// A fresh model object.
+    pub fn new_model(&self) -> Box<dyn DynModel> {
+        (self.new_model)()
+    }
+
+    /// The start values of every variable.
+    pub fn defaults(&self) -> Store {
+        Store::from_table(&self.variables)
+    }
+
+    /// The dependency structure, probed once from the equations and cached.
+    pub fn structure(&self) -> &Structure {
+        self.structure.get_or_init(|| {
+            let defaults = self.defaults();
+            let model = self.new_model();
+            Structure::probe(self, model.as_ref(), &(self.probe_points)(&defaults))
+        })
+    }
+}

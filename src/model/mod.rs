@@ -1,0 +1,87 @@
+//! The contract between an FMU's equations and the generic FMI layer.
+//!
+//! A model is a variable table ([`Variable`]) plus an implementation of [`Model`]: the
+//! equations are written once, generic over [`Real`], and evaluated with `f64` for
+//! simulation and with dual numbers for exact directional derivatives.
+#![forbid(unsafe_code)]
+
+mod dynamic;
+mod store;
+mod structure;
+mod token;
+mod variables;
+
+pub use dynamic::{DynModel, ModelInfo};
+pub use store::{Store, Value};
+pub use structure::{Dependencies, ProbeRng, Structure};
+pub use token::{checksum, interface_token};
+pub use variables::{
+    Causality, DefaultExperiment, Initial, Kind, Variability, Variable, internal_step_variable, time_variable,
+};
+
+use nalgebra::RealField;
+use num_dual::DualNum;
+
+/// The scalar type the equations are written in: `f64`, or a dual number over `f64`.
+pub trait Real: DualNum<Primitive = f64> + RealField + Copy {}
+impl<T: DualNum<Primitive = f64> + RealField + Copy> Real for T {}
+
+/// A failure reported by a model, turned into one logged error by the FMI layer.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ModelError {
+    /// A variable holds a value the model cannot work with.
+    #[error("{name} = {value}: {reason}")]
+    InvalidValue {
+        name: &'static str,
+        value: String,
+        reason: String,
+    },
+    /// Any other failure, described in full.
+    #[error("{0}")]
+    Failed(String),
+}
+
+impl ModelError {
+    /// An invalid real value, naming the variable.
+    pub fn invalid(name: &'static str, value: f64, reason: impl Into<String>) -> Self {
+        Self::InvalidValue {
+            name,
+            value: format!("{value}"),
+            reason: reason.into(),
+        }
+    }
+}
+
+/// One FMU's behaviour. The variable table lives beside it in the same file (see
+/// `crate::fmus`); the FMI layer owns the values (a [`Store`]) and calls these functions.
+pub trait Model: Clone + Send + Sync + 'static {
+    /// The FMU's `modelIdentifier` (also the name of the shared library inside it).
+    const IDENTIFIER: &'static str;
+    /// One sentence for the modelDescription.
+    const DESCRIPTION: &'static str;
+
+    /// The variable table: index = value reference; index 0 is `time`, index 1 `internal_step`.
+    fn variables() -> Vec<Variable>;
+
+    /// The default experiment written into the modelDescription.
+    fn default_experiment() -> DefaultExperiment;
+
+    /// A fresh model (internal, non-variable state only; values live in the [`Store`]).
+    fn new() -> Self;
+
+    /// Checks relations between parameters that a per-variable min/max cannot express.
+    /// Called on leaving initialization mode; an error keeps the instance in that mode.
+    fn check_parameters(&self, store: &Store) -> Result<(), ModelError>;
+
+    /// Prepares the model after the checks passed (e.g. normalizes a quaternion start).
+    fn initialize(&mut self, store: &mut Store) -> Result<(), ModelError>;
+
+    /// Evaluates the equations: reads parameters, inputs and states from `reals` (indexed like
+    /// the variable table; non-real and discrete values come from `store`) and writes every
+    /// derivative and every calculated output/local back into `reals`.
+    fn equations<T: Real>(&self, store: &Store, reals: &mut [T]);
+
+    /// Operating points at which the dependency structure is probed: every optional effect
+    /// that adds a dependency must be switched on in at least one of them.
+    fn probe_points(defaults: &Store) -> Vec<Store>;
+}

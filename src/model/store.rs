@@ -1,0 +1,64 @@
+//! The values of one instance's variables, indexed like the variable table.
+
+use super::variables::{Kind, Variable};
+
+/// A value of any FMI type we use.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(String),
+}
+
+/// Every variable's current value. Each vector has one slot per table row; a slot is only
+/// meaningful for the row's own type. `reals[0]` is the time.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Store {
+    pub reals: Vec<f64>,
+    pub integers: Vec<i32>,
+    pub booleans: Vec<bool>,
+    pub strings: Vec<String>,
+}
+
+impl Store {
+    /// A store holding every variable's start value (zero where no start is given).
+    pub fn from_table(table: &[Variable]) -> Self {
+        let n = table.len();
+        let mut store = Self {
+            reals: vec![0.0; n],
+            integers: vec![0; n],
+            booleans: vec![false; n],
+            strings: vec![String::new(); n],
+        };
+        for (i, variable) in table.iter().enumerate() {
+            match variable.kind {
+                Kind::Real { start, .. } => store.reals[i] = start.unwrap_or(0.0),
+                Kind::Integer { start, .. } => store.integers[i] = start.unwrap_or(0),
+                Kind::Boolean { start } => store.booleans[i] = start.unwrap_or(false),
+                Kind::String { start } => store.strings[i] = start.unwrap_or("").to_owned(),
+            }
+        }
+        store
+    }
+
+    /// The current time.
+    pub fn time(&self) -> f64 {
+        self.reals[0]
+    }
+
+    /// Sets the current time.
+    pub fn set_time(&mut self, time: f64) {
+        self.reals[0] = time;
+    }
+
+    /// The value at table index `index`, typed by the table.
+    pub fn value(&self, table: &[Variable], index: usize) -> Value {
+        match table[index].kind {
+            Kind::Real { .. } => Value::Real(self.reals[index]),
+            Kind::Integer { .. } => Value::Integer(self.integers[index]),
+            Kind::Boolean { .. } => Value::Boolean(self.booleans[index]),
+            Kind::String { .. } => Value::String(self.strings[index].clone()),
+        }
+    }
+}

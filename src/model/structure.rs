@@ -1,0 +1,147 @@
+//! The ModelStructure, derived from the equations themselves rather than written by hand.
+//!
+//! For every known (state, input, or start value / parameter for the initial unknowns) the
+//! equations are evaluated with a dual seed on that known at several operating points; an
+//! unknown depends on the known when its derivative part is non-zero at any point. Booleans
+//! and integers are probed by flipping / bumping them. Strings are assumed to reach every
+//! initial unknown. Probing at generic points (see [`super::Model::probe_points`]) makes an
+//! accidental zero practically impossible.
+
+use num_dual::Dual64;
+
+use super::dynamic::{DynModel, ModelInfo};
+use super::store::Store;
+use super::variables::{Causality, Initial, Kind, Variable};
+
+/// One unknown and the table indices of the knowns it depends on (ascending).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Dependencies {
+    pub unknown: usize,
+    pub knowns: Vec<usize>,
+}
+
+/// The three lists of a ModelStructure, each in ascending table order.
+#[derive(Clone, Debug, PartialEq, Eq, Default)]
+pub struct Structure {
+    pub outputs: Vec<Dependencies>,
+    pub derivatives: Vec<Dependencies>,
+    pub initial_unknowns: Vec<Dependencies>,
+}
+
+/// True for a known of the initial-unknown problem: inputs and variables with an exact start.
+fn is_initial_known(v: &Variable) -> bool {
+    v.causality == Causality::Input || (v.initial == Some(Initial::Exact) && v.causality != Causality::Independent)
+}
+
+/// True for a variable that belongs in `InitialUnknowns`: calculated/approx outputs and every
+/// state derivative (the states of our models all have exact starts).
+fn is_initial_unknown(v: &Variable) -> bool {
+    let approx_or_calculated = matches!(v.initial, Some(Initial::Approx | Initial::Calculated));
+    (v.causality == Causality::Output && approx_or_calculated) || v.derivative_of().is_some()
+}
+
+impl Structure {
+    /// Probes the structure of `model` at `points`.
+    pub fn probe(info: &ModelInfo, model: &dyn DynModel, points: &[Store]) -> Self {
+        let table = &info.variables;
+        let n = table.len();
+        let state_of_index: Vec<bool> = {
+            let mut is_state = vec![false; n];
+            for &(state, _) in &info.states {
+                is_state[state] = true;
+            }
+            is_state
+        };
+        // depends[u][k]: unknown u depends on known k somewhere.
+        let mut depends = vec![vec![false; n]; n];
+        for point in points {
+            let mut base = point.reals.clone();
+            model.equations_f64(point, &mut base);
+            for k in 0..n {
+                let v = &table[k];
+                let is_known = state_of_index[k] || v.causality == Causality::Input || is_initial_known(v);
+                if !is_known {
+                    continue;
+                }
+                match v.kind {
+                    Kind::Real { .. } => {
+                        let mut duals: Vec<Dual64> = point.reals.iter().map(|&x| Dual64::from(x)).collect();
+                        duals[k].eps = 1.0;
+                        model.equations_dual(point, &mut duals);
+                        for (u, d) in duals.iter().enumerate() {
+                            if d.eps != 0.0 {
+                                depends[u][k] = true;
+                            }
+                        }
+                    }
+                    Kind::Boolean { .. } | Kind::Integer { .. } => {
+                        let mut bumped = point.clone();
+                        bumped.booleans[k] = !bumped.booleans[k];
+                        bumped.integers[k] = bumped.integers[k].wrapping_add(1);
+                        let mut reals = bumped.reals.clone();
+                        model.equations_f64(&bumped, &mut reals);
+                        for u in 0..n {
+                            if reals[u].to_bits() != base[u].to_bits() {
+                                depends[u][k] = true;
+                            }
+                        }
+                    }
+                    Kind::String { .. } => {
+                        for row in depends.iter_mut() {
+                            row[k] = true;
+                        }
+                    }
+                }
+            }
+        }
+        let knowns_of = |u: usize, accept: &dyn Fn(usize) -> bool| Dependencies {
+            unknown: u,
+            knowns: (0..n).filter(|&k| depends[u][k] && accept(k)).collect(),
+        };
+        let run_known = |k: usize| state_of_index[k] || table[k].causality == Causality::Input;
+        let init_known = |k: usize| is_initial_known(&table[k]);
+        Self {
+            outputs: (0..n)
+                .filter(|&u| table[u].causality == Causality::Output)
+                .map(|u| knowns_of(u, &run_known))
+                .collect(),
+            derivatives: info.states.iter().map(|&(_, der)| knowns_of(der, &run_known)).collect(),
+            initial_unknowns: (0..n)
+                .filter(|&u| is_initial_unknown(&table[u]))
+                .map(|u| knowns_of(u, &init_known))
+                .collect(),
+        }
+    }
+
+    /// The knowns of unknown `index` in the current mode's problem (FMI 3's
+    /// `fmi3GetVariableDependencies`): initial unknowns during initialization, else outputs
+    /// and derivatives. `None` when the variable is not an unknown there.
+    pub fn dependencies_of(&self, index: usize, initialization: bool) -> Option<&Dependencies> {
+        let lists: [&Vec<Dependencies>; 2] = if initialization {
+            [&self.initial_unknowns, &self.initial_unknowns]
+        } else {
+            [&self.outputs, &self.derivatives]
+        };
+        lists.iter().flat_map(|l| l.iter()).find(|d| d.unknown == index)
+    }
+}
+
+/// A small deterministic generator (splitmix64) for the structure probe points.
+pub struct ProbeRng(u64);
+
+impl ProbeRng {
+    /// A generator with a fixed seed.
+    pub fn new(seed: u64) -> Self {
+        Self(seed)
+    }
+
+    /// A uniform sample in [low, high).
+    pub fn uniform(&mut self, low: f64, high: f64) -> f64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^= z >> 31;
+        low + (high - low) * ((z >> 11) as f64 / (1u64 << 53) as f64)
+    }
+}

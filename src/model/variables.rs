@@ -1,0 +1,293 @@
+//! The variable table: one row per FMI variable, from which the modelDescription.xml files,
+//! the value-reference checks and the interface token are all derived.
+
+/// FMI causality.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    Input,
+    Output,
+    Local,
+    Independent,
+}
+
+/// FMI variability.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+/// FMI `initial` attribute (absent for inputs and the independent variable).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+/// The type of a variable with its type-specific attributes.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Kind {
+    Real {
+        start: Option<f64>,
+        unit: &'static str,
+        display_unit: Option<&'static str>,
+        min: Option<f64>,
+        max: Option<f64>,
+        nominal: Option<f64>,
+        /// For a state derivative: the table index of the state it is the derivative of.
+        derivative_of: Option<usize>,
+    },
+    Integer {
+        start: Option<i32>,
+        min: Option<i32>,
+        max: Option<i32>,
+    },
+    Boolean {
+        start: Option<bool>,
+    },
+    String {
+        start: Option<&'static str>,
+    },
+}
+
+/// One row of a model's variable table. Its value reference is its index in the table.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Variable {
+    pub name: &'static str,
+    pub description: &'static str,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Option<Initial>,
+    pub kind: Kind,
+}
+
+/// The default experiment of a model.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DefaultExperiment {
+    pub start_time: f64,
+    pub stop_time: f64,
+    pub tolerance: f64,
+    pub step_size: f64,
+}
+
+fn real(start: Option<f64>, unit: &'static str) -> Kind {
+    Kind::Real {
+        start,
+        unit,
+        display_unit: None,
+        min: None,
+        max: None,
+        nominal: None,
+        derivative_of: None,
+    }
+}
+
+impl Variable {
+    /// A fixed real parameter with a start value and a unit.
+    pub fn parameter(name: &'static str, start: f64, unit: &'static str, description: &'static str) -> Self {
+        Self {
+            name,
+            description,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            kind: real(Some(start), unit),
+        }
+    }
+
+    /// A fixed Boolean parameter.
+    pub fn flag(name: &'static str, start: bool, description: &'static str) -> Self {
+        Self {
+            name,
+            description,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            kind: Kind::Boolean { start: Some(start) },
+        }
+    }
+
+    /// A continuous real input.
+    pub fn input(name: &'static str, start: f64, unit: &'static str, description: &'static str) -> Self {
+        Self {
+            name,
+            description,
+            causality: Causality::Input,
+            variability: Variability::Continuous,
+            initial: None,
+            kind: real(Some(start), unit),
+        }
+    }
+
+    /// A continuous state that is also an output, with an exact start value.
+    pub fn state_output(name: &'static str, start: f64, unit: &'static str, description: &'static str) -> Self {
+        Self {
+            name,
+            description,
+            causality: Causality::Output,
+            variability: Variability::Continuous,
+            initial: Some(Initial::Exact),
+            kind: real(Some(start), unit),
+        }
+    }
+
+    /// The time derivative of the state at table index `state`.
+    pub fn derivative(name: &'static str, state: usize, unit: &'static str, description: &'static str) -> Self {
+        let mut kind = real(None, unit);
+        if let Kind::Real { derivative_of, .. } = &mut kind {
+            *derivative_of = Some(state);
+        }
+        Self {
+            name,
+            description,
+            causality: Causality::Local,
+            variability: Variability::Continuous,
+            initial: Some(Initial::Calculated),
+            kind,
+        }
+    }
+
+    /// A calculated continuous real output.
+    pub fn output(name: &'static str, unit: &'static str, description: &'static str) -> Self {
+        Self {
+            name,
+            description,
+            causality: Causality::Output,
+            variability: Variability::Continuous,
+            initial: Some(Initial::Calculated),
+            kind: real(None, unit),
+        }
+    }
+
+    /// Sets the inclusive lower limit of a real or integer variable.
+    pub fn min(mut self, limit: f64) -> Self {
+        match &mut self.kind {
+            Kind::Real { min, .. } => *min = Some(limit),
+            Kind::Integer { min, .. } => *min = Some(limit as i32),
+            _ => {}
+        }
+        self
+    }
+
+    /// Sets the inclusive upper limit of a real or integer variable.
+    pub fn max(mut self, limit: f64) -> Self {
+        match &mut self.kind {
+            Kind::Real { max, .. } => *max = Some(limit),
+            Kind::Integer { max, .. } => *max = Some(limit as i32),
+            _ => {}
+        }
+        self
+    }
+
+    /// Sets the display unit of a real variable (it must be defined in `description::units`).
+    pub fn display(mut self, unit: &'static str) -> Self {
+        if let Kind::Real { display_unit, .. } = &mut self.kind {
+            *display_unit = Some(unit);
+        }
+        self
+    }
+
+    /// Sets the nominal value of a real variable (used for state scaling).
+    pub fn nominal(mut self, value: f64) -> Self {
+        if let Kind::Real { nominal, .. } = &mut self.kind {
+            *nominal = Some(value);
+        }
+        self
+    }
+
+    /// True for a real variable.
+    pub fn is_real(&self) -> bool {
+        matches!(self.kind, Kind::Real { .. })
+    }
+
+    /// The table index of the state this variable is the derivative of, if any.
+    pub fn derivative_of(&self) -> Option<usize> {
+        match self.kind {
+            Kind::Real { derivative_of, .. } => derivative_of,
+            _ => None,
+        }
+    }
+
+    /// The unit of a real variable ("" when dimensionless or not real).
+    pub fn unit(&self) -> &'static str {
+        match self.kind {
+            Kind::Real { unit, .. } => unit,
+            _ => "",
+        }
+    }
+
+    /// True when the FMI layer computes this variable (derivatives, calculated outputs/locals).
+    pub fn is_calculated(&self) -> bool {
+        self.initial == Some(Initial::Calculated)
+    }
+
+    /// The name of the variable's type in FMI 3 and FMI 2 spelling.
+    pub fn type_names(&self) -> (&'static str, &'static str) {
+        match self.kind {
+            Kind::Real { .. } => ("Float64", "Real"),
+            Kind::Integer { .. } => ("Int32", "Integer"),
+            Kind::Boolean { .. } => ("Boolean", "Boolean"),
+            Kind::String { .. } => ("String", "String"),
+        }
+    }
+}
+
+/// Row 0 of every table: the independent variable.
+pub fn time_variable() -> Variable {
+    Variable {
+        name: "time",
+        description: "Simulation time",
+        causality: Causality::Independent,
+        variability: Variability::Continuous,
+        initial: None,
+        kind: real(None, "s"),
+    }
+}
+
+/// Row 1 of every table: the fixed internal step of the Co-Simulation RK4 solver.
+pub fn internal_step_variable() -> Variable {
+    Variable::parameter(
+        "internal_step",
+        1e-3,
+        "s",
+        "Fixed step of the internal RK4 solver used in Co-Simulation (ignored in Model Exchange)",
+    )
+    .min(1e-6)
+    .max(0.1)
+}
+
+/// Declares a model's variable table and a matching index enum in one place, so value
+/// references, slots and the generated XML can never drift apart. `time` (vr 0) and
+/// `internal_step` (vr 1) come first in every table.
+#[macro_export]
+macro_rules! variable_table {
+    ($vis:vis enum $enum_name:ident { $( $id:ident = $def:expr ),* $(,)? }) => {
+        /// Table index (= value reference) of each variable of this model.
+        #[allow(non_camel_case_types, dead_code)]
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        #[repr(usize)]
+        $vis enum $enum_name { time, internal_step, $($id),* }
+
+        impl $enum_name {
+            /// The table index, also the value reference.
+            #[inline]
+            pub const fn i(self) -> usize {
+                self as usize
+            }
+        }
+
+        /// The variable table, in the order of the enum above.
+        fn variable_table() -> Vec<$crate::model::Variable> {
+            vec![
+                $crate::model::time_variable(),
+                $crate::model::internal_step_variable(),
+                $($def),*
+            ]
+        }
+    };
+}
