@@ -1,0 +1,22 @@
+import sys
+import pathlib
+
+import pytest
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+
+import harness  # noqa: E402
+
+VERSIONS = ["fmi2", "fmi3"]
+INTERFACES = ["ModelExchange", "CoSimulation"]
+
+
+def pytest_sessionstart(session):
+    for version in VERSIONS:
+        path = harness.fmu_path(version)
+        if not path.is_file():
+            raise pytest.UsageError(f"{path} is missing: build the FMUs first (cargo run --release -p fmu-build)")
+
+
+def pytest_sessionfinish(session, exitstatus):
+    harness.cleanup()
