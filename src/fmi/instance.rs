@@ -267,17 +267,17 @@ impl Instance {
         match (&v.kind, value) {
             (Kind::Real { min, max, unit, .. }, Value::Real(x)) => {
                 if !x.is_finite() {
-                    return Err(format!("{} = {x}: not a finite number", v.name));
+                    return Err(format!("{} = {x:?}: not a finite number", v.name));
                 }
                 if let Some(min) = min
                     && x < min
                 {
-                    return Err(format!("{} = {x} {unit}: below the minimum {min} {unit}", v.name));
+                    return Err(format!("{} = {x:?} {unit}: below the minimum {min:?} {unit}", v.name));
                 }
                 if let Some(max) = max
                     && x > max
                 {
-                    return Err(format!("{} = {x} {unit}: above the maximum {max} {unit}", v.name));
+                    return Err(format!("{} = {x:?} {unit}: above the maximum {max:?} {unit}", v.name));
                 }
                 Ok(())
             }

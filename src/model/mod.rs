@@ -46,7 +46,7 @@ impl ModelError {
     pub fn invalid(name: &'static str, value: f64, reason: impl Into<String>) -> Self {
         Self::InvalidValue {
             name,
-            value: format!("{value}"),
+            value: format!("{value:?}"),
             reason: reason.into(),
         }
     }

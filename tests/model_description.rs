@@ -1,0 +1,124 @@
+//! The checked-in modelDescription.xml files equal what the variable tables generate now,
+//! and the probed ModelStructure says what the physics says.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+use std::path::Path;
+
+use quadfmu::description::{fmi2_model_description, fmi3_model_description};
+use quadfmu::fmus::{by_identifier, registry};
+
+#[test]
+fn checked_in_model_descriptions_match_the_tables() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    for info in registry() {
+        for (version, xml) in [
+            ("fmi2", fmi2_model_description(info)),
+            ("fmi3", fmi3_model_description(info)),
+        ] {
+            let path = root
+                .join("modelDescription")
+                .join(version)
+                .join(format!("{}.xml", info.identifier));
+            let checked_in = std::fs::read_to_string(&path).unwrap_or_default();
+            assert!(
+                checked_in == xml,
+                "{} is stale: run `cargo run --release -p fmu-build` and commit modelDescription/",
+                path.display()
+            );
+        }
+    }
+}
+
+#[test]
+fn generated_xml_is_deterministic() {
+    let info = by_identifier("Quadrotor").unwrap();
+    assert_eq!(fmi3_model_description(info), fmi3_model_description(info));
+}
+
+fn deps(name: &str) -> Vec<&'static str> {
+    let info = by_identifier("Quadrotor").unwrap();
+    let index = info.variables.iter().position(|v| v.name == name).unwrap();
+    let s = info.structure();
+    let d = s
+        .outputs
+        .iter()
+        .chain(&s.derivatives)
+        .find(|d| d.unknown == index)
+        .unwrap();
+    d.knowns.iter().map(|&k| info.variables[k].name).collect()
+}
+
+#[test]
+fn structure_follows_the_physics() {
+    assert_eq!(deps("x"), ["x"]);
+    assert_eq!(deps("der(x)"), ["vx"]);
+    assert_eq!(deps("der(rotor_speed_1)"), ["rotor_speed_cmd_1", "rotor_speed_1"]);
+    assert_eq!(deps("roll"), ["qw", "qx", "qy", "qz"]);
+    let dvx = deps("der(vx)");
+    for k in [
+        "force_ext_x",
+        "wind_x",
+        "wind_y",
+        "wind_z",
+        "z",
+        "vx",
+        "vy",
+        "vz",
+        "qw",
+        "qx",
+        "qy",
+        "qz",
+        "rotor_speed_1",
+        "rotor_speed_4",
+    ] {
+        assert!(dvx.contains(&k), "der(vx) should depend on {k}: {dvx:?}");
+    }
+    for k in [
+        "x",
+        "y",
+        "p",
+        "q",
+        "r",
+        "force_ext_y",
+        "torque_ext_x",
+        "rotor_speed_cmd_1",
+    ] {
+        assert!(!dvx.contains(&k), "der(vx) must not depend on {k}");
+    }
+    let dp = deps("der(p)");
+    assert!(dp.contains(&"torque_ext_x") && dp.contains(&"q") && dp.contains(&"r") && !dp.contains(&"torque_ext_y"));
+    // thrust depends on height only through ground/ceiling effect: probed with both on
+    assert_eq!(
+        deps("thrust"),
+        ["z", "rotor_speed_1", "rotor_speed_2", "rotor_speed_3", "rotor_speed_4"]
+    );
+}
+
+#[test]
+fn initial_unknowns_depend_on_parameters_and_flags() {
+    let info = by_identifier("Quadrotor").unwrap();
+    let index = info.variables.iter().position(|v| v.name == "der(vz)").unwrap();
+    let d = info
+        .structure()
+        .initial_unknowns
+        .iter()
+        .find(|d| d.unknown == index)
+        .unwrap();
+    let names: Vec<_> = d.knowns.iter().map(|&k| info.variables[k].name).collect();
+    for k in [
+        "mass",
+        "k_f",
+        "g",
+        "ground_effect",
+        "ceiling_effect",
+        "drag_z",
+        "rotor_speed_1",
+        "qx",
+    ] {
+        assert!(
+            names.contains(&k),
+            "der(vz) initial unknown should depend on {k}: {names:?}"
+        );
+    }
+    assert!(!names.contains(&"Ixx") && !names.contains(&"internal_step"));
+}
