@@ -161,3 +161,39 @@ def test_scheduled_execution_is_refused_with_a_logged_reason():
         fmu.instantiate(loggingOn=True, logMessage=lambda env, status, cat, msg: messages.append(msg.decode()))
     assert any("Scheduled Execution" in m for m in messages)
     fmu.freeLibrary()
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_resources_are_located_from_the_importers_uri_or_path(case):
+    fmu = make(case)
+    located = [m for (_, cat, m) in fmu.messages if m.startswith("resources at ")]
+    assert located, fmu.messages
+    import pathlib
+
+    folder = pathlib.Path(located[0].removeprefix("resources at "))
+    assert (folder / "airframes" / "crazyflie2.json").is_file()
+    fmu.free()
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_debug_logging_categories(case):
+    fmu = make(case)
+    expect_error(fmu, lambda: fmu.fmu.setDebugLogging(True, ["logNoSuchThing"]), "logNoSuchThing", "logEvents")
+    fmu.fmu.setDebugLogging(False, [])
+    quiet = len(fmu.messages)
+    fmu.initialize()
+    assert len(fmu.messages) == quiet, "debug categories are off"
+    expect_error(fmu, lambda: fmu.set(mass=-1.0), "mass")  # errors are still reported
+    fmu.fmu.setDebugLogging(True, ["logEvents"])
+    fmu.fmu.terminate()
+    events = [m for (_, cat, m) in fmu.messages[quiet:] if cat == "logEvents"]
+    assert any("Terminated" in m for m in events), events
+    fmu.free()
+
+
+@pytest.mark.parametrize("version", VERSIONS)
+def test_format_directives_in_names_are_printed_not_interpreted(version):
+    fmu = Fmu(version, "CoSimulation", name="%s%n%s%x%p")
+    expect_error(fmu, lambda: fmu.set(mass=math.inf), "mass")
+    assert fmu.md.guid
+    fmu.free()

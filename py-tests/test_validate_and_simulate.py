@@ -104,3 +104,28 @@ def test_crazyflie_parameter_file_hovers(version):
     w = hover_speed(params["mass"], params["k_f"])
     result = simulate(version, "CoSimulation", 2.0, {**params, "z": 1.0, **hover_start(w)})
     assert np.max(np.abs(result["z"] - 1.0)) < 1e-9
+
+
+@pytest.mark.parametrize("version", VERSIONS)
+def test_variable_communication_steps_not_multiples_of_the_internal_step(version):
+    """canHandleVariableCommunicationStepSize: irregular steps (shorter last substeps) land
+    on the same trajectory as regular ones, to the RK4 accuracy at 1 ms (~1e-12 m here)."""
+    from harness import Fmu
+
+    start = maneuver_start(hover_speed())
+    steps = [0.0105, 0.003, 0.02, 0.0001, 0.0437, 0.001, 0.0217]
+    regular, irregular = Fmu(version, "CoSimulation"), Fmu(version, "CoSimulation")
+    regular.initialize(**start)
+    irregular.initialize(**start)
+    t = 0.0
+    while t < 2.0 - 1e-12:
+        h = min(steps[int(t * 1e4) % len(steps)], 2.0 - t)
+        irregular.step(t, h)
+        t += h
+    for n in range(200):
+        regular.step(n * 0.01, 0.01)
+    a, b = regular.get("time", "x", "y", "z", "roll"), irregular.get("time", "x", "y", "z", "roll")
+    assert a[0] == pytest.approx(2.0) and b[0] == pytest.approx(2.0, abs=1e-12)
+    assert np.max(np.abs(np.array(a[1:]) - np.array(b[1:]))) < 1e-9
+    regular.free()
+    irregular.free()

@@ -72,13 +72,32 @@ fn files_under(dir: &Path) -> Result<Vec<PathBuf>> {
     Ok(out)
 }
 
+/// Folders of the repository shipped in an FMU's `resources/`: (modelIdentifier, source, target).
+const RESOURCES: &[(&str, &str, &str)] = &[("Quadrotor", "airframes", "airframes")];
+
+/// (path inside `resources/`, file on disk) for every resource file of `identifier`.
+fn resource_files(root: &Path, identifier: &str) -> Result<Vec<(String, PathBuf)>> {
+    let mut files = Vec::new();
+    for (id, source, target) in RESOURCES {
+        if *id != identifier {
+            continue;
+        }
+        let dir = root.join(source);
+        for relative in files_under(&dir)? {
+            let name = format!("{target}/{}", relative.to_string_lossy().replace('\\', "/"));
+            files.push((name, dir.join(relative)));
+        }
+    }
+    Ok(files)
+}
+
 fn pack(
     fmu: &Path,
     model_description: &str,
     binary_dir: &str,
     identifier: &str,
     library: &[u8],
-    resources: &Path,
+    resources: &[(String, PathBuf)],
 ) -> Result<()> {
     if let Some(dir) = fmu.parent() {
         fs::create_dir_all(dir)?;
@@ -95,10 +114,9 @@ fn pack(
         options.unix_permissions(0o755),
     )?;
     zip.write_all(library)?;
-    for relative in files_under(resources)? {
-        let name = format!("resources/{}", relative.to_string_lossy().replace('\\', "/"));
-        zip.start_file(name, options)?;
-        zip.write_all(&fs::read(resources.join(&relative))?)?;
+    for (name, path) in resources {
+        zip.start_file(format!("resources/{name}"), options)?;
+        zip.write_all(&fs::read(path).with_context(|| format!("reading {}", path.display()))?)?;
     }
     zip.finish()?;
     Ok(())
@@ -114,7 +132,7 @@ fn run() -> Result<()> {
         let xml3 = fmi3_model_description(info);
         write_if_changed(&root.join("modelDescription/fmi2").join(format!("{id}.xml")), &xml2)?;
         write_if_changed(&root.join("modelDescription/fmi3").join(format!("{id}.xml")), &xml3)?;
-        let resources = root.join("resources").join(id);
+        let resources = resource_files(&root, id)?;
         pack(
             &root.join("dist/fmi2").join(format!("{id}.fmu")),
             &xml2,

@@ -99,6 +99,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             Category::Events,
             &format!("instantiated {} ({interface:?})", info.identifier),
         );
+        instance.report_resources();
         Box::into_raw(Box::new(instance)) as fmi2Component
     })
 }

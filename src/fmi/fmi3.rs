@@ -75,6 +75,7 @@ unsafe fn instantiate(
             Category::Events,
             &format!("instantiated {} ({interface:?})", info.identifier),
         );
+        instance.report_resources();
         Box::into_raw(Box::new(instance)) as fmi3Instance
     })
 }

@@ -104,6 +104,23 @@ impl Instance {
         }
     }
 
+    /// Logs where the resources are (logEvents), or warns when the folder is missing.
+    pub fn report_resources(&self) {
+        match &self.resources {
+            Some(path) if path.is_dir() => self.log(
+                Status::OK,
+                Category::Events,
+                &format!("resources at {}", path.display()),
+            ),
+            Some(path) => self.log(
+                Status::Warning,
+                Category::StatusWarning,
+                &format!("the resource folder {} does not exist", path.display()),
+            ),
+            None => self.log(Status::OK, Category::Events, "no resource location given"),
+        }
+    }
+
     /// True when this looks like a live instance (guards against stale or foreign handles).
     pub fn is_live(&self) -> bool {
         self.cookie == INSTANCE_COOKIE
