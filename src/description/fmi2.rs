@@ -1,9 +1,7 @@
 //! modelDescription.xml for FMI 2.0 (dependencies and derivatives are 1-based indices).
 
-use super::units::unit_definitions_xml;
-use super::xml::{attr, escape, list, number, opt_attr};
-use super::{generation_tool, used_units};
-use crate::fmi::logger::CATEGORIES;
+use super::xml::{attr, escape, list, opt_attr};
+use super::{generation_tool, real_attributes, shared_elements};
 use crate::model::{Causality, Dependencies, Initial, Kind, ModelInfo, Variability};
 
 fn causality(c: Causality) -> &'static str {
@@ -74,24 +72,7 @@ pub fn fmi2_model_description(info: &ModelInfo) -> String {
         "  <CoSimulation{} canHandleVariableCommunicationStepSize=\"true\" canInterpolateInputs=\"false\" maxOutputDerivativeOrder=\"0\" canRunAsynchronuously=\"false\" {caps}/>\n",
         attr("modelIdentifier", id)
     ));
-    x.push_str(&unit_definitions_xml(&used_units(info)));
-    x.push_str("  <LogCategories>\n");
-    for (_, name, description) in CATEGORIES {
-        x.push_str(&format!(
-            "    <Category{}{}/>\n",
-            attr("name", name),
-            attr("description", description)
-        ));
-    }
-    x.push_str("  </LogCategories>\n");
-    let e = info.default_experiment;
-    x.push_str(&format!(
-        "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" tolerance=\"{}\" stepSize=\"{}\"/>\n",
-        number(e.start_time),
-        number(e.stop_time),
-        number(e.tolerance),
-        number(e.step_size)
-    ));
+    x.push_str(&shared_elements(info));
     x.push_str("  <ModelVariables>\n");
     for (index, v) in info.variables.iter().enumerate() {
         x.push_str(&format!("    <!-- index {} -->\n", index + 1));
@@ -105,29 +86,11 @@ pub fn fmi2_model_description(info: &ModelInfo) -> String {
             attr("variability", variability(v.variability)),
             initial_attr
         ));
+        let has_start = v.initial != Some(Initial::Calculated) && v.causality != Causality::Independent;
         let element = match &v.kind {
-            Kind::Real {
-                start,
-                unit,
-                display_unit,
-                min,
-                max,
-                nominal,
-                derivative_of,
-            } => format!(
-                "      <Real{}{}{}{}{}{}{}/>\n",
-                opt_attr("unit", (!unit.is_empty()).then(|| unit.to_string())),
-                opt_attr("displayUnit", display_unit.map(str::to_owned)),
-                opt_attr("min", min.map(number)),
-                opt_attr("max", max.map(number)),
-                opt_attr("nominal", nominal.map(number)),
-                opt_attr(
-                    "start",
-                    start
-                        .filter(|_| v.initial != Some(Initial::Calculated) && v.causality != Causality::Independent)
-                        .map(number)
-                ),
-                opt_attr("derivative", derivative_of.map(|s| (s + 1).to_string()))
+            Kind::Real { .. } => format!(
+                "      <Real{}/>\n",
+                real_attributes(&v.kind, has_start, |state| state + 1)
             ),
             Kind::Integer { start, min, max } => format!(
                 "      <Integer{}{}{}/>\n",

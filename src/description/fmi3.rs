@@ -1,10 +1,8 @@
 //! modelDescription.xml for FMI 3.0 (dependencies and derivatives are value references).
 
 use super::fmi2::{causality_name, initial, variability};
-use super::units::unit_definitions_xml;
-use super::xml::{attr, list, number, opt_attr};
-use super::{generation_tool, used_units};
-use crate::fmi::logger::CATEGORIES;
+use super::xml::{attr, list, opt_attr};
+use super::{generation_tool, real_attributes, shared_elements};
 use crate::model::{Causality, Dependencies, Initial, Kind, ModelInfo};
 
 fn unknowns(tag: &str, items: &[Dependencies]) -> String {
@@ -40,24 +38,7 @@ pub fn fmi3_model_description(info: &ModelInfo) -> String {
         "  <CoSimulation{} canHandleVariableCommunicationStepSize=\"true\" hasEventMode=\"false\" maxOutputDerivativeOrder=\"0\" providesIntermediateUpdate=\"false\" canReturnEarlyAfterIntermediateUpdate=\"false\" {caps}/>\n",
         attr("modelIdentifier", id)
     ));
-    x.push_str(&unit_definitions_xml(&used_units(info)));
-    x.push_str("  <LogCategories>\n");
-    for (_, name, description) in CATEGORIES {
-        x.push_str(&format!(
-            "    <Category{}{}/>\n",
-            attr("name", name),
-            attr("description", description)
-        ));
-    }
-    x.push_str("  </LogCategories>\n");
-    let e = info.default_experiment;
-    x.push_str(&format!(
-        "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" tolerance=\"{}\" stepSize=\"{}\"/>\n",
-        number(e.start_time),
-        number(e.stop_time),
-        number(e.tolerance),
-        number(e.step_size)
-    ));
+    x.push_str(&shared_elements(info));
     x.push_str("  <ModelVariables>\n");
     for (vr, v) in info.variables.iter().enumerate() {
         let (type_name, _) = v.type_names();
@@ -77,23 +58,9 @@ pub fn fmi3_model_description(info: &ModelInfo) -> String {
         );
         let has_start = v.initial != Some(Initial::Calculated) && v.causality != Causality::Independent;
         let line = match &v.kind {
-            Kind::Real {
-                start,
-                unit,
-                display_unit,
-                min,
-                max,
-                nominal,
-                derivative_of,
-            } => format!(
-                "    <{type_name}{common}{}{}{}{}{}{}{}/>\n",
-                opt_attr("unit", (!unit.is_empty()).then(|| unit.to_string())),
-                opt_attr("displayUnit", display_unit.map(str::to_owned)),
-                opt_attr("min", min.map(number)),
-                opt_attr("max", max.map(number)),
-                opt_attr("nominal", nominal.map(number)),
-                opt_attr("start", start.filter(|_| has_start).map(number)),
-                opt_attr("derivative", derivative_of.map(|s| s.to_string()))
+            Kind::Real { .. } => format!(
+                "    <{type_name}{common}{}/>\n",
+                real_attributes(&v.kind, has_start, |state| state)
             ),
             Kind::Integer { start, min, max } => format!(
                 "    <{type_name}{common}{}{}{}/>\n",

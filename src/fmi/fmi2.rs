@@ -3,13 +3,13 @@
 
 use std::ffi::{c_char, c_int};
 
+use super::common::{self, Derivative, StateVector};
 use super::instance::{Instance, TypeTag};
 use super::logger::{Callback, Category, Logger};
 use super::resources::from_fmi2_uri;
 use super::sequence::{Mode, Op};
 use super::shim::{
-    self, get_strings, get_values, guarded, out, set_strings, set_values, slice, slice_mut, states, text, texts,
-    with_instance,
+    self, get_strings, get_values, guarded, out, set_strings, set_values, slice, states, text, with_instance,
 };
 use super::types::*;
 use crate::fmus::by_token;
@@ -106,14 +106,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    guarded((), || {
-        // SAFETY: NULL or a handle from fmi2Instantiate.
-        if let Some(instance) = unsafe { shim::instance_mut(c) } {
-            instance.kill();
-            // SAFETY: the handle came from Box::into_raw in fmi2Instantiate.
-            drop(unsafe { Box::from_raw(c as *mut Instance) });
-        }
-    })
+    unsafe { common::free_instance(c) }
 }
 
 #[unsafe(no_mangle)]
@@ -124,11 +117,13 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     categories: *const fmi2String,
 ) -> Status {
     unsafe {
-        with_instance(c, "fmi2SetDebugLogging", Some(Op::SetDebugLogging), |inst| {
-            let names = texts(categories, nCategories, "categories")?;
-            inst.logger.set_debug_logging(loggingOn != FMI2_FALSE, &names)?;
-            Ok(Status::OK)
-        })
+        common::set_debug_logging(
+            c,
+            "fmi2SetDebugLogging",
+            loggingOn != FMI2_FALSE,
+            nCategories,
+            categories,
+        )
     }
 }
 
@@ -152,51 +147,28 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> Status {
     unsafe {
-        with_instance(
+        common::enter(
             c,
             "fmi2EnterInitializationMode",
-            Some(Op::EnterInitializationMode),
-            |inst| {
-                inst.enter(Mode::InitializationMode);
-                Ok(Status::OK)
-            },
+            Op::EnterInitializationMode,
+            Mode::InitializationMode,
         )
     }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> Status {
-    unsafe {
-        with_instance(
-            c,
-            "fmi2ExitInitializationMode",
-            Some(Op::ExitInitializationMode),
-            |inst| {
-                inst.exit_initialization()?;
-                Ok(Status::OK)
-            },
-        )
-    }
+    unsafe { common::exit_initialization(c, "fmi2ExitInitializationMode") }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> Status {
-    unsafe {
-        with_instance(c, "fmi2Terminate", Some(Op::Terminate), |inst| {
-            inst.enter(Mode::Terminated);
-            Ok(Status::OK)
-        })
-    }
+    unsafe { common::enter(c, "fmi2Terminate", Op::Terminate, Mode::Terminated) }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> Status {
-    unsafe {
-        with_instance(c, "fmi2Reset", Some(Op::Reset), |inst| {
-            inst.reset();
-            Ok(Status::OK)
-        })
-    }
+    unsafe { common::reset(c, "fmi2Reset") }
 }
 
 #[unsafe(no_mangle)]
@@ -390,18 +362,14 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     dvUnknown: *mut fmi2Real,
 ) -> Status {
     unsafe {
-        with_instance(
+        common::derivative(
             c,
             "fmi2GetDirectionalDerivative",
-            Some(Op::DirectionalDerivative),
-            |inst| {
-                let unknowns = slice(vUnknown_ref, nUnknown, "vUnknown_ref")?;
-                let knowns = slice(vKnown_ref, nKnown, "vKnown_ref")?;
-                let seed = slice(dvKnown, nKnown, "dvKnown")?;
-                let result = slice_mut(dvUnknown, nUnknown, "dvUnknown")?;
-                result.copy_from_slice(&inst.directional_derivative(unknowns, knowns, seed)?);
-                Ok(Status::OK)
-            },
+            Derivative::Directional,
+            (vUnknown_ref, nUnknown),
+            (vKnown_ref, nKnown),
+            (dvKnown, nKnown),
+            (dvUnknown, nUnknown),
         )
     }
 }
@@ -410,13 +378,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> Status {
-    unsafe {
-        with_instance(c, "fmi2EnterEventMode", Some(Op::EnterEventMode), |inst| {
-            inst.last_step_time = inst.store.time();
-            inst.enter(Mode::EventMode);
-            Ok(Status::OK)
-        })
-    }
+    unsafe { common::enter_event_mode(c, "fmi2EnterEventMode") }
 }
 
 #[unsafe(no_mangle)]
@@ -438,14 +400,11 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, eventInfo: *mut
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> Status {
     unsafe {
-        with_instance(
+        common::enter(
             c,
             "fmi2EnterContinuousTimeMode",
-            Some(Op::EnterContinuousTimeMode),
-            |inst| {
-                inst.enter(Mode::ContinuousTimeMode);
-                Ok(Status::OK)
-            },
+            Op::EnterContinuousTimeMode,
+            Mode::ContinuousTimeMode,
         )
     }
 }
@@ -457,82 +416,32 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
     enterEventMode: *mut fmi2Boolean,
     terminateSimulation: *mut fmi2Boolean,
 ) -> Status {
-    unsafe {
-        with_instance(
-            c,
-            "fmi2CompletedIntegratorStep",
-            Some(Op::CompletedIntegratorStep),
-            |inst| {
-                let enter = out(enterEventMode, "enterEventMode")?;
-                let terminate = out(terminateSimulation, "terminateSimulation")?;
-                inst.last_step_time = inst.store.time();
-                *enter = FMI2_FALSE;
-                *terminate = FMI2_FALSE;
-                Ok(Status::OK)
-            },
-        )
-    }
+    unsafe { common::completed_integrator_step(c, "fmi2CompletedIntegratorStep", enterEventMode, terminateSimulation) }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> Status {
-    unsafe {
-        with_instance(c, "fmi2SetTime", Some(Op::SetTime), |inst| {
-            inst.set_time(time)?;
-            Ok(Status::OK)
-        })
-    }
+    unsafe { common::set_time(c, "fmi2SetTime", time) }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetContinuousStates(c: fmi2Component, x: *const fmi2Real, nx: usize) -> Status {
-    unsafe {
-        with_instance(c, "fmi2SetContinuousStates", Some(Op::SetContinuousStates), |inst| {
-            inst.set_continuous_states(slice(x, nx, "x")?)?;
-            Ok(Status::OK)
-        })
-    }
+    unsafe { common::set_continuous_states(c, "fmi2SetContinuousStates", x, nx) }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, derivatives: *mut fmi2Real, nx: usize) -> Status {
-    unsafe {
-        with_instance(c, "fmi2GetDerivatives", Some(Op::GetContinuousStateValues), |inst| {
-            inst.check_state_count(nx, "nx")?;
-            let target = slice_mut(derivatives, nx, "derivatives")?;
-            target.copy_from_slice(&inst.derivatives()?);
-            Ok(Status::OK)
-        })
-    }
+    unsafe { common::read_states(c, "fmi2GetDerivatives", StateVector::Derivatives, derivatives, nx) }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetEventIndicators(c: fmi2Component, eventIndicators: *mut fmi2Real, ni: usize) -> Status {
-    unsafe {
-        with_instance(c, "fmi2GetEventIndicators", Some(Op::GetContinuousStateValues), |_| {
-            slice_mut(eventIndicators, ni, "eventIndicators")?;
-            if ni != 0 {
-                return Err(format!("ni = {ni}, but this FMU has no event indicators"));
-            }
-            Ok(Status::OK)
-        })
-    }
+    unsafe { common::get_event_indicators(c, "fmi2GetEventIndicators", eventIndicators, ni) }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetContinuousStates(c: fmi2Component, x: *mut fmi2Real, nx: usize) -> Status {
-    unsafe {
-        with_instance(
-            c,
-            "fmi2GetContinuousStates",
-            Some(Op::GetContinuousStateValues),
-            |inst| {
-                inst.check_state_count(nx, "nx")?;
-                slice_mut(x, nx, "x")?.copy_from_slice(&inst.continuous_states());
-                Ok(Status::OK)
-            },
-        )
-    }
+    unsafe { common::read_states(c, "fmi2GetContinuousStates", StateVector::Values, x, nx) }
 }
 
 #[unsafe(no_mangle)]
@@ -542,11 +451,13 @@ pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
     nx: usize,
 ) -> Status {
     unsafe {
-        with_instance(c, "fmi2GetNominalsOfContinuousStates", Some(Op::GetNominals), |inst| {
-            inst.check_state_count(nx, "nx")?;
-            slice_mut(x_nominal, nx, "x_nominal")?.copy_from_slice(&inst.nominals());
-            Ok(Status::OK)
-        })
+        common::read_states(
+            c,
+            "fmi2GetNominalsOfContinuousStates",
+            StateVector::Nominals,
+            x_nominal,
+            nx,
+        )
     }
 }
 

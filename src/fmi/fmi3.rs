@@ -4,13 +4,13 @@
 
 use std::ffi::c_char;
 
+use super::common::{self, Derivative, StateVector};
 use super::instance::{Instance, TypeTag};
 use super::logger::{Callback, Category, Logger};
 use super::resources::from_fmi3_path;
 use super::sequence::{Mode, Op};
 use super::shim::{
-    self, get_strings, get_values, guarded, out, set_strings, set_values, slice, slice_mut, states, text, texts,
-    with_instance,
+    self, get_strings, get_values, guarded, out, set_strings, set_values, slice, slice_mut, states, text, with_instance,
 };
 use super::types::*;
 use crate::fmus::by_token;
@@ -176,14 +176,7 @@ pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
-    guarded((), || {
-        // SAFETY: NULL or a handle from an instantiate function.
-        if let Some(inst) = unsafe { shim::instance_mut(instance) } {
-            inst.kill();
-            // SAFETY: the handle came from Box::into_raw.
-            drop(unsafe { Box::from_raw(instance as *mut Instance) });
-        }
-    })
+    unsafe { common::free_instance(instance) }
 }
 
 #[unsafe(no_mangle)]
@@ -193,13 +186,7 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(
     nCategories: usize,
     categories: *const fmi3String,
 ) -> Status {
-    unsafe {
-        with_instance(instance, "fmi3SetDebugLogging", Some(Op::SetDebugLogging), |inst| {
-            let names = texts(categories, nCategories, "categories")?;
-            inst.logger.set_debug_logging(loggingOn, &names)?;
-            Ok(Status::OK)
-        })
-    }
+    unsafe { common::set_debug_logging(instance, "fmi3SetDebugLogging", loggingOn, nCategories, categories) }
 }
 
 #[unsafe(no_mangle)]
@@ -227,48 +214,22 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> Status {
-    unsafe {
-        with_instance(
-            instance,
-            "fmi3ExitInitializationMode",
-            Some(Op::ExitInitializationMode),
-            |inst| {
-                inst.exit_initialization()?;
-                Ok(Status::OK)
-            },
-        )
-    }
+    unsafe { common::exit_initialization(instance, "fmi3ExitInitializationMode") }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3EnterEventMode(instance: fmi3Instance) -> Status {
-    unsafe {
-        with_instance(instance, "fmi3EnterEventMode", Some(Op::EnterEventMode), |inst| {
-            inst.last_step_time = inst.store.time();
-            inst.enter(Mode::EventMode);
-            Ok(Status::OK)
-        })
-    }
+    unsafe { common::enter_event_mode(instance, "fmi3EnterEventMode") }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3Terminate(instance: fmi3Instance) -> Status {
-    unsafe {
-        with_instance(instance, "fmi3Terminate", Some(Op::Terminate), |inst| {
-            inst.enter(Mode::Terminated);
-            Ok(Status::OK)
-        })
-    }
+    unsafe { common::enter(instance, "fmi3Terminate", Op::Terminate, Mode::Terminated) }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> Status {
-    unsafe {
-        with_instance(instance, "fmi3Reset", Some(Op::Reset), |inst| {
-            inst.reset();
-            Ok(Status::OK)
-        })
-    }
+    unsafe { common::reset(instance, "fmi3Reset") }
 }
 
 /// FMI 3 getters and setters carry nValues; for scalars it must equal nValueReferences.
@@ -635,24 +596,14 @@ pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
     nSensitivity: usize,
 ) -> Status {
     unsafe {
-        with_instance(
+        common::derivative(
             instance,
             "fmi3GetDirectionalDerivative",
-            Some(Op::DirectionalDerivative),
-            |inst| {
-                if nSeed != nKnowns || nSensitivity != nUnknowns {
-                    return Err(format!(
-                        "nSeed = {nSeed} must equal nKnowns = {nKnowns} and nSensitivity = {nSensitivity} must equal nUnknowns = {nUnknowns} (scalar variables)"
-                    ));
-                }
-                let result = inst.directional_derivative(
-                    slice(unknowns, nUnknowns, "unknowns")?,
-                    slice(knowns, nKnowns, "knowns")?,
-                    slice(seed, nSeed, "seed")?,
-                )?;
-                slice_mut(sensitivity, nSensitivity, "sensitivity")?.copy_from_slice(&result);
-                Ok(Status::OK)
-            },
+            Derivative::Directional,
+            (unknowns, nUnknowns),
+            (knowns, nKnowns),
+            (seed, nSeed),
+            (sensitivity, nSensitivity),
         )
     }
 }
@@ -670,24 +621,14 @@ pub unsafe extern "C" fn fmi3GetAdjointDerivative(
     nSensitivity: usize,
 ) -> Status {
     unsafe {
-        with_instance(
+        common::derivative(
             instance,
             "fmi3GetAdjointDerivative",
-            Some(Op::DirectionalDerivative),
-            |inst| {
-                if nSeed != nUnknowns || nSensitivity != nKnowns {
-                    return Err(format!(
-                        "nSeed = {nSeed} must equal nUnknowns = {nUnknowns} and nSensitivity = {nSensitivity} must equal nKnowns = {nKnowns} (scalar variables)"
-                    ));
-                }
-                let result = inst.adjoint_derivative(
-                    slice(unknowns, nUnknowns, "unknowns")?,
-                    slice(knowns, nKnowns, "knowns")?,
-                    slice(seed, nSeed, "seed")?,
-                )?;
-                slice_mut(sensitivity, nSensitivity, "sensitivity")?.copy_from_slice(&result);
-                Ok(Status::OK)
-            },
+            Derivative::Adjoint,
+            (unknowns, nUnknowns),
+            (knowns, nKnowns),
+            (seed, nSeed),
+            (sensitivity, nSensitivity),
         )
     }
 }
@@ -793,14 +734,11 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(instance: fmi3Instance) -> Status {
     unsafe {
-        with_instance(
+        common::enter(
             instance,
             "fmi3EnterContinuousTimeMode",
-            Some(Op::EnterContinuousTimeMode),
-            |inst| {
-                inst.enter(Mode::ContinuousTimeMode);
-                Ok(Status::OK)
-            },
+            Op::EnterContinuousTimeMode,
+            Mode::ContinuousTimeMode,
         )
     }
 }
@@ -813,30 +751,18 @@ pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
     terminateSimulation: *mut fmi3Boolean,
 ) -> Status {
     unsafe {
-        with_instance(
+        common::completed_integrator_step(
             instance,
             "fmi3CompletedIntegratorStep",
-            Some(Op::CompletedIntegratorStep),
-            |inst| {
-                let enter = out(enterEventMode as *mut u8, "enterEventMode")?;
-                let terminate = out(terminateSimulation as *mut u8, "terminateSimulation")?;
-                inst.last_step_time = inst.store.time();
-                *enter = 0;
-                *terminate = 0;
-                Ok(Status::OK)
-            },
+            enterEventMode as *mut u8,
+            terminateSimulation as *mut u8,
         )
     }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SetTime(instance: fmi3Instance, time: fmi3Float64) -> Status {
-    unsafe {
-        with_instance(instance, "fmi3SetTime", Some(Op::SetTime), |inst| {
-            inst.set_time(time)?;
-            Ok(Status::OK)
-        })
-    }
+    unsafe { common::set_time(instance, "fmi3SetTime", time) }
 }
 
 #[unsafe(no_mangle)]
@@ -845,17 +771,7 @@ pub unsafe extern "C" fn fmi3SetContinuousStates(
     continuousStates: *const fmi3Float64,
     nContinuousStates: usize,
 ) -> Status {
-    unsafe {
-        with_instance(
-            instance,
-            "fmi3SetContinuousStates",
-            Some(Op::SetContinuousStates),
-            |inst| {
-                inst.set_continuous_states(slice(continuousStates, nContinuousStates, "continuousStates")?)?;
-                Ok(Status::OK)
-            },
-        )
-    }
+    unsafe { common::set_continuous_states(instance, "fmi3SetContinuousStates", continuousStates, nContinuousStates) }
 }
 
 #[unsafe(no_mangle)]
@@ -865,16 +781,12 @@ pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
     nContinuousStates: usize,
 ) -> Status {
     unsafe {
-        with_instance(
+        common::read_states(
             instance,
             "fmi3GetContinuousStateDerivatives",
-            Some(Op::GetContinuousStateValues),
-            |inst| {
-                inst.check_state_count(nContinuousStates, "nContinuousStates")?;
-                let target = slice_mut(derivatives, nContinuousStates, "derivatives")?;
-                target.copy_from_slice(&inst.derivatives()?);
-                Ok(Status::OK)
-            },
+            StateVector::Derivatives,
+            derivatives,
+            nContinuousStates,
         )
     }
 }
@@ -885,22 +797,7 @@ pub unsafe extern "C" fn fmi3GetEventIndicators(
     eventIndicators: *mut fmi3Float64,
     nEventIndicators: usize,
 ) -> Status {
-    unsafe {
-        with_instance(
-            instance,
-            "fmi3GetEventIndicators",
-            Some(Op::GetContinuousStateValues),
-            |_| {
-                slice_mut(eventIndicators, nEventIndicators, "eventIndicators")?;
-                if nEventIndicators != 0 {
-                    return Err(format!(
-                        "nEventIndicators = {nEventIndicators}, but this FMU has no event indicators"
-                    ));
-                }
-                Ok(Status::OK)
-            },
-        )
-    }
+    unsafe { common::get_event_indicators(instance, "fmi3GetEventIndicators", eventIndicators, nEventIndicators) }
 }
 
 #[unsafe(no_mangle)]
@@ -910,16 +807,12 @@ pub unsafe extern "C" fn fmi3GetContinuousStates(
     nContinuousStates: usize,
 ) -> Status {
     unsafe {
-        with_instance(
+        common::read_states(
             instance,
             "fmi3GetContinuousStates",
-            Some(Op::GetContinuousStateValues),
-            |inst| {
-                inst.check_state_count(nContinuousStates, "nContinuousStates")?;
-                slice_mut(continuousStates, nContinuousStates, "continuousStates")?
-                    .copy_from_slice(&inst.continuous_states());
-                Ok(Status::OK)
-            },
+            StateVector::Values,
+            continuousStates,
+            nContinuousStates,
         )
     }
 }
@@ -931,15 +824,12 @@ pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
     nContinuousStates: usize,
 ) -> Status {
     unsafe {
-        with_instance(
+        common::read_states(
             instance,
             "fmi3GetNominalsOfContinuousStates",
-            Some(Op::GetNominals),
-            |inst| {
-                inst.check_state_count(nContinuousStates, "nContinuousStates")?;
-                slice_mut(nominals, nContinuousStates, "nominals")?.copy_from_slice(&inst.nominals());
-                Ok(Status::OK)
-            },
+            StateVector::Nominals,
+            nominals,
+            nContinuousStates,
         )
     }
 }

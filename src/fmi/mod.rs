@@ -1,6 +1,7 @@
 //! The FMI 2.0 / 3.0 export layer: thin `extern "C"` shims ([`fmi2`], [`fmi3`]) over one
 //! version-neutral [`instance::Instance`]. This is the only module with `unsafe` code.
 
+pub mod common;
 pub mod fmi2;
 pub mod fmi3;
 pub mod instance;
