@@ -124,3 +124,16 @@ def test_co_simulation_provides_output_derivatives_after_steps(version):
         fmu.step(n * 0.01, 0.01)
     assert fmu.directional(["az"], ["force_ext_z"], [2.0]) == [pytest.approx(2 / 1.5, rel=1e-14)]
     fmu.free()
+
+
+@pytest.mark.parametrize("version", VERSIONS)
+@pytest.mark.parametrize("point", list(POINTS))
+def test_every_nonzero_jacobian_entry_is_declared_in_the_model_structure(version, point):
+    fmu = model_at(version, point)
+    exact, _, unknowns, knowns = jacobians(fmu)
+    declared = {}
+    for unknown in list(fmu.md.derivatives) + list(fmu.md.outputs):
+        declared[unknown.variable.name] = {d.name for d in unknown.dependencies}
+    for i, j in np.argwhere(exact != 0.0):
+        assert knowns[j] in declared[unknowns[i]], f"{unknowns[i]} depends on {knowns[j]} but the XML omits it"
+    fmu.free()

@@ -151,3 +151,30 @@ fn variable_dependencies_are_reported_per_mode() {
         );
     }
 }
+
+#[test]
+fn a_token_from_another_build_is_refused_with_a_logged_reason() {
+    let log = Box::new(common::Messages(std::sync::Mutex::new(Vec::new())));
+    let env = &*log as *const common::Messages as *mut std::ffi::c_void;
+    let name = std::ffi::CString::new("stale").unwrap();
+    let token = std::ffi::CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
+    let handle = unsafe {
+        fmi3InstantiateModelExchange(
+            name.as_ptr(),
+            token.as_ptr(),
+            std::ptr::null(),
+            false,
+            false,
+            env,
+            Some(common::collect),
+        )
+    };
+    assert!(handle.is_null());
+    let messages = log.0.lock().unwrap();
+    assert!(
+        messages
+            .iter()
+            .any(|(s, m)| *s == Status::Error && m.contains("matches no model") && m.contains("different builds")),
+        "{messages:?}"
+    );
+}

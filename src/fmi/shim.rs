@@ -379,3 +379,53 @@ pub mod states {
         Ok(Status::OK)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used, clippy::panic)]
+    use std::ffi::{CStr, c_char, c_void};
+    use std::sync::Mutex;
+
+    use super::*;
+    use crate::fmi::logger::{Callback, Logger};
+    use crate::fmi::sequence::Mode;
+    use crate::fmi::types::{Interface, Version};
+    use crate::fmus::by_identifier;
+
+    static LOG: Mutex<Vec<String>> = Mutex::new(Vec::new());
+
+    unsafe extern "C" fn collect(_: *mut c_void, _: Status, _: *const c_char, message: *const c_char) {
+        // SAFETY: the logger passes a valid C string.
+        let text = unsafe { CStr::from_ptr(message) }.to_string_lossy().into_owned();
+        LOG.lock().unwrap().push(text);
+    }
+
+    #[test]
+    fn a_panic_inside_an_export_becomes_a_logged_error_and_the_error_state() {
+        let info = by_identifier("Quadrotor").unwrap();
+        for (version, expected) in [(Version::Fmi2, Mode::Error), (Version::Fmi3, Mode::Terminated)] {
+            let logger = Logger::new(
+                Callback::Fmi3 {
+                    log_message: Some(collect),
+                    environment: std::ptr::null_mut(),
+                },
+                "p",
+                true,
+            );
+            let instance = Instance::new(info, version, Interface::CoSimulation, "p", logger, None);
+            let handle = Box::into_raw(Box::new(instance)) as *mut c_void;
+            // SAFETY: a handle we just boxed.
+            let status = unsafe { with_instance(handle, "fmiTest", None, |_| panic!("injected failure")) };
+            assert_eq!(status, Status::Error);
+            // SAFETY: as above; freed right after.
+            let instance = unsafe { Box::from_raw(handle as *mut Instance) };
+            assert_eq!(instance.mode, expected);
+            assert!(
+                LOG.lock()
+                    .unwrap()
+                    .iter()
+                    .any(|m| m.contains("fmiTest: internal error (injected failure)"))
+            );
+        }
+    }
+}

@@ -11,7 +11,7 @@ use quadfmu::fmus::by_identifier;
 
 pub struct Messages(pub Mutex<Vec<(Status, String)>>);
 
-unsafe extern "C" fn collect(env: *mut c_void, status: Status, _category: *const c_char, message: *const c_char) {
+pub unsafe extern "C" fn collect(env: *mut c_void, status: Status, _category: *const c_char, message: *const c_char) {
     let sink = unsafe { &*(env as *const Messages) };
     let text = unsafe { CStr::from_ptr(message) }.to_string_lossy().into_owned();
     sink.0.lock().unwrap().push((status, text));
