@@ -9,3 +9,4 @@ pub mod fmus;
 pub mod math;
 pub mod model;
 pub mod physics;
+pub mod scene;

@@ -241,7 +241,7 @@ impl Model for Quadrotor {
     }
 
     fn probe_points(defaults: &Store) -> Vec<Store> {
-        let mut rng = crate::model::ProbeRng::new(0x5eed_0001);
+        let mut rng = crate::math::rng::SplitMix64::new(0x5eed_0001);
         (0..3)
             .map(|_| {
                 let mut s = defaults.clone();

@@ -13,7 +13,7 @@ mod variables;
 
 pub use dynamic::{DynModel, ModelInfo};
 pub use store::{Store, Value};
-pub use structure::{Dependencies, ProbeRng, Structure};
+pub use structure::{Dependencies, Structure};
 pub use token::{checksum, interface_token};
 pub use variables::{
     Causality, DefaultExperiment, Initial, Kind, Variability, Variable, internal_step_variable, time_variable,

@@ -125,23 +125,3 @@ impl Structure {
         lists.iter().flat_map(|l| l.iter()).find(|d| d.unknown == index)
     }
 }
-
-/// A small deterministic generator (splitmix64) for the structure probe points.
-pub struct ProbeRng(u64);
-
-impl ProbeRng {
-    /// A generator with a fixed seed.
-    pub fn new(seed: u64) -> Self {
-        Self(seed)
-    }
-
-    /// A uniform sample in [low, high).
-    pub fn uniform(&mut self, low: f64, high: f64) -> f64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^= z >> 31;
-        low + (high - low) * ((z >> 11) as f64 / (1u64 << 53) as f64)
-    }
-}

@@ -1,0 +1,15 @@
+//! Scenes: the JSON format of ../shared/design/system.md, strict parsing and validation, the
+//! parry3d world that answers ray casts and exact clearance, and seeded scene generators.
+#![forbid(unsafe_code)]
+
+mod convert;
+mod error;
+mod format;
+pub mod generate;
+mod walkable;
+mod world;
+
+pub use error::SceneError;
+pub use format::{Bounds, DroneStart, Obstacle, PersonWalk, Scene};
+pub use walkable::walkable;
+pub use world::{RayHit, World};
