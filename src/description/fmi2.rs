@@ -55,7 +55,10 @@ fn unknowns(tag: &str, items: &[Dependencies]) -> String {
 /// The FMI 2.0 modelDescription.xml of `info`.
 pub fn fmi2_model_description(info: &ModelInfo) -> String {
     let id = info.identifier;
-    let caps = "canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"true\"";
+    let caps = format!(
+        "canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"{}\"",
+        info.differentiable
+    );
     let mut x = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     x.push_str(&format!(
         "<fmiModelDescription fmiVersion=\"2.0\"{}{}{}{} variableNamingConvention=\"flat\" numberOfEventIndicators=\"0\">\n",

@@ -21,7 +21,10 @@ fn unknowns(tag: &str, items: &[Dependencies]) -> String {
 /// The FMI 3.0 modelDescription.xml of `info`.
 pub fn fmi3_model_description(info: &ModelInfo) -> String {
     let id = info.identifier;
-    let caps = "canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" providesDirectionalDerivatives=\"true\" providesAdjointDerivatives=\"true\"";
+    let caps = format!(
+        "canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" providesDirectionalDerivatives=\"{0}\" providesAdjointDerivatives=\"{0}\"",
+        info.differentiable
+    );
     let mut x = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     x.push_str(&format!(
         "<fmiModelDescription fmiVersion=\"3.0\"{}{}{}{} variableNamingConvention=\"flat\">\n",

@@ -11,7 +11,7 @@ use super::logger::{Category, Logger};
 use super::sequence::{Mode, Op, is_allowed};
 use super::stepper::Rk4;
 use super::types::{Interface, Status, Version};
-use crate::model::{Causality, DynModel, Initial, Kind, ModelInfo, Store, Value, Variability};
+use crate::model::{Causality, Context, DynModel, Initial, Kind, ModelInfo, Store, Value, Variability};
 
 /// A rejected call: the message is logged under logStatusError and the call returns Error.
 pub type Rejection = String;
@@ -198,10 +198,15 @@ impl Instance {
         if !self.dirty {
             return;
         }
-        let mut reals = std::mem::take(&mut self.store.reals);
-        self.model.equations_f64(&self.store, &mut reals);
-        self.store.reals = reals;
+        self.info.evaluate(self.model.as_ref(), &mut self.store);
         self.dirty = false;
+    }
+
+    /// What the model needs to know about the importer's side.
+    pub fn context(&self) -> Context {
+        Context {
+            resources: self.resources.clone(),
+        }
     }
 
     /// The table indices of `vrs`, all of type `tag`.
@@ -352,10 +357,10 @@ impl Instance {
         self.model.check_parameters(&self.store).map_err(|e| e.to_string())?;
         let mut model = self.model.clone_box();
         let mut store = self.store.clone();
-        model.initialize(&mut store).map_err(|e| e.to_string())?;
-        let mut reals = std::mem::take(&mut store.reals);
-        model.equations_f64(&store, &mut reals);
-        store.reals = reals;
+        model
+            .initialize(&mut store, &self.context())
+            .map_err(|e| e.to_string())?;
+        self.info.evaluate(model.as_ref(), &mut store);
         if let Some(index) = store.reals.iter().position(|x| !x.is_finite()) {
             return Err(format!(
                 "{} is {} at the initial point: check the parameters",
@@ -509,9 +514,7 @@ impl Instance {
         self.rk4
             .integrate(self.model.as_ref(), &mut work, &self.info.states, h, dt);
         work.set_time(current + h);
-        let mut reals = std::mem::take(&mut work.reals);
-        self.model.equations_f64(&work, &mut reals);
-        work.reals = reals;
+        self.info.evaluate(self.model.as_ref(), &mut work);
         if let Some(index) = work.reals.iter().position(|x| !x.is_finite()) {
             return Err(format!(
                 "the step from t = {current} over {h} s made {} non-finite; the instance keeps its state at t = {now}",
@@ -555,6 +558,12 @@ impl Instance {
     }
 
     fn derivative_indices(&self, unknowns: &[u32], knowns: &[u32]) -> Outcome<(Vec<usize>, Vec<usize>)> {
+        if !self.info.differentiable {
+            return Err(format!(
+                "{} does not provide directional derivatives (providesDirectionalDerivative(s) = false)",
+                self.info.identifier
+            ));
+        }
         let unknown_indices = self.indices(unknowns, TypeTag::Float64)?;
         let known_indices = self.indices(knowns, TypeTag::Float64)?;
         for &k in &known_indices {

@@ -209,13 +209,19 @@ impl Snapshot {
                 body.len() - reader.at
             ));
         }
+        let mut model = instance.info.new_model();
+        if !matches!(mode, Mode::Instantiated | Mode::InitializationMode) {
+            model
+                .reload(&store, &instance.context())
+                .map_err(|e| format!("restoring the FMU state: {e}"))?;
+        }
         let snapshot = Self {
             cookie: SNAPSHOT_COOKIE,
             token: &instance.info.token,
             interface,
             mode,
             store,
-            model: instance.info.new_model(),
+            model,
             last_step_time,
         };
         snapshot.check_fits(instance)?;

@@ -4,7 +4,7 @@
 
 use nalgebra::{Quaternion, Vector3};
 
-use crate::model::{DefaultExperiment, Model, ModelError, Real, Store, Variable};
+use crate::model::{Context, DefaultExperiment, Model, ModelError, Real, Store, Variable};
 use crate::physics::airframe::Airframe;
 use crate::physics::quadrotor::{QuadrotorInputs, QuadrotorParams, QuadrotorState, quadrotor_response};
 use crate::variable_table;
@@ -195,7 +195,7 @@ impl Model for Quadrotor {
         Ok(())
     }
 
-    fn initialize(&mut self, store: &mut Store) -> Result<(), ModelError> {
+    fn initialize(&mut self, store: &mut Store, _context: &Context) -> Result<(), ModelError> {
         let slots = [V::qw, V::qx, V::qy, V::qz].map(V::i);
         let norm = slots
             .iter()

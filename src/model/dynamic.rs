@@ -8,7 +8,7 @@ use num_dual::Dual64;
 use super::structure::Structure;
 use super::token::interface_token;
 use super::variables::{Causality, DefaultExperiment, Variable};
-use super::{Model, ModelError, Store};
+use super::{Context, Model, ModelError, Store};
 
 /// The object-safe face of a [`Model`].
 pub trait DynModel: Send + Sync {
@@ -19,7 +19,11 @@ pub trait DynModel: Send + Sync {
     /// See [`Model::check_parameters`].
     fn check_parameters(&self, store: &Store) -> Result<(), ModelError>;
     /// See [`Model::initialize`].
-    fn initialize(&mut self, store: &mut Store) -> Result<(), ModelError>;
+    fn initialize(&mut self, store: &mut Store, context: &Context) -> Result<(), ModelError>;
+    /// See [`Model::reload`].
+    fn reload(&mut self, store: &Store, context: &Context) -> Result<(), ModelError>;
+    /// See [`Model::update_discrete`].
+    fn update_discrete(&self, store: &mut Store);
     /// A boxed copy (FMU state snapshots).
     fn clone_box(&self) -> Box<dyn DynModel>;
 }
@@ -34,8 +38,14 @@ impl<M: Model> DynModel for M {
     fn check_parameters(&self, store: &Store) -> Result<(), ModelError> {
         Model::check_parameters(self, store)
     }
-    fn initialize(&mut self, store: &mut Store) -> Result<(), ModelError> {
-        Model::initialize(self, store)
+    fn initialize(&mut self, store: &mut Store, context: &Context) -> Result<(), ModelError> {
+        Model::initialize(self, store, context)
+    }
+    fn reload(&mut self, store: &Store, context: &Context) -> Result<(), ModelError> {
+        Model::reload(self, store, context)
+    }
+    fn update_discrete(&self, store: &mut Store) {
+        Model::update_discrete(self, store);
     }
     fn clone_box(&self) -> Box<dyn DynModel> {
         Box::new(self.clone())
@@ -53,13 +63,20 @@ pub struct ModelInfo {
     pub states: Vec<(usize, usize)>,
     /// Indices of the input variables.
     pub inputs: Vec<usize>,
+    /// See [`Model::DIFFERENTIABLE`].
+    pub differentiable: bool,
     new_model: fn() -> Box<dyn DynModel>,
+    probe_model: fn() -> Box<dyn DynModel>,
     probe_points: fn(&Store) -> Vec<Store>,
     structure: OnceLock<Structure>,
 }
 
 fn boxed_new<M: Model>() -> Box<dyn DynModel> {
     Box::new(M::new())
+}
+
+fn boxed_probe<M: Model>() -> Box<dyn DynModel> {
+    Box::new(M::probe_model())
 }
 
 impl ModelInfo {
@@ -85,7 +102,9 @@ impl ModelInfo {
             default_experiment: M::default_experiment(),
             states,
             inputs,
+            differentiable: M::DIFFERENTIABLE,
             new_model: boxed_new::<M>,
+            probe_model: boxed_probe::<M>,
             probe_points: M::probe_points,
             structure: OnceLock::new(),
         }
@@ -101,11 +120,19 @@ impl ModelInfo {
         Store::from_table(&self.variables)
     }
 
+    /// Computes every output of `store` in place: the equations, then the discrete part.
+    pub fn evaluate(&self, model: &dyn DynModel, store: &mut Store) {
+        let mut reals = std::mem::take(&mut store.reals);
+        model.equations_f64(store, &mut reals);
+        store.reals = reals;
+        model.update_discrete(store);
+    }
+
     /// The dependency structure, probed once from the equations and cached.
     pub fn structure(&self) -> &Structure {
         self.structure.get_or_init(|| {
             let defaults = self.defaults();
-            let model = self.new_model();
+            let model = (self.probe_model)();
             Structure::probe(self, model.as_ref(), &(self.probe_points)(&defaults))
         })
     }

@@ -26,6 +26,13 @@ use num_dual::DualNum;
 pub trait Real: DualNum<Primitive = f64> + RealField + Copy {}
 impl<T: DualNum<Primitive = f64> + RealField + Copy> Real for T {}
 
+/// What the importer told the FMU about its surroundings.
+#[derive(Clone, Debug, Default)]
+pub struct Context {
+    /// The FMU's unpacked `resources/` folder, if the importer gave one.
+    pub resources: Option<std::path::PathBuf>,
+}
+
 /// A failure reported by a model, turned into one logged error by the FMI layer.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ModelError {
@@ -57,6 +64,11 @@ impl ModelError {
 pub trait Model: Clone + Send + Sync + 'static {
     /// The FMU's `modelIdentifier` (also the name of the shared library inside it).
     const IDENTIFIER: &'static str;
+    /// True when `equations` carry every dependency, so dual numbers give exact directional
+    /// derivatives (declared in the XML). False for models whose outputs come from
+    /// [`Model::update_discrete`]: no derivatives are declared and the structure is probed by
+    /// perturbation.
+    const DIFFERENTIABLE: bool = true;
     /// One sentence for the modelDescription.
     const DESCRIPTION: &'static str;
 
@@ -73,13 +85,30 @@ pub trait Model: Clone + Send + Sync + 'static {
     /// Called on leaving initialization mode; an error keeps the instance in that mode.
     fn check_parameters(&self, store: &Store) -> Result<(), ModelError>;
 
-    /// Prepares the model after the checks passed (e.g. normalizes a quaternion start).
-    fn initialize(&mut self, store: &mut Store) -> Result<(), ModelError>;
+    /// Prepares the model after the checks passed (e.g. normalizes a quaternion start, loads
+    /// a scene from the resources).
+    fn initialize(&mut self, store: &mut Store, context: &Context) -> Result<(), ModelError>;
+
+    /// Rebuilds what the model derives from its parameters (a loaded scene, ...) after a
+    /// serialized FMU state was restored into a fresh model. The default has nothing to do.
+    fn reload(&mut self, _store: &Store, _context: &Context) -> Result<(), ModelError> {
+        Ok(())
+    }
 
     /// Evaluates the equations: reads parameters, inputs and states from `reals` (indexed like
     /// the variable table; non-real and discrete values come from `store`) and writes every
     /// derivative and every calculated output/local back into `reals`.
     fn equations<T: Real>(&self, store: &Store, reals: &mut [T]);
+
+    /// The part of the model that is not a differentiable equation: Boolean and integer
+    /// outputs, sample-and-hold, ray casts. Called after [`Model::equations`] every time the
+    /// outputs are computed; it must be a function of the store (reading twice changes nothing).
+    fn update_discrete(&self, _store: &mut Store) {}
+
+    /// The model used to probe the structure (e.g. with a scene in which every ray hits).
+    fn probe_model() -> Self {
+        Self::new()
+    }
 
     /// Operating points at which the dependency structure is probed: every optional effect
     /// that adds a dependency must be switched on in at least one of them.

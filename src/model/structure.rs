@@ -1,11 +1,13 @@
 //! The ModelStructure, derived from the equations themselves rather than written by hand.
 //!
 //! For every known (state, input, or start value / parameter for the initial unknowns) the
-//! equations are evaluated with a dual seed on that known at several operating points; an
+//! equations are evaluated with a dual seed on that known at several operating points; a real
 //! unknown depends on the known when its derivative part is non-zero at any point. Booleans
-//! and integers are probed by flipping / bumping them. Strings are assumed to reach every
-//! initial unknown. Probing at generic points (see [`super::Model::probe_points`]) makes an
-//! accidental zero practically impossible.
+//! and integers are probed by flipping / bumping them, and every known also by perturbing it
+//! (+-1e-3 relative), which catches discrete outputs and, for models that are not
+//! differentiable, the real ones. Strings are assumed to reach every initial unknown. Probing
+//! at generic points (see [`super::Model::probe_points`]) makes an accidental zero
+//! practically impossible.
 
 use num_dual::Dual64;
 
@@ -54,9 +56,27 @@ impl Structure {
         };
         // depends[u][k]: unknown u depends on known k somewhere.
         let mut depends = vec![vec![false; n]; n];
+        let evaluated = |store: &Store| {
+            let mut store = store.clone();
+            info.evaluate(model, &mut store);
+            store
+        };
         for point in points {
-            let mut base = point.reals.clone();
-            model.equations_f64(point, &mut base);
+            let base = evaluated(point);
+            // marks every unknown whose value differs between `base` and `other`
+            let mark_changes = |depends: &mut Vec<Vec<bool>>, other: &Store, k: usize, reals_too: bool| {
+                for u in 0..n {
+                    let changed = match table[u].kind {
+                        Kind::Real { .. } => reals_too && other.reals[u].to_bits() != base.reals[u].to_bits(),
+                        Kind::Integer { .. } => other.integers[u] != base.integers[u],
+                        Kind::Boolean { .. } => other.booleans[u] != base.booleans[u],
+                        Kind::String { .. } => other.strings[u] != base.strings[u],
+                    };
+                    if changed {
+                        depends[u][k] = true;
+                    }
+                }
+            };
             for k in 0..n {
                 let v = &table[k];
                 let is_known = state_of_index[k] || v.causality == Causality::Input || is_initial_known(v);
@@ -65,12 +85,20 @@ impl Structure {
                 }
                 match v.kind {
                     Kind::Real { .. } => {
-                        let mut duals: Vec<Dual64> = point.reals.iter().map(|&x| Dual64::from(x)).collect();
-                        duals[k].eps = 1.0;
-                        model.equations_dual(point, &mut duals);
-                        for (u, d) in duals.iter().enumerate() {
-                            if d.eps != 0.0 {
-                                depends[u][k] = true;
+                        let x = point.reals[k];
+                        for delta in [1e-3 * x.abs().max(1.0), -1e-3 * x.abs().max(1.0)] {
+                            let mut bumped = point.clone();
+                            bumped.reals[k] = x + delta;
+                            mark_changes(&mut depends, &evaluated(&bumped), k, !info.differentiable);
+                        }
+                        if info.differentiable {
+                            let mut duals: Vec<Dual64> = point.reals.iter().map(|&x| Dual64::from(x)).collect();
+                            duals[k].eps = 1.0;
+                            model.equations_dual(point, &mut duals);
+                            for (u, d) in duals.iter().enumerate() {
+                                if d.eps != 0.0 {
+                                    depends[u][k] = true;
+                                }
                             }
                         }
                     }
@@ -78,13 +106,7 @@ impl Structure {
                         let mut bumped = point.clone();
                         bumped.booleans[k] = !bumped.booleans[k];
                         bumped.integers[k] = bumped.integers[k].wrapping_add(1);
-                        let mut reals = bumped.reals.clone();
-                        model.equations_f64(&bumped, &mut reals);
-                        for u in 0..n {
-                            if reals[u].to_bits() != base[u].to_bits() {
-                                depends[u][k] = true;
-                            }
-                        }
+                        mark_changes(&mut depends, &evaluated(&bumped), k, true);
                     }
                     Kind::String { .. } => {
                         for row in depends.iter_mut() {
