@@ -88,6 +88,7 @@ class Fmu:
         self.path = fmu_path(version, model)
         self.md = read_model_description(str(self.path))
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.types = {v.name: v.type for v in self.md.modelVariables}
         self.messages: list[tuple[int, str, str]] = []
         directory = unzipped(self.path)
         me = interface == "ModelExchange"
@@ -109,14 +110,28 @@ class Fmu:
 
     # -- values ---------------------------------------------------------------
     def set(self, **values) -> None:
-        reals = {k: v for k, v in values.items() if not isinstance(v, bool)}
+        texts = {k: v for k, v in values.items() if isinstance(v, str)}
+        ints = {k: v for k, v in values.items() if isinstance(v, int) and not isinstance(v, bool)
+                and self.types[k] in ("Integer", "Int32")}
         bools = {k: v for k, v in values.items() if isinstance(v, bool)}
+        reals = {k: v for k, v in values.items() if k not in texts and k not in ints and k not in bools}
+        if texts:
+            self._set_strings(texts)
+        if ints:
+            refs, vals = [self.vr[k] for k in ints], list(ints.values())
+            (self.fmu.setInteger if self.version == "fmi2" else self.fmu.setInt32)(refs, vals)
         if reals:
             refs, vals = [self.vr[k] for k in reals], [float(v) for v in reals.values()]
             (self.fmu.setReal if self.version == "fmi2" else self.fmu.setFloat64)(refs, vals)
         if bools:
             refs, vals = [self.vr[k] for k in bools], list(bools.values())
             self.fmu.setBoolean(refs, vals)
+
+    def _set_strings(self, texts: dict) -> None:
+        self.fmu.setString([self.vr[k] for k in texts], list(texts.values()))
+
+    def get_bools(self, *names: str) -> list[bool]:
+        return [bool(b) for b in self.fmu.getBoolean([self.vr[n] for n in names])]
 
     def get(self, *names: str) -> list[float]:
         refs = [self.vr[n] for n in names]

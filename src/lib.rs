@@ -10,3 +10,4 @@ pub mod math;
 pub mod model;
 pub mod physics;
 pub mod scene;
+pub mod sensing;

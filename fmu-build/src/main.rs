@@ -73,7 +73,10 @@ fn files_under(dir: &Path) -> Result<Vec<PathBuf>> {
 }
 
 /// Folders of the repository shipped in an FMU's `resources/`: (modelIdentifier, source, target).
-const RESOURCES: &[(&str, &str, &str)] = &[("Quadrotor", "airframes", "airframes")];
+const RESOURCES: &[(&str, &str, &str)] = &[
+    ("Quadrotor", "airframes", "airframes"),
+    ("ProximitySensors", "scenes", "scenes"),
+];
 
 /// (path inside `resources/`, file on disk) for every resource file of `identifier`.
 fn resource_files(root: &Path, identifier: &str) -> Result<Vec<(String, PathBuf)>> {

@@ -206,6 +206,7 @@ impl Instance {
     pub fn context(&self) -> Context {
         Context {
             resources: self.resources.clone(),
+            co_simulation: self.interface == Interface::CoSimulation,
         }
     }
 

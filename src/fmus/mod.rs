@@ -2,6 +2,7 @@
 //! the single shared library serves every FMU and picks the model by instantiation token.
 #![forbid(unsafe_code)]
 
+pub mod proximity_sensors;
 pub mod quadrotor;
 
 use std::sync::OnceLock;
@@ -11,7 +12,12 @@ use crate::model::ModelInfo;
 /// Every FMU this crate exports.
 pub fn registry() -> &'static [ModelInfo] {
     static REGISTRY: OnceLock<Vec<ModelInfo>> = OnceLock::new();
-    REGISTRY.get_or_init(|| vec![ModelInfo::of::<quadrotor::Quadrotor>()])
+    REGISTRY.get_or_init(|| {
+        vec![
+            ModelInfo::of::<quadrotor::Quadrotor>(),
+            ModelInfo::of::<proximity_sensors::ProximitySensors>(),
+        ]
+    })
 }
 
 /// The model whose instantiation token (FMI 2 GUID) is `token`.

@@ -68,6 +68,8 @@ pub struct ModelInfo {
     new_model: fn() -> Box<dyn DynModel>,
     probe_model: fn() -> Box<dyn DynModel>,
     probe_points: fn(&Store) -> Vec<Store>,
+    /// See [`Model::dependency_aliases`].
+    pub dependency_aliases: Vec<(usize, usize)>,
     structure: OnceLock<Structure>,
 }
 
@@ -106,6 +108,7 @@ impl ModelInfo {
             new_model: boxed_new::<M>,
             probe_model: boxed_probe::<M>,
             probe_points: M::probe_points,
+            dependency_aliases: M::dependency_aliases(),
             structure: OnceLock::new(),
         }
     }

@@ -31,6 +31,8 @@ impl<T: DualNum<Primitive = f64> + RealField + Copy> Real for T {}
 pub struct Context {
     /// The FMU's unpacked `resources/` folder, if the importer gave one.
     pub resources: Option<std::path::PathBuf>,
+    /// True for a Co-Simulation instance, false for Model Exchange.
+    pub co_simulation: bool,
 }
 
 /// A failure reported by a model, turned into one logged error by the FMI layer.
@@ -104,6 +106,13 @@ pub trait Model: Clone + Send + Sync + 'static {
     /// outputs, sample-and-hold, ray casts. Called after [`Model::equations`] every time the
     /// outputs are computed; it must be a function of the store (reading twice changes nothing).
     fn update_discrete(&self, _store: &mut Store) {}
+
+    /// Pairs (a, b) of table indices where unknown `a` is a function of unknown `b` (a hit
+    /// flag of its range): `a` gets every dependency probed for `b`, since a discrete flag
+    /// rarely flips under the probe's perturbations.
+    fn dependency_aliases() -> Vec<(usize, usize)> {
+        Vec::new()
+    }
 
     /// The model used to probe the structure (e.g. with a scene in which every ray hits).
     fn probe_model() -> Self {

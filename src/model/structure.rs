@@ -4,7 +4,7 @@
 //! equations are evaluated with a dual seed on that known at several operating points; a real
 //! unknown depends on the known when its derivative part is non-zero at any point. Booleans
 //! and integers are probed by flipping / bumping them, and every known also by perturbing it
-//! (+-1e-3 relative), which catches discrete outputs and, for models that are not
+//! (+-1e-3 and +-10 relative), which catches discrete outputs and, for models that are not
 //! differentiable, the real ones. Strings are assumed to reach every initial unknown. Probing
 //! at generic points (see [`super::Model::probe_points`]) makes an accidental zero
 //! practically impossible.
@@ -86,7 +86,10 @@ impl Structure {
                 match v.kind {
                     Kind::Real { .. } => {
                         let x = point.reals[k];
-                        for delta in [1e-3 * x.abs().max(1.0), -1e-3 * x.abs().max(1.0)] {
+                        let scale = x.abs().max(1.0);
+                        // small steps see smooth dependencies; large ones flip discrete
+                        // outputs (a ray that stops hitting when the vehicle moves away)
+                        for delta in [1e-3 * scale, -1e-3 * scale, 10.0 * scale, -10.0 * scale] {
                             let mut bumped = point.clone();
                             bumped.reals[k] = x + delta;
                             mark_changes(&mut depends, &evaluated(&bumped), k, !info.differentiable);
@@ -114,6 +117,12 @@ impl Structure {
                         }
                     }
                 }
+            }
+        }
+        for &(alias, source) in &info.dependency_aliases {
+            let inherited = depends[source].clone();
+            for (mark, from) in depends[alias].iter_mut().zip(inherited) {
+                *mark |= from;
             }
         }
         let knowns_of = |u: usize, accept: &dyn Fn(usize) -> bool| Dependencies {

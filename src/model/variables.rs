@@ -164,6 +164,59 @@ impl Variable {
         }
     }
 
+    /// A fixed string parameter (a scene name or path, a mode name).
+    pub fn text(name: &'static str, start: &'static str, description: &'static str) -> Self {
+        Self {
+            name,
+            description,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            kind: Kind::String { start: Some(start) },
+        }
+    }
+
+    /// A fixed integer parameter.
+    pub fn integer(name: &'static str, start: i32, description: &'static str) -> Self {
+        Self {
+            name,
+            description,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            kind: Kind::Integer {
+                start: Some(start),
+                min: None,
+                max: None,
+            },
+        }
+    }
+
+    /// A calculated Boolean output (discrete).
+    pub fn flag_output(name: &'static str, description: &'static str) -> Self {
+        Self {
+            name,
+            description,
+            causality: Causality::Output,
+            variability: Variability::Discrete,
+            initial: Some(Initial::Calculated),
+            kind: Kind::Boolean { start: None },
+        }
+    }
+
+    /// A calculated discrete local real (held samples and other internal discrete state; it
+    /// is part of the FMU state and visible for debugging).
+    pub fn discrete_local(name: &'static str, unit: &'static str, description: &'static str) -> Self {
+        Self {
+            name,
+            description,
+            causality: Causality::Local,
+            variability: Variability::Discrete,
+            initial: Some(Initial::Calculated),
+            kind: real(None, unit),
+        }
+    }
+
     /// Sets the inclusive lower limit of a real or integer variable.
     pub fn min(mut self, limit: f64) -> Self {
         match &mut self.kind {

@@ -3,6 +3,7 @@
 #![forbid(unsafe_code)]
 
 mod convert;
+mod cylinder;
 mod error;
 mod format;
 pub mod generate;

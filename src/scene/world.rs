@@ -3,10 +3,11 @@
 
 use nalgebra::Vector3;
 use parry3d_f64::math::{Pose, Rotation, Vector};
-use parry3d_f64::query::{PointQuery, Ray, RayCast};
+use parry3d_f64::query::{PointQuery, Ray};
 use parry3d_f64::shape::{Ball, Compound, Cuboid, Cylinder, SharedShape};
 
 use super::convert::{from_parry, to_parry};
+use super::cylinder::UprightCylinder;
 use super::format::{Obstacle, Scene};
 
 /// The first obstacle surface along a ray.
@@ -80,14 +81,36 @@ impl World {
 
     /// The first surface hit by the ray from `origin` along the unit vector `direction`
     /// within `max_distance`. A ray that starts inside an obstacle hits at distance 0.
+    ///
+    /// parry's hierarchy picks the candidates; each candidate is cast exactly: boxes and
+    /// spheres by parry (slabs, quadratic), cylinders by [`UprightCylinder`].
     pub fn cast_ray(&self, origin: &Vector3<f64>, direction: &Vector3<f64>, max_distance: f64) -> Option<RayHit> {
         let compound = self.compound.as_ref()?;
         let ray = Ray::new(to_parry(origin), to_parry(direction));
-        let hit = compound.cast_ray_and_get_normal(&Pose::IDENTITY, &ray, max_distance, true)?;
+        let exact = |leaf: u32, best: f64| -> Option<(f64, Vector3<f64>)> {
+            let index = leaf as usize;
+            match self.scene.obstacles.get(index)? {
+                Obstacle::Cylinder { center, radius, height } => UprightCylinder {
+                    center: *center,
+                    radius: *radius,
+                    height: *height,
+                }
+                .cast_ray(origin, direction, best),
+                _ => {
+                    let (pose, shape) = compound.shapes().get(index)?;
+                    let hit = shape.cast_ray_and_get_normal(pose, &ray, best, true)?;
+                    Some((hit.time_of_impact, from_parry(hit.normal)))
+                }
+            }
+        };
+        let (leaf, distance) = compound
+            .bvh()
+            .cast_ray(&ray, max_distance, |leaf, best| exact(leaf, best).map(|h| h.0))?;
+        let (_, normal) = exact(leaf, max_distance)?;
         Some(RayHit {
-            distance: hit.time_of_impact,
-            point: origin + direction * hit.time_of_impact,
-            normal: from_parry(hit.normal),
+            distance,
+            point: origin + direction * distance,
+            normal,
         })
     }
 

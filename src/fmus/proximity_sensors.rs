@@ -1,0 +1,340 @@
+//! The `ProximitySensors` FMU: seed 000's eight proximity sensors (N, NE, E, SE, S, SW, W,
+//! NW) cast against a scene, each reporting the closest obstacle point along its ray in world
+//! coordinates, self-filtered within the body radius, plus d_min and the exact clearance.
+//! Rays and noise: [`crate::sensing`]; scenes: [`crate::scene`].
+
+use std::path::PathBuf;
+use std::sync::Arc;
+
+use nalgebra::{Quaternion, Vector3};
+
+use crate::model::{Context, DefaultExperiment, Model, ModelError, Real, Store, Variable};
+use crate::scene::{Obstacle, Scene, World, generate};
+use crate::sensing::{Reading, SensorConfig, SensorFrame, read_sensors};
+use crate::variable_table;
+
+variable_table! {
+    pub enum V {
+        scene = Variable::text("scene", "forest-sparse", "Scene: the name of a bundled scene (open, forest-sparse, forest-dense, corridor, city) or a path to a scene JSON file"),
+        max_range = Variable::parameter("max_range", 5.0, "m", "Longest range a ray reports; no return is range = max_range with hit = false").min(1e-3).max(1e4),
+        frame = Variable::text("frame", "body", "Ray frame: body (rays turn with the full attitude, as in the seed), level (yaw only), world (fixed compass)"),
+        body_radius = Variable::parameter("body_radius", 0.35, "m", "Self-filter: surfaces closer than this to the vehicle center are ignored").min(0.0).max(1e3),
+        range_noise_std = Variable::parameter("range_noise_std", 0.0, "m", "Standard deviation of the Gaussian noise added to every detected range").min(0.0).max(1e3),
+        dropout_probability = Variable::parameter("dropout_probability", 0.0, "1", "Probability that a ray reports no return").min(0.0).max(1.0),
+        noise_seed = Variable::integer("noise_seed", 0, "Seed of the counter-based noise and dropout (a hash of seed, ray and sample index)"),
+        update_period = Variable::parameter("update_period", 0.0, "s", "Co-Simulation: sample-and-hold period of the readings (0 = every evaluation); must be 0 in Model Exchange").min(0.0).max(1e3),
+        x = Variable::input("x", 0.0, "m", "Vehicle position, world x (connect to Quadrotor.x)"),
+        y = Variable::input("y", 0.0, "m", "Vehicle position, world y (connect to Quadrotor.y)"),
+        z = Variable::input("z", 1.5, "m", "Vehicle position, world z (connect to Quadrotor.z)"),
+        qw = Variable::input("qw", 1.0, "1", "Attitude quaternion, scalar part (connect to Quadrotor.qw)"),
+        qx = Variable::input("qx", 0.0, "1", "Attitude quaternion, x part (connect to Quadrotor.qx)"),
+        qy = Variable::input("qy", 0.0, "1", "Attitude quaternion, y part (connect to Quadrotor.qy)"),
+        qz = Variable::input("qz", 0.0, "1", "Attitude quaternion, z part (connect to Quadrotor.qz)"),
+        range_N = Variable::output("range_N", "m", "Range of the north (+y) ray from the vehicle center; max_range when there is no return"),
+        range_NE = Variable::output("range_NE", "m", "Range of the north-east ray from the vehicle center; max_range when there is no return"),
+        range_E = Variable::output("range_E", "m", "Range of the east (+x) ray from the vehicle center; max_range when there is no return"),
+        range_SE = Variable::output("range_SE", "m", "Range of the south-east ray from the vehicle center; max_range when there is no return"),
+        range_S = Variable::output("range_S", "m", "Range of the south (-y) ray from the vehicle center; max_range when there is no return"),
+        range_SW = Variable::output("range_SW", "m", "Range of the south-west ray from the vehicle center; max_range when there is no return"),
+        range_W = Variable::output("range_W", "m", "Range of the west (-x) ray from the vehicle center; max_range when there is no return"),
+        range_NW = Variable::output("range_NW", "m", "Range of the north-west ray from the vehicle center; max_range when there is no return"),
+        hit_N = Variable::flag_output("hit_N", "True when the north (+y) ray detects an obstacle within max_range"),
+        hit_NE = Variable::flag_output("hit_NE", "True when the north-east ray detects an obstacle within max_range"),
+        hit_E = Variable::flag_output("hit_E", "True when the east (+x) ray detects an obstacle within max_range"),
+        hit_SE = Variable::flag_output("hit_SE", "True when the south-east ray detects an obstacle within max_range"),
+        hit_S = Variable::flag_output("hit_S", "True when the south (-y) ray detects an obstacle within max_range"),
+        hit_SW = Variable::flag_output("hit_SW", "True when the south-west ray detects an obstacle within max_range"),
+        hit_W = Variable::flag_output("hit_W", "True when the west (-x) ray detects an obstacle within max_range"),
+        hit_NW = Variable::flag_output("hit_NW", "True when the north-west ray detects an obstacle within max_range"),
+        hit_N_x = Variable::output("hit_N_x", "m", "Detected point of the north (+y) ray, world x (the ray end at max_range when there is no return)"),
+        hit_N_y = Variable::output("hit_N_y", "m", "Detected point of the north (+y) ray, world y (the ray end at max_range when there is no return)"),
+        hit_N_z = Variable::output("hit_N_z", "m", "Detected point of the north (+y) ray, world z (the ray end at max_range when there is no return)"),
+        hit_NE_x = Variable::output("hit_NE_x", "m", "Detected point of the north-east ray, world x (the ray end at max_range when there is no return)"),
+        hit_NE_y = Variable::output("hit_NE_y", "m", "Detected point of the north-east ray, world y (the ray end at max_range when there is no return)"),
+        hit_NE_z = Variable::output("hit_NE_z", "m", "Detected point of the north-east ray, world z (the ray end at max_range when there is no return)"),
+        hit_E_x = Variable::output("hit_E_x", "m", "Detected point of the east (+x) ray, world x (the ray end at max_range when there is no return)"),
+        hit_E_y = Variable::output("hit_E_y", "m", "Detected point of the east (+x) ray, world y (the ray end at max_range when there is no return)"),
+        hit_E_z = Variable::output("hit_E_z", "m", "Detected point of the east (+x) ray, world z (the ray end at max_range when there is no return)"),
+        hit_SE_x = Variable::output("hit_SE_x", "m", "Detected point of the south-east ray, world x (the ray end at max_range when there is no return)"),
+        hit_SE_y = Variable::output("hit_SE_y", "m", "Detected point of the south-east ray, world y (the ray end at max_range when there is no return)"),
+        hit_SE_z = Variable::output("hit_SE_z", "m", "Detected point of the south-east ray, world z (the ray end at max_range when there is no return)"),
+        hit_S_x = Variable::output("hit_S_x", "m", "Detected point of the south (-y) ray, world x (the ray end at max_range when there is no return)"),
+        hit_S_y = Variable::output("hit_S_y", "m", "Detected point of the south (-y) ray, world y (the ray end at max_range when there is no return)"),
+        hit_S_z = Variable::output("hit_S_z", "m", "Detected point of the south (-y) ray, world z (the ray end at max_range when there is no return)"),
+        hit_SW_x = Variable::output("hit_SW_x", "m", "Detected point of the south-west ray, world x (the ray end at max_range when there is no return)"),
+        hit_SW_y = Variable::output("hit_SW_y", "m", "Detected point of the south-west ray, world y (the ray end at max_range when there is no return)"),
+        hit_SW_z = Variable::output("hit_SW_z", "m", "Detected point of the south-west ray, world z (the ray end at max_range when there is no return)"),
+        hit_W_x = Variable::output("hit_W_x", "m", "Detected point of the west (-x) ray, world x (the ray end at max_range when there is no return)"),
+        hit_W_y = Variable::output("hit_W_y", "m", "Detected point of the west (-x) ray, world y (the ray end at max_range when there is no return)"),
+        hit_W_z = Variable::output("hit_W_z", "m", "Detected point of the west (-x) ray, world z (the ray end at max_range when there is no return)"),
+        hit_NW_x = Variable::output("hit_NW_x", "m", "Detected point of the north-west ray, world x (the ray end at max_range when there is no return)"),
+        hit_NW_y = Variable::output("hit_NW_y", "m", "Detected point of the north-west ray, world y (the ray end at max_range when there is no return)"),
+        hit_NW_z = Variable::output("hit_NW_z", "m", "Detected point of the north-west ray, world z (the ray end at max_range when there is no return)"),
+        d_min = Variable::output("d_min", "m", "Smallest range over the eight rays (seed 000's d_min); max_range when no ray detects anything"),
+        nearest_x = Variable::output("nearest_x", "m", "The detected point nearest to the vehicle, world x (the vehicle position when nothing is detected)"),
+        nearest_y = Variable::output("nearest_y", "m", "The detected point nearest to the vehicle, world y"),
+        nearest_z = Variable::output("nearest_z", "m", "The detected point nearest to the vehicle, world z"),
+        clearance = Variable::output("clearance", "m", "Ground truth, not a sensor: exact distance from the vehicle center to the nearest obstacle surface, negative inside; the scene's bounds diagonal when it has no obstacles"),
+        held_x = Variable::discrete_local("held_x", "m", "Sample-and-hold: the position x of the last sample"),
+        held_y = Variable::discrete_local("held_y", "m", "Sample-and-hold: the position y of the last sample"),
+        held_z = Variable::discrete_local("held_z", "m", "Sample-and-hold: the position z of the last sample"),
+        held_qw = Variable::discrete_local("held_qw", "1", "Sample-and-hold: the attitude qw of the last sample"),
+        held_qx = Variable::discrete_local("held_qx", "1", "Sample-and-hold: the attitude qx of the last sample"),
+        held_qy = Variable::discrete_local("held_qy", "1", "Sample-and-hold: the attitude qy of the last sample"),
+        held_qz = Variable::discrete_local("held_qz", "1", "Sample-and-hold: the attitude qz of the last sample"),
+        held_sample = Variable::discrete_local("held_sample", "1", "Sample-and-hold: 1 + the index of the last sample (0 before the first)"),
+    }
+}
+
+const RANGES: [V; 8] = [
+    V::range_N,
+    V::range_NE,
+    V::range_E,
+    V::range_SE,
+    V::range_S,
+    V::range_SW,
+    V::range_W,
+    V::range_NW,
+];
+const HITS: [V; 8] = [
+    V::hit_N,
+    V::hit_NE,
+    V::hit_E,
+    V::hit_SE,
+    V::hit_S,
+    V::hit_SW,
+    V::hit_W,
+    V::hit_NW,
+];
+const POINTS: [[V; 3]; 8] = [
+    [V::hit_N_x, V::hit_N_y, V::hit_N_z],
+    [V::hit_NE_x, V::hit_NE_y, V::hit_NE_z],
+    [V::hit_E_x, V::hit_E_y, V::hit_E_z],
+    [V::hit_SE_x, V::hit_SE_y, V::hit_SE_z],
+    [V::hit_S_x, V::hit_S_y, V::hit_S_z],
+    [V::hit_SW_x, V::hit_SW_y, V::hit_SW_z],
+    [V::hit_W_x, V::hit_W_y, V::hit_W_z],
+    [V::hit_NW_x, V::hit_NW_y, V::hit_NW_z],
+];
+const POSE: [V; 7] = [V::x, V::y, V::z, V::qw, V::qx, V::qy, V::qz];
+const HELD: [V; 7] = [
+    V::held_x,
+    V::held_y,
+    V::held_z,
+    V::held_qw,
+    V::held_qx,
+    V::held_qy,
+    V::held_qz,
+];
+
+/// The sensor model: the loaded scene (shared between snapshots; it never changes).
+#[derive(Clone, Debug, Default)]
+pub struct ProximitySensors {
+    world: Option<Arc<World>>,
+}
+
+/// Finds the scene: a bundled name in the FMU's `resources/scenes/`, else a file path.
+fn load_scene(name: &str, context: &Context) -> Result<World, ModelError> {
+    if name.trim().is_empty() {
+        return Err(ModelError::Failed(format!(
+            "scene is empty: give a bundled scene ({}) or the path of a scene file",
+            generate::BUNDLED.join(", ")
+        )));
+    }
+    let bundled = context
+        .resources
+        .as_ref()
+        .map(|r| r.join("scenes").join(format!("{name}.json")));
+    let path = match bundled {
+        Some(path) if path.is_file() => path,
+        _ => PathBuf::from(name),
+    };
+    Scene::from_file(&path)
+        .map(World::new)
+        .map_err(|e| ModelError::Failed(format!("scene = \"{name}\": {e}")))
+}
+
+fn config(store: &Store) -> Option<SensorConfig> {
+    let r = &store.reals;
+    Some(SensorConfig {
+        max_range: r[V::max_range.i()],
+        body_radius: r[V::body_radius.i()],
+        frame: SensorFrame::parse(&store.strings[V::frame.i()])?,
+        noise_std: r[V::range_noise_std.i()],
+        dropout: r[V::dropout_probability.i()],
+        seed: u64::from(store.integers[V::noise_seed.i()] as u32),
+    })
+}
+
+impl ProximitySensors {
+    /// The pose the readings use and the noise sample index: the current inputs (index from
+    /// the time's bits) or, with an update period, the pose held since the last sample instant.
+    fn sample(store: &mut Store) -> ([f64; 7], u64) {
+        let period = store.reals[V::update_period.i()];
+        let current = POSE.map(|v| store.reals[v.i()]);
+        if period <= 0.0 {
+            return (current, store.time().to_bits());
+        }
+        let index = (store.time() / period + 1e-9).floor().max(0.0);
+        if store.reals[V::held_sample.i()] != index + 1.0 {
+            for (held, value) in HELD.iter().zip(current) {
+                store.reals[held.i()] = value;
+            }
+            store.reals[V::held_sample.i()] = index + 1.0;
+        }
+        (HELD.map(|v| store.reals[v.i()]), index as u64)
+    }
+
+    fn write(store: &mut Store, readings: &[Reading; 8], position: &Vector3<f64>, clearance: f64, max_range: f64) {
+        let mut nearest = (max_range, *position);
+        for (k, reading) in readings.iter().enumerate() {
+            store.reals[RANGES[k].i()] = reading.range;
+            store.booleans[HITS[k].i()] = reading.hit;
+            for (slot, value) in POINTS[k].iter().zip(reading.point.iter()) {
+                store.reals[slot.i()] = *value;
+            }
+            if reading.hit && reading.range < nearest.0 {
+                nearest = (reading.range, reading.point);
+            }
+        }
+        store.reals[V::d_min.i()] = nearest.0;
+        for (slot, value) in [V::nearest_x, V::nearest_y, V::nearest_z].iter().zip(nearest.1.iter()) {
+            store.reals[slot.i()] = *value;
+        }
+        store.reals[V::clearance.i()] = clearance;
+    }
+}
+
+impl Model for ProximitySensors {
+    const IDENTIFIER: &'static str = "ProximitySensors";
+    const DESCRIPTION: &'static str = "Eight proximity rays (N, NE, E, SE, S, SW, W, NW) cast against a scene, with self-filter, noise and dropout, plus d_min and the exact clearance";
+    const DIFFERENTIABLE: bool = false;
+
+    fn variables() -> Vec<Variable> {
+        variable_table()
+    }
+
+    fn default_experiment() -> DefaultExperiment {
+        DefaultExperiment {
+            start_time: 0.0,
+            stop_time: 10.0,
+            tolerance: 1e-6,
+            step_size: 1e-2,
+        }
+    }
+
+    fn new() -> Self {
+        Self::default()
+    }
+
+    fn check_parameters(&self, store: &Store) -> Result<(), ModelError> {
+        let frame = &store.strings[V::frame.i()];
+        if SensorFrame::parse(frame).is_none() {
+            return Err(ModelError::Failed(format!(
+                "frame = \"{frame}\": must be body, level or world"
+            )));
+        }
+        let (max_range, body_radius) = (store.reals[V::max_range.i()], store.reals[V::body_radius.i()]);
+        if body_radius >= max_range {
+            return Err(ModelError::invalid(
+                "body_radius",
+                body_radius,
+                format!("must be below max_range = {max_range:?}"),
+            ));
+        }
+        Ok(())
+    }
+
+    fn initialize(&mut self, store: &mut Store, context: &Context) -> Result<(), ModelError> {
+        let period = store.reals[V::update_period.i()];
+        if period > 0.0 && !context.co_simulation {
+            return Err(ModelError::invalid(
+                "update_period",
+                period,
+                "sample-and-hold is a Co-Simulation feature; in Model Exchange set it to 0",
+            ));
+        }
+        self.reload(store, context)
+    }
+
+    fn reload(&mut self, store: &Store, context: &Context) -> Result<(), ModelError> {
+        self.world = Some(Arc::new(load_scene(&store.strings[V::scene.i()], context)?));
+        Ok(())
+    }
+
+    fn equations<T: Real>(&self, _store: &Store, _reals: &mut [T]) {}
+
+    fn update_discrete(&self, store: &mut Store) {
+        let (Some(world), Some(config)) = (self.world.as_ref(), config(store)) else {
+            return;
+        };
+        let (pose, sample) = Self::sample(store);
+        let position = Vector3::new(pose[0], pose[1], pose[2]);
+        let attitude = Quaternion::new(pose[3], pose[4], pose[5], pose[6]);
+        let readings = read_sensors(world, &position, &attitude, &config, sample);
+        let b = &world.scene.bounds;
+        let diagonal = (0..3).map(|a| (b.max[a] - b.min[a]).powi(2)).sum::<f64>().sqrt();
+        let clearance = world.clearance(&position).min(diagonal);
+        Self::write(store, &readings, &position, clearance, config.max_range);
+    }
+
+    fn dependency_aliases() -> Vec<(usize, usize)> {
+        // a hit flag is a function of its range; d_min and the nearest point of all ranges
+        let nearest = [V::d_min, V::nearest_x, V::nearest_y, V::nearest_z];
+        let flags = HITS.iter().zip(RANGES).map(|(hit, range)| (hit.i(), range.i()));
+        let minima = nearest.iter().flat_map(|n| RANGES.iter().map(move |r| (n.i(), r.i())));
+        flags.chain(minima).collect()
+    }
+
+    /// A ring of spheres around the origin: every ray hits, in every frame, and ranges
+    /// depend on every pose component.
+    fn probe_model() -> Self {
+        let mut scene = generate::open_field();
+        scene.obstacles = (0..16)
+            .map(|k| {
+                let angle = k as f64 * std::f64::consts::PI / 8.0;
+                Obstacle::Sphere {
+                    center: [3.0 * angle.cos(), 3.0 * angle.sin(), 1.5],
+                    radius: 1.2,
+                }
+            })
+            .collect();
+        Self {
+            world: Some(Arc::new(World::new(scene))),
+        }
+    }
+
+    fn probe_points(defaults: &Store) -> Vec<Store> {
+        let mut rng = crate::math::rng::SplitMix64::new(0x5eed_0003);
+        // the first point is noise-free; the others add noise and dropout at different sample
+        // indices, so no ray is dropped at every point
+        [
+            (0.0, 0.0, 0.0),
+            (0.37, 0.05, 0.2),
+            (0.71, 0.05, 0.2),
+            (1.13, 0.05, 0.2),
+            (1.9, 0.05, 0.2),
+        ]
+        .into_iter()
+        .map(|(time, noise, dropout)| {
+            let mut s = defaults.clone();
+            s.set_time(time);
+            s.reals[V::range_noise_std.i()] = noise;
+            s.reals[V::dropout_probability.i()] = dropout;
+            for v in [V::x, V::y] {
+                s.reals[v.i()] = rng.uniform(-0.3, 0.3);
+            }
+            s.reals[V::z.i()] = rng.uniform(1.2, 1.8);
+            let q = crate::math::attitude::quaternion_from_euler(
+                rng.uniform(-0.3, 0.3),
+                rng.uniform(-0.3, 0.3),
+                rng.uniform(-3.0, 3.0),
+            );
+            for (v, value) in [V::qw, V::qx, V::qy, V::qz].iter().zip([q.w, q.i, q.j, q.k]) {
+                s.reals[v.i()] = value;
+            }
+            s
+        })
+        .collect()
+    }
+}
