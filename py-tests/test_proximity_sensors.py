@@ -236,3 +236,29 @@ def test_scripted_sweep_past_obstacles(version, interface, tmp_path):
     far = np.abs(x) > 0.51
     assert np.all(result["range_N"][far] == 3.0) and not np.any(result["hit_N"][far])
     assert np.max(np.abs(result["clearance"] - (np.hypot(x, 1.5) - 0.5))) < 1e-9
+
+
+@pytest.mark.parametrize("version", VERSIONS)
+def test_serialized_state_restores_the_scene_and_the_held_sample(version, tmp_path):
+    scene = scene_file(tmp_path, SHAPES)
+    params = dict(scene=scene, frame="body", max_range=8.0, range_noise_std=0.02, dropout_probability=0.2,
+                  noise_seed=3, update_period=0.03)
+    a = Fmu(version, "CoSimulation", model="ProximitySensors")
+    a.initialize(**params)
+    for k in range(7):
+        a.set(x=0.05 * k, qz=0.1 * k, qw=1.0)
+        a.step(k * 0.01, 0.01)
+    blob = a.serialize()
+    names = [f"range_{d}" for d in DIRS] + ["d_min", "clearance", "held_x"]
+    b = Fmu(version, "CoSimulation", model="ProximitySensors")
+    b.initialize(scene="open")  # another scene: the state brings its own
+    b.restore(blob)
+    assert b.get(*names) == a.get(*names)
+    for k in range(7, 20):
+        for fmu in (a, b):
+            fmu.set(x=0.05 * k, qz=0.1 * k, qw=1.0)
+            fmu.step(k * 0.01, 0.01)
+        assert b.get(*names) == a.get(*names)
+        assert b.get_bools(*[f"hit_{d}" for d in DIRS]) == a.get_bools(*[f"hit_{d}" for d in DIRS])
+    a.free()
+    b.free()
