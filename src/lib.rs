@@ -9,5 +9,6 @@ pub mod fmus;
 pub mod math;
 pub mod model;
 pub mod physics;
+pub mod planning;
 pub mod scene;
 pub mod sensing;

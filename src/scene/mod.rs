@@ -5,12 +5,14 @@
 mod convert;
 mod cylinder;
 mod error;
+mod footprint;
 mod format;
 pub mod generate;
 mod walkable;
 mod world;
 
 pub use error::SceneError;
+pub use footprint::{PERSON_HEIGHT, blocks_walker, footprint_distance, ground_clearance};
 pub use format::{Bounds, DroneStart, Obstacle, PersonWalk, Scene};
 pub use walkable::walkable;
 pub use world::{RayHit, World};

@@ -4,30 +4,8 @@
 
 use std::collections::VecDeque;
 
-use super::format::{Obstacle, Scene};
-
-/// The person's height [m]: obstacles entirely above it do not block the walk.
-pub const PERSON_HEIGHT: f64 = 1.8;
-
-/// True when the footprint of `obstacle`, inflated by `margin`, covers the ground point (x, y).
-fn covers(obstacle: &Obstacle, x: f64, y: f64, margin: f64) -> bool {
-    match obstacle {
-        Obstacle::Cylinder { center, radius, .. } => (x - center[0]).hypot(y - center[1]) <= radius + margin,
-        Obstacle::Sphere { center, radius } => (x - center[0]).hypot(y - center[1]) <= radius + margin,
-        Obstacle::Box {
-            center,
-            half_extents,
-            yaw,
-        } => {
-            let (s, c) = yaw.sin_cos();
-            let (dx, dy) = (x - center[0], y - center[1]);
-            let (u, v) = (c * dx + s * dy, -s * dx + c * dy);
-            let qx = (u.abs() - half_extents[0]).max(0.0);
-            let qy = (v.abs() - half_extents[1]).max(0.0);
-            qx.hypot(qy) <= margin
-        }
-    }
-}
+use super::footprint::{blocks_walker, footprint_distance};
+use super::format::Scene;
 
 /// True when a path of width 2 `person_radius` joins the person's start and goal, on a grid of
 /// `resolution` [m] (4-connected).
@@ -38,8 +16,7 @@ pub fn walkable(scene: &Scene, person_radius: f64, resolution: f64) -> bool {
     let mut blocked = vec![false; nx * ny];
     let cell = |i: usize, j: usize| (min[0] + i as f64 * resolution, min[1] + j as f64 * resolution);
     for obstacle in &scene.obstacles {
-        let (low_z, _) = obstacle.z_range();
-        if low_z > PERSON_HEIGHT {
+        if !blocks_walker(obstacle) {
             continue;
         }
         let (low, high) = obstacle.aabb();
@@ -56,7 +33,7 @@ pub fn walkable(scene: &Scene, person_radius: f64, resolution: f64) -> bool {
         for i in i0..i1.min(nx) {
             for j in j0..j1.min(ny) {
                 let (x, y) = cell(i, j);
-                if covers(obstacle, x, y, person_radius) {
+                if footprint_distance(obstacle, x, y) <= person_radius {
                     blocked[i * ny + j] = true;
                 }
             }

@@ -1,0 +1,14 @@
+//! The person's walk (seed 000, "Target trajectory generation"): a seeded RRT-Connect path
+//! among the scene's obstacles, shortcut pruning, quadratic Bezier corners, and the walk along
+//! it at constant speed with bounded acceleration. Plain Rust, no IO.
+#![forbid(unsafe_code)]
+
+mod bezier;
+mod path;
+mod search;
+mod walk;
+
+pub use bezier::QuadraticBezier;
+pub use path::{PathPoint, Segment, SmoothPath, smooth};
+pub use search::{PlanError, PlanRequest, Route, plan_route};
+pub use walk::{Walk, WalkState};

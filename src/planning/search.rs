@@ -1,0 +1,155 @@
+//! The search: dual RRT-Connect from the `rrt` crate, with our seeded sampler and a
+//! free-space test on the scene's footprints, then optional shortcut pruning.
+
+use std::cell::RefCell;
+
+use crate::math::rng::SplitMix64;
+use crate::scene::{Scene, ground_clearance};
+
+/// Extra clearance the search keeps, so that the straight edges between its nodes (at most
+/// `2 x SEARCH_MARGIN` long) stay at least the person radius away: the clearance is
+/// 1-Lipschitz along an edge, so it drops by at most half the edge length between nodes.
+const SEARCH_MARGIN: f64 = 0.05;
+/// Spacing of the clearance samples along straight and curved pieces [m].
+pub(crate) const CHECK_STEP: f64 = 0.01;
+
+/// What to plan.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlanRequest {
+    /// The points to visit in order: start, optional waypoints, goal (and start again in a loop).
+    pub route: Vec<[f64; 2]>,
+    pub person_radius: f64,
+    pub seed: u64,
+    /// RRT-Connect iterations allowed per leg.
+    pub budget: usize,
+    pub shortcut: bool,
+}
+
+/// Why no path was found.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PlanError {
+    #[error("{field} = {point:?} is {problem}")]
+    BadPoint {
+        field: String,
+        point: [f64; 2],
+        problem: String,
+    },
+    #[error("no path from {from:?} to {to:?} within the budget of {budget} iterations (the goal may be unreachable)")]
+    Exhausted {
+        from: [f64; 2],
+        to: [f64; 2],
+        budget: usize,
+    },
+}
+
+/// True when the straight segment a-b keeps `clearance` (sampled every CHECK_STEP).
+pub(crate) fn segment_clear(scene: &Scene, a: [f64; 2], b: [f64; 2], clearance: f64) -> bool {
+    let length = (b[0] - a[0]).hypot(b[1] - a[1]);
+    let n = (length / CHECK_STEP).ceil().max(1.0) as usize;
+    (0..=n).all(|k| {
+        let f = k as f64 / n as f64;
+        ground_clearance(scene, a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])) >= clearance
+    })
+}
+
+/// Checks a route point is inside the bounds and clear of obstacles.
+fn check_point(scene: &Scene, field: &str, p: [f64; 2], radius: f64) -> Result<(), PlanError> {
+    let b = &scene.bounds;
+    let bad = |problem: String| {
+        Err(PlanError::BadPoint {
+            field: field.to_owned(),
+            point: p,
+            problem,
+        })
+    };
+    if !(p[0] > b.min[0] && p[0] < b.max[0] && p[1] > b.min[1] && p[1] < b.max[1]) {
+        return bad(format!("outside the bounds {:?} to {:?}", &b.min[..2], &b.max[..2]));
+    }
+    let clearance = ground_clearance(scene, p[0], p[1]);
+    if clearance < radius + SEARCH_MARGIN {
+        return bad(format!(
+            "inside an obstacle or closer to one than the person radius {radius} m plus {SEARCH_MARGIN} m (clearance {clearance:.3} m)"
+        ));
+    }
+    Ok(())
+}
+
+/// Greedy shortcut pruning: from each kept point jump to the farthest later point in view.
+fn shortcut(scene: &Scene, points: &[[f64; 2]], radius: f64) -> Vec<[f64; 2]> {
+    let mut kept = Vec::with_capacity(points.len());
+    let mut i = 0;
+    while i + 1 < points.len() {
+        kept.push(points[i]);
+        let mut j = points.len() - 1;
+        while j > i + 1 && !segment_clear(scene, points[i], points[j], radius) {
+            j -= 1;
+        }
+        i = j;
+    }
+    kept.extend(points.last());
+    kept
+}
+
+/// One leg by RRT-Connect, with a sampler seeded per leg.
+fn leg(
+    scene: &Scene,
+    from: [f64; 2],
+    to: [f64; 2],
+    request: &PlanRequest,
+    leg_index: u64,
+) -> Result<Vec<[f64; 2]>, PlanError> {
+    let b = &scene.bounds;
+    let rng = RefCell::new(SplitMix64::new(
+        request.seed ^ leg_index.wrapping_mul(0x9e37_79b9_7f4a_7c15),
+    ));
+    let sample = || {
+        let mut r = rng.borrow_mut();
+        vec![r.uniform(b.min[0], b.max[0]), r.uniform(b.min[1], b.max[1])]
+    };
+    let free = |q: &[f64]| q.len() == 2 && ground_clearance(scene, q[0], q[1]) >= request.person_radius + SEARCH_MARGIN;
+    let raw = rrt::dual_rrt_connect(&from, &to, free, sample, 2.0 * SEARCH_MARGIN, request.budget).map_err(|_| {
+        PlanError::Exhausted {
+            from,
+            to,
+            budget: request.budget,
+        }
+    })?;
+    Ok(raw
+        .into_iter()
+        .filter_map(|q| (q.len() == 2).then(|| [q[0], q[1]]))
+        .collect())
+}
+
+/// A planned route: the raw RRT-Connect polyline and the pruned one (equal when pruning is off).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Route {
+    pub raw: Vec<[f64; 2]>,
+    pub pruned: Vec<[f64; 2]>,
+}
+
+/// Plans the whole route.
+pub fn plan_route(scene: &Scene, request: &PlanRequest) -> Result<Route, PlanError> {
+    for (i, p) in request.route.iter().enumerate() {
+        let field = match i {
+            0 => "start".to_owned(),
+            i if i + 1 == request.route.len() => "goal".to_owned(),
+            i => format!("waypoints[{}]", i - 1),
+        };
+        check_point(scene, &field, *p, request.person_radius)?;
+    }
+    let mut raw: Vec<[f64; 2]> = Vec::new();
+    let mut pruned: Vec<[f64; 2]> = Vec::new();
+    for (k, pair) in request.route.windows(2).enumerate() {
+        let points = leg(scene, pair[0], pair[1], request, k as u64)?;
+        let short = if request.shortcut {
+            shortcut(scene, &points, request.person_radius)
+        } else {
+            points.clone()
+        };
+        for (target, piece) in [(&mut raw, points), (&mut pruned, short)] {
+            let skip = usize::from(!target.is_empty());
+            target.extend(piece.into_iter().skip(skip));
+        }
+    }
+    Ok(Route { raw, pruned })
+}
