@@ -76,6 +76,7 @@ fn files_under(dir: &Path) -> Result<Vec<PathBuf>> {
 const RESOURCES: &[(&str, &str, &str)] = &[
     ("Quadrotor", "airframes", "airframes"),
     ("ProximitySensors", "scenes", "scenes"),
+    ("PersonTarget", "scenes", "scenes"),
 ];
 
 /// (path inside `resources/`, file on disk) for every resource file of `identifier`.

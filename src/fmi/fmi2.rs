@@ -384,14 +384,15 @@ pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> Status {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, eventInfo: *mut fmi2EventInfo) -> Status {
     unsafe {
-        with_instance(c, "fmi2NewDiscreteStates", Some(Op::UpdateDiscreteStates), |_| {
+        with_instance(c, "fmi2NewDiscreteStates", Some(Op::UpdateDiscreteStates), |inst| {
             let info = out(eventInfo, "fmi2EventInfo")?;
+            let next = inst.next_event_time();
             info.new_discrete_states_needed = FMI2_FALSE;
             info.terminate_simulation = FMI2_FALSE;
             info.nominals_of_continuous_states_changed = FMI2_FALSE;
             info.values_of_continuous_states_changed = FMI2_FALSE;
-            info.next_event_time_defined = FMI2_FALSE;
-            info.next_event_time = 0.0;
+            info.next_event_time_defined = fmi2Boolean::from(next.is_some());
+            info.next_event_time = next.unwrap_or(0.0);
             Ok(Status::OK)
         })
     }

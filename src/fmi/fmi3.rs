@@ -701,21 +701,20 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
             instance,
             "fmi3UpdateDiscreteStates",
             Some(Op::UpdateDiscreteStates),
-            |_| {
+            |inst| {
                 let flags = [
                     discreteStatesNeedUpdate,
                     terminateSimulation,
                     nominalsOfContinuousStatesChanged,
                     valuesOfContinuousStatesChanged,
-                    nextEventTimeDefined,
                 ];
                 let names = [
                     "discreteStatesNeedUpdate",
                     "terminateSimulation",
                     "nominalsOfContinuousStatesChanged",
                     "valuesOfContinuousStatesChanged",
-                    "nextEventTimeDefined",
                 ];
+                let defined = out(nextEventTimeDefined as *mut u8, "nextEventTimeDefined")?;
                 let time = out(nextEventTime, "nextEventTime")?;
                 let mut slots = Vec::with_capacity(flags.len());
                 for (flag, name) in flags.into_iter().zip(names) {
@@ -724,7 +723,9 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
                 for slot in slots {
                     *slot = 0;
                 }
-                *time = 0.0;
+                let next = inst.next_event_time();
+                *defined = u8::from(next.is_some());
+                *time = next.unwrap_or(0.0);
                 Ok(Status::OK)
             },
         )

@@ -202,6 +202,15 @@ impl Instance {
         self.dirty = false;
     }
 
+    /// The model's next time event after now (ME event mode), if any.
+    pub fn next_event_time(&mut self) -> Option<f64> {
+        self.update();
+        let now = self.store.time();
+        self.model
+            .next_event_time(&self.store)
+            .filter(|t| *t > now + time_tolerance(now))
+    }
+
     /// What the model needs to know about the importer's side.
     pub fn context(&self) -> Context {
         Context {

@@ -2,12 +2,16 @@
 //! the single shared library serves every FMU and picks the model by instantiation token.
 #![forbid(unsafe_code)]
 
+pub mod person_target;
 pub mod proximity_sensors;
 pub mod quadrotor;
 
 use std::sync::OnceLock;
 
-use crate::model::ModelInfo;
+use std::path::PathBuf;
+
+use crate::model::{Context, ModelError, ModelInfo};
+use crate::scene::{World, generate};
 
 /// Every FMU this crate exports.
 pub fn registry() -> &'static [ModelInfo] {
@@ -16,6 +20,7 @@ pub fn registry() -> &'static [ModelInfo] {
         vec![
             ModelInfo::of::<quadrotor::Quadrotor>(),
             ModelInfo::of::<proximity_sensors::ProximitySensors>(),
+            ModelInfo::of::<person_target::PersonTarget>(),
         ]
     })
 }
@@ -28,4 +33,26 @@ pub fn by_token(token: &str) -> Option<&'static ModelInfo> {
 /// The model with this `modelIdentifier`.
 pub fn by_identifier(identifier: &str) -> Option<&'static ModelInfo> {
     registry().iter().find(|info| info.identifier == identifier)
+}
+
+/// Loads the scene a `scene` parameter names: a bundled scene in the FMU's
+/// `resources/scenes/`, else a file path. Errors name the file and the field.
+pub fn load_scene(name: &str, context: &Context) -> Result<World, ModelError> {
+    if name.trim().is_empty() {
+        return Err(ModelError::Failed(format!(
+            "scene is empty: give a bundled scene ({}) or the path of a scene file",
+            generate::BUNDLED.join(", ")
+        )));
+    }
+    let bundled = context
+        .resources
+        .as_ref()
+        .map(|r| r.join("scenes").join(format!("{name}.json")));
+    let path = match bundled {
+        Some(path) if path.is_file() => path,
+        _ => PathBuf::from(name),
+    };
+    crate::scene::Scene::from_file(&path)
+        .map(World::new)
+        .map_err(|e| ModelError::Failed(format!("scene = \"{name}\": {e}")))
 }

@@ -3,13 +3,12 @@
 //! coordinates, self-filtered within the body radius, plus d_min and the exact clearance.
 //! Rays and noise: [`crate::sensing`]; scenes: [`crate::scene`].
 
-use std::path::PathBuf;
 use std::sync::Arc;
 
 use nalgebra::{Quaternion, Vector3};
 
 use crate::model::{Context, DefaultExperiment, Model, ModelError, Real, Store, Variable};
-use crate::scene::{Obstacle, Scene, World, generate};
+use crate::scene::{Obstacle, World, generate};
 use crate::sensing::{Reading, SensorConfig, SensorFrame, read_sensors};
 use crate::variable_table;
 
@@ -133,27 +132,6 @@ pub struct ProximitySensors {
     world: Option<Arc<World>>,
 }
 
-/// Finds the scene: a bundled name in the FMU's `resources/scenes/`, else a file path.
-fn load_scene(name: &str, context: &Context) -> Result<World, ModelError> {
-    if name.trim().is_empty() {
-        return Err(ModelError::Failed(format!(
-            "scene is empty: give a bundled scene ({}) or the path of a scene file",
-            generate::BUNDLED.join(", ")
-        )));
-    }
-    let bundled = context
-        .resources
-        .as_ref()
-        .map(|r| r.join("scenes").join(format!("{name}.json")));
-    let path = match bundled {
-        Some(path) if path.is_file() => path,
-        _ => PathBuf::from(name),
-    };
-    Scene::from_file(&path)
-        .map(World::new)
-        .map_err(|e| ModelError::Failed(format!("scene = \"{name}\": {e}")))
-}
-
 fn config(store: &Store) -> Option<SensorConfig> {
     let r = &store.reals;
     Some(SensorConfig {
@@ -258,7 +236,10 @@ impl Model for ProximitySensors {
     }
 
     fn reload(&mut self, store: &Store, context: &Context) -> Result<(), ModelError> {
-        self.world = Some(Arc::new(load_scene(&store.strings[V::scene.i()], context)?));
+        self.world = Some(Arc::new(crate::fmus::load_scene(
+            &store.strings[V::scene.i()],
+            context,
+        )?));
         Ok(())
     }
 

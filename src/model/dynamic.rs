@@ -24,6 +24,8 @@ pub trait DynModel: Send + Sync {
     fn reload(&mut self, store: &Store, context: &Context) -> Result<(), ModelError>;
     /// See [`Model::update_discrete`].
     fn update_discrete(&self, store: &mut Store);
+    /// See [`Model::next_event_time`].
+    fn next_event_time(&self, store: &Store) -> Option<f64>;
     /// A boxed copy (FMU state snapshots).
     fn clone_box(&self) -> Box<dyn DynModel>;
 }
@@ -46,6 +48,9 @@ impl<M: Model> DynModel for M {
     }
     fn update_discrete(&self, store: &mut Store) {
         Model::update_discrete(self, store);
+    }
+    fn next_event_time(&self, store: &Store) -> Option<f64> {
+        Model::next_event_time(self, store)
     }
     fn clone_box(&self) -> Box<dyn DynModel> {
         Box::new(self.clone())
@@ -70,6 +75,8 @@ pub struct ModelInfo {
     probe_points: fn(&Store) -> Vec<Store>,
     /// See [`Model::dependency_aliases`].
     pub dependency_aliases: Vec<(usize, usize)>,
+    /// See [`Model::parameters_reach_all_outputs`].
+    pub parameters_reach_all_outputs: bool,
     structure: OnceLock<Structure>,
 }
 
@@ -109,6 +116,7 @@ impl ModelInfo {
             probe_model: boxed_probe::<M>,
             probe_points: M::probe_points,
             dependency_aliases: M::dependency_aliases(),
+            parameters_reach_all_outputs: M::parameters_reach_all_outputs(),
             structure: OnceLock::new(),
         }
     }

@@ -107,6 +107,18 @@ pub trait Model: Clone + Send + Sync + 'static {
     /// outputs are computed; it must be a function of the store (reading twice changes nothing).
     fn update_discrete(&self, _store: &mut Store) {}
 
+    /// The next time event after the store's time (Model Exchange asks for it in event mode),
+    /// e.g. the instant a discrete output changes. The default has none.
+    fn next_event_time(&self, _store: &Store) -> Option<f64> {
+        None
+    }
+
+    /// True when every initial unknown depends on every parameter (a model that plans from
+    /// its parameters at initialization, which the structure probe cannot re-run).
+    fn parameters_reach_all_outputs() -> bool {
+        false
+    }
+
     /// Pairs (a, b) of table indices where unknown `a` is a function of unknown `b` (a hit
     /// flag of its range): `a` gets every dependency probed for `b`, since a discrete flag
     /// rarely flips under the probe's perturbations.

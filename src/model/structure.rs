@@ -119,6 +119,15 @@ impl Structure {
                 }
             }
         }
+        if info.parameters_reach_all_outputs {
+            for (u, row) in depends.iter_mut().enumerate() {
+                if is_initial_unknown(&table[u]) {
+                    for (k, mark) in row.iter_mut().enumerate() {
+                        *mark |= table[k].causality == Causality::Parameter;
+                    }
+                }
+            }
+        }
         for &(alias, source) in &info.dependency_aliases {
             let inherited = depends[source].clone();
             for (mark, from) in depends[alias].iter_mut().zip(inherited) {

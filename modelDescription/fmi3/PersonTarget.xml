@@ -1,0 +1,94 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="PersonTarget" instantiationToken="{f44dfba4-3ab1-ecd4-9a5f-838bb2d8e68b}" description="The walking person: a seeded RRT-Connect path through the scene, Bezier-smoothed, walked at constant speed with bounded acceleration, yaw along the tangent" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
+  <ModelExchange modelIdentifier="PersonTarget" needsCompletedIntegratorStep="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false"/>
+  <CoSimulation modelIdentifier="PersonTarget" canHandleVariableCommunicationStepSize="true" hasEventMode="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false"/>
+  <UnitDefinitions>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Mode changes, initialization and event handling"/>
+    <Category name="logStatusWarning" description="Calls that return Warning"/>
+    <Category name="logStatusError" description="Calls that return Error or Fatal, with the reason"/>
+    <Category name="logAll" description="Every call, with its arguments"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="40.0" tolerance="1e-6" stepSize="0.01"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="internal_step" valueReference="1" description="Fixed step of the internal RK4 solver used in Co-Simulation (ignored in Model Exchange)" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-6" max="0.1" start="0.001"/>
+    <String name="scene" valueReference="2" description="Scene: a bundled name (open, forest-sparse, forest-dense, corridor, city) or a path to a scene JSON file" causality="parameter" variability="fixed" initial="exact">
+      <Start value="forest-sparse"/>
+    </String>
+    <Boolean name="endpoints_from_scene" valueReference="3" description="Walk from the scene&apos;s person start to its goal (false: use start_x/start_y and goal_x/goal_y)" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Float64 name="start_x" valueReference="4" description="Start of the walk, world x (used when endpoints_from_scene is false)" causality="parameter" variability="fixed" initial="exact" unit="m" start="-15.0"/>
+    <Float64 name="start_y" valueReference="5" description="Start of the walk, world y" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="goal_x" valueReference="6" description="Goal of the walk, world x (used when endpoints_from_scene is false)" causality="parameter" variability="fixed" initial="exact" unit="m" start="15.0"/>
+    <Float64 name="goal_y" valueReference="7" description="Goal of the walk, world y" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.0"/>
+    <String name="waypoints" valueReference="8" description="Points to pass between start and goal, &quot;x1,y1; x2,y2; ...&quot; in m (corners near them are rounded)" causality="parameter" variability="fixed" initial="exact">
+      <Start value=""/>
+    </String>
+    <Boolean name="loop_walk" valueReference="9" description="Walk the route as a closed loop (back to the start and on, never arriving)" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Int32 name="seed" valueReference="10" description="Seed of the RRT-Connect sampler (seed 000: 5678)" causality="parameter" variability="fixed" initial="exact" start="5678"/>
+    <Float64 name="walk_speed" valueReference="11" description="Walking speed between the ramps" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="0.001" max="20.0" start="1.0"/>
+    <Float64 name="acceleration" valueReference="12" description="Acceleration limit at the start and the stop of the walk" causality="parameter" variability="fixed" initial="exact" unit="m/s2" min="0.001" max="100.0" start="0.5"/>
+    <Float64 name="person_radius" valueReference="13" description="Radius by which obstacles are inflated for the walk" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="10.0" start="0.3"/>
+    <Int32 name="budget" valueReference="14" description="Planning budget: RRT-Connect iterations per leg; an exhausted budget is an Error" causality="parameter" variability="fixed" initial="exact" min="1" max="100000000" start="20000"/>
+    <Boolean name="smoothing" valueReference="15" description="Round every corner with a quadratic Bezier curve" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Boolean name="shortcut" valueReference="16" description="Prune the raw RRT-Connect path by shortcuts before smoothing" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Float64 name="x" valueReference="17" description="Person position, world x" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="y" valueReference="18" description="Person position, world y" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="z" valueReference="19" description="Ground level under the person (the scene&apos;s floor)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="vx" valueReference="20" description="Person velocity, world x" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="vy" valueReference="21" description="Person velocity, world y" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="speed" valueReference="22" description="Person speed along the path" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="yaw" valueReference="23" description="Heading = tangent angle of the path, unwrapped (continuous)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="yaw_rate" valueReference="24" description="Rate of the heading (curvature x speed)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="path_length" valueReference="25" description="Length of the smoothed path (one lap in loop mode)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="arrival_time" valueReference="26" description="Time at which the person reaches the goal (a time event in Model Exchange); the largest double (never) in loop mode" causality="output" variability="continuous" initial="calculated" unit="s"/>
+    <Boolean name="arrived" valueReference="27" description="True once the person has reached the goal" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="walk_start" valueReference="28" description="Simulation time at which the walk starts (the start time of the experiment)" causality="local" variability="discrete" initial="calculated" unit="s"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="17" dependencies=""/>
+    <Output valueReference="18" dependencies=""/>
+    <Output valueReference="19" dependencies=""/>
+    <Output valueReference="20" dependencies=""/>
+    <Output valueReference="21" dependencies=""/>
+    <Output valueReference="22" dependencies=""/>
+    <Output valueReference="23" dependencies=""/>
+    <Output valueReference="24" dependencies=""/>
+    <Output valueReference="25" dependencies=""/>
+    <Output valueReference="26" dependencies=""/>
+    <Output valueReference="27" dependencies=""/>
+    <InitialUnknown valueReference="17" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+    <InitialUnknown valueReference="18" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+    <InitialUnknown valueReference="19" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+    <InitialUnknown valueReference="20" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+    <InitialUnknown valueReference="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+    <InitialUnknown valueReference="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+    <InitialUnknown valueReference="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+    <InitialUnknown valueReference="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+    <InitialUnknown valueReference="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+    <InitialUnknown valueReference="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+    <InitialUnknown valueReference="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+  </ModelStructure>
+</fmiModelDescription>
