@@ -8,6 +8,7 @@ use std::time::Instant;
 use quadfmu::fmus::person_target::{PersonTarget, plan_walk};
 use quadfmu::model::{Model, Store};
 use quadfmu::scene::generate::{BUNDLED, bundled};
+use quadfmu::scene::ground_clearance;
 
 fn main() {
     let store = Store::from_table(&PersonTarget::variables());
@@ -26,8 +27,15 @@ fn main() {
         }
         let ms = start.elapsed().as_secs_f64() * 1e3 / runs as f64;
         let plan = plan.unwrap();
+        let clearance = plan
+            .walk
+            .path
+            .sample(0.01)
+            .iter()
+            .map(|p| ground_clearance(&scene, p[0], p[1]))
+            .fold(f64::INFINITY, f64::min);
         println!(
-            "{name:>14} {obstacles:>10} {:>8} {:>8} {:>10.2} {ms:>10.2}",
+            "{name:>14} {obstacles:>10} {:>8} {:>8} {:>10.2} {ms:>10.2} {clearance:>22.4}",
             plan.route.raw.len(),
             plan.route.pruned.len(),
             plan.walk.path.length()
