@@ -3,6 +3,7 @@
 //! The physics, math and model tables are plain Rust (`#![forbid(unsafe_code)]` in each);
 //! only [`fmi`] touches raw pointers, to expose the C ABI. See `ARCHITECTURE.md`.
 
+pub mod control;
 pub mod description;
 pub mod fmi;
 pub mod fmus;

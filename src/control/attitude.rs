@@ -1,0 +1,60 @@
+//! The inner loops: attitude PD for roll and pitch, yaw PD on the wrapped error (seed 000,
+//! "Attitude control", "Heading control").
+
+use nalgebra::Vector3;
+
+use crate::model::Real;
+
+/// The angle wrapped to (-pi, pi]: the short way round.
+pub fn wrap_angle<T: Real>(angle: T) -> T {
+    let pi = T::pi();
+    let two_pi = T::two_pi();
+    angle - two_pi * ((angle + pi) / two_pi).floor()
+}
+
+/// Body torques from the attitude and heading PDs, scaled by the inertia so the gains are
+/// closed-loop accelerations: tau_x = Ixx (kp e_roll - kd p), tau_y = Iyy (kp e_pitch - kd q),
+/// tau_z = Izz (kp_yaw wrap(yaw_des - yaw) + kd_yaw (yaw_rate_des - r)). Rates, not error
+/// derivatives, damp the loops (no derivative kick when the setpoint jumps).
+#[allow(clippy::too_many_arguments)]
+pub fn attitude_torques<T: Real>(
+    inertia: &Vector3<T>,
+    euler: &Vector3<T>,
+    rates: &Vector3<T>,
+    desired: (T, T, T),
+    yaw_rate_desired: T,
+    roll_pitch_gains: (T, T),
+    yaw_gains: (T, T),
+) -> Vector3<T> {
+    let (roll_des, pitch_des, yaw_des) = desired;
+    let (kp, kd) = roll_pitch_gains;
+    let (kp_yaw, kd_yaw) = yaw_gains;
+    Vector3::new(
+        inertia.x * (kp * (roll_des - euler.x) - kd * rates.x),
+        inertia.y * (kp * (pitch_des - euler.y) - kd * rates.y),
+        inertia.z * (kp_yaw * wrap_angle(yaw_des - euler.z) + kd_yaw * (yaw_rate_desired - rates.z)),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn yaw_error_goes_the_short_way_round() {
+        assert!((wrap_angle(3.0_f64 * std::f64::consts::PI / 2.0) + std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+        let tau: Vector3<f64> = attitude_torques(
+            &Vector3::new(0.03, 0.03, 0.05),
+            &Vector3::new(0.1, -0.1, 3.0),
+            &Vector3::new(0.5, 0.0, 0.0),
+            (0.0, 0.0, -3.0),
+            0.0,
+            (225.0, 24.0),
+            (16.0, 8.0),
+        );
+        assert!((tau.x - 0.03 * (225.0 * -0.1 - 24.0 * 0.5)).abs() < 1e-12);
+        assert!((tau.y - 0.03 * 225.0 * 0.1).abs() < 1e-12);
+        // from 3.0 to -3.0 rad the short way is +0.283 rad, not -6 rad
+        assert!(tau.z > 0.0 && (tau.z - 0.05 * 16.0 * (2.0 * std::f64::consts::PI - 6.0)).abs() < 1e-12);
+    }
+}

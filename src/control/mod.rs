@@ -1,0 +1,9 @@
+//! The avoidance-augmented cascaded controller of seed 000, one law per function, plain Rust.
+//! Generic over [`crate::model::Real`] where the law is smooth, so its Jacobian is exact.
+#![forbid(unsafe_code)]
+
+pub mod attitude;
+pub mod avoidance;
+pub mod mixer;
+pub mod position;
+pub mod setpoint;
