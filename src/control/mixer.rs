@@ -6,46 +6,70 @@
 //! a while). Roll/pitch differential thrust is scaled down only if it alone exceeds the rotor
 //! range; the collective then moves as far as the range allows; the yaw part gets what is left.
 
+use crate::model::Real;
+
 /// The mixer's output.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Mixed {
+pub struct Mixed<T> {
     /// Rotor thrusts [N].
-    pub thrusts: [f64; 4],
+    pub thrusts: [T; 4],
     /// Rotor speed commands [rad/s].
-    pub speeds: [f64; 4],
+    pub speeds: [T; 4],
     /// True when a limit cut anything.
     pub saturated: bool,
+}
+
+fn largest<T: Real>(values: &[T; 4]) -> T {
+    values[1..].iter().fold(values[0], |m, &v| m.max(v))
+}
+
+fn smallest<T: Real>(values: &[T; 4]) -> T {
+    values[1..].iter().fold(values[0], |m, &v| m.min(v))
 }
 
 /// Allocates (T, tau) to the four rotors within [k_f w_min^2, k_f w_max^2] per rotor.
 /// Inverse of T = sum T_i, tau_x = l (T2 - T4), tau_y = l (T3 - T1),
 /// tau_z = (k_m / k_f) (T1 - T2 + T3 - T4).
-pub fn mix(thrust: f64, torque: [f64; 3], arm_length: f64, k_f: f64, k_m: f64, speed_limits: (f64, f64)) -> Mixed {
-    let (t_min, t_max) = (k_f * speed_limits.0 * speed_limits.0, k_f * speed_limits.1 * speed_limits.1);
-    let yaw_signs = [1.0, -1.0, 1.0, -1.0];
-    let mut attitude = [-torque[1] / (2.0 * arm_length), torque[0] / (2.0 * arm_length), torque[1] / (2.0 * arm_length), -torque[0] / (2.0 * arm_length)];
+pub fn mix<T: Real>(thrust: T, torque: [T; 3], arm_length: T, k_f: T, k_m: T, speed_limits: (T, T)) -> Mixed<T> {
+    let (t_min, t_max) = (
+        k_f * speed_limits.0 * speed_limits.0,
+        k_f * speed_limits.1 * speed_limits.1,
+    );
+    let two_l = arm_length * T::from(2.0);
+    let yaw_signs = [T::one(), -T::one(), T::one(), -T::one()];
+    let mut attitude = [
+        -torque[1] / two_l,
+        torque[0] / two_l,
+        torque[1] / two_l,
+        -torque[0] / two_l,
+    ];
     let mut saturated = false;
-    let spread = attitude.iter().fold(f64::MIN, |m, &v| m.max(v)) - attitude.iter().fold(f64::MAX, |m, &v| m.min(v));
+    let spread = largest(&attitude) - smallest(&attitude);
     if spread > t_max - t_min {
         let scale = (t_max - t_min) / spread;
         attitude.iter_mut().for_each(|v| *v *= scale);
         saturated = true;
     }
-    let (low, high) = (attitude.iter().fold(f64::MAX, |m, &v| m.min(v)), attitude.iter().fold(f64::MIN, |m, &v| m.max(v)));
-    let base_wanted = thrust / 4.0;
-    let base = base_wanted.max(t_min - low).min(t_max - high);
+    let base_wanted = thrust / T::from(4.0);
+    let base = base_wanted
+        .max(t_min - smallest(&attitude))
+        .min(t_max - largest(&attitude));
     saturated |= base != base_wanted;
-    let yaw_wanted = torque[2] * k_f / (4.0 * k_m.max(1e-300));
-    let (mut y_low, mut y_high) = (f64::MIN, f64::MAX);
+    let yaw_wanted = torque[2] * k_f / (T::from(4.0) * k_m.max(T::from(1e-300)));
+    let (mut y_low, mut y_high) = (T::from(f64::MIN), T::from(f64::MAX));
     for (a, s) in attitude.iter().zip(yaw_signs) {
-        let (from, to) = ((t_min - base - a) * s, (t_max - base - a) * s);
+        let (from, to) = ((t_min - base - *a) * s, (t_max - base - *a) * s);
         y_low = y_low.max(from.min(to));
         y_high = y_high.min(from.max(to));
     }
-    let yaw = yaw_wanted.max(y_low.min(0.0)).min(y_high.max(0.0));
+    let yaw = yaw_wanted.max(y_low.min(T::zero())).min(y_high.max(T::zero()));
     saturated |= yaw != yaw_wanted;
     let thrusts = [0, 1, 2, 3].map(|i| (base + attitude[i] + yaw_signs[i] * yaw).max(t_min).min(t_max));
-    Mixed { thrusts, speeds: thrusts.map(|t| (t / k_f).max(0.0).sqrt()), saturated }
+    Mixed {
+        thrusts,
+        speeds: thrusts.map(|t| (t / k_f).max(T::zero()).sqrt()),
+        saturated,
+    }
 }
 
 #[cfg(test)]
@@ -57,12 +81,18 @@ mod tests {
     const KM: f64 = 0.06 * 5.84e-6;
 
     fn wrench(t: &[f64; 4]) -> [f64; 4] {
-        [t.iter().sum(), L * (t[1] - t[3]), L * (t[2] - t[0]), KM / KF * (t[0] - t[1] + t[2] - t[3])]
+        let t: &[f64; 4] = t;
+        [
+            t.iter().sum(),
+            L * (t[1] - t[3]),
+            L * (t[2] - t[0]),
+            KM / KF * (t[0] - t[1] + t[2] - t[3]),
+        ]
     }
 
     #[test]
     fn unsaturated_mixing_inverts_the_plus_geometry() {
-        let m = mix(15.0, [0.3, -0.2, 0.05], L, KF, KM, (0.0, 1100.0));
+        let m = mix(15.0_f64, [0.3, -0.2, 0.05], L, KF, KM, (0.0, 1100.0));
         let w = wrench(&m.thrusts);
         for (a, b) in w.iter().zip([15.0, 0.3, -0.2, 0.05]) {
             assert!((a - b).abs() < 1e-12, "{w:?}");
@@ -75,13 +105,13 @@ mod tests {
     fn saturation_keeps_roll_and_pitch_first_then_thrust_then_yaw() {
         let t_max = KF * 1100.0 * 1100.0;
         // a big yaw demand near full thrust: roll/pitch exact, thrust kept, yaw cut
-        let m = mix(4.0 * t_max - 2.0, [0.2, 0.1, 5.0], L, KF, KM, (0.0, 1100.0));
+        let m = mix(4.0_f64 * t_max - 2.0, [0.2, 0.1, 5.0], L, KF, KM, (0.0, 1100.0));
         let w = wrench(&m.thrusts);
         assert!(m.saturated && (w[1] - 0.2).abs() < 1e-9 && (w[2] - 0.1).abs() < 1e-9);
         assert!(w[3] < 5.0 && w[3] >= 0.0);
         assert!(m.thrusts.iter().all(|&t| t <= t_max + 1e-12 && t >= 0.0));
         // a roll demand beyond the range: scaled, but the sign and the ratio to pitch kept
-        let m = mix(10.0, [10.0, 5.0, 0.0], L, KF, KM, (0.0, 1100.0));
+        let m = mix(10.0_f64, [10.0, 5.0, 0.0], L, KF, KM, (0.0, 1100.0));
         let w = wrench(&m.thrusts);
         assert!(m.saturated && w[1] > 0.0 && (w[1] / w[2] - 2.0).abs() < 1e-9);
     }

@@ -4,6 +4,7 @@
 
 pub mod attitude;
 pub mod avoidance;
+pub mod follow;
 pub mod mixer;
 pub mod position;
 pub mod setpoint;

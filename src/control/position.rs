@@ -7,7 +7,16 @@ use crate::model::Real;
 /// T = g + Kp e_z + Ki int e_z + Kd e_vz), in newtons:
 /// T = m (g + kp e_z + ki I + kd (vz_ref - vz)) / (cos roll cos pitch), limited to [t_min, t_max].
 #[allow(clippy::too_many_arguments)]
-pub fn collective_thrust<T: Real>(mass: T, gravity: T, error_z: T, integral: T, error_vz: T, gains: [T; 3], cos_tilt: T, limits: (T, T)) -> T {
+pub fn collective_thrust<T: Real>(
+    mass: T,
+    gravity: T,
+    error_z: T,
+    integral: T,
+    error_vz: T,
+    gains: [T; 3],
+    cos_tilt: T,
+    limits: (T, T),
+) -> T {
     let [kp, ki, kd] = gains;
     let thrust = mass * (gravity + kp * error_z + ki * integral + kd * error_vz) / cos_tilt.max(T::from(0.2));
     thrust.max(limits.0).min(limits.1)
@@ -31,7 +40,15 @@ pub fn integrator_rate<T: Real>(error_z: T, integral: T, saturated_high: bool, s
 /// a = kp e + kd e_dot, then theta_des = a_x / g, phi_des = -a_y / g (small angles; positive
 /// pitch tilts the thrust forward, positive roll tilts it to the right), each limited to
 /// +-max_tilt.
-pub fn desired_tilt<T: Real>(error_xy: [T; 2], error_v_xy: [T; 2], yaw: T, kp: T, kd: T, gravity: T, max_tilt: T) -> (T, T) {
+pub fn desired_tilt<T: Real>(
+    error_xy: [T; 2],
+    error_v_xy: [T; 2],
+    yaw: T,
+    kp: T,
+    kd: T,
+    gravity: T,
+    max_tilt: T,
+) -> (T, T) {
     let (s, c) = (yaw.sin(), yaw.cos());
     let ax = kp * error_xy[0] + kd * error_v_xy[0];
     let ay = kp * error_xy[1] + kd * error_v_xy[1];
@@ -50,7 +67,10 @@ mod tests {
         assert!((t - 1.5 * 9.81).abs() < 1e-12);
         let t: f64 = collective_thrust(1.5, 9.81, 0.1, 0.05, -0.2, [9.0, 2.0, 5.4], 1.0, (0.0, 100.0));
         assert!((t - 1.5 * (9.81 + 0.9 + 0.1 - 1.08)).abs() < 1e-12);
-        assert_eq!(collective_thrust(1.5, 9.81, 100.0, 0.0, 0.0, [9.0, 2.0, 5.4], 1.0, (0.0, 20.0)), 20.0);
+        assert_eq!(
+            collective_thrust(1.5, 9.81, 100.0, 0.0, 0.0, [9.0, 2.0, 5.4], 1.0, (0.0, 20.0)),
+            20.0
+        );
         assert_eq!(integrator_rate(0.5, 0.0, true, false, 1.0), 0.0);
         assert_eq!(integrator_rate(-0.5, 0.0, true, false, 1.0), -0.5);
         assert_eq!(integrator_rate(0.5, 1.0, false, false, 1.0), 0.0);
@@ -62,7 +82,8 @@ mod tests {
         let (roll, pitch): (f64, f64) = desired_tilt([0.0, 1.0], [0.0, 0.0], 0.0, 3.0, 3.6, 9.81, 0.4);
         assert!((roll + 3.0 / 9.81).abs() < 1e-12 && pitch.abs() < 1e-12);
         // facing north, setpoint 1 m north: pitch forward
-        let (roll, pitch): (f64, f64) = desired_tilt([0.0, 1.0], [0.0, 0.0], std::f64::consts::FRAC_PI_2, 3.0, 3.6, 9.81, 0.4);
+        let (roll, pitch): (f64, f64) =
+            desired_tilt([0.0, 1.0], [0.0, 0.0], std::f64::consts::FRAC_PI_2, 3.0, 3.6, 9.81, 0.4);
         assert!(roll.abs() < 1e-12 && (pitch - 3.0 / 9.81).abs() < 1e-12);
         let (_, pitch): (f64, f64) = desired_tilt([100.0, 0.0], [0.0, 0.0], 0.0, 4.0, 3.6, 9.81, 0.4);
         assert_eq!(pitch, 0.4);

@@ -6,7 +6,13 @@ use crate::model::Real;
 
 /// p_sp = p_t - follow_dist (cos yaw_t, sin yaw_t) + lateral_offset (-sin yaw_t, cos yaw_t),
 /// z_sp = z_t + desired altitude (above the person's ground).
-pub fn virtual_setpoint<T: Real>(person: &Vector3<T>, person_yaw: T, follow_dist: T, lateral_offset: T, altitude: T) -> Vector3<T> {
+pub fn virtual_setpoint<T: Real>(
+    person: &Vector3<T>,
+    person_yaw: T,
+    follow_dist: T,
+    lateral_offset: T,
+    altitude: T,
+) -> Vector3<T> {
     let (s, c) = (person_yaw.sin(), person_yaw.cos());
     Vector3::new(
         person.x - follow_dist * c - lateral_offset * s,

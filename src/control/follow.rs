@@ -1,0 +1,341 @@
+//! The whole follow controller: setpoint, avoidance, altitude, position, attitude, mixer.
+//! Continuous states: the altitude integral and the smoothed avoidance force. Discrete state:
+//! the avoidance mode (hysteresis) and the vortex direction rho, changed only at samples (CS)
+//! or events (ME) by [`discrete_update`].
+
+use nalgebra::{Quaternion, Vector3};
+
+use super::attitude::attitude_torques;
+use super::avoidance::{avoidance_state, blend_weight, point_forces, saturate, vortex_direction};
+use super::mixer::mix;
+use super::position::{collective_thrust, desired_tilt, integrator_rate};
+use super::setpoint::virtual_setpoint;
+use crate::math::attitude::euler_zyx;
+use crate::model::Real;
+
+/// Gains, thresholds and the airframe constants the controller needs.
+#[derive(Clone, Copy, Debug)]
+pub struct Params<T> {
+    pub follow_dist: T,
+    pub lateral_offset: T,
+    pub altitude: T,
+    pub kp_z: T,
+    pub ki_z: T,
+    pub kd_z: T,
+    pub integral_limit: T,
+    pub kp_xy: T,
+    pub kd_xy: T,
+    pub max_tilt: T,
+    pub error_max: T,
+    pub kp_att: T,
+    pub kd_att: T,
+    pub kp_yaw: T,
+    pub kd_yaw: T,
+    pub k_rep: T,
+    pub k_vor: T,
+    pub d_influence: T,
+    pub d_full: T,
+    pub d_on: f64,
+    pub d_off: f64,
+    pub d_soft: T,
+    /// The seed's smoothing factor a at the sample period (time constant = period / a).
+    pub smoothing_factor: T,
+    pub sample_period: T,
+    pub f_max: T,
+    pub mass: T,
+    pub gravity: T,
+    pub inertia: Vector3<T>,
+    pub arm_length: T,
+    pub k_f: T,
+    pub k_m: T,
+    pub w_min: T,
+    pub w_max: T,
+}
+
+/// The heuristics of seed 000, each switchable (all off = the seed's unstable second scenario).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Heuristics {
+    pub avoidance: bool,
+    pub blending: bool,
+    pub hysteresis: bool,
+    pub smoothing: bool,
+    pub saturation: bool,
+}
+
+/// What the controller sees.
+#[derive(Clone, Copy, Debug)]
+pub struct Inputs<T> {
+    pub position: Vector3<T>,
+    pub velocity: Vector3<T>,
+    pub attitude: Quaternion<T>,
+    pub rates: Vector3<T>,
+    pub person: Vector3<T>,
+    pub person_velocity: [T; 2],
+    pub person_yaw: T,
+    pub person_yaw_rate: T,
+    /// The eight detected points (world) and whether each ray detects anything.
+    pub hits: [[T; 3]; 8],
+    pub hit: [bool; 8],
+    pub d_min: T,
+}
+
+/// Discrete state.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Mode {
+    pub active: bool,
+    pub rho: f64,
+}
+
+/// Everything one evaluation produces.
+#[derive(Clone, Copy, Debug)]
+pub struct Output<T> {
+    pub rotor_speeds: [T; 4],
+    pub setpoint: Vector3<T>,
+    pub roll_des: T,
+    pub pitch_des: T,
+    pub yaw_des: T,
+    pub thrust: T,
+    pub torque: Vector3<T>,
+    pub f_rep: [T; 2],
+    pub f_vor: [T; 2],
+    pub weight: T,
+    pub applied_force: [T; 2],
+    pub error: Vector3<T>,
+    /// d(altitude integral)/dt and d(smoothed force)/dt.
+    pub integral_rate: T,
+    pub force_rate: [T; 2],
+    pub saturated: bool,
+}
+
+fn setpoint_velocity<T: Real>(p: &Params<T>, x: &Inputs<T>) -> [T; 2] {
+    // d/dt of the setpoint: the person's velocity plus the turn of the offset vector
+    let (s, c) = (x.person_yaw.sin(), x.person_yaw.cos());
+    let w = x.person_yaw_rate;
+    [
+        x.person_velocity[0] + p.follow_dist * w * s - p.lateral_offset * w * c,
+        x.person_velocity[1] - p.follow_dist * w * c - p.lateral_offset * w * s,
+    ]
+}
+
+/// The controller at one instant, from its inputs, continuous states (altitude integral,
+/// smoothed force) and discrete mode.
+pub fn evaluate<T: Real>(
+    p: &Params<T>,
+    h: &Heuristics,
+    x: &Inputs<T>,
+    integral: T,
+    smoothed: [T; 2],
+    mode: &Mode,
+) -> Output<T> {
+    let zero = T::zero();
+    let setpoint = virtual_setpoint(&x.person, x.person_yaw, p.follow_dist, p.lateral_offset, p.altitude);
+    let vehicle = [x.position.x, x.position.y];
+    // avoidance: the raw field over every detected point, gated by the mode
+    let (mut f_rep, mut f_vor) = ([zero; 2], [zero; 2]);
+    if h.avoidance && mode.active {
+        for (point, &hit) in x.hits.iter().zip(&x.hit) {
+            if hit {
+                let (rep, vor) = point_forces(
+                    vehicle,
+                    [point[0], point[1]],
+                    p.k_rep,
+                    p.k_vor,
+                    T::from(mode.rho),
+                    p.d_influence,
+                    p.d_full,
+                );
+                for i in 0..2 {
+                    f_rep[i] += rep[i];
+                    f_vor[i] += vor[i];
+                }
+            }
+        }
+    }
+    let weight = if h.blending {
+        blend_weight(x.d_min, T::from(p.d_on), T::from(p.d_off), p.d_soft)
+    } else {
+        T::one()
+    };
+    let blended = [weight * (f_rep[0] + f_vor[0]), weight * (f_rep[1] + f_vor[1])];
+    let time_constant = p.sample_period / p.smoothing_factor;
+    let force_rate = [
+        (blended[0] - smoothed[0]) / time_constant,
+        (blended[1] - smoothed[1]) / time_constant,
+    ];
+    let filtered = if h.smoothing { smoothed } else { blended };
+    let applied = if h.saturation {
+        saturate(filtered, p.f_max)
+    } else {
+        filtered
+    };
+    // horizontal: the error to the setpoint, limited to error_max so the field can outweigh
+    // it, plus the field (reference modulation)
+    let raw_error = [setpoint.x - x.position.x, setpoint.y - x.position.y];
+    let bounded = saturate(raw_error, p.error_max);
+    let error_xy = [bounded[0] + applied[0], bounded[1] + applied[1]];
+    let v_sp = setpoint_velocity(p, x);
+    let error_v = [v_sp[0] - x.velocity.x, v_sp[1] - x.velocity.y];
+    let euler = euler_zyx(&x.attitude);
+    let (roll_des, pitch_des) = desired_tilt(error_xy, error_v, euler.z, p.kp_xy, p.kd_xy, p.gravity, p.max_tilt);
+    // altitude
+    let error_z = setpoint.z - x.position.z;
+    let t_rotor_max = p.k_f * p.w_max * p.w_max;
+    let t_rotor_min = p.k_f * p.w_min * p.w_min;
+    let limits = (T::from(4.0) * t_rotor_min, T::from(4.0) * t_rotor_max);
+    let cos_tilt = euler.x.cos() * euler.y.cos();
+    let unclamped = collective_thrust(
+        p.mass,
+        p.gravity,
+        error_z,
+        integral,
+        -x.velocity.z,
+        [p.kp_z, p.ki_z, p.kd_z],
+        cos_tilt,
+        (T::from(f64::MIN), T::from(f64::MAX)),
+    );
+    let thrust = unclamped.max(limits.0).min(limits.1);
+    let integral_rate = integrator_rate(
+        error_z,
+        integral,
+        unclamped > limits.1,
+        unclamped < limits.0,
+        p.integral_limit,
+    );
+    // attitude and heading
+    let yaw_des = x.person_yaw;
+    let torque = attitude_torques(
+        &p.inertia,
+        &euler,
+        &x.rates,
+        (roll_des, pitch_des, yaw_des),
+        x.person_yaw_rate,
+        (p.kp_att, p.kd_att),
+        (p.kp_yaw, p.kd_yaw),
+    );
+    let mixed = mix(
+        thrust,
+        [torque.x, torque.y, torque.z],
+        p.arm_length,
+        p.k_f,
+        p.k_m,
+        (p.w_min, p.w_max),
+    );
+    Output {
+        rotor_speeds: mixed.speeds,
+        setpoint,
+        roll_des,
+        pitch_des,
+        yaw_des,
+        thrust,
+        torque,
+        f_rep,
+        f_vor,
+        weight,
+        applied_force: applied,
+        error: Vector3::new(raw_error[0], raw_error[1], error_z),
+        integral_rate,
+        force_rate,
+        saturated: mixed.saturated || unclamped != thrust,
+    }
+}
+
+/// The discrete update at a sample (CS) or an event (ME): hysteresis on d_min, and rho chosen
+/// when avoidance engages and held while it stays on (see [`vortex_direction`]).
+pub fn discrete_update(p: &Params<f64>, h: &Heuristics, x: &Inputs<f64>, mode: &Mode) -> Mode {
+    let active = h.avoidance && avoidance_state(mode.active, x.d_min, p.d_on, p.d_off, h.hysteresis);
+    let mut rho = mode.rho;
+    if active && !mode.active {
+        let vehicle = [x.position.x, x.position.y];
+        let nearest = x
+            .hits
+            .iter()
+            .zip(&x.hit)
+            .filter(|(_, hit)| **hit)
+            .map(|(point, _)| [point[0], point[1]])
+            .min_by(|a, b| {
+                (a[0] - vehicle[0])
+                    .hypot(a[1] - vehicle[1])
+                    .total_cmp(&(b[0] - vehicle[0]).hypot(b[1] - vehicle[1]))
+            });
+        if let Some(nearest) = nearest {
+            let setpoint = virtual_setpoint(&x.person, x.person_yaw, p.follow_dist, p.lateral_offset, p.altitude);
+            rho = vortex_direction(vehicle, nearest, [setpoint.x, setpoint.y]);
+        }
+    }
+    Mode { active, rho }
+}
+
+/// The ME event indicator of the hysteresis: d_min - d_off while active, d_min - d_on while
+/// not (a sign change is a mode switch).
+pub fn switching_function(p: &Params<f64>, h: &Heuristics, x: &Inputs<f64>, mode: &Mode) -> f64 {
+    if !h.avoidance {
+        return 1.0;
+    }
+    if mode.active && h.hysteresis {
+        x.d_min - p.d_off
+    } else {
+        x.d_min - p.d_on
+    }
+}
+
+impl Params<f64> {
+    /// Defaults for the Iris airframe of the Quadrotor FMU (reasoning in the FMU's README
+    /// section and in each variable's description).
+    pub fn iris() -> Self {
+        let a = crate::physics::airframe::Airframe::IRIS;
+        Self {
+            follow_dist: 1.2,
+            lateral_offset: 0.0,
+            altitude: 1.5,
+            kp_z: 9.0,
+            ki_z: 2.0,
+            kd_z: 5.4,
+            integral_limit: 2.0,
+            kp_xy: 2.25,
+            kd_xy: 2.7,
+            max_tilt: 0.35,
+            error_max: 2.0,
+            kp_att: 150.0,
+            kd_att: 20.0,
+            kp_yaw: 9.0,
+            kd_yaw: 6.0,
+            k_rep: 3.0,
+            k_vor: 1.5,
+            d_influence: 2.5,
+            d_full: 0.8,
+            d_on: 1.5,
+            d_off: 2.2,
+            d_soft: 0.2,
+            smoothing_factor: 0.02,
+            sample_period: 0.002,
+            f_max: 2.5,
+            mass: a.mass,
+            gravity: 9.80665,
+            inertia: Vector3::new(a.inertia[0], a.inertia[1], a.inertia[2]),
+            arm_length: a.arm_length,
+            k_f: a.k_f,
+            k_m: a.k_m,
+            w_min: a.w_min,
+            w_max: a.w_max,
+        }
+    }
+}
+
+impl Heuristics {
+    /// Every heuristic on.
+    pub const ALL: Self = Self {
+        avoidance: true,
+        blending: true,
+        hysteresis: true,
+        smoothing: true,
+        saturation: true,
+    };
+    /// The seed's "no heuristics" scenario: the field acts, unblended, unsmoothed, unbounded.
+    pub const NONE: Self = Self {
+        avoidance: true,
+        blending: false,
+        hysteresis: false,
+        smoothing: false,
+        saturation: false,
+    };
+}
