@@ -38,7 +38,7 @@
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="internal_step" valueReference="1" description="Fixed step of the internal RK4 solver used in Co-Simulation (ignored in Model Exchange)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="internal_step" valueReference="1" description="Co-Simulation: fixed step of the internal RK4 solver (ignored in Model Exchange, and by sampled models, which step at their sample period)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-6" max="0.1" start="0.001"/>
     </ScalarVariable>
     <!-- index 3 -->

@@ -34,7 +34,7 @@
   <DefaultExperiment startTime="0.0" stopTime="40.0" tolerance="1e-6" stepSize="0.01"/>
   <ModelVariables>
     <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
-    <Float64 name="internal_step" valueReference="1" description="Fixed step of the internal RK4 solver used in Co-Simulation (ignored in Model Exchange)" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-6" max="0.1" start="0.001"/>
+    <Float64 name="internal_step" valueReference="1" description="Co-Simulation: fixed step of the internal RK4 solver (ignored in Model Exchange, and by sampled models, which step at their sample period)" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-6" max="0.1" start="0.001"/>
     <String name="scene" valueReference="2" description="Scene: a bundled name (open, forest-sparse, forest-dense, corridor, city) or a path to a scene JSON file" causality="parameter" variability="fixed" initial="exact">
       <Start value="forest-sparse"/>
     </String>

@@ -65,7 +65,7 @@
   <DefaultExperiment startTime="0.0" stopTime="10.0" tolerance="1e-8" stepSize="0.001"/>
   <ModelVariables>
     <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
-    <Float64 name="internal_step" valueReference="1" description="Fixed step of the internal RK4 solver used in Co-Simulation (ignored in Model Exchange)" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-6" max="0.1" start="0.001"/>
+    <Float64 name="internal_step" valueReference="1" description="Co-Simulation: fixed step of the internal RK4 solver (ignored in Model Exchange, and by sampled models, which step at their sample period)" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-6" max="0.1" start="0.001"/>
     <Float64 name="mass" valueReference="2" description="Vehicle mass (Iris, PX4 iris.sdf)" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0.001" max="1000.0" start="1.5"/>
     <Float64 name="Ixx" valueReference="3" description="Moment of inertia about body x (Iris, PX4 iris.sdf)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="1e-9" max="1000.0" start="0.029125"/>
     <Float64 name="Iyy" valueReference="4" description="Moment of inertia about body y (Iris, PX4 iris.sdf)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="1e-9" max="1000.0" start="0.029125"/>

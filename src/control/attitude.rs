@@ -6,10 +6,12 @@ use nalgebra::Vector3;
 use crate::model::Real;
 
 /// The angle wrapped to (-pi, pi]: the short way round.
+/// The number of turns is taken from the value part (dual numbers have no floor; the
+/// derivative of the wrap is 1 away from the cut).
 pub fn wrap_angle<T: Real>(angle: T) -> T {
-    let pi = T::pi();
-    let two_pi = T::two_pi();
-    angle - two_pi * ((angle + pi) / two_pi).floor()
+    let two_pi = std::f64::consts::TAU;
+    let turns = ((angle.re() + std::f64::consts::PI) / two_pi).floor();
+    angle - T::from(turns * two_pi)
 }
 
 /// Body torques from the attitude and heading PDs, scaled by the inertia so the gains are

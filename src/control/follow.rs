@@ -265,19 +265,6 @@ pub fn discrete_update(p: &Params<f64>, h: &Heuristics, x: &Inputs<f64>, mode: &
     Mode { active, rho }
 }
 
-/// The ME event indicator of the hysteresis: d_min - d_off while active, d_min - d_on while
-/// not (a sign change is a mode switch).
-pub fn switching_function(p: &Params<f64>, h: &Heuristics, x: &Inputs<f64>, mode: &Mode) -> f64 {
-    if !h.avoidance {
-        return 1.0;
-    }
-    if mode.active && h.hysteresis {
-        x.d_min - p.d_off
-    } else {
-        x.d_min - p.d_on
-    }
-}
-
 impl Params<f64> {
     /// Defaults for the Iris airframe of the Quadrotor FMU (reasoning in the FMU's README
     /// section and in each variable's description).

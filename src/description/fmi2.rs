@@ -61,11 +61,12 @@ pub fn fmi2_model_description(info: &ModelInfo) -> String {
     );
     let mut x = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     x.push_str(&format!(
-        "<fmiModelDescription fmiVersion=\"2.0\"{}{}{}{} variableNamingConvention=\"flat\" numberOfEventIndicators=\"0\">\n",
+        "<fmiModelDescription fmiVersion=\"2.0\"{}{}{}{} variableNamingConvention=\"flat\" numberOfEventIndicators=\"{}\">\n",
         attr("modelName", id),
         attr("guid", &info.token),
         attr("description", info.description),
-        attr("generationTool", &generation_tool())
+        attr("generationTool", &generation_tool()),
+        info.event_indicators.len()
     ));
     x.push_str(&format!(
         "  <ModelExchange{} completedIntegratorStepNotNeeded=\"true\" {caps}/>\n",

@@ -91,6 +91,7 @@ pub fn fmi3_model_description(info: &ModelInfo) -> String {
     x.push_str(&unknowns("Output", &s.outputs));
     x.push_str(&unknowns("ContinuousStateDerivative", &s.derivatives));
     x.push_str(&unknowns("InitialUnknown", &s.initial_unknowns));
+    x.push_str(&unknowns("EventIndicator", &s.event_indicators));
     x.push_str("  </ModelStructure>\n");
     x.push_str("</fmiModelDescription>\n");
     x

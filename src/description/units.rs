@@ -32,6 +32,30 @@ pub fn unit_definitions() -> &'static [UnitDefinition] {
             display: &[],
         },
         UnitDefinition {
+            name: "1/s2",
+            kg: 0,
+            m: 0,
+            s: -2,
+            rad: 0,
+            display: &[],
+        },
+        UnitDefinition {
+            name: "1/s3",
+            kg: 0,
+            m: 0,
+            s: -3,
+            rad: 0,
+            display: &[],
+        },
+        UnitDefinition {
+            name: "m.s",
+            kg: 0,
+            m: 1,
+            s: 1,
+            rad: 0,
+            display: &[],
+        },
+        UnitDefinition {
             name: "m",
             kg: 0,
             m: 1,
@@ -174,4 +198,34 @@ pub fn unit_definitions_xml(units: &[&UnitDefinition]) -> String {
     }
     out.push_str("  </UnitDefinitions>\n");
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_unit_and_display_unit_of_every_model_is_defined() {
+        for info in crate::fmus::registry() {
+            for v in &info.variables {
+                if let crate::model::Kind::Real { unit, display_unit, .. } = &v.kind {
+                    let def = unit_definitions().iter().find(|d| d.name == *unit);
+                    assert!(
+                        unit.is_empty() || def.is_some(),
+                        "{}: {} has undefined unit {unit}",
+                        info.identifier,
+                        v.name
+                    );
+                    if let (Some(display), Some(def)) = (display_unit, def) {
+                        assert!(
+                            def.display.iter().any(|(n, _)| n == display),
+                            "{}: {} display unit {display}",
+                            info.identifier,
+                            v.name
+                        );
+                    }
+                }
+            }
+        }
+    }
 }

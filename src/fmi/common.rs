@@ -185,11 +185,15 @@ pub unsafe fn read_states(
 /// `target` must be NULL or point to `n` writable values.
 pub unsafe fn get_event_indicators(handle: *mut c_void, function: &str, target: *mut f64, n: usize) -> Status {
     unsafe {
-        with_instance(handle, function, Some(Op::GetContinuousStateValues), |_| {
-            slice_mut(target, n, "eventIndicators")?;
-            if n != 0 {
-                return Err(format!("{n} event indicators requested, but this FMU has none"));
+        with_instance(handle, function, Some(Op::GetContinuousStateValues), |inst| {
+            let values = inst.event_indicators();
+            if n != values.len() {
+                return Err(format!(
+                    "{n} event indicators requested, but this FMU has {}",
+                    values.len()
+                ));
             }
+            slice_mut(target, n, "eventIndicators")?.copy_from_slice(&values);
             Ok(Status::OK)
         })
     }

@@ -386,6 +386,7 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, eventInfo: *mut
     unsafe {
         with_instance(c, "fmi2NewDiscreteStates", Some(Op::UpdateDiscreteStates), |inst| {
             let info = out(eventInfo, "fmi2EventInfo")?;
+            inst.event_update();
             let next = inst.next_event_time();
             info.new_discrete_states_needed = FMI2_FALSE;
             info.terminate_simulation = FMI2_FALSE;

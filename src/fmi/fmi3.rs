@@ -723,6 +723,7 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
                 for slot in slots {
                     *slot = 0;
                 }
+                inst.event_update();
                 let next = inst.next_event_time();
                 *defined = u8::from(next.is_some());
                 *time = next.unwrap_or(0.0);

@@ -113,9 +113,12 @@ impl Instance {
                 &format!("resources at {}", path.display()),
             ),
             Some(path) => self.log(
-                Status::Warning,
-                Category::StatusWarning,
-                &format!("the resource folder {} does not exist", path.display()),
+                Status::OK,
+                Category::Events,
+                &format!(
+                    "the resource folder {} does not exist (only scenes given by name need it)",
+                    path.display()
+                ),
             ),
             None => self.log(Status::OK, Category::Events, "no resource location given"),
         }
@@ -200,6 +203,24 @@ impl Instance {
         }
         self.info.evaluate(self.model.as_ref(), &mut self.store);
         self.dirty = false;
+    }
+
+    /// ME event mode: the discrete-state update (hysteresis and the like).
+    pub fn event_update(&mut self) {
+        self.update();
+        self.model.event_update(&mut self.store);
+        self.dirty = true;
+        self.update();
+    }
+
+    /// ME: the event indicators' values.
+    pub fn event_indicators(&mut self) -> Vec<f64> {
+        self.update();
+        self.info
+            .event_indicators
+            .iter()
+            .map(|&i| self.store.reals[i])
+            .collect()
     }
 
     /// The model's next time event after now (ME event mode), if any.
@@ -512,7 +533,10 @@ impl Instance {
                 current + h
             ));
         }
-        let dt = self.store.reals[1];
+        let dt = self
+            .model
+            .co_simulation_step(&self.store)
+            .unwrap_or(self.store.reals[1]);
         let ratio = h / dt;
         if ratio > MAX_SUBSTEPS {
             return Err(format!(
@@ -521,8 +545,12 @@ impl Instance {
         }
         let mut work = self.store.clone();
         work.set_time(current);
-        self.rk4
-            .integrate(self.model.as_ref(), &mut work, &self.info.states, h, dt);
+        match self.model.co_simulation_step(&work) {
+            Some(period) => super::stepper::sampled_euler(self.model.as_ref(), &mut work, &self.info.states, h, period),
+            None => self
+                .rk4
+                .integrate(self.model.as_ref(), &mut work, &self.info.states, h, dt),
+        }
         work.set_time(current + h);
         self.info.evaluate(self.model.as_ref(), &mut work);
         if let Some(index) = work.reals.iter().position(|x| !x.is_finite()) {

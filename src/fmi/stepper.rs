@@ -86,6 +86,24 @@ impl Rk4 {
     }
 }
 
+/// A sampled model's step over `h`: at each sample the discrete update runs with the inputs
+/// held, then the continuous states advance by forward Euler over the sample period (a
+/// shorter last one when h is not a multiple).
+pub fn sampled_euler(model: &dyn DynModel, store: &mut Store, states: &[(usize, usize)], h: f64, period: f64) {
+    let (n, regular, last) = Rk4::substeps(h, period);
+    for i in 0..n {
+        let dt = if i + 1 == n { last } else { regular };
+        model.event_update(store);
+        let mut reals = std::mem::take(&mut store.reals);
+        model.equations_f64(store, &mut reals);
+        for &(state, derivative) in states {
+            reals[state] += dt * reals[derivative];
+        }
+        reals[0] += dt;
+        store.reals = reals;
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -2,6 +2,7 @@
 //! the single shared library serves every FMU and picks the model by instantiation token.
 #![forbid(unsafe_code)]
 
+pub mod follow_controller;
 pub mod person_target;
 pub mod proximity_sensors;
 pub mod quadrotor;
@@ -21,6 +22,7 @@ pub fn registry() -> &'static [ModelInfo] {
             ModelInfo::of::<quadrotor::Quadrotor>(),
             ModelInfo::of::<proximity_sensors::ProximitySensors>(),
             ModelInfo::of::<person_target::PersonTarget>(),
+            ModelInfo::of::<follow_controller::FollowController>(),
         ]
     })
 }

@@ -26,6 +26,10 @@ pub trait DynModel: Send + Sync {
     fn update_discrete(&self, store: &mut Store);
     /// See [`Model::next_event_time`].
     fn next_event_time(&self, store: &Store) -> Option<f64>;
+    /// See [`Model::event_update`].
+    fn event_update(&self, store: &mut Store);
+    /// See [`Model::co_simulation_step`].
+    fn co_simulation_step(&self, store: &Store) -> Option<f64>;
     /// A boxed copy (FMU state snapshots).
     fn clone_box(&self) -> Box<dyn DynModel>;
 }
@@ -52,6 +56,12 @@ impl<M: Model> DynModel for M {
     fn next_event_time(&self, store: &Store) -> Option<f64> {
         Model::next_event_time(self, store)
     }
+    fn event_update(&self, store: &mut Store) {
+        Model::event_update(self, store);
+    }
+    fn co_simulation_step(&self, store: &Store) -> Option<f64> {
+        Model::co_simulation_step(self, store)
+    }
     fn clone_box(&self) -> Box<dyn DynModel> {
         Box::new(self.clone())
     }
@@ -77,6 +87,8 @@ pub struct ModelInfo {
     pub dependency_aliases: Vec<(usize, usize)>,
     /// See [`Model::parameters_reach_all_outputs`].
     pub parameters_reach_all_outputs: bool,
+    /// See [`Model::event_indicators`].
+    pub event_indicators: Vec<usize>,
     structure: OnceLock<Structure>,
 }
 
@@ -117,6 +129,7 @@ impl ModelInfo {
             probe_points: M::probe_points,
             dependency_aliases: M::dependency_aliases(),
             parameters_reach_all_outputs: M::parameters_reach_all_outputs(),
+            event_indicators: M::event_indicators(),
             structure: OnceLock::new(),
         }
     }

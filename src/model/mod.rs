@@ -107,6 +107,25 @@ pub trait Model: Clone + Send + Sync + 'static {
     /// outputs are computed; it must be a function of the store (reading twice changes nothing).
     fn update_discrete(&self, _store: &mut Store) {}
 
+    /// The discrete-state update: at every sample in Co-Simulation (see
+    /// [`Model::co_simulation_step`]), at every event in Model Exchange, and once when
+    /// initialization ends. The default has no discrete state.
+    fn event_update(&self, _store: &mut Store) {}
+
+    /// Table indices of the variables that are ME event indicators (written by the equations;
+    /// a sign change is a state event that calls [`Model::event_update`]).
+    fn event_indicators() -> Vec<usize> {
+        Vec::new()
+    }
+
+    /// A sampled model's Co-Simulation step: `Some(period)` makes doStep advance in steps of
+    /// that period, holding the inputs, calling [`Model::event_update`] at each sample and
+    /// integrating the continuous states by forward Euler over the period. `None` (default):
+    /// RK4 with `internal_step`.
+    fn co_simulation_step(&self, _store: &Store) -> Option<f64> {
+        None
+    }
+
     /// The next time event after the store's time (Model Exchange asks for it in event mode),
     /// e.g. the instant a discrete output changes. The default has none.
     fn next_event_time(&self, _store: &Store) -> Option<f64> {

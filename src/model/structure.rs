@@ -28,6 +28,8 @@ pub struct Structure {
     pub outputs: Vec<Dependencies>,
     pub derivatives: Vec<Dependencies>,
     pub initial_unknowns: Vec<Dependencies>,
+    /// FMI 3 `EventIndicator`s (FMI 2 only counts them).
+    pub event_indicators: Vec<Dependencies>,
 }
 
 /// True for a known of the initial-unknown problem: inputs and variables with an exact start.
@@ -149,6 +151,11 @@ impl Structure {
             initial_unknowns: (0..n)
                 .filter(|&u| is_initial_unknown(&table[u]))
                 .map(|u| knowns_of(u, &init_known))
+                .collect(),
+            event_indicators: info
+                .event_indicators
+                .iter()
+                .map(|&u| knowns_of(u, &run_known))
                 .collect(),
         }
     }

@@ -192,6 +192,42 @@ impl Variable {
         }
     }
 
+    /// A discrete Boolean input.
+    pub fn flag_input(name: &'static str, description: &'static str) -> Self {
+        Self {
+            name,
+            description,
+            causality: Causality::Input,
+            variability: Variability::Discrete,
+            initial: None,
+            kind: Kind::Boolean { start: Some(false) },
+        }
+    }
+
+    /// A continuous state that is not an output (local), with an exact start value.
+    pub fn local_state(name: &'static str, start: f64, unit: &'static str, description: &'static str) -> Self {
+        Self {
+            name,
+            description,
+            causality: Causality::Local,
+            variability: Variability::Continuous,
+            initial: Some(Initial::Exact),
+            kind: real(Some(start), unit),
+        }
+    }
+
+    /// A calculated continuous local real (an event indicator, an intermediate value).
+    pub fn local(name: &'static str, unit: &'static str, description: &'static str) -> Self {
+        Self {
+            name,
+            description,
+            causality: Causality::Local,
+            variability: Variability::Continuous,
+            initial: Some(Initial::Calculated),
+            kind: real(None, unit),
+        }
+    }
+
     /// A calculated Boolean output (discrete).
     pub fn flag_output(name: &'static str, description: &'static str) -> Self {
         Self {
@@ -308,7 +344,7 @@ pub fn internal_step_variable() -> Variable {
         "internal_step",
         1e-3,
         "s",
-        "Fixed step of the internal RK4 solver used in Co-Simulation (ignored in Model Exchange)",
+        "Co-Simulation: fixed step of the internal RK4 solver (ignored in Model Exchange, and by sampled models, which step at their sample period)",
     )
     .min(1e-6)
     .max(0.1)

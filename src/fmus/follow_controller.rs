@@ -1,0 +1,434 @@
+//! The `FollowController` FMU: seed 000's avoidance-augmented cascaded controller. Laws:
+//! [`crate::control`]; this file maps the variables.
+//!
+//! Time: in Co-Simulation it samples every `sample_period` with its inputs held, updates the
+//! hysteresis and rho at each sample and steps its continuous states (altitude integral,
+//! smoothed force) by forward Euler at the period, which is exactly the seed's discrete
+//! smoothing with a = period / time constant. Model Exchange exposes the same states and
+//! derivatives; the hysteresis switches at the events of `switching_function`.
+//!
+//! A non-finite input is refused when it is set (Error, logged, nothing changes): the
+//! controller keeps the last good input, so its command stays the last good command.
+
+use nalgebra::{Quaternion, Vector3};
+
+use crate::control::follow::{Heuristics, Inputs, Mode, Params, discrete_update, evaluate};
+use crate::model::{Context, DefaultExperiment, Model, ModelError, Real, Store, Variable};
+use crate::variable_table;
+
+variable_table! {
+    pub enum V {
+        follow_dist = Variable::parameter("follow_dist", 1.2, "m", "Follow distance behind the person (seed 000: 1.2 m)").min(0.0).max(100.0),
+        lateral_offset = Variable::parameter("lateral_offset", 0.0, "m", "Lateral offset of the setpoint, to the person's left").min(-100.0).max(100.0),
+        altitude = Variable::parameter("altitude", 1.5, "m", "Desired altitude above the person's ground (seed 000: 1.5 m)").min(0.0).max(100.0),
+        kp_z = Variable::parameter("kp_z", 9.0, "1/s2", "Altitude P gain [m/s^2 per m]: with kd_z a 3 rad/s, 0.9-damped vertical loop").min(0.0).max(10000.0),
+        ki_z = Variable::parameter("ki_z", 2.0, "1/s3", "Altitude I gain [m/s^2 per m s]: removes the hover thrust error").min(0.0).max(10000.0),
+        kd_z = Variable::parameter("kd_z", 5.4, "1/s", "Altitude D gain [m/s^2 per m/s] on the vertical velocity").min(0.0).max(10000.0),
+        integral_limit = Variable::parameter("integral_limit", 2.0, "m.s", "Anti-windup: bound of the altitude integral").min(0.0).max(10000.0),
+        kp_xy = Variable::parameter("kp_xy", 2.25, "1/s2", "Horizontal P gain: a 1.5 rad/s outer loop, well below the attitude loop").min(0.0).max(10000.0),
+        kd_xy = Variable::parameter("kd_xy", 2.7, "1/s", "Horizontal D gain on the velocity error (0.9 damping)").min(0.0).max(10000.0),
+        max_tilt = Variable::parameter("max_tilt", 0.35, "rad", "Tilt limit of the desired roll and pitch (20 deg)").min(0.0).max(1.2),
+        error_max = Variable::parameter("error_max", 2.0, "m", "Bound of the horizontal position error before the avoidance force is added (lets the field outweigh a distant setpoint)").min(0.001).max(1000.0),
+        kp_att = Variable::parameter("kp_att", 150.0, "1/s2", "Roll/pitch P gain [rad/s^2 per rad]: a 12 rad/s inner loop").min(0.0).max(1000000.0),
+        kd_att = Variable::parameter("kd_att", 20.0, "1/s", "Roll/pitch D gain on the body rate (0.8 damping)").min(0.0).max(100000.0),
+        kp_yaw = Variable::parameter("kp_yaw", 9.0, "1/s2", "Yaw P gain on the wrapped heading error").min(0.0).max(1000000.0),
+        kd_yaw = Variable::parameter("kd_yaw", 6.0, "1/s", "Yaw D gain on the yaw rate error").min(0.0).max(100000.0),
+        k_rep = Variable::parameter("k_rep", 3.0, "m", "Repulsive gain k_rep: reference shift at full strength (seed 000: 0.7 in CoppeliaSim units)").min(0.0).max(1000.0),
+        k_vor = Variable::parameter("k_vor", 1.5, "m", "Vortex gain k_vor: tangential reference shift at full strength (seed 000: 0.7)").min(0.0).max(1000.0),
+        d_influence = Variable::parameter("d_influence", 2.5, "m", "Influence radius d0 of the field, from the vehicle center").min(0.001).max(1000.0),
+        d_full = Variable::parameter("d_full", 0.8, "m", "Distance at which sigma(d) reaches 1 (full strength)").min(0.0).max(1000.0),
+        d_on = Variable::parameter("d_on", 1.5, "m", "Avoidance turns on when d_min falls below d_on (seed 000: 0.3 in its units)").min(0.0).max(1000.0),
+        d_off = Variable::parameter("d_off", 2.2, "m", "Avoidance turns off when d_min exceeds d_off; must exceed d_on (seed 000: 1.0)").min(0.0).max(1000.0),
+        d_soft = Variable::parameter("d_soft", 0.2, "m", "Blending buffer d_soft").min(0.0).max(1000.0),
+        smoothing_factor = Variable::parameter("smoothing_factor", 0.02, "1", "Force smoothing a in F_k = (1 - a) F_k-1 + a F_raw at the sample period (time constant period / a = 0.1 s; the seed's 0.4 at its 50 ms step is 0.125 s)").min(1e-06).max(1.0),
+        sample_period = Variable::parameter("sample_period", 0.002, "s", "Controller sample period: Co-Simulation samples the inputs and steps the states every period").min(1e-05).max(1.0),
+        f_max = Variable::parameter("f_max", 2.5, "m", "Saturation F_max of the avoidance reference shift").min(0.0).max(1000.0),
+        mass = Variable::parameter("mass", 1.5, "kg", "Vehicle mass (Quadrotor default)").min(0.001).max(1000.0),
+        g = Variable::parameter("g", 9.80665, "m/s2", "Gravitational acceleration").min(0.0).max(100.0),
+        Ixx = Variable::parameter("Ixx", 0.029125, "kg.m2", "Inertia about body x (Quadrotor default)").min(1e-09).max(1000.0),
+        Iyy = Variable::parameter("Iyy", 0.029125, "kg.m2", "Inertia about body y (Quadrotor default)").min(1e-09).max(1000.0),
+        Izz = Variable::parameter("Izz", 0.055225, "kg.m2", "Inertia about body z (Quadrotor default)").min(1e-09).max(1000.0),
+        arm_length = Variable::parameter("arm_length", 0.255, "m", "Arm length l of the '+' mixer (Quadrotor default)").min(0.001).max(10.0),
+        k_f = Variable::parameter("k_f", 5.84e-06, "N.s2/rad2", "Rotor thrust coefficient (Quadrotor default)").min(1e-12).max(1.0),
+        k_m = Variable::parameter("k_m", 3.5039999999999996e-07, "N.m.s2/rad2", "Rotor drag-torque coefficient (Quadrotor default)").min(0.0).max(1.0),
+        w_min = Variable::parameter("w_min", 0.0, "rad/s", "Minimum rotor speed command (Quadrotor default)").min(0.0).max(100000.0),
+        w_max = Variable::parameter("w_max", 1100.0, "rad/s", "Maximum rotor speed command (Quadrotor default)").min(0.0).max(100000.0),
+        avoidance_enabled = Variable::flag("avoidance_enabled", true, "Apply the repulsive + vortex field at all"),
+        blending = Variable::flag("blending", true, "Heuristic: blend the field in with the cubic weight w(d_min)"),
+        hysteresis = Variable::flag("hysteresis", true, "Heuristic: switch avoidance on below d_on and off above d_off (off: on whenever d_min < d_on)"),
+        smoothing = Variable::flag("smoothing", true, "Heuristic: low-pass the field (exponential smoothing)"),
+        saturation = Variable::flag("saturation", true, "Heuristic: bound the field by f_max"),
+        x = Variable::input("x", 0.0, "m", "Vehicle position, world x (Quadrotor.x)"),
+        y = Variable::input("y", 0.0, "m", "Vehicle position, world y (Quadrotor.y)"),
+        z = Variable::input("z", 1.5, "m", "Vehicle position, world z (Quadrotor.z)"),
+        vx = Variable::input("vx", 0.0, "m/s", "Vehicle velocity, world x (Quadrotor.vx)"),
+        vy = Variable::input("vy", 0.0, "m/s", "Vehicle velocity, world y (Quadrotor.vy)"),
+        vz = Variable::input("vz", 0.0, "m/s", "Vehicle velocity, world z (Quadrotor.vz)"),
+        qw = Variable::input("qw", 1.0, "1", "Attitude quaternion w (Quadrotor.qw)"),
+        qx = Variable::input("qx", 0.0, "1", "Attitude quaternion x (Quadrotor.qx)"),
+        qy = Variable::input("qy", 0.0, "1", "Attitude quaternion y (Quadrotor.qy)"),
+        qz = Variable::input("qz", 0.0, "1", "Attitude quaternion z (Quadrotor.qz)"),
+        p = Variable::input("p", 0.0, "rad/s", "Body rate x (Quadrotor.p)"),
+        q = Variable::input("q", 0.0, "rad/s", "Body rate y (Quadrotor.q)"),
+        r = Variable::input("r", 0.0, "rad/s", "Body rate z (Quadrotor.r)"),
+        person_x = Variable::input("person_x", 1.2, "m", "Person position x (PersonTarget.x)"),
+        person_y = Variable::input("person_y", 0.0, "m", "Person position y (PersonTarget.y)"),
+        person_z = Variable::input("person_z", 0.0, "m", "Person ground level (PersonTarget.z)"),
+        person_vx = Variable::input("person_vx", 0.0, "m/s", "Person velocity x (PersonTarget.vx)"),
+        person_vy = Variable::input("person_vy", 0.0, "m/s", "Person velocity y (PersonTarget.vy)"),
+        person_yaw = Variable::input("person_yaw", 0.0, "rad", "Person heading (PersonTarget.yaw)"),
+        person_yaw_rate = Variable::input("person_yaw_rate", 0.0, "rad/s", "Person heading rate (PersonTarget.yaw_rate)"),
+        hit_N = Variable::flag_input("hit_N", "Ray N detects an obstacle (ProximitySensors.hit_N)"),
+        hit_NE = Variable::flag_input("hit_NE", "Ray NE detects an obstacle (ProximitySensors.hit_NE)"),
+        hit_E = Variable::flag_input("hit_E", "Ray E detects an obstacle (ProximitySensors.hit_E)"),
+        hit_SE = Variable::flag_input("hit_SE", "Ray SE detects an obstacle (ProximitySensors.hit_SE)"),
+        hit_S = Variable::flag_input("hit_S", "Ray S detects an obstacle (ProximitySensors.hit_S)"),
+        hit_SW = Variable::flag_input("hit_SW", "Ray SW detects an obstacle (ProximitySensors.hit_SW)"),
+        hit_W = Variable::flag_input("hit_W", "Ray W detects an obstacle (ProximitySensors.hit_W)"),
+        hit_NW = Variable::flag_input("hit_NW", "Ray NW detects an obstacle (ProximitySensors.hit_NW)"),
+        hit_N_x = Variable::input("hit_N_x", 0.0, "m", "Detected point of ray N, world x (ProximitySensors.hit_N_x)"),
+        hit_N_y = Variable::input("hit_N_y", 0.0, "m", "Detected point of ray N, world y (ProximitySensors.hit_N_y)"),
+        hit_N_z = Variable::input("hit_N_z", 0.0, "m", "Detected point of ray N, world z (ProximitySensors.hit_N_z)"),
+        hit_NE_x = Variable::input("hit_NE_x", 0.0, "m", "Detected point of ray NE, world x (ProximitySensors.hit_NE_x)"),
+        hit_NE_y = Variable::input("hit_NE_y", 0.0, "m", "Detected point of ray NE, world y (ProximitySensors.hit_NE_y)"),
+        hit_NE_z = Variable::input("hit_NE_z", 0.0, "m", "Detected point of ray NE, world z (ProximitySensors.hit_NE_z)"),
+        hit_E_x = Variable::input("hit_E_x", 0.0, "m", "Detected point of ray E, world x (ProximitySensors.hit_E_x)"),
+        hit_E_y = Variable::input("hit_E_y", 0.0, "m", "Detected point of ray E, world y (ProximitySensors.hit_E_y)"),
+        hit_E_z = Variable::input("hit_E_z", 0.0, "m", "Detected point of ray E, world z (ProximitySensors.hit_E_z)"),
+        hit_SE_x = Variable::input("hit_SE_x", 0.0, "m", "Detected point of ray SE, world x (ProximitySensors.hit_SE_x)"),
+        hit_SE_y = Variable::input("hit_SE_y", 0.0, "m", "Detected point of ray SE, world y (ProximitySensors.hit_SE_y)"),
+        hit_SE_z = Variable::input("hit_SE_z", 0.0, "m", "Detected point of ray SE, world z (ProximitySensors.hit_SE_z)"),
+        hit_S_x = Variable::input("hit_S_x", 0.0, "m", "Detected point of ray S, world x (ProximitySensors.hit_S_x)"),
+        hit_S_y = Variable::input("hit_S_y", 0.0, "m", "Detected point of ray S, world y (ProximitySensors.hit_S_y)"),
+        hit_S_z = Variable::input("hit_S_z", 0.0, "m", "Detected point of ray S, world z (ProximitySensors.hit_S_z)"),
+        hit_SW_x = Variable::input("hit_SW_x", 0.0, "m", "Detected point of ray SW, world x (ProximitySensors.hit_SW_x)"),
+        hit_SW_y = Variable::input("hit_SW_y", 0.0, "m", "Detected point of ray SW, world y (ProximitySensors.hit_SW_y)"),
+        hit_SW_z = Variable::input("hit_SW_z", 0.0, "m", "Detected point of ray SW, world z (ProximitySensors.hit_SW_z)"),
+        hit_W_x = Variable::input("hit_W_x", 0.0, "m", "Detected point of ray W, world x (ProximitySensors.hit_W_x)"),
+        hit_W_y = Variable::input("hit_W_y", 0.0, "m", "Detected point of ray W, world y (ProximitySensors.hit_W_y)"),
+        hit_W_z = Variable::input("hit_W_z", 0.0, "m", "Detected point of ray W, world z (ProximitySensors.hit_W_z)"),
+        hit_NW_x = Variable::input("hit_NW_x", 0.0, "m", "Detected point of ray NW, world x (ProximitySensors.hit_NW_x)"),
+        hit_NW_y = Variable::input("hit_NW_y", 0.0, "m", "Detected point of ray NW, world y (ProximitySensors.hit_NW_y)"),
+        hit_NW_z = Variable::input("hit_NW_z", 0.0, "m", "Detected point of ray NW, world z (ProximitySensors.hit_NW_z)"),
+        d_min = Variable::input("d_min", 5.0, "m", "Nearest detection (ProximitySensors.d_min)"),
+        altitude_integral = Variable::local_state("altitude_integral", 0.0, "m.s", "State: integral of the altitude error"),
+        force_x = Variable::local_state("force_x", 0.0, "m", "State: smoothed avoidance reference shift, x"),
+        force_y = Variable::local_state("force_y", 0.0, "m", "State: smoothed avoidance reference shift, y"),
+        der_altitude_integral = Variable::derivative("der(altitude_integral)", V::altitude_integral.i(), "m", "Altitude error (anti-windup applied)"),
+        der_force_x = Variable::derivative("der(force_x)", V::force_x.i(), "m/s", "Rate of the smoothed force, x"),
+        der_force_y = Variable::derivative("der(force_y)", V::force_y.i(), "m/s", "Rate of the smoothed force, y"),
+        rotor_speed_cmd_1 = Variable::output("rotor_speed_cmd_1", "rad/s", "Speed command of rotor 1 (to Quadrotor.rotor_speed_cmd_1)"),
+        rotor_speed_cmd_2 = Variable::output("rotor_speed_cmd_2", "rad/s", "Speed command of rotor 2"),
+        rotor_speed_cmd_3 = Variable::output("rotor_speed_cmd_3", "rad/s", "Speed command of rotor 3"),
+        rotor_speed_cmd_4 = Variable::output("rotor_speed_cmd_4", "rad/s", "Speed command of rotor 4"),
+        setpoint_x = Variable::output("setpoint_x", "m", "Virtual setpoint x"),
+        setpoint_y = Variable::output("setpoint_y", "m", "Virtual setpoint y"),
+        setpoint_z = Variable::output("setpoint_z", "m", "Virtual setpoint z"),
+        roll_des = Variable::output("roll_des", "rad", "Desired roll").display("deg"),
+        pitch_des = Variable::output("pitch_des", "rad", "Desired pitch").display("deg"),
+        yaw_des = Variable::output("yaw_des", "rad", "Desired yaw (the person's heading)").display("deg"),
+        thrust_cmd = Variable::output("thrust_cmd", "N", "Collective thrust command"),
+        torque_x = Variable::output("torque_x", "N.m", "Roll torque command"),
+        torque_y = Variable::output("torque_y", "N.m", "Pitch torque command"),
+        torque_z = Variable::output("torque_z", "N.m", "Yaw torque command"),
+        f_rep_x = Variable::output("f_rep_x", "m", "Raw repulsive component, x"),
+        f_rep_y = Variable::output("f_rep_y", "m", "Raw repulsive component, y"),
+        f_vor_x = Variable::output("f_vor_x", "m", "Raw vortex component, x"),
+        f_vor_y = Variable::output("f_vor_y", "m", "Raw vortex component, y"),
+        force_applied_x = Variable::output("force_applied_x", "m", "Avoidance shift applied to the reference, x (after blending, smoothing, saturation)"),
+        force_applied_y = Variable::output("force_applied_y", "m", "Avoidance shift applied to the reference, y"),
+        blend_weight = Variable::output("blend_weight", "1", "Blend weight w"),
+        error_x = Variable::output("error_x", "m", "Tracking error to the setpoint, x"),
+        error_y = Variable::output("error_y", "m", "Tracking error to the setpoint, y"),
+        error_z = Variable::output("error_z", "m", "Tracking error to the setpoint, z"),
+        avoidance_active = Variable::flag_output("avoidance_active", "Avoidance mode (hysteresis state), changed at samples (CS) and events (ME)"),
+        rho = Variable::discrete_local("rho", "1", "Vortex direction: +1 counter-clockwise, -1 clockwise, chosen when avoidance engages"),
+        switching_function = Variable::local("switching_function", "m", "Event indicator of the hysteresis: d_min - d_off while active, d_min - d_on otherwise"),
+    }
+}
+
+const HIT_FLAGS: [V; 8] = [
+    V::hit_N,
+    V::hit_NE,
+    V::hit_E,
+    V::hit_SE,
+    V::hit_S,
+    V::hit_SW,
+    V::hit_W,
+    V::hit_NW,
+];
+const HIT_POINTS: [[V; 3]; 8] = [
+    [V::hit_N_x, V::hit_N_y, V::hit_N_z],
+    [V::hit_NE_x, V::hit_NE_y, V::hit_NE_z],
+    [V::hit_E_x, V::hit_E_y, V::hit_E_z],
+    [V::hit_SE_x, V::hit_SE_y, V::hit_SE_z],
+    [V::hit_S_x, V::hit_S_y, V::hit_S_z],
+    [V::hit_SW_x, V::hit_SW_y, V::hit_SW_z],
+    [V::hit_W_x, V::hit_W_y, V::hit_W_z],
+    [V::hit_NW_x, V::hit_NW_y, V::hit_NW_z],
+];
+
+/// The controller model; its state lives in the store.
+#[derive(Clone, Debug, Default)]
+pub struct FollowController;
+
+fn vec3<T: Real>(v: &[T], a: V, b: V, c: V) -> Vector3<T> {
+    Vector3::new(v[a.i()], v[b.i()], v[c.i()])
+}
+
+fn params<T: Real>(v: &[T]) -> Params<T> {
+    let r = |slot: V| v[slot.i()];
+    Params {
+        follow_dist: r(V::follow_dist),
+        lateral_offset: r(V::lateral_offset),
+        altitude: r(V::altitude),
+        kp_z: r(V::kp_z),
+        ki_z: r(V::ki_z),
+        kd_z: r(V::kd_z),
+        integral_limit: r(V::integral_limit),
+        kp_xy: r(V::kp_xy),
+        kd_xy: r(V::kd_xy),
+        max_tilt: r(V::max_tilt),
+        error_max: r(V::error_max),
+        kp_att: r(V::kp_att),
+        kd_att: r(V::kd_att),
+        kp_yaw: r(V::kp_yaw),
+        kd_yaw: r(V::kd_yaw),
+        k_rep: r(V::k_rep),
+        k_vor: r(V::k_vor),
+        d_influence: r(V::d_influence),
+        d_full: r(V::d_full),
+        d_on: r(V::d_on).re(),
+        d_off: r(V::d_off).re(),
+        d_soft: r(V::d_soft),
+        smoothing_factor: r(V::smoothing_factor),
+        sample_period: r(V::sample_period),
+        f_max: r(V::f_max),
+        mass: r(V::mass),
+        gravity: r(V::g),
+        inertia: vec3(v, V::Ixx, V::Iyy, V::Izz),
+        arm_length: r(V::arm_length),
+        k_f: r(V::k_f),
+        k_m: r(V::k_m),
+        w_min: r(V::w_min),
+        w_max: r(V::w_max),
+    }
+}
+
+fn heuristics(store: &Store) -> Heuristics {
+    let b = |slot: V| store.booleans[slot.i()];
+    Heuristics {
+        avoidance: b(V::avoidance_enabled),
+        blending: b(V::blending),
+        hysteresis: b(V::hysteresis),
+        smoothing: b(V::smoothing),
+        saturation: b(V::saturation),
+    }
+}
+
+fn inputs<T: Real>(store: &Store, v: &[T]) -> Inputs<T> {
+    Inputs {
+        position: vec3(v, V::x, V::y, V::z),
+        velocity: vec3(v, V::vx, V::vy, V::vz),
+        attitude: Quaternion::new(v[V::qw.i()], v[V::qx.i()], v[V::qy.i()], v[V::qz.i()]),
+        rates: vec3(v, V::p, V::q, V::r),
+        person: vec3(v, V::person_x, V::person_y, V::person_z),
+        person_velocity: [v[V::person_vx.i()], v[V::person_vy.i()]],
+        person_yaw: v[V::person_yaw.i()],
+        person_yaw_rate: v[V::person_yaw_rate.i()],
+        hits: HIT_POINTS.map(|p| p.map(|c| v[c.i()])),
+        hit: HIT_FLAGS.map(|f| store.booleans[f.i()]),
+        d_min: v[V::d_min.i()],
+    }
+}
+
+/// The discrete mode; `reals` is the real-valued slots (the store's own are taken while the
+/// equations run).
+fn mode<T: Real>(store: &Store, reals: &[T]) -> Mode {
+    Mode {
+        active: store.booleans[V::avoidance_active.i()],
+        rho: reals[V::rho.i()].re(),
+    }
+}
+
+impl Model for FollowController {
+    const IDENTIFIER: &'static str = "FollowController";
+    const DESCRIPTION: &'static str = "Avoidance-augmented cascaded controller: setpoint behind the person, repulsive + vortex field with blending, hysteresis, smoothing, saturation; altitude PID, position PD, attitude PD, yaw PD, priority mixer";
+
+    fn variables() -> Vec<Variable> {
+        variable_table()
+    }
+
+    fn default_experiment() -> DefaultExperiment {
+        DefaultExperiment {
+            start_time: 0.0,
+            stop_time: 10.0,
+            tolerance: 1e-6,
+            step_size: 2e-3,
+        }
+    }
+
+    fn new() -> Self {
+        Self
+    }
+
+    fn check_parameters(&self, store: &Store) -> Result<(), ModelError> {
+        let r = &store.reals;
+        if r[V::d_off.i()] <= r[V::d_on.i()] {
+            return Err(ModelError::invalid(
+                "d_off",
+                r[V::d_off.i()],
+                format!("must exceed d_on = {:?}", r[V::d_on.i()]),
+            ));
+        }
+        if r[V::d_influence.i()] <= r[V::d_full.i()] {
+            return Err(ModelError::invalid(
+                "d_influence",
+                r[V::d_influence.i()],
+                format!("must exceed d_full = {:?}", r[V::d_full.i()]),
+            ));
+        }
+        if r[V::w_max.i()] <= r[V::w_min.i()] {
+            return Err(ModelError::invalid(
+                "w_max",
+                r[V::w_max.i()],
+                format!("must exceed w_min = {:?}", r[V::w_min.i()]),
+            ));
+        }
+        Ok(())
+    }
+
+    fn initialize(&mut self, store: &mut Store, _context: &Context) -> Result<(), ModelError> {
+        store.reals[V::rho.i()] = 1.0;
+        Ok(())
+    }
+
+    fn equations<T: Real>(&self, store: &Store, v: &mut [T]) {
+        let p = params(v);
+        let h = heuristics(store);
+        let x = inputs(store, v);
+        let m = mode(store, v);
+        let out = evaluate(
+            &p,
+            &h,
+            &x,
+            v[V::altitude_integral.i()],
+            [v[V::force_x.i()], v[V::force_y.i()]],
+            &m,
+        );
+        for (slot, w) in [
+            V::rotor_speed_cmd_1,
+            V::rotor_speed_cmd_2,
+            V::rotor_speed_cmd_3,
+            V::rotor_speed_cmd_4,
+        ]
+        .iter()
+        .zip(out.rotor_speeds)
+        {
+            v[slot.i()] = w;
+        }
+        let write = |v: &mut [T], pairs: &[(V, T)]| pairs.iter().for_each(|(slot, value)| v[slot.i()] = *value);
+        write(
+            v,
+            &[
+                (V::setpoint_x, out.setpoint.x),
+                (V::setpoint_y, out.setpoint.y),
+                (V::setpoint_z, out.setpoint.z),
+                (V::roll_des, out.roll_des),
+                (V::pitch_des, out.pitch_des),
+                (V::yaw_des, out.yaw_des),
+                (V::thrust_cmd, out.thrust),
+                (V::torque_x, out.torque.x),
+                (V::torque_y, out.torque.y),
+                (V::torque_z, out.torque.z),
+                (V::f_rep_x, out.f_rep[0]),
+                (V::f_rep_y, out.f_rep[1]),
+                (V::f_vor_x, out.f_vor[0]),
+                (V::f_vor_y, out.f_vor[1]),
+                (V::force_applied_x, out.applied_force[0]),
+                (V::force_applied_y, out.applied_force[1]),
+                (V::blend_weight, out.weight),
+                (V::error_x, out.error.x),
+                (V::error_y, out.error.y),
+                (V::error_z, out.error.z),
+                (V::der_altitude_integral, out.integral_rate),
+                (V::der_force_x, out.force_rate[0]),
+                (V::der_force_y, out.force_rate[1]),
+            ],
+        );
+        // the hysteresis' event indicator: d_min - d_off while active, d_min - d_on otherwise
+        let threshold = if m.active && h.hysteresis {
+            v[V::d_off.i()]
+        } else {
+            v[V::d_on.i()]
+        };
+        v[V::switching_function.i()] = if h.avoidance { x.d_min - threshold } else { T::one() };
+    }
+
+    fn event_update(&self, store: &mut Store) {
+        let r = &store.reals;
+        let (p, h, x) = (params(r), heuristics(store), inputs(store, r));
+        let next = discrete_update(&p, &h, &x, &mode(store, r));
+        store.booleans[V::avoidance_active.i()] = next.active;
+        store.reals[V::rho.i()] = next.rho;
+    }
+
+    fn event_indicators() -> Vec<usize> {
+        vec![V::switching_function.i()]
+    }
+
+    fn co_simulation_step(&self, store: &Store) -> Option<f64> {
+        Some(store.reals[V::sample_period.i()])
+    }
+
+    fn probe_points(defaults: &Store) -> Vec<Store> {
+        // hover near the person with an obstacle point in range and avoidance on, so the
+        // field's dependencies show; a tilted, turning state for the attitude terms
+        let mut rng = crate::math::rng::SplitMix64::new(0x5eed_0005);
+        (0..3)
+            .map(|_| {
+                let mut s = defaults.clone();
+                let q = crate::math::attitude::quaternion_from_euler(
+                    rng.uniform(-0.2, 0.2),
+                    rng.uniform(-0.2, 0.2),
+                    rng.uniform(-1.0, 1.0),
+                );
+                for (v, value) in [V::qw, V::qx, V::qy, V::qz].iter().zip([q.w, q.i, q.j, q.k]) {
+                    s.reals[v.i()] = value;
+                }
+                for v in [
+                    V::x,
+                    V::y,
+                    V::vx,
+                    V::vy,
+                    V::vz,
+                    V::p,
+                    V::q,
+                    V::r,
+                    V::person_vx,
+                    V::person_vy,
+                    V::person_yaw_rate,
+                    V::force_x,
+                    V::force_y,
+                ] {
+                    s.reals[v.i()] = rng.uniform(-0.5, 0.5);
+                }
+                s.reals[V::z.i()] = rng.uniform(1.2, 1.8);
+                s.reals[V::person_yaw.i()] = rng.uniform(-1.0, 1.0);
+                s.reals[V::altitude_integral.i()] = rng.uniform(-0.2, 0.2);
+                s.booleans[V::avoidance_active.i()] = true;
+                s.reals[V::rho.i()] = 1.0;
+                for (k, (flag, point)) in HIT_FLAGS.iter().zip(HIT_POINTS).enumerate() {
+                    s.booleans[flag.i()] = true;
+                    let angle = k as f64 * std::f64::consts::FRAC_PI_4;
+                    let range = rng.uniform(1.0, 2.0);
+                    s.reals[point[0].i()] = s.reals[V::x.i()] + range * angle.cos();
+                    s.reals[point[1].i()] = s.reals[V::y.i()] + range * angle.sin();
+                    s.reals[point[2].i()] = s.reals[V::z.i()];
+                }
+                s.reals[V::d_min.i()] = rng.uniform(1.0, 1.6);
+                s
+            })
+            .collect()
+    }
+}
