@@ -326,3 +326,120 @@ impl Heuristics {
         saturation: false,
     };
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn hovering_with_a_hit(point: [f64; 3], d_min: f64) -> Inputs<f64> {
+        let mut hit = [false; 8];
+        hit[2] = true;
+        let mut hits = [[0.0; 3]; 8];
+        hits[2] = point;
+        Inputs {
+            position: Vector3::new(-1.2, 0.0, 1.5),
+            velocity: Vector3::zeros(),
+            attitude: Quaternion::identity(),
+            rates: Vector3::zeros(),
+            person: Vector3::zeros(),
+            person_velocity: [0.0; 2],
+            person_yaw: 0.0,
+            person_yaw_rate: 0.0,
+            hits,
+            hit,
+            d_min,
+        }
+    }
+
+    #[test]
+    fn smoothing_step_response_is_the_seeds_filter() {
+        // Euler at the sample period on dF/dt = (F_raw - F) / (T / a) is F_k = (1-a) F_k-1 + a F_raw,
+        // so the step response after k samples is F_raw (1 - (1 - a)^k)
+        let p = Params::iris();
+        let x = hovering_with_a_hit([-0.2, 0.0, 1.5], 1.0);
+        let mode = Mode { active: true, rho: 1.0 };
+        let h = Heuristics::ALL;
+        let raw = evaluate(&p, &h, &x, 0.0, [0.0; 2], &mode);
+        let target = [
+            raw.weight * (raw.f_rep[0] + raw.f_vor[0]),
+            raw.weight * (raw.f_rep[1] + raw.f_vor[1]),
+        ];
+        assert!(target[0] < 0.0, "the repulsion points away from the obstacle (east)");
+        let mut force = [0.0; 2];
+        for k in 1..=100 {
+            let out = evaluate(&p, &h, &x, 0.0, force, &mode);
+            force = [
+                force[0] + p.sample_period * out.force_rate[0],
+                force[1] + p.sample_period * out.force_rate[1],
+            ];
+            let expected = target[0] * (1.0 - (1.0 - p.smoothing_factor).powi(k));
+            assert!(
+                (force[0] - expected).abs() < 1e-12 * target[0].abs(),
+                "sample {k}: {} vs {expected}",
+                force[0]
+            );
+        }
+    }
+
+    #[test]
+    fn the_field_is_gated_by_the_mode_and_bounded_by_f_max() {
+        let p = Params::iris();
+        let x = hovering_with_a_hit([-0.9, 0.0, 1.5], 0.3);
+        let off = evaluate(
+            &p,
+            &Heuristics::ALL,
+            &x,
+            0.0,
+            [0.0; 2],
+            &Mode {
+                active: false,
+                rho: 1.0,
+            },
+        );
+        assert_eq!(off.f_rep, [0.0; 2]);
+        let h = Heuristics {
+            smoothing: false,
+            ..Heuristics::ALL
+        };
+        let on = evaluate(&p, &h, &x, 0.0, [0.0; 2], &Mode { active: true, rho: 1.0 });
+        let applied = on.applied_force[0].hypot(on.applied_force[1]);
+        let raw = (on.f_rep[0] + on.f_vor[0]).hypot(on.f_rep[1] + on.f_vor[1]);
+        assert!(raw > p.f_max && (applied - p.f_max).abs() < 1e-12, "{raw} {applied}");
+        let unbounded = evaluate(
+            &p,
+            &Heuristics { saturation: false, ..h },
+            &x,
+            0.0,
+            [0.0; 2],
+            &Mode { active: true, rho: 1.0 },
+        );
+        assert!((unbounded.applied_force[0].hypot(unbounded.applied_force[1]) - raw).abs() < 1e-12);
+    }
+
+    #[test]
+    fn rho_is_chosen_on_engagement_and_held() {
+        let p = Params::iris();
+        let h = Heuristics::ALL;
+        // obstacle east of the vehicle, setpoint (-1.2, 0) ... vehicle at (-3, 0.5): setpoint to
+        // the east-south-east, obstacle due east: the setpoint lies to the right -> rho = -1
+        let mut x = hovering_with_a_hit([-1.8, 0.5, 1.5], 1.2);
+        x.position = Vector3::new(-3.0, 0.5, 1.5);
+        let engaged = discrete_update(
+            &p,
+            &h,
+            &x,
+            &Mode {
+                active: false,
+                rho: 1.0,
+            },
+        );
+        assert!(engaged.active && engaged.rho == -1.0);
+        // still inside d_off with the geometry mirrored: rho is held
+        x.position.y = -0.5;
+        x.d_min = 2.0;
+        let held = discrete_update(&p, &h, &x, &engaged);
+        assert!(held.active && held.rho == -1.0);
+        x.d_min = 2.3;
+        assert!(!discrete_update(&p, &h, &x, &held).active);
+    }
+}
