@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The main job: build every FMU (dist/fmi2, dist/fmi3) and run the default scenario.
-# For now the scenario is the Quadrotor hover-then-step demo; results go to results/.
+# The scenario: the four FMUs co-simulated through forest-sparse (python/quadfmu/run.py),
+# then the Quadrotor hover-then-step demo; results go to results/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 cargo run --release -p fmu-build
+.venv/bin/python -m quadfmu.run --out results
 .venv/bin/python -m quadfmu.demo --out results

@@ -1,0 +1,175 @@
+"""A fixed-step co-simulation master over fmpy for the four FMUs of the closed loop.
+
+Order and step: every `wiring.step` (2 ms, the controller's sample period) the master
+1. reads PersonTarget and Quadrotor (their outputs depend only on time and state: no
+   algebraic input from the loop), 2. feeds the pose to ProximitySensors and reads it,
+3. feeds everything to FollowController and reads the rotor commands, 4. feeds those to
+the Quadrotor, then steps all four FMUs from t to t + h.
+This is Gauss-Seidel for the algebraic (direct-feedthrough) chain sensors -> controller at
+the same instant, and the plant sees the commands held over the step: exactly a sampled
+controller with a zero-order hold, with no extra delay. Jacobi (everyone reads the previous
+step's outputs) would add a full step of delay through the sensor and controller chain.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+import tempfile
+
+import numpy as np
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+from fmpy.fmi3 import FMU3Slave
+
+from . import fmu_path
+from .wiring import load
+
+RECORD = {
+    "Quadrotor": ["x", "y", "z", "vx", "vy", "roll", "pitch", "yaw", "thrust",
+                  "rotor_speed_1", "rotor_speed_2", "rotor_speed_3", "rotor_speed_4"],
+    "PersonTarget": ["x", "y", "yaw", "speed", "arrived"],
+    "ProximitySensors": ["clearance", "d_min"],
+    "FollowController": ["setpoint_x", "setpoint_y", "roll_des", "pitch_des", "thrust_cmd", "f_rep_x", "f_rep_y",
+                         "f_vor_x", "f_vor_y", "force_applied_x", "force_applied_y", "blend_weight", "avoidance_active",
+                         "rotor_speed_cmd_1", "rotor_speed_cmd_2", "rotor_speed_cmd_3", "rotor_speed_cmd_4"],
+}
+
+
+def start_values(scenario: dict) -> dict[str, dict]:
+    """Start values per FMU for a scenario {"scene", "person_seed", "heuristics", ...}."""
+    from .scenes import scene_data
+
+    scene = scene_data(scenario["scene"])
+    yaw = scene["drone"]["yaw"]
+    drone = dict(zip(("x", "y", "z"), scene["drone"]["start"]))
+    drone.update(qw=math.cos(yaw / 2), qz=math.sin(yaw / 2))
+    controller = {k: v for k, v in scenario.get("controller", {}).items()}
+    return {
+        "PersonTarget": {"scene": scenario["scene"], "seed": int(scenario.get("person_seed", scene["person"]["seed"]))},
+        "Quadrotor": drone,
+        "ProximitySensors": {"scene": scenario["scene"], **scenario.get("sensors", {})},
+        "FollowController": controller,
+    }
+
+
+class _Unit:
+    """One FMU instance with typed value references."""
+
+    def __init__(self, name: str, version: str, directory: str):
+        path = fmu_path(name, version)
+        self.md = read_model_description(str(path))
+        self.version = version
+        self.var = {v.name: v for v in self.md.modelVariables}
+        cls = FMU2Slave if version == "fmi2" else FMU3Slave
+        self.fmu = cls(guid=self.md.guid, unzipDirectory=extract(str(path), directory),
+                       modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
+        self.fmu.instantiate()
+
+    def vrs(self, names):
+        return [self.var[n].valueReference for n in names]
+
+    def is_bool(self, name):
+        return self.var[name].type == "Boolean"
+
+    def get_reals(self, vrs):
+        return (self.fmu.getReal if self.version == "fmi2" else self.fmu.getFloat64)(vrs)
+
+    def set_reals(self, vrs, values):
+        (self.fmu.setReal if self.version == "fmi2" else self.fmu.setFloat64)(vrs, values)
+
+    def set_start(self, values: dict):
+        for name, value in values.items():
+            vr = [self.var[name].valueReference]
+            kind = self.var[name].type
+            if kind == "String":
+                self.fmu.setString(vr, [value])
+            elif kind == "Boolean":
+                self.fmu.setBoolean(vr, [bool(value)])
+            elif kind in ("Integer", "Int32"):
+                (self.fmu.setInteger if self.version == "fmi2" else self.fmu.setInt32)(vr, [int(value)])
+            else:
+                self.set_reals(vr, [float(value)])
+
+
+class CoSimulation:
+    """The four FMUs wired by `wiring/person_following.json`, stepped by a fixed-step master."""
+
+    def __init__(self, scenario: dict, version: str = "fmi3"):
+        self.wiring = load()
+        self.step = self.wiring.step
+        self.directory = tempfile.mkdtemp(prefix="quadfmu-cosim-")
+        self.units = {name: _Unit(name, version, f"{self.directory}/{name}") for name in self.wiring.order}
+        starts = start_values(scenario)
+        for name, unit in self.units.items():
+            unit.set_start(starts.get(name, {}))
+            if version == "fmi2":
+                unit.fmu.setupExperiment(startTime=0.0)
+                unit.fmu.enterInitializationMode()
+            else:
+                unit.fmu.enterInitializationMode(startTime=0.0)
+        # exchange once inside initialization so every FMU starts from consistent inputs
+        self._exchange()
+        for unit in self.units.values():
+            unit.fmu.exitInitializationMode()
+        self.time = 0.0
+        self._exchange()  # the person's plan exists only after initialization
+
+    def _exchange(self):
+        """Steps 1-4 of the module docstring at the current time."""
+        for target in self.wiring.order:
+            links = self.wiring.into(target)
+            if not links:
+                continue
+            dst = self.units[target]
+            by_source: dict[str, list] = {}
+            for c in links:
+                by_source.setdefault(c.source, []).append(c)
+            for source, cs in by_source.items():
+                src = self.units[source]
+                reals = [c for c in cs if not src.is_bool(c.output)]
+                bools = [c for c in cs if src.is_bool(c.output)]
+                if reals:
+                    dst.set_reals(dst.vrs([c.input for c in reals]), src.get_reals(src.vrs([c.output for c in reals])))
+                if bools:
+                    dst.fmu.setBoolean(dst.vrs([c.input for c in bools]), src.fmu.getBoolean(src.vrs([c.output for c in bools])))
+
+    def record_row(self) -> list[float]:
+        row = [self.time]
+        for name, names in RECORD.items():
+            unit = self.units[name]
+            reals = [n for n in names if not unit.is_bool(n)]
+            bools = [n for n in names if unit.is_bool(n)]
+            values = dict(zip(reals, unit.get_reals(unit.vrs(reals))))
+            values.update(zip(bools, (float(b) for b in unit.fmu.getBoolean(unit.vrs(bools))) if bools else []))
+            row.extend(values[n] for n in names)
+        return row
+
+    @staticmethod
+    def columns() -> list[str]:
+        return ["time"] + [f"{fmu}.{n}" for fmu, names in RECORD.items() for n in names]
+
+    def run(self, stop: float, every: int = 5, progress: bool = True) -> np.ndarray:
+        """Runs to `stop`, recording every `every` steps; returns a structured array."""
+        n = int(round(stop / self.step))
+        rows = [self.record_row()]
+        for k in range(n):
+            self._exchange()
+            for unit in self.units.values():
+                unit.fmu.doStep(currentCommunicationPoint=self.time, communicationStepSize=self.step)
+            self.time = (k + 1) * self.step
+            if (k + 1) % every == 0:
+                self._exchange()
+                rows.append(self.record_row())
+            if progress and (k % max(1, n // 50) == 0 or k + 1 == n):
+                done = (k + 1) / n
+                sys.stderr.write(f"\r  co-simulation [{'#' * int(40 * done):<40}] {100 * done:5.1f} %  t = {self.time:6.2f} s")
+                sys.stderr.flush()
+        if progress:
+            sys.stderr.write("\n")
+        return np.array([tuple(r) for r in rows], dtype=[(c, float) for c in self.columns()])
+
+    def close(self):
+        for unit in self.units.values():
+            unit.fmu.terminate()
+            unit.fmu.freeInstance()
