@@ -39,3 +39,58 @@ def test_avoidance_keeps_clear_in_the_sparse_forest():
     m = metrics(run("forest-sparse", stop=20.0))
     assert m["collision"] == 0.0 and m["min clearance [m]"] > 0.3, m
     assert m["avoidance switches"] >= 1
+
+
+def person_following(version="fmi3", stop=12.0, **start):
+    from fmpy import simulate_fmu
+    from harness import fmu_path
+
+    return simulate_fmu(str(fmu_path(version, "PersonFollowing")), stop_time=stop, step_size=0.01, output_interval=0.01,
+                        start_values=start, output=["x", "y", "z", "follow_error", "min_clearance", "avoidance_switches", "collision"])
+
+
+@pytest.mark.parametrize("version", ["fmi2", "fmi3"])
+def test_person_following_validates_and_matches_the_four_fmu_co_simulation(version):
+    from fmpy.validation import validate_fmu
+    from harness import fmu_path
+
+    assert validate_fmu(str(fmu_path(version, "PersonFollowing"))) == []
+    pf = person_following(version, stop=12.0, scene="forest-sparse")
+    four = run("forest-sparse", version, stop=12.0)
+    t4 = np.round(four["time"], 9)
+    idx = np.searchsorted(np.round(pf["time"], 9), t4)
+    assert np.array_equal(np.round(pf["time"][idx], 9), t4)
+    gap = max(np.max(np.abs(four[f"Quadrotor.{n}"] - pf[n][idx])) for n in ("x", "y", "z"))
+    assert gap < 0.01, gap  # the issue's bar; measured ~3e-14 m (the same step, order and models)
+    assert pf["avoidance_switches"][-1] >= 1 and not pf["collision"][-1]
+
+
+def test_person_following_is_co_simulation_only_and_refuses_to_serialize():
+    from harness import Fmu, expect_error, fmu_path, read_model_description
+    from fmpy.fmi3 import FMU3Model
+    from harness import unzipped
+
+    import xml.etree.ElementTree as ET
+    import zipfile
+
+    md = read_model_description(str(fmu_path("fmi3", "PersonFollowing")))
+    with zipfile.ZipFile(fmu_path("fmi3", "PersonFollowing")) as z:  # fmpy misreads FMI 3's capital-S flags
+        cs = ET.fromstring(z.read("modelDescription.xml")).find("CoSimulation")
+    assert md.modelExchange is None and cs.get("canSerializeFMUState") == "false" and cs.get("canGetAndSetFMUState") == "true"
+    messages = []
+    model = FMU3Model(guid=md.guid, unzipDirectory=unzipped(fmu_path("fmi3", "PersonFollowing")),
+                      modelIdentifier="PersonFollowing", instanceName="me")
+    with pytest.raises(Exception, match="Failed to instantiate"):
+        model.instantiate(loggingOn=True, logMessage=lambda env, status, cat, msg: messages.append(msg.decode()))
+    assert any("Co-Simulation FMU" in m for m in messages)
+    fmu = Fmu("fmi3", "CoSimulation", model="PersonFollowing")
+    fmu.initialize()
+    fmu.step(0.0, 0.01)
+    state = fmu.fmu.getFMUState()
+    expect_error(fmu, lambda: fmu.fmu.serializeFMUState(state), "does not serialize")
+    fmu.step(0.01, 0.01)
+    after = fmu.get("x", "y")
+    fmu.fmu.setFMUState(state)  # in-memory get/set works
+    fmu.step(0.01, 0.01)
+    assert fmu.get("x", "y") == after
+    fmu.free()

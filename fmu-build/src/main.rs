@@ -77,6 +77,7 @@ const RESOURCES: &[(&str, &str, &str)] = &[
     ("Quadrotor", "airframes", "airframes"),
     ("ProximitySensors", "scenes", "scenes"),
     ("PersonTarget", "scenes", "scenes"),
+    ("PersonFollowing", "scenes", "scenes"),
 ];
 
 /// (path inside `resources/`, file on disk) for every resource file of `identifier`.

@@ -1,14 +1,13 @@
 """A fixed-step co-simulation master over fmpy for the four FMUs of the closed loop.
 
-Order and step: every `wiring.step` (2 ms, the controller's sample period) the master
-1. reads PersonTarget and Quadrotor (their outputs depend only on time and state: no
-   algebraic input from the loop), 2. feeds the pose to ProximitySensors and reads it,
-3. feeds everything to FollowController and reads the rotor commands, 4. feeds those to
-the Quadrotor, then steps all four FMUs from t to t + h.
-This is Gauss-Seidel for the algebraic (direct-feedthrough) chain sensors -> controller at
-the same instant, and the plant sees the commands held over the step: exactly a sampled
-controller with a zero-order hold, with no extra delay. Jacobi (everyone reads the previous
-step's outputs) would add a full step of delay through the sensor and controller chain.
+Order and step: every `wiring.step` (2 ms, the controller's sample period) the master sets
+each FMU's inputs in the wiring order PersonTarget, ProximitySensors, FollowController,
+Quadrotor, reading the outputs it needs just before: the sensors get the plant's pose (a
+function of its state), the controller gets the plant, the person and the fresh sensor
+readings, and the plant gets the fresh rotor commands. Then all four FMUs step from t to t + h.
+This is Gauss-Seidel through the direct-feedthrough chain sensors -> controller -> plant
+input at the same instant: a sampled controller with a zero-order hold and no extra delay.
+Jacobi (everyone reads the previous step's outputs) would add a step of delay per link.
 """
 
 from __future__ import annotations

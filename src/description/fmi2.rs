@@ -56,8 +56,8 @@ fn unknowns(tag: &str, items: &[Dependencies]) -> String {
 pub fn fmi2_model_description(info: &ModelInfo) -> String {
     let id = info.identifier;
     let caps = format!(
-        "canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"{}\"",
-        info.differentiable
+        "canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"{}\" providesDirectionalDerivative=\"{}\"",
+        info.serializable, info.differentiable
     );
     let mut x = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     x.push_str(&format!(
@@ -68,10 +68,12 @@ pub fn fmi2_model_description(info: &ModelInfo) -> String {
         attr("generationTool", &generation_tool()),
         info.event_indicators.len()
     ));
-    x.push_str(&format!(
-        "  <ModelExchange{} completedIntegratorStepNotNeeded=\"true\" {caps}/>\n",
-        attr("modelIdentifier", id)
-    ));
+    if info.model_exchange {
+        x.push_str(&format!(
+            "  <ModelExchange{} completedIntegratorStepNotNeeded=\"true\" {caps}/>\n",
+            attr("modelIdentifier", id)
+        ));
+    }
     x.push_str(&format!(
         "  <CoSimulation{} canHandleVariableCommunicationStepSize=\"true\" canInterpolateInputs=\"false\" maxOutputDerivativeOrder=\"0\" canRunAsynchronuously=\"false\" {caps}/>\n",
         attr("modelIdentifier", id)

@@ -22,8 +22,8 @@ fn unknowns(tag: &str, items: &[Dependencies]) -> String {
 pub fn fmi3_model_description(info: &ModelInfo) -> String {
     let id = info.identifier;
     let caps = format!(
-        "canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" providesDirectionalDerivatives=\"{0}\" providesAdjointDerivatives=\"{0}\"",
-        info.differentiable
+        "canGetAndSetFMUState=\"true\" canSerializeFMUState=\"{1}\" providesDirectionalDerivatives=\"{0}\" providesAdjointDerivatives=\"{0}\"",
+        info.differentiable, info.serializable
     );
     let mut x = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     x.push_str(&format!(
@@ -33,10 +33,12 @@ pub fn fmi3_model_description(info: &ModelInfo) -> String {
         attr("description", info.description),
         attr("generationTool", &generation_tool())
     ));
-    x.push_str(&format!(
-        "  <ModelExchange{} needsCompletedIntegratorStep=\"false\" {caps}/>\n",
-        attr("modelIdentifier", id)
-    ));
+    if info.model_exchange {
+        x.push_str(&format!(
+            "  <ModelExchange{} needsCompletedIntegratorStep=\"false\" {caps}/>\n",
+            attr("modelIdentifier", id)
+        ));
+    }
     x.push_str(&format!(
         "  <CoSimulation{} canHandleVariableCommunicationStepSize=\"true\" hasEventMode=\"false\" maxOutputDerivativeOrder=\"0\" providesIntermediateUpdate=\"false\" canReturnEarlyAfterIntermediateUpdate=\"false\" {caps}/>\n",
         attr("modelIdentifier", id)

@@ -74,6 +74,12 @@ pub unsafe extern "C" fn fmi2Instantiate(
             ));
         };
         let interface = match fmuType {
+            0 if !info.model_exchange => {
+                return fail(format!(
+                    "{} is a Co-Simulation FMU: it does not declare Model Exchange",
+                    info.identifier
+                ));
+            }
             0 => Interface::ModelExchange,
             1 => Interface::CoSimulation,
             other => {

@@ -64,6 +64,12 @@ unsafe fn instantiate(
                 "instantiationToken {token} matches no model in this library: the modelDescription.xml and the binary are from different builds"
             ));
         };
+        if interface == Interface::ModelExchange && !info.model_exchange {
+            return fail(format!(
+                "{} is a Co-Simulation FMU: it does not declare Model Exchange",
+                info.identifier
+            ));
+        }
         // SAFETY: as above.
         let resources = match unsafe { text(resourcePath, "resourcePath") } {
             Ok(Some(path)) => from_fmi3_path(&path),

@@ -9,8 +9,8 @@ use num_dual::Dual64;
 
 use super::logger::{Category, Logger};
 use super::sequence::{Mode, Op, is_allowed};
-use super::stepper::Rk4;
 use super::types::{Interface, Status, Version};
+use crate::model::stepper::{Rk4, sampled_euler};
 use crate::model::{Causality, Context, DynModel, Initial, Kind, ModelInfo, Store, Value, Variability};
 
 /// A rejected call: the message is logged under logStatusError and the call returns Error.
@@ -545,8 +545,20 @@ impl Instance {
         }
         let mut work = self.store.clone();
         work.set_time(current);
+        let mut model = self.model.clone_box();
+        if let Some(result) = model.advance(&mut work, h) {
+            result.map_err(|e| {
+                format!("the step from t = {current} over {h} s failed: {e}; the instance keeps its state at t = {now}")
+            })?;
+            work.set_time(current + h);
+            self.info.evaluate(model.as_ref(), &mut work);
+            self.model = model;
+            self.store = work;
+            self.dirty = false;
+            return Ok(());
+        }
         match self.model.co_simulation_step(&work) {
-            Some(period) => super::stepper::sampled_euler(self.model.as_ref(), &mut work, &self.info.states, h, period),
+            Some(period) => sampled_euler(self.model.as_ref(), &mut work, &self.info.states, h, period),
             None => self
                 .rk4
                 .integrate(self.model.as_ref(), &mut work, &self.info.states, h, dt),

@@ -10,5 +10,4 @@ pub mod resources;
 pub mod sequence;
 pub mod shim;
 pub mod snapshot;
-pub mod stepper;
 pub mod types;

@@ -279,6 +279,17 @@ pub fn boolean(v: Value) -> bool {
 pub mod states {
     use super::*;
 
+    fn refuse_unserializable(instance: &Instance) -> Outcome {
+        if instance.info.serializable {
+            Ok(())
+        } else {
+            Err(format!(
+                "{} does not serialize its FMU state (canSerializeFMUState = false); get/set FMU state in memory works",
+                instance.info.identifier
+            ))
+        }
+    }
+
     /// Captures the instance into a new snapshot, or into `*state` when it already holds one.
     ///
     /// # Safety
@@ -326,6 +337,7 @@ pub mod states {
     /// # Safety
     /// As for [`snapshot_mut`]; `size` must be NULL or writable.
     pub unsafe fn size(instance: &mut Instance, state: *mut c_void, size: *mut usize) -> Outcome<Status> {
+        refuse_unserializable(instance)?;
         // SAFETY: forwarded contract.
         let snapshot = unsafe { snapshot_mut(state)? };
         snapshot.check_fits(instance)?;

@@ -3,9 +3,11 @@
 #![forbid(unsafe_code)]
 
 pub mod follow_controller;
+pub mod person_following;
 pub mod person_target;
 pub mod proximity_sensors;
 pub mod quadrotor;
+pub mod wiring;
 
 use std::sync::OnceLock;
 
@@ -23,6 +25,7 @@ pub fn registry() -> &'static [ModelInfo] {
             ModelInfo::of::<proximity_sensors::ProximitySensors>(),
             ModelInfo::of::<person_target::PersonTarget>(),
             ModelInfo::of::<follow_controller::FollowController>(),
+            ModelInfo::of::<person_following::PersonFollowing>(),
         ]
     })
 }

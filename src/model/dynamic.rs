@@ -30,6 +30,8 @@ pub trait DynModel: Send + Sync {
     fn event_update(&self, store: &mut Store);
     /// See [`Model::co_simulation_step`].
     fn co_simulation_step(&self, store: &Store) -> Option<f64>;
+    /// See [`Model::advance`].
+    fn advance(&mut self, store: &mut Store, h: f64) -> Option<Result<(), ModelError>>;
     /// A boxed copy (FMU state snapshots).
     fn clone_box(&self) -> Box<dyn DynModel>;
 }
@@ -62,6 +64,9 @@ impl<M: Model> DynModel for M {
     fn co_simulation_step(&self, store: &Store) -> Option<f64> {
         Model::co_simulation_step(self, store)
     }
+    fn advance(&mut self, store: &mut Store, h: f64) -> Option<Result<(), ModelError>> {
+        Model::advance(self, store, h)
+    }
     fn clone_box(&self) -> Box<dyn DynModel> {
         Box::new(self.clone())
     }
@@ -80,6 +85,10 @@ pub struct ModelInfo {
     pub inputs: Vec<usize>,
     /// See [`Model::DIFFERENTIABLE`].
     pub differentiable: bool,
+    /// See [`Model::MODEL_EXCHANGE`].
+    pub model_exchange: bool,
+    /// See [`Model::SERIALIZABLE`].
+    pub serializable: bool,
     new_model: fn() -> Box<dyn DynModel>,
     probe_model: fn() -> Box<dyn DynModel>,
     probe_points: fn(&Store) -> Vec<Store>,
@@ -124,6 +133,8 @@ impl ModelInfo {
             states,
             inputs,
             differentiable: M::DIFFERENTIABLE,
+            model_exchange: M::MODEL_EXCHANGE,
+            serializable: M::SERIALIZABLE,
             new_model: boxed_new::<M>,
             probe_model: boxed_probe::<M>,
             probe_points: M::probe_points,

@@ -6,6 +6,7 @@
 #![forbid(unsafe_code)]
 
 mod dynamic;
+pub mod stepper;
 mod store;
 mod structure;
 mod token;
@@ -71,6 +72,11 @@ pub trait Model: Clone + Send + Sync + 'static {
     /// [`Model::update_discrete`]: no derivatives are declared and the structure is probed by
     /// perturbation.
     const DIFFERENTIABLE: bool = true;
+    /// False for a Co-Simulation-only FMU (no ModelExchange element, ME instantiation refused).
+    const MODEL_EXCHANGE: bool = true;
+    /// False when the FMU state cannot be serialized (internal state outside the store);
+    /// in-memory get/set still works.
+    const SERIALIZABLE: bool = true;
     /// One sentence for the modelDescription.
     const DESCRIPTION: &'static str;
 
@@ -123,6 +129,12 @@ pub trait Model: Clone + Send + Sync + 'static {
     /// integrating the continuous states by forward Euler over the period. `None` (default):
     /// RK4 with `internal_step`.
     fn co_simulation_step(&self, _store: &Store) -> Option<f64> {
+        None
+    }
+
+    /// A composite model's Co-Simulation step over `h` (it runs its own sub-models).
+    /// `None` (default): the generic solvers step the model.
+    fn advance(&mut self, _store: &mut Store, _h: f64) -> Option<Result<(), ModelError>> {
         None
     }
 

@@ -1,7 +1,7 @@
 //! The Co-Simulation solver: classic fixed-step RK4 over any model's continuous states,
 //! inputs held constant over the communication step (zero-order hold).
 
-use crate::model::{DynModel, Store};
+use super::{DynModel, Store};
 
 /// Reusable RK4 buffers (no allocation per step).
 pub struct Rk4 {

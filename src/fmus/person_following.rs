@@ -1,0 +1,303 @@
+//! The `PersonFollowing` FMU: the four models closed in one FMU, composed in Rust from the
+//! same models and the same wiring file as the four-FMU co-simulation, with the metrics as
+//! outputs. Each step of 2 ms: the exchange in wiring order (Gauss-Seidel), then every unit
+//! steps as its own FMU would (the plant by RK4 at its internal step, the controller sampled).
+
+use std::sync::Arc;
+
+use crate::model::stepper::{Rk4, sampled_euler};
+use crate::model::{Context, DefaultExperiment, DynModel, Model, ModelError, ModelInfo, Real, Store, Variable};
+use crate::variable_table;
+
+use super::wiring::{Wiring, resolve};
+use super::{by_identifier, load_scene};
+
+variable_table! {
+    pub enum V {
+        scene = Variable::text("scene", "forest-sparse", "Scene: a bundled name or a path (for the sensors and the person)"),
+        person_seed = Variable::integer("person_seed", 5678, "Seed of the person's RRT-Connect planner"),
+        avoidance_enabled = Variable::flag("avoidance_enabled", true, "FollowController: apply the avoidance field"),
+        blending = Variable::flag("blending", true, "FollowController heuristic: blending"),
+        hysteresis = Variable::flag("hysteresis", true, "FollowController heuristic: hysteresis"),
+        smoothing = Variable::flag("smoothing", true, "FollowController heuristic: smoothing"),
+        saturation = Variable::flag("saturation", true, "FollowController heuristic: saturation"),
+        follow_dist = Variable::parameter("follow_dist", 1.2, "m", "Follow distance (FollowController and the follow-error metric)").min(0.0).max(100.0),
+        altitude = Variable::parameter("altitude", 1.5, "m", "Desired altitude above the person's ground").min(0.0).max(100.0),
+        drone_radius = Variable::parameter("drone_radius", 0.35, "m", "Drone radius for the clearance metric").min(0.0).max(10.0),
+        clearance_threshold = Variable::parameter("clearance_threshold", 0.3, "m", "Clearance below which time is counted").min(0.0).max(100.0),
+        x = Variable::output("x", "m", "Drone position, world x"),
+        y = Variable::output("y", "m", "Drone position, world y"),
+        z = Variable::output("z", "m", "Drone position, world z"),
+        roll = Variable::output("roll", "rad", "Drone roll").display("deg"),
+        pitch = Variable::output("pitch", "rad", "Drone pitch").display("deg"),
+        yaw = Variable::output("yaw", "rad", "Drone yaw").display("deg"),
+        person_x = Variable::output("person_x", "m", "Person position, world x"),
+        person_y = Variable::output("person_y", "m", "Person position, world y"),
+        person_yaw = Variable::output("person_yaw", "rad", "Person heading").display("deg"),
+        follow_error = Variable::output("follow_error", "m", "|planar distance(drone, person) - follow_dist|"),
+        clearance = Variable::output("clearance", "m", "Exact clearance: distance to the nearest obstacle surface minus the drone radius"),
+        min_clearance = Variable::output("min_clearance", "m", "Smallest clearance so far"),
+        time_below_threshold = Variable::output("time_below_threshold", "s", "Time spent with clearance below clearance_threshold"),
+        avoidance_switches = Variable::output("avoidance_switches", "1", "Number of avoidance on/off switches so far"),
+        collision = Variable::flag_output("collision", "True once the clearance has been negative"),
+        avoidance_active = Variable::flag_output("avoidance_active", "The controller's avoidance mode"),
+        arrived = Variable::flag_output("arrived", "The person has reached the goal"),
+    }
+}
+
+/// One sub-model with its values, stepped as its own FMU would be.
+#[derive(Clone)]
+struct Unit {
+    info: &'static ModelInfo,
+    model: Arc<dyn DynModel>,
+    store: Store,
+}
+
+impl std::fmt::Debug for Unit {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "Unit({})", self.info.identifier)
+    }
+}
+
+/// The closed loop.
+#[derive(Clone, Debug, Default)]
+pub struct PersonFollowing {
+    loop_: Option<Loop>,
+}
+
+#[derive(Clone, Debug)]
+struct Loop {
+    wiring: Wiring,
+    units: Vec<Unit>,
+}
+
+fn index(info: &ModelInfo, name: &str) -> Result<usize, ModelError> {
+    info.variables
+        .iter()
+        .position(|v| v.name == name)
+        .ok_or_else(|| ModelError::Failed(format!("{} has no variable {name}", info.identifier)))
+}
+
+impl Loop {
+    fn unit(&self, identifier: &str) -> Option<&Unit> {
+        self.units.iter().find(|u| u.info.identifier == identifier)
+    }
+
+    fn value(&self, identifier: &str, name: &str) -> f64 {
+        self.unit(identifier)
+            .and_then(|u| index(u.info, name).ok().map(|i| u.store.reals[i]))
+            .unwrap_or(f64::NAN)
+    }
+
+    fn flag(&self, identifier: &str, name: &str) -> bool {
+        self.unit(identifier)
+            .and_then(|u| index(u.info, name).ok().map(|i| u.store.booleans[i]))
+            .unwrap_or(false)
+    }
+
+    /// The exchange at the current time, as the Python master does it: every unit computes
+    /// its outputs, then in wiring order each unit gets its inputs and recomputes (so the
+    /// sensors see the plant's pose, the controller the fresh readings, the plant the fresh
+    /// commands).
+    fn exchange(&mut self) {
+        for unit in &mut self.units {
+            unit.info.evaluate(unit.model.as_ref(), &mut unit.store);
+        }
+        for target in 0..self.units.len() {
+            for k in 0..self.wiring.links.len() {
+                let link = self.wiring.links[k];
+                if link.target != target {
+                    continue;
+                }
+                let source = &self.units[link.source].store;
+                let (real, boolean) = (source.reals[link.output], source.booleans[link.output]);
+                let dest = &mut self.units[link.target].store;
+                if link.boolean {
+                    dest.booleans[link.input] = boolean;
+                } else {
+                    dest.reals[link.input] = real;
+                }
+            }
+            let unit = &mut self.units[target];
+            unit.info.evaluate(unit.model.as_ref(), &mut unit.store);
+        }
+    }
+
+    /// Every unit steps from `time` over `h` as its FMU's doStep does.
+    fn step(&mut self, time: f64, h: f64) {
+        for unit in &mut self.units {
+            let (model, info, store) = (unit.model.as_ref(), unit.info, &mut unit.store);
+            store.set_time(time);
+            match model.co_simulation_step(store) {
+                Some(period) => sampled_euler(model, store, &info.states, h, period),
+                None => {
+                    let mut rk4 = Rk4::new(info.states.len(), store.reals.len());
+                    rk4.integrate(model, store, &info.states, h, store.reals[1]);
+                }
+            }
+            store.set_time(time + h);
+            info.evaluate(model, store);
+        }
+    }
+}
+
+impl Model for PersonFollowing {
+    const IDENTIFIER: &'static str = "PersonFollowing";
+    const DESCRIPTION: &'static str = "The person-following closed loop (Quadrotor, ProximitySensors, PersonTarget, FollowController) in one Co-Simulation FMU, with the metrics as outputs";
+    const DIFFERENTIABLE: bool = false;
+    const MODEL_EXCHANGE: bool = false;
+    const SERIALIZABLE: bool = false;
+
+    fn variables() -> Vec<Variable> {
+        variable_table()
+    }
+
+    fn default_experiment() -> DefaultExperiment {
+        DefaultExperiment {
+            start_time: 0.0,
+            stop_time: 36.0,
+            tolerance: 1e-6,
+            step_size: 2e-3,
+        }
+    }
+
+    fn new() -> Self {
+        Self::default()
+    }
+
+    fn check_parameters(&self, _store: &Store) -> Result<(), ModelError> {
+        Ok(())
+    }
+
+    fn initialize(&mut self, store: &mut Store, context: &Context) -> Result<(), ModelError> {
+        let wiring = resolve(super::wiring::WIRING_JSON, by_identifier).map_err(ModelError::Failed)?;
+        let scene_name = store.strings[V::scene.i()].clone();
+        let scene = load_scene(&scene_name, context)?.scene;
+        let mut units = Vec::with_capacity(wiring.units.len());
+        for &info in &wiring.units {
+            let mut sub = info.defaults();
+            sub.set_time(store.time());
+            let set_real = |s: &mut Store, name: &str, value: f64| index(info, name).map(|i| s.reals[i] = value);
+            match info.identifier {
+                "Quadrotor" => {
+                    let (start, yaw) = (scene.drone.start, scene.drone.yaw);
+                    for (name, value) in [
+                        ("x", start[0]),
+                        ("y", start[1]),
+                        ("z", start[2]),
+                        ("qw", (yaw / 2.0).cos()),
+                        ("qz", (yaw / 2.0).sin()),
+                    ] {
+                        set_real(&mut sub, name, value)?;
+                    }
+                }
+                "ProximitySensors" => sub.strings[index(info, "scene")?] = scene_name.clone(),
+                "PersonTarget" => {
+                    sub.strings[index(info, "scene")?] = scene_name.clone();
+                    sub.integers[index(info, "seed")?] = store.integers[V::person_seed.i()];
+                }
+                "FollowController" => {
+                    for (name, flag) in [
+                        ("avoidance_enabled", V::avoidance_enabled),
+                        ("blending", V::blending),
+                        ("hysteresis", V::hysteresis),
+                        ("smoothing", V::smoothing),
+                        ("saturation", V::saturation),
+                    ] {
+                        sub.booleans[index(info, name)?] = store.booleans[flag.i()];
+                    }
+                    set_real(&mut sub, "follow_dist", store.reals[V::follow_dist.i()])?;
+                    set_real(&mut sub, "altitude", store.reals[V::altitude.i()])?;
+                }
+                _ => {}
+            }
+            let mut model = info.new_model();
+            model
+                .check_parameters(&sub)
+                .map_err(|e| ModelError::Failed(format!("{}: {e}", info.identifier)))?;
+            let sub_context = Context {
+                resources: context.resources.clone(),
+                co_simulation: true,
+            };
+            model
+                .initialize(&mut sub, &sub_context)
+                .map_err(|e| ModelError::Failed(format!("{}: {e}", info.identifier)))?;
+            units.push(Unit {
+                info,
+                model: Arc::from(model),
+                store: sub,
+            });
+        }
+        let mut the_loop = Loop { wiring, units };
+        the_loop.exchange();
+        for unit in &mut the_loop.units {
+            unit.model.event_update(&mut unit.store);
+        }
+        the_loop.exchange();
+        store.reals[V::min_clearance.i()] = f64::MAX;
+        record(&the_loop, store, 0.0);
+        self.loop_ = Some(the_loop);
+        Ok(())
+    }
+
+    fn equations<T: Real>(&self, _store: &Store, _reals: &mut [T]) {}
+
+    fn advance(&mut self, store: &mut Store, h: f64) -> Option<Result<(), ModelError>> {
+        let Some(the_loop) = self.loop_.as_mut() else {
+            return Some(Err(ModelError::Failed("PersonFollowing is not initialized".to_owned())));
+        };
+        let start = store.time();
+        let (n, regular, last) = Rk4::substeps(h, the_loop.wiring.step);
+        let mut time = start;
+        for k in 0..n {
+            let dt = if k + 1 == n { last } else { regular };
+            the_loop.exchange();
+            the_loop.step(time, dt);
+            time = if k + 1 == n { start + h } else { time + dt };
+            the_loop.exchange();
+            let was_active = store.booleans[V::avoidance_active.i()];
+            record(the_loop, store, dt);
+            if store.booleans[V::avoidance_active.i()] != was_active {
+                store.reals[V::avoidance_switches.i()] += 1.0;
+            }
+        }
+        Some(Ok(()))
+    }
+
+    fn parameters_reach_all_outputs() -> bool {
+        true
+    }
+
+    fn probe_points(defaults: &Store) -> Vec<Store> {
+        vec![defaults.clone()]
+    }
+}
+
+/// Copies the units' outputs into the store and accumulates the metrics over `dt`.
+fn record(l: &Loop, store: &mut Store, dt: f64) {
+    {
+        let r = &mut store.reals;
+        let q = |n: &str| l.value("Quadrotor", n);
+        let (x, y) = (q("x"), q("y"));
+        let (px, py) = (l.value("PersonTarget", "x"), l.value("PersonTarget", "y"));
+        r[V::x.i()] = x;
+        r[V::y.i()] = y;
+        r[V::z.i()] = q("z");
+        r[V::roll.i()] = q("roll");
+        r[V::pitch.i()] = q("pitch");
+        r[V::yaw.i()] = q("yaw");
+        r[V::person_x.i()] = px;
+        r[V::person_y.i()] = py;
+        r[V::person_yaw.i()] = l.value("PersonTarget", "yaw");
+        r[V::follow_error.i()] = ((x - px).hypot(y - py) - r[V::follow_dist.i()]).abs();
+        let clearance = l.value("ProximitySensors", "clearance") - r[V::drone_radius.i()];
+        r[V::clearance.i()] = clearance;
+        r[V::min_clearance.i()] = r[V::min_clearance.i()].min(clearance);
+        if clearance < r[V::clearance_threshold.i()] {
+            r[V::time_below_threshold.i()] += dt;
+        }
+        store.booleans[V::collision.i()] |= clearance < 0.0;
+        store.booleans[V::avoidance_active.i()] = l.flag("FollowController", "avoidance_active");
+        store.booleans[V::arrived.i()] = l.flag("PersonTarget", "arrived");
+    }
+}
