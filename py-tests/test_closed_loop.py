@@ -94,3 +94,13 @@ def test_person_following_is_co_simulation_only_and_refuses_to_serialize():
     fmu.step(0.01, 0.01)
     assert fmu.get("x", "y") == after
     fmu.free()
+
+
+def test_follow_bench_command_writes_its_csv_and_table(tmp_path):
+    from quadfmu import bench
+
+    assert bench.main(["--seeds", "1", "--scenes", "open,city", "--stop", "40", "--out", str(tmp_path)]) == 0
+    table = (tmp_path / "bench.md").read_text()
+    assert "| open | on | 1 | 1 | 0 |" in table and "| city | off | 1 |" in table
+    rows = (tmp_path / "bench.csv").read_text().splitlines()
+    assert len(rows) == 1 + 4 and rows[0].startswith("scene,seed,heuristics")

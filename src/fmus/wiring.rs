@@ -120,7 +120,11 @@ mod tests {
         assert_eq!(w.links.len(), 64);
         assert_eq!(w.links.iter().filter(|l| l.boolean).count(), 8);
         let bad = WIRING_JSON.replacen("\"d_min\"", "\"d_max\"", 1);
-        assert!(resolve(&bad, by_identifier).unwrap_err().contains("has no variable d_max"));
+        assert!(
+            resolve(&bad, by_identifier)
+                .unwrap_err()
+                .contains("has no variable d_max")
+        );
         let typed = WIRING_JSON.replacen("\"hit_N\"", "\"hit_N_x\"", 1);
         assert!(resolve(&typed, by_identifier).unwrap_err().contains("different types"));
     }
