@@ -432,3 +432,17 @@ impl Model for FollowController {
             .collect()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use super::*;
+
+    #[test]
+    fn table_defaults_equal_the_control_modules_iris_defaults() {
+        let store = Store::from_table(&variable_table());
+        let from_table = params(&store.reals);
+        let iris = Params::iris();
+        assert_eq!(format!("{from_table:?}"), format!("{iris:?}"));
+    }
+}
