@@ -104,3 +104,20 @@ def test_follow_bench_command_writes_its_csv_and_table(tmp_path):
     assert "| open | on | 1 | 1 | 0 |" in table and "| city | off | 1 |" in table
     rows = (tmp_path / "bench.csv").read_text().splitlines()
     assert len(rows) == 1 + 4 and rows[0].startswith("scene,seed,heuristics")
+
+
+def test_ssp_package_is_built_from_the_wiring_and_reads_in_fmpy(tmp_path):
+    import zipfile
+
+    from fmpy.ssp.ssd import read_ssd
+    from quadfmu import ssp
+    from quadfmu.wiring import load
+
+    path = ssp.build(tmp_path / "PersonFollowing.ssp")
+    ssd = read_ssd(str(path))  # validates SystemStructure.ssd against the SSP 1.0 schema
+    assert ssd.name == "PersonFollowing"
+    names = zipfile.ZipFile(path).namelist()
+    assert {"SystemStructure.ssd", "resources/PersonFollowing.ssv"} <= set(names)
+    assert {f"resources/{n}.fmu" for n in load().order} <= set(names)
+    text = zipfile.ZipFile(path).read("SystemStructure.ssd").decode()
+    assert text.count("<ssd:Connection ") == len(load().connections) == 64

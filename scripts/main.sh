@@ -6,5 +6,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 cargo run --release -p fmu-build
+.venv/bin/python -m quadfmu.ssp
 .venv/bin/python -m quadfmu.run --out results
 .venv/bin/python -m quadfmu.demo --out results
