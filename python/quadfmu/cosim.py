@@ -36,7 +36,8 @@ RECORD = {
 
 
 def start_values(scenario: dict) -> dict[str, dict]:
-    """Start values per FMU for a scenario {"scene", "person_seed", "heuristics", ...}."""
+    """Start values per FMU for a scenario: {"scene", optional "person_seed", and optional
+    per-FMU overrides "person", "sensors", "controller" (dicts of start values)}."""
     from .scenes import scene_data
 
     scene = scene_data(scenario["scene"])
@@ -45,7 +46,8 @@ def start_values(scenario: dict) -> dict[str, dict]:
     drone.update(qw=math.cos(yaw / 2), qz=math.sin(yaw / 2))
     controller = {k: v for k, v in scenario.get("controller", {}).items()}
     return {
-        "PersonTarget": {"scene": scenario["scene"], "seed": int(scenario.get("person_seed", scene["person"]["seed"]))},
+        "PersonTarget": {"scene": scenario["scene"], "seed": int(scenario.get("person_seed", scene["person"]["seed"])),
+                         **scenario.get("person", {})},
         "Quadrotor": drone,
         "ProximitySensors": {"scene": scenario["scene"], **scenario.get("sensors", {})},
         "FollowController": controller,
