@@ -51,6 +51,7 @@ struct Unit {
     info: &'static ModelInfo,
     model: Arc<dyn DynModel>,
     store: Store,
+    rk4: Rk4,
 }
 
 impl std::fmt::Debug for Unit {
@@ -131,8 +132,8 @@ impl Loop {
             match model.co_simulation_step(store) {
                 Some(period) => sampled_euler(model, store, &info.states, h, period),
                 None => {
-                    let mut rk4 = Rk4::new(info.states.len(), store.reals.len());
-                    rk4.integrate(model, store, &info.states, h, store.reals[1]);
+                    let dt = store.reals[1];
+                    unit.rk4.integrate(model, store, &info.states, h, dt);
                 }
             }
             store.set_time(time + h);
@@ -222,10 +223,12 @@ impl Model for PersonFollowing {
             model
                 .initialize(&mut sub, &sub_context)
                 .map_err(|e| ModelError::Failed(format!("{}: {e}", info.identifier)))?;
+            let rk4 = Rk4::new(info.states.len(), sub.reals.len());
             units.push(Unit {
                 info,
                 model: Arc::from(model),
                 store: sub,
+                rk4,
             });
         }
         let mut the_loop = Loop { wiring, units };

@@ -4,6 +4,7 @@
 use super::{DynModel, Store};
 
 /// Reusable RK4 buffers (no allocation per step).
+#[derive(Clone, Debug)]
 pub struct Rk4 {
     x0: Vec<f64>,
     k: [Vec<f64>; 4],
