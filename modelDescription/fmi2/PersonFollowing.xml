@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PersonFollowing" guid="{03d6607a-1ef3-ee46-0d39-d3b344f771bd}" description="The person-following closed loop (Quadrotor, ProximitySensors, PersonTarget, FollowController) in one Co-Simulation FMU, with the metrics as outputs" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PersonFollowing" guid="{e4d5cd2f-0d8c-7370-436f-56fcc69d90ad}" description="The person-following closed loop (Quadrotor, ProximitySensors, PersonTarget, FollowController) in one Co-Simulation FMU, with the metrics as outputs" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PersonFollowing" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -133,15 +133,31 @@
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="collision" valueReference="27" description="True once the clearance has been negative" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="saturation_time" valueReference="27" description="Time with any rotor command at its speed limit" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="avoidance_active" valueReference="28" description="The controller&apos;s avoidance mode" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="longest_saturation" valueReference="28" description="Longest stretch with a rotor command at its speed limit" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="arrived" valueReference="29" description="The person has reached the goal" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="last_avoidance_time" valueReference="29" description="Last time the avoidance was active (-1 before the first)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="saturation_stretch" valueReference="30" description="Length of the current saturation stretch" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="collision" valueReference="31" description="True once the clearance has been negative" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="avoidance_active" valueReference="32" description="The controller&apos;s avoidance mode" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="arrived" valueReference="33" description="The person has reached the goal" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
@@ -164,6 +180,9 @@
       <Unknown index="28" dependencies=""/>
       <Unknown index="29" dependencies=""/>
       <Unknown index="30" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="14" dependencies="2 3 4 5 6 7 8 9 10 11 12 13"/>
@@ -183,6 +202,9 @@
       <Unknown index="28" dependencies="2 3 4 5 6 7 8 9 10 11 12 13"/>
       <Unknown index="29" dependencies="2 3 4 5 6 7 8 9 10 11 12 13"/>
       <Unknown index="30" dependencies="2 3 4 5 6 7 8 9 10 11 12 13"/>
+      <Unknown index="32" dependencies="2 3 4 5 6 7 8 9 10 11 12 13"/>
+      <Unknown index="33" dependencies="2 3 4 5 6 7 8 9 10 11 12 13"/>
+      <Unknown index="34" dependencies="2 3 4 5 6 7 8 9 10 11 12 13"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="PersonFollowing" instantiationToken="{03d6607a-1ef3-ee46-0d39-d3b344f771bd}" description="The person-following closed loop (Quadrotor, ProximitySensors, PersonTarget, FollowController) in one Co-Simulation FMU, with the metrics as outputs" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="PersonFollowing" instantiationToken="{e4d5cd2f-0d8c-7370-436f-56fcc69d90ad}" description="The person-following closed loop (Quadrotor, ProximitySensors, PersonTarget, FollowController) in one Co-Simulation FMU, with the metrics as outputs" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="PersonFollowing" canHandleVariableCommunicationStepSize="true" hasEventMode="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" canGetAndSetFMUState="true" canSerializeFMUState="false" providesDirectionalDerivatives="false" providesAdjointDerivatives="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -53,9 +53,13 @@
     <Float64 name="min_clearance" valueReference="24" description="Smallest clearance so far" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="time_below_threshold" valueReference="25" description="Time spent with clearance below clearance_threshold" causality="output" variability="continuous" initial="calculated" unit="s"/>
     <Float64 name="avoidance_switches" valueReference="26" description="Number of avoidance on/off switches so far" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Boolean name="collision" valueReference="27" description="True once the clearance has been negative" causality="output" variability="discrete" initial="calculated"/>
-    <Boolean name="avoidance_active" valueReference="28" description="The controller&apos;s avoidance mode" causality="output" variability="discrete" initial="calculated"/>
-    <Boolean name="arrived" valueReference="29" description="The person has reached the goal" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="saturation_time" valueReference="27" description="Time with any rotor command at its speed limit" causality="output" variability="continuous" initial="calculated" unit="s"/>
+    <Float64 name="longest_saturation" valueReference="28" description="Longest stretch with a rotor command at its speed limit" causality="output" variability="continuous" initial="calculated" unit="s"/>
+    <Float64 name="last_avoidance_time" valueReference="29" description="Last time the avoidance was active (-1 before the first)" causality="output" variability="continuous" initial="calculated" unit="s"/>
+    <Float64 name="saturation_stretch" valueReference="30" description="Length of the current saturation stretch" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Boolean name="collision" valueReference="31" description="True once the clearance has been negative" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="avoidance_active" valueReference="32" description="The controller&apos;s avoidance mode" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="arrived" valueReference="33" description="The person has reached the goal" causality="output" variability="discrete" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="13" dependencies=""/>
@@ -75,6 +79,9 @@
     <Output valueReference="27" dependencies=""/>
     <Output valueReference="28" dependencies=""/>
     <Output valueReference="29" dependencies=""/>
+    <Output valueReference="31" dependencies=""/>
+    <Output valueReference="32" dependencies=""/>
+    <Output valueReference="33" dependencies=""/>
     <InitialUnknown valueReference="13" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
     <InitialUnknown valueReference="14" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
     <InitialUnknown valueReference="15" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
@@ -92,5 +99,8 @@
     <InitialUnknown valueReference="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
     <InitialUnknown valueReference="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
     <InitialUnknown valueReference="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
+    <InitialUnknown valueReference="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
+    <InitialUnknown valueReference="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
+    <InitialUnknown valueReference="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
   </ModelStructure>
 </fmiModelDescription>

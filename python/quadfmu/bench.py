@@ -75,11 +75,17 @@ def run_one(scene_path: pathlib.Path, heuristics: bool, stop: float) -> dict[str
     r = simulate_fmu(str(fmu_path("PersonFollowing", "fmi3")), stop_time=stop, step_size=0.01, output_interval=0.01,
                      start_values={"scene": str(scene_path), "person_seed": 5678, **flags},
                      output=["x", "y", "roll", "pitch", "person_x", "person_y", "follow_error", "clearance",
-                             "min_clearance", "time_below_threshold", "avoidance_switches", "collision", "arrived"])
+                             "min_clearance", "time_below_threshold", "avoidance_switches", "collision", "arrived",
+                             "longest_saturation", "last_avoidance_time"])
     late = r["time"] >= 5.0
     e = r["follow_error"][late]
     c = r["clearance"]
     end = math.hypot(r["x"][-1] - r["person_x"][-1], r["y"][-1] - r["person_y"][-1])
+    # recovery: from the last avoidance activity until the follow error stays below 0.1 m
+    last = r["last_avoidance_time"][-1]
+    after = r["time"] >= last
+    settled = np.flatnonzero(after & (r["follow_error"] >= 0.1))
+    recovery = 0.0 if last < 0 or not len(settled) else float(r["time"][settled[-1]] - last)
     drone_path = np.hypot(np.diff(r["x"]), np.diff(r["y"])).sum()
     person_path = np.hypot(np.diff(r["person_x"]), np.diff(r["person_y"])).sum()
     return {
@@ -94,6 +100,8 @@ def run_one(scene_path: pathlib.Path, heuristics: bool, stop: float) -> dict[str
         "roll_pitch_peak_deg": float(np.degrees(max(np.max(np.abs(r["roll"])), np.max(np.abs(r["pitch"]))))),
         "avoidance_switches": float(r["avoidance_switches"][-1]),
         "path_length_ratio": float(drone_path / person_path) if person_path > 0 else float("nan"),
+        "recovery_s": recovery,
+        "longest_saturation_s": float(r["longest_saturation"][-1]),
     }
 
 
@@ -132,14 +140,14 @@ def main(argv: list[str] | None = None) -> int:
         writer = csv.DictWriter(f, fieldnames=keys)
         writer.writeheader()
         writer.writerows(rows)
-    lines = ["| scene | heuristics | runs | success | collisions | follow error mean / RMS / max [m] | min clearance min / 5th pct [m] | time below 0.3 m [s] | roll/pitch peak [deg] | switches | path ratio | density [1/m²] | min gap [m] |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| scene | heuristics | runs | success | collisions | follow error mean / RMS / max [m] | min clearance min / 5th pct [m] | time below 0.3 m [s] | roll/pitch peak [deg] | switches | path ratio | recovery max [s] | longest saturation [s] | density [1/m²] | min gap [m] |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for kind in kinds:
         for h in ("on", "off"):
             group = [r for r in rows if r["scene"] == kind and r["heuristics"] == h and "follow_error_mean" in r]
             runs = [r for r in rows if r["scene"] == kind and r["heuristics"] == h]
             if not group:
-                lines.append(f"| {kind} | {h} | {len(runs)} | 0 | - | - | - | - | - | - | - | - | - |")
+                lines.append(f"| {kind} | {h} | {len(runs)} | 0 | - | - | - | - | - | - | - | - | - | - | - |")
                 continue
             mean = lambda k: float(np.mean([r[k] for r in group]))  # noqa: E731
             worst = lambda k: float(np.max([r[k] for r in group]))  # noqa: E731
@@ -148,7 +156,8 @@ def main(argv: list[str] | None = None) -> int:
                 f"| {mean('follow_error_mean'):.3f} / {mean('follow_error_rms'):.3f} / {worst('follow_error_max'):.3f} "
                 f"| {min(r['min_clearance'] for r in group):.3f} / {np.percentile([r['clearance_p5'] for r in group], 5):.3f} "
                 f"| {mean('time_below_threshold'):.2f} | {worst('roll_pitch_peak_deg'):.1f} | {mean('avoidance_switches'):.1f} "
-                f"| {mean('path_length_ratio'):.3f} | {group[0]['density']:.4f} | {mean('min_gap'):.2f} |")
+                f"| {mean('path_length_ratio'):.3f} | {worst('recovery_s'):.2f} | {worst('longest_saturation_s'):.3f} "
+                f"| {group[0]['density']:.4f} | {mean('min_gap'):.2f} |")
     table = "\n".join(lines)
     (out / "bench.md").write_text(table + "\n")
     print(table)

@@ -39,6 +39,10 @@ variable_table! {
         min_clearance = Variable::output("min_clearance", "m", "Smallest clearance so far"),
         time_below_threshold = Variable::output("time_below_threshold", "s", "Time spent with clearance below clearance_threshold"),
         avoidance_switches = Variable::output("avoidance_switches", "1", "Number of avoidance on/off switches so far"),
+        saturation_time = Variable::output("saturation_time", "s", "Time with any rotor command at its speed limit"),
+        longest_saturation = Variable::output("longest_saturation", "s", "Longest stretch with a rotor command at its speed limit"),
+        last_avoidance_time = Variable::output("last_avoidance_time", "s", "Last time the avoidance was active (-1 before the first)"),
+        saturation_stretch = Variable::discrete_local("saturation_stretch", "s", "Length of the current saturation stretch"),
         collision = Variable::flag_output("collision", "True once the clearance has been negative"),
         avoidance_active = Variable::flag_output("avoidance_active", "The controller's avoidance mode"),
         arrived = Variable::flag_output("arrived", "The person has reached the goal"),
@@ -238,7 +242,9 @@ impl Model for PersonFollowing {
         }
         the_loop.exchange();
         store.reals[V::min_clearance.i()] = f64::MAX;
-        record(&the_loop, store, 0.0);
+        store.reals[V::last_avoidance_time.i()] = -1.0;
+        let now = store.time();
+        record(&the_loop, store, 0.0, now);
         self.loop_ = Some(the_loop);
         Ok(())
     }
@@ -259,7 +265,7 @@ impl Model for PersonFollowing {
             time = if k + 1 == n { start + h } else { time + dt };
             the_loop.exchange();
             let was_active = store.booleans[V::avoidance_active.i()];
-            record(the_loop, store, dt);
+            record(the_loop, store, dt, time);
             if store.booleans[V::avoidance_active.i()] != was_active {
                 store.reals[V::avoidance_switches.i()] += 1.0;
             }
@@ -277,7 +283,7 @@ impl Model for PersonFollowing {
 }
 
 /// Copies the units' outputs into the store and accumulates the metrics over `dt`.
-fn record(l: &Loop, store: &mut Store, dt: f64) {
+fn record(l: &Loop, store: &mut Store, dt: f64, now: f64) {
     {
         let r = &mut store.reals;
         let q = |n: &str| l.value("Quadrotor", n);
@@ -300,6 +306,23 @@ fn record(l: &Loop, store: &mut Store, dt: f64) {
             r[V::time_below_threshold.i()] += dt;
         }
         store.booleans[V::collision.i()] |= clearance < 0.0;
+        let c = |n: &str| l.value("FollowController", n);
+        let (w_min, w_max) = (c("w_min"), c("w_max"));
+        let saturated = (1..=4).any(|i| {
+            let w = c(&format!("rotor_speed_cmd_{i}"));
+            w >= w_max || w <= w_min
+        });
+        let r = &mut store.reals;
+        if saturated {
+            r[V::saturation_time.i()] += dt;
+            r[V::saturation_stretch.i()] += dt;
+            r[V::longest_saturation.i()] = r[V::longest_saturation.i()].max(r[V::saturation_stretch.i()]);
+        } else {
+            r[V::saturation_stretch.i()] = 0.0;
+        }
+        if l.flag("FollowController", "avoidance_active") {
+            r[V::last_avoidance_time.i()] = now;
+        }
         store.booleans[V::avoidance_active.i()] = l.flag("FollowController", "avoidance_active");
         store.booleans[V::arrived.i()] = l.flag("PersonTarget", "arrived");
     }
