@@ -208,9 +208,9 @@ fn around(obstacle: Obstacle, heuristics: Heuristics) -> Trace {
     )
 }
 
-#[test]
-fn goes_around_a_cylinder_and_a_wall_with_positive_clearance() {
-    for (name, obstacle) in [
+/// A cylinder and a 3 m wall, each placed between the drone's start and its setpoint.
+fn obstacles_between_drone_and_setpoint() -> [(&'static str, Obstacle); 2] {
+    [
         (
             "cylinder",
             Obstacle::Cylinder {
@@ -227,7 +227,12 @@ fn goes_around_a_cylinder_and_a_wall_with_positive_clearance() {
                 yaw: 0.0,
             },
         ),
-    ] {
+    ]
+}
+
+#[test]
+fn goes_around_a_cylinder_and_a_wall_with_positive_clearance() {
+    for (name, obstacle) in obstacles_between_drone_and_setpoint() {
         let trace = around(obstacle, Heuristics::ALL);
         let end = trace.position.last().unwrap();
         println!(
@@ -246,24 +251,7 @@ fn goes_around_a_cylinder_and_a_wall_with_positive_clearance() {
 #[test]
 fn ablation_heuristics_on_and_off() {
     for (label, h) in [("all heuristics", Heuristics::ALL), ("no heuristics", Heuristics::NONE)] {
-        for (name, obstacle) in [
-            (
-                "cylinder",
-                Obstacle::Cylinder {
-                    center: [-4.0, 0.0],
-                    radius: 0.5,
-                    height: 3.0,
-                },
-            ),
-            (
-                "wall",
-                Obstacle::Box {
-                    center: [-4.0, 0.0, 1.5],
-                    half_extents: [0.2, 1.5, 1.5],
-                    yaw: 0.0,
-                },
-            ),
-        ] {
+        for (name, obstacle) in obstacles_between_drone_and_setpoint() {
             let t = around(obstacle, h);
             println!(
                 "ablation {label:>14} {name:>8}: roll/pitch peak {:6.2} deg, avoidance switches {:3}, min clearance {:.3} m, final error {:.3} m",

@@ -253,11 +253,7 @@ impl Instance {
         }
         let mut values = Vec::with_capacity(indices.len());
         for index in indices {
-            let value = if index == 0 {
-                Value::Real(self.store.time())
-            } else {
-                self.store.value(&self.info.variables, index)
-            };
+            let value = self.store.value(&self.info.variables, index); // index 0 is the time
             if let Value::Real(x) = value
                 && !x.is_finite()
             {
