@@ -121,3 +121,27 @@ def test_ssp_package_is_built_from_the_wiring_and_reads_in_fmpy(tmp_path):
     assert {f"resources/{n}.fmu" for n in load().order} <= set(names)
     text = zipfile.ZipFile(path).read("SystemStructure.ssd").decode()
     assert text.count("<ssd:Connection ") == len(load().connections) == 64
+
+
+def test_ssp_package_runs_in_fmpys_own_ssp_master_within_5_cm():
+    from quadfmu import agreement
+
+    reference = agreement.four_fmus("fmi3", 30.0)
+    gap = agreement.gap(reference, agreement.ssp(30.0))
+    # the bar is 5 cm; measured 4.5 mm: fmpy's master is Jacobi (every connection one
+    # 2 ms step late) and its first step sees all connectors at 0
+    assert gap < 0.05, gap
+    assert gap > 1e-6  # a different master really ran (not our own Gauss-Seidel loop)
+
+
+def test_container_fmu_validates_applies_its_parameters_and_agrees_within_5_cm():
+    from fmpy import simulate_fmu
+    from fmpy.validation import validate_fmu
+    from quadfmu import agreement, container
+
+    path = container.build()
+    assert validate_fmu(str(path)) == []
+    moved = simulate_fmu(str(path), stop_time=0.1, output_interval=0.01, start_values={"Quadrotor.x_start": -10.0})
+    assert abs(moved["Quadrotor.x"][0] + 10.0) < 1e-9
+    gap = agreement.gap(agreement.four_fmus("fmi3", 30.0), agreement.container(30.0))
+    assert 1e-6 < gap < 0.05, gap  # measured 2.3 mm (the container's Jacobi exchange)

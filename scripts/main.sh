@@ -7,5 +7,6 @@ cd "$(dirname "$0")/.."
 scripts/setup.sh
 cargo run --release -p fmu-build
 .venv/bin/python -m quadfmu.ssp
+.venv/bin/python -m quadfmu.container
 .venv/bin/python -m quadfmu.run --out results
 .venv/bin/python -m quadfmu.demo --out results

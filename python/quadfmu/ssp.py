@@ -1,8 +1,15 @@
 """The SSP package of the closed loop, generated from `wiring/person_following.json`:
 `dist/PersonFollowing.ssp` holds SystemStructure.ssd (the four FMUs, their connectors and the
-64 connections), the four FMI 2 FMUs in resources/, and a parameter-value file (the scene).
+64 connections), the four FMI 2 FMUs in resources/, and a parameter-value file with the default
+scenario's start values (scene, person seed, the drone's start pose), bound at the system level
+with component-qualified names ("Quadrotor.x").
 
-    python -m quadfmu.ssp [--out dist/PersonFollowing.ssp]
+    python -m quadfmu.ssp [--out dist/PersonFollowing.ssp] [--run 30]
+
+`simulate` runs the package through fmpy's own SSP master (`fmpy.ssp.simulation.simulate_ssp`),
+which differs from ours: it steps every FMU with the outputs of the previous step (Jacobi), and
+it starts every connector at 0 (so the first step sees a zero quaternion, which the sensors and
+the controller read as level with a logged Warning).
 """
 
 from __future__ import annotations
@@ -16,23 +23,46 @@ from xml.sax.saxutils import quoteattr
 from fmpy import read_model_description
 
 from . import DIST, fmu_path
+from .cosim import start_values
 from .wiring import load
 
 SSD = "http://ssp-standard.org/SSP1/SystemStructureDescription"
 SSC = "http://ssp-standard.org/SSP1/SystemStructureCommon"
 SSV = "http://ssp-standard.org/SSP1/SystemStructureParameterValues"
+DEFAULT_SCENARIO = {"scene": "forest-sparse"}
+SSV_RESOURCE = "resources/PersonFollowing.ssv"
 
 
-def system_structure(scene: str = "forest-sparse", stop: float = 36.0) -> tuple[str, str]:
+def _ssp_type(value) -> str:
+    if isinstance(value, bool):
+        return "Boolean"
+    if isinstance(value, int):
+        return "Integer"
+    if isinstance(value, float):
+        return "Real"
+    return "String"
+
+
+def _literal(value) -> str:
+    return ("true" if value else "false") if isinstance(value, bool) else repr(value) if isinstance(value, float) else str(value)
+
+
+def system_structure(scenario: dict = DEFAULT_SCENARIO, stop: float = 36.0) -> tuple[str, str]:
     """The SystemStructure.ssd and the .ssv texts."""
     wiring = load()
+    starts = start_values(scenario)
     used: dict[str, dict[str, str]] = {name: {} for name in wiring.order}
+    for name, values in starts.items():
+        for variable in values:
+            used[name][variable] = "parameter"
     for c in wiring.connections:
         used[c.source][c.output] = "output"
         used[c.target][c.input] = "input"
     lines = ['<?xml version="1.0" encoding="UTF-8"?>',
              f'<ssd:SystemStructureDescription xmlns:ssd="{SSD}" xmlns:ssc="{SSC}" version="1.0" name="PersonFollowing">',
-             '  <ssd:System name="PersonFollowing">', '    <ssd:Elements>']
+             '  <ssd:System name="PersonFollowing">',
+             f'    <ssd:ParameterBindings><ssd:ParameterBinding source="{SSV_RESOURCE}"/></ssd:ParameterBindings>',
+             '    <ssd:Elements>']
     for name in wiring.order:
         md = read_model_description(str(fmu_path(name, "fmi2")))
         types = {v.name: v.type for v in md.modelVariables}
@@ -41,8 +71,6 @@ def system_structure(scene: str = "forest-sparse", stop: float = 36.0) -> tuple[
         for variable, kind in used[name].items():
             lines.append(f"          <ssd:Connector name={quoteattr(variable)} kind=\"{kind}\"><ssc:{types[variable]}/></ssd:Connector>")
         lines.append("        </ssd:Connectors>")
-        if name in ("ProximitySensors", "PersonTarget"):
-            lines.append('        <ssd:ParameterBindings><ssd:ParameterBinding source="resources/PersonFollowing.ssv"/></ssd:ParameterBindings>')
         lines.append("      </ssd:Component>")
     lines.append("    </ssd:Elements>")
     lines.append("    <ssd:Connections>")
@@ -50,32 +78,60 @@ def system_structure(scene: str = "forest-sparse", stop: float = 36.0) -> tuple[
         lines.append(f'      <ssd:Connection startElement="{c.source}" startConnector="{c.output}" endElement="{c.target}" endConnector="{c.input}"/>')
     lines += ["    </ssd:Connections>", "  </ssd:System>",
               f'  <ssd:DefaultExperiment startTime="0.0" stopTime="{stop}"/>', "</ssd:SystemStructureDescription>", ""]
+    parameters = [
+        f'    <ssv:Parameter name={quoteattr(f"{name}.{variable}")}><ssv:{_ssp_type(value)} value={quoteattr(_literal(value))}/></ssv:Parameter>'
+        for name, values in starts.items() for variable, value in values.items()]
     ssv = "\n".join([
         '<?xml version="1.0" encoding="UTF-8"?>',
         f'<ssv:ParameterSet xmlns:ssv="{SSV}" version="1.0" name="PersonFollowing">',
-        "  <ssv:Parameters>",
-        f'    <ssv:Parameter name="scene"><ssv:String value={quoteattr(scene)}/></ssv:Parameter>',
-        "  </ssv:Parameters>",
+        "  <ssv:Parameters>", *parameters, "  </ssv:Parameters>",
         "</ssv:ParameterSet>", ""])
     return "\n".join(lines), ssv
 
 
-def build(out: pathlib.Path = DIST / "PersonFollowing.ssp") -> pathlib.Path:
-    ssd, ssv = system_structure()
+def build(out: pathlib.Path = DIST / "PersonFollowing.ssp", scenario: dict = DEFAULT_SCENARIO) -> pathlib.Path:
+    ssd, ssv = system_structure(scenario)
     out.parent.mkdir(parents=True, exist_ok=True)
     with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:
         z.writestr("SystemStructure.ssd", ssd)
-        z.writestr("resources/PersonFollowing.ssv", ssv)
+        z.writestr(SSV_RESOURCE, ssv)
         for name in load().order:
             z.write(fmu_path(name, "fmi2"), f"resources/{name}.fmu")
     return out
 
 
+def simulate(path: pathlib.Path = DIST / "PersonFollowing.ssp", stop: float = 30.0):
+    """Runs the package through fmpy's SSP master with the package's own parameter set.
+
+    fmpy's master can set Real, Integer and Boolean values but not Strings, so the String
+    parameters (the scene) are left to the FMUs' start values; this checks that those agree with
+    the package instead of running a different scene silently."""
+    from fmpy.ssp.simulation import simulate_ssp
+    from fmpy.ssp.ssd import read_ssv
+
+    parameters = read_ssv(str(path), resource=SSV_RESOURCE)
+    strings = [p for p in parameters.parameters if p.type == "String"]
+    parameters.parameters = [p for p in parameters.parameters if p.type != "String"]
+    for p in strings:
+        component, variable = p.name.split(".", 1)
+        md = read_model_description(str(fmu_path(component, "fmi2")))
+        start = next(v.start for v in md.modelVariables if v.name == variable)
+        if start != p.value:
+            raise ValueError(f"fmpy's SSP master cannot set the String {p.name} = {p.value!r}; the FMU's start value is {start!r}")
+    return simulate_ssp(str(path), stop_time=stop, step_size=load().step, parameter_set=parameters)
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", default=str(DIST / "PersonFollowing.ssp"))
+    parser.add_argument("--run", type=float, default=0.0, help="also run it through fmpy's SSP master for this long [s]")
     args = parser.parse_args(argv)
-    print("wrote", build(pathlib.Path(args.out)))
+    path = build(pathlib.Path(args.out))
+    print("wrote", path)
+    if args.run > 0:
+        r = simulate(path, args.run)
+        print(f"fmpy's SSP master: {len(r)} rows, drone at t = {r['time'][-1]:.3f} s: "
+              f"({r['Quadrotor.x'][-1]:.3f}, {r['Quadrotor.y'][-1]:.3f}, {r['Quadrotor.z'][-1]:.3f}) m")
     return 0
 
 

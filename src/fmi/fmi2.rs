@@ -392,7 +392,7 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, eventInfo: *mut
     unsafe {
         with_instance(c, "fmi2NewDiscreteStates", Some(Op::UpdateDiscreteStates), |inst| {
             let info = out(eventInfo, "fmi2EventInfo")?;
-            inst.event_update();
+            let status = inst.event_update();
             let next = inst.next_event_time();
             info.new_discrete_states_needed = FMI2_FALSE;
             info.terminate_simulation = FMI2_FALSE;
@@ -400,7 +400,7 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, eventInfo: *mut
             info.values_of_continuous_states_changed = FMI2_FALSE;
             info.next_event_time_defined = fmi2Boolean::from(next.is_some());
             info.next_event_time = next.unwrap_or(0.0);
-            Ok(Status::OK)
+            Ok(status)
         })
     }
 }
@@ -520,8 +520,7 @@ pub unsafe extern "C" fn fmi2DoStep(
 ) -> Status {
     unsafe {
         with_instance(c, "fmi2DoStep", Some(Op::DoStep), |inst| {
-            inst.do_step(currentCommunicationPoint, communicationStepSize)?;
-            Ok(Status::OK)
+            inst.do_step(currentCommunicationPoint, communicationStepSize)
         })
     }
 }

@@ -729,11 +729,11 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
                 for slot in slots {
                     *slot = 0;
                 }
-                inst.event_update();
+                let status = inst.event_update();
                 let next = inst.next_event_time();
                 *defined = u8::from(next.is_some());
                 *time = next.unwrap_or(0.0);
-                Ok(Status::OK)
+                Ok(status)
             },
         )
     }
@@ -930,7 +930,7 @@ pub unsafe extern "C" fn fmi3DoStep(
             *terminate = 0;
             *early = 0;
             *last = inst.store.time();
-            result.map(|()| Status::OK)
+            result
         })
     }
 }

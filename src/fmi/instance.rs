@@ -205,12 +205,26 @@ impl Instance {
         self.dirty = false;
     }
 
-    /// ME event mode: the discrete-state update (hysteresis and the like).
-    pub fn event_update(&mut self) {
+    /// ME event mode: the discrete-state update (hysteresis and the like); Warning when the
+    /// model read some input in a substituted way (see [`Instance::input_status`]).
+    pub fn event_update(&mut self) -> Status {
         self.update();
         self.model.event_update(&mut self.store);
         self.dirty = true;
         self.update();
+        self.input_status()
+    }
+
+    /// OK, or Warning with the model's logged message when it reads the current inputs in a
+    /// substituted way (a zero quaternion read as level, for example).
+    pub fn input_status(&self) -> Status {
+        match self.model.input_warning(&self.store) {
+            Some(message) => {
+                self.log(Status::Warning, Category::StatusWarning, &message);
+                Status::Warning
+            }
+            None => Status::OK,
+        }
     }
 
     /// ME: the event indicators' values.
@@ -500,8 +514,9 @@ impl Instance {
 
     /// CS: one communication step from `current` over `h`, with fixed RK4 substeps of the
     /// `internal_step` parameter (a shorter last substep when h is not a multiple). The step
-    /// is computed on a copy and committed only if every value stays finite.
-    pub fn do_step(&mut self, current: f64, h: f64) -> Outcome {
+    /// is computed on a copy and committed only if every value stays finite. Warning when the
+    /// model read some input in a substituted way (see [`Instance::input_status`]).
+    pub fn do_step(&mut self, current: f64, h: f64) -> Outcome<Status> {
         let now = self.store.time();
         if !(current.is_finite() && h.is_finite()) {
             return Err(format!(
@@ -539,6 +554,7 @@ impl Instance {
                 "communicationStepSize = {h} s needs {ratio:.3e} internal steps of {dt} s; the limit is {MAX_SUBSTEPS:e} per doStep"
             ));
         }
+        let status = self.input_status();
         let mut work = self.store.clone();
         work.set_time(current);
         let mut model = self.model.clone_box();
@@ -551,7 +567,7 @@ impl Instance {
             self.model = model;
             self.store = work;
             self.dirty = false;
-            return Ok(());
+            return Ok(status);
         }
         match self.model.co_simulation_step(&work) {
             Some(period) => sampled_euler(self.model.as_ref(), &mut work, &self.info.states, h, period),
@@ -569,7 +585,7 @@ impl Instance {
         }
         self.store = work;
         self.dirty = false;
-        Ok(())
+        Ok(status)
     }
 
     /// J v for the unknowns `unknowns` and the knowns `knowns` with seed `seed`, exactly, by

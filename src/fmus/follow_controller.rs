@@ -10,9 +10,10 @@
 //! A non-finite input is refused when it is set (Error, logged, nothing changes): the
 //! controller keeps the last good input, so its command stays the last good command.
 
-use nalgebra::{Quaternion, Vector3};
+use nalgebra::Vector3;
 
 use crate::control::follow::{Heuristics, Inputs, Mode, Params, discrete_update, evaluate};
+use crate::math::attitude::{attitude_input, zero_attitude_warning};
 use crate::model::{Context, DefaultExperiment, Model, ModelError, Real, Store, Variable};
 use crate::variable_table;
 
@@ -230,7 +231,7 @@ fn inputs<T: Real>(store: &Store, v: &[T]) -> Inputs<T> {
     Inputs {
         position: vec3(v, V::x, V::y, V::z),
         velocity: vec3(v, V::vx, V::vy, V::vz),
-        attitude: Quaternion::new(v[V::qw.i()], v[V::qx.i()], v[V::qy.i()], v[V::qz.i()]),
+        attitude: attitude_input(v[V::qw.i()], v[V::qx.i()], v[V::qy.i()], v[V::qz.i()]),
         rates: vec3(v, V::p, V::q, V::r),
         person: vec3(v, V::person_x, V::person_y, V::person_z),
         person_velocity: [v[V::person_vx.i()], v[V::person_vy.i()]],
@@ -375,6 +376,11 @@ impl Model for FollowController {
 
     fn event_indicators() -> Vec<usize> {
         vec![V::switching_function.i()]
+    }
+
+    fn input_warning(&self, store: &Store) -> Option<String> {
+        let q = [V::qw, V::qx, V::qy, V::qz].map(|v| store.reals[v.i()]);
+        zero_attitude_warning(q[0], q[1], q[2], q[3])
     }
 
     fn co_simulation_step(&self, store: &Store) -> Option<f64> {

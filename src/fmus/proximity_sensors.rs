@@ -5,8 +5,9 @@
 
 use std::sync::Arc;
 
-use nalgebra::{Quaternion, Vector3};
+use nalgebra::Vector3;
 
+use crate::math::attitude::{attitude_input, zero_attitude_warning};
 use crate::model::{Context, DefaultExperiment, Model, ModelError, Real, Store, Variable};
 use crate::scene::{Obstacle, World, generate};
 use crate::sensing::{Reading, SensorConfig, SensorFrame, read_sensors};
@@ -245,13 +246,18 @@ impl Model for ProximitySensors {
 
     fn equations<T: Real>(&self, _store: &Store, _reals: &mut [T]) {}
 
+    fn input_warning(&self, store: &Store) -> Option<String> {
+        let q = [V::qw, V::qx, V::qy, V::qz].map(|v| store.reals[v.i()]);
+        zero_attitude_warning(q[0], q[1], q[2], q[3])
+    }
+
     fn update_discrete(&self, store: &mut Store) {
         let (Some(world), Some(config)) = (self.world.as_ref(), config(store)) else {
             return;
         };
         let (pose, sample) = Self::sample(store);
         let position = Vector3::new(pose[0], pose[1], pose[2]);
-        let attitude = Quaternion::new(pose[3], pose[4], pose[5], pose[6]);
+        let attitude = attitude_input(pose[3], pose[4], pose[5], pose[6]);
         let readings = read_sensors(world, &position, &attitude, &config, sample);
         let b = &world.scene.bounds;
         let diagonal = (0..3).map(|a| (b.max[a] - b.min[a]).powi(2)).sum::<f64>().sqrt();

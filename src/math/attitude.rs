@@ -27,6 +27,37 @@ pub fn rotation_matrix<T: Real>(q: &Quaternion<T>) -> Matrix3<T> {
     )
 }
 
+/// Below this norm an attitude input is not a rotation at all.
+pub const ZERO_ATTITUDE_NORM: f64 = 1e-9;
+
+/// True when the attitude input (w, x, y, z) has (next to) zero norm: what a master that
+/// starts every connector at 0 (fmpy's SSP master) delivers before its first exchange.
+pub fn is_zero_attitude(w: f64, x: f64, y: f64, z: f64) -> bool {
+    (w * w + x * x + y * y + z * z).sqrt() < ZERO_ATTITUDE_NORM
+}
+
+/// The warning an FMU gives when its attitude inputs (w, x, y, z) have zero norm.
+pub fn zero_attitude_warning(w: f64, x: f64, y: f64, z: f64) -> Option<String> {
+    is_zero_attitude(w, x, y, z).then(|| {
+        format!(
+            "the attitude input (qw, qx, qy, qz) = ({w}, {x}, {y}, {z}) is not a rotation; it is read as level \
+             (the identity) until a quaternion arrives (a master that starts its connectors at 0 sends this before \
+             its first exchange)"
+        )
+    })
+}
+
+/// The attitude read from a quaternion input: the quaternion itself (consumers normalize it),
+/// or level (the identity) when it has zero norm, see [`is_zero_attitude`]. The FMUs that read
+/// attitude inputs report that substitution as a Warning.
+pub fn attitude_input<T: Real>(w: T, x: T, y: T, z: T) -> Quaternion<T> {
+    if is_zero_attitude(w.re(), x.re(), y.re(), z.re()) {
+        Quaternion::identity()
+    } else {
+        Quaternion::new(w, x, y, z)
+    }
+}
+
 /// ZYX Euler angles (roll, pitch, yaw) of `q`; pitch in [-pi/2, pi/2], roll and yaw in (-pi, pi].
 pub fn euler_zyx<T: Real>(q: &Quaternion<T>) -> Vector3<T> {
     let n = q.norm();
@@ -105,5 +136,15 @@ mod tests {
         let drifted = q * 1.01;
         let qd = quaternion_derivative(&drifted, &w, 1.0);
         assert!(drifted.coords.dot(&qd.coords) < 0.0);
+    }
+
+    #[test]
+    fn zero_quaternion_input_reads_as_level_and_is_reported() {
+        let q = attitude_input(0.0_f64, 0.0, 0.0, 0.0);
+        assert_eq!(q, Quaternion::identity());
+        assert!(zero_attitude_warning(0.0, 0.0, 0.0, 0.0).is_some_and(|m| m.contains("not a rotation")));
+        let tilted = quaternion_from_euler(0.1_f64, 0.0, 0.0);
+        assert_eq!(attitude_input(tilted.w, tilted.i, tilted.j, tilted.k), tilted);
+        assert!(zero_attitude_warning(tilted.w, tilted.i, tilted.j, tilted.k).is_none());
     }
 }

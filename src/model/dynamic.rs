@@ -30,6 +30,8 @@ pub trait DynModel: Send + Sync {
     fn event_update(&self, store: &mut Store);
     /// See [`Model::co_simulation_step`].
     fn co_simulation_step(&self, store: &Store) -> Option<f64>;
+    /// See [`Model::input_warning`].
+    fn input_warning(&self, store: &Store) -> Option<String>;
     /// See [`Model::advance`].
     fn advance(&mut self, store: &mut Store, h: f64) -> Option<Result<(), ModelError>>;
     /// A boxed copy (FMU state snapshots).
@@ -60,6 +62,9 @@ impl<M: Model> DynModel for M {
     }
     fn event_update(&self, store: &mut Store) {
         Model::event_update(self, store);
+    }
+    fn input_warning(&self, store: &Store) -> Option<String> {
+        Model::input_warning(self, store)
     }
     fn co_simulation_step(&self, store: &Store) -> Option<f64> {
         Model::co_simulation_step(self, store)

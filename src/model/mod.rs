@@ -124,6 +124,13 @@ pub trait Model: Clone + Send + Sync + 'static {
         Vec::new()
     }
 
+    /// A warning about the current inputs, when the model reads some of them in a substituted
+    /// way (for example a zero quaternion read as level). The FMI layer logs it and the step
+    /// returns Warning.
+    fn input_warning(&self, _store: &Store) -> Option<String> {
+        None
+    }
+
     /// A sampled model's Co-Simulation step: `Some(period)` makes doStep advance in steps of
     /// that period, holding the inputs, calling [`Model::event_update`] at each sample and
     /// integrating the continuous states by forward Euler over the period. `None` (default):

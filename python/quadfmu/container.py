@@ -1,0 +1,111 @@
+"""The closed loop as an fmpy container FMU, generated from `wiring/person_following.json`:
+`dist/fmi3/PersonFollowingContainer.fmu` nests the four FMI 3 FMUs and runs them with fmpy's
+container runtime (`fmpy.container_fmu`), which orders the exchange its own way: at each step it
+copies every connection from the previous step's outputs and then steps the FMUs in the wiring
+order (Jacobi), unlike our Gauss-Seidel master.
+
+The container exposes the default scenario's start pose of the drone and the person's seed as
+parameters (the scene is the FMUs' start value: the container cannot set Strings) and, as
+outputs, the drone's pose, the person's position and the clearance.
+
+    python -m quadfmu.container [--out dist/fmi3/PersonFollowingContainer.fmu]
+"""
+
+from __future__ import annotations
+
+import argparse
+import pathlib
+import sys
+import tempfile
+
+from fmpy import read_model_description
+from fmpy.container_fmu.cli import create_container_fmu
+from fmpy.container_fmu.config import Component, Configuration, Connection
+from fmpy.model_description import CoSimulation, DefaultExperiment, ModelDescription, ModelVariable, Unknown
+
+from . import DIST, fmu_path
+from .cosim import start_values
+from .ssp import DEFAULT_SCENARIO
+from .wiring import load
+
+OUT = DIST / "fmi3" / "PersonFollowingContainer.fmu"
+OUTPUTS = {"Quadrotor": ["x", "y", "z", "roll", "pitch", "yaw"], "PersonTarget": ["x", "y"],
+           "ProximitySensors": ["clearance"]}
+TOKEN = "{6d7c1c55-quadfmu-container-person-following}"
+
+
+def _variable(name: str, source: ModelVariable, causality: str, start=None) -> ModelVariable:
+    v = ModelVariable(name=name, type=source.type, causality=causality,
+                      variability="fixed" if causality == "parameter" else source.variability,
+                      description=source.description)
+    v.unit = source.unit
+    if causality == "parameter":
+        v.initial = "exact"
+        v.start = str(start)
+    return v
+
+
+def configuration(scenario: dict = DEFAULT_SCENARIO, stop: float = 36.0) -> Configuration:
+    wiring = load()
+    components, variables = {}, {}
+    for name in wiring.order:
+        path = fmu_path(name, "fmi3")
+        md = read_model_description(str(path))
+        components[name] = Component(name=name, filename=path, modelDescription=md)
+        variables[name] = {v.name: v for v in md.modelVariables}
+    md = ModelDescription(fmiVersion="3.0", modelName="PersonFollowingContainer", instantiationToken=TOKEN,
+                          description="The four quadfmu FMUs wired by wiring/person_following.json in fmpy's container",
+                          generationTool="quadfmu.container (fmpy.container_fmu)")
+    md.coSimulation = CoSimulation(modelIdentifier="container_fmu")
+    md.coSimulation.fixedInternalStepSize = wiring.step
+    md.defaultExperiment = DefaultExperiment(startTime="0.0", stopTime=str(stop), stepSize=str(wiring.step))
+    mappings = {}
+    for name, values in start_values(scenario).items():
+        for variable, value in values.items():
+            if isinstance(value, str):
+                continue  # the container runtime has no String variables; the FMUs' start is the scene
+            label = f"{name}.{variable}_start" if variable in OUTPUTS.get(name, []) else f"{name}.{variable}"
+            container_variable = _variable(label, variables[name][variable], "parameter", value)
+            mappings[container_variable] = [(components[name], variables[name][variable])]
+    for name, outputs in OUTPUTS.items():
+        for variable in outputs:
+            container_variable = _variable(f"{name}.{variable}", variables[name][variable], "output")
+            mappings[container_variable] = [(components[name], variables[name][variable])]
+    # the runtime keeps value reference 0 for the time and numbers the mapped variables from 1
+    time = ModelVariable(name="time", type="Float64", causality="independent", variability="continuous",
+                         description="Simulation time")
+    time.unit = "s"
+    md.modelVariables = [time, *mappings]
+    outputs = [v for v in mappings if v.causality == "output"]
+    md.outputs = [Unknown(variable=v) for v in outputs]
+    md.initialUnknowns = [Unknown(variable=v) for v in outputs]
+    units = {}
+    for component in components.values():
+        units.update({u.name: u for u in component.modelDescription.unitDefinitions})
+    md.unitDefinitions = [units[u] for u in sorted({v.unit for v in md.modelVariables if v.unit})]
+    connections = [Connection(startElement=components[c.source], startConnectors=[variables[c.source][c.output]],
+                              endElement=components[c.target], endConnectors=[variables[c.target][c.input]])
+                   for c in wiring.connections]
+    return Configuration(parallelDoStep=False, modelDescription=md, components=[components[n] for n in wiring.order],
+                         connections=connections, variableMappings=mappings)
+
+
+def build(out: pathlib.Path = OUT, scenario: dict = DEFAULT_SCENARIO) -> pathlib.Path:
+    out.parent.mkdir(parents=True, exist_ok=True)
+    if out.exists():
+        out.unlink()
+    with tempfile.TemporaryDirectory() as work:
+        create_container_fmu(configuration(scenario), pathlib.Path(work), out)
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", default=str(OUT))
+    args = parser.parse_args(argv)
+    print("wrote", build(pathlib.Path(args.out)))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
