@@ -54,7 +54,7 @@ def start_values(scenario: dict) -> dict[str, dict]:
     }
 
 
-class _Unit:
+class Unit:
     """One FMU instance with typed value references."""
 
     def __init__(self, name: str, version: str, directory: str):
@@ -100,7 +100,7 @@ class CoSimulation:
         self.wiring = load()
         self.step = self.wiring.step
         self.directory = tempfile.mkdtemp(prefix="quadfmu-cosim-")
-        self.units = {name: _Unit(name, version, f"{self.directory}/{name}") for name in self.wiring.order}
+        self.units = {name: Unit(name, version, f"{self.directory}/{name}") for name in self.wiring.order}
         starts = start_values(scenario)
         for name, unit in self.units.items():
             unit.set_start(starts.get(name, {}))

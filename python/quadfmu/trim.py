@@ -1,0 +1,233 @@
+"""Operating points of the closed loop (Quadrotor + FollowController, and the ProximitySensors
+when there is a scene), found by a Newton solve on the FMUs' own derivatives in Model Exchange.
+
+A trim is a steady motion: hover, straight following at constant speed, or a coordinated turn
+(the person walks a circle, everything turns rigidly at the person's yaw rate). The unknowns are
+the attitude (the quaternion's vector part), the four rotor speeds, the controller's three
+states and the drone's position (or, for a point at a given distance from a wall, the person's
+lateral position instead of the drone's). The residuals are every derivative that must vanish
+in the frame turning with the motion: the acceleration minus the centripetal one, the body-rate
+derivatives, the rotor-speed derivatives and the controller's state derivatives.
+
+    python -m quadfmu.trim
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import pathlib
+import sys
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.optimize import root
+
+from . import fmu_path
+from .linearize import MEInstance
+from .wiring import load
+
+PLANT_OUTPUTS = ["x", "y", "z", "vx", "vy", "vz", "qw", "qx", "qy", "qz", "p", "q", "r"]
+ROTOR_COMMANDS = [f"rotor_speed_cmd_{i}" for i in range(1, 5)]
+ROTOR_SPEEDS = [f"rotor_speed_{i}" for i in range(1, 5)]
+WRENCH = ["thrust_cmd", "torque_x", "torque_y", "torque_z"]
+CONTROLLER_STATES = ["altitude_integral", "force_x", "force_y"]
+PERSON = ["person_x", "person_y", "person_z", "person_vx", "person_vy", "person_yaw", "person_yaw_rate"]
+
+
+@dataclass
+class Motion:
+    """A steady motion: the person's position, velocity and yaw at t = 0 and its yaw rate; the
+    drone turns about `center` at the yaw rate (0 for straight motion)."""
+
+    name: str
+    person: tuple[float, float] = (1.2, 0.0)
+    person_velocity: tuple[float, float] = (0.0, 0.0)
+    person_yaw: float = 0.0
+    yaw_rate: float = 0.0
+    center: tuple[float, float] = (0.0, 0.0)
+    scene: str | None = None  # a scene file: the sensors join the loop
+    frozen_at: tuple[float, float] | None = None  # pin the drone's x, y: a frozen (not steady) point
+    controller: dict = field(default_factory=dict)  # controller parameter overrides
+
+
+def hover() -> Motion:
+    return Motion("hover")
+
+
+def following(speed: float = 1.5) -> Motion:
+    return Motion(f"following {speed:g} m/s", person_velocity=(speed, 0.0))
+
+
+def turn(speed: float = 1.5, radius: float = 6.0) -> Motion:
+    """The person walks a circle of `radius` counter-clockwise at `speed`, seen at angle 0."""
+    return Motion(f"turn {speed:g} m/s, R = {radius:g} m", person=(radius, 0.0), person_velocity=(0.0, speed),
+                  person_yaw=math.pi / 2, yaw_rate=speed / radius)
+
+
+def wall_scene(distance: float, directory) -> pathlib.Path:
+    """A scene with one long wall along x whose face is `distance` to the left (+y) of the
+    origin: the drone is pinned at y = 0 beside it."""
+    thickness = 0.2
+    scene = {"name": f"wall-{distance:g}", "bounds": {"min": [-30.0, -30.0, 0.0], "max": [30.0, 30.0, 6.0]},
+             "obstacles": [{"type": "box", "center": [0.0, distance + thickness / 2, 1.5],
+                            "half_extents": [25.0, thickness / 2, 1.5], "yaw": 0.0}],
+             "person": {"start": [-15.0, 0.0], "goal": [15.0, 0.0], "seed": 1, "speed": 1.0},
+             "drone": {"start": [-16.2, 0.0, 1.5], "yaw": 0.0}}
+    path = pathlib.Path(directory) / f"wall-{distance:g}.json"
+    path.write_text(json.dumps(scene, indent=1))
+    return path
+
+
+def near_wall(distance: float, directory) -> Motion:
+    """At the setpoint with a wall `distance` away (face to drone center). Inside the field's
+    full-strength range the avoidance force (bounded by f_max = 2.5) outweighs any bounded
+    setpoint error (error_max = 2 m), by design, so there is no hover equilibrium there: the
+    point is frozen. The drone is pinned at the setpoint; attitude, rotors, altitude and the
+    controller's states are trimmed; the horizontal acceleration the field causes is left over
+    (and reported). The linear model is the local (frozen-time) one at that point."""
+    return Motion(f"wall at {distance:g} m (frozen)", scene=str(wall_scene(distance, directory)), frozen_at=(0.0, 0.0))
+
+
+@dataclass
+class OperatingPoint:
+    motion: Motion
+    plant: dict  # Quadrotor states and inputs
+    controller: dict  # FollowController inputs (Reals and Booleans) and states
+    sensors: dict  # ProximitySensors inputs (empty without a scene)
+    residual: float  # the largest trim residual
+    acceleration: np.ndarray  # the drone's acceleration there (zero at a steady point but centripetal)
+
+
+class Loop:
+    """Quadrotor, FollowController and (with a scene) ProximitySensors in Model Exchange, wired
+    by `wiring/person_following.json`, evaluated at a given state."""
+
+    def __init__(self, motion: Motion, version: str = "fmi3"):
+        self.motion = motion
+        self.plant = MEInstance(fmu_path("Quadrotor", version), {}, "trim-plant")
+        self.controller = MEInstance(fmu_path("FollowController", version), motion.controller, "trim-controller")
+        self.sensors = None
+        links = load().into("FollowController")
+        self.sensor_links = [c for c in links if c.source == "ProximitySensors"]
+        if motion.scene is not None:
+            self.sensors = MEInstance(fmu_path("ProximitySensors", version), {"scene": str(motion.scene)}, "trim-sensors")
+
+    def sensor_readings(self, pose: dict) -> tuple[dict, dict]:
+        """Sensor outputs for the controller at a pose: (Reals, Booleans) by controller input."""
+        if self.sensors is None:
+            return {}, {}
+        names = ["x", "y", "z", "qw", "qx", "qy", "qz"]
+        self.sensors.set_reals(names, [pose[n] for n in names])
+        reals, bools = {}, {}
+        for c in self.sensor_links:
+            v = self.sensors.variables[c.output]
+            if v.type == "Boolean":
+                bools[c.input] = bool(self.sensors.fmu.getBoolean([v.valueReference])[0])
+            else:
+                reals[c.input] = float(self.sensors.get([c.output])[0])
+        return reals, bools
+
+    def close(self):
+        for unit in (self.plant, self.controller, self.sensors):
+            if unit is not None:
+                unit.close()
+
+
+def _quaternion(vector_part) -> np.ndarray:
+    v = np.asarray(vector_part, dtype=float)
+    return np.concatenate([[math.sqrt(max(0.0, 1.0 - v @ v))], v])
+
+
+def _rotation(q) -> np.ndarray:
+    w, x, y, z = q
+    return np.array([
+        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+
+
+def _unpack(motion: Motion, z) -> tuple[np.ndarray, np.ndarray, np.ndarray, dict]:
+    """(plant state, controller state, position, person inputs) from the unknowns."""
+    q = _quaternion(z[0:3])
+    rotors, controller = z[3:7], z[7:10]
+    position = np.array([*motion.frozen_at, z[10]]) if motion.frozen_at is not None else np.array(z[10:13])
+    person_y = motion.person[1]
+    omega = motion.yaw_rate
+    offset = position[:2] - np.array(motion.center)
+    velocity = np.array([*motion.person_velocity, 0.0]) if omega == 0 else np.array([-omega * offset[1], omega * offset[0], 0.0])
+    rates = _rotation(q).T @ np.array([0.0, 0.0, omega])
+    plant = np.concatenate([position, velocity, q, rates, rotors])
+    person = dict(zip(PERSON, [motion.person[0], person_y, 0.0, *motion.person_velocity, motion.person_yaw, omega]))
+    return plant, np.array(controller), position, person
+
+
+def _evaluate(loop: Loop, z) -> tuple[np.ndarray, dict]:
+    motion = loop.motion
+    plant_x, controller_x, _, person = _unpack(motion, z)
+    loop.plant.set_continuous_states(plant_x)
+    measured = dict(zip(PLANT_OUTPUTS, loop.plant.get(PLANT_OUTPUTS)))
+    readings, _ = loop.sensor_readings(measured)
+    inputs = {**measured, **person, **readings}
+    loop.controller.set_reals(list(inputs), list(inputs.values()))
+    loop.controller.set_continuous_states(controller_x)
+    commands = loop.controller.get(ROTOR_COMMANDS)
+    loop.plant.set_reals(ROTOR_COMMANDS, commands)
+    plant_dot = loop.plant.state_derivatives()
+    controller_dot = loop.controller.state_derivatives()
+    omega = np.array([0.0, 0.0, motion.yaw_rate])
+    centripetal = np.cross(omega, plant_x[3:6])
+    translational = (plant_dot[3:6] - centripetal)[2:] if motion.frozen_at is not None else plant_dot[3:6] - centripetal
+    residual = np.concatenate([translational, plant_dot[10:13], plant_dot[13:17], controller_dot])
+    values = {"acceleration": plant_dot[3:6], "plant": {**dict(zip([s.name for s in loop.plant.states], plant_x)), **dict(zip(ROTOR_COMMANDS, commands))},
+              "controller": {**inputs, **dict(zip(CONTROLLER_STATES, controller_x))},
+              "sensors": {n: measured[n] for n in ("x", "y", "z", "qw", "qx", "qy", "qz")} if loop.sensors else {}}
+    return residual, values
+
+
+def trim(motion: Motion, version: str = "fmi3", guess: OperatingPoint | None = None) -> OperatingPoint:
+    """The operating point of `motion`: Newton (MINPACK hybrd) on the FMUs' derivatives."""
+    setpoint_guess = [motion.person[0] - 1.2 * math.cos(motion.person_yaw), motion.person[1] - 1.2 * math.sin(motion.person_yaw), 1.5]
+    yaw = motion.person_yaw
+    z0 = np.array([0.0, 0.0, math.sin(yaw / 2), *[793.5] * 4, 0.0, 0.0, 0.0, *setpoint_guess])
+    if motion.frozen_at is not None:
+        z0 = np.concatenate([z0[:10], z0[12:]])
+    loop = Loop(motion, version)
+    try:
+        if loop.sensors is not None:
+            # the hit flags are discrete inputs: fix them at the start pose (a flat wall keeps them)
+            _, values = _evaluate(loop, z0)
+            _, flags = loop.sensor_readings(values["sensors"])
+            loop.controller.close()
+            loop.controller = MEInstance(fmu_path("FollowController", version), {**motion.controller, **flags,
+                                         **{k: v for k, v in values["controller"].items() if k not in CONTROLLER_STATES}},
+                                         "trim-controller")
+            # start the smoothed force at the field there: the hybrid Newton stalls from zero
+            _evaluate(loop, z0)
+            f_rep_x, f_rep_y, f_vor_x, f_vor_y, weight = loop.controller.get(["f_rep_x", "f_rep_y", "f_vor_x", "f_vor_y", "blend_weight"])
+            z0[8:10] = [weight * (f_rep_x + f_vor_x), weight * (f_rep_y + f_vor_y)]
+        solution = root(lambda z: _evaluate(loop, z)[0], z0, method="hybr", tol=1e-13)
+        residual, values = _evaluate(loop, solution.x)
+        if loop.sensors is not None:
+            _, flags = loop.sensor_readings(values["sensors"])
+            values["controller"].update(flags)
+            values["controller"].update({k: v for k, v in motion.controller.items()})
+        else:
+            values["controller"].update(motion.controller)
+        return OperatingPoint(motion, values["plant"], values["controller"], values["sensors"], float(np.max(np.abs(residual))),
+                              values["acceleration"])
+    finally:
+        loop.close()
+
+
+def main(argv: list[str] | None = None) -> int:
+    for motion in (hover(), following(), turn()):
+        op = trim(motion)
+        p = op.plant
+        print(f"{motion.name:24s} residual {op.residual:.1e}  position ({p['x']:.4f}, {p['y']:.4f}, {p['z']:.4f}) m  "
+              f"rotors {', '.join(f'{p[n]:.2f}' for n in ROTOR_SPEEDS)} rad/s  altitude_integral {op.controller['altitude_integral']:.4f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
