@@ -1,4 +1,5 @@
-"""quadfmu's Python side: demos, documentation helpers and (later) the co-simulation runner.
+"""quadfmu's Python side: the co-simulation master and runners, SSP and container packaging,
+metrics and figures, follow-bench, linearization, trim and loop margins, demos and doc helpers.
 
 The FMUs are built into ``dist/fmi2`` and ``dist/fmi3`` by ``cargo run --release -p fmu-build``.
 """
