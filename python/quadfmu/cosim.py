@@ -22,6 +22,7 @@ from fmpy.fmi2 import FMU2Slave
 from fmpy.fmi3 import FMU3Slave
 
 from . import fmu_path
+from .values import set_values
 from .wiring import load
 
 RECORD = {
@@ -80,17 +81,7 @@ class Unit:
         (self.fmu.setReal if self.version == "fmi2" else self.fmu.setFloat64)(vrs, values)
 
     def set_start(self, values: dict):
-        for name, value in values.items():
-            vr = [self.var[name].valueReference]
-            kind = self.var[name].type
-            if kind == "String":
-                self.fmu.setString(vr, [value])
-            elif kind == "Boolean":
-                self.fmu.setBoolean(vr, [bool(value)])
-            elif kind in ("Integer", "Int32"):
-                (self.fmu.setInteger if self.version == "fmi2" else self.fmu.setInt32)(vr, [int(value)])
-            else:
-                self.set_reals(vr, [float(value)])
+        set_values(self.fmu, self.var, self.version == "fmi3", values)
 
 
 class CoSimulation:

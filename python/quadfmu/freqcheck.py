@@ -22,7 +22,7 @@ import numpy as np
 
 from .cosim import Unit
 from .loops import CHANNELS, LoopModel, loop_model, wrench_break
-from .trim import PERSON, PLANT_OUTPUTS, ROTOR_COMMANDS, WRENCH, following, hover, trim
+from .trim import CONTROLLER_STATES, PERSON, PLANT_OUTPUTS, ROTOR_COMMANDS, WRENCH, following, hover, trim
 
 AMPLITUDE = {"thrust": 0.2, "roll": 0.005, "pitch": 0.005, "yaw": 0.005}  # N, N m
 FREQUENCY_FACTORS = (0.2, 0.35, 0.5, 0.7, 1.0)  # times the loop's crossover
@@ -54,7 +54,7 @@ def measure(model: LoopModel, channel: str, omega: float, version: str = "fmi3",
         plant.set_start({k: v for k, v in op.plant.items() if k in plant.var})
         controller.set_start({k: v for k, v in op.controller.items()
                               if k in controller.var and controller.var[k].causality in ("parameter", "input")})
-        controller.set_start({k: op.controller[k] for k in ("altitude_integral", "force_x", "force_y")})
+        controller.set_start({k: op.controller[k] for k in CONTROLLER_STATES})
         for unit in (plant, controller):
             if version == "fmi2":
                 unit.fmu.setupExperiment(startTime=0.0)

@@ -22,6 +22,8 @@ import numpy as np
 from fmpy import extract, read_model_description
 from lxml import etree
 
+from .values import set_values
+
 
 @dataclass
 class Interface:
@@ -92,16 +94,7 @@ class MEInstance:
 
     def set(self, values: dict):
         """Sets values of any type by name."""
-        for name, value in values.items():
-            v = self.variables[name]
-            if v.type == "String":
-                self.fmu.setString([v.valueReference], [value])
-            elif v.type == "Boolean":
-                self.fmu.setBoolean([v.valueReference], [bool(value)])
-            elif v.type in ("Integer", "Int32"):
-                (self.fmu.setInteger if not self.fmi3 else self.fmu.setInt32)([v.valueReference], [int(value)])
-            else:
-                self.set_reals([name], [float(value)])
+        set_values(self.fmu, self.variables, self.fmi3, values)
 
     def set_reals(self, names, values):
         (self.fmu.setFloat64 if self.fmi3 else self.fmu.setReal)(self.vrs(names), list(values))

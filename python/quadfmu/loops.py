@@ -33,7 +33,7 @@ import numpy as np
 
 from . import ROOT, fmu_path
 from .linearize import linearize
-from .trim import PLANT_OUTPUTS, ROTOR_COMMANDS, WRENCH, OperatingPoint, following, hover, trim, turn
+from .trim import POSE, PLANT_OUTPUTS, ROTOR_COMMANDS, WRENCH, OperatingPoint, following, hover, trim, turn
 from .wiring import load
 
 CHANNELS = ["thrust", "roll", "pitch", "yaw"]
@@ -123,16 +123,13 @@ def loop_model(point: OperatingPoint, version: str = "fmi3") -> LoopModel:
     sensors = None
     if point.sensors:
         by_input = {c.input: c.output for c in load().into("FollowController") if c.source == "ProximitySensors"}
-        pose = ["x", "y", "z", "qw", "qx", "qy", "qz"]
-        lin = linearize(fmu_path("ProximitySensors", version), {"scene": point.motion.scene, **point.sensors}, inputs=pose,
+        lin = linearize(fmu_path("ProximitySensors", version), {"scene": point.motion.scene, **point.sensors}, inputs=POSE,
                         outputs=[by_input[n] for n in real_sensor_inputs])
-        sensors = control.ss([], [], [], lin.D, dt=period, inputs=pose, outputs=real_sensor_inputs, name="ProximitySensors")
+        sensors = control.ss([], [], [], lin.D, dt=period, inputs=POSE, outputs=real_sensor_inputs, name="ProximitySensors")
         sensors.method = lin.method
     plant_d = control.c2d(plant_w, period, method="zoh")
     controller_d = control.c2d(controller_w, period, method="euler")
-    model = LoopModel(point, plant_d, controller_d, sensors, mixer, mixer_residual, period)
-    model.continuous = (plant_w, controller_w)
-    return model
+    return LoopModel(point, plant_d, controller_d, sensors, mixer, mixer_residual, period)
 
 
 def frequency_grid(dt: float, points: int = 20000) -> np.ndarray:

@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.optimize import root
+from scipy.spatial.transform import Rotation
 
 from . import fmu_path
 from .linearize import MEInstance
@@ -32,6 +33,7 @@ ROTOR_COMMANDS = [f"rotor_speed_cmd_{i}" for i in range(1, 5)]
 ROTOR_SPEEDS = [f"rotor_speed_{i}" for i in range(1, 5)]
 WRENCH = ["thrust_cmd", "torque_x", "torque_y", "torque_z"]
 CONTROLLER_STATES = ["altitude_integral", "force_x", "force_y"]
+POSE = ["x", "y", "z", "qw", "qx", "qy", "qz"]  # what the sensors read
 PERSON = ["person_x", "person_y", "person_z", "person_vx", "person_vy", "person_yaw", "person_yaw_rate"]
 
 
@@ -117,8 +119,7 @@ class Loop:
         """Sensor outputs for the controller at a pose: (Reals, Booleans) by controller input."""
         if self.sensors is None:
             return {}, {}
-        names = ["x", "y", "z", "qw", "qx", "qy", "qz"]
-        self.sensors.set_reals(names, [pose[n] for n in names])
+        self.sensors.set_reals(POSE, [pose[n] for n in POSE])
         reals, bools = {}, {}
         for c in self.sensor_links:
             v = self.sensors.variables[c.output]
@@ -139,14 +140,6 @@ def _quaternion(vector_part) -> np.ndarray:
     return np.concatenate([[math.sqrt(max(0.0, 1.0 - v @ v))], v])
 
 
-def _rotation(q) -> np.ndarray:
-    w, x, y, z = q
-    return np.array([
-        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
-
-
 def _unpack(motion: Motion, z) -> tuple[np.ndarray, np.ndarray, np.ndarray, dict]:
     """(plant state, controller state, position, person inputs) from the unknowns."""
     q = _quaternion(z[0:3])
@@ -156,7 +149,7 @@ def _unpack(motion: Motion, z) -> tuple[np.ndarray, np.ndarray, np.ndarray, dict
     omega = motion.yaw_rate
     offset = position[:2] - np.array(motion.center)
     velocity = np.array([*motion.person_velocity, 0.0]) if omega == 0 else np.array([-omega * offset[1], omega * offset[0], 0.0])
-    rates = _rotation(q).T @ np.array([0.0, 0.0, omega])
+    rates = Rotation.from_quat([*q[1:], q[0]]).inv().apply([0.0, 0.0, omega])  # R^T (0, 0, omega)
     plant = np.concatenate([position, velocity, q, rates, rotors])
     person = dict(zip(PERSON, [motion.person[0], person_y, 0.0, *motion.person_velocity, motion.person_yaw, omega]))
     return plant, np.array(controller), position, person
@@ -181,7 +174,7 @@ def _evaluate(loop: Loop, z) -> tuple[np.ndarray, dict]:
     residual = np.concatenate([translational, plant_dot[10:13], plant_dot[13:17], controller_dot])
     values = {"acceleration": plant_dot[3:6], "plant": {**dict(zip([s.name for s in loop.plant.states], plant_x)), **dict(zip(ROTOR_COMMANDS, commands))},
               "controller": {**inputs, **dict(zip(CONTROLLER_STATES, controller_x))},
-              "sensors": {n: measured[n] for n in ("x", "y", "z", "qw", "qx", "qy", "qz")} if loop.sensors else {}}
+              "sensors": {n: measured[n] for n in POSE} if loop.sensors else {}}
     return residual, values
 
 
@@ -208,12 +201,8 @@ def trim(motion: Motion, version: str = "fmi3", guess: OperatingPoint | None = N
             z0[8:10] = [weight * (f_rep_x + f_vor_x), weight * (f_rep_y + f_vor_y)]
         solution = root(lambda z: _evaluate(loop, z)[0], z0, method="hybr", tol=1e-13)
         residual, values = _evaluate(loop, solution.x)
-        if loop.sensors is not None:
-            _, flags = loop.sensor_readings(values["sensors"])
-            values["controller"].update(flags)
-            values["controller"].update({k: v for k, v in motion.controller.items()})
-        else:
-            values["controller"].update(motion.controller)
+        values["controller"].update(loop.sensor_readings(values["sensors"])[1])
+        values["controller"].update(motion.controller)
         return OperatingPoint(motion, values["plant"], values["controller"], values["sensors"], float(np.max(np.abs(residual))),
                               values["acceleration"])
     finally:
