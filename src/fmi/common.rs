@@ -16,6 +16,7 @@ pub unsafe fn free_instance(handle: *mut c_void) {
     guarded((), || {
         // SAFETY: forwarded contract.
         if let Some(instance) = unsafe { instance_mut(handle) } {
+            super::shim::free_all_snapshots(instance);
             instance.kill();
             // SAFETY: the handle came from Box::into_raw in an instantiate function.
             drop(unsafe { Box::from_raw(handle as *mut Instance) });

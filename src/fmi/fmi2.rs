@@ -313,7 +313,11 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstat
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> Status {
-    unsafe { with_instance(c, "fmi2FreeFMUstate", Some(Op::FmuState), |_| states::free(FMUstate)) }
+    unsafe {
+        with_instance(c, "fmi2FreeFMUstate", Some(Op::FmuState), |inst| {
+            states::free(inst, FMUstate)
+        })
+    }
 }
 
 #[unsafe(no_mangle)]

@@ -542,8 +542,8 @@ pub unsafe extern "C" fn fmi3SetFMUState(instance: fmi3Instance, FMUState: fmi3F
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3FreeFMUState(instance: fmi3Instance, FMUState: *mut fmi3FMUState) -> Status {
     unsafe {
-        with_instance(instance, "fmi3FreeFMUState", Some(Op::FmuState), |_| {
-            states::free(FMUState)
+        with_instance(instance, "fmi3FreeFMUState", Some(Op::FmuState), |inst| {
+            states::free(inst, FMUState)
         })
     }
 }

@@ -71,6 +71,8 @@ pub struct Instance {
     dirty: bool,
     strings_out: Vec<CString>,
     rk4: Rk4,
+    /// The addresses of the FMU states this instance handed out and has not freed.
+    pub fmu_states: std::collections::HashSet<usize>,
 }
 
 impl Instance {
@@ -101,6 +103,7 @@ impl Instance {
             dirty: true,
             strings_out: Vec::new(),
             rk4,
+            fmu_states: std::collections::HashSet::new(),
         }
     }
 
@@ -139,13 +142,13 @@ impl Instance {
         self.logger.log(status, category, message);
     }
 
-    /// Rejects `op` outside the modes the standard allows.
-    pub fn check_sequence(&self, op: Op, function: &str) -> Outcome {
+    /// Rejects `op` outside the modes the standard allows (the caller prefixes the function name).
+    pub fn check_sequence(&self, op: Op) -> Outcome {
         if is_allowed(op, self.version, self.interface, self.mode) {
             Ok(())
         } else {
             Err(format!(
-                "{function}: illegal call sequence: not allowed in {:?} ({:?}); the instance is unchanged",
+                "illegal call sequence: not allowed in {:?} ({:?}); the instance is unchanged",
                 self.mode, self.interface
             ))
         }

@@ -51,7 +51,7 @@ pub unsafe fn with_instance(
     instance.log(Status::OK, Category::All, function);
     let outcome = catch_unwind(AssertUnwindSafe(|| {
         if let Some(op) = op {
-            instance.check_sequence(op, function)?;
+            instance.check_sequence(op)?;
         }
         body(instance)
     }));
@@ -151,13 +151,23 @@ pub unsafe fn texts(ptr: *const *const c_char, n: usize, name: &str) -> Outcome<
         .collect()
 }
 
-/// The live FMU-state snapshot behind an importer's pointer.
+/// The live FMU-state snapshot behind an importer's pointer. The pointer is checked against
+/// the states this instance handed out before it is read, so a freed, foreign or wild pointer
+/// is refused without being dereferenced.
 ///
 /// # Safety
 /// `ptr` must be NULL or a pointer handed out by our get/deserialize FMU-state functions.
-pub unsafe fn snapshot_mut<'a>(ptr: *mut c_void) -> Outcome<&'a mut Snapshot> {
-    // SAFETY: by the contract above.
-    let snapshot = unsafe { (ptr as *mut Snapshot).as_mut() }.ok_or_else(|| "the FMU state is NULL".to_owned())?;
+pub unsafe fn snapshot_mut<'a>(instance: &Instance, ptr: *mut c_void) -> Outcome<&'a mut Snapshot> {
+    if ptr.is_null() {
+        return Err("the FMU state is NULL".to_owned());
+    }
+    if !instance.fmu_states.contains(&(ptr as usize)) {
+        return Err(format!(
+            "the FMU state {ptr:p} is not a live state of this instance (freed, foreign, or never handed out)"
+        ));
+    }
+    // SAFETY: a pointer this instance handed out and has not freed: a live boxed Snapshot.
+    let snapshot = unsafe { &mut *(ptr as *mut Snapshot) };
     if snapshot.is_live() {
         Ok(snapshot)
     } else {
@@ -165,25 +175,37 @@ pub unsafe fn snapshot_mut<'a>(ptr: *mut c_void) -> Outcome<&'a mut Snapshot> {
     }
 }
 
-/// Hands a snapshot to the importer.
-pub fn into_handle(snapshot: Snapshot) -> *mut c_void {
-    Box::into_raw(Box::new(snapshot)) as *mut c_void
+/// Hands a snapshot to the importer, remembering it as one of the instance's live states.
+pub fn into_handle(instance: &mut Instance, snapshot: Snapshot) -> *mut c_void {
+    let ptr = Box::into_raw(Box::new(snapshot)) as *mut c_void;
+    instance.fmu_states.insert(ptr as usize);
+    ptr
 }
 
-/// Frees a snapshot given back by the importer.
+/// Frees a snapshot (NULL is ignored).
 ///
 /// # Safety
-/// As for [`snapshot_mut`]; the pointer must not be used afterwards.
-pub unsafe fn free_snapshot(ptr: *mut c_void) -> Outcome {
+/// As for [`snapshot_mut`].
+pub unsafe fn free_snapshot(instance: &mut Instance, ptr: *mut c_void) -> Outcome {
     if ptr.is_null() {
         return Ok(());
     }
     // SAFETY: forwarded contract.
-    let snapshot = unsafe { snapshot_mut(ptr)? };
+    let snapshot = unsafe { snapshot_mut(instance, ptr)? };
     snapshot.kill();
+    instance.fmu_states.remove(&(ptr as usize));
     // SAFETY: the pointer came from Box::into_raw in into_handle and is live.
     drop(unsafe { Box::from_raw(ptr as *mut Snapshot) });
     Ok(())
+}
+
+/// Frees every FMU state the instance still holds (when the instance itself is freed).
+pub fn free_all_snapshots(instance: &mut Instance) {
+    for ptr in std::mem::take(&mut instance.fmu_states) {
+        // SAFETY: every recorded pointer came from Box::into_raw in into_handle and is live.
+        let mut snapshot = unsafe { Box::from_raw(ptr as *mut Snapshot) };
+        snapshot.kill();
+    }
 }
 
 /// Reads `n` values of one type into the importer's array.
@@ -299,10 +321,10 @@ pub mod states {
         let slot = unsafe { out(state, "FMUstate")? };
         let snapshot = Snapshot::capture(instance);
         if slot.is_null() {
-            *slot = into_handle(snapshot);
+            *slot = into_handle(instance, snapshot);
         } else {
             // SAFETY: forwarded contract.
-            let existing = unsafe { snapshot_mut(*slot)? };
+            let existing = unsafe { snapshot_mut(instance, *slot)? };
             *existing = snapshot;
         }
         Ok(Status::OK)
@@ -314,7 +336,7 @@ pub mod states {
     /// As for [`snapshot_mut`].
     pub unsafe fn set(instance: &mut Instance, state: *mut c_void) -> Outcome<Status> {
         // SAFETY: forwarded contract.
-        let snapshot = unsafe { snapshot_mut(state)? };
+        let snapshot = unsafe { snapshot_mut(instance, state)? };
         snapshot.restore_into(instance)?;
         Ok(Status::OK)
     }
@@ -323,11 +345,11 @@ pub mod states {
     ///
     /// # Safety
     /// `state` must be NULL or point to NULL or to a live snapshot pointer.
-    pub unsafe fn free(state: *mut *mut c_void) -> Outcome<Status> {
+    pub unsafe fn free(instance: &mut Instance, state: *mut *mut c_void) -> Outcome<Status> {
         // SAFETY: forwarded contract.
         let slot = unsafe { out(state, "FMUstate")? };
         // SAFETY: forwarded contract.
-        unsafe { free_snapshot(*slot)? };
+        unsafe { free_snapshot(instance, *slot)? };
         *slot = std::ptr::null_mut();
         Ok(Status::OK)
     }
@@ -339,7 +361,7 @@ pub mod states {
     pub unsafe fn size(instance: &mut Instance, state: *mut c_void, size: *mut usize) -> Outcome<Status> {
         refuse_unserializable(instance)?;
         // SAFETY: forwarded contract.
-        let snapshot = unsafe { snapshot_mut(state)? };
+        let snapshot = unsafe { snapshot_mut(instance, state)? };
         snapshot.check_fits(instance)?;
         // SAFETY: forwarded contract.
         *unsafe { out(size, "size")? } = snapshot.serialize(instance).len();
@@ -357,7 +379,7 @@ pub mod states {
         size: usize,
     ) -> Outcome<Status> {
         // SAFETY: forwarded contract.
-        let snapshot = unsafe { snapshot_mut(state)? };
+        let snapshot = unsafe { snapshot_mut(instance, state)? };
         snapshot.check_fits(instance)?;
         let data = snapshot.serialize(instance);
         if size != data.len() {
@@ -387,7 +409,7 @@ pub mod states {
         // SAFETY: forwarded contract.
         let slot = unsafe { out(state, "FMUstate")? };
         let snapshot = Snapshot::deserialize(instance, data)?;
-        *slot = into_handle(snapshot);
+        *slot = into_handle(instance, snapshot);
         Ok(Status::OK)
     }
 }

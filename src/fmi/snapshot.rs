@@ -154,8 +154,12 @@ impl Snapshot {
         let token_len = reader.u32()? as usize;
         let token = std::str::from_utf8(reader.take(token_len)?).map_err(|_| "the token is not UTF-8".to_owned())?;
         if token != instance.info.token {
+            let owner = crate::fmus::by_token(token).map_or_else(
+                || "an unknown model or interface version".to_owned(),
+                |m| m.identifier.to_owned(),
+            );
             return Err(format!(
-                "the serialized FMU state belongs to another model or interface version (token {token}), not {} ({})",
+                "the serialized FMU state belongs to {owner} (token {token}), not {} ({})",
                 instance.info.identifier, instance.info.token
             ));
         }

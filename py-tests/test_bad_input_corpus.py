@@ -1,0 +1,362 @@
+"""The bad-input corpus: one table of cases over all five FMUs, FMI 2 and 3, ME and CS.
+
+Each case drives the real shared library through its C functions (NULL for pointer
+arguments, counts off by one, unknown references, wrong types, non-finite and huge values,
+calls at the wrong time, bad steps, calls after terminate or after another instance was freed,
+truncated, garbage and foreign state blobs, malformed scenes) and states:
+- the status it must return;
+- words the logged message must contain (it names the problem);
+- whether the instance must still work afterwards (the next legal calls succeed and give
+  finite outputs), where the standard allows it.
+Nothing may crash: a crash takes the whole pytest process down.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from ctypes import POINTER, byref, c_bool, c_char_p, c_double, c_int, c_size_t, c_ubyte, c_uint32, c_void_p, create_string_buffer
+from dataclasses import dataclass
+from typing import Callable
+
+import pytest
+
+from harness import Fmu, FMICallException
+
+OK, WARNING, ERROR = 0, 1, 3
+NO_LOG = ()  # a NULL instance has no logger to write to
+
+
+@dataclass
+class Case:
+    name: str
+    model: str
+    version: str
+    interface: str
+    phase: str  # "instantiated" or "initialized": where the action runs
+    action: Callable  # fmu -> status
+    status: int
+    words: tuple = ()
+    usable: bool = True  # the instance still completes the legal calls afterwards
+    repair: Callable | None = None  # what a user does to recover first (for example fix the scene)
+
+
+def call(function, *args) -> int:
+    """The status of one raw FMI call (fmpy raises on Error; this returns it)."""
+    try:
+        result = function(*args)
+    except FMICallException as e:
+        return e.status
+    return int(result) if isinstance(result, int) else OK
+
+
+def vrs(fmu: Fmu, *names):
+    return (c_uint32 * len(names))(*[fmu.vr[n] for n in names])
+
+
+def reals(n: int):
+    return (c_double * n)()
+
+
+def real_names(fmu: Fmu, causalities=("input", "parameter")):
+    return [v.name for v in fmu.md.modelVariables if v.type in ("Real", "Float64") and v.causality in causalities]
+
+
+def get_real(fmu: Fmu, names, values=None, n=None):
+    refs = vrs(fmu, *names)
+    values = reals(len(names)) if values is None else values
+    if fmu.version == "fmi2":
+        return call(fmu.fmu.fmi2GetReal, fmu.fmu.component, refs, len(names), values)
+    return call(fmu.fmu.fmi3GetFloat64, fmu.fmu.component, refs, len(names), values, len(names) if n is None else n)
+
+
+def set_real(fmu: Fmu, name: str, value: float):
+    refs = vrs(fmu, name)
+    if fmu.version == "fmi2":
+        return call(fmu.fmu.fmi2SetReal, fmu.fmu.component, refs, 1, (c_double * 1)(value))
+    return call(fmu.fmu.fmi3SetFloat64, fmu.fmu.component, refs, 1, (c_double * 1)(value), 1)
+
+
+def set_string(fmu: Fmu, name: str, value: str):
+    refs = vrs(fmu, name)
+    values = (c_char_p * 1)(value.encode())
+    if fmu.version == "fmi2":
+        return call(fmu.fmu.fmi2SetString, fmu.fmu.component, refs, 1, values)
+    return call(fmu.fmu.fmi3SetString, fmu.fmu.component, refs, 1, values, 1)
+
+
+def do_step(fmu: Fmu, t: float, h: float, component="self"):
+    component = fmu.fmu.component if component == "self" else component
+    if fmu.version == "fmi2":
+        return call(fmu.fmu.fmi2DoStep, component, t, h, 1)
+    flags = [c_bool() for _ in range(3)]
+    last = c_double()
+    return call(fmu.fmu.fmi3DoStep, component, t, h, True, *[byref(f) for f in flags], byref(last))
+
+
+def every_non_finite(fmu: Fmu):
+    """NaN, +Inf and -Inf on every Real input and parameter: each one Error; the worst status."""
+    statuses = [set_real(fmu, n, bad) for n in real_names(fmu) for bad in (math.nan, math.inf, -math.inf)]
+    return min(statuses) if all(s == ERROR for s in statuses) else OK
+
+
+def every_huge(fmu: Fmu):
+    """1e300 on every bounded Real parameter: each one Error (above its maximum)."""
+    names = [v.name for v in fmu.md.modelVariables if v.type in ("Real", "Float64") and v.causality == "parameter"
+             and v.max is not None and float(v.max) < 1e300]
+    assert names
+    statuses = [set_real(fmu, n, 1e300) for n in names]
+    return ERROR if all(s == ERROR for s in statuses) else OK
+
+
+def state_blob(model: str, version: str, interface: str = "CoSimulation") -> bytes:
+    other = Fmu(version, interface, model)
+    other.initialize()
+    data = other.serialize()
+    other.free()
+    return data
+
+
+def deserialize(fmu: Fmu, data: bytes):
+    if fmu.version == "fmi2":
+        state = c_void_p()
+        return call(fmu.fmu.fmi2DeSerializeFMUstate, fmu.fmu.component, create_string_buffer(data, len(data)), len(data),
+                    byref(state))
+    state = c_void_p()
+    return call(fmu.fmu.fmi3DeserializeFMUState, fmu.fmu.component, (c_ubyte * len(data))(*data), len(data), byref(state))
+
+
+def foreign_state(fmu: Fmu):
+    """A state taken from another live instance of the same FMU: refused, not read."""
+    other = Fmu(fmu.version, fmu.interface, fmu.md.modelName)
+    other.initialize()
+    state = other.fmu.getFMUstate() if fmu.version == "fmi2" else other.fmu.getFMUState()
+    status = call(fmu.fmu.fmi2SetFMUstate if fmu.version == "fmi2" else fmu.fmu.fmi3SetFMUState, fmu.fmu.component, state)
+    other.free()  # frees the other instance's states with it
+    return status
+
+
+def freed_state(fmu: Fmu):
+    state = fmu.fmu.getFMUstate() if fmu.version == "fmi2" else fmu.fmu.getFMUState()
+    stale = c_void_p(state.value)  # the importer kept a copy of the pointer
+    (fmu.fmu.freeFMUstate if fmu.version == "fmi2" else fmu.fmu.freeFMUState)(state)
+    return call(fmu.fmu.fmi2SetFMUstate if fmu.version == "fmi2" else fmu.fmu.fmi3SetFMUState, fmu.fmu.component, stale)
+
+
+def other_format_version(blob: bytes) -> bytes:
+    """The blob with its format version (after the 8-byte magic) set to 2 and its checksum redone
+    the way the FMU computes it, so only the version is wrong."""
+    import struct
+
+    body = bytearray(blob[:-8])
+    body[8:12] = struct.pack("<I", 2)
+    return bytes(body) + struct.pack("<Q", fnv1a(bytes(body)))
+
+
+def fnv1a(data: bytes) -> int:
+    h = 0xCBF29CE484222325
+    for byte in data:
+        h = ((h ^ byte) * 0x100000001B3) & 0xFFFFFFFFFFFFFFFF
+    return h
+
+
+def exit_initialization(fmu: Fmu):
+    fmu.enter_initialization()
+    return call(fmu.fmu.exitInitializationMode)
+
+
+def with_scene(text: str, suffix=".json"):
+    """Sets the `scene` parameter to a file holding `text`, then tries to initialize."""
+    import tempfile
+
+    def action(fmu: Fmu):
+        path = tempfile.NamedTemporaryFile("w", suffix=suffix, delete=False)
+        path.write(text)
+        path.close()
+        assert set_string(fmu, "scene", path.name) == OK
+        return exit_initialization(fmu)
+
+    return action
+
+
+def fix_scene(fmu: Fmu):
+    """The user's recovery after a bad scene: a bundled scene, then leave initialization."""
+    assert set_string(fmu, "scene", "open") == OK
+    fmu.fmu.exitInitializationMode()
+
+
+GOOD_SCENE = json.loads((__import__("harness").ROOT / "scenes" / "open.json").read_text())
+
+
+def scene_with(**changes) -> str:
+    scene = json.loads(json.dumps(GOOD_SCENE))
+    for key, value in changes.items():
+        scene[key] = value
+    return json.dumps(scene)
+
+
+CYLINDER = {"type": "cylinder", "center": [3.0, 4.0], "radius": 0.3, "height": 3.0}
+MODELS = ["Quadrotor", "ProximitySensors", "PersonTarget", "FollowController", "PersonFollowing"]
+
+
+def interfaces(model):
+    return ["CoSimulation"] if model == "PersonFollowing" else ["ModelExchange", "CoSimulation"]
+
+
+def _cases() -> list[Case]:
+    cases: list[Case] = []
+    add = cases.append
+    for model in MODELS:
+        for version in ("fmi2", "fmi3"):
+            cs = "CoSimulation"
+            first = interfaces(model)[0]
+            # NULL arrays with a count > 0
+            add(Case(f"{model} {version}: get with NULL value references", model, version, cs, "initialized",
+                     lambda f: (call(f.fmu.fmi2GetReal, f.fmu.component, None, 1, reals(1)) if f.version == "fmi2" else
+                                call(f.fmu.fmi3GetFloat64, f.fmu.component, None, 1, reals(1), 1)), ERROR, ("NULL",)))
+            add(Case(f"{model} {version}: set with NULL values", model, version, first, "instantiated",
+                     lambda f: (call(f.fmu.fmi2SetReal, f.fmu.component, vrs(f, "time"), 1, None) if f.version == "fmi2" else
+                                call(f.fmu.fmi3SetFloat64, f.fmu.component, vrs(f, "time"), 1, None, 1)), ERROR, ("NULL",)))
+            # unknown value references, wrong types, a NULL instance
+            add(Case(f"{model} {version}: unknown value reference", model, version, cs, "initialized",
+                     lambda f: (call(f.fmu.fmi2GetReal, f.fmu.component, (c_uint32 * 1)(987654), 1, reals(1)) if f.version == "fmi2"
+                                else call(f.fmu.fmi3GetFloat64, f.fmu.component, (c_uint32 * 1)(987654), 1, reals(1), 1)),
+                     ERROR, ("987654",)))
+            add(Case(f"{model} {version}: Boolean set on a Real", model, version, first, "instantiated",
+                     lambda f: call(f.fmu.fmi2SetBoolean if f.version == "fmi2" else f.fmu.fmi3SetBoolean,
+                                    *([f.fmu.component, vrs(f, real_names(f)[0]), 1, (c_int * 1)(1)] if f.version == "fmi2" else
+                                      [f.fmu.component, vrs(f, real_names(f)[0]), 1, (c_bool * 1)(True), 1])),
+                     ERROR, ("not Boolean",)))
+            add(Case(f"{model} {version}: doStep on a NULL instance", model, version, cs, "initialized",
+                     lambda f: do_step(f, 0.0, 0.01, component=None), ERROR, NO_LOG))
+            # non-finite and huge values on every input and parameter
+            add(Case(f"{model} {version}: NaN/Inf on every Real input and parameter", model, version, first, "instantiated",
+                     every_non_finite, ERROR, ("not a finite number",)))
+            add(Case(f"{model} {version}: 1e300 on every bounded parameter", model, version, first, "instantiated",
+                     every_huge, ERROR, ("maximum",)))
+            # steps
+            add(Case(f"{model} {version}: doStep with a negative step", model, version, cs, "initialized",
+                     lambda f: do_step(f, 0.0, -0.01), ERROR, ("communicationStepSize = -0.01",)))
+            add(Case(f"{model} {version}: doStep with a zero step", model, version, cs, "initialized",
+                     lambda f: do_step(f, 0.0, 0.0), ERROR, ("must be positive",)))
+            add(Case(f"{model} {version}: doStep with a huge step", model, version, cs, "initialized",
+                     lambda f: do_step(f, 0.0, 1e9), ERROR, ("limit",)))
+            add(Case(f"{model} {version}: doStep going back in time", model, version, cs, "initialized",
+                     lambda f: (do_step(f, 0.0, 0.02), do_step(f, 0.0, 0.02))[1], ERROR, ("goes backwards",)))
+            add(Case(f"{model} {version}: doStep before initialization", model, version, cs, "instantiated",
+                     lambda f: do_step(f, 0.0, 0.01), ERROR, ("illegal call sequence",)))
+            add(Case(f"{model} {version}: doStep after terminate", model, version, cs, "initialized",
+                     lambda f: (call(f.fmu.terminate), do_step(f, 0.0, 0.01))[1], ERROR, ("illegal call sequence",), usable=False))
+    # fixed parameters set after initialization (each model's own)
+    for model, parameter in [("Quadrotor", "mass"), ("ProximitySensors", "max_range"), ("PersonTarget", "speed"),
+                             ("FollowController", "kp_z"), ("PersonFollowing", "follow_dist")]:
+        for version in ("fmi2", "fmi3"):
+            add(Case(f"{model} {version}: fixed parameter {parameter} set after initialization", model, version,
+                     "CoSimulation", "initialized", lambda f, p=parameter: set_real(f, p, 1.0), ERROR, (parameter, "cannot be set")))
+    # counts off by one (FMI 3 passes array sizes)
+    add(Case("Quadrotor fmi3: nValues one short", "Quadrotor", "fmi3", "CoSimulation", "initialized",
+             lambda f: get_real(f, ["x", "y"], n=1), ERROR, ("nValues",)))
+    add(Case("FollowController fmi3: nValues one long", "FollowController", "fmi3", "CoSimulation", "initialized",
+             lambda f: get_real(f, ["x", "y"], values=reals(3), n=3), ERROR, ("nValues",)))
+    add(Case("Quadrotor fmi3: directional derivative with nSeed off by one", "Quadrotor", "fmi3", "ModelExchange",
+             "initialized", lambda f: call(f.fmu.fmi3GetDirectionalDerivative, f.fmu.component, vrs(f, "der(vx)"), 1,
+                                           vrs(f, "qy"), 1, (c_double * 2)(1.0, 0.0), 2, reals(1), 1), ERROR, ("nSeed",)))
+    # NULL out-pointers
+    add(Case("Quadrotor fmi3: doStep with NULL eventHandlingNeeded", "Quadrotor", "fmi3", "CoSimulation", "initialized",
+             lambda f: call(f.fmu.fmi3DoStep, f.fmu.component, 0.0, 0.01, True, None, byref(c_bool()), byref(c_bool()),
+                            byref(c_double())), ERROR, ("eventHandlingNeeded",)))
+    add(Case("FollowController fmi2: newDiscreteStates with a NULL event info", "FollowController", "fmi2", "ModelExchange",
+             "initialized", lambda f: (f.fmu.enterEventMode(), call(f.fmu.fmi2NewDiscreteStates, f.fmu.component, None))[1],
+             ERROR, ("fmi2EventInfo",), repair=lambda f: (f.fmu.newDiscreteStates(), f.fmu.enterContinuousTimeMode())))
+    add(Case("Quadrotor fmi3: getContinuousStates into NULL", "Quadrotor", "fmi3", "ModelExchange", "initialized",
+             lambda f: call(f.fmu.fmi3GetContinuousStates, f.fmu.component, None, f.nx), ERROR, ("NULL",)))
+    add(Case("ProximitySensors fmi3: getFMUState into NULL", "ProximitySensors", "fmi3", "CoSimulation", "initialized",
+             lambda f: call(f.fmu.fmi3GetFMUState, f.fmu.component, None), ERROR, ("NULL",)))
+    add(Case("PersonTarget fmi3: serializedFMUStateSize of a wild state pointer", "PersonTarget", "fmi3", "CoSimulation",
+             "initialized", lambda f: call(f.fmu.fmi3SerializedFMUStateSize, f.fmu.component, c_void_p(1), byref(c_size_t())),
+             ERROR, ("not a live state",)))
+    add(Case("Quadrotor fmi2: setFMUstate with a state of another instance", "Quadrotor", "fmi2", "CoSimulation",
+             "initialized", foreign_state, ERROR, ("not a live state",)))
+    add(Case("Quadrotor fmi3: setFMUState with a freed state", "Quadrotor", "fmi3", "CoSimulation", "initialized",
+             freed_state, ERROR, ("not a live state",)))
+    add(Case("Quadrotor fmi2: deserialize from NULL", "Quadrotor", "fmi2", "CoSimulation", "initialized",
+             lambda f: call(f.fmu.fmi2DeSerializeFMUstate, f.fmu.component, None, 10, byref(c_void_p())), ERROR, ("NULL",)))
+    add(Case("FollowController fmi3: getString into NULL", "PersonTarget", "fmi3", "CoSimulation", "initialized",
+             lambda f: call(f.fmu.fmi3GetString, f.fmu.component, vrs(f, "scene"), 1, None, 1), ERROR, ("NULL",)))
+    # state blobs: truncated, garbage, another FMU's, another FMI version's
+    for model, version in [("Quadrotor", "fmi2"), ("ProximitySensors", "fmi3"), ("FollowController", "fmi3")]:
+        add(Case(f"{model} {version}: truncated state blob", model, version, "CoSimulation", "initialized",
+                 lambda f: deserialize(f, state_blob(f.md.modelName, f.version)[:-9]), ERROR, ("truncated",)))
+        add(Case(f"{model} {version}: garbage state blob", model, version, "CoSimulation", "initialized",
+                 lambda f: deserialize(f, bytes(range(256)) * 3), ERROR, ("state",)))
+    add(Case("FollowController fmi3: a ProximitySensors state blob", "FollowController", "fmi3", "CoSimulation", "initialized",
+             lambda f: deserialize(f, state_blob("ProximitySensors", "fmi3")), ERROR, ("ProximitySensors",)))
+    add(Case("Quadrotor fmi3: a state blob of another format version", "Quadrotor", "fmi3", "CoSimulation", "initialized",
+             lambda f: deserialize(f, other_format_version(state_blob("Quadrotor", "fmi3"))), ERROR, ("format version 2",)))
+    add(Case("Quadrotor fmi3: a ModelExchange state blob in CoSimulation", "Quadrotor", "fmi3", "CoSimulation",
+             "initialized", lambda f: deserialize(f, state_blob("Quadrotor", "fmi3", "ModelExchange")), ERROR, ("ModelExchange",)))
+    # the same model's blob from its FMI 2 build is the same state: accepted
+    add(Case("Quadrotor fmi3: the FMI 2 build's state blob is accepted", "Quadrotor", "fmi3", "CoSimulation",
+             "initialized", lambda f: deserialize(f, state_blob("Quadrotor", "fmi2")), OK))
+    # another instance freed in between: this one is untouched
+    for model in ("Quadrotor", "PersonFollowing"):
+        def after_free(f, model=model):
+            other = Fmu(f.version, "CoSimulation", model)
+            other.initialize()
+            other.free()
+            return do_step(f, 0.0, 0.01)
+        add(Case(f"{model} fmi3: steps after another instance was freed", model, "fmi3", "CoSimulation", "initialized",
+                 after_free, OK))
+    # malformed scenes, for each FMU that reads one
+    for model in ("ProximitySensors", "PersonTarget", "PersonFollowing"):
+        version = "fmi3" if model != "PersonTarget" else "fmi2"
+        for label, text, words in [
+            ("a JSON syntax error", '{"name": "x", "bounds": ', ("line",)),
+            ("an unknown key", scene_with(colour="red"), ("colour",)),
+            ("a cylinder of radius 0", scene_with(obstacles=[{**CYLINDER, "radius": 0.0}]), ("radius",)),
+            ("a missing field", json.dumps({k: v for k, v in GOOD_SCENE.items() if k != "bounds"}), ("bounds",)),
+        ]:
+            add(Case(f"{model} {version}: scene with {label}", model, version, "CoSimulation", "instantiated",
+                     with_scene(text), ERROR, ("scene", *words), repair=fix_scene))
+        add(Case(f"{model} {version}: scene file that does not exist", model, version, "CoSimulation", "instantiated",
+                 lambda f: (set_string(f, "scene", "/no/such/scene.json"), exit_initialization(f))[1], ERROR,
+                 ("/no/such/scene.json",), repair=fix_scene))
+    return cases
+
+
+CASES = _cases()
+
+
+def still_usable(fmu: Fmu, initialized: bool) -> None:
+    if not initialized:
+        fmu.initialize()
+    if fmu.interface == "CoSimulation":
+        time = fmu.get("time")[0]
+        assert do_step(fmu, time, 0.01) in (OK, WARNING)
+    names = [v.name for v in fmu.md.modelVariables if v.type in ("Real", "Float64") and v.causality == "output"][:5]
+    assert all(math.isfinite(v) for v in fmu.get(*names))
+
+
+def test_the_corpus_is_large_enough():
+    assert len(CASES) >= 60
+    assert {c.model for c in CASES} == set(MODELS)
+
+
+@pytest.mark.parametrize("case", CASES, ids=[c.name for c in CASES])
+def test_bad_input(case: Case):
+    fmu = Fmu(case.version, case.interface, case.model)
+    if case.phase == "initialized":
+        fmu.initialize()
+    before = len(fmu.messages)
+    status = case.action(fmu)
+    assert status == case.status, f"returned {status}, expected {case.status}"
+    logged = " | ".join(m for (s, _, m) in fmu.messages[before:] if s >= WARNING)
+    if case.status != OK and case.words is not NO_LOG:
+        assert logged, "nothing was logged"
+        for word in case.words:
+            assert word in logged, f"{word!r} not in: {logged}"
+    if case.repair is not None:
+        case.repair(fmu)
+    if case.usable:
+        still_usable(fmu, initialized=case.phase == "initialized" or case.repair is not None)
+    fmu.free()
