@@ -248,7 +248,7 @@ def _cases() -> list[Case]:
             add(Case(f"{model} {version}: doStep after terminate", model, version, cs, "initialized",
                      lambda f: (call(f.fmu.terminate), do_step(f, 0.0, 0.01))[1], ERROR, ("illegal call sequence",), usable=False))
     # fixed parameters set after initialization (each model's own)
-    for model, parameter in [("Quadrotor", "mass"), ("ProximitySensors", "max_range"), ("PersonTarget", "speed"),
+    for model, parameter in [("Quadrotor", "mass"), ("ProximitySensors", "max_range"), ("PersonTarget", "walk_speed"),
                              ("FollowController", "kp_z"), ("PersonFollowing", "follow_dist")]:
         for version in ("fmi2", "fmi3"):
             add(Case(f"{model} {version}: fixed parameter {parameter} set after initialization", model, version,

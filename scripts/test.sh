@@ -4,9 +4,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
+scripts/setup-test-tools.sh
 cargo fmt --all -- --check
 cargo clippy --workspace --all-targets -- -D warnings
 cargo run --release -p fmu-build
-cargo test --workspace
+cargo test --workspace --release
 .venv/bin/python -m quadfmu.docs --check
 .venv/bin/python -m pytest -q py-tests

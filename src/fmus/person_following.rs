@@ -16,6 +16,7 @@ variable_table! {
     pub enum V {
         scene = Variable::text("scene", "forest-sparse", "Scene: a bundled name or a path (for the sensors and the person)"),
         person_seed = Variable::integer("person_seed", 5678, "Seed of the person's RRT-Connect planner"),
+        loop_walk = Variable::flag("loop_walk", false, "The person walks the route as a closed loop (back to the start and on, never arriving)"),
         avoidance_enabled = Variable::flag("avoidance_enabled", true, "FollowController: apply the avoidance field"),
         blending = Variable::flag("blending", true, "FollowController heuristic: blending"),
         hysteresis = Variable::flag("hysteresis", true, "FollowController heuristic: hysteresis"),
@@ -31,6 +32,7 @@ variable_table! {
         roll = Variable::output("roll", "rad", "Drone roll").display("deg"),
         pitch = Variable::output("pitch", "rad", "Drone pitch").display("deg"),
         yaw = Variable::output("yaw", "rad", "Drone yaw").display("deg"),
+        attitude_norm_error = Variable::output("attitude_norm_error", "1", "| |q| - 1 | of the plant's attitude quaternion (held near 0 by its norm stabilization)"),
         person_x = Variable::output("person_x", "m", "Person position, world x"),
         person_y = Variable::output("person_y", "m", "Person position, world y"),
         person_yaw = Variable::output("person_yaw", "rad", "Person heading").display("deg"),
@@ -200,6 +202,7 @@ impl Model for PersonFollowing {
                 "PersonTarget" => {
                     sub.strings[index(info, "scene")?] = scene_name.clone();
                     sub.integers[index(info, "seed")?] = store.integers[V::person_seed.i()];
+                    sub.booleans[index(info, "loop_walk")?] = store.booleans[V::loop_walk.i()];
                 }
                 "FollowController" => {
                     for (name, flag) in [
@@ -295,6 +298,13 @@ fn record(l: &Loop, store: &mut Store, dt: f64, now: f64) {
         r[V::roll.i()] = q("roll");
         r[V::pitch.i()] = q("pitch");
         r[V::yaw.i()] = q("yaw");
+        let norm = ["qw", "qx", "qy", "qz"]
+            .map(q)
+            .iter()
+            .map(|c| c * c)
+            .sum::<f64>()
+            .sqrt();
+        r[V::attitude_norm_error.i()] = (norm - 1.0).abs();
         r[V::person_x.i()] = px;
         r[V::person_y.i()] = py;
         r[V::person_yaw.i()] = l.value("PersonTarget", "yaw");

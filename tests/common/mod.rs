@@ -17,33 +17,60 @@ pub unsafe extern "C" fn collect(env: *mut c_void, status: Status, _category: *c
     sink.0.lock().unwrap().push((status, text));
 }
 
-/// One FMI 3 instance of `Quadrotor` plus its log.
+/// One FMI 3 instance of a model (`Quadrotor` unless told) plus its log.
 pub struct Fmu3 {
     pub handle: fmi3Instance,
     pub log: Box<Messages>,
+    pub model: &'static str,
+}
+
+/// A value to set by name.
+#[derive(Clone, Debug)]
+pub enum Value {
+    Real(f64),
+    Int(i32),
+    Text(&'static str),
+}
+
+/// The repository root: it holds `scenes/` and `airframes/` as an FMU's resources folder does.
+pub fn resources() -> CString {
+    CString::new(env!("CARGO_MANIFEST_DIR")).unwrap()
 }
 
 // The handle is used by one thread at a time, as FMI requires.
 unsafe impl Send for Fmu3 {}
 
 pub fn vr(name: &str) -> u32 {
-    let info = by_identifier("Quadrotor").unwrap();
-    info.variables.iter().position(|v| v.name == name).unwrap() as u32
+    vr_of("Quadrotor", name)
+}
+
+pub fn vr_of(model: &str, name: &str) -> u32 {
+    let info = by_identifier(model).unwrap();
+    info.variables
+        .iter()
+        .position(|v| v.name == name)
+        .unwrap_or_else(|| panic!("{model} has no variable {name}")) as u32
 }
 
 impl Fmu3 {
     pub fn new(co_simulation: bool) -> Self {
-        let info = by_identifier("Quadrotor").unwrap();
+        Self::of("Quadrotor", co_simulation)
+    }
+
+    /// An instance of `model` with the repository root as its resources folder.
+    pub fn of(model: &'static str, co_simulation: bool) -> Self {
+        let info = by_identifier(model).unwrap();
         let log = Box::new(Messages(Mutex::new(Vec::new())));
         let name = CString::new("test").unwrap();
         let token = CString::new(info.token.clone()).unwrap();
         let env = &*log as *const Messages as *mut c_void;
+        let resources = resources();
         let handle = unsafe {
             if co_simulation {
                 fmi3InstantiateCoSimulation(
                     name.as_ptr(),
                     token.as_ptr(),
-                    std::ptr::null(),
+                    resources.as_ptr(),
                     false,
                     true,
                     false,
@@ -58,7 +85,7 @@ impl Fmu3 {
                 fmi3InstantiateModelExchange(
                     name.as_ptr(),
                     token.as_ptr(),
-                    std::ptr::null(),
+                    resources.as_ptr(),
                     false,
                     true,
                     env,
@@ -67,17 +94,30 @@ impl Fmu3 {
             }
         };
         assert!(!handle.is_null());
-        Self { handle, log }
+        Self { handle, log, model }
     }
 
     pub fn set(&self, name: &str, value: f64) -> Status {
-        unsafe { fmi3SetFloat64(self.handle, &vr(name), 1, &value, 1) }
+        unsafe { fmi3SetFloat64(self.handle, &vr_of(self.model, name), 1, &value, 1) }
+    }
+
+    pub fn set_value(&self, name: &str, value: &Value) -> Status {
+        let vr = vr_of(self.model, name);
+        match value {
+            Value::Real(x) => self.set(name, *x),
+            Value::Int(i) => unsafe { fmi3SetInt32(self.handle, &vr, 1, i, 1) },
+            Value::Text(t) => {
+                let text = CString::new(*t).unwrap();
+                let ptr = text.as_ptr();
+                unsafe { fmi3SetString(self.handle, &vr, 1, &ptr, 1) }
+            }
+        }
     }
 
     pub fn get(&self, name: &str) -> f64 {
         let mut value = f64::NAN;
         assert_eq!(
-            unsafe { fmi3GetFloat64(self.handle, &vr(name), 1, &mut value, 1) },
+            unsafe { fmi3GetFloat64(self.handle, &vr_of(self.model, name), 1, &mut value, 1) },
             Status::OK
         );
         value
