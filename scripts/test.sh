@@ -9,5 +9,6 @@ cargo fmt --all -- --check
 cargo clippy --workspace --all-targets -- -D warnings
 cargo run --release -p fmu-build
 cargo test --workspace --release
+scripts/memcheck.sh 100
 .venv/bin/python -m quadfmu.docs --check
 .venv/bin/python -m pytest -q py-tests

@@ -24,6 +24,11 @@ pub struct Fmu3 {
     pub model: &'static str,
 }
 
+/// Every FMU's model identifier, from the library's registry.
+pub fn models() -> Vec<&'static str> {
+    quadfmu::fmus::registry().iter().map(|m| m.identifier).collect()
+}
+
 /// A value to set by name.
 #[derive(Clone, Debug)]
 pub enum Value {
