@@ -145,3 +145,13 @@ def test_container_fmu_validates_applies_its_parameters_and_agrees_within_5_cm()
     assert abs(moved["Quadrotor.x"][0] + 10.0) < 1e-9
     gap = agreement.gap(agreement.four_fmus("fmi3", 30.0), agreement.container(30.0))
     assert 1e-6 < gap < 0.05, gap  # measured 2.3 mm (the container's Jacobi exchange)
+
+
+def test_follow_bench_on_a_dask_local_cluster_gives_the_serial_rows():
+    from quadfmu import bench
+
+    tasks = bench.tasks_for(["open", "city"], 1, 6.0)
+    serial = bench.run_tasks(tasks)
+    parallel = bench.run_tasks(tasks, dask="local", workers=2)
+    assert len(serial) == len(parallel) == 4
+    assert repr(serial) == repr(parallel)  # bit-identical metrics (repr: NaN gaps compare equal), same order

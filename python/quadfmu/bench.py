@@ -1,6 +1,13 @@
 """follow-bench: the bundled scene kinds x seeds x heuristics on/off through PersonFollowing.
 
-    python -m quadfmu.bench [--seeds 20] [--stop 40] [--out results/bench]
+    python -m quadfmu.bench [--seeds 20] [--stop 40] [--out results/bench] [--dask local|ADDRESS] [--workers 2]
+
+Without --dask the runs go one after the other. `--dask local` starts a dask.distributed
+LocalCluster (one single-threaded worker process per core, or --workers); `--dask
+tcp://host:8786` sends the same tasks to an existing Dask scheduler. Each task carries its
+scene as JSON text, so workers need only the quadfmu package and its built FMUs (the same
+checkout), not this machine's temporary files. The rows come back in the serial order, so the
+CSV and the table are the same either way.
 
 The seed varies the person's start and goal (shifted by up to 4 m north/south) and, for the
 forests, the layout (scene-gen with that seed). Each run records the PersonFollowing outputs
@@ -14,6 +21,7 @@ import argparse
 import csv
 import json
 import math
+import os
 import pathlib
 import subprocess
 import sys
@@ -105,36 +113,84 @@ def run_one(scene_path: pathlib.Path, heuristics: bool, stop: float) -> dict[str
     }
 
 
+def run_task(task: dict) -> dict:
+    """One bench run (a Dask task): the scene JSON is written to a private temporary file."""
+    with tempfile.TemporaryDirectory(prefix="follow-bench-task-") as directory:
+        path = pathlib.Path(directory) / f"{task['scene']}-{task['seed']}.json"
+        path.write_text(task["scene_json"])
+        try:
+            m = run_one(path, task["heuristics"], task["stop"])
+        except Exception as error:  # an FMU error (e.g. no path for this seed) is a failed run
+            m = {"success": 0.0, "error": str(error)[:80]}
+    return {"scene": task["scene"], "seed": task["seed"], "heuristics": "on" if task["heuristics"] else "off",
+            "density": task["density"], "min_gap": task["min_gap"], **m}
+
+
+def tasks_for(kinds: list[str], seeds: int, stop: float) -> list[dict]:
+    directory = pathlib.Path(tempfile.mkdtemp(prefix="follow-bench-"))
+    tasks = []
+    for kind in kinds:
+        for seed in range(1, seeds + 1):
+            path = scene_for(kind, seed, directory)
+            text = path.read_text()
+            density, gap = density_and_gap(json.loads(text))
+            for heuristics in (True, False):
+                tasks.append({"scene": kind, "seed": seed, "heuristics": heuristics, "stop": stop,
+                              "scene_json": text, "density": density, "min_gap": gap})
+    return tasks
+
+
+def progress(done: int, total: int, started: float) -> None:
+    sys.stderr.write(f"\r  follow-bench [{'#' * int(40 * done / total):<40}] {done}/{total}  {time.monotonic() - started:6.1f} s")
+    sys.stderr.flush()
+
+
+def run_tasks(tasks: list[dict], dask: str | None = None, workers: int | None = None) -> list[dict]:
+    """Every task's row, in task order: serially, or on a Dask cluster (a LocalCluster for
+    "local", else the scheduler at that address)."""
+    started = time.monotonic()
+    if dask is None:
+        rows = []
+        for task in tasks:
+            rows.append(run_task(task))
+            progress(len(rows), len(tasks), started)
+        sys.stderr.write("\n")
+        return rows
+    from dask.distributed import Client, LocalCluster, as_completed
+
+    cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
+                           dashboard_address=None) if dask == "local" else None
+    client = Client(cluster if cluster is not None else dask)
+    try:
+        futures = client.map(run_task, tasks, pure=False)
+        index = {f.key: i for i, f in enumerate(futures)}
+        rows: list[dict | None] = [None] * len(tasks)
+        for n, future in enumerate(as_completed(futures), 1):
+            rows[index[future.key]] = future.result()
+            progress(n, len(tasks), started)
+        sys.stderr.write("\n")
+        return [r for r in rows if r is not None]
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seeds", type=int, default=20)
     parser.add_argument("--stop", type=float, default=40.0)
     parser.add_argument("--scenes", default=",".join(SCENES))
     parser.add_argument("--out", default=str(ROOT / "results" / "bench"))
+    parser.add_argument("--dask", default=None, help='"local" for a LocalCluster, or a scheduler address')
+    parser.add_argument("--workers", type=int, default=None, help="LocalCluster worker processes (default: one per core)")
     args = parser.parse_args(argv)
     subprocess.run(["cargo", "build", "--release", "-q", "--bin", "scene-gen"], cwd=ROOT, check=True)
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    rows = []
-    directory = pathlib.Path(tempfile.mkdtemp(prefix="follow-bench-"))
     kinds = args.scenes.split(",")
-    total = len(kinds) * args.seeds * 2
     started = time.monotonic()
-    for kind in kinds:
-        for seed in range(1, args.seeds + 1):
-            path = scene_for(kind, seed, directory)
-            density, gap = density_and_gap(json.loads(path.read_text()))
-            for heuristics in (True, False):
-                try:
-                    m = run_one(path, heuristics, args.stop)
-                except Exception as error:  # an FMU error (e.g. no path for this seed) is a failed run
-                    m = {"success": 0.0, "error": str(error)[:80]}
-                rows.append({"scene": kind, "seed": seed, "heuristics": "on" if heuristics else "off",
-                             "density": density, "min_gap": gap, **m})
-                done = len(rows) / total
-                sys.stderr.write(f"\r  follow-bench [{'#' * int(40 * done):<40}] {len(rows)}/{total}  {time.monotonic() - started:6.1f} s")
-                sys.stderr.flush()
-    sys.stderr.write("\n")
+    rows = run_tasks(tasks_for(kinds, args.seeds, args.stop), args.dask, args.workers)
     keys = sorted({k for r in rows for k in r}, key=lambda k: list(rows[0]).index(k) if k in rows[0] else 99)
     with open(out / "bench.csv", "w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=keys)

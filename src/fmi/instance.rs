@@ -71,6 +71,12 @@ pub struct Instance {
     dirty: bool,
     strings_out: Vec<CString>,
     rk4: Rk4,
+    /// The copy a Co-Simulation step is computed on before it is committed (kept, so a step
+    /// allocates nothing).
+    scratch: Store,
+    /// True when the store's strings may differ from the scratch copy's (a String was set, or
+    /// the store was reset or restored); steps never change strings.
+    scratch_strings_stale: bool,
     /// The addresses of the FMU states this instance handed out and has not freed.
     pub fmu_states: std::collections::HashSet<usize>,
 }
@@ -86,6 +92,7 @@ impl Instance {
         resources: Option<PathBuf>,
     ) -> Self {
         let store = info.defaults();
+        let store_copy = store.clone();
         let rk4 = Rk4::new(info.states.len(), store.reals.len());
         Self {
             cookie: INSTANCE_COOKIE,
@@ -103,6 +110,8 @@ impl Instance {
             dirty: true,
             strings_out: Vec::new(),
             rk4,
+            scratch: store_copy,
+            scratch_strings_stale: false,
             fmu_states: std::collections::HashSet::new(),
         }
     }
@@ -370,7 +379,10 @@ impl Instance {
                 Value::Real(x) => self.store.reals[index] = x,
                 Value::Integer(x) => self.store.integers[index] = x,
                 Value::Boolean(x) => self.store.booleans[index] = x,
-                Value::String(x) => self.store.strings[index] = x,
+                Value::String(x) => {
+                    self.store.strings[index] = x;
+                    self.scratch_strings_stale = true;
+                }
             }
         }
         self.dirty = true;
@@ -414,6 +426,7 @@ impl Instance {
         }
         self.model = model;
         self.store = store;
+        self.scratch_strings_stale = true;
         self.dirty = false;
         self.last_step_time = self.store.time();
         self.enter(match self.interface {
@@ -426,6 +439,7 @@ impl Instance {
     /// fmiXReset: back to Instantiated with every start value.
     pub fn reset(&mut self) {
         self.store = self.info.defaults();
+        self.scratch_strings_stale = true;
         self.model = self.info.new_model();
         self.stop_time = None;
         self.last_step_time = 0.0;
@@ -558,35 +572,44 @@ impl Instance {
             ));
         }
         let status = self.input_status();
-        let mut work = self.store.clone();
-        work.set_time(current);
-        let mut model = self.model.clone_box();
-        if let Some(result) = model.advance(&mut work, h) {
-            result.map_err(|e| {
-                format!("the step from t = {current} over {h} s failed: {e}; the instance keeps its state at t = {now}")
-            })?;
-            work.set_time(current + h);
-            self.info.evaluate(model.as_ref(), &mut work);
-            self.model = model;
-            self.store = work;
-            self.dirty = false;
-            return Ok(status);
+        if self.info.composite {
+            let mut work = self.store.clone();
+            work.set_time(current);
+            let mut model = self.model.clone_box();
+            if let Some(result) = model.advance(&mut work, h) {
+                result.map_err(|e| {
+                    format!(
+                        "the step from t = {current} over {h} s failed: {e}; the instance keeps its state at t = {now}"
+                    )
+                })?;
+                work.set_time(current + h);
+                self.info.evaluate(model.as_ref(), &mut work);
+                self.model = model;
+                self.store = work;
+                self.dirty = false;
+                return Ok(status);
+            }
         }
-        match self.model.co_simulation_step(&work) {
-            Some(period) => sampled_euler(self.model.as_ref(), &mut work, &self.info.states, h, period),
-            None => self
-                .rk4
-                .integrate(self.model.as_ref(), &mut work, &self.info.states, h, dt),
+        if self.scratch_strings_stale {
+            self.scratch.strings.clone_from(&self.store.strings);
+            self.scratch_strings_stale = false;
+        }
+        let work = &mut self.scratch;
+        work.copy_numbers_from(&self.store);
+        work.set_time(current);
+        match self.model.co_simulation_step(work) {
+            Some(period) => sampled_euler(self.model.as_ref(), work, &self.info.states, h, period),
+            None => self.rk4.integrate(self.model.as_ref(), work, &self.info.states, h, dt),
         }
         work.set_time(current + h);
-        self.info.evaluate(self.model.as_ref(), &mut work);
+        self.info.evaluate(self.model.as_ref(), work);
         if let Some(index) = work.reals.iter().position(|x| !x.is_finite()) {
             return Err(format!(
                 "the step from t = {current} over {h} s made {} non-finite; the instance keeps its state at t = {now}",
                 self.variable_name(index)
             ));
         }
-        self.store = work;
+        std::mem::swap(&mut self.store, &mut self.scratch);
         self.dirty = false;
         Ok(status)
     }
@@ -650,6 +673,7 @@ impl Instance {
     /// Replaces the values and model state (FMU state restore).
     pub fn restore(&mut self, store: Store, model: Box<dyn DynModel>, mode: Mode, last_step_time: f64) {
         self.store = store;
+        self.scratch_strings_stale = true;
         self.model = model;
         self.last_step_time = last_step_time;
         self.dirty = true;

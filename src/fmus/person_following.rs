@@ -102,14 +102,18 @@ impl Loop {
             .unwrap_or(false)
     }
 
-    /// The exchange at the current time, as the Python master does it: every unit computes
-    /// its outputs, then in wiring order each unit gets its inputs and recomputes (so the
-    /// sensors see the plant's pose, the controller the fresh readings, the plant the fresh
-    /// commands).
-    fn exchange(&mut self) {
+    /// Every unit computes its outputs from its store.
+    fn evaluate_all(&mut self) {
         for unit in &mut self.units {
             unit.info.evaluate(unit.model.as_ref(), &mut unit.store);
         }
+    }
+
+    /// The exchange at the current time, as the Python master does it: in wiring order each
+    /// unit gets its inputs and recomputes (so the sensors see the plant's pose, the controller
+    /// the fresh readings, the plant the fresh commands). Every unit's outputs must be current
+    /// (after `step`, or [`Loop::evaluate_all`]).
+    fn exchange(&mut self) {
         for target in 0..self.units.len() {
             for k in 0..self.wiring.links.len() {
                 let link = self.wiring.links[k];
@@ -154,6 +158,7 @@ impl Model for PersonFollowing {
     const DIFFERENTIABLE: bool = false;
     const MODEL_EXCHANGE: bool = false;
     const SERIALIZABLE: bool = false;
+    const COMPOSITE: bool = true;
 
     fn variables() -> Vec<Variable> {
         variable_table()
@@ -239,10 +244,12 @@ impl Model for PersonFollowing {
             });
         }
         let mut the_loop = Loop { wiring, units };
+        the_loop.evaluate_all();
         the_loop.exchange();
         for unit in &mut the_loop.units {
             unit.model.event_update(&mut unit.store);
         }
+        the_loop.evaluate_all();
         the_loop.exchange();
         store.reals[V::min_clearance.i()] = f64::MAX;
         store.reals[V::last_avoidance_time.i()] = -1.0;
@@ -263,7 +270,7 @@ impl Model for PersonFollowing {
         let mut time = start;
         for k in 0..n {
             let dt = if k + 1 == n { last } else { regular };
-            the_loop.exchange();
+            // the loop is exchanged already: at initialization and at the end of every sub-step
             the_loop.step(time, dt);
             time = if k + 1 == n { start + h } else { time + dt };
             the_loop.exchange();

@@ -94,6 +94,8 @@ pub struct ModelInfo {
     pub model_exchange: bool,
     /// See [`Model::SERIALIZABLE`].
     pub serializable: bool,
+    /// See [`Model::COMPOSITE`].
+    pub composite: bool,
     new_model: fn() -> Box<dyn DynModel>,
     probe_model: fn() -> Box<dyn DynModel>,
     probe_points: fn(&Store) -> Vec<Store>,
@@ -140,6 +142,7 @@ impl ModelInfo {
             differentiable: M::DIFFERENTIABLE,
             model_exchange: M::MODEL_EXCHANGE,
             serializable: M::SERIALIZABLE,
+            composite: M::COMPOSITE,
             new_model: boxed_new::<M>,
             probe_model: boxed_probe::<M>,
             probe_points: M::probe_points,

@@ -77,6 +77,8 @@ pub trait Model: Clone + Send + Sync + 'static {
     /// False when the FMU state cannot be serialized (internal state outside the store);
     /// in-memory get/set still works.
     const SERIALIZABLE: bool = true;
+    /// True for a composite model that steps itself in Co-Simulation ([`Model::advance`]).
+    const COMPOSITE: bool = false;
     /// One sentence for the modelDescription.
     const DESCRIPTION: &'static str;
 

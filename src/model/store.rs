@@ -42,6 +42,14 @@ impl Store {
         store
     }
 
+    /// Copies `other`'s numbers and flags (not its strings) into this store, reusing its
+    /// allocations: the per-step scratch copy, whose strings are synced only when they change.
+    pub fn copy_numbers_from(&mut self, other: &Store) {
+        self.reals.clone_from(&other.reals);
+        self.integers.clone_from(&other.integers);
+        self.booleans.clone_from(&other.booleans);
+    }
+
     /// The current time.
     pub fn time(&self) -> f64 {
         self.reals[0]

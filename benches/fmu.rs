@@ -1,0 +1,286 @@
+//! The benchmarks of BENCHMARKS.md: `cargo bench --bench fmu` (criterion; one core).
+//!
+//! - `plant_rk4_step`: one 1 ms RK4 step of the Quadrotor, three ways: the model alone (the
+//!   `Rk4` stepper on its store), the FMI layer called from Rust (`Instance::do_step`), and the
+//!   C ABI `fmi3DoStep` of the built `libquadfmu.so`, loaded with dlopen like an importer.
+//! - `sensor_query/N` and `clearance/N`: an 8-ray query and an exact clearance query at random
+//!   poses in a forest of N pillars (density 0.03 /m2: the field grows with N).
+//! - `controller_step`: one 2 ms FollowController step (sampled, through `Instance::do_step`).
+//! - `closed_loop_step`: one 2 ms PersonFollowing exchange (person, sensors, controller, plant:
+//!   two 1 ms plant RK4 steps) in forest-sparse.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, unsafe_code)]
+
+use std::ffi::{CString, c_char, c_void};
+use std::hint::black_box;
+use std::path::PathBuf;
+
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use nalgebra::{Quaternion, Vector3};
+use quadfmu::fmi::instance::Instance;
+use quadfmu::fmi::logger::{Callback, Logger};
+use quadfmu::fmi::sequence::Mode;
+use quadfmu::fmi::types::{Interface, Status, Version};
+use quadfmu::fmus::by_identifier;
+use quadfmu::math::rng::SplitMix64;
+use quadfmu::model::Context;
+use quadfmu::model::stepper::Rk4;
+use quadfmu::scene::generate::open_field;
+use quadfmu::scene::{Bounds, Obstacle, World};
+use quadfmu::sensing::{SensorConfig, SensorFrame, read_sensors};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// An initialized Co-Simulation instance of `model`, driven through the Rust FMI layer.
+fn instance(model: &str) -> Instance {
+    let info = by_identifier(model).unwrap();
+    let logger = Logger::new(
+        Callback::Fmi3 {
+            log_message: None,
+            environment: std::ptr::null_mut(),
+        },
+        model,
+        false,
+    );
+    let mut inst = Instance::new(
+        info,
+        Version::Fmi3,
+        Interface::CoSimulation,
+        model,
+        logger,
+        Some(root()),
+    );
+    inst.setup_experiment(0.0, None).unwrap();
+    inst.enter(Mode::InitializationMode);
+    inst.exit_initialization().unwrap();
+    inst
+}
+
+type DoStep = unsafe extern "C" fn(*mut c_void, f64, f64, bool, *mut bool, *mut bool, *mut bool, *mut f64) -> Status;
+type InstantiateCs = unsafe extern "C" fn(
+    *const c_char,
+    *const c_char,
+    *const c_char,
+    bool,
+    bool,
+    bool,
+    bool,
+    *const u32,
+    usize,
+    *mut c_void,
+    *const c_void,
+    *const c_void,
+) -> *mut c_void;
+type Enter = unsafe extern "C" fn(*mut c_void, bool, f64, f64, bool, f64) -> Status;
+type Exit = unsafe extern "C" fn(*mut c_void) -> Status;
+
+fn plant_rk4_step(c: &mut Criterion) {
+    let mut group = c.benchmark_group("plant_rk4_step");
+    let info = by_identifier("Quadrotor").unwrap();
+    // the model alone
+    let mut model = info.new_model();
+    let mut store = info.defaults();
+    model.initialize(&mut store, &Context::default()).unwrap();
+    let mut rk4 = Rk4::new(info.states.len(), store.reals.len());
+    group.bench_function("model alone (Rk4 on the store)", |b| {
+        b.iter(|| {
+            rk4.integrate(model.as_ref(), &mut store, &info.states, 0.001, 0.001);
+            info.evaluate(model.as_ref(), &mut store);
+            black_box(store.reals[2])
+        })
+    });
+    // the FMI layer from Rust
+    let mut inst = instance("Quadrotor");
+    let mut t = 0.0;
+    group.bench_function("Instance::do_step (Rust)", |b| {
+        b.iter(|| {
+            inst.do_step(t, 0.001).unwrap();
+            t += 0.001;
+        })
+    });
+    // the C ABI linked into this binary (isolates the shim from the dynamic loading)
+    unsafe {
+        use quadfmu::fmi::fmi3::*;
+        let name = CString::new("bench-linked").unwrap();
+        let token = CString::new(info.token.clone()).unwrap();
+        let handle = fmi3InstantiateCoSimulation(
+            name.as_ptr(),
+            token.as_ptr(),
+            std::ptr::null(),
+            false,
+            false,
+            false,
+            false,
+            std::ptr::null(),
+            0,
+            std::ptr::null_mut(),
+            None,
+            None,
+        );
+        assert!(!handle.is_null());
+        assert_eq!(
+            fmi3EnterInitializationMode(handle, false, 0.0, 0.0, false, 0.0),
+            Status::OK
+        );
+        assert_eq!(fmi3ExitInitializationMode(handle), Status::OK);
+        let mut t = 0.0;
+        let (mut e, mut term, mut early, mut last) = (false, false, false, 0.0);
+        group.bench_function("fmi3DoStep (C ABI, linked)", |b| {
+            b.iter(|| {
+                let s = fmi3DoStep(handle, t, 0.001, true, &mut e, &mut term, &mut early, &mut last);
+                t += 0.001;
+                black_box(s)
+            })
+        });
+        fmi3FreeInstance(handle);
+    }
+    // the C ABI of the built library, loaded like an importer loads it
+    let path = root().join("target/release/libquadfmu.so");
+    if path.is_file() {
+        let library = unsafe { libloading::Library::new(&path) }.unwrap();
+        unsafe {
+            let instantiate: libloading::Symbol<InstantiateCs> = library.get(b"fmi3InstantiateCoSimulation").unwrap();
+            let enter: libloading::Symbol<Enter> = library.get(b"fmi3EnterInitializationMode").unwrap();
+            let exit: libloading::Symbol<Exit> = library.get(b"fmi3ExitInitializationMode").unwrap();
+            let do_step: libloading::Symbol<DoStep> = library.get(b"fmi3DoStep").unwrap();
+            let free: libloading::Symbol<Exit> = library.get(b"fmi3FreeInstance").unwrap();
+            let name = CString::new("bench").unwrap();
+            let token = CString::new(info.token.clone()).unwrap();
+            let handle = instantiate(
+                name.as_ptr(),
+                token.as_ptr(),
+                std::ptr::null(),
+                false,
+                false,
+                false,
+                false,
+                std::ptr::null(),
+                0,
+                std::ptr::null_mut(),
+                std::ptr::null(),
+                std::ptr::null(),
+            );
+            assert!(!handle.is_null());
+            assert_eq!(enter(handle, false, 0.0, 0.0, false, 0.0), Status::OK);
+            assert_eq!(exit(handle), Status::OK);
+            let mut t = 0.0;
+            let (mut e, mut term, mut early, mut last) = (false, false, false, 0.0);
+            group.bench_function("fmi3DoStep (C ABI, dlopen)", |b| {
+                b.iter(|| {
+                    let s = do_step(handle, t, 0.001, true, &mut e, &mut term, &mut early, &mut last);
+                    t += 0.001;
+                    black_box(s)
+                })
+            });
+            free(handle);
+        }
+    } else {
+        eprintln!(
+            "{} is missing: run `cargo build --release` for the C ABI benchmark",
+            path.display()
+        );
+    }
+    group.finish();
+}
+
+fn forest(count: usize, seed: u64) -> (World, f64) {
+    let side = (count as f64 / 0.03).sqrt();
+    let mut rng = SplitMix64::new(seed);
+    let mut scene = open_field();
+    scene.bounds = Bounds {
+        min: [-side / 2.0, -side / 2.0, 0.0],
+        max: [side / 2.0, side / 2.0, 6.0],
+    };
+    scene.obstacles = (0..count)
+        .map(|_| Obstacle::Cylinder {
+            center: [
+                rng.uniform(-side / 2.0 + 1.0, side / 2.0 - 1.0),
+                rng.uniform(-side / 2.0 + 1.0, side / 2.0 - 1.0),
+            ],
+            radius: rng.uniform(0.3, 0.5),
+            height: 4.0,
+        })
+        .collect();
+    (World::new(scene), side)
+}
+
+type Pose = (Vector3<f64>, Quaternion<f64>);
+
+fn sensor_queries(c: &mut Criterion) {
+    let config = SensorConfig {
+        max_range: 5.0,
+        body_radius: 0.35,
+        frame: SensorFrame::Body,
+        noise_std: 0.0,
+        dropout: 0.0,
+        seed: 0,
+    };
+    let mut rays = c.benchmark_group("sensor_query");
+    let worlds: Vec<(usize, World, Vec<Pose>)> = [10, 100, 1_000, 10_000]
+        .into_iter()
+        .map(|count| {
+            let (world, side) = forest(count, 11);
+            let mut rng = SplitMix64::new(5);
+            let poses = (0..1024)
+                .map(|_| {
+                    let p = Vector3::new(
+                        rng.uniform(-side / 2.0, side / 2.0),
+                        rng.uniform(-side / 2.0, side / 2.0),
+                        1.5,
+                    );
+                    (
+                        p,
+                        quadfmu::math::attitude::quaternion_from_euler(0.05, -0.05, rng.uniform(-3.0, 3.0)),
+                    )
+                })
+                .collect();
+            (count, world, poses)
+        })
+        .collect();
+    for (count, world, poses) in &worlds {
+        let mut k = 0;
+        rays.bench_with_input(BenchmarkId::from_parameter(count), count, |b, _| {
+            b.iter(|| {
+                let (p, q) = &poses[k % poses.len()];
+                k += 1;
+                black_box(read_sensors(world, p, q, &config, k as u64))
+            })
+        });
+    }
+    rays.finish();
+    let mut clearance = c.benchmark_group("clearance");
+    for (count, world, poses) in &worlds {
+        let mut k = 0;
+        clearance.bench_with_input(BenchmarkId::from_parameter(count), count, |b, _| {
+            b.iter(|| {
+                let (p, _) = &poses[k % poses.len()];
+                k += 1;
+                black_box(world.clearance(p))
+            })
+        });
+    }
+    clearance.finish();
+}
+
+fn controller_and_closed_loop(c: &mut Criterion) {
+    let mut controller = instance("FollowController");
+    let mut t = 0.0;
+    c.bench_function("controller_step", |b| {
+        b.iter(|| {
+            controller.do_step(t, 0.002).unwrap();
+            t += 0.002;
+        })
+    });
+    let mut closed = instance("PersonFollowing");
+    let mut t = 0.0;
+    c.bench_function("closed_loop_step", |b| {
+        b.iter(|| {
+            closed.do_step(t, 0.002).unwrap();
+            t += 0.002;
+        })
+    });
+}
+
+criterion_group!(benches, plant_rk4_step, sensor_queries, controller_and_closed_loop);
+criterion_main!(benches);
