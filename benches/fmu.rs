@@ -10,7 +10,7 @@
 //!   two 1 ms plant RK4 steps) in forest-sparse.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, unsafe_code)]
 
-use std::ffi::{CString, c_char, c_void};
+use std::ffi::{CString, c_void};
 use std::hint::black_box;
 use std::path::PathBuf;
 
@@ -19,7 +19,9 @@ use nalgebra::{Quaternion, Vector3};
 use quadfmu::fmi::instance::Instance;
 use quadfmu::fmi::logger::{Callback, Logger};
 use quadfmu::fmi::sequence::Mode;
-use quadfmu::fmi::types::{Interface, Status, Version};
+use quadfmu::fmi::types::{
+    Interface, Status, Version, fmi3Instance, fmi3IntermediateUpdateCallback, fmi3LogMessageCallback, fmi3String,
+};
 use quadfmu::fmus::by_identifier;
 use quadfmu::math::rng::SplitMix64;
 use quadfmu::model::Context;
@@ -57,23 +59,63 @@ fn instance(model: &str) -> Instance {
     inst
 }
 
-type DoStep = unsafe extern "C" fn(*mut c_void, f64, f64, bool, *mut bool, *mut bool, *mut bool, *mut f64) -> Status;
-type InstantiateCs = unsafe extern "C" fn(
-    *const c_char,
-    *const c_char,
-    *const c_char,
-    bool,
-    bool,
-    bool,
-    bool,
-    *const u32,
-    usize,
-    *mut c_void,
-    *const c_void,
-    *const c_void,
-) -> *mut c_void;
-type Enter = unsafe extern "C" fn(*mut c_void, bool, f64, f64, bool, f64) -> Status;
-type Exit = unsafe extern "C" fn(*mut c_void) -> Status;
+/// The FMI 3 functions a 1 ms doStep loop needs, by pointer: linked in, or from dlopen.
+struct Abi {
+    instantiate: unsafe extern "C" fn(
+        fmi3String,
+        fmi3String,
+        fmi3String,
+        bool,
+        bool,
+        bool,
+        bool,
+        *const u32,
+        usize,
+        *mut c_void,
+        fmi3LogMessageCallback,
+        fmi3IntermediateUpdateCallback,
+    ) -> fmi3Instance,
+    enter: unsafe extern "C" fn(fmi3Instance, bool, f64, f64, bool, f64) -> Status,
+    exit: unsafe extern "C" fn(fmi3Instance) -> Status,
+    do_step: unsafe extern "C" fn(fmi3Instance, f64, f64, bool, *mut bool, *mut bool, *mut bool, *mut f64) -> Status,
+    free: unsafe extern "C" fn(fmi3Instance),
+}
+
+fn bench_abi(group: &mut criterion::BenchmarkGroup<criterion::measurement::WallTime>, label: &str, abi: &Abi) {
+    let info = by_identifier("Quadrotor").unwrap();
+    let name = CString::new("bench").unwrap();
+    let token = CString::new(info.token.clone()).unwrap();
+    unsafe {
+        let null = std::ptr::null();
+        let handle = (abi.instantiate)(
+            name.as_ptr(),
+            token.as_ptr(),
+            null,
+            false,
+            false,
+            false,
+            false,
+            std::ptr::null(),
+            0,
+            std::ptr::null_mut(),
+            None,
+            None,
+        );
+        assert!(!handle.is_null());
+        assert_eq!((abi.enter)(handle, false, 0.0, 0.0, false, 0.0), Status::OK);
+        assert_eq!((abi.exit)(handle), Status::OK);
+        let mut t = 0.0;
+        let (mut e, mut term, mut early, mut last) = (false, false, false, 0.0);
+        group.bench_function(label, |b| {
+            b.iter(|| {
+                let s = (abi.do_step)(handle, t, 0.001, true, &mut e, &mut term, &mut early, &mut last);
+                t += 0.001;
+                black_box(s)
+            })
+        });
+        (abi.free)(handle);
+    }
+}
 
 fn plant_rk4_step(c: &mut Criterion) {
     let mut group = c.benchmark_group("plant_rk4_step");
@@ -100,81 +142,31 @@ fn plant_rk4_step(c: &mut Criterion) {
         })
     });
     // the C ABI linked into this binary (isolates the shim from the dynamic loading)
-    unsafe {
+    {
         use quadfmu::fmi::fmi3::*;
-        let name = CString::new("bench-linked").unwrap();
-        let token = CString::new(info.token.clone()).unwrap();
-        let handle = fmi3InstantiateCoSimulation(
-            name.as_ptr(),
-            token.as_ptr(),
-            std::ptr::null(),
-            false,
-            false,
-            false,
-            false,
-            std::ptr::null(),
-            0,
-            std::ptr::null_mut(),
-            None,
-            None,
-        );
-        assert!(!handle.is_null());
-        assert_eq!(
-            fmi3EnterInitializationMode(handle, false, 0.0, 0.0, false, 0.0),
-            Status::OK
-        );
-        assert_eq!(fmi3ExitInitializationMode(handle), Status::OK);
-        let mut t = 0.0;
-        let (mut e, mut term, mut early, mut last) = (false, false, false, 0.0);
-        group.bench_function("fmi3DoStep (C ABI, linked)", |b| {
-            b.iter(|| {
-                let s = fmi3DoStep(handle, t, 0.001, true, &mut e, &mut term, &mut early, &mut last);
-                t += 0.001;
-                black_box(s)
-            })
-        });
-        fmi3FreeInstance(handle);
+        let linked = Abi {
+            instantiate: fmi3InstantiateCoSimulation,
+            enter: fmi3EnterInitializationMode,
+            exit: fmi3ExitInitializationMode,
+            do_step: fmi3DoStep,
+            free: fmi3FreeInstance,
+        };
+        bench_abi(&mut group, "fmi3DoStep (C ABI, linked)", &linked);
     }
     // the C ABI of the built library, loaded like an importer loads it
     let path = root().join("target/release/libquadfmu.so");
     if path.is_file() {
         let library = unsafe { libloading::Library::new(&path) }.unwrap();
-        unsafe {
-            let instantiate: libloading::Symbol<InstantiateCs> = library.get(b"fmi3InstantiateCoSimulation").unwrap();
-            let enter: libloading::Symbol<Enter> = library.get(b"fmi3EnterInitializationMode").unwrap();
-            let exit: libloading::Symbol<Exit> = library.get(b"fmi3ExitInitializationMode").unwrap();
-            let do_step: libloading::Symbol<DoStep> = library.get(b"fmi3DoStep").unwrap();
-            let free: libloading::Symbol<Exit> = library.get(b"fmi3FreeInstance").unwrap();
-            let name = CString::new("bench").unwrap();
-            let token = CString::new(info.token.clone()).unwrap();
-            let handle = instantiate(
-                name.as_ptr(),
-                token.as_ptr(),
-                std::ptr::null(),
-                false,
-                false,
-                false,
-                false,
-                std::ptr::null(),
-                0,
-                std::ptr::null_mut(),
-                std::ptr::null(),
-                std::ptr::null(),
-            );
-            assert!(!handle.is_null());
-            assert_eq!(enter(handle, false, 0.0, 0.0, false, 0.0), Status::OK);
-            assert_eq!(exit(handle), Status::OK);
-            let mut t = 0.0;
-            let (mut e, mut term, mut early, mut last) = (false, false, false, 0.0);
-            group.bench_function("fmi3DoStep (C ABI, dlopen)", |b| {
-                b.iter(|| {
-                    let s = do_step(handle, t, 0.001, true, &mut e, &mut term, &mut early, &mut last);
-                    t += 0.001;
-                    black_box(s)
-                })
-            });
-            free(handle);
-        }
+        let loaded = unsafe {
+            Abi {
+                instantiate: *library.get(b"fmi3InstantiateCoSimulation").unwrap(),
+                enter: *library.get(b"fmi3EnterInitializationMode").unwrap(),
+                exit: *library.get(b"fmi3ExitInitializationMode").unwrap(),
+                do_step: *library.get(b"fmi3DoStep").unwrap(),
+                free: *library.get(b"fmi3FreeInstance").unwrap(),
+            }
+        };
+        bench_abi(&mut group, "fmi3DoStep (C ABI, dlopen)", &loaded);
     } else {
         eprintln!(
             "{} is missing: run `cargo build --release` for the C ABI benchmark",
