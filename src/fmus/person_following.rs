@@ -76,7 +76,64 @@ pub struct PersonFollowing {
 struct Loop {
     wiring: Wiring,
     units: Vec<Unit>,
+    taps: Taps,
 }
+
+/// A sub-model variable, resolved once: (unit, slot).
+#[derive(Clone, Copy, Debug)]
+struct Tap(usize, usize);
+
+/// Every sub-model variable the metrics read, resolved by name when the loop is built (so a
+/// step looks nothing up by name).
+#[derive(Clone, Debug)]
+struct Taps {
+    drone: [Tap; 6],
+    attitude: [Tap; 4],
+    person: [Tap; 3],
+    arrived: Tap,
+    clearance: Tap,
+    rotor_commands: [Tap; 4],
+    speed_limits: [Tap; 2],
+    avoidance_active: Tap,
+}
+
+fn tap(units: &[Unit], identifier: &str, name: &str) -> Result<Tap, ModelError> {
+    let unit = units
+        .iter()
+        .position(|u| u.info.identifier == identifier)
+        .ok_or_else(|| ModelError::Failed(format!("the loop has no {identifier}")))?;
+    Ok(Tap(unit, index(units[unit].info, name)?))
+}
+
+fn taps<const N: usize>(units: &[Unit], identifier: &str, names: [&str; N]) -> Result<[Tap; N], ModelError> {
+    let mut out = [Tap(0, 0); N];
+    for (slot, name) in out.iter_mut().zip(names) {
+        *slot = tap(units, identifier, name)?;
+    }
+    Ok(out)
+}
+
+impl Taps {
+    fn resolve(units: &[Unit]) -> Result<Self, ModelError> {
+        Ok(Self {
+            drone: taps(units, "Quadrotor", ["x", "y", "z", "roll", "pitch", "yaw"])?,
+            attitude: taps(units, "Quadrotor", ["qw", "qx", "qy", "qz"])?,
+            person: taps(units, "PersonTarget", ["x", "y", "yaw"])?,
+            arrived: tap(units, "PersonTarget", "arrived")?,
+            clearance: tap(units, "ProximitySensors", "clearance")?,
+            rotor_commands: taps(units, "FollowController", ROTOR_COMMANDS)?,
+            speed_limits: taps(units, "FollowController", ["w_min", "w_max"])?,
+            avoidance_active: tap(units, "FollowController", "avoidance_active")?,
+        })
+    }
+}
+
+const ROTOR_COMMANDS: [&str; 4] = [
+    "rotor_speed_cmd_1",
+    "rotor_speed_cmd_2",
+    "rotor_speed_cmd_3",
+    "rotor_speed_cmd_4",
+];
 
 fn index(info: &ModelInfo, name: &str) -> Result<usize, ModelError> {
     info.variables
@@ -86,20 +143,12 @@ fn index(info: &ModelInfo, name: &str) -> Result<usize, ModelError> {
 }
 
 impl Loop {
-    fn unit(&self, identifier: &str) -> Option<&Unit> {
-        self.units.iter().find(|u| u.info.identifier == identifier)
+    fn real(&self, tap: Tap) -> f64 {
+        self.units[tap.0].store.reals[tap.1]
     }
 
-    fn value(&self, identifier: &str, name: &str) -> f64 {
-        self.unit(identifier)
-            .and_then(|u| index(u.info, name).ok().map(|i| u.store.reals[i]))
-            .unwrap_or(f64::NAN)
-    }
-
-    fn flag(&self, identifier: &str, name: &str) -> bool {
-        self.unit(identifier)
-            .and_then(|u| index(u.info, name).ok().map(|i| u.store.booleans[i]))
-            .unwrap_or(false)
+    fn flag(&self, tap: Tap) -> bool {
+        self.units[tap.0].store.booleans[tap.1]
     }
 
     /// Every unit computes its outputs from its store.
@@ -243,7 +292,8 @@ impl Model for PersonFollowing {
                 rk4,
             });
         }
-        let mut the_loop = Loop { wiring, units };
+        let taps = Taps::resolve(&units)?;
+        let mut the_loop = Loop { wiring, units, taps };
         the_loop.evaluate_all();
         the_loop.exchange();
         for unit in &mut the_loop.units {
@@ -296,17 +346,18 @@ impl Model for PersonFollowing {
 fn record(l: &Loop, store: &mut Store, dt: f64, now: f64) {
     {
         let r = &mut store.reals;
-        let q = |n: &str| l.value("Quadrotor", n);
-        let (x, y) = (q("x"), q("y"));
-        let (px, py) = (l.value("PersonTarget", "x"), l.value("PersonTarget", "y"));
+        let t = &l.taps;
+        let [x, y, z, roll, pitch, yaw] = t.drone.map(|tap| l.real(tap));
+        let [px, py, person_yaw] = t.person.map(|tap| l.real(tap));
         r[V::x.i()] = x;
         r[V::y.i()] = y;
-        r[V::z.i()] = q("z");
-        r[V::roll.i()] = q("roll");
-        r[V::pitch.i()] = q("pitch");
-        r[V::yaw.i()] = q("yaw");
-        let norm = ["qw", "qx", "qy", "qz"]
-            .map(q)
+        r[V::z.i()] = z;
+        r[V::roll.i()] = roll;
+        r[V::pitch.i()] = pitch;
+        r[V::yaw.i()] = yaw;
+        let norm = t
+            .attitude
+            .map(|tap| l.real(tap))
             .iter()
             .map(|c| c * c)
             .sum::<f64>()
@@ -314,19 +365,18 @@ fn record(l: &Loop, store: &mut Store, dt: f64, now: f64) {
         r[V::attitude_norm_error.i()] = (norm - 1.0).abs();
         r[V::person_x.i()] = px;
         r[V::person_y.i()] = py;
-        r[V::person_yaw.i()] = l.value("PersonTarget", "yaw");
+        r[V::person_yaw.i()] = person_yaw;
         r[V::follow_error.i()] = ((x - px).hypot(y - py) - r[V::follow_dist.i()]).abs();
-        let clearance = l.value("ProximitySensors", "clearance") - r[V::drone_radius.i()];
+        let clearance = l.real(l.taps.clearance) - r[V::drone_radius.i()];
         r[V::clearance.i()] = clearance;
         r[V::min_clearance.i()] = r[V::min_clearance.i()].min(clearance);
         if clearance < r[V::clearance_threshold.i()] {
             r[V::time_below_threshold.i()] += dt;
         }
         store.booleans[V::collision.i()] |= clearance < 0.0;
-        let c = |n: &str| l.value("FollowController", n);
-        let (w_min, w_max) = (c("w_min"), c("w_max"));
-        let saturated = (1..=4).any(|i| {
-            let w = c(&format!("rotor_speed_cmd_{i}"));
+        let [w_min, w_max] = l.taps.speed_limits.map(|tap| l.real(tap));
+        let saturated = l.taps.rotor_commands.iter().any(|&tap| {
+            let w = l.real(tap);
             w >= w_max || w <= w_min
         });
         let r = &mut store.reals;
@@ -337,10 +387,10 @@ fn record(l: &Loop, store: &mut Store, dt: f64, now: f64) {
         } else {
             r[V::saturation_stretch.i()] = 0.0;
         }
-        if l.flag("FollowController", "avoidance_active") {
+        if l.flag(l.taps.avoidance_active) {
             r[V::last_avoidance_time.i()] = now;
         }
-        store.booleans[V::avoidance_active.i()] = l.flag("FollowController", "avoidance_active");
-        store.booleans[V::arrived.i()] = l.flag("PersonTarget", "arrived");
+        store.booleans[V::avoidance_active.i()] = l.flag(l.taps.avoidance_active);
+        store.booleans[V::arrived.i()] = l.flag(l.taps.arrived);
     }
 }
