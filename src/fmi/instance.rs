@@ -77,6 +77,8 @@ pub struct Instance {
     /// True when the store's strings may differ from the scratch copy's (a String was set, or
     /// the store was reset or restored); steps never change strings.
     scratch_strings_stale: bool,
+    /// A composite model's working copy (see `do_step`), kept between steps.
+    scratch_model: Option<Box<dyn DynModel>>,
     /// The addresses of the FMU states this instance handed out and has not freed.
     pub fmu_states: std::collections::HashSet<usize>,
 }
@@ -112,6 +114,7 @@ impl Instance {
             rk4,
             scratch: store_copy,
             scratch_strings_stale: false,
+            scratch_model: None,
             fmu_states: std::collections::HashSet::new(),
         }
     }
@@ -572,24 +575,6 @@ impl Instance {
             ));
         }
         let status = self.input_status();
-        if self.info.composite {
-            let mut work = self.store.clone();
-            work.set_time(current);
-            let mut model = self.model.clone_box();
-            if let Some(result) = model.advance(&mut work, h) {
-                result.map_err(|e| {
-                    format!(
-                        "the step from t = {current} over {h} s failed: {e}; the instance keeps its state at t = {now}"
-                    )
-                })?;
-                work.set_time(current + h);
-                self.info.evaluate(model.as_ref(), &mut work);
-                self.model = model;
-                self.store = work;
-                self.dirty = false;
-                return Ok(status);
-            }
-        }
         if self.scratch_strings_stale {
             self.scratch.strings.clone_from(&self.store.strings);
             self.scratch_strings_stale = false;
@@ -597,17 +582,45 @@ impl Instance {
         let work = &mut self.scratch;
         work.copy_numbers_from(&self.store);
         work.set_time(current);
-        match self.model.co_simulation_step(work) {
-            Some(period) => sampled_euler(self.model.as_ref(), work, &self.info.states, h, period),
-            None => self.rk4.integrate(self.model.as_ref(), work, &self.info.states, h, dt),
+        // A composite advances its own state (sub-models and their stores), so it steps a
+        // working copy of itself, kept between steps so the copy reuses its allocations.
+        let mut composite = None;
+        if self.info.composite {
+            let mut copy = match self.scratch_model.take() {
+                Some(mut copy) => {
+                    if !copy.copy_from(self.model.as_ref()) {
+                        copy = self.model.clone_box();
+                    }
+                    copy
+                }
+                None => self.model.clone_box(),
+            };
+            let advanced = copy.advance(work, h).unwrap_or(Ok(()));
+            if let Err(e) = advanced {
+                self.scratch_model = Some(copy);
+                return Err(format!(
+                    "the step from t = {current} over {h} s failed: {e}; the instance keeps its state at t = {now}"
+                ));
+            }
+            composite = Some(copy);
+        } else {
+            match self.model.co_simulation_step(work) {
+                Some(period) => sampled_euler(self.model.as_ref(), work, &self.info.states, h, period),
+                None => self.rk4.integrate(self.model.as_ref(), work, &self.info.states, h, dt),
+            }
         }
         work.set_time(current + h);
-        self.info.evaluate(self.model.as_ref(), work);
+        self.info
+            .evaluate(composite.as_deref().unwrap_or(self.model.as_ref()), work);
         if let Some(index) = work.reals.iter().position(|x| !x.is_finite()) {
+            self.scratch_model = composite;
             return Err(format!(
                 "the step from t = {current} over {h} s made {} non-finite; the instance keeps its state at t = {now}",
                 self.variable_name(index)
             ));
+        }
+        if let Some(stepped) = composite {
+            self.scratch_model = Some(std::mem::replace(&mut self.model, stepped));
         }
         std::mem::swap(&mut self.store, &mut self.scratch);
         self.dirty = false;

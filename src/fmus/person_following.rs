@@ -51,13 +51,36 @@ variable_table! {
     }
 }
 
-/// One sub-model with its values, stepped as its own FMU would be.
-#[derive(Clone)]
+/// One sub-model with its values, stepped as its own FMU would be. The model object is
+/// shared: after initialization a model only reads itself (its equations take `&self`).
 struct Unit {
     info: &'static ModelInfo,
     model: Arc<dyn DynModel>,
     store: Store,
     rk4: Rk4,
+    /// See [`Wiring::read_before_exchanged`]: false skips a dead evaluation per step (for the
+    /// sensors, a whole ray query).
+    evaluate_after_step: bool,
+}
+
+impl Clone for Unit {
+    fn clone(&self) -> Self {
+        Self {
+            info: self.info,
+            model: Arc::clone(&self.model),
+            store: self.store.clone(),
+            rk4: self.rk4.clone(),
+            evaluate_after_step: self.evaluate_after_step,
+        }
+    }
+
+    fn clone_from(&mut self, source: &Self) {
+        self.info = source.info;
+        self.model = Arc::clone(&source.model);
+        self.store.clone_from(&source.store);
+        self.rk4.clone_from(&source.rk4);
+        self.evaluate_after_step = source.evaluate_after_step;
+    }
 }
 
 impl std::fmt::Debug for Unit {
@@ -66,17 +89,46 @@ impl std::fmt::Debug for Unit {
     }
 }
 
-/// The closed loop.
-#[derive(Clone, Debug, Default)]
+/// The closed loop. Its copies (the FMI layer's per-step working copy) reuse their
+/// allocations: `clone_from` goes down to the units' stores.
+#[derive(Debug, Default)]
 pub struct PersonFollowing {
     loop_: Option<Loop>,
 }
 
-#[derive(Clone, Debug)]
+impl Clone for PersonFollowing {
+    fn clone(&self) -> Self {
+        Self {
+            loop_: self.loop_.clone(),
+        }
+    }
+
+    fn clone_from(&mut self, source: &Self) {
+        self.loop_.clone_from(&source.loop_);
+    }
+}
+
+#[derive(Debug)]
 struct Loop {
-    wiring: Wiring,
+    wiring: Arc<Wiring>,
     units: Vec<Unit>,
     taps: Taps,
+}
+
+impl Clone for Loop {
+    fn clone(&self) -> Self {
+        Self {
+            wiring: Arc::clone(&self.wiring),
+            units: self.units.clone(),
+            taps: self.taps,
+        }
+    }
+
+    fn clone_from(&mut self, source: &Self) {
+        self.wiring = Arc::clone(&source.wiring);
+        self.units.clone_from(&source.units);
+        self.taps = source.taps;
+    }
 }
 
 /// A sub-model variable, resolved once: (unit, slot).
@@ -85,7 +137,7 @@ struct Tap(usize, usize);
 
 /// Every sub-model variable the metrics read, resolved by name when the loop is built (so a
 /// step looks nothing up by name).
-#[derive(Clone, Debug)]
+#[derive(Clone, Copy, Debug)]
 struct Taps {
     drone: [Tap; 6],
     attitude: [Tap; 4],
@@ -183,7 +235,9 @@ impl Loop {
         }
     }
 
-    /// Every unit steps from `time` over `h` as its FMU's doStep does.
+    /// Every unit steps from `time` over `h` as its FMU's doStep does. The outputs the
+    /// exchange does not read before recomputing them are left to the exchange (the results
+    /// are the same: an evaluation is a function of the store).
     fn step(&mut self, time: f64, h: f64) {
         for unit in &mut self.units {
             let (model, info, store) = (unit.model.as_ref(), unit.info, &mut unit.store);
@@ -196,7 +250,9 @@ impl Loop {
                 }
             }
             store.set_time(time + h);
-            info.evaluate(model, store);
+            if unit.evaluate_after_step {
+                info.evaluate(model, store);
+            }
         }
     }
 }
@@ -290,10 +346,15 @@ impl Model for PersonFollowing {
                 model: Arc::from(model),
                 store: sub,
                 rk4,
+                evaluate_after_step: wiring.read_before_exchanged(units.len()),
             });
         }
         let taps = Taps::resolve(&units)?;
-        let mut the_loop = Loop { wiring, units, taps };
+        let mut the_loop = Loop {
+            wiring: Arc::new(wiring),
+            units,
+            taps,
+        };
         the_loop.evaluate_all();
         the_loop.exchange();
         for unit in &mut the_loop.units {

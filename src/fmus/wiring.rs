@@ -43,6 +43,16 @@ pub struct Wiring {
     pub links: Vec<Link>,
 }
 
+impl Wiring {
+    /// True when the exchange reads `unit`'s outputs before it recomputes them (a link back
+    /// to a unit earlier in the order, or to itself): then its outputs must be computed right
+    /// after its step. Otherwise they are recomputed in the exchange, with its new inputs,
+    /// before anything reads them.
+    pub fn read_before_exchanged(&self, unit: usize) -> bool {
+        self.links.iter().any(|link| link.source == unit && link.target <= unit)
+    }
+}
+
 impl std::fmt::Debug for Wiring {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let names: Vec<&str> = self.units.iter().map(|u| u.identifier).collect();
@@ -127,5 +137,15 @@ mod tests {
         );
         let typed = WIRING_JSON.replacen("\"hit_N\"", "\"hit_N_x\"", 1);
         assert!(resolve(&typed, by_identifier).unwrap_err().contains("different types"));
+    }
+
+    #[test]
+    fn only_the_plant_is_read_before_the_exchange_recomputes_it() {
+        let w = resolve(WIRING_JSON, by_identifier).unwrap();
+        let read_early: Vec<&str> = (0..w.units.len())
+            .filter(|&u| w.read_before_exchanged(u))
+            .map(|u| w.units[u].identifier)
+            .collect();
+        assert_eq!(read_early, ["Quadrotor"]);
     }
 }

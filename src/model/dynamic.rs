@@ -1,6 +1,7 @@
 //! Type erasure: the FMI layer drives every model through `dyn DynModel` and a static
 //! [`ModelInfo`], so it is written once and not monomorphized per FMU.
 
+use std::any::Any;
 use std::sync::OnceLock;
 
 use num_dual::Dual64;
@@ -36,6 +37,11 @@ pub trait DynModel: Send + Sync {
     fn advance(&mut self, store: &mut Store, h: f64) -> Option<Result<(), ModelError>>;
     /// A boxed copy (FMU state snapshots).
     fn clone_box(&self) -> Box<dyn DynModel>;
+    /// Makes this model a copy of `source` in place, reusing its allocations; false (and
+    /// nothing changed) when `source` is another model type.
+    fn copy_from(&mut self, source: &dyn DynModel) -> bool;
+    /// The concrete model, for [`DynModel::copy_from`].
+    fn as_any(&self) -> &dyn Any;
 }
 
 impl<M: Model> DynModel for M {
@@ -74,6 +80,18 @@ impl<M: Model> DynModel for M {
     }
     fn clone_box(&self) -> Box<dyn DynModel> {
         Box::new(self.clone())
+    }
+    fn copy_from(&mut self, source: &dyn DynModel) -> bool {
+        match source.as_any().downcast_ref::<M>() {
+            Some(source) => {
+                self.clone_from(source);
+                true
+            }
+            None => false,
+        }
+    }
+    fn as_any(&self) -> &dyn Any {
+        self
     }
 }
 

@@ -4,11 +4,30 @@
 use super::{DynModel, Store};
 
 /// Reusable RK4 buffers (no allocation per step).
-#[derive(Clone, Debug)]
+#[derive(Debug)]
 pub struct Rk4 {
     x0: Vec<f64>,
     k: [Vec<f64>; 4],
     reals: Vec<f64>,
+}
+
+impl Clone for Rk4 {
+    fn clone(&self) -> Self {
+        Self {
+            x0: self.x0.clone(),
+            k: self.k.clone(),
+            reals: self.reals.clone(),
+        }
+    }
+
+    /// Reuses this stepper's buffers.
+    fn clone_from(&mut self, source: &Self) {
+        self.x0.clone_from(&source.x0);
+        for (mine, theirs) in self.k.iter_mut().zip(&source.k) {
+            mine.clone_from(theirs);
+        }
+        self.reals.clone_from(&source.reals);
+    }
 }
 
 impl Rk4 {

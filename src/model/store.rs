@@ -13,12 +13,32 @@ pub enum Value {
 
 /// Every variable's current value. Each vector has one slot per table row; a slot is only
 /// meaningful for the row's own type. `reals[0]` is the time.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Debug, PartialEq)]
 pub struct Store {
     pub reals: Vec<f64>,
     pub integers: Vec<i32>,
     pub booleans: Vec<bool>,
     pub strings: Vec<String>,
+}
+
+impl Clone for Store {
+    fn clone(&self) -> Self {
+        Self {
+            reals: self.reals.clone(),
+            integers: self.integers.clone(),
+            booleans: self.booleans.clone(),
+            strings: self.strings.clone(),
+        }
+    }
+
+    /// Field by field, reusing this store's allocations (strings included): a composite's
+    /// per-step working copy costs copies, not allocations.
+    fn clone_from(&mut self, source: &Self) {
+        self.reals.clone_from(&source.reals);
+        self.integers.clone_from(&source.integers);
+        self.booleans.clone_from(&source.booleans);
+        self.strings.clone_from(&source.strings);
+    }
 }
 
 impl Store {
