@@ -74,9 +74,6 @@ pub struct Instance {
     /// The copy a Co-Simulation step is computed on before it is committed (kept, so a step
     /// allocates nothing).
     scratch: Store,
-    /// True when the store's strings may differ from the scratch copy's (a String was set, or
-    /// the store was reset or restored); steps never change strings.
-    scratch_strings_stale: bool,
     /// A composite model's working copy (see `do_step`), kept between steps.
     scratch_model: Option<Box<dyn DynModel>>,
     /// The addresses of the FMU states this instance handed out and has not freed.
@@ -113,7 +110,6 @@ impl Instance {
             strings_out: Vec::new(),
             rk4,
             scratch: store_copy,
-            scratch_strings_stale: false,
             scratch_model: None,
             fmu_states: std::collections::HashSet::new(),
         }
@@ -382,10 +378,7 @@ impl Instance {
                 Value::Real(x) => self.store.reals[index] = x,
                 Value::Integer(x) => self.store.integers[index] = x,
                 Value::Boolean(x) => self.store.booleans[index] = x,
-                Value::String(x) => {
-                    self.store.strings[index] = x;
-                    self.scratch_strings_stale = true;
-                }
+                Value::String(x) => self.store.set_string(index, x),
             }
         }
         self.dirty = true;
@@ -429,7 +422,6 @@ impl Instance {
         }
         self.model = model;
         self.store = store;
-        self.scratch_strings_stale = true;
         self.dirty = false;
         self.last_step_time = self.store.time();
         self.enter(match self.interface {
@@ -442,7 +434,6 @@ impl Instance {
     /// fmiXReset: back to Instantiated with every start value.
     pub fn reset(&mut self) {
         self.store = self.info.defaults();
-        self.scratch_strings_stale = true;
         self.model = self.info.new_model();
         self.stop_time = None;
         self.last_step_time = 0.0;
@@ -575,12 +566,8 @@ impl Instance {
             ));
         }
         let status = self.input_status();
-        if self.scratch_strings_stale {
-            self.scratch.strings.clone_from(&self.store.strings);
-            self.scratch_strings_stale = false;
-        }
         let work = &mut self.scratch;
-        work.copy_numbers_from(&self.store);
+        work.clone_from(&self.store);
         work.set_time(current);
         // A composite advances its own state (sub-models and their stores), so it steps a
         // working copy of itself, kept between steps so the copy reuses its allocations.
@@ -686,7 +673,6 @@ impl Instance {
     /// Replaces the values and model state (FMU state restore).
     pub fn restore(&mut self, store: Store, model: Box<dyn DynModel>, mode: Mode, last_step_time: f64) {
         self.store = store;
-        self.scratch_strings_stale = true;
         self.model = model;
         self.last_step_time = last_step_time;
         self.dirty = true;

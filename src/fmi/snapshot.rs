@@ -200,9 +200,9 @@ impl Snapshot {
                 }
                 (Kind::String { .. }, 3) => {
                     let len = reader.u32()? as usize;
-                    store.strings[i] = std::str::from_utf8(reader.take(len)?)
-                        .map_err(|_| format!("{} is not UTF-8", v.name))?
-                        .to_owned();
+                    let text =
+                        std::str::from_utf8(reader.take(len)?).map_err(|_| format!("{} is not UTF-8", v.name))?;
+                    store.set_string(i, text.to_owned());
                 }
                 _ => return Err(format!("{} has type code {tag}, which does not match its type", v.name)),
             }

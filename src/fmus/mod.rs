@@ -61,3 +61,40 @@ pub fn load_scene(name: &str, context: &Context) -> Result<World, ModelError> {
         .map(World::new)
         .map_err(|e| ModelError::Failed(format!("scene = \"{name}\": {e}")))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::registry;
+    use crate::math::rng::SplitMix64;
+
+    /// An integrator stage's `derivatives` must give every derivative bit for bit as the full
+    /// `equations` do, at the start values and at random states and inputs.
+    #[test]
+    fn derivatives_match_the_equations_in_every_model() {
+        let mut rng = SplitMix64::new(17);
+        for info in registry() {
+            let model = info.new_model();
+            for trial in 0..20 {
+                let mut store = info.defaults();
+                if trial > 0 {
+                    for &index in info.states.iter().map(|(s, _)| s).chain(&info.inputs) {
+                        store.reals[index] += rng.uniform(-1.0, 1.0);
+                    }
+                }
+                let mut full = store.reals.clone();
+                model.equations_f64(&store, &mut full);
+                let mut stage = store.reals.clone();
+                model.derivatives_f64(&store, &mut stage);
+                for &(_, derivative) in &info.states {
+                    assert_eq!(
+                        full[derivative].to_bits(),
+                        stage[derivative].to_bits(),
+                        "{}: {}",
+                        info.identifier,
+                        info.variables[derivative].name
+                    );
+                }
+            }
+        }
+    }
+}

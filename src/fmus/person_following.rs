@@ -216,11 +216,7 @@ impl Loop {
     /// (after `step`, or [`Loop::evaluate_all`]).
     fn exchange(&mut self) {
         for target in 0..self.units.len() {
-            for k in 0..self.wiring.links.len() {
-                let link = self.wiring.links[k];
-                if link.target != target {
-                    continue;
-                }
+            for &link in self.wiring.links_into(target) {
                 let source = &self.units[link.source].store;
                 let (real, boolean) = (source.reals[link.output], source.booleans[link.output]);
                 let dest = &mut self.units[link.target].store;
@@ -308,9 +304,9 @@ impl Model for PersonFollowing {
                         set_real(&mut sub, name, value)?;
                     }
                 }
-                "ProximitySensors" => sub.strings[index(info, "scene")?] = scene_name.clone(),
+                "ProximitySensors" => sub.set_string(index(info, "scene")?, scene_name.clone()),
                 "PersonTarget" => {
-                    sub.strings[index(info, "scene")?] = scene_name.clone();
+                    sub.set_string(index(info, "scene")?, scene_name.clone());
                     sub.integers[index(info, "seed")?] = store.integers[V::person_seed.i()];
                     sub.booleans[index(info, "loop_walk")?] = store.booleans[V::loop_walk.i()];
                 }

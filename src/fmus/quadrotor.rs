@@ -4,6 +4,7 @@
 
 use nalgebra::{Quaternion, Vector3};
 
+use crate::math::attitude::euler_zyx;
 use crate::model::{Context, DefaultExperiment, Model, ModelError, Real, Store, Variable};
 use crate::physics::airframe::Airframe;
 use crate::physics::quadrotor::{QuadrotorInputs, QuadrotorParams, QuadrotorState, quadrotor_response};
@@ -113,6 +114,32 @@ fn write3<T: Real>(v: &mut [T], slots: [V; 3], value: &Vector3<T>) {
 }
 
 impl Quadrotor {
+    /// The derivatives, the acceleration and the thrust: the plant's right-hand side
+    /// (everything but the Euler-angle outputs).
+    fn right_hand_side<T: Real>(store: &Store, v: &mut [T]) {
+        let params = Self::params(store, v);
+        let response = quadrotor_response(&params, &Self::state(v), &Self::inputs(v));
+        let d = response.derivative;
+        write3(v, [V::der_x, V::der_y, V::der_z], &d.position);
+        write3(v, [V::der_vx, V::der_vy, V::der_vz], &d.velocity);
+        write3(v, [V::ax, V::ay, V::az], &d.velocity);
+        v[V::der_qw.i()] = d.attitude.w;
+        write3(v, [V::der_qx, V::der_qy, V::der_qz], &d.attitude.imag());
+        write3(v, [V::der_p, V::der_q, V::der_r], &d.body_rates);
+        for (slot, w_dot) in [
+            V::der_rotor_speed_1,
+            V::der_rotor_speed_2,
+            V::der_rotor_speed_3,
+            V::der_rotor_speed_4,
+        ]
+        .iter()
+        .zip(d.rotor_speeds)
+        {
+            v[slot.i()] = w_dot;
+        }
+        v[V::thrust.i()] = response.thrust;
+    }
+
     fn params<T: Real>(store: &Store, v: &[T]) -> QuadrotorParams<T> {
         QuadrotorParams {
             mass: v[V::mass.i()],
@@ -216,28 +243,12 @@ impl Model for Quadrotor {
     }
 
     fn equations<T: Real>(&self, store: &Store, v: &mut [T]) {
-        let params = Self::params(store, v);
-        let response = quadrotor_response(&params, &Self::state(v), &Self::inputs(v));
-        let d = response.derivative;
-        write3(v, [V::der_x, V::der_y, V::der_z], &d.position);
-        write3(v, [V::der_vx, V::der_vy, V::der_vz], &d.velocity);
-        write3(v, [V::ax, V::ay, V::az], &d.velocity);
-        v[V::der_qw.i()] = d.attitude.w;
-        write3(v, [V::der_qx, V::der_qy, V::der_qz], &d.attitude.imag());
-        write3(v, [V::der_p, V::der_q, V::der_r], &d.body_rates);
-        for (slot, w_dot) in [
-            V::der_rotor_speed_1,
-            V::der_rotor_speed_2,
-            V::der_rotor_speed_3,
-            V::der_rotor_speed_4,
-        ]
-        .iter()
-        .zip(d.rotor_speeds)
-        {
-            v[slot.i()] = w_dot;
-        }
-        write3(v, [V::roll, V::pitch, V::yaw], &response.euler);
-        v[V::thrust.i()] = response.thrust;
+        Self::right_hand_side(store, v);
+        write3(v, [V::roll, V::pitch, V::yaw], &euler_zyx(&Self::state(v).attitude));
+    }
+
+    fn derivatives(&self, store: &Store, v: &mut [f64]) {
+        Self::right_hand_side(store, v);
     }
 
     fn probe_points(defaults: &Store) -> Vec<Store> {

@@ -40,10 +40,18 @@ pub struct Link {
 pub struct Wiring {
     pub units: Vec<&'static ModelInfo>,
     pub step: f64,
+    /// Grouped by target in exchange order (each group in file order).
     pub links: Vec<Link>,
 }
 
 impl Wiring {
+    /// The links into `target`.
+    pub fn links_into(&self, target: usize) -> &[Link] {
+        let start = self.links.partition_point(|link| link.target < target);
+        let end = self.links.partition_point(|link| link.target <= target);
+        &self.links[start..end]
+    }
+
     /// True when the exchange reads `unit`'s outputs before it recomputes them (a link back
     /// to a unit earlier in the order, or to itself): then its outputs must be computed right
     /// after its step. Otherwise they are recomputed in the exchange, with its new inputs,
@@ -107,6 +115,7 @@ pub fn resolve(text: &str, lookup: impl Fn(&str) -> Option<&'static ModelInfo>) 
             boolean,
         });
     }
+    links.sort_by_key(|link| link.target);
     if !(file.step.is_finite() && file.step > 0.0) {
         return Err(format!("wiring: step = {} must be positive", file.step));
     }
@@ -147,5 +156,12 @@ mod tests {
             .map(|u| w.units[u].identifier)
             .collect();
         assert_eq!(read_early, ["Quadrotor"]);
+        let mut grouped = 0;
+        for target in 0..w.units.len() {
+            let links = w.links_into(target);
+            assert!(links.iter().all(|l| l.target == target));
+            grouped += links.len();
+        }
+        assert_eq!(grouped, w.links.len());
     }
 }

@@ -15,6 +15,8 @@ use super::{Context, Model, ModelError, Store};
 pub trait DynModel: Send + Sync {
     /// The equations in `f64`.
     fn equations_f64(&self, store: &Store, reals: &mut [f64]);
+    /// See [`Model::derivatives`].
+    fn derivatives_f64(&self, store: &Store, reals: &mut [f64]);
     /// The equations in forward-mode dual numbers (one direction per evaluation).
     fn equations_dual(&self, store: &Store, reals: &mut [Dual64]);
     /// See [`Model::check_parameters`].
@@ -47,6 +49,9 @@ pub trait DynModel: Send + Sync {
 impl<M: Model> DynModel for M {
     fn equations_f64(&self, store: &Store, reals: &mut [f64]) {
         self.equations(store, reals);
+    }
+    fn derivatives_f64(&self, store: &Store, reals: &mut [f64]) {
+        self.derivatives(store, reals);
     }
     fn equations_dual(&self, store: &Store, reals: &mut [Dual64]) {
         self.equations(store, reals);

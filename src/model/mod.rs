@@ -110,6 +110,13 @@ pub trait Model: Clone + Send + Sync + 'static {
     /// derivative and every calculated output/local back into `reals`.
     fn equations<T: Real>(&self, store: &Store, reals: &mut [T]);
 
+    /// What an integrator stage needs: at least every derivative, as [`Model::equations`]
+    /// writes it (other slots may be left as they are). A model whose outputs cost more than
+    /// its right-hand side (the plant's Euler angles) computes only the derivatives here.
+    fn derivatives(&self, store: &Store, reals: &mut [f64]) {
+        self.equations(store, reals);
+    }
+
     /// The part of the model that is not a differentiable equation: Boolean and integer
     /// outputs, sample-and-hold, ray casts. Called after [`Model::equations`] every time the
     /// outputs are computed; it must be a function of the store (reading twice changes nothing).

@@ -3,7 +3,8 @@
 
 use super::{DynModel, Store};
 
-/// Reusable RK4 buffers (no allocation per step).
+/// Reusable RK4 buffers (no allocation per step). They are a workspace, not state: every
+/// step overwrites them before reading them, so a copy only needs buffers of the same sizes.
 #[derive(Debug)]
 pub struct Rk4 {
     x0: Vec<f64>,
@@ -13,20 +14,16 @@ pub struct Rk4 {
 
 impl Clone for Rk4 {
     fn clone(&self) -> Self {
-        Self {
-            x0: self.x0.clone(),
-            k: self.k.clone(),
-            reals: self.reals.clone(),
-        }
+        Self::new(self.x0.len(), self.reals.len())
     }
 
-    /// Reuses this stepper's buffers.
+    /// Resizes this workspace to `source`'s sizes (a no-op between copies of one model).
     fn clone_from(&mut self, source: &Self) {
-        self.x0.clone_from(&source.x0);
-        for (mine, theirs) in self.k.iter_mut().zip(&source.k) {
-            mine.clone_from(theirs);
+        self.x0.resize(source.x0.len(), 0.0);
+        for k in &mut self.k {
+            k.resize(source.x0.len(), 0.0);
         }
-        self.reals.clone_from(&source.reals);
+        self.reals.resize(source.reals.len(), 0.0);
     }
 }
 
@@ -58,7 +55,7 @@ impl Rk4 {
 
     /// Evaluates the derivatives of the states in `self.reals` into `k[stage]`.
     fn stage(&mut self, model: &dyn DynModel, store: &Store, states: &[(usize, usize)], stage: usize) {
-        model.equations_f64(store, &mut self.reals);
+        model.derivatives_f64(store, &mut self.reals);
         for (slot, &(_, der)) in self.k[stage].iter_mut().zip(states) {
             *slot = self.reals[der];
         }

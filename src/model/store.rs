@@ -1,5 +1,7 @@
 //! The values of one instance's variables, indexed like the variable table.
 
+use std::sync::Arc;
+
 use super::variables::{Kind, Variable};
 
 /// A value of any FMI type we use.
@@ -12,13 +14,15 @@ pub enum Value {
 }
 
 /// Every variable's current value. Each vector has one slot per table row; a slot is only
-/// meaningful for the row's own type. `reals[0]` is the time.
+/// meaningful for the row's own type. `reals[0]` is the time. The strings (set by the
+/// importer, never by a step) are shared between copies until one of them is written
+/// ([`Store::set_string`]), so a per-step copy costs the numbers only.
 #[derive(Debug, PartialEq)]
 pub struct Store {
     pub reals: Vec<f64>,
     pub integers: Vec<i32>,
     pub booleans: Vec<bool>,
-    pub strings: Vec<String>,
+    pub strings: Arc<Vec<String>>,
 }
 
 impl Clone for Store {
@@ -27,17 +31,17 @@ impl Clone for Store {
             reals: self.reals.clone(),
             integers: self.integers.clone(),
             booleans: self.booleans.clone(),
-            strings: self.strings.clone(),
+            strings: Arc::clone(&self.strings),
         }
     }
 
-    /// Field by field, reusing this store's allocations (strings included): a composite's
-    /// per-step working copy costs copies, not allocations.
+    /// Field by field, reusing this store's allocations: a per-step working copy costs
+    /// copies, not allocations.
     fn clone_from(&mut self, source: &Self) {
         self.reals.clone_from(&source.reals);
         self.integers.clone_from(&source.integers);
         self.booleans.clone_from(&source.booleans);
-        self.strings.clone_from(&source.strings);
+        self.strings = Arc::clone(&source.strings);
     }
 }
 
@@ -49,25 +53,22 @@ impl Store {
             reals: vec![0.0; n],
             integers: vec![0; n],
             booleans: vec![false; n],
-            strings: vec![String::new(); n],
+            strings: Arc::new(vec![String::new(); n]),
         };
         for (i, variable) in table.iter().enumerate() {
             match variable.kind {
                 Kind::Real { start, .. } => store.reals[i] = start.unwrap_or(0.0),
                 Kind::Integer { start, .. } => store.integers[i] = start.unwrap_or(0),
                 Kind::Boolean { start } => store.booleans[i] = start.unwrap_or(false),
-                Kind::String { start } => store.strings[i] = start.unwrap_or("").to_owned(),
+                Kind::String { start } => store.set_string(i, start.unwrap_or("").to_owned()),
             }
         }
         store
     }
 
-    /// Copies `other`'s numbers and flags (not its strings) into this store, reusing its
-    /// allocations: the per-step scratch copy, whose strings are synced only when they change.
-    pub fn copy_numbers_from(&mut self, other: &Store) {
-        self.reals.clone_from(&other.reals);
-        self.integers.clone_from(&other.integers);
-        self.booleans.clone_from(&other.booleans);
+    /// Sets the string at table index `index` (this store's strings stop being shared).
+    pub fn set_string(&mut self, index: usize, value: String) {
+        Arc::make_mut(&mut self.strings)[index] = value;
     }
 
     /// The current time.

@@ -6,7 +6,7 @@ use nalgebra::{Quaternion, Vector3};
 use super::aerodynamics::{body_drag_force, ceiling_effect_factor, ground_effect_factor};
 use super::rigid_body::{angular_acceleration, linear_acceleration};
 use super::rotors::{mixer_torques, motor_speed_derivative, rotor_thrust};
-use crate::math::attitude::{euler_zyx, quaternion_derivative, rotation_matrix};
+use crate::math::attitude::{quaternion_derivative, rotation_matrix};
 use crate::model::Real;
 
 /// Plant parameters (see [`super::airframe::Airframe`] for units and sources).
@@ -53,12 +53,10 @@ pub struct QuadrotorInputs<T> {
     pub wind: Vector3<T>,
 }
 
-/// Everything the equations produce: the state derivative and the derived outputs.
+/// Everything the right-hand side produces: the state derivative and the total thrust.
 #[derive(Clone, Copy, Debug)]
 pub struct QuadrotorResponse<T> {
     pub derivative: QuadrotorState<T>,
-    /// ZYX Euler angles (roll, pitch, yaw) [rad].
-    pub euler: Vector3<T>,
     /// Total rotor thrust including ground/ceiling effect [N].
     pub thrust: T,
 }
@@ -99,7 +97,6 @@ pub fn quadrotor_response<T: Real>(
             body_rates: angular_acceleration(&p.inertia, &x.body_rates, &torque),
             rotor_speeds,
         },
-        euler: euler_zyx(&x.attitude),
         thrust,
     }
 }
