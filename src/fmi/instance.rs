@@ -74,6 +74,8 @@ pub struct Instance {
     /// The copy a Co-Simulation step is computed on before it is committed (kept, so a step
     /// allocates nothing).
     scratch: Store,
+    /// [`Instance::may_set`] of every variable in the mode it was computed for.
+    settable: (Option<Mode>, Vec<bool>),
     /// A composite model's working copy (see `do_step`), kept between steps.
     scratch_model: Option<Box<dyn DynModel>>,
     /// The addresses of the FMU states this instance handed out and has not freed.
@@ -110,6 +112,7 @@ impl Instance {
             strings_out: Vec::new(),
             rk4,
             scratch: store_copy,
+            settable: (None, Vec::new()),
             scratch_model: None,
             fmu_states: std::collections::HashSet::new(),
         }
@@ -270,26 +273,30 @@ impl Instance {
         vrs.iter().map(|&vr| self.lookup(vr, tag)).collect()
     }
 
-    /// Current values of `vrs` as type `tag`, after recomputing outputs.
-    pub fn get(&mut self, vrs: &[u32], tag: TypeTag) -> Outcome<Vec<Value>> {
-        let indices = self.indices(vrs, tag)?;
+    /// Current values of `vrs` as type `tag`, after recomputing outputs: `emit(k, value)` for
+    /// the k-th, once every one is known to be valid (no allocation for numbers).
+    pub fn get(&mut self, vrs: &[u32], tag: TypeTag, mut emit: impl FnMut(usize, Value)) -> Outcome {
+        for &vr in vrs {
+            self.lookup(vr, tag)?;
+        }
         if self.mode != Mode::Instantiated {
             self.update();
         }
-        let mut values = Vec::with_capacity(indices.len());
-        for index in indices {
-            let value = self.store.value(&self.info.variables, index); // index 0 is the time
-            if let Value::Real(x) = value
-                && !x.is_finite()
-            {
-                return Err(format!(
-                    "{} evaluated to {x}: the model left its valid range (check parameters and inputs)",
-                    self.variable_name(index)
-                ));
+        if tag == TypeTag::Float64 {
+            for &vr in vrs {
+                let (index, x) = (vr as usize, self.store.reals[vr as usize]); // index 0 is the time
+                if !x.is_finite() {
+                    return Err(format!(
+                        "{} evaluated to {x}: the model left its valid range (check parameters and inputs)",
+                        self.variable_name(index)
+                    ));
+                }
             }
-            values.push(value);
         }
-        Ok(values)
+        for (k, &vr) in vrs.iter().enumerate() {
+            emit(k, self.store.value(&self.info.variables, vr as usize));
+        }
+        Ok(())
     }
 
     /// Copies string values into buffers that stay valid until the next GetString.
@@ -306,32 +313,45 @@ impl Instance {
 
     /// Why variable `index` cannot be set now, if it cannot.
     fn settable(&self, index: usize) -> Outcome {
+        let known = self.settable.0 == Some(self.mode);
+        if (known && self.settable.1[index]) || (!known && self.may_set(index)) {
+            return Ok(());
+        }
+        let v = &self.info.variables[index];
+        let what = if self.info.states.iter().any(|&(s, _)| s == index) {
+            "a continuous state".to_owned()
+        } else {
+            format!("causality {:?}, variability {:?}", v.causality, v.variability)
+        };
+        Err(format!(
+            "{} (value reference {index}) cannot be set in {:?}: it is {what}",
+            v.name, self.mode
+        ))
+    }
+
+    /// Whether variable `index` may be set in the current mode (the standard's table).
+    fn may_set(&self, index: usize) -> bool {
         let v = &self.info.variables[index];
         let input = v.causality == Causality::Input;
         let tunable = v.causality == Causality::Parameter && v.variability == Variability::Tunable;
-        let is_state = self.info.states.iter().any(|&(s, _)| s == index);
-        let ok = v.variability != Variability::Constant
+        let is_state = || self.info.states.iter().any(|&(s, _)| s == index);
+        v.variability != Variability::Constant
             && v.causality != Causality::Independent
             && match self.mode {
                 Mode::Instantiated => input || matches!(v.initial, Some(Initial::Exact | Initial::Approx)),
                 Mode::InitializationMode => input || v.initial == Some(Initial::Exact),
                 Mode::EventMode => input || tunable,
-                Mode::ContinuousTimeMode => (input && v.variability == Variability::Continuous) || is_state,
+                Mode::ContinuousTimeMode => (input && v.variability == Variability::Continuous) || is_state(),
                 Mode::StepMode => input || tunable,
                 Mode::Terminated | Mode::Error => false,
-            };
-        if ok {
-            Ok(())
-        } else {
-            let what = if is_state {
-                "a continuous state".to_owned()
-            } else {
-                format!("causality {:?}, variability {:?}", v.causality, v.variability)
-            };
-            Err(format!(
-                "{} (value reference {index}) cannot be set in {:?}: it is {what}",
-                v.name, self.mode
-            ))
+            }
+    }
+
+    /// Caches [`Instance::may_set`] for every variable in the current mode.
+    fn cache_settable(&mut self) {
+        if self.settable.0 != Some(self.mode) {
+            let mask = (0..self.info.variables.len()).map(|i| self.may_set(i)).collect();
+            self.settable = (Some(self.mode), mask);
         }
     }
 
@@ -366,15 +386,17 @@ impl Instance {
         }
     }
 
-    /// Sets `vrs` to `values` (all checked first; nothing changes on a rejection).
-    pub fn set(&mut self, vrs: &[u32], tag: TypeTag, values: Vec<Value>) -> Outcome {
-        let indices = self.indices(vrs, tag)?;
-        for (&index, value) in indices.iter().zip(&values) {
+    /// Sets `vrs` to `convert(values[k])` (all checked first; nothing changes on a rejection).
+    pub fn set<T>(&mut self, vrs: &[u32], tag: TypeTag, values: &[T], convert: impl Fn(&T) -> Value) -> Outcome {
+        self.cache_settable();
+        for (&vr, value) in vrs.iter().zip(values) {
+            let index = self.lookup(vr, tag)?;
             self.settable(index)?;
-            self.check_value(index, value)?;
+            self.check_value(index, &convert(value))?;
         }
-        for (index, value) in indices.into_iter().zip(values) {
-            match value {
+        for (&vr, value) in vrs.iter().zip(values) {
+            let index = vr as usize; // checked above
+            match convert(value) {
                 Value::Real(x) => self.store.reals[index] = x,
                 Value::Integer(x) => self.store.integers[index] = x,
                 Value::Boolean(x) => self.store.booleans[index] = x,

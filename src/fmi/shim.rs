@@ -222,10 +222,7 @@ pub unsafe fn get_values<T>(
 ) -> Outcome<Status> {
     // SAFETY: forwarded contract.
     let (vrs, out) = unsafe { (slice(vr, n, "vr")?, slice_mut(value, n, "values")?) };
-    let values = instance.get(vrs, tag)?;
-    for (slot, v) in out.iter_mut().zip(values) {
-        *slot = convert(v);
-    }
+    instance.get(vrs, tag, |k, v| out[k] = convert(v))?;
     Ok(Status::OK)
 }
 
@@ -243,7 +240,7 @@ pub unsafe fn set_values<T: Copy>(
 ) -> Outcome<Status> {
     // SAFETY: forwarded contract.
     let (vrs, input) = unsafe { (slice(vr, n, "vr")?, slice(value, n, "values")?) };
-    instance.set(vrs, tag, input.iter().map(|&x| convert(x)).collect())?;
+    instance.set(vrs, tag, input, |&x| convert(x))?;
     Ok(Status::OK)
 }
 
@@ -259,7 +256,8 @@ pub unsafe fn get_strings(
 ) -> Outcome<Status> {
     // SAFETY: forwarded contract.
     let (vrs, out) = unsafe { (slice(vr, n, "vr")?, slice_mut(value, n, "values")?) };
-    let values = instance.get(vrs, TypeTag::String)?;
+    let mut values = Vec::with_capacity(vrs.len());
+    instance.get(vrs, TypeTag::String, |_, v| values.push(v))?;
     for (slot, s) in out.iter_mut().zip(instance.string_buffers(values)) {
         *slot = s.as_ptr();
     }
@@ -278,7 +276,7 @@ pub unsafe fn set_strings(
 ) -> Outcome<Status> {
     // SAFETY: forwarded contract.
     let (vrs, strings) = unsafe { (slice(vr, n, "vr")?, texts(value, n, "values")?) };
-    instance.set(vrs, TypeTag::String, strings.into_iter().map(Value::String).collect())?;
+    instance.set(vrs, TypeTag::String, &strings, |s| Value::String(s.clone()))?;
     Ok(Status::OK)
 }
 
