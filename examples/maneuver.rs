@@ -5,7 +5,7 @@
 //! Every FMU steps 1 ms, as rotorpy's plant and SE3 controller do; the exchange follows
 //! `wiring/person_following.json` (Gauss-Seidel), batched into one get and one set per pair.
 //!
-//!     cargo run --release --example maneuver -- SECONDS HOVER SPEED ALTITUDE "x,y;x,y;..." [SCENE]
+//!     cargo run --release --example maneuver -- SECONDS HOVER SPEED ALTITUDE "x,y;x,y;..." G [SCENE]
 //!
 //! prints one JSON line: the steps, the loop's wall time (instantiation excluded, as on the
 //! rotorpy side), the tracking error against the reference and the final position.
@@ -63,8 +63,8 @@ fn check(status: Status, what: &str) {
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     assert!(
-        args.len() == 6 || args.len() == 7,
-        "usage: maneuver SECONDS HOVER SPEED ALTITUDE \"x,y;x,y;...\" [SCENE]"
+        args.len() == 7 || args.len() == 8,
+        "usage: maneuver SECONDS HOVER SPEED ALTITUDE \"x,y;x,y;...\" G [SCENE]"
     );
     let seconds: f64 = args[1].parse().unwrap();
     let hover: f64 = args[2].parse().unwrap();
@@ -77,7 +77,8 @@ fn main() {
             [xy[0], xy[1]]
         })
         .collect();
-    let scene = args.get(6);
+    let gravity: f64 = args[6].parse().unwrap();
+    let scene = args.get(7);
     let h = 1e-3;
 
     let mut names: Vec<&'static str> = vec!["FollowController", "Quadrotor"];
@@ -97,7 +98,7 @@ fn main() {
         check(fmus[controller].set(name, value), name);
     }
     let [x0, y0] = waypoints[0];
-    for (name, value) in [("x", x0), ("y", y0), ("z", altitude)] {
+    for (name, value) in [("x", x0), ("y", y0), ("z", altitude), ("g", gravity)] {
         check(fmus[plant].set(name, value), name);
     }
     if let (Some(scene), Some(sensors)) = (scene, unit("ProximitySensors")) {

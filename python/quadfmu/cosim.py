@@ -58,8 +58,8 @@ def start_values(scenario: dict) -> dict[str, dict]:
 class Unit:
     """One FMU instance with typed value references."""
 
-    def __init__(self, name: str, version: str, directory: str):
-        path = fmu_path(name, version)
+    def __init__(self, name: str, version: str, directory: str, path=None):
+        path = path or fmu_path(name, version)
         self.md = read_model_description(str(path))
         self.version = version
         self.var = {v.name: v for v in self.md.modelVariables}
@@ -87,11 +87,13 @@ class Unit:
 class CoSimulation:
     """The four FMUs wired by `wiring/person_following.json`, stepped by a fixed-step master."""
 
-    def __init__(self, scenario: dict, version: str = "fmi3"):
+    def __init__(self, scenario: dict, version: str = "fmi3", fmus: dict | None = None):
+        """`fmus` may name other .fmu files for some units (the fmpy floor benchmark)."""
         self.wiring = load()
         self.step = self.wiring.step
         self.directory = tempfile.mkdtemp(prefix="quadfmu-cosim-")
-        self.units = {name: Unit(name, version, f"{self.directory}/{name}") for name in self.wiring.order}
+        fmus = fmus or {}
+        self.units = {name: Unit(name, version, f"{self.directory}/{name}", fmus.get(name)) for name in self.wiring.order}
         starts = start_values(scenario)
         for name, unit in self.units.items():
             unit.set_start(starts.get(name, {}))

@@ -11,7 +11,7 @@ use super::logger::{Category, Logger};
 use super::sequence::{Mode, Op, is_allowed};
 use super::types::{Interface, Status, Version};
 use crate::model::stepper::{Rk4, sampled_euler};
-use crate::model::{Causality, Context, DynModel, Initial, Kind, ModelInfo, Store, Value, Variability};
+use crate::model::{Causality, Context, DynModel, Initial, Kind, ModelInfo, Store, Value, Variability, Variable};
 
 /// A rejected call: the message is logged under logStatusError and the call returns Error.
 pub type Rejection = String;
@@ -42,6 +42,17 @@ pub enum TypeTag {
 }
 
 impl TypeTag {
+    /// The code [`ValueCheck::type_code`] holds for variables of this type.
+    fn code(self) -> u8 {
+        match self {
+            TypeTag::Float64 => 0,
+            TypeTag::Int32 => 1,
+            TypeTag::Boolean => 2,
+            TypeTag::String => 3,
+            TypeTag::Other(_) => u8::MAX,
+        }
+    }
+
     fn matches(self, kind: &Kind) -> bool {
         matches!(
             (self, kind),
@@ -50,6 +61,28 @@ impl TypeTag {
                 | (TypeTag::Boolean, Kind::Boolean { .. })
                 | (TypeTag::String, Kind::String { .. })
         )
+    }
+}
+
+/// What the getters and setters check of one variable, packed: the table rows are large, and a
+/// get or set of many values should not walk them.
+#[derive(Clone, Copy, Debug)]
+struct ValueCheck {
+    type_code: u8,
+    /// A real's limits (infinite when it has none).
+    min: f64,
+    max: f64,
+}
+
+impl ValueCheck {
+    fn of(variable: &Variable) -> Self {
+        let (type_code, min, max) = match variable.kind {
+            Kind::Real { min, max, .. } => (0, min.unwrap_or(f64::NEG_INFINITY), max.unwrap_or(f64::INFINITY)),
+            Kind::Integer { .. } => (1, 0.0, 0.0),
+            Kind::Boolean { .. } => (2, 0.0, 0.0),
+            Kind::String { .. } => (3, 0.0, 0.0),
+        };
+        Self { type_code, min, max }
     }
 }
 
@@ -74,6 +107,8 @@ pub struct Instance {
     /// The copy a Co-Simulation step is computed on before it is committed (kept, so a step
     /// allocates nothing).
     scratch: Store,
+    /// [`ValueCheck`] of every variable.
+    checks: Vec<ValueCheck>,
     /// [`Instance::may_set`] of every variable in the mode it was computed for.
     settable: (Option<Mode>, Vec<bool>),
     /// A composite model's working copy (see `do_step`), kept between steps.
@@ -112,6 +147,7 @@ impl Instance {
             strings_out: Vec::new(),
             rk4,
             scratch: store_copy,
+            checks: info.variables.iter().map(ValueCheck::of).collect(),
             settable: (None, Vec::new()),
             scratch_model: None,
             fmu_states: std::collections::HashSet::new(),
@@ -188,6 +224,9 @@ impl Instance {
     /// The table index of `vr`, typed as `tag`.
     fn lookup(&self, vr: u32, tag: TypeTag) -> Outcome<usize> {
         let index = vr as usize;
+        if self.checks.get(index).is_some_and(|c| c.type_code == tag.code()) {
+            return Ok(index);
+        }
         let Some(variable) = self.info.variables.get(index) else {
             return Err(format!(
                 "unknown value reference {vr} ({} has value references 0 to {})",
@@ -357,6 +396,14 @@ impl Instance {
 
     /// Checks one value against the variable's type rules and limits.
     fn check_value(&self, index: usize, value: &Value) -> Outcome {
+        if let (Value::Real(x), Some(c)) = (value, self.checks.get(index))
+            && c.type_code == 0
+            && x.is_finite()
+            && *x >= c.min
+            && *x <= c.max
+        {
+            return Ok(());
+        }
         let v = &self.info.variables[index];
         match (&v.kind, value) {
             (Kind::Real { min, max, unit, .. }, Value::Real(x)) => {
@@ -619,8 +666,11 @@ impl Instance {
             }
         }
         work.set_time(current + h);
-        self.info
-            .evaluate(composite.as_deref().unwrap_or(self.model.as_ref()), work);
+        // The outputs at the new time are computed when they are read (most importers set
+        // new inputs first, which would make them stale); a composite's are its own record.
+        if let Some(model) = composite.as_deref() {
+            self.info.evaluate(model, work);
+        }
         if let Some(index) = work.reals.iter().position(|x| !x.is_finite()) {
             self.scratch_model = composite;
             return Err(format!(
@@ -628,11 +678,11 @@ impl Instance {
                 self.variable_name(index)
             ));
         }
+        self.dirty = composite.is_none();
         if let Some(stepped) = composite {
             self.scratch_model = Some(std::mem::replace(&mut self.model, stepped));
         }
         std::mem::swap(&mut self.store, &mut self.scratch);
-        self.dirty = false;
         Ok(status)
     }
 

@@ -218,7 +218,7 @@ pub unsafe fn get_values<T>(
     n: usize,
     value: *mut T,
     tag: TypeTag,
-    convert: fn(Value) -> T,
+    convert: impl Fn(Value) -> T,
 ) -> Outcome<Status> {
     // SAFETY: forwarded contract.
     let (vrs, out) = unsafe { (slice(vr, n, "vr")?, slice_mut(value, n, "values")?) };
@@ -236,7 +236,7 @@ pub unsafe fn set_values<T: Copy>(
     n: usize,
     value: *const T,
     tag: TypeTag,
-    convert: fn(T) -> Value,
+    convert: impl Fn(T) -> Value,
 ) -> Outcome<Status> {
     // SAFETY: forwarded contract.
     let (vrs, input) = unsafe { (slice(vr, n, "vr")?, slice(value, n, "values")?) };
