@@ -13,3 +13,19 @@ DIST = ROOT / "dist"
 def fmu_path(model: str = "Quadrotor", version: str = "fmi3") -> pathlib.Path:
     """The built FMU of `model` for FMI `version` ('fmi2' or 'fmi3')."""
     return DIST / version / f"{model}.fmu"
+
+
+def report_main(argv, doc: str, seconds: float, out_name: str, produce) -> int:
+    """The command line of a timing report (`peers`, `floor`): --seconds of simulated time,
+    --out for the markdown `produce(seconds)` returns, which is also printed."""
+    import argparse
+
+    parser = argparse.ArgumentParser(description=doc.splitlines()[0])
+    parser.add_argument("--seconds", type=float, default=seconds, help="simulated time per run")
+    parser.add_argument("--out", type=pathlib.Path, default=ROOT / "results" / out_name)
+    args = parser.parse_args(argv)
+    text = produce(args.seconds)
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text(text)
+    print(text)
+    return 0

@@ -12,7 +12,6 @@ wall times is what our FMUs cost inside fmpy's loop.
 
 from __future__ import annotations
 
-import argparse
 import pathlib
 import shutil
 import subprocess
@@ -23,7 +22,7 @@ import zipfile
 
 import fmpy
 
-from . import ROOT, fmu_path
+from . import ROOT, fmu_path, report_main
 from .cosim import CoSimulation
 from .wiring import load
 
@@ -91,15 +90,7 @@ def markdown(r: dict) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--seconds", type=float, default=5.0)
-    parser.add_argument("--out", type=pathlib.Path, default=ROOT / "results" / "floor.md")
-    args = parser.parse_args(argv)
-    text = markdown(measure(args.seconds))
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(text)
-    print(text)
-    return 0
+    return report_main(argv, __doc__, 5.0, "floor.md", lambda seconds: markdown(measure(seconds)))
 
 
 if __name__ == "__main__":

@@ -19,7 +19,6 @@ drag coefficients are set so the two agree at hover (k_d = drag / (4 w_hover)).
 
 from __future__ import annotations
 
-import argparse
 import copy
 import json
 import pathlib
@@ -31,7 +30,7 @@ import time
 import numpy as np
 from fmpy import read_model_description
 
-from . import ROOT, fmu_path
+from . import ROOT, fmu_path, report_main
 
 WAYPOINTS = [(0.0, 0.0), (2.0, 0.0), (2.0, 2.0), (0.0, 2.0), (0.0, 0.0)]
 HOVER = 2.0
@@ -356,18 +355,14 @@ def markdown(rows: list[dict], gap: float, seconds: float) -> str:
     return "\n".join(lines) + "\n"
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--seconds", type=float, default=10.0, help="simulated time per run")
-    parser.add_argument("--out", type=pathlib.Path, default=ROOT / "results" / "peers.md")
-    args = parser.parse_args(argv)
+def report(seconds: float) -> str:
+    """The markdown report: the airframe check and the side-by-side rows."""
     gap = same_airframe_check()
-    rows = compare(args.seconds)
-    text = markdown(rows, gap, args.seconds)
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(text)
-    print(text)
-    return 0
+    return markdown(compare(seconds), gap, seconds)
+
+
+def main(argv: list[str] | None = None) -> int:
+    return report_main(argv, __doc__, 10.0, "peers.md", report)
 
 
 if __name__ == "__main__":
