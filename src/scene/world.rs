@@ -2,8 +2,9 @@
 //! hierarchy makes a ray cast or a distance query cost O(log n) in the number of obstacles.
 
 use nalgebra::Vector3;
+use parry3d_f64::bounding_volume::Aabb;
 use parry3d_f64::math::{Pose, Rotation, Vector};
-use parry3d_f64::query::{PointQuery, Ray};
+use parry3d_f64::query::{PointQuery, Ray, RayCast};
 use parry3d_f64::shape::{Ball, Compound, Cuboid, Cylinder, SharedShape};
 
 use super::convert::{from_parry, to_parry};
@@ -87,31 +88,49 @@ impl World {
     pub fn cast_ray(&self, origin: &Vector3<f64>, direction: &Vector3<f64>, max_distance: f64) -> Option<RayHit> {
         let compound = self.compound.as_ref()?;
         let ray = Ray::new(to_parry(origin), to_parry(direction));
-        let exact = |leaf: u32, best: f64| -> Option<(f64, Vector3<f64>)> {
-            let index = leaf as usize;
-            match self.scene.obstacles.get(index)? {
-                Obstacle::Cylinder { center, radius, height } => UprightCylinder {
-                    center: *center,
-                    radius: *radius,
-                    height: *height,
-                }
-                .cast_ray(origin, direction, best),
-                _ => {
-                    let (pose, shape) = compound.shapes().get(index)?;
-                    let hit = shape.cast_ray_and_get_normal(pose, &ray, best, true)?;
-                    Some((hit.time_of_impact, from_parry(hit.normal)))
-                }
-            }
-        };
-        let (leaf, distance) = compound
-            .bvh()
-            .cast_ray(&ray, max_distance, |leaf, best| exact(leaf, best).map(|h| h.0))?;
-        let (_, normal) = exact(leaf, max_distance)?;
+        let (leaf, distance) = compound.bvh().cast_ray(&ray, max_distance, |leaf, best| {
+            self.exact_hit(compound, leaf, &ray, best).map(|h| h.0)
+        })?;
+        let (_, normal) = self.exact_hit(compound, leaf, &ray, max_distance)?;
         Some(RayHit {
             distance,
             point: origin + direction * distance,
             normal,
         })
+    }
+
+    /// The exact hit (distance, normal) of `ray` on obstacle `leaf` within `best`: boxes and
+    /// spheres by parry (slabs, quadratic), cylinders by [`UprightCylinder`].
+    fn exact_hit(&self, compound: &Compound, leaf: u32, ray: &Ray, best: f64) -> Option<(f64, Vector3<f64>)> {
+        let index = leaf as usize;
+        match self.scene.obstacles.get(index)? {
+            Obstacle::Cylinder { center, radius, height } => UprightCylinder {
+                center: *center,
+                radius: *radius,
+                height: *height,
+            }
+            .cast_ray(&from_parry(ray.origin), &from_parry(ray.dir), best),
+            _ => {
+                let (pose, shape) = compound.shapes().get(index)?;
+                let hit = shape.cast_ray_and_get_normal(pose, ray, best, true)?;
+                Some((hit.time_of_impact, from_parry(hit.normal)))
+            }
+        }
+    }
+
+    /// The obstacles whose bounding boxes come within `radius` of `center`, by one hierarchy
+    /// query: every ray a sensor casts from there then tests only these (the eight rays share
+    /// the descent, O(log n) once, instead of each descending the hierarchy).
+    pub fn near(&self, center: &Vector3<f64>, radius: f64) -> Nearby<'_> {
+        let leaves = match self.compound.as_ref() {
+            Some(compound) => {
+                let reach = Vector3::repeat(radius);
+                let aabb = Aabb::new(to_parry(&(center - reach)), to_parry(&(center + reach)));
+                compound.bvh().intersect_aabb(&aabb).collect()
+            }
+            None => Vec::new(),
+        };
+        Nearby { world: self, leaves }
     }
 
     /// Exact distance from `point` to the nearest obstacle surface; negative inside an obstacle
@@ -128,5 +147,124 @@ impl World {
         } else {
             distance
         }
+    }
+}
+
+/// The obstacles near a point ([`World::near`]).
+#[derive(Debug)]
+pub struct Nearby<'a> {
+    world: &'a World,
+    leaves: Vec<u32>,
+}
+
+impl Nearby<'_> {
+    /// [`World::cast_ray`] for a ray whose whole length (`max_distance` from `origin`) stays
+    /// within the radius given to [`World::near`]: the same first hit, from the nearby
+    /// obstacles only (any surface the ray reaches is inside that radius).
+    pub fn cast_ray(&self, origin: &Vector3<f64>, direction: &Vector3<f64>, max_distance: f64) -> Option<RayHit> {
+        let compound = self.world.compound.as_ref()?;
+        let ray = Ray::new(to_parry(origin), to_parry(direction));
+        let mut first: Option<(f64, Vector3<f64>)> = None;
+        let bounds = compound.aabbs();
+        for &leaf in &self.leaves {
+            let best = first.map_or(max_distance, |(distance, _)| distance);
+            // the bounding box first: most nearby obstacles are beside the ray
+            let reaches = bounds
+                .get(leaf as usize)
+                .is_some_and(|aabb| aabb.intersects_local_ray(&ray, best));
+            if !reaches {
+                continue;
+            }
+            if let Some(hit) = self.world.exact_hit(compound, leaf, &ray, best)
+                && first.is_none_or(|(distance, _)| hit.0 < distance)
+            {
+                first = Some(hit);
+            }
+        }
+        first.map(|(distance, normal)| RayHit {
+            distance,
+            point: origin + direction * distance,
+            normal,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use super::*;
+    use crate::math::rng::SplitMix64;
+    use crate::scene::format::{Bounds, DroneStart, PersonWalk};
+
+    /// The nearby-candidates cast gives the hierarchy's hit (distance, point and normal; at a
+    /// start inside overlapping obstacles the normal may be either's), for random rays among
+    /// random cylinders, boxes and spheres.
+    #[test]
+    fn nearby_rays_hit_what_the_hierarchy_hits() {
+        let mut rng = SplitMix64::new(99);
+        let mut obstacles = Vec::new();
+        for k in 0..300 {
+            let (x, y) = (rng.uniform(-30.0, 30.0), rng.uniform(-30.0, 30.0));
+            obstacles.push(match k % 3 {
+                0 => Obstacle::Cylinder {
+                    center: [x, y],
+                    radius: rng.uniform(0.2, 1.0),
+                    height: rng.uniform(1.0, 5.0),
+                },
+                1 => Obstacle::Box {
+                    center: [x, y, 1.0],
+                    half_extents: [rng.uniform(0.2, 1.0), rng.uniform(0.2, 1.0), 1.0],
+                    yaw: rng.uniform(-3.0, 3.0),
+                },
+                _ => Obstacle::Sphere {
+                    center: [x, y, rng.uniform(0.5, 3.0)],
+                    radius: rng.uniform(0.2, 1.0),
+                },
+            });
+        }
+        let world = World::new(Scene {
+            name: "random".to_owned(),
+            bounds: Bounds {
+                min: [-40.0, -40.0, 0.0],
+                max: [40.0, 40.0, 6.0],
+            },
+            obstacles,
+            person: PersonWalk {
+                start: [0.0, 0.0],
+                goal: [1.0, 0.0],
+                seed: 1,
+                speed: 1.0,
+            },
+            drone: DroneStart {
+                start: [0.0, 0.0, 1.0],
+                yaw: 0.0,
+            },
+        });
+        let (mut hits, range) = (0, 5.0);
+        for _ in 0..2000 {
+            let center = Vector3::new(
+                rng.uniform(-30.0, 30.0),
+                rng.uniform(-30.0, 30.0),
+                rng.uniform(0.2, 3.0),
+            );
+            let nearby = world.near(&center, range);
+            for _ in 0..8 {
+                let direction =
+                    Vector3::new(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-0.3, 0.3)).normalize();
+                let start = center + direction * 0.35;
+                let expected = world.cast_ray(&start, &direction, range - 0.35);
+                let found = nearby.cast_ray(&start, &direction, range - 0.35);
+                match (found, expected) {
+                    // a start inside two overlapping obstacles: either surface is first
+                    (Some(a), Some(b)) if b.distance == 0.0 => assert_eq!((a.distance, a.point), (b.distance, b.point)),
+                    _ => assert_eq!(found, expected),
+                }
+                hits += usize::from(expected.is_some());
+            }
+        }
+        assert!(
+            hits > 2000,
+            "only {hits} of 16000 rays hit: the test must exercise hits"
+        );
     }
 }

@@ -104,11 +104,13 @@ pub fn read_sensors(
         hit: false,
         point: *position,
     }; 8];
+    // every ray ends within max_range of the center: one hierarchy query serves all eight
+    let nearby = world.near(position, config.max_range);
     for (ray, (reading, direction)) in readings.iter_mut().zip(directions).enumerate() {
         let start = position + direction * config.body_radius;
         let reach = config.max_range - config.body_radius;
         let hit = if reach > 0.0 {
-            world.cast_ray(&start, &direction, reach)
+            nearby.cast_ray(&start, &direction, reach)
         } else {
             None
         };
