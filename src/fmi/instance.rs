@@ -107,6 +107,8 @@ pub struct Instance {
     /// The copy a Co-Simulation step is computed on before it is committed (kept, so a step
     /// allocates nothing).
     scratch: Store,
+    /// The states before an in-place step (see `integrate_in_place`).
+    state_backup: Vec<f64>,
     /// [`ValueCheck`] of every variable.
     checks: Vec<ValueCheck>,
     /// [`Instance::may_set`] of every variable in the mode it was computed for.
@@ -147,6 +149,7 @@ impl Instance {
             strings_out: Vec::new(),
             rk4,
             scratch: store_copy,
+            state_backup: Vec::with_capacity(info.states.len()),
             checks: info.variables.iter().map(ValueCheck::of).collect(),
             settable: (None, Vec::new()),
             scratch_model: None,
@@ -624,10 +627,8 @@ impl Instance {
                 current + h
             ));
         }
-        let dt = self
-            .model
-            .co_simulation_step(&self.store)
-            .unwrap_or(self.store.reals[1]);
+        let sample_period = self.model.co_simulation_step(&self.store);
+        let dt = sample_period.unwrap_or(self.store.reals[1]);
         let ratio = h / dt;
         if ratio > MAX_SUBSTEPS {
             return Err(format!(
@@ -635,6 +636,9 @@ impl Instance {
             ));
         }
         let status = self.input_status();
+        if !self.info.composite && sample_period.is_none() {
+            return self.integrate_in_place(current, h, dt).map(|()| status);
+        }
         let work = &mut self.scratch;
         work.clone_from(&self.store);
         work.set_time(current);
@@ -684,6 +688,32 @@ impl Instance {
         }
         std::mem::swap(&mut self.store, &mut self.scratch);
         Ok(status)
+    }
+
+    /// A continuous model's Co-Simulation step: RK4 on the store itself. An integration
+    /// changes only the states and the time, so those are kept aside and put back when the
+    /// result is not finite (the step is rejected and changes nothing).
+    fn integrate_in_place(&mut self, current: f64, h: f64, dt: f64) -> Outcome {
+        let now = self.store.time();
+        let states = &self.info.states;
+        self.state_backup.clear();
+        self.state_backup
+            .extend(states.iter().map(|&(state, _)| self.store.reals[state]));
+        self.store.set_time(current);
+        self.rk4.integrate(self.model.as_ref(), &mut self.store, states, h, dt);
+        self.store.set_time(current + h);
+        self.dirty = true;
+        if let Some(&(index, _)) = states.iter().find(|&&(state, _)| !self.store.reals[state].is_finite()) {
+            for (&(state, _), &x) in states.iter().zip(&self.state_backup) {
+                self.store.reals[state] = x;
+            }
+            self.store.set_time(now);
+            return Err(format!(
+                "the step from t = {current} over {h} s made {} non-finite; the instance keeps its state at t = {now}",
+                self.variable_name(index)
+            ));
+        }
+        Ok(())
     }
 
     /// J v for the unknowns `unknowns` and the knowns `knowns` with seed `seed`, exactly, by

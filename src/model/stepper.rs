@@ -73,6 +73,11 @@ impl Rk4 {
     /// One RK4 step of length `h` on `store` (states and time advance in place).
     pub fn step(&mut self, model: &dyn DynModel, store: &mut Store, states: &[(usize, usize)], h: f64) {
         let t = store.time();
+        if states.is_empty() {
+            // nothing to integrate (the equations have no side effects)
+            store.set_time(t + h);
+            return;
+        }
         self.reals.copy_from_slice(&store.reals);
         for (i, &(s, _)) in states.iter().enumerate() {
             self.x0[i] = store.reals[s];
