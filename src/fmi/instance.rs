@@ -104,8 +104,8 @@ pub struct Instance {
     dirty: bool,
     strings_out: Vec<CString>,
     rk4: Rk4,
-    /// The copy a Co-Simulation step is computed on before it is committed (kept, so a step
-    /// allocates nothing).
+    /// The copy a sampled or composite Co-Simulation step is computed on before it is
+    /// committed (kept, so a step allocates nothing; continuous models step in place).
     scratch: Store,
     /// The states before an in-place step (see `integrate_in_place`).
     state_backup: Vec<f64>,
@@ -663,11 +663,8 @@ impl Instance {
                 ));
             }
             composite = Some(copy);
-        } else {
-            match self.model.co_simulation_step(work) {
-                Some(period) => sampled_euler(self.model.as_ref(), work, &self.info.states, h, period),
-                None => self.rk4.integrate(self.model.as_ref(), work, &self.info.states, h, dt),
-            }
+        } else if let Some(period) = sample_period {
+            sampled_euler(self.model.as_ref(), work, &self.info.states, h, period);
         }
         work.set_time(current + h);
         // The outputs at the new time are computed when they are read (most importers set
@@ -677,10 +674,7 @@ impl Instance {
         }
         if let Some(index) = work.reals.iter().position(|x| !x.is_finite()) {
             self.scratch_model = composite;
-            return Err(format!(
-                "the step from t = {current} over {h} s made {} non-finite; the instance keeps its state at t = {now}",
-                self.variable_name(index)
-            ));
+            return Err(self.non_finite_step(current, h, index, now));
         }
         self.dirty = composite.is_none();
         if let Some(stepped) = composite {
@@ -708,12 +702,17 @@ impl Instance {
                 self.store.reals[state] = x;
             }
             self.store.set_time(now);
-            return Err(format!(
-                "the step from t = {current} over {h} s made {} non-finite; the instance keeps its state at t = {now}",
-                self.variable_name(index)
-            ));
+            return Err(self.non_finite_step(current, h, index, now));
         }
         Ok(())
+    }
+
+    /// The rejection of a step that made variable `index` non-finite.
+    fn non_finite_step(&self, current: f64, h: f64, index: usize, now: f64) -> Rejection {
+        format!(
+            "the step from t = {current} over {h} s made {} non-finite; the instance keeps its state at t = {now}",
+            self.variable_name(index)
+        )
     }
 
     /// J v for the unknowns `unknowns` and the knowns `knowns` with seed `seed`, exactly, by

@@ -194,7 +194,8 @@ mod tests {
     #![allow(clippy::unwrap_used)]
     use super::*;
     use crate::math::rng::SplitMix64;
-    use crate::scene::format::{Bounds, DroneStart, PersonWalk};
+    use crate::scene::format::Bounds;
+    use crate::scene::generate::open_field;
 
     /// The nearby-candidates cast gives the hierarchy's hit (distance, point and normal; at a
     /// start inside overlapping obstacles the normal may be either's), for random rays among
@@ -222,24 +223,13 @@ mod tests {
                 },
             });
         }
-        let world = World::new(Scene {
-            name: "random".to_owned(),
-            bounds: Bounds {
-                min: [-40.0, -40.0, 0.0],
-                max: [40.0, 40.0, 6.0],
-            },
-            obstacles,
-            person: PersonWalk {
-                start: [0.0, 0.0],
-                goal: [1.0, 0.0],
-                seed: 1,
-                speed: 1.0,
-            },
-            drone: DroneStart {
-                start: [0.0, 0.0, 1.0],
-                yaw: 0.0,
-            },
-        });
+        let mut scene = open_field();
+        scene.bounds = Bounds {
+            min: [-40.0, -40.0, 0.0],
+            max: [40.0, 40.0, 6.0],
+        };
+        scene.obstacles = obstacles;
+        let world = World::new(scene);
         let (mut hits, range) = (0, 5.0);
         for _ in 0..2000 {
             let center = Vector3::new(
