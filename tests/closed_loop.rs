@@ -113,7 +113,7 @@ fn fly(
         switches: 0,
         setpoint: Vector3::zeros(),
     };
-    let steps = (seconds / p.sample_period).round() as usize;
+    let steps = (seconds / p.field.sample_period).round() as usize;
     for _ in 0..steps {
         let readings = read_sensors(&world, &x.position, &x.attitude, &sensors, 0);
         let d_min = readings
@@ -138,10 +138,10 @@ fn fly(
         trace.switches += usize::from(next.active != mode.active);
         mode = next;
         let out = evaluate(&p, &heuristics, &inputs, integral, smoothed, &mode);
-        integral += p.sample_period * out.integral_rate;
+        integral += p.field.sample_period * out.integral_rate;
         smoothed = [
-            smoothed[0] + p.sample_period * out.force_rate[0],
-            smoothed[1] + p.sample_period * out.force_rate[1],
+            smoothed[0] + p.field.sample_period * out.force_rate[0],
+            smoothed[1] + p.field.sample_period * out.force_rate[1],
         ];
         let u = QuadrotorInputs {
             rotor_speed_cmd: out.rotor_speeds,
@@ -150,7 +150,7 @@ fn fly(
             wind: Vector3::zeros(),
         };
         for _ in 0..2 {
-            x = rk4(&plant, &x, &u, p.sample_period / 2.0);
+            x = rk4(&plant, &x, &u, p.field.sample_period / 2.0);
         }
         let e = quadfmu::math::attitude::euler_zyx(&x.attitude);
         trace.roll_pitch_peak = trace.roll_pitch_peak.max(e.x.abs()).max(e.y.abs());

@@ -1,65 +1,31 @@
-//! The whole follow controller: setpoint, avoidance, altitude, position, attitude, mixer.
-//! Continuous states: the altitude integral and the smoothed avoidance force. Discrete state:
-//! the avoidance mode (hysteresis) and the vortex direction rho, changed only at samples (CS)
-//! or events (ME) by [`discrete_update`].
+//! The follow controller, assembled from its stages: the reference (seed 000's setpoint and
+//! avoidance field, [`super::reference`]), the tracking law (seed 000's cascade,
+//! [`super::cascade`], split at the commanded acceleration) and the allocation
+//! ([`crate::physics::mixer`]). Continuous states: the altitude integral and the smoothed
+//! avoidance force. Discrete state: the avoidance mode (hysteresis) and the vortex direction
+//! rho, changed only at samples (CS) or events (ME) by [`discrete_update`].
 
 use nalgebra::{Quaternion, Vector3};
 
-use super::attitude::attitude_torques;
-use super::avoidance::{avoidance_state, blend_weight, point_forces, saturate, vortex_direction};
-use super::mixer::mix;
-use super::position::{collective_thrust, desired_tilt, integrator_rate};
+use super::avoidance::{avoidance_state, vortex_direction};
+use super::cascade::Cascade;
+use super::reference::avoidance_field;
+pub use super::reference::{FieldParams, Heuristics};
 use super::setpoint::virtual_setpoint;
-use crate::math::attitude::euler_zyx;
+use super::tracking::{Reference, TrackingLaw, VehicleState};
 use crate::model::Real;
+use crate::physics::mixer::mix;
 
-/// Gains, thresholds and the airframe constants the controller needs.
+/// The guidance parameters, the tracking law's gains and the allocation's airframe constants.
 #[derive(Clone, Copy, Debug)]
 pub struct Params<T> {
     pub follow_dist: T,
     pub lateral_offset: T,
     pub altitude: T,
-    pub kp_z: T,
-    pub ki_z: T,
-    pub kd_z: T,
-    pub integral_limit: T,
-    pub kp_xy: T,
-    pub kd_xy: T,
-    pub max_tilt: T,
-    pub error_max: T,
-    pub kp_att: T,
-    pub kd_att: T,
-    pub kp_yaw: T,
-    pub kd_yaw: T,
-    pub k_rep: T,
-    pub k_vor: T,
-    pub d_influence: T,
-    pub d_full: T,
-    pub d_on: f64,
-    pub d_off: f64,
-    pub d_soft: T,
-    /// The seed's smoothing factor a at the sample period (time constant = period / a).
-    pub smoothing_factor: T,
-    pub sample_period: T,
-    pub f_max: T,
-    pub mass: T,
-    pub gravity: T,
-    pub inertia: Vector3<T>,
+    pub field: FieldParams<T>,
+    pub cascade: Cascade<T>,
     pub arm_length: T,
-    pub k_f: T,
     pub k_m: T,
-    pub w_min: T,
-    pub w_max: T,
-}
-
-/// The heuristics of seed 000, each switchable (all off = the seed's unstable second scenario).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Heuristics {
-    pub avoidance: bool,
-    pub blending: bool,
-    pub hysteresis: bool,
-    pub smoothing: bool,
-    pub saturation: bool,
 }
 
 /// What the controller sees.
@@ -117,8 +83,20 @@ fn setpoint_velocity<T: Real>(p: &Params<T>, x: &Inputs<T>) -> [T; 2] {
     ]
 }
 
+impl<T: Real> Inputs<T> {
+    /// The vehicle part of the inputs.
+    pub fn vehicle(&self) -> VehicleState<T> {
+        VehicleState {
+            position: self.position,
+            velocity: self.velocity,
+            attitude: self.attitude,
+            rates: self.rates,
+        }
+    }
+}
+
 /// The controller at one instant, from its inputs, continuous states (altitude integral,
-/// smoothed force) and discrete mode.
+/// smoothed force) and discrete mode: reference, tracking law, allocation.
 pub fn evaluate<T: Real>(
     p: &Params<T>,
     h: &Heuristics,
@@ -127,122 +105,67 @@ pub fn evaluate<T: Real>(
     smoothed: [T; 2],
     mode: &Mode,
 ) -> Output<T> {
-    let zero = T::zero();
     let setpoint = virtual_setpoint(&x.person, x.person_yaw, p.follow_dist, p.lateral_offset, p.altitude);
     let vehicle = [x.position.x, x.position.y];
-    // avoidance: the raw field over every detected point, gated by the mode
-    let (mut f_rep, mut f_vor) = ([zero; 2], [zero; 2]);
-    if h.avoidance && mode.active {
-        for (point, &hit) in x.hits.iter().zip(&x.hit) {
-            if hit {
-                let (rep, vor) = point_forces(
-                    vehicle,
-                    [point[0], point[1]],
-                    p.k_rep,
-                    p.k_vor,
-                    T::from(mode.rho),
-                    p.d_influence,
-                    p.d_full,
-                );
-                for i in 0..2 {
-                    f_rep[i] += rep[i];
-                    f_vor[i] += vor[i];
-                }
-            }
-        }
-    }
-    let weight = if h.blending {
-        blend_weight(x.d_min, T::from(p.d_on), T::from(p.d_off), p.d_soft)
-    } else {
-        T::one()
+    let field = avoidance_field(
+        &p.field,
+        h,
+        vehicle,
+        &x.hits,
+        &x.hit,
+        x.d_min,
+        smoothed,
+        mode.active,
+        mode.rho,
+    );
+    let reference = Reference {
+        position: setpoint,
+        velocity: setpoint_velocity(p, x),
+        shift: field.applied,
+        yaw: x.person_yaw,
+        yaw_rate: x.person_yaw_rate,
     };
-    let blended = [weight * (f_rep[0] + f_vor[0]), weight * (f_rep[1] + f_vor[1])];
-    let time_constant = p.sample_period / p.smoothing_factor;
-    let force_rate = [
-        (blended[0] - smoothed[0]) / time_constant,
-        (blended[1] - smoothed[1]) / time_constant,
-    ];
-    let filtered = if h.smoothing { smoothed } else { blended };
-    let applied = if h.saturation {
-        saturate(filtered, p.f_max)
-    } else {
-        filtered
-    };
-    // horizontal: the error to the setpoint, limited to error_max so the field can outweigh
-    // it, plus the field (reference modulation)
-    let raw_error = [setpoint.x - x.position.x, setpoint.y - x.position.y];
-    let bounded = saturate(raw_error, p.error_max);
-    let error_xy = [bounded[0] + applied[0], bounded[1] + applied[1]];
-    let v_sp = setpoint_velocity(p, x);
-    let error_v = [v_sp[0] - x.velocity.x, v_sp[1] - x.velocity.y];
-    let euler = euler_zyx(&x.attitude);
-    let (roll_des, pitch_des) = desired_tilt(error_xy, error_v, euler.z, p.kp_xy, p.kd_xy, p.gravity, p.max_tilt);
-    // altitude
-    let error_z = setpoint.z - x.position.z;
-    let t_rotor_max = p.k_f * p.w_max * p.w_max;
-    let t_rotor_min = p.k_f * p.w_min * p.w_min;
-    let limits = (T::from(4.0) * t_rotor_min, T::from(4.0) * t_rotor_max);
-    let cos_tilt = euler.x.cos() * euler.y.cos();
-    let unclamped = collective_thrust(
-        p.mass,
-        p.gravity,
-        error_z,
-        integral,
-        -x.velocity.z,
-        [p.kp_z, p.ki_z, p.kd_z],
-        cos_tilt,
-        (T::from(f64::MIN), T::from(f64::MAX)),
-    );
-    let thrust = unclamped.max(limits.0).min(limits.1);
-    let integral_rate = integrator_rate(
-        error_z,
-        integral,
-        unclamped > limits.1,
-        unclamped < limits.0,
-        p.integral_limit,
-    );
-    // attitude and heading
-    let yaw_des = x.person_yaw;
-    let torque = attitude_torques(
-        &p.inertia,
-        &euler,
-        &x.rates,
-        (roll_des, pitch_des, yaw_des),
-        x.person_yaw_rate,
-        (p.kp_att, p.kd_att),
-        (p.kp_yaw, p.kd_yaw),
-    );
+    let state = x.vehicle();
+    let law = &p.cascade;
+    let acceleration = law.acceleration(&state, &reference);
+    let tracked = law.wrench(&state, &reference, acceleration, integral);
+    let wrench = tracked.wrench;
+    let c = &p.cascade;
     let mixed = mix(
-        thrust,
-        [torque.x, torque.y, torque.z],
+        wrench.thrust,
+        [wrench.torque.x, wrench.torque.y, wrench.torque.z],
         p.arm_length,
-        p.k_f,
+        c.k_f,
         p.k_m,
-        (p.w_min, p.w_max),
+        (c.w_min, c.w_max),
     );
     Output {
         rotor_speeds: mixed.speeds,
         setpoint,
-        roll_des,
-        pitch_des,
-        yaw_des,
-        thrust,
-        torque,
-        f_rep,
-        f_vor,
-        weight,
-        applied_force: applied,
-        error: Vector3::new(raw_error[0], raw_error[1], error_z),
-        integral_rate,
-        force_rate,
-        saturated: mixed.saturated || unclamped != thrust,
+        roll_des: tracked.roll_des,
+        pitch_des: tracked.pitch_des,
+        yaw_des: tracked.yaw_des,
+        thrust: wrench.thrust,
+        torque: wrench.torque,
+        f_rep: field.f_rep,
+        f_vor: field.f_vor,
+        weight: field.weight,
+        applied_force: field.applied,
+        error: Vector3::new(
+            setpoint.x - x.position.x,
+            setpoint.y - x.position.y,
+            setpoint.z - x.position.z,
+        ),
+        integral_rate: tracked.integral_rate,
+        force_rate: field.force_rate,
+        saturated: mixed.saturated || tracked.thrust_unclamped != wrench.thrust,
     }
 }
 
 /// The discrete update at a sample (CS) or an event (ME): hysteresis on d_min, and rho chosen
 /// when avoidance engages and held while it stays on (see [`vortex_direction`]).
 pub fn discrete_update(p: &Params<f64>, h: &Heuristics, x: &Inputs<f64>, mode: &Mode) -> Mode {
-    let active = h.avoidance && avoidance_state(mode.active, x.d_min, p.d_on, p.d_off, h.hysteresis);
+    let active = h.avoidance && avoidance_state(mode.active, x.d_min, p.field.d_on, p.field.d_off, h.hysteresis);
     let mut rho = mode.rho;
     if active && !mode.active {
         let vehicle = [x.position.x, x.position.y];
@@ -274,57 +197,42 @@ impl Params<f64> {
             follow_dist: 1.2,
             lateral_offset: 0.0,
             altitude: 1.5,
-            kp_z: 9.0,
-            ki_z: 2.0,
-            kd_z: 5.4,
-            integral_limit: 2.0,
-            kp_xy: 2.25,
-            kd_xy: 2.7,
-            max_tilt: 0.35,
-            error_max: 2.0,
-            kp_att: 150.0,
-            kd_att: 20.0,
-            kp_yaw: 9.0,
-            kd_yaw: 6.0,
-            k_rep: 3.0,
-            k_vor: 1.5,
-            d_influence: 2.5,
-            d_full: 0.8,
-            d_on: 1.5,
-            d_off: 2.2,
-            d_soft: 0.2,
-            smoothing_factor: 0.02,
-            sample_period: 0.002,
-            f_max: 2.5,
-            mass: a.mass,
-            gravity: 9.80665,
-            inertia: Vector3::new(a.inertia[0], a.inertia[1], a.inertia[2]),
+            field: FieldParams {
+                k_rep: 3.0,
+                k_vor: 1.5,
+                d_influence: 2.5,
+                d_full: 0.8,
+                d_on: 1.5,
+                d_off: 2.2,
+                d_soft: 0.2,
+                smoothing_factor: 0.02,
+                sample_period: 0.002,
+                f_max: 2.5,
+            },
+            cascade: Cascade {
+                kp_z: 9.0,
+                ki_z: 2.0,
+                kd_z: 5.4,
+                integral_limit: 2.0,
+                kp_xy: 2.25,
+                kd_xy: 2.7,
+                max_tilt: 0.35,
+                error_max: 2.0,
+                kp_att: 150.0,
+                kd_att: 20.0,
+                kp_yaw: 9.0,
+                kd_yaw: 6.0,
+                mass: a.mass,
+                gravity: 9.80665,
+                inertia: Vector3::new(a.inertia[0], a.inertia[1], a.inertia[2]),
+                k_f: a.k_f,
+                w_min: a.w_min,
+                w_max: a.w_max,
+            },
             arm_length: a.arm_length,
-            k_f: a.k_f,
             k_m: a.k_m,
-            w_min: a.w_min,
-            w_max: a.w_max,
         }
     }
-}
-
-impl Heuristics {
-    /// Every heuristic on.
-    pub const ALL: Self = Self {
-        avoidance: true,
-        blending: true,
-        hysteresis: true,
-        smoothing: true,
-        saturation: true,
-    };
-    /// The seed's "no heuristics" scenario: the field acts, unblended, unsmoothed, unbounded.
-    pub const NONE: Self = Self {
-        avoidance: true,
-        blending: false,
-        hysteresis: false,
-        smoothing: false,
-        saturation: false,
-    };
 }
 
 #[cfg(test)]
@@ -369,10 +277,10 @@ mod tests {
         for k in 1..=100 {
             let out = evaluate(&p, &h, &x, 0.0, force, &mode);
             force = [
-                force[0] + p.sample_period * out.force_rate[0],
-                force[1] + p.sample_period * out.force_rate[1],
+                force[0] + p.field.sample_period * out.force_rate[0],
+                force[1] + p.field.sample_period * out.force_rate[1],
             ];
-            let expected = target[0] * (1.0 - (1.0 - p.smoothing_factor).powi(k));
+            let expected = target[0] * (1.0 - (1.0 - p.field.smoothing_factor).powi(k));
             assert!(
                 (force[0] - expected).abs() < 1e-12 * target[0].abs(),
                 "sample {k}: {} vs {expected}",
@@ -404,7 +312,10 @@ mod tests {
         let on = evaluate(&p, &h, &x, 0.0, [0.0; 2], &Mode { active: true, rho: 1.0 });
         let applied = on.applied_force[0].hypot(on.applied_force[1]);
         let raw = (on.f_rep[0] + on.f_vor[0]).hypot(on.f_rep[1] + on.f_vor[1]);
-        assert!(raw > p.f_max && (applied - p.f_max).abs() < 1e-12, "{raw} {applied}");
+        assert!(
+            raw > p.field.f_max && (applied - p.field.f_max).abs() < 1e-12,
+            "{raw} {applied}"
+        );
         let unbounded = evaluate(
             &p,
             &Heuristics { saturation: false, ..h },

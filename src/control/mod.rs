@@ -4,7 +4,9 @@
 
 pub mod attitude;
 pub mod avoidance;
+pub mod cascade;
 pub mod follow;
-pub mod mixer;
 pub mod position;
+pub mod reference;
 pub mod setpoint;
+pub mod tracking;

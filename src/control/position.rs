@@ -35,23 +35,21 @@ pub fn integrator_rate<T: Real>(error_z: T, integral: T, saturated_high: bool, s
     error_z
 }
 
-/// Horizontal PD in the heading frame (the world error turned by -yaw; seed 000's
-/// e = R^T (p_t - p) without the tilt, which would mix the altitude error in):
-/// a = kp e + kd e_dot, then theta_des = a_x / g, phi_des = -a_y / g (small angles; positive
-/// pitch tilts the thrust forward, positive roll tilts it to the right), each limited to
-/// +-max_tilt.
-pub fn desired_tilt<T: Real>(
-    error_xy: [T; 2],
-    error_v_xy: [T; 2],
-    yaw: T,
-    kp: T,
-    kd: T,
-    gravity: T,
-    max_tilt: T,
-) -> (T, T) {
+/// Horizontal PD (seed 000's position control): a = kp e + kd e_dot, world frame [m/s^2].
+pub fn horizontal_acceleration<T: Real>(error_xy: [T; 2], error_v_xy: [T; 2], kp: T, kd: T) -> [T; 2] {
+    [
+        kp * error_xy[0] + kd * error_v_xy[0],
+        kp * error_xy[1] + kd * error_v_xy[1],
+    ]
+}
+
+/// The tilt that realizes a horizontal acceleration, in the heading frame (the world vector
+/// turned by -yaw; seed 000's e = R^T (p_t - p) without the tilt, which would mix the altitude
+/// error in): theta_des = a_forward / g, phi_des = -a_left / g (small angles; positive pitch
+/// tilts the thrust forward, positive roll tilts it to the right), each limited to +-max_tilt.
+pub fn tilt_for_acceleration<T: Real>(acceleration: [T; 2], yaw: T, gravity: T, max_tilt: T) -> (T, T) {
     let (s, c) = (yaw.sin(), yaw.cos());
-    let ax = kp * error_xy[0] + kd * error_v_xy[0];
-    let ay = kp * error_xy[1] + kd * error_v_xy[1];
+    let [ax, ay] = acceleration;
     let (forward, left) = (c * ax + s * ay, -s * ax + c * ay);
     let clamp = |v: T| v.max(-max_tilt).min(max_tilt);
     (clamp(-left / gravity), clamp(forward / gravity))
@@ -74,6 +72,10 @@ mod tests {
         assert_eq!(integrator_rate(0.5, 0.0, true, false, 1.0), 0.0);
         assert_eq!(integrator_rate(-0.5, 0.0, true, false, 1.0), -0.5);
         assert_eq!(integrator_rate(0.5, 1.0, false, false, 1.0), 0.0);
+    }
+
+    fn desired_tilt(e: [f64; 2], ev: [f64; 2], yaw: f64, kp: f64, kd: f64, g: f64, max_tilt: f64) -> (f64, f64) {
+        tilt_for_acceleration(horizontal_acceleration(e, ev, kp, kd), yaw, g, max_tilt)
     }
 
     #[test]

@@ -12,7 +12,8 @@
 
 use nalgebra::Vector3;
 
-use crate::control::follow::{Heuristics, Inputs, Mode, Params, discrete_update, evaluate};
+use crate::control::cascade::Cascade;
+use crate::control::follow::{FieldParams, Heuristics, Inputs, Mode, Params, discrete_update, evaluate};
 use crate::math::attitude::{attitude_input, zero_attitude_warning};
 use crate::model::{Context, DefaultExperiment, Model, ModelError, Real, Store, Variable};
 use crate::variable_table;
@@ -183,36 +184,40 @@ fn params<T: Real>(v: &[T]) -> Params<T> {
         follow_dist: r(V::follow_dist),
         lateral_offset: r(V::lateral_offset),
         altitude: r(V::altitude),
-        kp_z: r(V::kp_z),
-        ki_z: r(V::ki_z),
-        kd_z: r(V::kd_z),
-        integral_limit: r(V::integral_limit),
-        kp_xy: r(V::kp_xy),
-        kd_xy: r(V::kd_xy),
-        max_tilt: r(V::max_tilt),
-        error_max: r(V::error_max),
-        kp_att: r(V::kp_att),
-        kd_att: r(V::kd_att),
-        kp_yaw: r(V::kp_yaw),
-        kd_yaw: r(V::kd_yaw),
-        k_rep: r(V::k_rep),
-        k_vor: r(V::k_vor),
-        d_influence: r(V::d_influence),
-        d_full: r(V::d_full),
-        d_on: r(V::d_on).re(),
-        d_off: r(V::d_off).re(),
-        d_soft: r(V::d_soft),
-        smoothing_factor: r(V::smoothing_factor),
-        sample_period: r(V::sample_period),
-        f_max: r(V::f_max),
-        mass: r(V::mass),
-        gravity: r(V::g),
-        inertia: vec3(v, V::Ixx, V::Iyy, V::Izz),
+        field: FieldParams {
+            k_rep: r(V::k_rep),
+            k_vor: r(V::k_vor),
+            d_influence: r(V::d_influence),
+            d_full: r(V::d_full),
+            d_on: r(V::d_on).re(),
+            d_off: r(V::d_off).re(),
+            d_soft: r(V::d_soft),
+            smoothing_factor: r(V::smoothing_factor),
+            sample_period: r(V::sample_period),
+            f_max: r(V::f_max),
+        },
+        cascade: Cascade {
+            kp_z: r(V::kp_z),
+            ki_z: r(V::ki_z),
+            kd_z: r(V::kd_z),
+            integral_limit: r(V::integral_limit),
+            kp_xy: r(V::kp_xy),
+            kd_xy: r(V::kd_xy),
+            max_tilt: r(V::max_tilt),
+            error_max: r(V::error_max),
+            kp_att: r(V::kp_att),
+            kd_att: r(V::kd_att),
+            kp_yaw: r(V::kp_yaw),
+            kd_yaw: r(V::kd_yaw),
+            mass: r(V::mass),
+            gravity: r(V::g),
+            inertia: vec3(v, V::Ixx, V::Iyy, V::Izz),
+            k_f: r(V::k_f),
+            w_min: r(V::w_min),
+            w_max: r(V::w_max),
+        },
         arm_length: r(V::arm_length),
-        k_f: r(V::k_f),
         k_m: r(V::k_m),
-        w_min: r(V::w_min),
-        w_max: r(V::w_max),
     }
 }
 

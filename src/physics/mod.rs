@@ -4,6 +4,7 @@
 
 pub mod aerodynamics;
 pub mod airframe;
+pub mod mixer;
 pub mod quadrotor;
 pub mod rigid_body;
 pub mod rotors;

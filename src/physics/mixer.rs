@@ -1,5 +1,7 @@
-//! The mixer (seed 000, "Mixing"): collective thrust and body torques to rotor thrusts and
-//! rotor speed commands w_i = sqrt(T_i / k_f), "+" layout.
+//! Allocation, the mixer (seed 000, "Mixing"): collective thrust and body torques to rotor
+//! thrusts and rotor speed commands w_i = sqrt(T_i / k_f), "+" layout. It is the inverse of
+//! the forward geometry beside it ([`super::rotors::mixer_torques`]), and its tests hold the
+//! two against each other.
 //!
 //! Saturation priority: roll and pitch torque first (they keep the vehicle upright), then the
 //! collective thrust (it keeps the altitude), then yaw torque (a heading error is harmless for
@@ -80,14 +82,11 @@ mod tests {
     const KF: f64 = 5.84e-6;
     const KM: f64 = 0.06 * 5.84e-6;
 
+    /// The plant's forward geometry applied to the mixer's thrusts.
     fn wrench(t: &[f64; 4]) -> [f64; 4] {
-        let t: &[f64; 4] = t;
-        [
-            t.iter().sum(),
-            L * (t[1] - t[3]),
-            L * (t[2] - t[0]),
-            KM / KF * (t[0] - t[1] + t[2] - t[3]),
-        ]
+        let speeds = t.map(|thrust| (thrust / KF).sqrt());
+        let tau = super::super::rotors::mixer_torques(t, &speeds, L, KM);
+        [t.iter().sum(), tau.x, tau.y, tau.z]
     }
 
     #[test]

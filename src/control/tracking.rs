@@ -1,0 +1,63 @@
+//! The tracking interface: what a tracking law is given (the vehicle state and a reference)
+//! and what it returns (a wrench for the allocation). Seed 000's cascade
+//! ([`super::cascade::Cascade`]) is the first member; the guidance (reference and safety
+//! stages, [`super::follow`]) drives any member the same way.
+//!
+//! A law is split at the horizontal acceleration it commands, because that is where the
+//! safety filter acts ([`super::safety`]): `acceleration` is the outer loop, `wrench` turns
+//! a (possibly filtered) acceleration into thrust and torques.
+
+use nalgebra::{Quaternion, Vector3};
+
+use crate::model::Real;
+
+/// The vehicle state a law reads (world ENU position and velocity, body-to-world attitude,
+/// body FLU rates).
+#[derive(Clone, Copy, Debug)]
+pub struct VehicleState<T> {
+    pub position: Vector3<T>,
+    pub velocity: Vector3<T>,
+    pub attitude: Quaternion<T>,
+    pub rates: Vector3<T>,
+}
+
+/// What to track: a position and its horizontal velocity, a heading and its rate, and a
+/// horizontal shift of the position error (seed 000's reference modulation by the avoidance
+/// field, added after the error bound).
+#[derive(Clone, Copy, Debug)]
+pub struct Reference<T> {
+    pub position: Vector3<T>,
+    pub velocity: [T; 2],
+    pub shift: [T; 2],
+    pub yaw: T,
+    pub yaw_rate: T,
+}
+
+/// Collective thrust [N] and body torques [N m].
+#[derive(Clone, Copy, Debug)]
+pub struct Wrench<T> {
+    pub thrust: T,
+    pub torque: Vector3<T>,
+}
+
+/// What a law reports beside its wrench.
+#[derive(Clone, Copy, Debug)]
+pub struct Tracked<T> {
+    pub wrench: Wrench<T>,
+    pub roll_des: T,
+    pub pitch_des: T,
+    pub yaw_des: T,
+    /// The thrust before the rotor range limited it.
+    pub thrust_unclamped: T,
+    /// d(altitude integral)/dt (the law's continuous state; zero for a law without one).
+    pub integral_rate: T,
+}
+
+/// A tracking law, split at the commanded horizontal acceleration.
+pub trait TrackingLaw<T: Real> {
+    /// The outer loop: the world-frame horizontal acceleration [m/s^2] the law commands.
+    fn acceleration(&self, x: &VehicleState<T>, r: &Reference<T>) -> [T; 2];
+    /// The rest of the law: the wrench that realizes `acceleration` (the filtered one) and
+    /// holds the reference's altitude and heading. `integral` is the law's state.
+    fn wrench(&self, x: &VehicleState<T>, r: &Reference<T>, acceleration: [T; 2], integral: T) -> Tracked<T>;
+}
