@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PersonFollowing" guid="{21e48333-7192-00d6-843d-c7291c6363c3}" description="The person-following closed loop (Quadrotor, ProximitySensors, PersonTarget, FollowController) in one Co-Simulation FMU, with the metrics as outputs" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PersonFollowing" guid="{652f46f8-6b88-fb59-7494-2b70cc8daa48}" description="The person-following closed loop (Quadrotor, ProximitySensors, PersonTarget, FollowController) in one Co-Simulation FMU, with the metrics as outputs" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PersonFollowing" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -8,12 +8,15 @@
     <Unit name="m">
       <BaseUnit m="1"/>
     </Unit>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
       <DisplayUnit name="deg" factor="57.29577951308232"/>
     </Unit>
-    <Unit name="1">
-      <BaseUnit/>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -45,137 +48,188 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 6 -->
-    <ScalarVariable name="avoidance_enabled" valueReference="5" description="FollowController: apply the avoidance field" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="safety_filter" valueReference="5" description="FollowController: the safety filter on the commanded acceleration (off: seed 000&apos;s method alone)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 7 -->
-    <ScalarVariable name="blending" valueReference="6" description="FollowController heuristic: blending" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="setpoint_mode" valueReference="6" description="FollowController: setpoint on the person&apos;s trail (trail) or seed 000&apos;s rigid point behind (behind)" causality="parameter" variability="fixed" initial="exact">
+      <String start="trail"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="hysteresis" valueReference="7" description="FollowController heuristic: hysteresis" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="range_noise_std" valueReference="7" description="ProximitySensors: standard deviation of the range noise" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="10.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="smoothing" valueReference="8" description="FollowController heuristic: smoothing" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="dropout_probability" valueReference="8" description="ProximitySensors: probability that a ray reports no return" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="saturation" valueReference="9" description="FollowController heuristic: saturation" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="noise_seed" valueReference="9" description="ProximitySensors: seed of the noise and dropout" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
     </ScalarVariable>
     <!-- index 11 -->
-    <ScalarVariable name="follow_dist" valueReference="10" description="Follow distance (FollowController and the follow-error metric)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" max="100.0" start="1.2"/>
+    <ScalarVariable name="avoidance_enabled" valueReference="10" description="FollowController: apply the avoidance field" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="altitude" valueReference="11" description="Desired altitude above the person&apos;s ground" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" max="100.0" start="1.5"/>
+    <ScalarVariable name="blending" valueReference="11" description="FollowController heuristic: blending" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 13 -->
-    <ScalarVariable name="drone_radius" valueReference="12" description="Drone radius for the clearance metric" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" max="10.0" start="0.35"/>
+    <ScalarVariable name="hysteresis" valueReference="12" description="FollowController heuristic: hysteresis" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="clearance_threshold" valueReference="13" description="Clearance below which time is counted" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" max="100.0" start="0.3"/>
+    <ScalarVariable name="smoothing" valueReference="13" description="FollowController heuristic: smoothing" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="x" valueReference="14" description="Drone position, world x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="saturation" valueReference="14" description="FollowController heuristic: saturation" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="y" valueReference="15" description="Drone position, world y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="follow_dist" valueReference="15" description="Follow distance (FollowController and the follow-error metric)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="100.0" start="1.2"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="z" valueReference="16" description="Drone position, world z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="altitude" valueReference="16" description="Desired altitude above the person&apos;s ground" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="100.0" start="1.5"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="roll" valueReference="17" description="Drone roll" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="drone_radius" valueReference="17" description="Drone radius for the clearance metric" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="10.0" start="0.35"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="pitch" valueReference="18" description="Drone pitch" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="clearance_threshold" valueReference="18" description="Clearance below which time is counted" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="100.0" start="0.3"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="yaw" valueReference="19" description="Drone yaw" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="x" valueReference="19" description="Drone position, world x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="attitude_norm_error" valueReference="20" description="| |q| - 1 | of the plant&apos;s attitude quaternion (held near 0 by its norm stabilization)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="y" valueReference="20" description="Drone position, world y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="person_x" valueReference="21" description="Person position, world x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z" valueReference="21" description="Drone position, world z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="person_y" valueReference="22" description="Person position, world y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="roll" valueReference="22" description="Drone roll" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="person_yaw" valueReference="23" description="Person heading" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pitch" valueReference="23" description="Drone pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="follow_error" valueReference="24" description="|planar distance(drone, person) - follow_dist|" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="yaw" valueReference="24" description="Drone yaw" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="clearance" valueReference="25" description="Exact clearance: distance to the nearest obstacle surface minus the drone radius" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="attitude_norm_error" valueReference="25" description="| |q| - 1 | of the plant&apos;s attitude quaternion (held near 0 by its norm stabilization)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="min_clearance" valueReference="26" description="Smallest clearance so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="person_x" valueReference="26" description="Person position, world x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="time_below_threshold" valueReference="27" description="Time spent with clearance below clearance_threshold" causality="output" variability="continuous" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="person_y" valueReference="27" description="Person position, world y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="avoidance_switches" valueReference="28" description="Number of avoidance on/off switches so far" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="person_yaw" valueReference="28" description="Person heading" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="saturation_time" valueReference="29" description="Time with any rotor command at its speed limit" causality="output" variability="continuous" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="follow_error" valueReference="29" description="|planar distance(drone, person) - follow_dist|" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="longest_saturation" valueReference="30" description="Longest stretch with a rotor command at its speed limit" causality="output" variability="continuous" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="clearance" valueReference="30" description="Exact clearance: distance to the nearest obstacle surface minus the drone radius" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="last_avoidance_time" valueReference="31" description="Last time the avoidance was active (-1 before the first)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="min_clearance" valueReference="31" description="Smallest clearance so far" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="saturation_stretch" valueReference="32" description="Length of the current saturation stretch" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="time_below_threshold" valueReference="32" description="Time spent with clearance below clearance_threshold" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="collision" valueReference="33" description="True once the clearance has been negative" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="avoidance_switches" valueReference="33" description="Number of avoidance on/off switches so far" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="avoidance_active" valueReference="34" description="The controller&apos;s avoidance mode" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="saturation_time" valueReference="34" description="Time with any rotor command at its speed limit" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="arrived" valueReference="35" description="The person has reached the goal" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="longest_saturation" valueReference="35" description="Longest stretch with a rotor command at its speed limit" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="last_avoidance_time" valueReference="36" description="Last time the avoidance was active (-1 before the first)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="saturation_stretch" valueReference="37" description="Length of the current saturation stretch" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="setpoint_x" valueReference="38" description="The controller&apos;s setpoint, world x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="setpoint_y" valueReference="39" description="The controller&apos;s setpoint, world y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="setpoint_error" valueReference="40" description="Planar distance from the drone to the controller&apos;s setpoint" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="barrier" valueReference="41" description="The controller&apos;s safety barrier h (distance to the nearest known obstacle point less body radius and margin)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="min_barrier" valueReference="42" description="Smallest barrier so far" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="filter_correction" valueReference="43" description="What the safety filter changed in the commanded acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="filter_active_time" valueReference="44" description="Time with the safety filter&apos;s correction above 0.01 m/s2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="blocked_time" valueReference="45" description="Time the controller reported blocked" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="blocked" valueReference="46" description="The controller holds: the trail ahead is impassable for the drone" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="collision" valueReference="47" description="True once the clearance has been negative" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="avoidance_active" valueReference="48" description="The controller&apos;s avoidance mode" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="arrived" valueReference="49" description="The person has reached the goal" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="15" dependencies=""/>
-      <Unknown index="16" dependencies=""/>
-      <Unknown index="17" dependencies=""/>
-      <Unknown index="18" dependencies=""/>
-      <Unknown index="19" dependencies=""/>
       <Unknown index="20" dependencies=""/>
       <Unknown index="21" dependencies=""/>
       <Unknown index="22" dependencies=""/>
@@ -189,32 +243,55 @@
       <Unknown index="30" dependencies=""/>
       <Unknown index="31" dependencies=""/>
       <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
       <Unknown index="34" dependencies=""/>
       <Unknown index="35" dependencies=""/>
       <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="15" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14"/>
-      <Unknown index="16" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14"/>
-      <Unknown index="17" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14"/>
-      <Unknown index="18" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14"/>
-      <Unknown index="19" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14"/>
-      <Unknown index="20" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14"/>
-      <Unknown index="21" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14"/>
-      <Unknown index="22" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14"/>
-      <Unknown index="23" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14"/>
-      <Unknown index="24" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14"/>
-      <Unknown index="25" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14"/>
-      <Unknown index="26" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14"/>
-      <Unknown index="27" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14"/>
-      <Unknown index="28" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14"/>
-      <Unknown index="29" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14"/>
-      <Unknown index="30" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14"/>
-      <Unknown index="31" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14"/>
-      <Unknown index="32" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14"/>
-      <Unknown index="34" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14"/>
-      <Unknown index="35" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14"/>
-      <Unknown index="36" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14"/>
+      <Unknown index="20" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="21" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="22" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="23" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="24" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="25" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="26" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="27" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="28" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="29" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="30" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="31" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="32" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="33" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="34" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="35" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="36" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="37" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="39" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="40" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="41" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="42" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="43" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="44" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="45" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="46" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="47" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="48" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="49" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="50" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -32,7 +32,8 @@ RECORD = {
     "ProximitySensors": ["clearance", "d_min"],
     "FollowController": ["setpoint_x", "setpoint_y", "roll_des", "pitch_des", "thrust_cmd", "f_rep_x", "f_rep_y",
                          "f_vor_x", "f_vor_y", "force_applied_x", "force_applied_y", "blend_weight", "avoidance_active",
-                         "rotor_speed_cmd_1", "rotor_speed_cmd_2", "rotor_speed_cmd_3", "rotor_speed_cmd_4"],
+                         "rotor_speed_cmd_1", "rotor_speed_cmd_2", "rotor_speed_cmd_3", "rotor_speed_cmd_4",
+                         "barrier", "filter_correction", "accel_cmd_x", "accel_cmd_y", "blocked"],
 }
 
 

@@ -35,6 +35,11 @@ pub struct Cascade<T> {
     pub w_max: T,
 }
 
+/// The heading the cascade's tilt conversion works in: the ZYX yaw of the attitude.
+pub fn heading<T: Real>(attitude: &nalgebra::Quaternion<T>) -> T {
+    euler_zyx(attitude).z
+}
+
 impl<T: Real> TrackingLaw<T> for Cascade<T> {
     /// a = kp_xy (sat(p_ref - p, error_max) + shift) + kd_xy (v_ref - v), horizontal.
     fn acceleration(&self, x: &VehicleState<T>, r: &Reference<T>) -> [T; 2] {

@@ -1,22 +1,32 @@
-//! The follow controller, assembled from its stages: the reference (seed 000's setpoint and
-//! avoidance field, [`super::reference`]), the tracking law (seed 000's cascade,
-//! [`super::cascade`], split at the commanded acceleration) and the allocation
-//! ([`crate::physics::mixer`]). Continuous states: the altitude integral and the smoothed
-//! avoidance force. Discrete state: the avoidance mode (hysteresis) and the vortex direction
-//! rho, changed only at samples (CS) or events (ME) by [`discrete_update`].
+//! The follow controller, assembled from its stages: the reference (the setpoint on the
+//! person's trail or seed 000's rigid point behind the person, [`super::trail`],
+//! [`super::setpoint`]; seed 000's avoidance field, [`super::reference`]), the tracking law
+//! (seed 000's cascade, [`super::cascade`], split at the commanded acceleration), the safety
+//! filter on that acceleration ([`super::safety`]) and the allocation
+//! ([`crate::physics::mixer`]).
+//!
+//! Continuous states: the altitude integral and the smoothed avoidance force. Discrete state
+//! ([`Discrete`]), changed only at samples (CS) or events (ME) by [`discrete_update`]: the
+//! avoidance mode (hysteresis) and the vortex direction rho, the obstacle memory
+//! ([`super::memory`]), the trail and the blocked state ([`super::blocked`]).
 
 use nalgebra::{Quaternion, Vector3};
 
 use super::avoidance::{avoidance_state, vortex_direction};
+use super::blocked::{self, BlockedState, Progress, narrow_gap, trail_ahead};
 use super::cascade::Cascade;
-use super::reference::avoidance_field;
+use super::memory::{MEMORY_CAPACITY, MemoryParams, Remembered, remember};
 pub use super::reference::{FieldParams, Heuristics};
+use super::reference::avoidance_field;
+use super::safety::{SafetyParams, filter};
 use super::setpoint::virtual_setpoint;
 use super::tracking::{Reference, TrackingLaw, VehicleState};
+use super::trail::{TRAIL_CAPACITY, Trail, extend, point_behind, straight};
 use crate::model::Real;
 use crate::physics::mixer::mix;
 
-/// The guidance parameters, the tracking law's gains and the allocation's airframe constants.
+/// The guidance parameters, the tracking law's gains, the safety filter's settings and the
+/// allocation's airframe constants.
 #[derive(Clone, Copy, Debug)]
 pub struct Params<T> {
     pub follow_dist: T,
@@ -24,8 +34,50 @@ pub struct Params<T> {
     pub altitude: T,
     pub field: FieldParams<T>,
     pub cascade: Cascade<T>,
+    pub safety: SafetyParams<T>,
     pub arm_length: T,
     pub k_m: T,
+}
+
+/// Where the setpoint comes from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SetpointMode {
+    /// `follow_dist` of path length behind the person along the trail.
+    Trail,
+    /// Seed 000's rigid point `follow_dist` behind the person along the heading.
+    Behind,
+}
+
+/// The controller's switches.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Options {
+    pub heuristics: Heuristics,
+    pub safety_filter: bool,
+    pub setpoint: SetpointMode,
+}
+
+impl Options {
+    /// Seed 000's controller alone: its heuristics, the rigid setpoint, no safety filter.
+    pub const SEED: Self = Self {
+        heuristics: Heuristics::ALL,
+        safety_filter: false,
+        setpoint: SetpointMode::Behind,
+    };
+    /// The default: seed 000's heuristics, the trail setpoint and the safety filter.
+    pub const SAFE: Self = Self {
+        heuristics: Heuristics::ALL,
+        safety_filter: true,
+        setpoint: SetpointMode::Trail,
+    };
+}
+
+/// The settings of the discrete parts (memory, trail, blocked).
+#[derive(Clone, Copy, Debug)]
+pub struct DiscreteParams {
+    pub memory: MemoryParams,
+    pub trail_spacing: f64,
+    /// How long the filter must hold the drone without progress before it is blocked [s].
+    pub stall_time: f64,
 }
 
 /// What the controller sees.
@@ -45,11 +97,80 @@ pub struct Inputs<T> {
     pub d_min: T,
 }
 
-/// Discrete state.
+impl DiscreteParams {
+    /// The defaults of the FollowController FMU.
+    pub const DEFAULT: Self = Self {
+        memory: MemoryParams {
+            merge_radius: 0.1,
+            max_age: 30.0,
+        },
+        trail_spacing: 0.1,
+        stall_time: 0.3,
+    };
+}
+
+/// The hysteresis mode and the vortex direction.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Mode {
     pub active: bool,
     pub rho: f64,
+}
+
+/// Every discrete state of the controller.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Discrete {
+    pub mode: Mode,
+    pub memory: [Remembered; MEMORY_CAPACITY],
+    pub memory_count: usize,
+    pub trail: [[f64; 2]; TRAIL_CAPACITY],
+    pub trail_head: usize,
+    pub trail_count: usize,
+    pub blocked: BlockedState,
+    /// The time of the last discrete update [s].
+    pub updated: f64,
+}
+
+impl Discrete {
+    /// The state before the first update: avoidance off, nothing remembered, no trail (the
+    /// first update lays it straight behind the person).
+    pub fn new(now: f64) -> Self {
+        Self {
+            mode: Mode {
+                active: false,
+                rho: 1.0,
+            },
+            memory: [Remembered {
+                x: 0.0,
+                y: 0.0,
+                seen: 0.0,
+            }; MEMORY_CAPACITY],
+            memory_count: 0,
+            trail: [[0.0; 2]; TRAIL_CAPACITY],
+            trail_head: 0,
+            trail_count: 0,
+            blocked: BlockedState {
+                blocked: false,
+                hold: [0.0; 2],
+                stall_time: 0.0,
+                blocked_time: 0.0,
+            },
+            updated: now,
+        }
+    }
+
+    /// The trail as a view.
+    pub fn trail(&self) -> Trail<'_> {
+        Trail {
+            slots: &self.trail,
+            head: self.trail_head,
+            count: self.trail_count,
+        }
+    }
+
+    /// The live remembered points.
+    pub fn remembered(&self) -> &[Remembered] {
+        &self.memory[..self.memory_count.min(MEMORY_CAPACITY)]
+    }
 }
 
 /// Everything one evaluation produces.
@@ -71,6 +192,16 @@ pub struct Output<T> {
     pub integral_rate: T,
     pub force_rate: [T; 2],
     pub saturated: bool,
+    /// The horizontal acceleration the law commanded and the one the filter let through.
+    pub acceleration_nominal: [T; 2],
+    pub acceleration: [T; 2],
+    /// The barrier h (min over the known points of distance - epsilon) [m].
+    pub barrier: T,
+    /// What the filter changed [m/s^2] (0 with the filter off).
+    pub filter_correction: T,
+    pub filter_feasible: bool,
+    /// The number of trail crumbs newer than the setpoint (trail mode).
+    pub setpoint_newer: usize,
 }
 
 fn setpoint_velocity<T: Real>(p: &Params<T>, x: &Inputs<T>) -> [T; 2] {
@@ -81,6 +212,33 @@ fn setpoint_velocity<T: Real>(p: &Params<T>, x: &Inputs<T>) -> [T; 2] {
         x.person_velocity[0] + p.follow_dist * w * s - p.lateral_offset * w * c,
         x.person_velocity[1] - p.follow_dist * w * c - p.lateral_offset * w * s,
     ]
+}
+
+/// A person this far from the newest crumb [m] has not walked the trail (the first update,
+/// or a person moved by the importer): the trail is laid again behind them.
+pub fn trail_reset_distance(spacing: f64) -> f64 {
+    (10.0 * spacing).max(1.0)
+}
+
+/// The setpoint (planar), its velocity and the number of crumbs newer than it.
+fn setpoint<T: Real>(p: &Params<T>, o: &Options, x: &Inputs<T>, d: &Discrete, spacing: f64) -> ([T; 2], [T; 2], usize) {
+    let trail = d.trail();
+    let person = [x.person.x, x.person.y];
+    let walked = !trail.is_empty() && {
+        let newest = trail.crumb(0);
+        (person[0].re() - newest[0]).hypot(person[1].re() - newest[1]) < trail_reset_distance(spacing)
+    };
+    if o.setpoint == SetpointMode::Behind || !walked {
+        let sp = virtual_setpoint(&x.person, x.person_yaw, p.follow_dist, p.lateral_offset, p.altitude);
+        return ([sp.x, sp.y], setpoint_velocity(p, x), 0);
+    }
+    let heading = [x.person_yaw.cos(), x.person_yaw.sin()];
+    let at = point_behind(&trail, person, p.follow_dist, heading);
+    let [dx, dy] = at.direction;
+    let point = [at.point[0] - p.lateral_offset * dy, at.point[1] + p.lateral_offset * dx];
+    let [vx, vy] = x.person_velocity;
+    let speed = (vx * vx + vy * vy).sqrt();
+    (point, [speed * dx, speed * dy], at.newer)
 }
 
 impl<T: Real> Inputs<T> {
@@ -96,39 +254,66 @@ impl<T: Real> Inputs<T> {
 }
 
 /// The controller at one instant, from its inputs, continuous states (altitude integral,
-/// smoothed force) and discrete mode: reference, tracking law, allocation.
+/// smoothed force) and discrete state: reference, tracking law, safety filter, allocation.
+/// `spacing` is the trail's crumb spacing.
 pub fn evaluate<T: Real>(
     p: &Params<T>,
-    h: &Heuristics,
+    o: &Options,
     x: &Inputs<T>,
     integral: T,
     smoothed: [T; 2],
-    mode: &Mode,
+    d: &Discrete,
+    spacing: f64,
 ) -> Output<T> {
-    let setpoint = virtual_setpoint(&x.person, x.person_yaw, p.follow_dist, p.lateral_offset, p.altitude);
+    let ([spx, spy], setpoint_v, setpoint_newer) = setpoint(p, o, x, d, spacing);
+    let setpoint = Vector3::new(spx, spy, x.person.z + p.altitude);
     let vehicle = [x.position.x, x.position.y];
     let field = avoidance_field(
         &p.field,
-        h,
+        &o.heuristics,
         vehicle,
         &x.hits,
         &x.hit,
         x.d_min,
         smoothed,
-        mode.active,
-        mode.rho,
+        d.mode.active,
+        d.mode.rho,
     );
-    let reference = Reference {
+    let mut reference = Reference {
         position: setpoint,
-        velocity: setpoint_velocity(p, x),
+        velocity: setpoint_v,
         shift: field.applied,
         yaw: x.person_yaw,
         yaw_rate: x.person_yaw_rate,
     };
+    if o.safety_filter && d.blocked.blocked {
+        // hold where the drone stopped
+        reference.position.x = T::from(d.blocked.hold[0]);
+        reference.position.y = T::from(d.blocked.hold[1]);
+        reference.velocity = [T::zero(); 2];
+        reference.shift = [T::zero(); 2];
+    }
     let state = x.vehicle();
     let law = &p.cascade;
-    let acceleration = law.acceleration(&state, &reference);
-    let tracked = law.wrench(&state, &reference, acceleration, integral);
+    let nominal = law.acceleration(&state, &reference);
+    let remembered = d.remembered().iter().map(|m| [T::from(m.x), T::from(m.y)]);
+    let detected = x
+        .hits
+        .iter()
+        .zip(&x.hit)
+        .filter(|(_, hit)| **hit)
+        .map(|(point, _)| [point[0], point[1]]);
+    let filtered = filter(
+        nominal,
+        vehicle,
+        [x.velocity.x, x.velocity.y],
+        super::cascade::heading(&x.attitude),
+        remembered.chain(detected),
+        x.d_min - p.safety.radius,
+        &p.safety,
+        o.safety_filter,
+    );
+    let tracked = law.wrench(&state, &reference, filtered.acceleration, integral);
     let wrench = tracked.wrench;
     let c = &p.cascade;
     let mixed = mix(
@@ -159,16 +344,38 @@ pub fn evaluate<T: Real>(
         integral_rate: tracked.integral_rate,
         force_rate: field.force_rate,
         saturated: mixed.saturated || tracked.thrust_unclamped != wrench.thrust,
+        acceleration_nominal: nominal,
+        acceleration: filtered.acceleration,
+        barrier: filtered.barrier,
+        filter_correction: filtered.correction,
+        filter_feasible: filtered.feasible,
+        setpoint_newer,
     }
 }
 
-/// The discrete update at a sample (CS) or an event (ME): hysteresis on d_min, and rho chosen
-/// when avoidance engages and held while it stays on (see [`vortex_direction`]).
-pub fn discrete_update(p: &Params<f64>, h: &Heuristics, x: &Inputs<f64>, mode: &Mode) -> Mode {
-    let active = h.avoidance && avoidance_state(mode.active, x.d_min, p.field.d_on, p.field.d_off, h.hysteresis);
-    let mut rho = mode.rho;
-    if active && !mode.active {
-        let vehicle = [x.position.x, x.position.y];
+/// The discrete update at a sample (CS) or an event (ME), at time `now`:
+/// - hysteresis on d_min, and rho chosen when avoidance engages and held while it stays on
+///   (see [`vortex_direction`]);
+/// - the detected points merged into the memory;
+/// - a crumb laid when the person has walked `spacing` (the trail laid straight behind the
+///   person when they are not on it);
+/// - with the safety filter on, the blocked logic over the trail ahead.
+#[allow(clippy::too_many_arguments)]
+pub fn discrete_update(
+    p: &Params<f64>,
+    o: &Options,
+    dp: &DiscreteParams,
+    x: &Inputs<f64>,
+    integral: f64,
+    smoothed: [f64; 2],
+    d: &Discrete,
+    now: f64,
+) -> Discrete {
+    let h = &o.heuristics;
+    let mut next = d.clone();
+    let vehicle = [x.position.x, x.position.y];
+    let active = h.avoidance && avoidance_state(d.mode.active, x.d_min, p.field.d_on, p.field.d_off, h.hysteresis);
+    if active && !d.mode.active {
         let nearest = x
             .hits
             .iter()
@@ -181,11 +388,44 @@ pub fn discrete_update(p: &Params<f64>, h: &Heuristics, x: &Inputs<f64>, mode: &
                     .total_cmp(&(b[0] - vehicle[0]).hypot(b[1] - vehicle[1]))
             });
         if let Some(nearest) = nearest {
-            let setpoint = virtual_setpoint(&x.person, x.person_yaw, p.follow_dist, p.lateral_offset, p.altitude);
-            rho = vortex_direction(vehicle, nearest, [setpoint.x, setpoint.y]);
+            let (sp, _, _) = setpoint(p, o, x, d, dp.trail_spacing);
+            next.mode.rho = vortex_direction(vehicle, nearest, sp);
         }
     }
-    Mode { active, rho }
+    next.mode.active = active;
+    let detected = x.hits.iter().zip(&x.hit).filter(|(_, hit)| **hit).map(|(point, _)| [point[0], point[1]]);
+    next.memory_count = remember(&mut next.memory, d.memory_count, detected, vehicle, now, &dp.memory);
+    let person = [x.person.x, x.person.y];
+    let on_trail = d.trail_count > 0 && {
+        let newest = d.trail().crumb(0);
+        (person[0] - newest[0]).hypot(person[1] - newest[1]) < trail_reset_distance(dp.trail_spacing)
+    };
+    (next.trail_head, next.trail_count) = if on_trail {
+        extend(&mut next.trail, d.trail_head, d.trail_count, person, dp.trail_spacing)
+    } else {
+        straight(&mut next.trail, person, x.person_yaw, p.follow_dist, dp.trail_spacing)
+    };
+    let dt = (now - d.updated).max(0.0);
+    next.updated = now;
+    if o.safety_filter {
+        let out = evaluate(p, o, x, integral, smoothed, &next, dp.trail_spacing);
+        let sp = [out.setpoint.x, out.setpoint.y];
+        let ahead = trail_ahead(&next.trail(), out.setpoint_newer, sp, vehicle);
+        let width = 2.0 * p.safety.radius;
+        let gap_ahead = narrow_gap(&ahead, next.remembered(), width) || (d.blocked.blocked && ahead.is_empty());
+        let progress = Progress {
+            drone: vehicle,
+            speed: x.velocity.x.hypot(x.velocity.y),
+            setpoint: sp,
+            correction: out.filter_correction,
+            gap_ahead,
+            dt,
+        };
+        next.blocked = blocked::step(&d.blocked, &progress, dp.stall_time);
+    } else {
+        next.blocked = Discrete::new(now).blocked;
+    }
+    next
 }
 
 impl Params<f64> {
@@ -229,6 +469,11 @@ impl Params<f64> {
                 w_min: a.w_min,
                 w_max: a.w_max,
             },
+            safety: SafetyParams {
+                radius: 0.35 + 0.05,
+                rate: 2.0,
+                accel_limit: 9.80665 * 0.35,
+            },
             arm_length: a.arm_length,
             k_m: a.k_m,
         }
@@ -238,6 +483,20 @@ impl Params<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn with_mode(active: bool, rho: f64) -> Discrete {
+        Discrete {
+            mode: Mode { active, rho },
+            ..Discrete::new(0.0)
+        }
+    }
+
+    fn seed(h: Heuristics) -> Options {
+        Options {
+            heuristics: h,
+            ..Options::SEED
+        }
+    }
 
     fn hovering_with_a_hit(point: [f64; 3], d_min: f64) -> Inputs<f64> {
         let mut hit = [false; 8];
@@ -265,9 +524,9 @@ mod tests {
         // so the step response after k samples is F_raw (1 - (1 - a)^k)
         let p = Params::iris();
         let x = hovering_with_a_hit([-0.2, 0.0, 1.5], 1.0);
-        let mode = Mode { active: true, rho: 1.0 };
+        let mode = with_mode(true, 1.0);
         let h = Heuristics::ALL;
-        let raw = evaluate(&p, &h, &x, 0.0, [0.0; 2], &mode);
+        let raw = evaluate(&p, &seed(h), &x, 0.0, [0.0; 2], &mode, 0.1);
         let target = [
             raw.weight * (raw.f_rep[0] + raw.f_vor[0]),
             raw.weight * (raw.f_rep[1] + raw.f_vor[1]),
@@ -275,7 +534,7 @@ mod tests {
         assert!(target[0] < 0.0, "the repulsion points away from the obstacle (east)");
         let mut force = [0.0; 2];
         for k in 1..=100 {
-            let out = evaluate(&p, &h, &x, 0.0, force, &mode);
+            let out = evaluate(&p, &seed(h), &x, 0.0, force, &mode, 0.1);
             force = [
                 force[0] + p.field.sample_period * out.force_rate[0],
                 force[1] + p.field.sample_period * out.force_rate[1],
@@ -293,36 +552,24 @@ mod tests {
     fn the_field_is_gated_by_the_mode_and_bounded_by_f_max() {
         let p = Params::iris();
         let x = hovering_with_a_hit([-0.9, 0.0, 1.5], 0.3);
-        let off = evaluate(
-            &p,
-            &Heuristics::ALL,
-            &x,
-            0.0,
-            [0.0; 2],
-            &Mode {
-                active: false,
-                rho: 1.0,
-            },
-        );
+        let off = evaluate(&p, &seed(Heuristics::ALL), &x, 0.0, [0.0; 2], &with_mode(false, 1.0), 0.1);
         assert_eq!(off.f_rep, [0.0; 2]);
         let h = Heuristics {
             smoothing: false,
             ..Heuristics::ALL
         };
-        let on = evaluate(&p, &h, &x, 0.0, [0.0; 2], &Mode { active: true, rho: 1.0 });
+        let on = evaluate(&p, &seed(h), &x, 0.0, [0.0; 2], &with_mode(true, 1.0), 0.1);
         let applied = on.applied_force[0].hypot(on.applied_force[1]);
         let raw = (on.f_rep[0] + on.f_vor[0]).hypot(on.f_rep[1] + on.f_vor[1]);
-        assert!(
-            raw > p.field.f_max && (applied - p.field.f_max).abs() < 1e-12,
-            "{raw} {applied}"
-        );
+        assert!(raw > p.field.f_max && (applied - p.field.f_max).abs() < 1e-12, "{raw} {applied}");
         let unbounded = evaluate(
             &p,
-            &Heuristics { saturation: false, ..h },
+            &seed(Heuristics { saturation: false, ..h }),
             &x,
             0.0,
             [0.0; 2],
-            &Mode { active: true, rho: 1.0 },
+            &with_mode(true, 1.0),
+            0.1,
         );
         assert!((unbounded.applied_force[0].hypot(unbounded.applied_force[1]) - raw).abs() < 1e-12);
     }
@@ -330,27 +577,34 @@ mod tests {
     #[test]
     fn rho_is_chosen_on_engagement_and_held() {
         let p = Params::iris();
-        let h = Heuristics::ALL;
+        let o = seed(Heuristics::ALL);
+        let dp = DiscreteParams::DEFAULT;
         // obstacle east of the vehicle, setpoint (-1.2, 0) ... vehicle at (-3, 0.5): setpoint to
         // the east-south-east, obstacle due east: the setpoint lies to the right -> rho = -1
         let mut x = hovering_with_a_hit([-1.8, 0.5, 1.5], 1.2);
         x.position = Vector3::new(-3.0, 0.5, 1.5);
-        let engaged = discrete_update(
-            &p,
-            &h,
-            &x,
-            &Mode {
-                active: false,
-                rho: 1.0,
-            },
-        );
-        assert!(engaged.active && engaged.rho == -1.0);
+        let engaged = discrete_update(&p, &o, &dp, &x, 0.0, [0.0; 2], &with_mode(false, 1.0), 0.0);
+        assert!(engaged.mode.active && engaged.mode.rho == -1.0);
         // still inside d_off with the geometry mirrored: rho is held
         x.position.y = -0.5;
         x.d_min = 2.0;
-        let held = discrete_update(&p, &h, &x, &engaged);
-        assert!(held.active && held.rho == -1.0);
+        let held = discrete_update(&p, &o, &dp, &x, 0.0, [0.0; 2], &engaged, 0.002);
+        assert!(held.mode.active && held.mode.rho == -1.0);
         x.d_min = 2.3;
-        assert!(!discrete_update(&p, &h, &x, &held).active);
+        assert!(!discrete_update(&p, &o, &dp, &x, 0.0, [0.0; 2], &held, 0.004).mode.active);
+    }
+
+    #[test]
+    fn the_hit_is_remembered_and_the_trail_laid_behind_the_person() {
+        let p = Params::iris();
+        let x = hovering_with_a_hit([-0.2, 0.0, 1.5], 1.0);
+        let d = discrete_update(&p, &Options::SAFE, &DiscreteParams::DEFAULT, &x, 0.0, [0.0; 2], &Discrete::new(0.0), 0.0);
+        assert_eq!(d.remembered(), &[Remembered { x: -0.2, y: 0.0, seen: 0.0 }]);
+        // the first trail is seed 000's geometry: the trail setpoint equals the rigid one
+        let safe = evaluate(&p, &Options::SAFE, &x, 0.0, [0.0; 2], &d, 0.1);
+        let rigid = evaluate(&p, &Options::SEED, &x, 0.0, [0.0; 2], &d, 0.1);
+        assert!((safe.setpoint - rigid.setpoint).norm() < 1e-12, "{} {}", safe.setpoint, rigid.setpoint);
+        // the remembered point 1 m ahead of the drone: the barrier is 1 - 0.4
+        assert!((safe.barrier - 0.6).abs() < 1e-12, "{}", safe.barrier);
     }
 }

@@ -4,9 +4,13 @@
 
 pub mod attitude;
 pub mod avoidance;
+pub mod blocked;
 pub mod cascade;
 pub mod follow;
+pub mod memory;
 pub mod position;
 pub mod reference;
+pub mod safety;
 pub mod setpoint;
 pub mod tracking;
+pub mod trail;

@@ -13,7 +13,14 @@
 use nalgebra::Vector3;
 
 use crate::control::cascade::Cascade;
-use crate::control::follow::{FieldParams, Heuristics, Inputs, Mode, Params, discrete_update, evaluate};
+use super::follow_state;
+use crate::control::follow::{
+    Discrete, DiscreteParams, FieldParams, Heuristics, Inputs, Mode, Options, Params, SetpointMode, discrete_update,
+    evaluate,
+};
+use crate::control::memory::MemoryParams;
+use crate::control::safety::SafetyParams;
+use crate::control::trail::TRAIL_CAPACITY;
 use crate::math::attitude::{attitude_input, zero_attitude_warning};
 use crate::model::{Context, DefaultExperiment, Model, ModelError, Real, Store, Variable};
 use crate::variable_table;
@@ -55,6 +62,15 @@ variable_table! {
         k_m = Variable::parameter("k_m", 3.5039999999999996e-07, "N.m.s2/rad2", "Rotor drag-torque coefficient (Quadrotor default)").min(0.0).max(1.0),
         w_min = Variable::parameter("w_min", 0.0, "rad/s", "Minimum rotor speed command (Quadrotor default)").min(0.0).max(100000.0),
         w_max = Variable::parameter("w_max", 1100.0, "rad/s", "Maximum rotor speed command (Quadrotor default)").min(0.0).max(100000.0),
+        safety_filter = Variable::flag("safety_filter", true, "Safety filter on the commanded horizontal acceleration: keeps every remembered or detected obstacle point beyond body_radius + safety_margin (exponential CBF, exact projection)"),
+        setpoint_mode = Variable::text("setpoint_mode", "trail", "Setpoint: trail (follow_dist of path length behind the person along the trail they walked) or behind (seed 000's rigid point behind the person along the heading)"),
+        body_radius = Variable::parameter("body_radius", 0.35, "m", "Radius of the drone's body for the safety filter (Quadrotor: arm 0.255 m + a 10-inch rotor's 0.127 m, less the overlap)").min(0.0).max(10.0),
+        safety_margin = Variable::parameter("safety_margin", 0.05, "m", "Margin added to body_radius by the safety filter; gaps narrower than 2 (body_radius + safety_margin) block the drone").min(0.0).max(10.0),
+        cbf_rate = Variable::parameter("cbf_rate", 2.0, "1/s", "Safety filter: double pole lambda of the barrier dynamics h'' + 2 lambda h' + lambda^2 h >= 0 (approach speed towards a point at most about lambda h)").min(0.01).max(100.0),
+        memory_merge = Variable::parameter("memory_merge", 0.1, "m", "Obstacle memory: a hit closer than this to a remembered point replaces it").min(0.001).max(10.0),
+        memory_age = Variable::parameter("memory_age", 30.0, "s", "Obstacle memory: a point not detected again for this long is forgotten").min(0.0).max(1e6),
+        trail_spacing = Variable::parameter("trail_spacing", 0.1, "m", "Trail: spacing of the person's breadcrumbs (raised to (follow_dist + 2 m) / 127 when smaller, so the 128-crumb trail covers the follow distance)").min(0.01).max(10.0),
+        stall_time = Variable::parameter("stall_time", 0.3, "s", "Blocked: how long the safety filter must hold the drone without progress (slower than 0.2 m/s, setpoint farther than 0.3 m, correction above 0.5 m/s2)").min(0.0).max(100.0),
         avoidance_enabled = Variable::flag("avoidance_enabled", true, "Apply the repulsive + vortex field at all"),
         blending = Variable::flag("blending", true, "Heuristic: blend the field in with the cubic weight w(d_min)"),
         hysteresis = Variable::flag("hysteresis", true, "Heuristic: switch avoidance on below d_on and off above d_off (off: on whenever d_min < d_on)"),
@@ -143,10 +159,24 @@ variable_table! {
         error_x = Variable::output("error_x", "m", "Tracking error to the setpoint, x"),
         error_y = Variable::output("error_y", "m", "Tracking error to the setpoint, y"),
         error_z = Variable::output("error_z", "m", "Tracking error to the setpoint, z"),
+        barrier = Variable::output("barrier", "m", "Safety barrier h: the smallest distance from the vehicle center to a remembered or detected obstacle point, less body_radius + safety_margin (d_min - that when nothing is known)"),
+        filter_correction = Variable::output("filter_correction", "m/s2", "Change the safety filter made to the commanded horizontal acceleration (0 with the filter off or inactive)"),
+        accel_cmd_x = Variable::output("accel_cmd_x", "m/s2", "Commanded horizontal acceleration after the safety filter, world x"),
+        accel_cmd_y = Variable::output("accel_cmd_y", "m/s2", "Commanded horizontal acceleration after the safety filter, world y"),
+        blocked = Variable::flag_output("blocked", "The trail ahead leads through a gap narrower than 2 (body_radius + safety_margin), or the filter held the drone without progress for stall_time: the drone holds its position; changed at samples (CS) and time events (ME)"),
+        memory_count = Variable::discrete_counter("memory_count", "Obstacle memory: the number of live points (memory_1 .. memory_count)"),
+        trail_head = Variable::discrete_counter("trail_head", "Trail: the ring slot of the newest crumb (0-based: trail_{head+1})"),
+        trail_count = Variable::discrete_counter("trail_count", "Trail: the number of crumbs laid"),
+        hold_x = Variable::discrete_local("hold_x", "m", "Blocked: where the drone holds, world x"),
+        hold_y = Variable::discrete_local("hold_y", "m", "Blocked: where the drone holds, world y"),
+        stall_timer = Variable::discrete_local("stall_timer", "s", "Blocked: how long the stall condition has held"),
+        blocked_timer = Variable::discrete_local("blocked_timer", "s", "Blocked: how long the drone has been blocked"),
+        update_time = Variable::discrete_local("update_time", "s", "Time of the last discrete update"),
         avoidance_active = Variable::flag_output("avoidance_active", "Avoidance mode (hysteresis state), changed at samples (CS) and events (ME)"),
         rho = Variable::discrete_local("rho", "1", "Vortex direction: +1 counter-clockwise, -1 clockwise, chosen when avoidance engages"),
         switching_function = Variable::local("switching_function", "m", "Event indicator of the hysteresis: d_min - d_off while active, d_min - d_on otherwise"),
     }
+    then follow_state::rows()
 }
 
 const HIT_FLAGS: [V; 8] = [
@@ -216,9 +246,81 @@ fn params<T: Real>(v: &[T]) -> Params<T> {
             w_min: r(V::w_min),
             w_max: r(V::w_max),
         },
+        safety: SafetyParams {
+            radius: r(V::body_radius) + r(V::safety_margin),
+            rate: r(V::cbf_rate),
+            accel_limit: r(V::g) * r(V::max_tilt),
+        },
         arm_length: r(V::arm_length),
         k_m: r(V::k_m),
     }
+}
+
+fn options(store: &Store) -> Options {
+    Options {
+        heuristics: heuristics(store),
+        safety_filter: store.booleans[V::safety_filter.i()],
+        setpoint: if store.strings[V::setpoint_mode.i()] == "behind" {
+            SetpointMode::Behind
+        } else {
+            SetpointMode::Trail
+        },
+    }
+}
+
+fn discrete_params(store: &Store) -> DiscreteParams {
+    let r = |slot: V| store.reals[slot.i()];
+    DiscreteParams {
+        memory: MemoryParams {
+            merge_radius: r(V::memory_merge),
+            max_age: r(V::memory_age),
+        },
+        trail_spacing: trail_spacing(r(V::trail_spacing), r(V::follow_dist)),
+        stall_time: r(V::stall_time),
+    }
+}
+
+/// The crumb spacing in use: the parameter, raised so the trail covers follow_dist + 2 m.
+fn trail_spacing(parameter: f64, follow_dist: f64) -> f64 {
+    parameter.max((follow_dist + 2.0) / (TRAIL_CAPACITY - 1) as f64)
+}
+
+/// The discrete state; `reals` is the real-valued slots (the store's own are taken while the
+/// equations run).
+fn discrete<T: Real>(store: &Store, reals: &[T]) -> Discrete {
+    let count = |slot: V| usize::try_from(store.integers[slot.i()]).unwrap_or(0);
+    let r = |slot: V| reals[slot.i()].re();
+    let mut d = Discrete::new(r(V::update_time));
+    d.mode = Mode {
+        active: store.booleans[V::avoidance_active.i()],
+        rho: r(V::rho),
+    };
+    d.memory_count = count(V::memory_count);
+    d.trail_head = count(V::trail_head);
+    d.trail_count = count(V::trail_count);
+    d.blocked.blocked = store.booleans[V::blocked.i()];
+    d.blocked.hold = [r(V::hold_x), r(V::hold_y)];
+    d.blocked.stall_time = r(V::stall_timer);
+    d.blocked.blocked_time = r(V::blocked_timer);
+    follow_state::read(reals, V::COUNT, &mut d);
+    d
+}
+
+fn store_discrete(store: &mut Store, d: &Discrete) {
+    let to_int = |n: usize| i32::try_from(n).unwrap_or(i32::MAX);
+    store.booleans[V::avoidance_active.i()] = d.mode.active;
+    store.integers[V::memory_count.i()] = to_int(d.memory_count);
+    store.integers[V::trail_head.i()] = to_int(d.trail_head);
+    store.integers[V::trail_count.i()] = to_int(d.trail_count);
+    store.booleans[V::blocked.i()] = d.blocked.blocked;
+    let r = &mut store.reals;
+    r[V::rho.i()] = d.mode.rho;
+    r[V::hold_x.i()] = d.blocked.hold[0];
+    r[V::hold_y.i()] = d.blocked.hold[1];
+    r[V::stall_timer.i()] = d.blocked.stall_time;
+    r[V::blocked_timer.i()] = d.blocked.blocked_time;
+    r[V::update_time.i()] = d.updated;
+    follow_state::write(r, V::COUNT, d);
 }
 
 fn heuristics(store: &Store) -> Heuristics {
@@ -248,15 +350,6 @@ fn inputs<T: Real>(store: &Store, v: &[T]) -> Inputs<T> {
     }
 }
 
-/// The discrete mode; `reals` is the real-valued slots (the store's own are taken while the
-/// equations run).
-fn mode<T: Real>(store: &Store, reals: &[T]) -> Mode {
-    Mode {
-        active: store.booleans[V::avoidance_active.i()],
-        rho: reals[V::rho.i()].re(),
-    }
-}
-
 impl Model for FollowController {
     const IDENTIFIER: &'static str = "FollowController";
     const DESCRIPTION: &'static str = "Avoidance-augmented cascaded controller: setpoint behind the person, repulsive + vortex field with blending, hysteresis, smoothing, saturation; altitude PID, position PD, attitude PD, yaw PD, priority mixer";
@@ -279,6 +372,14 @@ impl Model for FollowController {
     }
 
     fn check_parameters(&self, store: &Store) -> Result<(), ModelError> {
+        let mode = &store.strings[V::setpoint_mode.i()];
+        if mode != "trail" && mode != "behind" {
+            return Err(ModelError::InvalidValue {
+                name: "setpoint_mode",
+                value: format!("{mode:?}"),
+                reason: "must be \"trail\" or \"behind\"".to_owned(),
+            });
+        }
         let r = &store.reals;
         if r[V::d_off.i()] <= r[V::d_on.i()] {
             return Err(ModelError::invalid(
@@ -305,23 +406,27 @@ impl Model for FollowController {
     }
 
     fn initialize(&mut self, store: &mut Store, _context: &Context) -> Result<(), ModelError> {
-        store.reals[V::rho.i()] = 1.0;
+        store_discrete(store, &Discrete::new(store.time()));
         Ok(())
     }
 
     fn equations<T: Real>(&self, store: &Store, v: &mut [T]) {
         let p = params(v);
-        let h = heuristics(store);
+        let o = options(store);
         let x = inputs(store, v);
-        let m = mode(store, v);
+        let d = discrete(store, v);
+        let spacing = trail_spacing(v[V::trail_spacing.i()].re(), v[V::follow_dist.i()].re());
         let out = evaluate(
             &p,
-            &h,
+            &o,
             &x,
             v[V::altitude_integral.i()],
             [v[V::force_x.i()], v[V::force_y.i()]],
-            &m,
+            &d,
+            spacing,
         );
+        let h = o.heuristics;
+        let m = d.mode;
         for (slot, w) in [
             V::rotor_speed_cmd_1,
             V::rotor_speed_cmd_2,
@@ -360,6 +465,10 @@ impl Model for FollowController {
                 (V::der_altitude_integral, out.integral_rate),
                 (V::der_force_x, out.force_rate[0]),
                 (V::der_force_y, out.force_rate[1]),
+                (V::barrier, out.barrier),
+                (V::filter_correction, out.filter_correction),
+                (V::accel_cmd_x, out.acceleration[0]),
+                (V::accel_cmd_y, out.acceleration[1]),
             ],
         );
         // the hysteresis' event indicator: d_min - d_off while active, d_min - d_on otherwise
@@ -373,10 +482,29 @@ impl Model for FollowController {
 
     fn event_update(&self, store: &mut Store) {
         let r = &store.reals;
-        let (p, h, x) = (params(r), heuristics(store), inputs(store, r));
-        let next = discrete_update(&p, &h, &x, &mode(store, r));
-        store.booleans[V::avoidance_active.i()] = next.active;
-        store.reals[V::rho.i()] = next.rho;
+        let (p, o, x) = (params(r), options(store), inputs(store, r));
+        let next = discrete_update(
+            &p,
+            &o,
+            &discrete_params(store),
+            &x,
+            r[V::altitude_integral.i()],
+            [r[V::force_x.i()], r[V::force_y.i()]],
+            &discrete(store, r),
+            store.time(),
+        );
+        store_discrete(store, &next);
+    }
+
+    fn next_event_time(&self, store: &Store) -> Option<f64> {
+        // Model Exchange: the discrete update (memory, trail, blocked) at every sample tick
+        let period = store.reals[V::sample_period.i()];
+        let now = store.time();
+        let mut next = ((now / period).floor() + 1.0) * period;
+        if next <= now {
+            next += period;
+        }
+        next.is_finite().then_some(next)
     }
 
     fn event_indicators() -> Vec<usize> {

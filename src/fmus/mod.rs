@@ -3,6 +3,7 @@
 #![forbid(unsafe_code)]
 
 pub mod follow_controller;
+mod follow_state;
 pub mod person_following;
 pub mod person_target;
 pub mod proximity_sensors;

@@ -17,6 +17,11 @@ variable_table! {
         scene = Variable::text("scene", "forest-sparse", "Scene: a bundled name or a path (for the sensors and the person)"),
         person_seed = Variable::integer("person_seed", 5678, "Seed of the person's RRT-Connect planner"),
         loop_walk = Variable::flag("loop_walk", false, "The person walks the route as a closed loop (back to the start and on, never arriving)"),
+        safety_filter = Variable::flag("safety_filter", true, "FollowController: the safety filter on the commanded acceleration (off: seed 000's method alone)"),
+        setpoint_mode = Variable::text("setpoint_mode", "trail", "FollowController: setpoint on the person's trail (trail) or seed 000's rigid point behind (behind)"),
+        range_noise_std = Variable::parameter("range_noise_std", 0.0, "m", "ProximitySensors: standard deviation of the range noise").min(0.0).max(10.0),
+        dropout_probability = Variable::parameter("dropout_probability", 0.0, "1", "ProximitySensors: probability that a ray reports no return").min(0.0).max(1.0),
+        noise_seed = Variable::integer("noise_seed", 0, "ProximitySensors: seed of the noise and dropout"),
         avoidance_enabled = Variable::flag("avoidance_enabled", true, "FollowController: apply the avoidance field"),
         blending = Variable::flag("blending", true, "FollowController heuristic: blending"),
         hysteresis = Variable::flag("hysteresis", true, "FollowController heuristic: hysteresis"),
@@ -45,6 +50,15 @@ variable_table! {
         longest_saturation = Variable::output("longest_saturation", "s", "Longest stretch with a rotor command at its speed limit"),
         last_avoidance_time = Variable::output("last_avoidance_time", "s", "Last time the avoidance was active (-1 before the first)"),
         saturation_stretch = Variable::discrete_local("saturation_stretch", "s", "Length of the current saturation stretch"),
+        setpoint_x = Variable::output("setpoint_x", "m", "The controller's setpoint, world x"),
+        setpoint_y = Variable::output("setpoint_y", "m", "The controller's setpoint, world y"),
+        setpoint_error = Variable::output("setpoint_error", "m", "Planar distance from the drone to the controller's setpoint"),
+        barrier = Variable::output("barrier", "m", "The controller's safety barrier h (distance to the nearest known obstacle point less body radius and margin)"),
+        min_barrier = Variable::output("min_barrier", "m", "Smallest barrier so far"),
+        filter_correction = Variable::output("filter_correction", "m/s2", "What the safety filter changed in the commanded acceleration"),
+        filter_active_time = Variable::output("filter_active_time", "s", "Time with the safety filter's correction above 0.01 m/s2"),
+        blocked_time = Variable::output("blocked_time", "s", "Time the controller reported blocked"),
+        blocked = Variable::flag_output("blocked", "The controller holds: the trail ahead is impassable for the drone"),
         collision = Variable::flag_output("collision", "True once the clearance has been negative"),
         avoidance_active = Variable::flag_output("avoidance_active", "The controller's avoidance mode"),
         arrived = Variable::flag_output("arrived", "The person has reached the goal"),
@@ -147,6 +161,10 @@ struct Taps {
     rotor_commands: [Tap; 4],
     speed_limits: [Tap; 2],
     avoidance_active: Tap,
+    setpoint: [Tap; 2],
+    barrier: Tap,
+    filter_correction: Tap,
+    blocked: Tap,
 }
 
 fn tap(units: &[Unit], identifier: &str, name: &str) -> Result<Tap, ModelError> {
@@ -176,6 +194,10 @@ impl Taps {
             rotor_commands: taps(units, "FollowController", ROTOR_COMMANDS)?,
             speed_limits: taps(units, "FollowController", ["w_min", "w_max"])?,
             avoidance_active: tap(units, "FollowController", "avoidance_active")?,
+            setpoint: taps(units, "FollowController", ["setpoint_x", "setpoint_y"])?,
+            barrier: tap(units, "FollowController", "barrier")?,
+            filter_correction: tap(units, "FollowController", "filter_correction")?,
+            blocked: tap(units, "FollowController", "blocked")?,
         })
     }
 }
@@ -304,14 +326,21 @@ impl Model for PersonFollowing {
                         set_real(&mut sub, name, value)?;
                     }
                 }
-                "ProximitySensors" => sub.set_string(index(info, "scene")?, scene_name.clone()),
+                "ProximitySensors" => {
+                    sub.set_string(index(info, "scene")?, scene_name.clone());
+                    set_real(&mut sub, "range_noise_std", store.reals[V::range_noise_std.i()])?;
+                    set_real(&mut sub, "dropout_probability", store.reals[V::dropout_probability.i()])?;
+                    sub.integers[index(info, "noise_seed")?] = store.integers[V::noise_seed.i()];
+                }
                 "PersonTarget" => {
                     sub.set_string(index(info, "scene")?, scene_name.clone());
                     sub.integers[index(info, "seed")?] = store.integers[V::person_seed.i()];
                     sub.booleans[index(info, "loop_walk")?] = store.booleans[V::loop_walk.i()];
                 }
                 "FollowController" => {
+                    sub.set_string(index(info, "setpoint_mode")?, store.strings[V::setpoint_mode.i()].clone());
                     for (name, flag) in [
+                        ("safety_filter", V::safety_filter),
                         ("avoidance_enabled", V::avoidance_enabled),
                         ("blending", V::blending),
                         ("hysteresis", V::hysteresis),
@@ -359,6 +388,7 @@ impl Model for PersonFollowing {
         the_loop.evaluate_all();
         the_loop.exchange();
         store.reals[V::min_clearance.i()] = f64::MAX;
+        store.reals[V::min_barrier.i()] = f64::MAX;
         store.reals[V::last_avoidance_time.i()] = -1.0;
         let now = store.time();
         record(&the_loop, store, 0.0, now);
@@ -447,6 +477,23 @@ fn record(l: &Loop, store: &mut Store, dt: f64, now: f64) {
         if l.flag(l.taps.avoidance_active) {
             r[V::last_avoidance_time.i()] = now;
         }
+        let [sx, sy] = l.taps.setpoint.map(|tap| l.real(tap));
+        r[V::setpoint_x.i()] = sx;
+        r[V::setpoint_y.i()] = sy;
+        r[V::setpoint_error.i()] = (x - sx).hypot(y - sy);
+        let barrier = l.real(l.taps.barrier);
+        r[V::barrier.i()] = barrier;
+        r[V::min_barrier.i()] = r[V::min_barrier.i()].min(barrier);
+        let correction = l.real(l.taps.filter_correction);
+        r[V::filter_correction.i()] = correction;
+        if correction > 0.01 {
+            r[V::filter_active_time.i()] += dt;
+        }
+        let blocked = l.flag(l.taps.blocked);
+        if blocked {
+            r[V::blocked_time.i()] += dt;
+        }
+        store.booleans[V::blocked.i()] = blocked;
         store.booleans[V::avoidance_active.i()] = l.flag(l.taps.avoidance_active);
         store.booleans[V::arrived.i()] = l.flag(l.taps.arrived);
     }

@@ -2,4 +2,5 @@
 #![forbid(unsafe_code)]
 
 pub mod attitude;
+pub mod projection;
 pub mod rng;

@@ -253,6 +253,34 @@ impl Variable {
         }
     }
 
+    /// A calculated discrete local integer (a count or an index of the model's discrete state).
+    pub fn discrete_counter(name: &'static str, description: &'static str) -> Self {
+        Self {
+            name,
+            description,
+            causality: Causality::Local,
+            variability: Variability::Discrete,
+            initial: Some(Initial::Calculated),
+            kind: Kind::Integer {
+                start: None,
+                min: None,
+                max: None,
+            },
+        }
+    }
+
+    /// A calculated discrete local Boolean (a flag of the model's discrete state).
+    pub fn discrete_flag(name: &'static str, description: &'static str) -> Self {
+        Self {
+            name,
+            description,
+            causality: Causality::Local,
+            variability: Variability::Discrete,
+            initial: Some(Initial::Calculated),
+            kind: Kind::Boolean { start: None },
+        }
+    }
+
     /// Sets the inclusive lower limit of a real or integer variable.
     pub fn min(mut self, limit: f64) -> Self {
         match &mut self.kind {
@@ -352,17 +380,22 @@ pub fn internal_step_variable() -> Variable {
 
 /// Declares a model's variable table and a matching index enum in one place, so value
 /// references, slots and the generated XML can never drift apart. `time` (vr 0) and
-/// `internal_step` (vr 1) come first in every table.
+/// `internal_step` (vr 1) come first in every table. An optional `then ROWS` appends
+/// generated rows (a block of slots) after the named ones, from index `COUNT` on.
 #[macro_export]
 macro_rules! variable_table {
-    ($vis:vis enum $enum_name:ident { $( $id:ident = $def:expr ),* $(,)? }) => {
+    ($vis:vis enum $enum_name:ident { $( $id:ident = $def:expr ),* $(,)? } $(then $extra:expr)?) => {
         /// Table index (= value reference) of each variable of this model.
         #[allow(non_camel_case_types, dead_code)]
         #[derive(Clone, Copy, Debug, PartialEq, Eq)]
         #[repr(usize)]
         $vis enum $enum_name { time, internal_step, $($id),* }
 
+        #[allow(dead_code)]
         impl $enum_name {
+            /// The number of named rows (generated rows start here).
+            pub const COUNT: usize = 2 + [$(stringify!($id)),*].len();
+
             /// The table index, also the value reference.
             #[inline]
             pub const fn i(self) -> usize {
@@ -370,13 +403,16 @@ macro_rules! variable_table {
             }
         }
 
-        /// The variable table, in the order of the enum above.
+        /// The variable table, in the order of the enum above, then any generated rows.
         fn variable_table() -> Vec<$crate::model::Variable> {
-            vec![
+            #[allow(unused_mut)]
+            let mut table = vec![
                 $crate::model::time_variable(),
                 $crate::model::internal_step_variable(),
                 $($def),*
-            ]
+            ];
+            $(table.extend($extra);)?
+            table
         }
     };
 }

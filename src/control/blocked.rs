@@ -1,0 +1,180 @@
+//! Blocked: when the trail leads through a gap the drone does not fit, or the safety filter
+//! holds the drone without progress, the drone holds its position and says so; it resumes by
+//! itself when the trail ahead becomes passable. Safety never depends on this logic (the
+//! filter runs either way); it is liveness and reporting (follow-avoid-anchors §6.4).
+//!
+//! The trail ahead is the part of the trail from the newest crumb within `reach` of the drone
+//! that is not newer than the setpoint, up to the setpoint. A gap is narrow when the trail
+//! ahead crosses the segment between two remembered points closer than 2 epsilon (body radius
+//! plus margin, on both sides): the person walked between them, the drone cannot.
+
+use super::memory::Remembered;
+use super::trail::Trail;
+
+/// A crumb this close to the drone [m] counts as where the drone is on the trail.
+pub const REACH: f64 = 1.0;
+/// Stall: the filter's correction above this [m/s^2] ...
+pub const STALL_CORRECTION: f64 = 0.5;
+/// ... with the drone slower than this [m/s] ...
+pub const STALL_SPEED: f64 = 0.2;
+/// ... and the setpoint farther than this [m].
+pub const STALL_DISTANCE: f64 = 0.3;
+/// After a stall without a narrow gap, the drone tries again after this long blocked [s].
+pub const RETRY_AFTER: f64 = 2.0;
+
+/// The blocked state (discrete, in the FMU's store).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BlockedState {
+    pub blocked: bool,
+    /// Where the drone holds while blocked.
+    pub hold: [f64; 2],
+    /// How long the stall condition has held [s].
+    pub stall_time: f64,
+    /// How long the drone has been blocked [s].
+    pub blocked_time: f64,
+}
+
+/// The trail ahead of `drone`, in walking order, ending at `setpoint`; empty when no crumb
+/// not newer than the setpoint is within [`REACH`].
+pub fn trail_ahead(trail: &Trail, setpoint_newer: usize, setpoint: [f64; 2], drone: [f64; 2]) -> Vec<[f64; 2]> {
+    let start = (setpoint_newer..trail.len()).find(|&k| {
+        let c = trail.crumb(k);
+        (c[0] - drone[0]).hypot(c[1] - drone[1]) <= REACH
+    });
+    let Some(start) = start else {
+        return Vec::new();
+    };
+    let mut ahead: Vec<[f64; 2]> = (setpoint_newer..=start).rev().map(|k| trail.crumb(k)).collect();
+    ahead.push(setpoint);
+    ahead
+}
+
+fn cross(o: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+}
+
+/// True when segments ab and cd cross (touching counts).
+fn segments_cross(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> bool {
+    let (d1, d2) = (cross(a, b, c), cross(a, b, d));
+    let (d3, d4) = (cross(c, d, a), cross(c, d, b));
+    d1 * d2 <= 0.0 && d3 * d4 <= 0.0 && !(d1 == 0.0 && d2 == 0.0)
+}
+
+fn distance_to_segment(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    let (ab, ap) = ([b[0] - a[0], b[1] - a[1]], [p[0] - a[0], p[1] - a[1]]);
+    let length2 = ab[0] * ab[0] + ab[1] * ab[1];
+    let t = if length2 > 0.0 {
+        ((ap[0] * ab[0] + ap[1] * ab[1]) / length2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (ap[0] - t * ab[0]).hypot(ap[1] - t * ab[1])
+}
+
+/// True when `path` crosses a segment between two `points` closer than `width`.
+pub fn narrow_gap(path: &[[f64; 2]], points: &[Remembered], width: f64) -> bool {
+    let near: Vec<[f64; 2]> = points
+        .iter()
+        .map(|m| [m.x, m.y])
+        .filter(|&p| path.windows(2).any(|s| distance_to_segment(p, s[0], s[1]) < width))
+        .collect();
+    for (i, &a) in near.iter().enumerate() {
+        for &b in &near[i + 1..] {
+            if (a[0] - b[0]).hypot(a[1] - b[1]) < width && path.windows(2).any(|s| segments_cross(a, b, s[0], s[1])) {
+                return true;
+            }
+        }
+    }
+    false
+}
+
+/// What the blocked logic sees at one sample.
+#[derive(Clone, Copy, Debug)]
+pub struct Progress {
+    pub drone: [f64; 2],
+    pub speed: f64,
+    pub setpoint: [f64; 2],
+    pub correction: f64,
+    /// A narrow gap on the trail ahead (or, while blocked, no trail ahead within reach).
+    pub gap_ahead: bool,
+    pub dt: f64,
+}
+
+/// One sample of the blocked logic; `stall_limit` is how long a stall must last.
+pub fn step(state: &BlockedState, x: &Progress, stall_limit: f64) -> BlockedState {
+    let stalled = x.correction > STALL_CORRECTION
+        && x.speed < STALL_SPEED
+        && (x.setpoint[0] - x.drone[0]).hypot(x.setpoint[1] - x.drone[1]) > STALL_DISTANCE;
+    let stall_time = if stalled { state.stall_time + x.dt } else { 0.0 };
+    if !state.blocked {
+        let blocked = x.gap_ahead || stall_time >= stall_limit;
+        return BlockedState {
+            blocked,
+            hold: if blocked { x.drone } else { state.hold },
+            stall_time,
+            blocked_time: 0.0,
+        };
+    }
+    let blocked_time = state.blocked_time + x.dt;
+    let near = (x.setpoint[0] - state.hold[0]).hypot(x.setpoint[1] - state.hold[1]) <= STALL_DISTANCE;
+    let resume = !x.gap_ahead && (near || blocked_time >= RETRY_AFTER);
+    BlockedState {
+        blocked: !resume,
+        hold: state.hold,
+        stall_time: 0.0,
+        blocked_time: if resume { 0.0 } else { blocked_time },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn at(x: f64, y: f64) -> Remembered {
+        Remembered { x, y, seen: 0.0 }
+    }
+
+    #[test]
+    fn a_door_narrower_than_the_drone_is_a_narrow_gap() {
+        let path = [[-2.0, 0.0], [0.0, 0.0], [2.0, 0.0]];
+        // door posts at y = +-0.35: 0.7 m apart, the drone needs 0.8
+        assert!(narrow_gap(&path, &[at(0.0, 0.35), at(0.0, -0.35)], 0.8));
+        // a 0.9 m door is passable
+        assert!(!narrow_gap(&path, &[at(0.0, 0.45), at(0.0, -0.45)], 0.8));
+        // two points on the same side are not a gap
+        assert!(!narrow_gap(&path, &[at(0.0, 0.35), at(0.3, 0.35)], 0.8));
+    }
+
+    #[test]
+    fn a_stall_blocks_and_holds_then_the_person_coming_back_resumes() {
+        let mut s = BlockedState {
+            blocked: false,
+            hold: [0.0; 2],
+            stall_time: 0.0,
+            blocked_time: 0.0,
+        };
+        let stuck = Progress {
+            drone: [1.0, 2.0],
+            speed: 0.05,
+            setpoint: [3.0, 2.0],
+            correction: 2.0,
+            gap_ahead: false,
+            dt: 0.002,
+        };
+        for _ in 0..149 {
+            s = step(&s, &stuck, 0.3);
+        }
+        assert!(!s.blocked);
+        s = step(&s, &stuck, 0.3);
+        assert!(s.blocked && s.hold == [1.0, 2.0]);
+        s = step(&s, &stuck, 0.3);
+        assert!(s.blocked);
+        let back = Progress {
+            setpoint: [1.1, 2.0],
+            ..stuck
+        };
+        assert!(!step(&s, &back, 0.3).blocked);
+        // a narrow gap keeps it blocked even with the setpoint near
+        assert!(step(&s, &Progress { gap_ahead: true, ..back }, 0.3).blocked);
+    }
+}

@@ -1,0 +1,176 @@
+//! The safety filter between the position loop and the attitude loop: the horizontal
+//! acceleration closest to the one the tracking law commands that keeps every remembered or
+//! detected obstacle point outside the body radius plus a margin.
+//!
+//! Barrier per point o (planar): h = |p - o| - epsilon, epsilon = body radius + margin. h has
+//! relative degree 2 in the commanded acceleration a of the double integrator p'' = a:
+//! h' = n . v and h'' = n . a + (|v|^2 - (n . v)^2) / |p - o|, n = (p - o) / |p - o|. The
+//! exponential CBF condition (Nguyen & Sreenath, "Exponential control barrier functions for
+//! enforcing high relative-degree safety-critical constraints", ACC 2016) with both poles at
+//! -lambda, h'' + 2 lambda h' + lambda^2 h >= 0, is one half-plane in a per point:
+//! n . a >= -(|v|^2 - (n . v)^2) / |p - o| - 2 lambda h' - lambda^2 h. It keeps
+//! {h >= 0, h' + lambda h >= 0} forward invariant (Ames et al., "Control barrier functions:
+//! theory and applications", ECC 2019), so h >= 0 holds as long as the half-planes can be met.
+//!
+//! The tilt limit is four more half-planes: |a| <= g max_tilt along the heading and across it
+//! (the box the cascade's tilt clamp allows), so the filtered command is never clipped after
+//! the filter. The result is the exact Euclidean projection of the command onto all of them
+//! ([`crate::math::projection`], Seidel's algorithm; no iterative solver). When they have no
+//! common point the tilt limit is dropped (the attitude loop clips what is left); when even
+//! the obstacle half-planes alone have none (the vehicle pinched between points on opposite
+//! sides), the filter brakes: a = -2 lambda v.
+
+use crate::math::projection::{HalfPlane, project};
+use crate::model::Real;
+
+/// The most half-planes one evaluation takes: the tilt box and every point that can bind.
+pub const MAX_CONSTRAINTS: usize = 4 + super::memory::MEMORY_CAPACITY + 8;
+
+/// The filter's settings.
+#[derive(Clone, Copy, Debug)]
+pub struct SafetyParams<T> {
+    /// epsilon: body radius plus margin [m].
+    pub radius: T,
+    /// lambda: the double pole of the barrier dynamics [1/s].
+    pub rate: T,
+    /// The acceleration the tilt limit allows along each heading-frame axis [m/s^2].
+    pub accel_limit: T,
+}
+
+/// What the filter returns.
+#[derive(Clone, Copy, Debug)]
+pub struct Filtered<T> {
+    /// The filtered horizontal acceleration [m/s^2], world frame.
+    pub acceleration: [T; 2],
+    /// min over the points of h [m].
+    pub barrier: T,
+    /// |filtered - nominal within the tilt box| [m/s^2]: what the obstacles changed.
+    pub correction: T,
+    /// False when the constraints had no common point (tilt limit dropped, or braking).
+    pub feasible: bool,
+}
+
+/// Filters `nominal` at `position`, `velocity` (world, planar) and heading `yaw` against
+/// `points` (world, planar). `barrier_floor` is the barrier when no point is known (d_min -
+/// epsilon, the free range of the rays). With `enforce` false the command passes unchanged
+/// and only the barrier is measured (the ablation).
+#[allow(clippy::too_many_arguments)]
+pub fn filter<T: Real>(
+    nominal: [T; 2],
+    position: [T; 2],
+    velocity: [T; 2],
+    yaw: T,
+    points: impl Iterator<Item = [T; 2]>,
+    barrier_floor: T,
+    p: &SafetyParams<T>,
+    enforce: bool,
+) -> Filtered<T> {
+    let (s, c) = (yaw.sin(), yaw.cos());
+    let limit = p.accel_limit;
+    let zero = T::zero();
+    let mut planes = [HalfPlane {
+        normal: [zero; 2],
+        bound: zero,
+    }; MAX_CONSTRAINTS];
+    for (k, normal) in [[c, s], [-c, -s], [-s, c], [s, -c]].into_iter().enumerate() {
+        planes[k] = HalfPlane { normal, bound: -limit };
+    }
+    let mut n = 4;
+    let mut barrier = barrier_floor;
+    // a half-plane whose bound is below -sqrt(2) limit holds everywhere in the box
+    let never_binds = -limit * T::from(std::f64::consts::SQRT_2);
+    let lambda = p.rate;
+    let speed2 = velocity[0] * velocity[0] + velocity[1] * velocity[1];
+    for point in points {
+        let (dx, dy) = (position[0] - point[0], position[1] - point[1]);
+        let d = (dx * dx + dy * dy).sqrt();
+        if d <= T::from(1e-9) {
+            continue;
+        }
+        let h = d - p.radius;
+        barrier = barrier.min(h);
+        if !enforce {
+            continue;
+        }
+        let normal = [dx / d, dy / d];
+        let h_dot = normal[0] * velocity[0] + normal[1] * velocity[1];
+        let bound = -(speed2 - h_dot * h_dot) / d - T::from(2.0) * lambda * h_dot - lambda * lambda * h;
+        if bound > never_binds && n < MAX_CONSTRAINTS {
+            planes[n] = HalfPlane { normal, bound };
+            n += 1;
+        }
+    }
+    if !enforce {
+        return Filtered {
+            acceleration: nominal,
+            barrier,
+            correction: zero,
+            feasible: true,
+        };
+    }
+    // the nominal within the tilt box (what the cascade would fly without the filter)
+    let (forward, left) = (c * nominal[0] + s * nominal[1], -s * nominal[0] + c * nominal[1]);
+    let (forward, left) = (forward.max(-limit).min(limit), left.max(-limit).min(limit));
+    let boxed = [c * forward - s * left, s * forward + c * left];
+    let (acceleration, feasible) = match project(nominal, &planes[..n]) {
+        Some(a) => (a, true),
+        None => match project(nominal, &planes[4..n]) {
+            Some(a) => (a, false),
+            None => (
+                [-T::from(2.0) * lambda * velocity[0], -T::from(2.0) * lambda * velocity[1]],
+                false,
+            ),
+        },
+    };
+    let (ex, ey) = (acceleration[0] - boxed[0], acceleration[1] - boxed[1]);
+    Filtered {
+        acceleration,
+        barrier,
+        correction: (ex * ex + ey * ey).sqrt(),
+        feasible,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const P: SafetyParams<f64> = SafetyParams {
+        radius: 0.4,
+        rate: 2.0,
+        accel_limit: 3.0,
+    };
+
+    #[test]
+    fn leaves_a_safe_command_alone_and_brakes_before_a_wall() {
+        // nothing near: the command passes (within the tilt box)
+        let f = filter([1.0, 0.5], [0.0, 0.0], [1.0, 0.0], 0.0, std::iter::empty(), 4.6, &P, true);
+        assert!(f.feasible && f.correction < 1e-12 && f.acceleration == [1.0, 0.5]);
+        // a point 1 m ahead, closing at 1.5 m/s: h = 0.6, h' = -1.5, so -a_x >= 6 - 2.4:
+        // braking at 3.6 m/s^2 is more than the 3 m/s^2 box: the box is dropped
+        let f = filter([1.0, 0.0], [0.0, 0.0], [1.5, 0.0], 0.0, [[1.0, 0.0]].into_iter(), 4.6, &P, true);
+        assert!(!f.feasible && (f.acceleration[0] + 3.6).abs() < 1e-12, "{f:?}");
+        assert!((f.barrier - 0.6).abs() < 1e-12);
+        // slower, at 0.5 m/s: -a_x >= 2 - 2.4, so a_x <= 0.4, inside the box
+        let f = filter([1.0, 0.0], [0.0, 0.0], [0.5, 0.0], 0.0, [[1.0, 0.0]].into_iter(), 4.6, &P, true);
+        assert!(f.feasible && (f.acceleration[0] - 0.4).abs() < 1e-12, "{f:?}");
+        assert!((f.correction - 0.6).abs() < 1e-12);
+    }
+
+    #[test]
+    fn every_point_condition_holds_after_the_filter() {
+        // wall points 0.7 m to the north, moving east along it at 1 m/s, commanded towards it
+        let wall: Vec<[f64; 2]> = (-10..=10).map(|k| [k as f64 * 0.1, 0.7]).collect();
+        let (v, command) = ([1.0, 0.0], [1.0, 2.0]);
+        let f = filter(command, [0.0, 0.0], v, 0.0, wall.iter().copied(), 4.6, &P, true);
+        assert!(f.feasible && f.acceleration[1] < 1.0, "{f:?}");
+        for o in &wall {
+            let (dx, dy) = (-o[0], -o[1]);
+            let d = dx.hypot(dy);
+            let n = [dx / d, dy / d];
+            let h_dot = n[0] * v[0] + n[1] * v[1];
+            let h_ddot = n[0] * f.acceleration[0] + n[1] * f.acceleration[1] + (1.0 - h_dot * h_dot) / d;
+            assert!(h_ddot + 2.0 * P.rate * h_dot + P.rate * P.rate * (d - P.radius) >= -1e-9, "{o:?}");
+        }
+    }
+}
