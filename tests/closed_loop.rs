@@ -122,6 +122,7 @@ fn fly(
             .map(|r| r.range)
             .fold(sensors.max_range, f64::min);
         let inputs = Inputs {
+            time: 0.0,
             position: x.position,
             velocity: x.velocity,
             attitude: x.attitude,

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="PersonFollowing" instantiationToken="{652f46f8-6b88-fb59-7494-2b70cc8daa48}" description="The person-following closed loop (Quadrotor, ProximitySensors, PersonTarget, FollowController) in one Co-Simulation FMU, with the metrics as outputs" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="PersonFollowing" instantiationToken="{e3eebf4a-5258-a69b-6310-b75a3667c306}" description="The person-following closed loop (Quadrotor, ProximitySensors, PersonTarget, FollowController) in one Co-Simulation FMU, with the metrics as outputs" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="PersonFollowing" canHandleVariableCommunicationStepSize="true" hasEventMode="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" canGetAndSetFMUState="true" canSerializeFMUState="false" providesDirectionalDerivatives="false" providesAdjointDerivatives="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -14,6 +14,9 @@
     <Unit name="rad">
       <BaseUnit rad="1"/>
       <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
     </Unit>
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
@@ -41,53 +44,53 @@
     <Float64 name="range_noise_std" valueReference="7" description="ProximitySensors: standard deviation of the range noise" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="10.0" start="0.0"/>
     <Float64 name="dropout_probability" valueReference="8" description="ProximitySensors: probability that a ray reports no return" causality="parameter" variability="fixed" initial="exact" unit="1" min="0.0" max="1.0" start="0.0"/>
     <Int32 name="noise_seed" valueReference="9" description="ProximitySensors: seed of the noise and dropout" causality="parameter" variability="fixed" initial="exact" start="0"/>
-    <Boolean name="avoidance_enabled" valueReference="10" description="FollowController: apply the avoidance field" causality="parameter" variability="fixed" initial="exact" start="true"/>
-    <Boolean name="blending" valueReference="11" description="FollowController heuristic: blending" causality="parameter" variability="fixed" initial="exact" start="true"/>
-    <Boolean name="hysteresis" valueReference="12" description="FollowController heuristic: hysteresis" causality="parameter" variability="fixed" initial="exact" start="true"/>
-    <Boolean name="smoothing" valueReference="13" description="FollowController heuristic: smoothing" causality="parameter" variability="fixed" initial="exact" start="true"/>
-    <Boolean name="saturation" valueReference="14" description="FollowController heuristic: saturation" causality="parameter" variability="fixed" initial="exact" start="true"/>
-    <Float64 name="follow_dist" valueReference="15" description="Follow distance (FollowController and the follow-error metric)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="100.0" start="1.2"/>
-    <Float64 name="altitude" valueReference="16" description="Desired altitude above the person&apos;s ground" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="100.0" start="1.5"/>
-    <Float64 name="drone_radius" valueReference="17" description="Drone radius for the clearance metric" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="10.0" start="0.35"/>
-    <Float64 name="clearance_threshold" valueReference="18" description="Clearance below which time is counted" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="100.0" start="0.3"/>
-    <Float64 name="x" valueReference="19" description="Drone position, world x" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="y" valueReference="20" description="Drone position, world y" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="z" valueReference="21" description="Drone position, world z" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="roll" valueReference="22" description="Drone roll" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="pitch" valueReference="23" description="Drone pitch" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="yaw" valueReference="24" description="Drone yaw" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="attitude_norm_error" valueReference="25" description="| |q| - 1 | of the plant&apos;s attitude quaternion (held near 0 by its norm stabilization)" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="person_x" valueReference="26" description="Person position, world x" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="person_y" valueReference="27" description="Person position, world y" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="person_yaw" valueReference="28" description="Person heading" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="follow_error" valueReference="29" description="|planar distance(drone, person) - follow_dist|" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="clearance" valueReference="30" description="Exact clearance: distance to the nearest obstacle surface minus the drone radius" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="min_clearance" valueReference="31" description="Smallest clearance so far" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="time_below_threshold" valueReference="32" description="Time spent with clearance below clearance_threshold" causality="output" variability="continuous" initial="calculated" unit="s"/>
-    <Float64 name="avoidance_switches" valueReference="33" description="Number of avoidance on/off switches so far" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="saturation_time" valueReference="34" description="Time with any rotor command at its speed limit" causality="output" variability="continuous" initial="calculated" unit="s"/>
-    <Float64 name="longest_saturation" valueReference="35" description="Longest stretch with a rotor command at its speed limit" causality="output" variability="continuous" initial="calculated" unit="s"/>
-    <Float64 name="last_avoidance_time" valueReference="36" description="Last time the avoidance was active (-1 before the first)" causality="output" variability="continuous" initial="calculated" unit="s"/>
-    <Float64 name="saturation_stretch" valueReference="37" description="Length of the current saturation stretch" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="setpoint_x" valueReference="38" description="The controller&apos;s setpoint, world x" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="setpoint_y" valueReference="39" description="The controller&apos;s setpoint, world y" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="setpoint_error" valueReference="40" description="Planar distance from the drone to the controller&apos;s setpoint" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="barrier" valueReference="41" description="The controller&apos;s safety barrier h (distance to the nearest known obstacle point less body radius and margin)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="min_barrier" valueReference="42" description="Smallest barrier so far" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="filter_correction" valueReference="43" description="What the safety filter changed in the commanded acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="filter_active_time" valueReference="44" description="Time with the safety filter&apos;s correction above 0.01 m/s2" causality="output" variability="continuous" initial="calculated" unit="s"/>
-    <Float64 name="blocked_time" valueReference="45" description="Time the controller reported blocked" causality="output" variability="continuous" initial="calculated" unit="s"/>
-    <Boolean name="blocked" valueReference="46" description="The controller holds: the trail ahead is impassable for the drone" causality="output" variability="discrete" initial="calculated"/>
-    <Boolean name="collision" valueReference="47" description="True once the clearance has been negative" causality="output" variability="discrete" initial="calculated"/>
-    <Boolean name="avoidance_active" valueReference="48" description="The controller&apos;s avoidance mode" causality="output" variability="discrete" initial="calculated"/>
-    <Boolean name="arrived" valueReference="49" description="The person has reached the goal" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="yaw_scan" valueReference="10" description="FollowController: amplitude of the yaw scan" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="0.0" max="1.6" start="0.0"/>
+    <Float64 name="yaw_scan_period" valueReference="11" description="FollowController: period of the yaw scan" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.01" max="1000.0" start="1.0"/>
+    <Float64 name="safety_margin" valueReference="12" description="FollowController: margin of the safety filter beyond the body radius" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="10.0" start="0.05"/>
+    <Float64 name="cbf_delay" valueReference="13" description="FollowController: prediction horizon of the safety filter" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.0" max="1.0" start="0.1"/>
+    <Float64 name="cbf_rate" valueReference="14" description="FollowController: pole lambda of the safety filter&apos;s barrier dynamics" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.01" max="100.0" start="2.0"/>
+    <Boolean name="avoidance_enabled" valueReference="15" description="FollowController: apply the avoidance field" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Boolean name="blending" valueReference="16" description="FollowController heuristic: blending" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Boolean name="hysteresis" valueReference="17" description="FollowController heuristic: hysteresis" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Boolean name="smoothing" valueReference="18" description="FollowController heuristic: smoothing" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Boolean name="saturation" valueReference="19" description="FollowController heuristic: saturation" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Float64 name="follow_dist" valueReference="20" description="Follow distance (FollowController and the follow-error metric)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="100.0" start="1.2"/>
+    <Float64 name="altitude" valueReference="21" description="Desired altitude above the person&apos;s ground" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="100.0" start="1.5"/>
+    <Float64 name="drone_radius" valueReference="22" description="Drone radius for the clearance metric" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="10.0" start="0.35"/>
+    <Float64 name="clearance_threshold" valueReference="23" description="Clearance below which time is counted" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="100.0" start="0.3"/>
+    <Float64 name="x" valueReference="24" description="Drone position, world x" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="y" valueReference="25" description="Drone position, world y" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="z" valueReference="26" description="Drone position, world z" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="roll" valueReference="27" description="Drone roll" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="pitch" valueReference="28" description="Drone pitch" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="yaw" valueReference="29" description="Drone yaw" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="attitude_norm_error" valueReference="30" description="| |q| - 1 | of the plant&apos;s attitude quaternion (held near 0 by its norm stabilization)" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="person_x" valueReference="31" description="Person position, world x" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="person_y" valueReference="32" description="Person position, world y" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="person_yaw" valueReference="33" description="Person heading" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="follow_error" valueReference="34" description="|planar distance(drone, person) - follow_dist|" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="clearance" valueReference="35" description="Exact clearance: distance to the nearest obstacle surface minus the drone radius" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="min_clearance" valueReference="36" description="Smallest clearance so far" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="time_below_threshold" valueReference="37" description="Time spent with clearance below clearance_threshold" causality="output" variability="continuous" initial="calculated" unit="s"/>
+    <Float64 name="avoidance_switches" valueReference="38" description="Number of avoidance on/off switches so far" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="saturation_time" valueReference="39" description="Time with any rotor command at its speed limit" causality="output" variability="continuous" initial="calculated" unit="s"/>
+    <Float64 name="longest_saturation" valueReference="40" description="Longest stretch with a rotor command at its speed limit" causality="output" variability="continuous" initial="calculated" unit="s"/>
+    <Float64 name="last_avoidance_time" valueReference="41" description="Last time the avoidance was active (-1 before the first)" causality="output" variability="continuous" initial="calculated" unit="s"/>
+    <Float64 name="saturation_stretch" valueReference="42" description="Length of the current saturation stretch" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="setpoint_x" valueReference="43" description="The controller&apos;s setpoint, world x" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="setpoint_y" valueReference="44" description="The controller&apos;s setpoint, world y" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="setpoint_error" valueReference="45" description="Planar distance from the drone to the controller&apos;s setpoint" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="barrier" valueReference="46" description="The controller&apos;s safety barrier h (distance to the nearest known obstacle point less body radius and margin)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="min_barrier" valueReference="47" description="Smallest barrier so far" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="filter_correction" valueReference="48" description="What the safety filter changed in the commanded acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="filter_active_time" valueReference="49" description="Time with the safety filter&apos;s correction above 0.01 m/s2" causality="output" variability="continuous" initial="calculated" unit="s"/>
+    <Float64 name="blocked_time" valueReference="50" description="Time the controller reported blocked" causality="output" variability="continuous" initial="calculated" unit="s"/>
+    <Boolean name="blocked" valueReference="51" description="The controller holds: the trail ahead is impassable for the drone" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="collision" valueReference="52" description="True once the clearance has been negative" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="avoidance_active" valueReference="53" description="The controller&apos;s avoidance mode" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="arrived" valueReference="54" description="The person has reached the goal" causality="output" variability="discrete" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="19" dependencies=""/>
-    <Output valueReference="20" dependencies=""/>
-    <Output valueReference="21" dependencies=""/>
-    <Output valueReference="22" dependencies=""/>
-    <Output valueReference="23" dependencies=""/>
     <Output valueReference="24" dependencies=""/>
     <Output valueReference="25" dependencies=""/>
     <Output valueReference="26" dependencies=""/>
@@ -101,11 +104,11 @@
     <Output valueReference="34" dependencies=""/>
     <Output valueReference="35" dependencies=""/>
     <Output valueReference="36" dependencies=""/>
+    <Output valueReference="37" dependencies=""/>
     <Output valueReference="38" dependencies=""/>
     <Output valueReference="39" dependencies=""/>
     <Output valueReference="40" dependencies=""/>
     <Output valueReference="41" dependencies=""/>
-    <Output valueReference="42" dependencies=""/>
     <Output valueReference="43" dependencies=""/>
     <Output valueReference="44" dependencies=""/>
     <Output valueReference="45" dependencies=""/>
@@ -113,35 +116,40 @@
     <Output valueReference="47" dependencies=""/>
     <Output valueReference="48" dependencies=""/>
     <Output valueReference="49" dependencies=""/>
-    <InitialUnknown valueReference="19" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-    <InitialUnknown valueReference="20" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-    <InitialUnknown valueReference="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-    <InitialUnknown valueReference="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-    <InitialUnknown valueReference="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-    <InitialUnknown valueReference="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-    <InitialUnknown valueReference="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-    <InitialUnknown valueReference="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-    <InitialUnknown valueReference="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-    <InitialUnknown valueReference="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-    <InitialUnknown valueReference="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-    <InitialUnknown valueReference="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-    <InitialUnknown valueReference="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-    <InitialUnknown valueReference="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-    <InitialUnknown valueReference="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-    <InitialUnknown valueReference="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-    <InitialUnknown valueReference="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-    <InitialUnknown valueReference="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-    <InitialUnknown valueReference="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-    <InitialUnknown valueReference="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-    <InitialUnknown valueReference="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-    <InitialUnknown valueReference="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-    <InitialUnknown valueReference="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-    <InitialUnknown valueReference="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-    <InitialUnknown valueReference="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-    <InitialUnknown valueReference="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-    <InitialUnknown valueReference="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-    <InitialUnknown valueReference="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-    <InitialUnknown valueReference="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-    <InitialUnknown valueReference="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
+    <Output valueReference="50" dependencies=""/>
+    <Output valueReference="51" dependencies=""/>
+    <Output valueReference="52" dependencies=""/>
+    <Output valueReference="53" dependencies=""/>
+    <Output valueReference="54" dependencies=""/>
+    <InitialUnknown valueReference="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+    <InitialUnknown valueReference="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+    <InitialUnknown valueReference="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+    <InitialUnknown valueReference="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+    <InitialUnknown valueReference="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+    <InitialUnknown valueReference="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+    <InitialUnknown valueReference="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+    <InitialUnknown valueReference="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+    <InitialUnknown valueReference="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+    <InitialUnknown valueReference="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+    <InitialUnknown valueReference="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+    <InitialUnknown valueReference="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+    <InitialUnknown valueReference="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+    <InitialUnknown valueReference="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+    <InitialUnknown valueReference="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+    <InitialUnknown valueReference="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+    <InitialUnknown valueReference="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+    <InitialUnknown valueReference="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+    <InitialUnknown valueReference="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+    <InitialUnknown valueReference="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+    <InitialUnknown valueReference="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+    <InitialUnknown valueReference="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+    <InitialUnknown valueReference="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+    <InitialUnknown valueReference="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+    <InitialUnknown valueReference="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+    <InitialUnknown valueReference="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+    <InitialUnknown valueReference="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+    <InitialUnknown valueReference="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+    <InitialUnknown valueReference="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+    <InitialUnknown valueReference="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -175,6 +175,16 @@ mod tests {
         };
         assert!(!step(&s, &back, 0.3).blocked);
         // a narrow gap keeps it blocked even with the setpoint near
-        assert!(step(&s, &Progress { gap_ahead: true, ..back }, 0.3).blocked);
+        assert!(
+            step(
+                &s,
+                &Progress {
+                    gap_ahead: true,
+                    ..back
+                },
+                0.3
+            )
+            .blocked
+        );
     }
 }

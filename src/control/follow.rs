@@ -16,8 +16,8 @@ use super::avoidance::{avoidance_state, vortex_direction};
 use super::blocked::{self, BlockedState, Progress, narrow_gap, trail_ahead};
 use super::cascade::Cascade;
 use super::memory::{MEMORY_CAPACITY, MemoryParams, Remembered, remember};
-pub use super::reference::{FieldParams, Heuristics};
 use super::reference::avoidance_field;
+pub use super::reference::{FieldParams, Heuristics};
 use super::safety::{SafetyParams, filter};
 use super::setpoint::virtual_setpoint;
 use super::tracking::{Reference, TrackingLaw, VehicleState};
@@ -32,6 +32,9 @@ pub struct Params<T> {
     pub follow_dist: T,
     pub lateral_offset: T,
     pub altitude: T,
+    /// Amplitude [rad] and period [s] of the yaw scan added to the person's heading.
+    pub yaw_scan: T,
+    pub yaw_scan_period: T,
     pub field: FieldParams<T>,
     pub cascade: Cascade<T>,
     pub safety: SafetyParams<T>,
@@ -83,6 +86,8 @@ pub struct DiscreteParams {
 /// What the controller sees.
 #[derive(Clone, Copy, Debug)]
 pub struct Inputs<T> {
+    /// The time [s] (the yaw scan's phase).
+    pub time: T,
     pub position: Vector3<T>,
     pub velocity: Vector3<T>,
     pub attitude: Quaternion<T>,
@@ -241,6 +246,29 @@ fn setpoint<T: Real>(p: &Params<T>, o: &Options, x: &Inputs<T>, d: &Discrete, sp
     (point, [speed * dx, speed * dy], at.newer)
 }
 
+/// The yaw scan: yaw_scan sin(2 pi t / period) and its rate. Eight rays 45 deg apart leave
+/// wedges a thin pillar can hide in until it is closer than the body radius
+/// (follow-avoid-anchors §3.4); turning the rays by half their spacing either way sweeps every
+/// bearing once per half period, so the memory learns such a pillar while it is still far.
+fn yaw_scan<T: Real>(p: &Params<T>, time: T) -> (T, T) {
+    let omega = T::from(std::f64::consts::TAU) / p.yaw_scan_period;
+    let phase = omega * time;
+    (p.yaw_scan * phase.sin(), p.yaw_scan * omega * phase.cos())
+}
+
+/// The horizontal acceleration the present tilt gives with the thrust holding the altitude:
+/// g (R e3)_xy / (R e3)_z, R the body-to-world rotation of the unit quaternion q.
+fn tilt_acceleration<T: Real>(q: &Quaternion<T>, gravity: T) -> [T; 2] {
+    let two = T::from(2.0);
+    let up = [
+        two * (q.i * q.k + q.w * q.j),
+        two * (q.j * q.k - q.w * q.i),
+        T::one() - two * (q.i * q.i + q.j * q.j),
+    ];
+    let z = up[2].max(T::from(0.2));
+    [gravity * up[0] / z, gravity * up[1] / z]
+}
+
 impl<T: Real> Inputs<T> {
     /// The vehicle part of the inputs.
     pub fn vehicle(&self) -> VehicleState<T> {
@@ -279,12 +307,13 @@ pub fn evaluate<T: Real>(
         d.mode.active,
         d.mode.rho,
     );
+    let (scan, scan_rate) = yaw_scan(p, x.time);
     let mut reference = Reference {
         position: setpoint,
         velocity: setpoint_v,
         shift: field.applied,
-        yaw: x.person_yaw,
-        yaw_rate: x.person_yaw_rate,
+        yaw: x.person_yaw + scan,
+        yaw_rate: x.person_yaw_rate + scan_rate,
     };
     if o.safety_filter && d.blocked.blocked {
         // hold where the drone stopped
@@ -307,6 +336,7 @@ pub fn evaluate<T: Real>(
         nominal,
         vehicle,
         [x.velocity.x, x.velocity.y],
+        tilt_acceleration(&x.attitude, p.cascade.gravity),
         super::cascade::heading(&x.attitude),
         remembered.chain(detected),
         x.d_min - p.safety.radius,
@@ -393,7 +423,12 @@ pub fn discrete_update(
         }
     }
     next.mode.active = active;
-    let detected = x.hits.iter().zip(&x.hit).filter(|(_, hit)| **hit).map(|(point, _)| [point[0], point[1]]);
+    let detected = x
+        .hits
+        .iter()
+        .zip(&x.hit)
+        .filter(|(_, hit)| **hit)
+        .map(|(point, _)| [point[0], point[1]]);
     next.memory_count = remember(&mut next.memory, d.memory_count, detected, vehicle, now, &dp.memory);
     let person = [x.person.x, x.person.y];
     let on_trail = d.trail_count > 0 && {
@@ -437,6 +472,8 @@ impl Params<f64> {
             follow_dist: 1.2,
             lateral_offset: 0.0,
             altitude: 1.5,
+            yaw_scan: 0.0,
+            yaw_scan_period: 1.0,
             field: FieldParams {
                 k_rep: 3.0,
                 k_vor: 1.5,
@@ -473,6 +510,7 @@ impl Params<f64> {
                 radius: 0.35 + 0.05,
                 rate: 2.0,
                 accel_limit: 9.80665 * 0.35,
+                delay: 0.1,
             },
             arm_length: a.arm_length,
             k_m: a.k_m,
@@ -504,6 +542,7 @@ mod tests {
         let mut hits = [[0.0; 3]; 8];
         hits[2] = point;
         Inputs {
+            time: 0.0,
             position: Vector3::new(-1.2, 0.0, 1.5),
             velocity: Vector3::zeros(),
             attitude: Quaternion::identity(),
@@ -552,7 +591,15 @@ mod tests {
     fn the_field_is_gated_by_the_mode_and_bounded_by_f_max() {
         let p = Params::iris();
         let x = hovering_with_a_hit([-0.9, 0.0, 1.5], 0.3);
-        let off = evaluate(&p, &seed(Heuristics::ALL), &x, 0.0, [0.0; 2], &with_mode(false, 1.0), 0.1);
+        let off = evaluate(
+            &p,
+            &seed(Heuristics::ALL),
+            &x,
+            0.0,
+            [0.0; 2],
+            &with_mode(false, 1.0),
+            0.1,
+        );
         assert_eq!(off.f_rep, [0.0; 2]);
         let h = Heuristics {
             smoothing: false,
@@ -561,7 +608,10 @@ mod tests {
         let on = evaluate(&p, &seed(h), &x, 0.0, [0.0; 2], &with_mode(true, 1.0), 0.1);
         let applied = on.applied_force[0].hypot(on.applied_force[1]);
         let raw = (on.f_rep[0] + on.f_vor[0]).hypot(on.f_rep[1] + on.f_vor[1]);
-        assert!(raw > p.field.f_max && (applied - p.field.f_max).abs() < 1e-12, "{raw} {applied}");
+        assert!(
+            raw > p.field.f_max && (applied - p.field.f_max).abs() < 1e-12,
+            "{raw} {applied}"
+        );
         let unbounded = evaluate(
             &p,
             &seed(Heuristics { saturation: false, ..h }),
@@ -591,19 +641,44 @@ mod tests {
         let held = discrete_update(&p, &o, &dp, &x, 0.0, [0.0; 2], &engaged, 0.002);
         assert!(held.mode.active && held.mode.rho == -1.0);
         x.d_min = 2.3;
-        assert!(!discrete_update(&p, &o, &dp, &x, 0.0, [0.0; 2], &held, 0.004).mode.active);
+        assert!(
+            !discrete_update(&p, &o, &dp, &x, 0.0, [0.0; 2], &held, 0.004)
+                .mode
+                .active
+        );
     }
 
     #[test]
     fn the_hit_is_remembered_and_the_trail_laid_behind_the_person() {
         let p = Params::iris();
         let x = hovering_with_a_hit([-0.2, 0.0, 1.5], 1.0);
-        let d = discrete_update(&p, &Options::SAFE, &DiscreteParams::DEFAULT, &x, 0.0, [0.0; 2], &Discrete::new(0.0), 0.0);
-        assert_eq!(d.remembered(), &[Remembered { x: -0.2, y: 0.0, seen: 0.0 }]);
+        let d = discrete_update(
+            &p,
+            &Options::SAFE,
+            &DiscreteParams::DEFAULT,
+            &x,
+            0.0,
+            [0.0; 2],
+            &Discrete::new(0.0),
+            0.0,
+        );
+        assert_eq!(
+            d.remembered(),
+            &[Remembered {
+                x: -0.2,
+                y: 0.0,
+                seen: 0.0
+            }]
+        );
         // the first trail is seed 000's geometry: the trail setpoint equals the rigid one
         let safe = evaluate(&p, &Options::SAFE, &x, 0.0, [0.0; 2], &d, 0.1);
         let rigid = evaluate(&p, &Options::SEED, &x, 0.0, [0.0; 2], &d, 0.1);
-        assert!((safe.setpoint - rigid.setpoint).norm() < 1e-12, "{} {}", safe.setpoint, rigid.setpoint);
+        assert!(
+            (safe.setpoint - rigid.setpoint).norm() < 1e-12,
+            "{} {}",
+            safe.setpoint,
+            rigid.setpoint
+        );
         // the remembered point 1 m ahead of the drone: the barrier is 1 - 0.4
         assert!((safe.barrier - 0.6).abs() < 1e-12, "{}", safe.barrier);
     }

@@ -4,7 +4,9 @@
 //! been seen earlier, on a ray, and remembered). Planar: obstacles are upright.
 //!
 //! Bound: at most [`MEMORY_CAPACITY`] points. A new hit closer than the merge radius to a
-//! remembered point replaces it (and refreshes its time); otherwise it takes a free slot, or,
+//! remembered point refreshes that point's time and is not kept (moving the point instead
+//! would let a ray sliding along a surface drag the remembered sample away from the part of
+//! the surface nearest the vehicle); otherwise it takes a free slot, or,
 //! when the memory is full, the slot of the remembered point farthest from the vehicle (the
 //! oldest on a tie). A point not seen again for `max_age` is dropped. All of it is discrete
 //! state in the FMU's store, so it serializes and restores exactly.
@@ -57,7 +59,7 @@ pub fn remember(
             .iter()
             .position(|m| (m.x - hit[0]).hypot(m.y - hit[1]) < p.merge_radius);
         if let Some(k) = near {
-            points[k] = new;
+            points[k].seen = now;
         } else if count < MEMORY_CAPACITY {
             points[count] = new;
             count += 1;
@@ -99,14 +101,21 @@ mod tests {
     #[test]
     fn merges_nearby_hits_and_ages_out() {
         let mut m = empty();
-        let n = remember(&mut m, 0, [[1.0, 0.0], [1.05, 0.0], [2.0, 0.0]].into_iter(), [0.0; 2], 0.0, &P);
+        let n = remember(
+            &mut m,
+            0,
+            [[1.0, 0.0], [1.05, 0.0], [2.0, 0.0]].into_iter(),
+            [0.0; 2],
+            0.0,
+            &P,
+        );
         assert_eq!(n, 2);
-        assert_eq!((m[0].x, m[1].x), (1.05, 2.0));
+        assert_eq!((m[0].x, m[1].x), (1.0, 2.0));
         let n = remember(&mut m, n, [[2.02, 0.0]].into_iter(), [0.0; 2], 5.0, &P);
         assert_eq!(n, 2);
-        // 11 s later the point seen at 0 s is gone, the one seen at 5 s stays
+        // 11 s later the point seen at 0 s is gone, the one seen again at 5 s stays
         let n = remember(&mut m, n, std::iter::empty(), [0.0; 2], 11.0, &P);
-        assert_eq!((n, m[0].x), (1, 2.02));
+        assert_eq!((n, m[0].x, m[0].seen), (1, 2.0, 5.0));
     }
 
     #[test]

@@ -12,6 +12,12 @@
 //! {h >= 0, h' + lambda h >= 0} forward invariant (Ames et al., "Control barrier functions:
 //! theory and applications", ECC 2019), so h >= 0 holds as long as the half-planes can be met.
 //!
+//! Input delay: the attitude loop and the motors realize a commanded acceleration some 0.1 s
+//! late, so the conditions are imposed at the state predicted that far ahead with the
+//! acceleration the vehicle has now (the predictor of Molnar, Kiss, Ames & Orosz,
+//! "Safety-critical control with input delay in dynamic environment", IEEE TCST 2022):
+//! p + v tau + a tau^2 / 2, v + a tau. The barrier reported is the one at the present state.
+//!
 //! The tilt limit is four more half-planes: |a| <= g max_tilt along the heading and across it
 //! (the box the cascade's tilt clamp allows), so the filtered command is never clipped after
 //! the filter. The result is the exact Euclidean projection of the command onto all of them
@@ -24,7 +30,7 @@ use crate::math::projection::{HalfPlane, project};
 use crate::model::Real;
 
 /// The most half-planes one evaluation takes: the tilt box and every point that can bind.
-pub const MAX_CONSTRAINTS: usize = 4 + super::memory::MEMORY_CAPACITY + 8;
+pub const MAX_CONSTRAINTS: usize = 4 + 2 * (super::memory::MEMORY_CAPACITY + 8);
 
 /// The filter's settings.
 #[derive(Clone, Copy, Debug)]
@@ -35,6 +41,8 @@ pub struct SafetyParams<T> {
     pub rate: T,
     /// The acceleration the tilt limit allows along each heading-frame axis [m/s^2].
     pub accel_limit: T,
+    /// tau: how far ahead the conditions are imposed [s] (the loop's delay).
+    pub delay: T,
 }
 
 /// What the filter returns.
@@ -50,8 +58,8 @@ pub struct Filtered<T> {
     pub feasible: bool,
 }
 
-/// Filters `nominal` at `position`, `velocity` (world, planar) and heading `yaw` against
-/// `points` (world, planar). `barrier_floor` is the barrier when no point is known (d_min -
+/// Filters `nominal` at `position`, `velocity`, the present `acceleration` (world, planar)
+/// and heading `yaw` against `points` (world, planar). `barrier_floor` is the barrier when no point is known (d_min -
 /// epsilon, the free range of the rays). With `enforce` false the command passes unchanged
 /// and only the barrier is measured (the ablation).
 #[allow(clippy::too_many_arguments)]
@@ -59,6 +67,7 @@ pub fn filter<T: Real>(
     nominal: [T; 2],
     position: [T; 2],
     velocity: [T; 2],
+    acceleration: [T; 2],
     yaw: T,
     points: impl Iterator<Item = [T; 2]>,
     barrier_floor: T,
@@ -80,24 +89,35 @@ pub fn filter<T: Real>(
     // a half-plane whose bound is below -sqrt(2) limit holds everywhere in the box
     let never_binds = -limit * T::from(std::f64::consts::SQRT_2);
     let lambda = p.rate;
-    let speed2 = velocity[0] * velocity[0] + velocity[1] * velocity[1];
+    let tau = p.delay;
+    let half_tau2 = tau * tau / T::from(2.0);
+    let ahead = [
+        position[0] + velocity[0] * tau + acceleration[0] * half_tau2,
+        position[1] + velocity[1] * tau + acceleration[1] * half_tau2,
+    ];
+    let predicted = [velocity[0] + acceleration[0] * tau, velocity[1] + acceleration[1] * tau];
+    let states = [(position, velocity), (ahead, predicted)];
     for point in points {
-        let (dx, dy) = (position[0] - point[0], position[1] - point[1]);
-        let d = (dx * dx + dy * dy).sqrt();
-        if d <= T::from(1e-9) {
-            continue;
-        }
-        let h = d - p.radius;
-        barrier = barrier.min(h);
+        let now = ((position[0] - point[0]).powi(2) + (position[1] - point[1]).powi(2)).sqrt();
+        barrier = barrier.min(now - p.radius);
         if !enforce {
             continue;
         }
-        let normal = [dx / d, dy / d];
-        let h_dot = normal[0] * velocity[0] + normal[1] * velocity[1];
-        let bound = -(speed2 - h_dot * h_dot) / d - T::from(2.0) * lambda * h_dot - lambda * lambda * h;
-        if bound > never_binds && n < MAX_CONSTRAINTS {
-            planes[n] = HalfPlane { normal, bound };
-            n += 1;
+        for (at, v) in states {
+            let (dx, dy) = (at[0] - point[0], at[1] - point[1]);
+            let d = (dx * dx + dy * dy).sqrt();
+            if d <= T::from(1e-9) {
+                continue;
+            }
+            let h = d - p.radius;
+            let normal = [dx / d, dy / d];
+            let h_dot = normal[0] * v[0] + normal[1] * v[1];
+            let speed2 = v[0] * v[0] + v[1] * v[1];
+            let bound = -(speed2 - h_dot * h_dot) / d - T::from(2.0) * lambda * h_dot - lambda * lambda * h;
+            if bound > never_binds && n < MAX_CONSTRAINTS {
+                planes[n] = HalfPlane { normal, bound };
+                n += 1;
+            }
         }
     }
     if !enforce {
@@ -117,7 +137,10 @@ pub fn filter<T: Real>(
         None => match project(nominal, &planes[4..n]) {
             Some(a) => (a, false),
             None => (
-                [-T::from(2.0) * lambda * velocity[0], -T::from(2.0) * lambda * velocity[1]],
+                [
+                    -T::from(2.0) * lambda * velocity[0],
+                    -T::from(2.0) * lambda * velocity[1],
+                ],
                 false,
             ),
         },
@@ -139,20 +162,51 @@ mod tests {
         radius: 0.4,
         rate: 2.0,
         accel_limit: 3.0,
+        delay: 0.0,
     };
 
     #[test]
     fn leaves_a_safe_command_alone_and_brakes_before_a_wall() {
         // nothing near: the command passes (within the tilt box)
-        let f = filter([1.0, 0.5], [0.0, 0.0], [1.0, 0.0], 0.0, std::iter::empty(), 4.6, &P, true);
+        let f = filter(
+            [1.0, 0.5],
+            [0.0, 0.0],
+            [1.0, 0.0],
+            [0.0; 2],
+            0.0,
+            std::iter::empty(),
+            4.6,
+            &P,
+            true,
+        );
         assert!(f.feasible && f.correction < 1e-12 && f.acceleration == [1.0, 0.5]);
         // a point 1 m ahead, closing at 1.5 m/s: h = 0.6, h' = -1.5, so -a_x >= 6 - 2.4:
         // braking at 3.6 m/s^2 is more than the 3 m/s^2 box: the box is dropped
-        let f = filter([1.0, 0.0], [0.0, 0.0], [1.5, 0.0], 0.0, [[1.0, 0.0]].into_iter(), 4.6, &P, true);
+        let f = filter(
+            [1.0, 0.0],
+            [0.0, 0.0],
+            [1.5, 0.0],
+            [0.0; 2],
+            0.0,
+            [[1.0, 0.0]].into_iter(),
+            4.6,
+            &P,
+            true,
+        );
         assert!(!f.feasible && (f.acceleration[0] + 3.6).abs() < 1e-12, "{f:?}");
         assert!((f.barrier - 0.6).abs() < 1e-12);
         // slower, at 0.5 m/s: -a_x >= 2 - 2.4, so a_x <= 0.4, inside the box
-        let f = filter([1.0, 0.0], [0.0, 0.0], [0.5, 0.0], 0.0, [[1.0, 0.0]].into_iter(), 4.6, &P, true);
+        let f = filter(
+            [1.0, 0.0],
+            [0.0, 0.0],
+            [0.5, 0.0],
+            [0.0; 2],
+            0.0,
+            [[1.0, 0.0]].into_iter(),
+            4.6,
+            &P,
+            true,
+        );
         assert!(f.feasible && (f.acceleration[0] - 0.4).abs() < 1e-12, "{f:?}");
         assert!((f.correction - 0.6).abs() < 1e-12);
     }
@@ -162,7 +216,17 @@ mod tests {
         // wall points 0.7 m to the north, moving east along it at 1 m/s, commanded towards it
         let wall: Vec<[f64; 2]> = (-10..=10).map(|k| [k as f64 * 0.1, 0.7]).collect();
         let (v, command) = ([1.0, 0.0], [1.0, 2.0]);
-        let f = filter(command, [0.0, 0.0], v, 0.0, wall.iter().copied(), 4.6, &P, true);
+        let f = filter(
+            command,
+            [0.0, 0.0],
+            v,
+            [0.0; 2],
+            0.0,
+            wall.iter().copied(),
+            4.6,
+            &P,
+            true,
+        );
         assert!(f.feasible && f.acceleration[1] < 1.0, "{f:?}");
         for o in &wall {
             let (dx, dy) = (-o[0], -o[1]);
@@ -170,7 +234,10 @@ mod tests {
             let n = [dx / d, dy / d];
             let h_dot = n[0] * v[0] + n[1] * v[1];
             let h_ddot = n[0] * f.acceleration[0] + n[1] * f.acceleration[1] + (1.0 - h_dot * h_dot) / d;
-            assert!(h_ddot + 2.0 * P.rate * h_dot + P.rate * P.rate * (d - P.radius) >= -1e-9, "{o:?}");
+            assert!(
+                h_ddot + 2.0 * P.rate * h_dot + P.rate * P.rate * (d - P.radius) >= -1e-9,
+                "{o:?}"
+            );
         }
     }
 }

@@ -81,7 +81,13 @@ pub fn point_behind<T: Real>(trail: &Trail, person: [T; 2], distance: T, heading
 
 /// Lays a crumb at `person` when it is `spacing` from the newest one (or the trail is empty);
 /// returns the new (head, count).
-pub fn extend(slots: &mut [[f64; 2]; TRAIL_CAPACITY], head: usize, count: usize, person: [f64; 2], spacing: f64) -> (usize, usize) {
+pub fn extend(
+    slots: &mut [[f64; 2]; TRAIL_CAPACITY],
+    head: usize,
+    count: usize,
+    person: [f64; 2],
+    spacing: f64,
+) -> (usize, usize) {
     let count = count.min(TRAIL_CAPACITY);
     let head = head % TRAIL_CAPACITY;
     if count > 0 {
@@ -97,7 +103,13 @@ pub fn extend(slots: &mut [[f64; 2]; TRAIL_CAPACITY], head: usize, count: usize,
 
 /// A straight trail behind a person at `person` facing `yaw`, long enough for `distance`
 /// (seed 000's geometry at the start, when nobody has walked yet); returns (head, count).
-pub fn straight(slots: &mut [[f64; 2]; TRAIL_CAPACITY], person: [f64; 2], yaw: f64, distance: f64, spacing: f64) -> (usize, usize) {
+pub fn straight(
+    slots: &mut [[f64; 2]; TRAIL_CAPACITY],
+    person: [f64; 2],
+    yaw: f64,
+    distance: f64,
+    spacing: f64,
+) -> (usize, usize) {
     let n = ((distance / spacing).ceil() as usize + 2).min(TRAIL_CAPACITY);
     for (j, slot) in slots.iter_mut().take(n).enumerate() {
         let back = (n - 1 - j) as f64 * spacing;

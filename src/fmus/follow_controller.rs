@@ -12,8 +12,8 @@
 
 use nalgebra::Vector3;
 
-use crate::control::cascade::Cascade;
 use super::follow_state;
+use crate::control::cascade::Cascade;
 use crate::control::follow::{
     Discrete, DiscreteParams, FieldParams, Heuristics, Inputs, Mode, Options, Params, SetpointMode, discrete_update,
     evaluate,
@@ -67,10 +67,13 @@ variable_table! {
         body_radius = Variable::parameter("body_radius", 0.35, "m", "Radius of the drone's body for the safety filter (Quadrotor: arm 0.255 m + a 10-inch rotor's 0.127 m, less the overlap)").min(0.0).max(10.0),
         safety_margin = Variable::parameter("safety_margin", 0.05, "m", "Margin added to body_radius by the safety filter; gaps narrower than 2 (body_radius + safety_margin) block the drone").min(0.0).max(10.0),
         cbf_rate = Variable::parameter("cbf_rate", 2.0, "1/s", "Safety filter: double pole lambda of the barrier dynamics h'' + 2 lambda h' + lambda^2 h >= 0 (approach speed towards a point at most about lambda h)").min(0.01).max(100.0),
+        cbf_delay = Variable::parameter("cbf_delay", 0.1, "s", "Safety filter: the conditions hold at the state predicted this far ahead with the present tilt's acceleration (the attitude loop's and motors' delay)").min(0.0).max(1.0),
         memory_merge = Variable::parameter("memory_merge", 0.1, "m", "Obstacle memory: a hit closer than this to a remembered point replaces it").min(0.001).max(10.0),
         memory_age = Variable::parameter("memory_age", 30.0, "s", "Obstacle memory: a point not detected again for this long is forgotten").min(0.0).max(1e6),
         trail_spacing = Variable::parameter("trail_spacing", 0.1, "m", "Trail: spacing of the person's breadcrumbs (raised to (follow_dist + 2 m) / 127 when smaller, so the 128-crumb trail covers the follow distance)").min(0.01).max(10.0),
         stall_time = Variable::parameter("stall_time", 0.3, "s", "Blocked: how long the safety filter must hold the drone without progress (slower than 0.2 m/s, setpoint farther than 0.3 m, correction above 0.5 m/s2)").min(0.0).max(100.0),
+        yaw_scan = Variable::parameter("yaw_scan", 0.0, "rad", "Amplitude of a yaw scan added to the person's heading, yaw_scan sin(2 pi t / yaw_scan_period): 0.39 rad (half the 45 deg ray spacing) sweeps every bearing, so thin obstacles between rays are detected and remembered early").min(0.0).max(1.6).display("deg"),
+        yaw_scan_period = Variable::parameter("yaw_scan_period", 1.0, "s", "Period of the yaw scan").min(0.01).max(1000.0),
         avoidance_enabled = Variable::flag("avoidance_enabled", true, "Apply the repulsive + vortex field at all"),
         blending = Variable::flag("blending", true, "Heuristic: blend the field in with the cubic weight w(d_min)"),
         hysteresis = Variable::flag("hysteresis", true, "Heuristic: switch avoidance on below d_on and off above d_off (off: on whenever d_min < d_on)"),
@@ -214,6 +217,8 @@ fn params<T: Real>(v: &[T]) -> Params<T> {
         follow_dist: r(V::follow_dist),
         lateral_offset: r(V::lateral_offset),
         altitude: r(V::altitude),
+        yaw_scan: r(V::yaw_scan),
+        yaw_scan_period: r(V::yaw_scan_period),
         field: FieldParams {
             k_rep: r(V::k_rep),
             k_vor: r(V::k_vor),
@@ -250,6 +255,7 @@ fn params<T: Real>(v: &[T]) -> Params<T> {
             radius: r(V::body_radius) + r(V::safety_margin),
             rate: r(V::cbf_rate),
             accel_limit: r(V::g) * r(V::max_tilt),
+            delay: r(V::cbf_delay),
         },
         arm_length: r(V::arm_length),
         k_m: r(V::k_m),
@@ -336,6 +342,7 @@ fn heuristics(store: &Store) -> Heuristics {
 
 fn inputs<T: Real>(store: &Store, v: &[T]) -> Inputs<T> {
     Inputs {
+        time: v[0],
         position: vec3(v, V::x, V::y, V::z),
         velocity: vec3(v, V::vx, V::vy, V::vz),
         attitude: attitude_input(v[V::qw.i()], v[V::qx.i()], v[V::qy.i()], v[V::qz.i()]),

@@ -22,6 +22,11 @@ variable_table! {
         range_noise_std = Variable::parameter("range_noise_std", 0.0, "m", "ProximitySensors: standard deviation of the range noise").min(0.0).max(10.0),
         dropout_probability = Variable::parameter("dropout_probability", 0.0, "1", "ProximitySensors: probability that a ray reports no return").min(0.0).max(1.0),
         noise_seed = Variable::integer("noise_seed", 0, "ProximitySensors: seed of the noise and dropout"),
+        yaw_scan = Variable::parameter("yaw_scan", 0.0, "rad", "FollowController: amplitude of the yaw scan").min(0.0).max(1.6).display("deg"),
+        yaw_scan_period = Variable::parameter("yaw_scan_period", 1.0, "s", "FollowController: period of the yaw scan").min(0.01).max(1000.0),
+        safety_margin = Variable::parameter("safety_margin", 0.05, "m", "FollowController: margin of the safety filter beyond the body radius").min(0.0).max(10.0),
+        cbf_delay = Variable::parameter("cbf_delay", 0.1, "s", "FollowController: prediction horizon of the safety filter").min(0.0).max(1.0),
+        cbf_rate = Variable::parameter("cbf_rate", 2.0, "1/s", "FollowController: pole lambda of the safety filter's barrier dynamics").min(0.01).max(100.0),
         avoidance_enabled = Variable::flag("avoidance_enabled", true, "FollowController: apply the avoidance field"),
         blending = Variable::flag("blending", true, "FollowController heuristic: blending"),
         hysteresis = Variable::flag("hysteresis", true, "FollowController heuristic: hysteresis"),
@@ -338,7 +343,10 @@ impl Model for PersonFollowing {
                     sub.booleans[index(info, "loop_walk")?] = store.booleans[V::loop_walk.i()];
                 }
                 "FollowController" => {
-                    sub.set_string(index(info, "setpoint_mode")?, store.strings[V::setpoint_mode.i()].clone());
+                    sub.set_string(
+                        index(info, "setpoint_mode")?,
+                        store.strings[V::setpoint_mode.i()].clone(),
+                    );
                     for (name, flag) in [
                         ("safety_filter", V::safety_filter),
                         ("avoidance_enabled", V::avoidance_enabled),
@@ -351,6 +359,15 @@ impl Model for PersonFollowing {
                     }
                     set_real(&mut sub, "follow_dist", store.reals[V::follow_dist.i()])?;
                     set_real(&mut sub, "altitude", store.reals[V::altitude.i()])?;
+                    for (name, slot) in [
+                        ("yaw_scan", V::yaw_scan),
+                        ("yaw_scan_period", V::yaw_scan_period),
+                        ("safety_margin", V::safety_margin),
+                        ("cbf_rate", V::cbf_rate),
+                        ("cbf_delay", V::cbf_delay),
+                    ] {
+                        set_real(&mut sub, name, store.reals[slot.i()])?;
+                    }
                 }
                 _ => {}
             }

@@ -104,14 +104,11 @@ mod tests {
                 }
             }
         }
-        candidates
-            .into_iter()
-            .filter(|&a| feasible(a))
-            .min_by(|a, b| {
-                let da = (a[0] - a0[0]).powi(2) + (a[1] - a0[1]).powi(2);
-                let db = (b[0] - a0[0]).powi(2) + (b[1] - a0[1]).powi(2);
-                da.total_cmp(&db)
-            })
+        candidates.into_iter().filter(|&a| feasible(a)).min_by(|a, b| {
+            let da = (a[0] - a0[0]).powi(2) + (a[1] - a0[1]).powi(2);
+            let db = (b[0] - a0[0]).powi(2) + (b[1] - a0[1]).powi(2);
+            da.total_cmp(&db)
+        })
     }
 
     #[test]
