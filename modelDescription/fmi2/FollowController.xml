@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FollowController" guid="{71171092-36e8-c3b8-2641-b180eff28cef}" description="Avoidance-augmented cascaded controller: setpoint behind the person, repulsive + vortex field with blending, hysteresis, smoothing, saturation; altitude PID, position PD, attitude PD, yaw PD, priority mixer" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="1">
+<fmiModelDescription fmiVersion="2.0" modelName="FollowController" guid="{b2be13a1-02ab-f6de-8de8-48a47df5ee47}" description="Avoidance-augmented cascaded controller: setpoint behind the person, repulsive + vortex field with blending, hysteresis, smoothing, saturation; altitude PID, position PD, attitude PD, yaw PD, priority mixer" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="1">
   <ModelExchange modelIdentifier="FollowController" completedIntegratorStepNotNeeded="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="FollowController" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -232,7 +232,7 @@
     </ScalarVariable>
     <!-- index 42 -->
     <ScalarVariable name="cbf_rate" valueReference="41" description="Safety filter: double pole lambda of the barrier dynamics h&apos;&apos; + 2 lambda h&apos; + lambda^2 h &gt;= 0 (approach speed towards a point at most about lambda h)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.01" max="100.0" start="2.0"/>
+      <Real unit="1/s" min="0.01" max="100.0" start="4.0"/>
     </ScalarVariable>
     <!-- index 43 -->
     <ScalarVariable name="cbf_delay" valueReference="42" description="Safety filter: the conditions hold at the state predicted this far ahead with the present tilt&apos;s acceleration (the attitude loop&apos;s and motors&apos; delay)" causality="parameter" variability="fixed" initial="exact">
@@ -256,15 +256,15 @@
     </ScalarVariable>
     <!-- index 48 -->
     <ScalarVariable name="yaw_scan" valueReference="47" description="Amplitude of a yaw scan added to the person&apos;s heading, yaw_scan sin(2 pi t / yaw_scan_period): 0.39 rad (half the 45 deg ray spacing) sweeps every bearing, so thin obstacles between rays are detected and remembered early" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="0.0" max="1.6" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="0.0" max="1.6" start="0.39"/>
     </ScalarVariable>
     <!-- index 49 -->
     <ScalarVariable name="yaw_scan_period" valueReference="48" description="Period of the yaw scan" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.01" max="1000.0" start="1.0"/>
+      <Real unit="s" min="0.01" max="1000.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="avoidance_enabled" valueReference="49" description="Apply the repulsive + vortex field at all" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="avoidance_enabled" valueReference="49" description="Apply seed 000&apos;s repulsive + vortex field (off by default: with the safety filter it only pushes the drone off the trail; on with safety_filter off and setpoint_mode behind is seed 000&apos;s method)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 51 -->
     <ScalarVariable name="blending" valueReference="50" description="Heuristic: blend the field in with the cubic weight w(d_min)" causality="parameter" variability="fixed" initial="exact">
@@ -2473,74 +2473,74 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="114" dependencies="55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 82 104 105 108 109 110"/>
-      <Unknown index="115" dependencies="55 56 57 58 59 60 61 62 63 64 65 67 68 69 70 71 72 73 74 82 104 105 108 109 110"/>
-      <Unknown index="116" dependencies="55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 82 104 105 108 109 110"/>
-      <Unknown index="117" dependencies="55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110"/>
+      <Unknown index="114" dependencies="55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 108 109 110"/>
+      <Unknown index="115" dependencies="55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 108 109 110"/>
+      <Unknown index="116" dependencies="55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 108 109 110"/>
+      <Unknown index="117" dependencies="55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110"/>
       <Unknown index="118" dependencies="68 73"/>
       <Unknown index="119" dependencies="69 73"/>
       <Unknown index="120" dependencies="70"/>
-      <Unknown index="121" dependencies="55 56 58 59 61 62 63 64 68 69 71 72 73 74 82 104 105 109 110"/>
-      <Unknown index="122" dependencies="55 56 58 59 61 62 63 64 68 69 71 72 73 74 82 104 105 109 110"/>
+      <Unknown index="121" dependencies="55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
+      <Unknown index="122" dependencies="55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
       <Unknown index="123" dependencies="73"/>
       <Unknown index="124" dependencies="57 60 61 62 63 64 70 108"/>
-      <Unknown index="125" dependencies="55 56 58 59 61 62 63 64 65 68 69 71 72 73 74 82 104 105 109 110"/>
-      <Unknown index="126" dependencies="55 56 58 59 61 62 63 64 66 68 69 71 72 73 74 82 104 105 109 110"/>
+      <Unknown index="125" dependencies="55 56 58 59 61 62 63 64 65 68 69 71 72 73 74 109 110"/>
+      <Unknown index="126" dependencies="55 56 58 59 61 62 63 64 66 68 69 71 72 73 74 109 110"/>
       <Unknown index="127" dependencies="61 62 63 64 67 73 74"/>
-      <Unknown index="128" dependencies="55 56 75 76 78 79 80 81 82 83 86 87 89 90 92 93 95 96 98 99 101 102 104 105"/>
-      <Unknown index="129" dependencies="55 56 76 77 78 79 80 81 82 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105"/>
-      <Unknown index="130" dependencies="55 56 76 77 78 79 80 81 82 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105"/>
-      <Unknown index="131" dependencies="55 56 75 76 78 79 80 81 82 83 86 87 89 90 92 93 95 96 98 99 101 102 104 105"/>
+      <Unknown index="128" dependencies=""/>
+      <Unknown index="129" dependencies=""/>
+      <Unknown index="130" dependencies=""/>
+      <Unknown index="131" dependencies=""/>
       <Unknown index="132" dependencies="109"/>
       <Unknown index="133" dependencies="110"/>
       <Unknown index="134" dependencies=""/>
       <Unknown index="135" dependencies="55 68 73"/>
       <Unknown index="136" dependencies="56 69 73"/>
       <Unknown index="137" dependencies="57 70"/>
-      <Unknown index="138" dependencies="55 56 77 79 82 89 90 95 96 104 105"/>
-      <Unknown index="139" dependencies="55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110"/>
-      <Unknown index="140" dependencies="55 56 58 59 61 62 63 64 68 69 71 72 73 74 82 104 105 109 110"/>
-      <Unknown index="141" dependencies="55 56 58 59 61 62 63 64 68 69 71 72 73 74 82 104 105 109 110"/>
+      <Unknown index="138" dependencies="107"/>
+      <Unknown index="139" dependencies="55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110"/>
+      <Unknown index="140" dependencies="55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
+      <Unknown index="141" dependencies="55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
       <Unknown index="142" dependencies=""/>
       <Unknown index="151" dependencies=""/>
     </Outputs>
     <Derivatives>
       <Unknown index="111" dependencies="57 70"/>
-      <Unknown index="112" dependencies="55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 109"/>
-      <Unknown index="113" dependencies="55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 110"/>
+      <Unknown index="112" dependencies="109"/>
+      <Unknown index="113" dependencies="110"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="111" dependencies="5 39 57 70"/>
-      <Unknown index="112" dependencies="18 19 20 21 25 26 39 50 55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 109"/>
-      <Unknown index="113" dependencies="18 19 20 21 25 26 39 50 55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 110"/>
-      <Unknown index="114" dependencies="3 4 5 6 7 8 10 11 12 14 15 16 17 28 29 30 31 32 33 34 35 38 39 40 41 42 43 48 53 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 82 104 105 108 109 110"/>
-      <Unknown index="115" dependencies="3 4 5 6 7 8 10 11 14 15 16 17 28 29 30 32 33 34 35 38 39 40 41 42 43 48 53 55 56 57 58 59 60 61 62 63 64 65 67 68 69 70 71 72 73 74 82 104 105 108 109 110"/>
-      <Unknown index="116" dependencies="3 4 5 6 7 8 10 11 12 14 15 16 17 28 29 30 31 32 33 34 35 38 39 40 41 42 43 48 53 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 82 104 105 108 109 110"/>
-      <Unknown index="117" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 53 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110"/>
+      <Unknown index="112" dependencies="25 26 39 50 109"/>
+      <Unknown index="113" dependencies="25 26 39 50 110"/>
+      <Unknown index="114" dependencies="3 4 5 6 7 8 10 11 12 14 15 16 17 28 29 30 31 32 33 34 35 37 39 48 49 53 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 108 109 110"/>
+      <Unknown index="115" dependencies="3 4 5 6 7 8 10 11 14 15 16 17 28 29 30 31 32 33 34 35 37 39 48 49 53 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 108 109 110"/>
+      <Unknown index="116" dependencies="3 4 5 6 7 8 10 11 12 14 15 16 17 28 29 30 31 32 33 34 35 37 39 48 49 53 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 108 109 110"/>
+      <Unknown index="117" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 39 40 41 42 43 44 45 46 47 48 49 53 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110"/>
       <Unknown index="118" dependencies="3 4 39 68 73"/>
       <Unknown index="119" dependencies="3 4 39 69 73"/>
       <Unknown index="120" dependencies="5 39 70"/>
-      <Unknown index="121" dependencies="3 4 10 11 29 38 39 40 41 42 43 53 55 56 58 59 61 62 63 64 68 69 71 72 73 74 82 104 105 109 110"/>
-      <Unknown index="122" dependencies="3 4 10 11 12 29 38 39 40 41 42 43 53 55 56 58 59 61 62 63 64 68 69 71 72 73 74 82 104 105 109 110"/>
+      <Unknown index="121" dependencies="3 4 10 11 29 39 53 55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
+      <Unknown index="122" dependencies="3 4 10 11 12 29 39 53 55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
       <Unknown index="123" dependencies="39 73"/>
       <Unknown index="124" dependencies="5 6 7 8 28 29 39 57 60 61 62 63 64 70 108"/>
-      <Unknown index="125" dependencies="3 4 10 11 14 15 29 30 38 39 40 41 42 43 53 55 56 58 59 61 62 63 64 65 68 69 71 72 73 74 82 104 105 109 110"/>
-      <Unknown index="126" dependencies="3 4 10 11 12 14 15 29 31 38 39 40 41 42 43 53 55 56 58 59 61 62 63 64 66 68 69 71 72 73 74 82 104 105 109 110"/>
-      <Unknown index="127" dependencies="16 17 32 39 48 61 62 63 64 67 73 74"/>
-      <Unknown index="128" dependencies="18 20 21 39 50 55 56 75 76 78 79 80 81 82 83 86 87 89 90 92 93 95 96 98 99 101 102 104 105"/>
-      <Unknown index="129" dependencies="18 20 21 39 50 55 56 76 77 78 79 80 81 82 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105"/>
-      <Unknown index="130" dependencies="19 20 21 39 50 55 56 76 77 78 79 80 81 82 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105"/>
-      <Unknown index="131" dependencies="19 20 21 39 50 55 56 75 76 78 79 80 81 82 83 86 87 89 90 92 93 95 96 98 99 101 102 104 105"/>
+      <Unknown index="125" dependencies="3 4 10 11 14 15 29 30 39 53 55 56 58 59 61 62 63 64 65 68 69 71 72 73 74 109 110"/>
+      <Unknown index="126" dependencies="3 4 10 11 12 14 15 29 31 39 53 55 56 58 59 61 62 63 64 66 68 69 71 72 73 74 109 110"/>
+      <Unknown index="127" dependencies="16 17 32 39 48 49 61 62 63 64 67 73 74"/>
+      <Unknown index="128" dependencies="39 50"/>
+      <Unknown index="129" dependencies="39 50"/>
+      <Unknown index="130" dependencies="39 50"/>
+      <Unknown index="131" dependencies="39 50"/>
       <Unknown index="132" dependencies="39 53 109"/>
       <Unknown index="133" dependencies="39 53 110"/>
       <Unknown index="134" dependencies="39"/>
       <Unknown index="135" dependencies="3 4 39 55 68 73"/>
       <Unknown index="136" dependencies="3 4 39 56 69 73"/>
       <Unknown index="137" dependencies="5 39 57 70"/>
-      <Unknown index="138" dependencies="39 40 41 55 56 77 79 82 89 90 95 96 104 105"/>
-      <Unknown index="139" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 53 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110"/>
-      <Unknown index="140" dependencies="3 4 10 11 12 29 38 39 40 41 42 43 53 55 56 58 59 61 62 63 64 68 69 71 72 73 74 82 104 105 109 110"/>
-      <Unknown index="141" dependencies="3 4 10 11 12 29 38 39 40 41 42 43 53 55 56 58 59 61 62 63 64 68 69 71 72 73 74 82 104 105 109 110"/>
+      <Unknown index="138" dependencies="39 40 41 107"/>
+      <Unknown index="139" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 53 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110"/>
+      <Unknown index="140" dependencies="3 4 10 11 12 29 38 39 53 55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
+      <Unknown index="141" dependencies="3 4 10 11 12 29 38 39 53 55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
       <Unknown index="142" dependencies="39"/>
       <Unknown index="151" dependencies="39"/>
     </InitialUnknowns>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PersonFollowing" guid="{e3eebf4a-5258-a69b-6310-b75a3667c306}" description="The person-following closed loop (Quadrotor, ProximitySensors, PersonTarget, FollowController) in one Co-Simulation FMU, with the metrics as outputs" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PersonFollowing" guid="{b82066ba-191c-587b-bd07-7aedfc106d3c}" description="The person-following closed loop (Quadrotor, ProximitySensors, PersonTarget, FollowController) in one Co-Simulation FMU, with the metrics as outputs" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PersonFollowing" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -72,11 +72,11 @@
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="yaw_scan" valueReference="10" description="FollowController: amplitude of the yaw scan" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="0.0" max="1.6" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="0.0" max="1.6" start="0.39"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="yaw_scan_period" valueReference="11" description="FollowController: period of the yaw scan" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.01" max="1000.0" start="1.0"/>
+      <Real unit="s" min="0.01" max="1000.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="safety_margin" valueReference="12" description="FollowController: margin of the safety filter beyond the body radius" causality="parameter" variability="fixed" initial="exact">
@@ -88,11 +88,11 @@
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable name="cbf_rate" valueReference="14" description="FollowController: pole lambda of the safety filter&apos;s barrier dynamics" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.01" max="100.0" start="2.0"/>
+      <Real unit="1/s" min="0.01" max="100.0" start="4.0"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="avoidance_enabled" valueReference="15" description="FollowController: apply the avoidance field" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="avoidance_enabled" valueReference="15" description="FollowController: apply seed 000&apos;s repulsive + vortex field" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable name="blending" valueReference="16" description="FollowController heuristic: blending" causality="parameter" variability="fixed" initial="exact">

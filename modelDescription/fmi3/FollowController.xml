@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FollowController" instantiationToken="{71171092-36e8-c3b8-2641-b180eff28cef}" description="Avoidance-augmented cascaded controller: setpoint behind the person, repulsive + vortex field with blending, hysteresis, smoothing, saturation; altitude PID, position PD, attitude PD, yaw PD, priority mixer" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="FollowController" instantiationToken="{b2be13a1-02ab-f6de-8de8-48a47df5ee47}" description="Avoidance-augmented cascaded controller: setpoint behind the person, repulsive + vortex field with blending, hysteresis, smoothing, saturation; altitude PID, position PD, attitude PD, yaw PD, priority mixer" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="FollowController" needsCompletedIntegratorStep="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>
   <CoSimulation modelIdentifier="FollowController" canHandleVariableCommunicationStepSize="true" hasEventMode="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>
   <UnitDefinitions>
@@ -109,15 +109,15 @@
     </String>
     <Float64 name="body_radius" valueReference="39" description="Radius of the drone&apos;s body for the safety filter (Quadrotor: arm 0.255 m + a 10-inch rotor&apos;s 0.127 m, less the overlap)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="10.0" start="0.35"/>
     <Float64 name="safety_margin" valueReference="40" description="Margin added to body_radius by the safety filter; gaps narrower than 2 (body_radius + safety_margin) block the drone" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="10.0" start="0.05"/>
-    <Float64 name="cbf_rate" valueReference="41" description="Safety filter: double pole lambda of the barrier dynamics h&apos;&apos; + 2 lambda h&apos; + lambda^2 h &gt;= 0 (approach speed towards a point at most about lambda h)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.01" max="100.0" start="2.0"/>
+    <Float64 name="cbf_rate" valueReference="41" description="Safety filter: double pole lambda of the barrier dynamics h&apos;&apos; + 2 lambda h&apos; + lambda^2 h &gt;= 0 (approach speed towards a point at most about lambda h)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.01" max="100.0" start="4.0"/>
     <Float64 name="cbf_delay" valueReference="42" description="Safety filter: the conditions hold at the state predicted this far ahead with the present tilt&apos;s acceleration (the attitude loop&apos;s and motors&apos; delay)" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.0" max="1.0" start="0.1"/>
     <Float64 name="memory_merge" valueReference="43" description="Obstacle memory: a hit closer than this to a remembered point replaces it" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10.0" start="0.1"/>
     <Float64 name="memory_age" valueReference="44" description="Obstacle memory: a point not detected again for this long is forgotten" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.0" max="1000000.0" start="30.0"/>
     <Float64 name="trail_spacing" valueReference="45" description="Trail: spacing of the person&apos;s breadcrumbs (raised to (follow_dist + 2 m) / 127 when smaller, so the 128-crumb trail covers the follow distance)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.01" max="10.0" start="0.1"/>
     <Float64 name="stall_time" valueReference="46" description="Blocked: how long the safety filter must hold the drone without progress (slower than 0.2 m/s, setpoint farther than 0.3 m, correction above 0.5 m/s2)" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.0" max="100.0" start="0.3"/>
-    <Float64 name="yaw_scan" valueReference="47" description="Amplitude of a yaw scan added to the person&apos;s heading, yaw_scan sin(2 pi t / yaw_scan_period): 0.39 rad (half the 45 deg ray spacing) sweeps every bearing, so thin obstacles between rays are detected and remembered early" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="0.0" max="1.6" start="0.0"/>
-    <Float64 name="yaw_scan_period" valueReference="48" description="Period of the yaw scan" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.01" max="1000.0" start="1.0"/>
-    <Boolean name="avoidance_enabled" valueReference="49" description="Apply the repulsive + vortex field at all" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Float64 name="yaw_scan" valueReference="47" description="Amplitude of a yaw scan added to the person&apos;s heading, yaw_scan sin(2 pi t / yaw_scan_period): 0.39 rad (half the 45 deg ray spacing) sweeps every bearing, so thin obstacles between rays are detected and remembered early" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="0.0" max="1.6" start="0.39"/>
+    <Float64 name="yaw_scan_period" valueReference="48" description="Period of the yaw scan" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.01" max="1000.0" start="2.0"/>
+    <Boolean name="avoidance_enabled" valueReference="49" description="Apply seed 000&apos;s repulsive + vortex field (off by default: with the safety filter it only pushes the drone off the trail; on with safety_filter off and setpoint_mode behind is seed 000&apos;s method)" causality="parameter" variability="fixed" initial="exact" start="false"/>
     <Boolean name="blending" valueReference="50" description="Heuristic: blend the field in with the cubic weight w(d_min)" causality="parameter" variability="fixed" initial="exact" start="true"/>
     <Boolean name="hysteresis" valueReference="51" description="Heuristic: switch avoidance on below d_on and off above d_off (off: on whenever d_min &lt; d_on)" causality="parameter" variability="fixed" initial="exact" start="true"/>
     <Boolean name="smoothing" valueReference="52" description="Heuristic: low-pass the field (exponential smoothing)" causality="parameter" variability="fixed" initial="exact" start="true"/>
@@ -671,72 +671,72 @@
     <Float64 name="trail_128_y" valueReference="600" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="113" dependencies="54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 81 103 104 107 108 109"/>
-    <Output valueReference="114" dependencies="54 55 56 57 58 59 60 61 62 63 64 66 67 68 69 70 71 72 73 81 103 104 107 108 109"/>
-    <Output valueReference="115" dependencies="54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 81 103 104 107 108 109"/>
-    <Output valueReference="116" dependencies="54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109"/>
+    <Output valueReference="113" dependencies="54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 107 108 109"/>
+    <Output valueReference="114" dependencies="54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 107 108 109"/>
+    <Output valueReference="115" dependencies="54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 107 108 109"/>
+    <Output valueReference="116" dependencies="54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109"/>
     <Output valueReference="117" dependencies="67 72"/>
     <Output valueReference="118" dependencies="68 72"/>
     <Output valueReference="119" dependencies="69"/>
-    <Output valueReference="120" dependencies="54 55 57 58 60 61 62 63 67 68 70 71 72 73 81 103 104 108 109"/>
-    <Output valueReference="121" dependencies="54 55 57 58 60 61 62 63 67 68 70 71 72 73 81 103 104 108 109"/>
+    <Output valueReference="120" dependencies="54 55 57 58 60 61 62 63 67 68 70 71 72 73 108 109"/>
+    <Output valueReference="121" dependencies="54 55 57 58 60 61 62 63 67 68 70 71 72 73 108 109"/>
     <Output valueReference="122" dependencies="72"/>
     <Output valueReference="123" dependencies="56 59 60 61 62 63 69 107"/>
-    <Output valueReference="124" dependencies="54 55 57 58 60 61 62 63 64 67 68 70 71 72 73 81 103 104 108 109"/>
-    <Output valueReference="125" dependencies="54 55 57 58 60 61 62 63 65 67 68 70 71 72 73 81 103 104 108 109"/>
+    <Output valueReference="124" dependencies="54 55 57 58 60 61 62 63 64 67 68 70 71 72 73 108 109"/>
+    <Output valueReference="125" dependencies="54 55 57 58 60 61 62 63 65 67 68 70 71 72 73 108 109"/>
     <Output valueReference="126" dependencies="60 61 62 63 66 72 73"/>
-    <Output valueReference="127" dependencies="54 55 74 75 77 78 79 80 81 82 85 86 88 89 91 92 94 95 97 98 100 101 103 104"/>
-    <Output valueReference="128" dependencies="54 55 75 76 77 78 79 80 81 83 85 86 88 89 91 92 94 95 97 98 100 101 103 104"/>
-    <Output valueReference="129" dependencies="54 55 75 76 77 78 79 80 81 83 85 86 88 89 91 92 94 95 97 98 100 101 103 104"/>
-    <Output valueReference="130" dependencies="54 55 74 75 77 78 79 80 81 82 85 86 88 89 91 92 94 95 97 98 100 101 103 104"/>
+    <Output valueReference="127" dependencies=""/>
+    <Output valueReference="128" dependencies=""/>
+    <Output valueReference="129" dependencies=""/>
+    <Output valueReference="130" dependencies=""/>
     <Output valueReference="131" dependencies="108"/>
     <Output valueReference="132" dependencies="109"/>
     <Output valueReference="133" dependencies=""/>
     <Output valueReference="134" dependencies="54 67 72"/>
     <Output valueReference="135" dependencies="55 68 72"/>
     <Output valueReference="136" dependencies="56 69"/>
-    <Output valueReference="137" dependencies="54 55 76 78 81 88 89 94 95 103 104"/>
-    <Output valueReference="138" dependencies="54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109"/>
-    <Output valueReference="139" dependencies="54 55 57 58 60 61 62 63 67 68 70 71 72 73 81 103 104 108 109"/>
-    <Output valueReference="140" dependencies="54 55 57 58 60 61 62 63 67 68 70 71 72 73 81 103 104 108 109"/>
+    <Output valueReference="137" dependencies="106"/>
+    <Output valueReference="138" dependencies="54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109"/>
+    <Output valueReference="139" dependencies="54 55 57 58 60 61 62 63 67 68 70 71 72 73 108 109"/>
+    <Output valueReference="140" dependencies="54 55 57 58 60 61 62 63 67 68 70 71 72 73 108 109"/>
     <Output valueReference="141" dependencies=""/>
     <Output valueReference="150" dependencies=""/>
     <ContinuousStateDerivative valueReference="110" dependencies="56 69"/>
-    <ContinuousStateDerivative valueReference="111" dependencies="54 55 74 75 76 77 78 79 80 81 82 83 85 86 88 89 91 92 94 95 97 98 100 101 103 104 108"/>
-    <ContinuousStateDerivative valueReference="112" dependencies="54 55 74 75 76 77 78 79 80 81 82 83 85 86 88 89 91 92 94 95 97 98 100 101 103 104 109"/>
+    <ContinuousStateDerivative valueReference="111" dependencies="108"/>
+    <ContinuousStateDerivative valueReference="112" dependencies="109"/>
     <InitialUnknown valueReference="110" dependencies="4 38 56 69"/>
-    <InitialUnknown valueReference="111" dependencies="17 18 19 20 24 25 38 49 54 55 74 75 76 77 78 79 80 81 82 83 85 86 88 89 91 92 94 95 97 98 100 101 103 104 108"/>
-    <InitialUnknown valueReference="112" dependencies="17 18 19 20 24 25 38 49 54 55 74 75 76 77 78 79 80 81 82 83 85 86 88 89 91 92 94 95 97 98 100 101 103 104 109"/>
-    <InitialUnknown valueReference="113" dependencies="2 3 4 5 6 7 9 10 11 13 14 15 16 27 28 29 30 31 32 33 34 37 38 39 40 41 42 47 52 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 81 103 104 107 108 109"/>
-    <InitialUnknown valueReference="114" dependencies="2 3 4 5 6 7 9 10 13 14 15 16 27 28 29 31 32 33 34 37 38 39 40 41 42 47 52 54 55 56 57 58 59 60 61 62 63 64 66 67 68 69 70 71 72 73 81 103 104 107 108 109"/>
-    <InitialUnknown valueReference="115" dependencies="2 3 4 5 6 7 9 10 11 13 14 15 16 27 28 29 30 31 32 33 34 37 38 39 40 41 42 47 52 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 81 103 104 107 108 109"/>
-    <InitialUnknown valueReference="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 52 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109"/>
+    <InitialUnknown valueReference="111" dependencies="24 25 38 49 108"/>
+    <InitialUnknown valueReference="112" dependencies="24 25 38 49 109"/>
+    <InitialUnknown valueReference="113" dependencies="2 3 4 5 6 7 9 10 11 13 14 15 16 27 28 29 30 31 32 33 34 36 38 47 48 52 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 107 108 109"/>
+    <InitialUnknown valueReference="114" dependencies="2 3 4 5 6 7 9 10 13 14 15 16 27 28 29 30 31 32 33 34 36 38 47 48 52 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 107 108 109"/>
+    <InitialUnknown valueReference="115" dependencies="2 3 4 5 6 7 9 10 11 13 14 15 16 27 28 29 30 31 32 33 34 36 38 47 48 52 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 107 108 109"/>
+    <InitialUnknown valueReference="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45 46 47 48 52 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109"/>
     <InitialUnknown valueReference="117" dependencies="2 3 38 67 72"/>
     <InitialUnknown valueReference="118" dependencies="2 3 38 68 72"/>
     <InitialUnknown valueReference="119" dependencies="4 38 69"/>
-    <InitialUnknown valueReference="120" dependencies="2 3 9 10 28 37 38 39 40 41 42 52 54 55 57 58 60 61 62 63 67 68 70 71 72 73 81 103 104 108 109"/>
-    <InitialUnknown valueReference="121" dependencies="2 3 9 10 11 28 37 38 39 40 41 42 52 54 55 57 58 60 61 62 63 67 68 70 71 72 73 81 103 104 108 109"/>
+    <InitialUnknown valueReference="120" dependencies="2 3 9 10 28 38 52 54 55 57 58 60 61 62 63 67 68 70 71 72 73 108 109"/>
+    <InitialUnknown valueReference="121" dependencies="2 3 9 10 11 28 38 52 54 55 57 58 60 61 62 63 67 68 70 71 72 73 108 109"/>
     <InitialUnknown valueReference="122" dependencies="38 72"/>
     <InitialUnknown valueReference="123" dependencies="4 5 6 7 27 28 38 56 59 60 61 62 63 69 107"/>
-    <InitialUnknown valueReference="124" dependencies="2 3 9 10 13 14 28 29 37 38 39 40 41 42 52 54 55 57 58 60 61 62 63 64 67 68 70 71 72 73 81 103 104 108 109"/>
-    <InitialUnknown valueReference="125" dependencies="2 3 9 10 11 13 14 28 30 37 38 39 40 41 42 52 54 55 57 58 60 61 62 63 65 67 68 70 71 72 73 81 103 104 108 109"/>
-    <InitialUnknown valueReference="126" dependencies="15 16 31 38 47 60 61 62 63 66 72 73"/>
-    <InitialUnknown valueReference="127" dependencies="17 19 20 38 49 54 55 74 75 77 78 79 80 81 82 85 86 88 89 91 92 94 95 97 98 100 101 103 104"/>
-    <InitialUnknown valueReference="128" dependencies="17 19 20 38 49 54 55 75 76 77 78 79 80 81 83 85 86 88 89 91 92 94 95 97 98 100 101 103 104"/>
-    <InitialUnknown valueReference="129" dependencies="18 19 20 38 49 54 55 75 76 77 78 79 80 81 83 85 86 88 89 91 92 94 95 97 98 100 101 103 104"/>
-    <InitialUnknown valueReference="130" dependencies="18 19 20 38 49 54 55 74 75 77 78 79 80 81 82 85 86 88 89 91 92 94 95 97 98 100 101 103 104"/>
+    <InitialUnknown valueReference="124" dependencies="2 3 9 10 13 14 28 29 38 52 54 55 57 58 60 61 62 63 64 67 68 70 71 72 73 108 109"/>
+    <InitialUnknown valueReference="125" dependencies="2 3 9 10 11 13 14 28 30 38 52 54 55 57 58 60 61 62 63 65 67 68 70 71 72 73 108 109"/>
+    <InitialUnknown valueReference="126" dependencies="15 16 31 38 47 48 60 61 62 63 66 72 73"/>
+    <InitialUnknown valueReference="127" dependencies="38 49"/>
+    <InitialUnknown valueReference="128" dependencies="38 49"/>
+    <InitialUnknown valueReference="129" dependencies="38 49"/>
+    <InitialUnknown valueReference="130" dependencies="38 49"/>
     <InitialUnknown valueReference="131" dependencies="38 52 108"/>
     <InitialUnknown valueReference="132" dependencies="38 52 109"/>
     <InitialUnknown valueReference="133" dependencies="38"/>
     <InitialUnknown valueReference="134" dependencies="2 3 38 54 67 72"/>
     <InitialUnknown valueReference="135" dependencies="2 3 38 55 68 72"/>
     <InitialUnknown valueReference="136" dependencies="4 38 56 69"/>
-    <InitialUnknown valueReference="137" dependencies="38 39 40 54 55 76 78 81 88 89 94 95 103 104"/>
-    <InitialUnknown valueReference="138" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 52 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109"/>
-    <InitialUnknown valueReference="139" dependencies="2 3 9 10 11 28 37 38 39 40 41 42 52 54 55 57 58 60 61 62 63 67 68 70 71 72 73 81 103 104 108 109"/>
-    <InitialUnknown valueReference="140" dependencies="2 3 9 10 11 28 37 38 39 40 41 42 52 54 55 57 58 60 61 62 63 67 68 70 71 72 73 81 103 104 108 109"/>
+    <InitialUnknown valueReference="137" dependencies="38 39 40 106"/>
+    <InitialUnknown valueReference="138" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 52 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109"/>
+    <InitialUnknown valueReference="139" dependencies="2 3 9 10 11 28 37 38 52 54 55 57 58 60 61 62 63 67 68 70 71 72 73 108 109"/>
+    <InitialUnknown valueReference="140" dependencies="2 3 9 10 11 28 37 38 52 54 55 57 58 60 61 62 63 67 68 70 71 72 73 108 109"/>
     <InitialUnknown valueReference="141" dependencies="38"/>
     <InitialUnknown valueReference="150" dependencies="38"/>
-    <EventIndicator valueReference="152" dependencies="106"/>
+    <EventIndicator valueReference="152" dependencies=""/>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="PersonFollowing" instantiationToken="{e3eebf4a-5258-a69b-6310-b75a3667c306}" description="The person-following closed loop (Quadrotor, ProximitySensors, PersonTarget, FollowController) in one Co-Simulation FMU, with the metrics as outputs" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="PersonFollowing" instantiationToken="{b82066ba-191c-587b-bd07-7aedfc106d3c}" description="The person-following closed loop (Quadrotor, ProximitySensors, PersonTarget, FollowController) in one Co-Simulation FMU, with the metrics as outputs" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="PersonFollowing" canHandleVariableCommunicationStepSize="true" hasEventMode="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" canGetAndSetFMUState="true" canSerializeFMUState="false" providesDirectionalDerivatives="false" providesAdjointDerivatives="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -44,12 +44,12 @@
     <Float64 name="range_noise_std" valueReference="7" description="ProximitySensors: standard deviation of the range noise" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="10.0" start="0.0"/>
     <Float64 name="dropout_probability" valueReference="8" description="ProximitySensors: probability that a ray reports no return" causality="parameter" variability="fixed" initial="exact" unit="1" min="0.0" max="1.0" start="0.0"/>
     <Int32 name="noise_seed" valueReference="9" description="ProximitySensors: seed of the noise and dropout" causality="parameter" variability="fixed" initial="exact" start="0"/>
-    <Float64 name="yaw_scan" valueReference="10" description="FollowController: amplitude of the yaw scan" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="0.0" max="1.6" start="0.0"/>
-    <Float64 name="yaw_scan_period" valueReference="11" description="FollowController: period of the yaw scan" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.01" max="1000.0" start="1.0"/>
+    <Float64 name="yaw_scan" valueReference="10" description="FollowController: amplitude of the yaw scan" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="0.0" max="1.6" start="0.39"/>
+    <Float64 name="yaw_scan_period" valueReference="11" description="FollowController: period of the yaw scan" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.01" max="1000.0" start="2.0"/>
     <Float64 name="safety_margin" valueReference="12" description="FollowController: margin of the safety filter beyond the body radius" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="10.0" start="0.05"/>
     <Float64 name="cbf_delay" valueReference="13" description="FollowController: prediction horizon of the safety filter" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.0" max="1.0" start="0.1"/>
-    <Float64 name="cbf_rate" valueReference="14" description="FollowController: pole lambda of the safety filter&apos;s barrier dynamics" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.01" max="100.0" start="2.0"/>
-    <Boolean name="avoidance_enabled" valueReference="15" description="FollowController: apply the avoidance field" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Float64 name="cbf_rate" valueReference="14" description="FollowController: pole lambda of the safety filter&apos;s barrier dynamics" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.01" max="100.0" start="4.0"/>
+    <Boolean name="avoidance_enabled" valueReference="15" description="FollowController: apply seed 000&apos;s repulsive + vortex field" causality="parameter" variability="fixed" initial="exact" start="false"/>
     <Boolean name="blending" valueReference="16" description="FollowController heuristic: blending" causality="parameter" variability="fixed" initial="exact" start="true"/>
     <Boolean name="hysteresis" valueReference="17" description="FollowController heuristic: hysteresis" causality="parameter" variability="fixed" initial="exact" start="true"/>
     <Boolean name="smoothing" valueReference="18" description="FollowController heuristic: smoothing" causality="parameter" variability="fixed" initial="exact" start="true"/>

@@ -1,18 +1,21 @@
-"""follow-bench: the bundled scene kinds x seeds x heuristics on/off through PersonFollowing.
+"""follow-bench: the scene families x seeds, with the safety filter on and, as the ablation,
+seed 000's method alone, through PersonFollowing.
 
-    python -m quadfmu.bench [--seeds 20] [--stop 40] [--out results/bench] [--dask local|ADDRESS] [--workers 2]
+    python -m quadfmu.bench [--seeds 50] [--families a,b] [--stop 60] [--out results/bench]
+                            [--dask local|ADDRESS] [--workers 2] [--no-ablation]
+
+Families and their layouts: `quadfmu.families` (every layout, route and person speed varies with
+the seed). Odd seeds fly with 1 cm range noise and 5 % ray dropout. Each run is labelled
+passable or impassable for the drone by `quadfmu.traversable` at body radius + safety margin
+along the person's path. "filter" runs are the default FollowController (trail setpoint, safety
+filter, yaw scan, no force field); "seed" runs are seed 000's method alone (rigid setpoint behind
+the person, the repulsive + vortex field with its heuristics, no filter, no scan).
 
 Without --dask the runs go one after the other. `--dask local` starts a dask.distributed
 LocalCluster (one single-threaded worker process per core, or --workers); `--dask
 tcp://host:8786` sends the same tasks to an existing Dask scheduler. Each task carries its
-scene as JSON text, so workers need only the quadfmu package and its built FMUs (the same
-checkout), not this machine's temporary files. The rows come back in the serial order, so the
-CSV and the table are the same either way.
-
-The seed varies the person's start and goal (shifted by up to 4 m north/south) and, for the
-forests, the layout (scene-gen with that seed). Each run records the PersonFollowing outputs
-and reduces them to the metrics; the table has one row per scene and heuristics setting.
-Success = no collision, the person arrived, and the drone ends within 2 m of the person.
+scene as JSON text, so workers need only the quadfmu package and its built FMUs. Rows come
+back in the serial order, so the CSV and the table are the same either way.
 """
 
 from __future__ import annotations
@@ -30,118 +33,101 @@ import time
 
 import numpy as np
 
-from . import ROOT, fmu_path
+from . import ROOT, families, fmu_path, traversable
 
-SCENES = ["open", "forest-sparse", "forest-dense", "corridor", "city"]
-GENERATOR = {"forest-sparse": ["forest", "0.03", "1.5", "0.3", "0.5"], "forest-dense": ["forest", "0.125", "0.8", "0.5", "0.7"]}
-
-
-def scene_for(kind: str, seed: int, directory: pathlib.Path) -> pathlib.Path:
-    """The scene of one bench run, written to `directory`."""
-    if kind in GENERATOR:
-        text = subprocess.run([str(ROOT / "target" / "release" / "scene-gen"), *GENERATOR[kind], str(seed)],
-                              check=True, capture_output=True, text=True).stdout
-        scene = json.loads(text)
-        scene["name"] = kind
-    else:
-        scene = json.loads((ROOT / "scenes" / f"{kind}.json").read_text())
-    rng = np.random.default_rng(seed)
-
-    def clear(x, y, margin=1.0):
-        return all(math.hypot(x - o["center"][0], y - o["center"][1]) - o["radius"] >= margin
-                   for o in scene["obstacles"] if o["type"] == "cylinder")
-
-    shift = [0.0, 0.0]
-    if kind in ("open", "forest-sparse", "forest-dense"):
-        # draw shifts until start, drone start and goal are 1 m clear (20 tries, else no shift)
-        for _ in range(20):
-            a, b = float(rng.uniform(-4, 4)), float(rng.uniform(-4, 4))
-            (sx, sy), (gx, gy) = scene["person"]["start"], scene["person"]["goal"]
-            if clear(sx, sy + a) and clear(scene["drone"]["start"][0], scene["drone"]["start"][1] + a) and clear(gx, gy + b):
-                shift = [a, b]
-                break
-    scene["person"]["start"][1] += shift[0]
-    scene["person"]["goal"][1] += shift[1]
-    scene["drone"]["start"][1] += shift[0]
-    path = directory / f"{kind}-{seed}.json"
-    path.write_text(json.dumps(scene))
-    return path
+#: Body radius + safety margin: the drone's size for the passability label and the filter.
+RADIUS = 0.35 + 0.05
+SEED_METHOD = {"safety_filter": False, "setpoint_mode": "behind", "avoidance_enabled": True, "yaw_scan": 0.0}
+OUTPUTS = ["x", "y", "roll", "pitch", "person_x", "person_y", "follow_error", "setpoint_error", "clearance",
+           "min_clearance", "barrier", "min_barrier", "blocked", "blocked_time", "filter_active_time",
+           "avoidance_switches", "collision", "arrived", "longest_saturation"]
+TRANSIENT = 3.0
 
 
-def density_and_gap(scene: dict) -> tuple[float, float]:
-    b = scene["bounds"]
-    area = (b["max"][0] - b["min"][0]) * (b["max"][1] - b["min"][1])
-    pillars = [(o["center"][0], o["center"][1], o["radius"]) for o in scene["obstacles"] if o["type"] == "cylinder"]
-    gaps = [math.hypot(a[0] - c[0], a[1] - c[1]) - a[2] - c[2] for i, a in enumerate(pillars) for c in pillars[i + 1:]]
-    return len(scene["obstacles"]) / area, (min(gaps) if gaps else float("nan"))
-
-
-def run_one(scene_path: pathlib.Path, heuristics: bool, stop: float) -> dict[str, float]:
+def run_one(scene_path: pathlib.Path, method: str, stop: float, noisy: bool, seed: int) -> dict[str, float]:
     from fmpy import simulate_fmu
 
-    flags = {name: heuristics for name in ("blending", "hysteresis", "smoothing", "saturation")}
+    start = {"scene": str(scene_path), **(SEED_METHOD if method == "seed" else {})}
+    if noisy:
+        start.update(range_noise_std=0.01, dropout_probability=0.05, noise_seed=seed)
     r = simulate_fmu(str(fmu_path("PersonFollowing", "fmi3")), stop_time=stop, step_size=0.01, output_interval=0.01,
-                     start_values={"scene": str(scene_path), "person_seed": 5678, **flags},
-                     output=["x", "y", "roll", "pitch", "person_x", "person_y", "follow_error", "clearance",
-                             "min_clearance", "time_below_threshold", "avoidance_switches", "collision", "arrived",
-                             "longest_saturation", "last_avoidance_time"])
-    late = r["time"] >= 5.0
-    e = r["follow_error"][late]
-    c = r["clearance"]
+                     start_values=start, output=OUTPUTS)
+    t = r["time"]
+    blocked = r["blocked"].astype(bool)
+    speed = np.hypot(np.gradient(r["x"], t), np.gradient(r["y"], t))
+    late = t >= TRANSIENT
+    # outside blocked episodes: not blocked, and 2 s after a blocked interval ends
+    after_block = np.zeros_like(blocked)
+    ends = np.flatnonzero(blocked[:-1] & ~blocked[1:])
+    for e in ends:
+        after_block |= (t > t[e]) & (t <= t[e] + 2.0)
+    free = late & ~blocked & ~after_block
+    se = r["setpoint_error"][free] if free.any() else np.array([0.0])
+    fe = r["follow_error"][late]
     end = math.hypot(r["x"][-1] - r["person_x"][-1], r["y"][-1] - r["person_y"][-1])
-    # recovery: from the last avoidance activity until the follow error stays below 0.1 m
-    last = r["last_avoidance_time"][-1]
-    after = r["time"] >= last
-    settled = np.flatnonzero(after & (r["follow_error"] >= 0.1))
-    recovery = 0.0 if last < 0 or not len(settled) else float(r["time"][settled[-1]] - last)
-    drone_path = np.hypot(np.diff(r["x"]), np.diff(r["y"])).sum()
-    person_path = np.hypot(np.diff(r["person_x"]), np.diff(r["person_y"])).sum()
-    return {
-        "success": float(not r["collision"][-1] and r["arrived"][-1] and end < 2.0),
+    row = {
+        "passable": float(traversable.passable(json.loads(scene_path.read_text()), r["person_x"], r["person_y"], RADIUS)),
         "collision": float(r["collision"][-1]),
-        "follow_error_mean": float(np.mean(e)),
-        "follow_error_rms": float(np.sqrt(np.mean(e**2))),
-        "follow_error_max": float(np.max(e)),
+        "arrived": float(r["arrived"][-1]),
+        "blocked_at_end": float(blocked[-1]),
+        "end_distance": end,
         "min_clearance": float(r["min_clearance"][-1]),
-        "clearance_p5": float(np.percentile(c, 5)),
-        "time_below_threshold": float(r["time_below_threshold"][-1]),
+        "clearance_p5": float(np.percentile(r["clearance"], 5)),
+        "min_barrier": float(r["min_barrier"][-1]),
+        "blocked_time": float(r["blocked_time"][-1]),
+        "filter_share": float(r["filter_active_time"][-1] / stop),
+        "setpoint_error_p95": float(np.percentile(se, 95)),
+        "setpoint_error_max": float(np.max(se)),
+        "follow_error_rms": float(np.sqrt(np.mean(fe**2))),
+        "follow_error_max": float(np.max(fe)),
         "roll_pitch_peak_deg": float(np.degrees(max(np.max(np.abs(r["roll"])), np.max(np.abs(r["pitch"]))))),
-        "avoidance_switches": float(r["avoidance_switches"][-1]),
-        "path_length_ratio": float(drone_path / person_path) if person_path > 0 else float("nan"),
-        "recovery_s": recovery,
         "longest_saturation_s": float(r["longest_saturation"][-1]),
+        "switches_per_2s": float(r["avoidance_switches"][-1] / stop * 2.0),
+        "block_delay_s": float("nan"),
+        "hold_deviation": float("nan"),
     }
+    if blocked.any():
+        first = int(np.argmax(blocked))
+        moving = np.flatnonzero(speed[:first] >= 0.1)
+        stopped = t[moving[-1] + 1] if len(moving) else t[0]
+        row["block_delay_s"] = float(t[first] - stopped)
+        episode = blocked[first:]
+        last = first + (int(np.argmin(episode)) if not episode.all() else len(episode))
+        row["hold_deviation"] = float(np.max(np.hypot(r["x"][first:last] - r["x"][first], r["y"][first:last] - r["y"][first])))
+    row["followed"] = float(row["arrived"] and not row["blocked_at_end"] and end < 2.0 + 1.2 and not row["collision"])
+    return row
 
 
 def run_task(task: dict) -> dict:
     """One bench run (a Dask task): the scene JSON is written to a private temporary file."""
     with tempfile.TemporaryDirectory(prefix="follow-bench-task-") as directory:
-        path = pathlib.Path(directory) / f"{task['scene']}-{task['seed']}.json"
+        path = pathlib.Path(directory) / f"{task['family']}-{task['seed']}.json"
         path.write_text(task["scene_json"])
         try:
-            m = run_one(path, task["heuristics"], task["stop"])
-        except Exception as error:  # an FMU error (e.g. no path for this seed) is a failed run
-            m = {"success": 0.0, "error": str(error)[:80]}
-    return {"scene": task["scene"], "seed": task["seed"], "heuristics": "on" if task["heuristics"] else "off",
-            "density": task["density"], "min_gap": task["min_gap"], **m}
+            m = run_one(path, task["method"], task["stop"], task["seed"] % 2 == 1, task["seed"])
+        except Exception as error:  # an FMU error (e.g. no walk for this seed) is a failed run
+            m = {"error": str(error)[:120]}
+    return {"family": task["family"], "seed": task["seed"], "method": task["method"], "density": task["density"],
+            "min_gap": task["min_gap"], **m}
 
 
-def tasks_for(kinds: list[str], seeds: int, stop: float) -> list[dict]:
-    directory = pathlib.Path(tempfile.mkdtemp(prefix="follow-bench-"))
+def tasks_for(kinds: list[str], seeds: int, stop: float, ablation: bool = True) -> list[dict]:
     tasks = []
     for kind in kinds:
         for seed in range(1, seeds + 1):
-            path = scene_for(kind, seed, directory)
-            text = path.read_text()
-            density, gap = density_and_gap(json.loads(text))
-            for heuristics in (True, False):
-                tasks.append({"scene": kind, "seed": seed, "heuristics": heuristics, "stop": stop,
-                              "scene_json": text, "density": density, "min_gap": gap})
+            scene = families.scene(kind, seed)
+            text = json.dumps(scene)
+            for method in ("filter", "seed") if ablation else ("filter",):
+                tasks.append({"family": kind, "seed": seed, "method": method, "stop": stop, "scene_json": text,
+                              "density": traversable.density(scene), "min_gap": traversable.min_gap(scene)})
     return tasks
 
 
 def progress(done: int, total: int, started: float) -> None:
-    sys.stderr.write(f"\r  follow-bench [{'#' * int(40 * done / total):<40}] {done}/{total}  {time.monotonic() - started:6.1f} s")
+    if sys.stderr.isatty():
+        sys.stderr.write(f"\r  follow-bench [{'#' * int(40 * done / total):<40}] {done}/{total}  {time.monotonic() - started:6.1f} s")
+    elif done == total or done % max(1, total // 10) == 0:
+        sys.stderr.write(f"  follow-bench {done}/{total} runs, {time.monotonic() - started:.0f} s\n")
     sys.stderr.flush()
 
 
@@ -154,7 +140,8 @@ def run_tasks(tasks: list[dict], dask: str | None = None, workers: int | None = 
         for task in tasks:
             rows.append(run_task(task))
             progress(len(rows), len(tasks), started)
-        sys.stderr.write("\n")
+        if sys.stderr.isatty():
+            sys.stderr.write("\n")
         return rows
     from dask.distributed import Client, LocalCluster, as_completed
 
@@ -168,7 +155,8 @@ def run_tasks(tasks: list[dict], dask: str | None = None, workers: int | None = 
         for n, future in enumerate(as_completed(futures), 1):
             rows[index[future.key]] = future.result()
             progress(n, len(tasks), started)
-        sys.stderr.write("\n")
+        if sys.stderr.isatty():
+            sys.stderr.write("\n")
         return [r for r in rows if r is not None]
     finally:
         client.close()
@@ -176,47 +164,73 @@ def run_tasks(tasks: list[dict], dask: str | None = None, workers: int | None = 
             cluster.close()
 
 
+HEADER = ("| family | method | runs | passable | collisions | followed (passable) | blocked: false (passable) / raised "
+          "(impassable) | block delay max [s] | hold max [m] | min clearance / p5 [m] | min barrier [m] | setpoint error "
+          "p95 / max [m] | filter share | roll/pitch peak [deg] | longest saturation [s] | switches per 2 s | density "
+          "[1/m²] | min gap [m] |")
+
+
+def table(rows: list[dict], kinds: list[str]) -> str:
+    lines = [HEADER, "|" + "---|" * (HEADER.count("|") - 1)]
+    for kind in kinds:
+        for method in ("filter", "seed"):
+            runs = [r for r in rows if r["family"] == kind and r["method"] == method]
+            if not runs:
+                continue
+            ok = [r for r in runs if "error" not in r]
+            if not ok:
+                lines.append(f"| {kind} | {method} | {len(runs)} | failed: {runs[0]['error']} |")
+                continue
+            passable = [r for r in ok if r["passable"]]
+            impassable = [r for r in ok if not r["passable"]]
+            quality = passable if passable else ok
+
+            def worst(key, group=ok, f=np.nanmax):
+                values = [r[key] for r in group if not math.isnan(r[key])]
+                return f(values) if values else float("nan")
+
+            lines.append(
+                f"| {kind} | {method} | {len(ok)}{'' if len(ok) == len(runs) else f' (+{len(runs) - len(ok)} failed)'} "
+                f"| {len(passable)} | {sum(r['collision'] for r in ok):.0f} "
+                f"| {sum(r['followed'] for r in passable):.0f}/{len(passable)} "
+                f"| {sum(r['blocked_time'] > 0 for r in passable)} / {sum(r['blocked_time'] > 0 for r in impassable)} of {len(impassable)} "
+                f"| {worst('block_delay_s', impassable):.2f} | {worst('hold_deviation', impassable):.3f} "
+                f"| {worst('min_clearance', f=np.nanmin):.3f} / {np.percentile([r['clearance_p5'] for r in ok], 5):.3f} "
+                f"| {worst('min_barrier', f=np.nanmin):.4f} "
+                f"| {worst('setpoint_error_p95', quality):.2f} / {worst('setpoint_error_max', quality):.2f} "
+                f"| {np.mean([r['filter_share'] for r in ok]):.2f} | {worst('roll_pitch_peak_deg'):.1f} "
+                f"| {worst('longest_saturation_s'):.3f} | {worst('switches_per_2s'):.2f} "
+                f"| {ok[0]['density']:.4f} | {np.nanmean([r['min_gap'] for r in ok]) if any(not math.isnan(r['min_gap']) for r in ok) else float('nan'):.2f} |")
+    return "\n".join(lines)
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--seeds", type=int, default=20)
-    parser.add_argument("--stop", type=float, default=40.0)
-    parser.add_argument("--scenes", default=",".join(SCENES))
-    parser.add_argument("--out", default=str(ROOT / "results" / "bench"))
+    parser.add_argument("--seeds", type=int, default=50, help="seeds per family (default 50: 650 runs per method)")
+    parser.add_argument("--stop", type=float, default=60.0, help="simulated seconds per run")
+    parser.add_argument("--families", default=",".join(families.FAMILIES), help="comma-separated families")
+    parser.add_argument("--out", default=str(ROOT / "results" / "bench"), help="directory for bench.csv and bench.md")
     parser.add_argument("--dask", default=None, help='"local" for a LocalCluster, or a scheduler address')
     parser.add_argument("--workers", type=int, default=None, help="LocalCluster worker processes (default: one per core)")
+    parser.add_argument("--no-ablation", action="store_true", help="skip the seed-000-method runs")
     args = parser.parse_args(argv)
     subprocess.run(["cargo", "build", "--release", "-q", "--bin", "scene-gen"], cwd=ROOT, check=True)
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    kinds = args.scenes.split(",")
+    kinds = args.families.split(",")
+    unknown = [k for k in kinds if k not in families.FAMILIES]
+    if unknown:
+        parser.error(f"unknown families {unknown}; the families are {', '.join(families.FAMILIES)}")
     started = time.monotonic()
-    rows = run_tasks(tasks_for(kinds, args.seeds, args.stop), args.dask, args.workers)
-    keys = sorted({k for r in rows for k in r}, key=lambda k: list(rows[0]).index(k) if k in rows[0] else 99)
+    rows = run_tasks(tasks_for(kinds, args.seeds, args.stop, not args.no_ablation), args.dask, args.workers)
+    keys = list(dict.fromkeys(k for r in rows for k in r))
     with open(out / "bench.csv", "w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=keys)
         writer.writeheader()
         writer.writerows(rows)
-    lines = ["| scene | heuristics | runs | success | collisions | follow error mean / RMS / max [m] | min clearance min / 5th pct [m] | time below 0.3 m [s] | roll/pitch peak [deg] | switches | path ratio | recovery max [s] | longest saturation [s] | density [1/m²] | min gap [m] |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    for kind in kinds:
-        for h in ("on", "off"):
-            group = [r for r in rows if r["scene"] == kind and r["heuristics"] == h and "follow_error_mean" in r]
-            runs = [r for r in rows if r["scene"] == kind and r["heuristics"] == h]
-            if not group:
-                lines.append(f"| {kind} | {h} | {len(runs)} | 0 | - | - | - | - | - | - | - | - | - | - | - |")
-                continue
-            mean = lambda k: float(np.mean([r[k] for r in group]))  # noqa: E731
-            worst = lambda k: float(np.max([r[k] for r in group]))  # noqa: E731
-            lines.append(
-                f"| {kind} | {h} | {len(runs)} | {sum(r['success'] for r in runs):.0f} | {sum(r['collision'] for r in group):.0f} "
-                f"| {mean('follow_error_mean'):.3f} / {mean('follow_error_rms'):.3f} / {worst('follow_error_max'):.3f} "
-                f"| {min(r['min_clearance'] for r in group):.3f} / {np.percentile([r['clearance_p5'] for r in group], 5):.3f} "
-                f"| {mean('time_below_threshold'):.2f} | {worst('roll_pitch_peak_deg'):.1f} | {mean('avoidance_switches'):.1f} "
-                f"| {mean('path_length_ratio'):.3f} | {worst('recovery_s'):.2f} | {worst('longest_saturation_s'):.3f} "
-                f"| {group[0]['density']:.4f} | {mean('min_gap'):.2f} |")
-    table = "\n".join(lines)
-    (out / "bench.md").write_text(table + "\n")
-    print(table)
+    text = table(rows, kinds)
+    (out / "bench.md").write_text(text + "\n")
+    print(text)
     print(f"wrote {out / 'bench.csv'} and {out / 'bench.md'} ({time.monotonic() - started:.1f} s)")
     return 0
 

@@ -3,7 +3,7 @@ JSON format of `docs/scene-format.md`), every layout, person speed and route var
 
     forests at three densities (scene-gen), the straight corridor and the city (scene-gen, with
     seeded sizes), an L-corridor and a zigzag corridor (45-90 degree turns), a U-trap open towards
-    the start, a slalom of 0.3 m pillars, a 1.6 m door, a narrow door (0.65-0.75 m: the person
+    the start, a slalom of 0.3 m pillars, a 1.6 m door, a narrow door (0.70-0.78 m: the person
     fits, the drone does not), yawed box clutter, and the open field.
 
 Walls are boxes 0.3 m thick and 3 m high; the drone starts 1.2 m behind the person at 1.5 m,
@@ -173,7 +173,7 @@ def _door(name: str, low: float, high: float):
 
 
 door = _door("door", 1.6, 1.6)
-narrow_door = _door("narrow-door", 0.65, 0.75)
+narrow_door = _door("narrow-door", 0.7, 0.78)
 
 
 def boxes(seed: int, rng) -> dict:

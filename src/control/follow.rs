@@ -325,21 +325,23 @@ pub fn evaluate<T: Real>(
     let state = x.vehicle();
     let law = &p.cascade;
     let nominal = law.acceleration(&state, &reference);
-    let remembered = d.remembered().iter().map(|m| [T::from(m.x), T::from(m.y)]);
-    let detected = x
-        .hits
-        .iter()
-        .zip(&x.hit)
-        .filter(|(_, hit)| **hit)
-        .map(|(point, _)| [point[0], point[1]]);
+    // the barrier is built from the memory alone: the discrete update merges the rays' hits
+    // into it at every sample before the outputs are computed, so it holds every point the
+    // rays see, and a ray's noise does not make the barrier jump between samples
+    let remembered = d.remembered();
+    let floor = if remembered.is_empty() {
+        x.d_min - p.safety.radius
+    } else {
+        T::from(f64::MAX)
+    };
     let filtered = filter(
         nominal,
         vehicle,
         [x.velocity.x, x.velocity.y],
         tilt_acceleration(&x.attitude, p.cascade.gravity),
         super::cascade::heading(&x.attitude),
-        remembered.chain(detected),
-        x.d_min - p.safety.radius,
+        remembered.iter().map(|m| [T::from(m.x), T::from(m.y)]),
+        floor,
         &p.safety,
         o.safety_filter,
     );
@@ -472,8 +474,8 @@ impl Params<f64> {
             follow_dist: 1.2,
             lateral_offset: 0.0,
             altitude: 1.5,
-            yaw_scan: 0.0,
-            yaw_scan_period: 1.0,
+            yaw_scan: 0.39,
+            yaw_scan_period: 2.0,
             field: FieldParams {
                 k_rep: 3.0,
                 k_vor: 1.5,
@@ -508,7 +510,8 @@ impl Params<f64> {
             },
             safety: SafetyParams {
                 radius: 0.35 + 0.05,
-                rate: 2.0,
+                sampling_margin: super::safety::sampling_margin(0.4, 2.0 * 0.1),
+                rate: 4.0,
                 accel_limit: 9.80665 * 0.35,
                 delay: 0.1,
             },

@@ -37,12 +37,25 @@ pub const MAX_CONSTRAINTS: usize = 4 + 2 * (super::memory::MEMORY_CAPACITY + 8);
 pub struct SafetyParams<T> {
     /// epsilon: body radius plus margin [m].
     pub radius: T,
+    /// How much farther than epsilon the filter keeps the remembered points [m]: the sag of
+    /// the surface between two samples (see [`sampling_margin`]).
+    pub sampling_margin: T,
     /// lambda: the double pole of the barrier dynamics [1/s].
     pub rate: T,
     /// The acceleration the tilt limit allows along each heading-frame axis [m/s^2].
     pub accel_limit: T,
     /// tau: how far ahead the conditions are imposed [s] (the loop's delay).
     pub delay: T,
+}
+
+/// The sag of a surface between two remembered samples `spacing` apart, seen from a body
+/// at `radius` from both: radius - sqrt(radius^2 - spacing^2 / 4) (the memory keeps samples at
+/// least the merge radius apart and a ray refreshes them, so two neighbours on a surface lie
+/// within about twice the merge radius). Keeping the samples this much farther than epsilon
+/// keeps the surface between them at epsilon or more.
+pub fn sampling_margin(radius: f64, spacing: f64) -> f64 {
+    let half = (spacing / 2.0).min(radius);
+    radius - (radius * radius - half * half).sqrt()
 }
 
 /// What the filter returns.
@@ -109,7 +122,7 @@ pub fn filter<T: Real>(
             if d <= T::from(1e-9) {
                 continue;
             }
-            let h = d - p.radius;
+            let h = d - p.radius - p.sampling_margin;
             let normal = [dx / d, dy / d];
             let h_dot = normal[0] * v[0] + normal[1] * v[1];
             let speed2 = v[0] * v[0] + v[1] * v[1];
@@ -160,6 +173,7 @@ mod tests {
 
     const P: SafetyParams<f64> = SafetyParams {
         radius: 0.4,
+        sampling_margin: 0.0,
         rate: 2.0,
         accel_limit: 3.0,
         delay: 0.0,

@@ -19,7 +19,7 @@ use crate::control::follow::{
     evaluate,
 };
 use crate::control::memory::MemoryParams;
-use crate::control::safety::SafetyParams;
+use crate::control::safety::{SafetyParams, sampling_margin};
 use crate::control::trail::TRAIL_CAPACITY;
 use crate::math::attitude::{attitude_input, zero_attitude_warning};
 use crate::model::{Context, DefaultExperiment, Model, ModelError, Real, Store, Variable};
@@ -66,15 +66,15 @@ variable_table! {
         setpoint_mode = Variable::text("setpoint_mode", "trail", "Setpoint: trail (follow_dist of path length behind the person along the trail they walked) or behind (seed 000's rigid point behind the person along the heading)"),
         body_radius = Variable::parameter("body_radius", 0.35, "m", "Radius of the drone's body for the safety filter (Quadrotor: arm 0.255 m + a 10-inch rotor's 0.127 m, less the overlap)").min(0.0).max(10.0),
         safety_margin = Variable::parameter("safety_margin", 0.05, "m", "Margin added to body_radius by the safety filter; gaps narrower than 2 (body_radius + safety_margin) block the drone").min(0.0).max(10.0),
-        cbf_rate = Variable::parameter("cbf_rate", 2.0, "1/s", "Safety filter: double pole lambda of the barrier dynamics h'' + 2 lambda h' + lambda^2 h >= 0 (approach speed towards a point at most about lambda h)").min(0.01).max(100.0),
+        cbf_rate = Variable::parameter("cbf_rate", 4.0, "1/s", "Safety filter: double pole lambda of the barrier dynamics h'' + 2 lambda h' + lambda^2 h >= 0 (approach speed towards a point at most about lambda h)").min(0.01).max(100.0),
         cbf_delay = Variable::parameter("cbf_delay", 0.1, "s", "Safety filter: the conditions hold at the state predicted this far ahead with the present tilt's acceleration (the attitude loop's and motors' delay)").min(0.0).max(1.0),
         memory_merge = Variable::parameter("memory_merge", 0.1, "m", "Obstacle memory: a hit closer than this to a remembered point replaces it").min(0.001).max(10.0),
         memory_age = Variable::parameter("memory_age", 30.0, "s", "Obstacle memory: a point not detected again for this long is forgotten").min(0.0).max(1e6),
         trail_spacing = Variable::parameter("trail_spacing", 0.1, "m", "Trail: spacing of the person's breadcrumbs (raised to (follow_dist + 2 m) / 127 when smaller, so the 128-crumb trail covers the follow distance)").min(0.01).max(10.0),
         stall_time = Variable::parameter("stall_time", 0.3, "s", "Blocked: how long the safety filter must hold the drone without progress (slower than 0.2 m/s, setpoint farther than 0.3 m, correction above 0.5 m/s2)").min(0.0).max(100.0),
-        yaw_scan = Variable::parameter("yaw_scan", 0.0, "rad", "Amplitude of a yaw scan added to the person's heading, yaw_scan sin(2 pi t / yaw_scan_period): 0.39 rad (half the 45 deg ray spacing) sweeps every bearing, so thin obstacles between rays are detected and remembered early").min(0.0).max(1.6).display("deg"),
-        yaw_scan_period = Variable::parameter("yaw_scan_period", 1.0, "s", "Period of the yaw scan").min(0.01).max(1000.0),
-        avoidance_enabled = Variable::flag("avoidance_enabled", true, "Apply the repulsive + vortex field at all"),
+        yaw_scan = Variable::parameter("yaw_scan", 0.39, "rad", "Amplitude of a yaw scan added to the person's heading, yaw_scan sin(2 pi t / yaw_scan_period): 0.39 rad (half the 45 deg ray spacing) sweeps every bearing, so thin obstacles between rays are detected and remembered early").min(0.0).max(1.6).display("deg"),
+        yaw_scan_period = Variable::parameter("yaw_scan_period", 2.0, "s", "Period of the yaw scan").min(0.01).max(1000.0),
+        avoidance_enabled = Variable::flag("avoidance_enabled", false, "Apply seed 000's repulsive + vortex field (off by default: with the safety filter it only pushes the drone off the trail; on with safety_filter off and setpoint_mode behind is seed 000's method)"),
         blending = Variable::flag("blending", true, "Heuristic: blend the field in with the cubic weight w(d_min)"),
         hysteresis = Variable::flag("hysteresis", true, "Heuristic: switch avoidance on below d_on and off above d_off (off: on whenever d_min < d_on)"),
         smoothing = Variable::flag("smoothing", true, "Heuristic: low-pass the field (exponential smoothing)"),
@@ -253,6 +253,10 @@ fn params<T: Real>(v: &[T]) -> Params<T> {
         },
         safety: SafetyParams {
             radius: r(V::body_radius) + r(V::safety_margin),
+            sampling_margin: T::from(sampling_margin(
+                (r(V::body_radius) + r(V::safety_margin)).re(),
+                2.0 * r(V::memory_merge).re(),
+            )),
             rate: r(V::cbf_rate),
             accel_limit: r(V::g) * r(V::max_tilt),
             delay: r(V::cbf_delay),
