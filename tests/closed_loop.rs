@@ -3,7 +3,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use nalgebra::{Quaternion, Vector3};
-use quadfmu::control::follow::{Heuristics, Inputs, Mode, Params, discrete_update, evaluate};
+use quadfmu::control::follow::{Discrete, DiscreteParams, Heuristics, Inputs, Options, Params, discrete_update, evaluate};
 use quadfmu::physics::airframe::Airframe;
 use quadfmu::physics::quadrotor::{QuadrotorInputs, QuadrotorParams, QuadrotorState, quadrotor_response};
 use quadfmu::scene::generate::open_field;
@@ -64,6 +64,8 @@ struct Trace {
     min_clearance: f64,
     switches: usize,
     setpoint: Vector3<f64>,
+    blocked: bool,
+    min_barrier: f64,
 }
 
 /// Person standing at `person` facing `person_yaw`; drone starting at `start`.
@@ -73,12 +75,15 @@ fn fly(
     person_yaw: f64,
     start: Vector3<f64>,
     seconds: f64,
-    heuristics: Heuristics,
+    options: Options,
 ) -> Trace {
     let mut scene = open_field();
     scene.obstacles = obstacles;
     let world = World::new(scene);
-    let p = Params::iris();
+    let mut p = Params::iris();
+    if !options.safety_filter {
+        p.yaw_scan = 0.0; // seed 000's method has no yaw scan
+    }
     let plant = plant();
     let hover = Airframe::IRIS.hover_speed(9.80665);
     let sensors = SensorConfig {
@@ -96,14 +101,7 @@ fn fly(
         body_rates: Vector3::zeros(),
         rotor_speeds: [hover; 4],
     };
-    let (mut integral, mut smoothed, mut mode) = (
-        0.0,
-        [0.0; 2],
-        Mode {
-            active: false,
-            rho: 1.0,
-        },
-    );
+    let (mut integral, mut smoothed, mut discrete) = (0.0, [0.0; 2], Discrete::new(0.0));
     let mut trace = Trace {
         position: vec![],
         yaw: vec![],
@@ -112,9 +110,11 @@ fn fly(
         min_clearance: f64::INFINITY,
         switches: 0,
         setpoint: Vector3::zeros(),
+        blocked: false,
+        min_barrier: f64::INFINITY,
     };
     let steps = (seconds / p.field.sample_period).round() as usize;
-    for _ in 0..steps {
+    for k in 0..steps {
         let readings = read_sensors(&world, &x.position, &x.attitude, &sensors, 0);
         let d_min = readings
             .iter()
@@ -135,10 +135,29 @@ fn fly(
             hit: readings.map(|r| r.hit),
             d_min,
         };
-        let next = discrete_update(&p, &heuristics, &inputs, &mode);
-        trace.switches += usize::from(next.active != mode.active);
-        mode = next;
-        let out = evaluate(&p, &heuristics, &inputs, integral, smoothed, &mode);
+        let now = k as f64 * p.field.sample_period;
+        let inputs = Inputs {
+            time: now,
+            ..inputs
+        };
+        let next = discrete_update(&p, &options, &DiscreteParams::DEFAULT, &inputs, integral, smoothed, &discrete, now);
+        trace.switches += usize::from(next.mode.active != discrete.mode.active);
+        trace.blocked |= next.blocked.blocked;
+        discrete = next;
+        let out = evaluate(&p, &options, &inputs, integral, smoothed, &discrete, 0.1);
+        trace.min_barrier = trace.min_barrier.min(out.barrier);
+        if std::env::var("TRACE_FLY").is_ok() && k % 250 == 0 {
+            println!(
+                "t {now:.2} x {:.3} nominal {:.2?} filtered {:.2?} barrier {:.3} blocked {} memory {} stall {:.2}",
+                x.position.x,
+                out.acceleration_nominal,
+                out.acceleration,
+                out.barrier,
+                discrete.blocked.blocked,
+                discrete.memory_count,
+                discrete.blocked.stall_time
+            );
+        }
         integral += p.field.sample_period * out.integral_rate;
         smoothed = [
             smoothed[0] + p.field.sample_period * out.force_rate[0],
@@ -175,7 +194,7 @@ fn settles_from_a_1_m_offset_within_3_percent_and_tracks_the_heading() {
         0.5,
         Vector3::new(-1.2 * 0.5f64.cos(), -1.2 * 0.5f64.sin() + 1.0, 1.5),
         10.0,
-        Heuristics::ALL,
+        Options::SEED,
     );
     let sp = trace.setpoint;
     let settle = trace
@@ -198,15 +217,22 @@ fn settles_from_a_1_m_offset_within_3_percent_and_tracks_the_heading() {
     );
 }
 
-fn around(obstacle: Obstacle, heuristics: Heuristics) -> Trace {
+fn around(obstacle: Obstacle, options: Options) -> Trace {
     fly(
         vec![obstacle],
         Vector3::new(0.0, 0.0, 0.0),
         0.0,
         Vector3::new(-7.0, 0.05, 1.5),
         20.0,
-        heuristics,
+        options,
     )
+}
+
+fn seed(heuristics: Heuristics) -> Options {
+    Options {
+        heuristics,
+        ..Options::SEED
+    }
 }
 
 /// A cylinder and a 3 m wall, each placed between the drone's start and its setpoint.
@@ -234,7 +260,7 @@ fn obstacles_between_drone_and_setpoint() -> [(&'static str, Obstacle); 2] {
 #[test]
 fn goes_around_a_cylinder_and_a_wall_with_positive_clearance() {
     for (name, obstacle) in obstacles_between_drone_and_setpoint() {
-        let trace = around(obstacle, Heuristics::ALL);
+        let trace = around(obstacle, seed(Heuristics::ALL));
         let end = trace.position.last().unwrap();
         println!(
             "{name}: min clearance {:.3} m, roll/pitch peak {:.2} deg, switches {}, end {:.2?}",
@@ -253,7 +279,7 @@ fn goes_around_a_cylinder_and_a_wall_with_positive_clearance() {
 fn ablation_heuristics_on_and_off() {
     for (label, h) in [("all heuristics", Heuristics::ALL), ("no heuristics", Heuristics::NONE)] {
         for (name, obstacle) in obstacles_between_drone_and_setpoint() {
-            let t = around(obstacle, h);
+            let t = around(obstacle, seed(h));
             println!(
                 "ablation {label:>14} {name:>8}: roll/pitch peak {:6.2} deg, avoidance switches {:3}, min clearance {:.3} m, final error {:.3} m",
                 t.roll_pitch_peak.to_degrees(),
@@ -263,4 +289,46 @@ fn ablation_heuristics_on_and_off() {
             );
         }
     }
+}
+
+#[test]
+fn the_safety_filter_keeps_off_an_obstacle_between_drone_and_setpoint() {
+    for (name, obstacle) in obstacles_between_drone_and_setpoint() {
+        let trace = around(obstacle, Options::SAFE);
+        let end = trace.position.last().unwrap();
+        println!(
+            "safe {name}: min clearance {:.3} m, min barrier {:.4} m, blocked {}, end {end:.2?}",
+            trace.min_clearance, trace.min_barrier, trace.blocked
+        );
+        assert!(trace.min_clearance > 0.03, "{name}: clearance {}", trace.min_clearance);
+        // the filter keeps every remembered point beyond epsilon (to its sampling margin)
+        assert!(trace.min_barrier > -1e-3, "{name}: barrier {}", trace.min_barrier);
+        // straight at the obstacle's centre the projection has no sideways component (the CBF
+        // deadlock; the person's trail goes round obstacles, this setpoint does not): the drone
+        // holds and says so
+        let reached = (end - trace.setpoint).norm() < 0.2;
+        assert!(reached || trace.blocked, "{name}: stopped at {end:?} without reporting it");
+    }
+}
+
+#[test]
+fn the_safety_filter_holds_the_drone_off_a_wall_it_cannot_pass_and_reports_blocked() {
+    // a 30 m wall between the drone and the person's setpoint: no way round
+    let wall = Obstacle::Box {
+        center: [-4.0, 0.0, 1.5],
+        half_extents: [0.2, 15.0, 1.5],
+        yaw: 0.0,
+    };
+    let trace = around(wall, Options::SAFE);
+    let front = trace.position.iter().map(|p| p.x).fold(f64::MIN, f64::max);
+    let last_second = &trace.position[trace.position.len() - 500..];
+    let drift = last_second.iter().map(|p| (p - last_second[0]).norm()).fold(0.0, f64::max);
+    println!(
+        "safe long wall: min clearance {:.3} m, min barrier {:.4} m, blocked {}, farthest x {front:.3}, drift {drift:.3} m in the last second",
+        trace.min_clearance, trace.min_barrier, trace.blocked
+    );
+    assert!(trace.min_clearance > 0.03 && trace.min_barrier > -1e-3);
+    assert!(trace.blocked, "the stall at the wall is reported");
+    assert!(front < -4.2 - 0.35 - 0.05 + 0.01, "kept off the wall: {front}");
+    assert!(drift < 0.1, "held: {drift}");
 }

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FollowController" guid="{b2be13a1-02ab-f6de-8de8-48a47df5ee47}" description="Avoidance-augmented cascaded controller: setpoint behind the person, repulsive + vortex field with blending, hysteresis, smoothing, saturation; altitude PID, position PD, attitude PD, yaw PD, priority mixer" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="1">
+<fmiModelDescription fmiVersion="2.0" modelName="FollowController" guid="{a40327f8-a8d0-ba02-7829-0c48df11ecaf}" description="Avoidance-augmented cascaded controller: setpoint behind the person, repulsive + vortex field with blending, hysteresis, smoothing, saturation; altitude PID, position PD, attitude PD, yaw PD, priority mixer" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="1">
   <ModelExchange modelIdentifier="FollowController" completedIntegratorStepNotNeeded="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="FollowController" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -135,2414 +135,2418 @@
       <Real unit="1/s" min="0.0" max="100000.0" start="6.0"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="k_rep" valueReference="17" description="Repulsive gain k_rep: reference shift at full strength (seed 000: 0.7 in CoppeliaSim units)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" max="1000.0" start="3.0"/>
+    <ScalarVariable name="yaw_accel_max" valueReference="17" description="Bound of the yaw acceleration the heading PD asks for [rad/s^2]: 4 rad/s^2 is 0.22 N.m on the Iris, a quarter of its yaw authority at hover, so a sharp turn of the heading does not run rotors at their limit" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0.0" max="1000000.0" start="4.0"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="k_vor" valueReference="18" description="Vortex gain k_vor: tangential reference shift at full strength (seed 000: 0.7)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" max="1000.0" start="1.5"/>
+    <ScalarVariable name="k_rep" valueReference="18" description="Repulsive gain k_rep: reference shift at full strength (seed 000: 0.7 in CoppeliaSim units)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="1000.0" start="3.0"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="d_influence" valueReference="19" description="Influence radius d0 of the field, from the vehicle center" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="1000.0" start="2.5"/>
-    </ScalarVariable>
-    <!-- index 21 -->
-    <ScalarVariable name="d_full" valueReference="20" description="Distance at which sigma(d) reaches 1 (full strength)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" max="1000.0" start="0.8"/>
-    </ScalarVariable>
-    <!-- index 22 -->
-    <ScalarVariable name="d_on" valueReference="21" description="Avoidance turns on when d_min falls below d_on (seed 000: 0.3 in its units)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_vor" valueReference="19" description="Vortex gain k_vor: tangential reference shift at full strength (seed 000: 0.7)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" max="1000.0" start="1.5"/>
     </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="d_influence" valueReference="20" description="Influence radius d0 of the field, from the vehicle center" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="1000.0" start="2.5"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="d_full" valueReference="21" description="Distance at which sigma(d) reaches 1 (full strength)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="1000.0" start="0.8"/>
+    </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="d_off" valueReference="22" description="Avoidance turns off when d_min exceeds d_off; must exceed d_on (seed 000: 1.0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" max="1000.0" start="2.2"/>
+    <ScalarVariable name="d_on" valueReference="22" description="Avoidance turns on when d_min falls below d_on (seed 000: 0.3 in its units)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="1000.0" start="1.5"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="d_soft" valueReference="23" description="Blending buffer d_soft" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" max="1000.0" start="0.2"/>
+    <ScalarVariable name="d_off" valueReference="23" description="Avoidance turns off when d_min exceeds d_off; must exceed d_on (seed 000: 1.0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="1000.0" start="2.2"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="smoothing_factor" valueReference="24" description="Force smoothing a in F_k = (1 - a) F_k-1 + a F_raw at the sample period (time constant period / a = 0.1 s; the seed&apos;s 0.4 at its 50 ms step is 0.125 s)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="1e-6" max="1.0" start="0.02"/>
+    <ScalarVariable name="d_soft" valueReference="24" description="Blending buffer d_soft" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="1000.0" start="0.2"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="sample_period" valueReference="25" description="Controller sample period: Co-Simulation samples the inputs and steps the states every period" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="1e-5" max="1.0" start="0.002"/>
+    <ScalarVariable name="smoothing_factor" valueReference="25" description="Force smoothing a in F_k = (1 - a) F_k-1 + a F_raw at the sample period (time constant period / a = 0.1 s; the seed&apos;s 0.4 at its 50 ms step is 0.125 s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1e-6" max="1.0" start="0.02"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="f_max" valueReference="26" description="Saturation F_max of the avoidance reference shift" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" max="1000.0" start="2.5"/>
+    <ScalarVariable name="sample_period" valueReference="26" description="Controller sample period: Co-Simulation samples the inputs and steps the states every period" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-5" max="1.0" start="0.002"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="mass" valueReference="27" description="Vehicle mass (Quadrotor default)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0.001" max="1000.0" start="1.5"/>
+    <ScalarVariable name="f_max" valueReference="27" description="Saturation F_max of the avoidance reference shift" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="1000.0" start="2.5"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="g" valueReference="28" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0.0" max="100.0" start="9.80665"/>
+    <ScalarVariable name="mass" valueReference="28" description="Vehicle mass (Quadrotor default)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.001" max="1000.0" start="1.5"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="Ixx" valueReference="29" description="Inertia about body x (Quadrotor default)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1000.0" start="0.029125"/>
+    <ScalarVariable name="g" valueReference="29" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" max="100.0" start="9.80665"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="Iyy" valueReference="30" description="Inertia about body y (Quadrotor default)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Ixx" valueReference="30" description="Inertia about body x (Quadrotor default)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1000.0" start="0.029125"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="Izz" valueReference="31" description="Inertia about body z (Quadrotor default)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1000.0" start="0.055225"/>
+    <ScalarVariable name="Iyy" valueReference="31" description="Inertia about body y (Quadrotor default)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1000.0" start="0.029125"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="arm_length" valueReference="32" description="Arm length l of the &apos;+&apos; mixer (Quadrotor default)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10.0" start="0.255"/>
+    <ScalarVariable name="Izz" valueReference="32" description="Inertia about body z (Quadrotor default)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1000.0" start="0.055225"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="k_f" valueReference="33" description="Rotor thrust coefficient (Quadrotor default)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s2/rad2" min="1e-12" max="1.0" start="5.84e-6"/>
+    <ScalarVariable name="arm_length" valueReference="33" description="Arm length l of the &apos;+&apos; mixer (Quadrotor default)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10.0" start="0.255"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="k_m" valueReference="34" description="Rotor drag-torque coefficient (Quadrotor default)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s2/rad2" min="0.0" max="1.0" start="3.5039999999999996e-7"/>
+    <ScalarVariable name="k_f" valueReference="34" description="Rotor thrust coefficient (Quadrotor default)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s2/rad2" min="1e-12" max="1.0" start="5.84e-6"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="w_min" valueReference="35" description="Minimum rotor speed command (Quadrotor default)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="0.0" max="100000.0" start="0.0"/>
+    <ScalarVariable name="k_m" valueReference="35" description="Rotor drag-torque coefficient (Quadrotor default)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s2/rad2" min="0.0" max="1.0" start="3.5039999999999996e-7"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="w_max" valueReference="36" description="Maximum rotor speed command (Quadrotor default)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="0.0" max="100000.0" start="1100.0"/>
+    <ScalarVariable name="w_min" valueReference="36" description="Minimum rotor speed command (Quadrotor default)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="safety_filter" valueReference="37" description="Safety filter on the commanded horizontal acceleration: keeps every remembered or detected obstacle point beyond body_radius + safety_margin (exponential CBF, exact projection)" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="w_max" valueReference="37" description="Maximum rotor speed command (Quadrotor default)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" max="100000.0" start="1100.0"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="setpoint_mode" valueReference="38" description="Setpoint: trail (follow_dist of path length behind the person along the trail they walked) or behind (seed 000&apos;s rigid point behind the person along the heading)" causality="parameter" variability="fixed" initial="exact">
-      <String start="trail"/>
-    </ScalarVariable>
-    <!-- index 40 -->
-    <ScalarVariable name="body_radius" valueReference="39" description="Radius of the drone&apos;s body for the safety filter (Quadrotor: arm 0.255 m + a 10-inch rotor&apos;s 0.127 m, less the overlap)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" max="10.0" start="0.35"/>
-    </ScalarVariable>
-    <!-- index 41 -->
-    <ScalarVariable name="safety_margin" valueReference="40" description="Margin added to body_radius by the safety filter; gaps narrower than 2 (body_radius + safety_margin) block the drone" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" max="10.0" start="0.05"/>
-    </ScalarVariable>
-    <!-- index 42 -->
-    <ScalarVariable name="cbf_rate" valueReference="41" description="Safety filter: double pole lambda of the barrier dynamics h&apos;&apos; + 2 lambda h&apos; + lambda^2 h &gt;= 0 (approach speed towards a point at most about lambda h)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.01" max="100.0" start="4.0"/>
-    </ScalarVariable>
-    <!-- index 43 -->
-    <ScalarVariable name="cbf_delay" valueReference="42" description="Safety filter: the conditions hold at the state predicted this far ahead with the present tilt&apos;s acceleration (the attitude loop&apos;s and motors&apos; delay)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" max="1.0" start="0.1"/>
-    </ScalarVariable>
-    <!-- index 44 -->
-    <ScalarVariable name="memory_merge" valueReference="43" description="Obstacle memory: a hit closer than this to a remembered point replaces it" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10.0" start="0.1"/>
-    </ScalarVariable>
-    <!-- index 45 -->
-    <ScalarVariable name="memory_age" valueReference="44" description="Obstacle memory: a point not detected again for this long is forgotten" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" max="1000000.0" start="30.0"/>
-    </ScalarVariable>
-    <!-- index 46 -->
-    <ScalarVariable name="trail_spacing" valueReference="45" description="Trail: spacing of the person&apos;s breadcrumbs (raised to (follow_dist + 2 m) / 127 when smaller, so the 128-crumb trail covers the follow distance)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.01" max="10.0" start="0.1"/>
-    </ScalarVariable>
-    <!-- index 47 -->
-    <ScalarVariable name="stall_time" valueReference="46" description="Blocked: how long the safety filter must hold the drone without progress (slower than 0.2 m/s, setpoint farther than 0.3 m, correction above 0.5 m/s2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" max="100.0" start="0.3"/>
-    </ScalarVariable>
-    <!-- index 48 -->
-    <ScalarVariable name="yaw_scan" valueReference="47" description="Amplitude of a yaw scan added to the person&apos;s heading, yaw_scan sin(2 pi t / yaw_scan_period): 0.39 rad (half the 45 deg ray spacing) sweeps every bearing, so thin obstacles between rays are detected and remembered early" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="0.0" max="1.6" start="0.39"/>
-    </ScalarVariable>
-    <!-- index 49 -->
-    <ScalarVariable name="yaw_scan_period" valueReference="48" description="Period of the yaw scan" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.01" max="1000.0" start="2.0"/>
-    </ScalarVariable>
-    <!-- index 50 -->
-    <ScalarVariable name="avoidance_enabled" valueReference="49" description="Apply seed 000&apos;s repulsive + vortex field (off by default: with the safety filter it only pushes the drone off the trail; on with safety_filter off and setpoint_mode behind is seed 000&apos;s method)" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <!-- index 51 -->
-    <ScalarVariable name="blending" valueReference="50" description="Heuristic: blend the field in with the cubic weight w(d_min)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="safety_filter" valueReference="38" description="Safety filter on the commanded horizontal acceleration: keeps every remembered or detected obstacle point beyond body_radius + safety_margin (exponential CBF, exact projection)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="setpoint_mode" valueReference="39" description="Setpoint: trail (follow_dist of path length behind the person along the trail they walked) or behind (seed 000&apos;s rigid point behind the person along the heading)" causality="parameter" variability="fixed" initial="exact">
+      <String start="trail"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="body_radius" valueReference="40" description="Radius of the drone&apos;s body for the safety filter (Quadrotor: arm 0.255 m + a 10-inch rotor&apos;s 0.127 m, less the overlap)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="10.0" start="0.35"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="safety_margin" valueReference="41" description="Margin added to body_radius by the safety filter; gaps narrower than 2 (body_radius + safety_margin) block the drone" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="10.0" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="cbf_rate" valueReference="42" description="Safety filter: double pole lambda of the barrier dynamics h&apos;&apos; + 2 lambda h&apos; + lambda^2 h &gt;= 0 (approach speed towards a point at most about lambda h)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.01" max="100.0" start="4.0"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="cbf_delay" valueReference="43" description="Safety filter: the conditions hold at the state predicted this far ahead with the present tilt&apos;s acceleration (the attitude loop&apos;s and motors&apos; delay)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="1.0" start="0.1"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="memory_merge" valueReference="44" description="Obstacle memory: a hit closer than this to a remembered point replaces it" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10.0" start="0.1"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="memory_age" valueReference="45" description="Obstacle memory: a point not detected again for this long is forgotten" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="1000000.0" start="30.0"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="trail_spacing" valueReference="46" description="Trail: spacing of the person&apos;s breadcrumbs (raised to (follow_dist + 2 m) / 127 when smaller, so the 128-crumb trail covers the follow distance)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.01" max="10.0" start="0.1"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="stall_time" valueReference="47" description="Blocked: how long the safety filter must hold the drone without progress (slower than 0.2 m/s, setpoint farther than 0.3 m, correction above 0.5 m/s2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="100.0" start="0.3"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="yaw_scan" valueReference="48" description="Amplitude of a yaw scan added to the person&apos;s heading, yaw_scan sin(2 pi t / yaw_scan_period): 0.39 rad (half the 45 deg ray spacing) sweeps every bearing, so thin obstacles between rays are detected and remembered early" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.0" max="1.6" start="0.39"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="yaw_scan_period" valueReference="49" description="Period of the yaw scan" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.01" max="1000.0" start="2.5"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="avoidance_enabled" valueReference="50" description="Apply seed 000&apos;s repulsive + vortex field (off by default: with the safety filter it only pushes the drone off the trail; on with safety_filter off and setpoint_mode behind is seed 000&apos;s method)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="hysteresis" valueReference="51" description="Heuristic: switch avoidance on below d_on and off above d_off (off: on whenever d_min &lt; d_on)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="blending" valueReference="51" description="Heuristic: blend the field in with the cubic weight w(d_min)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="smoothing" valueReference="52" description="Heuristic: low-pass the field (exponential smoothing)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hysteresis" valueReference="52" description="Heuristic: switch avoidance on below d_on and off above d_off (off: on whenever d_min &lt; d_on)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="saturation" valueReference="53" description="Heuristic: bound the field by f_max" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="smoothing" valueReference="53" description="Heuristic: low-pass the field (exponential smoothing)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="x" valueReference="54" description="Vehicle position, world x (Quadrotor.x)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="saturation" valueReference="54" description="Heuristic: bound the field by f_max" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="y" valueReference="55" description="Vehicle position, world y (Quadrotor.y)" causality="input" variability="continuous">
+    <ScalarVariable name="x" valueReference="55" description="Vehicle position, world x (Quadrotor.x)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="z" valueReference="56" description="Vehicle position, world z (Quadrotor.z)" causality="input" variability="continuous">
-      <Real unit="m" start="1.5"/>
+    <ScalarVariable name="y" valueReference="56" description="Vehicle position, world y (Quadrotor.y)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="vx" valueReference="57" description="Vehicle velocity, world x (Quadrotor.vx)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="z" valueReference="57" description="Vehicle position, world z (Quadrotor.z)" causality="input" variability="continuous">
+      <Real unit="m" start="1.5"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="vy" valueReference="58" description="Vehicle velocity, world y (Quadrotor.vy)" causality="input" variability="continuous">
+    <ScalarVariable name="vx" valueReference="58" description="Vehicle velocity, world x (Quadrotor.vx)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="vz" valueReference="59" description="Vehicle velocity, world z (Quadrotor.vz)" causality="input" variability="continuous">
+    <ScalarVariable name="vy" valueReference="59" description="Vehicle velocity, world y (Quadrotor.vy)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="qw" valueReference="60" description="Attitude quaternion w (Quadrotor.qw)" causality="input" variability="continuous">
-      <Real unit="1" start="1.0"/>
+    <ScalarVariable name="vz" valueReference="60" description="Vehicle velocity, world z (Quadrotor.vz)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="qx" valueReference="61" description="Attitude quaternion x (Quadrotor.qx)" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="qw" valueReference="61" description="Attitude quaternion w (Quadrotor.qw)" causality="input" variability="continuous">
+      <Real unit="1" start="1.0"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="qy" valueReference="62" description="Attitude quaternion y (Quadrotor.qy)" causality="input" variability="continuous">
+    <ScalarVariable name="qx" valueReference="62" description="Attitude quaternion x (Quadrotor.qx)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="qz" valueReference="63" description="Attitude quaternion z (Quadrotor.qz)" causality="input" variability="continuous">
+    <ScalarVariable name="qy" valueReference="63" description="Attitude quaternion y (Quadrotor.qy)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="p" valueReference="64" description="Body rate x (Quadrotor.p)" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+    <ScalarVariable name="qz" valueReference="64" description="Attitude quaternion z (Quadrotor.qz)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="q" valueReference="65" description="Body rate y (Quadrotor.q)" causality="input" variability="continuous">
+    <ScalarVariable name="p" valueReference="65" description="Body rate x (Quadrotor.p)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="r" valueReference="66" description="Body rate z (Quadrotor.r)" causality="input" variability="continuous">
+    <ScalarVariable name="q" valueReference="66" description="Body rate y (Quadrotor.q)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="person_x" valueReference="67" description="Person position x (PersonTarget.x)" causality="input" variability="continuous">
-      <Real unit="m" start="1.2"/>
+    <ScalarVariable name="r" valueReference="67" description="Body rate z (Quadrotor.r)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="person_y" valueReference="68" description="Person position y (PersonTarget.y)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="person_x" valueReference="68" description="Person position x (PersonTarget.x)" causality="input" variability="continuous">
+      <Real unit="m" start="1.2"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="person_z" valueReference="69" description="Person ground level (PersonTarget.z)" causality="input" variability="continuous">
+    <ScalarVariable name="person_y" valueReference="69" description="Person position y (PersonTarget.y)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="person_vx" valueReference="70" description="Person velocity x (PersonTarget.vx)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="person_z" valueReference="70" description="Person ground level (PersonTarget.z)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="person_vy" valueReference="71" description="Person velocity y (PersonTarget.vy)" causality="input" variability="continuous">
+    <ScalarVariable name="person_vx" valueReference="71" description="Person velocity x (PersonTarget.vx)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="person_yaw" valueReference="72" description="Person heading (PersonTarget.yaw)" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="person_vy" valueReference="72" description="Person velocity y (PersonTarget.vy)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="person_yaw_rate" valueReference="73" description="Person heading rate (PersonTarget.yaw_rate)" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+    <ScalarVariable name="person_yaw" valueReference="73" description="Person heading (PersonTarget.yaw)" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="hit_N" valueReference="74" description="Ray N detects an obstacle (ProximitySensors.hit_N)" causality="input" variability="discrete">
-      <Boolean start="false"/>
+    <ScalarVariable name="person_yaw_rate" valueReference="74" description="Person heading rate (PersonTarget.yaw_rate)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="hit_NE" valueReference="75" description="Ray NE detects an obstacle (ProximitySensors.hit_NE)" causality="input" variability="discrete">
+    <ScalarVariable name="hit_N" valueReference="75" description="Ray N detects an obstacle (ProximitySensors.hit_N)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="hit_E" valueReference="76" description="Ray E detects an obstacle (ProximitySensors.hit_E)" causality="input" variability="discrete">
+    <ScalarVariable name="hit_NE" valueReference="76" description="Ray NE detects an obstacle (ProximitySensors.hit_NE)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="hit_SE" valueReference="77" description="Ray SE detects an obstacle (ProximitySensors.hit_SE)" causality="input" variability="discrete">
+    <ScalarVariable name="hit_E" valueReference="77" description="Ray E detects an obstacle (ProximitySensors.hit_E)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="hit_S" valueReference="78" description="Ray S detects an obstacle (ProximitySensors.hit_S)" causality="input" variability="discrete">
+    <ScalarVariable name="hit_SE" valueReference="78" description="Ray SE detects an obstacle (ProximitySensors.hit_SE)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="hit_SW" valueReference="79" description="Ray SW detects an obstacle (ProximitySensors.hit_SW)" causality="input" variability="discrete">
+    <ScalarVariable name="hit_S" valueReference="79" description="Ray S detects an obstacle (ProximitySensors.hit_S)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="hit_W" valueReference="80" description="Ray W detects an obstacle (ProximitySensors.hit_W)" causality="input" variability="discrete">
+    <ScalarVariable name="hit_SW" valueReference="80" description="Ray SW detects an obstacle (ProximitySensors.hit_SW)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="hit_NW" valueReference="81" description="Ray NW detects an obstacle (ProximitySensors.hit_NW)" causality="input" variability="discrete">
+    <ScalarVariable name="hit_W" valueReference="81" description="Ray W detects an obstacle (ProximitySensors.hit_W)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="hit_N_x" valueReference="82" description="Detected point of ray N, world x (ProximitySensors.hit_N_x)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="hit_NW" valueReference="82" description="Ray NW detects an obstacle (ProximitySensors.hit_NW)" causality="input" variability="discrete">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="hit_N_y" valueReference="83" description="Detected point of ray N, world y (ProximitySensors.hit_N_y)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_N_x" valueReference="83" description="Detected point of ray N, world x (ProximitySensors.hit_N_x)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="hit_N_z" valueReference="84" description="Detected point of ray N, world z (ProximitySensors.hit_N_z)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_N_y" valueReference="84" description="Detected point of ray N, world y (ProximitySensors.hit_N_y)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="hit_NE_x" valueReference="85" description="Detected point of ray NE, world x (ProximitySensors.hit_NE_x)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_N_z" valueReference="85" description="Detected point of ray N, world z (ProximitySensors.hit_N_z)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="hit_NE_y" valueReference="86" description="Detected point of ray NE, world y (ProximitySensors.hit_NE_y)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_NE_x" valueReference="86" description="Detected point of ray NE, world x (ProximitySensors.hit_NE_x)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="hit_NE_z" valueReference="87" description="Detected point of ray NE, world z (ProximitySensors.hit_NE_z)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_NE_y" valueReference="87" description="Detected point of ray NE, world y (ProximitySensors.hit_NE_y)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="hit_E_x" valueReference="88" description="Detected point of ray E, world x (ProximitySensors.hit_E_x)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_NE_z" valueReference="88" description="Detected point of ray NE, world z (ProximitySensors.hit_NE_z)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="hit_E_y" valueReference="89" description="Detected point of ray E, world y (ProximitySensors.hit_E_y)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_E_x" valueReference="89" description="Detected point of ray E, world x (ProximitySensors.hit_E_x)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="hit_E_z" valueReference="90" description="Detected point of ray E, world z (ProximitySensors.hit_E_z)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_E_y" valueReference="90" description="Detected point of ray E, world y (ProximitySensors.hit_E_y)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="hit_SE_x" valueReference="91" description="Detected point of ray SE, world x (ProximitySensors.hit_SE_x)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_E_z" valueReference="91" description="Detected point of ray E, world z (ProximitySensors.hit_E_z)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="hit_SE_y" valueReference="92" description="Detected point of ray SE, world y (ProximitySensors.hit_SE_y)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_SE_x" valueReference="92" description="Detected point of ray SE, world x (ProximitySensors.hit_SE_x)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="hit_SE_z" valueReference="93" description="Detected point of ray SE, world z (ProximitySensors.hit_SE_z)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_SE_y" valueReference="93" description="Detected point of ray SE, world y (ProximitySensors.hit_SE_y)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="hit_S_x" valueReference="94" description="Detected point of ray S, world x (ProximitySensors.hit_S_x)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_SE_z" valueReference="94" description="Detected point of ray SE, world z (ProximitySensors.hit_SE_z)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="hit_S_y" valueReference="95" description="Detected point of ray S, world y (ProximitySensors.hit_S_y)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_S_x" valueReference="95" description="Detected point of ray S, world x (ProximitySensors.hit_S_x)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="hit_S_z" valueReference="96" description="Detected point of ray S, world z (ProximitySensors.hit_S_z)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_S_y" valueReference="96" description="Detected point of ray S, world y (ProximitySensors.hit_S_y)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="hit_SW_x" valueReference="97" description="Detected point of ray SW, world x (ProximitySensors.hit_SW_x)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_S_z" valueReference="97" description="Detected point of ray S, world z (ProximitySensors.hit_S_z)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="hit_SW_y" valueReference="98" description="Detected point of ray SW, world y (ProximitySensors.hit_SW_y)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_SW_x" valueReference="98" description="Detected point of ray SW, world x (ProximitySensors.hit_SW_x)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="hit_SW_z" valueReference="99" description="Detected point of ray SW, world z (ProximitySensors.hit_SW_z)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_SW_y" valueReference="99" description="Detected point of ray SW, world y (ProximitySensors.hit_SW_y)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="hit_W_x" valueReference="100" description="Detected point of ray W, world x (ProximitySensors.hit_W_x)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_SW_z" valueReference="100" description="Detected point of ray SW, world z (ProximitySensors.hit_SW_z)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="hit_W_y" valueReference="101" description="Detected point of ray W, world y (ProximitySensors.hit_W_y)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_W_x" valueReference="101" description="Detected point of ray W, world x (ProximitySensors.hit_W_x)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="hit_W_z" valueReference="102" description="Detected point of ray W, world z (ProximitySensors.hit_W_z)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_W_y" valueReference="102" description="Detected point of ray W, world y (ProximitySensors.hit_W_y)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="hit_NW_x" valueReference="103" description="Detected point of ray NW, world x (ProximitySensors.hit_NW_x)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_W_z" valueReference="103" description="Detected point of ray W, world z (ProximitySensors.hit_W_z)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="hit_NW_y" valueReference="104" description="Detected point of ray NW, world y (ProximitySensors.hit_NW_y)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_NW_x" valueReference="104" description="Detected point of ray NW, world x (ProximitySensors.hit_NW_x)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="hit_NW_z" valueReference="105" description="Detected point of ray NW, world z (ProximitySensors.hit_NW_z)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_NW_y" valueReference="105" description="Detected point of ray NW, world y (ProximitySensors.hit_NW_y)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="d_min" valueReference="106" description="Nearest detection (ProximitySensors.d_min)" causality="input" variability="continuous">
-      <Real unit="m" start="5.0"/>
-    </ScalarVariable>
-    <!-- index 108 -->
-    <ScalarVariable name="altitude_integral" valueReference="107" description="State: integral of the altitude error" causality="local" variability="continuous" initial="exact">
-      <Real unit="m.s" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 109 -->
-    <ScalarVariable name="force_x" valueReference="108" description="State: smoothed avoidance reference shift, x" causality="local" variability="continuous" initial="exact">
+    <ScalarVariable name="hit_NW_z" valueReference="106" description="Detected point of ray NW, world z (ProximitySensors.hit_NW_z)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="d_min" valueReference="107" description="Nearest detection (ProximitySensors.d_min)" causality="input" variability="continuous">
+      <Real unit="m" start="5.0"/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="altitude_integral" valueReference="108" description="State: integral of the altitude error" causality="local" variability="continuous" initial="exact">
+      <Real unit="m.s" start="0.0"/>
+    </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="force_y" valueReference="109" description="State: smoothed avoidance reference shift, y" causality="local" variability="continuous" initial="exact">
+    <ScalarVariable name="force_x" valueReference="109" description="State: smoothed avoidance reference shift, x" causality="local" variability="continuous" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="der(altitude_integral)" valueReference="110" description="Altitude error (anti-windup applied)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m" derivative="108"/>
+    <ScalarVariable name="force_y" valueReference="110" description="State: smoothed avoidance reference shift, y" causality="local" variability="continuous" initial="exact">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 112 -->
-    <ScalarVariable name="der(force_x)" valueReference="111" description="Rate of the smoothed force, x" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="109"/>
+    <ScalarVariable name="der(altitude_integral)" valueReference="111" description="Altitude error (anti-windup applied)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m" derivative="109"/>
     </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="der(force_y)" valueReference="112" description="Rate of the smoothed force, y" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(force_x)" valueReference="112" description="Rate of the smoothed force, x" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="110"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="rotor_speed_cmd_1" valueReference="113" description="Speed command of rotor 1 (to Quadrotor.rotor_speed_cmd_1)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="der(force_y)" valueReference="113" description="Rate of the smoothed force, y" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="111"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="rotor_speed_cmd_2" valueReference="114" description="Speed command of rotor 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rotor_speed_cmd_1" valueReference="114" description="Speed command of rotor 1 (to Quadrotor.rotor_speed_cmd_1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="rotor_speed_cmd_3" valueReference="115" description="Speed command of rotor 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rotor_speed_cmd_2" valueReference="115" description="Speed command of rotor 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="rotor_speed_cmd_4" valueReference="116" description="Speed command of rotor 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rotor_speed_cmd_3" valueReference="116" description="Speed command of rotor 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="setpoint_x" valueReference="117" description="Virtual setpoint x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="rotor_speed_cmd_4" valueReference="117" description="Speed command of rotor 4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="setpoint_y" valueReference="118" description="Virtual setpoint y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="setpoint_x" valueReference="118" description="Virtual setpoint x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="setpoint_z" valueReference="119" description="Virtual setpoint z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="setpoint_y" valueReference="119" description="Virtual setpoint y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="roll_des" valueReference="120" description="Desired roll" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="setpoint_z" valueReference="120" description="Virtual setpoint z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="pitch_des" valueReference="121" description="Desired pitch" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="roll_des" valueReference="121" description="Desired roll" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 123 -->
-    <ScalarVariable name="yaw_des" valueReference="122" description="Desired yaw (the person&apos;s heading)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pitch_des" valueReference="122" description="Desired pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 124 -->
-    <ScalarVariable name="thrust_cmd" valueReference="123" description="Collective thrust command" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="yaw_des" valueReference="123" description="Desired yaw (the person&apos;s heading)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 125 -->
-    <ScalarVariable name="torque_x" valueReference="124" description="Roll torque command" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="thrust_cmd" valueReference="124" description="Collective thrust command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 126 -->
-    <ScalarVariable name="torque_y" valueReference="125" description="Pitch torque command" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque_x" valueReference="125" description="Roll torque command" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 127 -->
-    <ScalarVariable name="torque_z" valueReference="126" description="Yaw torque command" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque_y" valueReference="126" description="Pitch torque command" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 128 -->
-    <ScalarVariable name="f_rep_x" valueReference="127" description="Raw repulsive component, x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="torque_z" valueReference="127" description="Yaw torque command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 129 -->
-    <ScalarVariable name="f_rep_y" valueReference="128" description="Raw repulsive component, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_rep_x" valueReference="128" description="Raw repulsive component, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 130 -->
-    <ScalarVariable name="f_vor_x" valueReference="129" description="Raw vortex component, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_rep_y" valueReference="129" description="Raw repulsive component, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 131 -->
-    <ScalarVariable name="f_vor_y" valueReference="130" description="Raw vortex component, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_vor_x" valueReference="130" description="Raw vortex component, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 132 -->
-    <ScalarVariable name="force_applied_x" valueReference="131" description="Avoidance shift applied to the reference, x (after blending, smoothing, saturation)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_vor_y" valueReference="131" description="Raw vortex component, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 133 -->
-    <ScalarVariable name="force_applied_y" valueReference="132" description="Avoidance shift applied to the reference, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="force_applied_x" valueReference="132" description="Avoidance shift applied to the reference, x (after blending, smoothing, saturation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 134 -->
-    <ScalarVariable name="blend_weight" valueReference="133" description="Blend weight w" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- index 135 -->
-    <ScalarVariable name="error_x" valueReference="134" description="Tracking error to the setpoint, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="force_applied_y" valueReference="133" description="Avoidance shift applied to the reference, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 135 -->
+    <ScalarVariable name="blend_weight" valueReference="134" description="Blend weight w" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
     <!-- index 136 -->
-    <ScalarVariable name="error_y" valueReference="135" description="Tracking error to the setpoint, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="error_x" valueReference="135" description="Tracking error to the setpoint, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 137 -->
-    <ScalarVariable name="error_z" valueReference="136" description="Tracking error to the setpoint, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="error_y" valueReference="136" description="Tracking error to the setpoint, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 138 -->
-    <ScalarVariable name="barrier" valueReference="137" description="Safety barrier h: the smallest distance from the vehicle center to a remembered or detected obstacle point, less body_radius + safety_margin (d_min - that when nothing is known)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="error_z" valueReference="137" description="Tracking error to the setpoint, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 139 -->
-    <ScalarVariable name="filter_correction" valueReference="138" description="Change the safety filter made to the commanded horizontal acceleration (0 with the filter off or inactive)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="barrier" valueReference="138" description="Safety barrier h: the smallest distance from the vehicle center to a remembered or detected obstacle point, less body_radius + safety_margin (d_min - that when nothing is known)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 140 -->
-    <ScalarVariable name="accel_cmd_x" valueReference="139" description="Commanded horizontal acceleration after the safety filter, world x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="filter_correction" valueReference="139" description="Change the safety filter made to the commanded horizontal acceleration (0 with the filter off or inactive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 141 -->
-    <ScalarVariable name="accel_cmd_y" valueReference="140" description="Commanded horizontal acceleration after the safety filter, world y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="accel_cmd_x" valueReference="140" description="Commanded horizontal acceleration after the safety filter, world x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 142 -->
-    <ScalarVariable name="blocked" valueReference="141" description="The trail ahead leads through a gap narrower than 2 (body_radius + safety_margin), or the filter held the drone without progress for stall_time: the drone holds its position; changed at samples (CS) and time events (ME)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="accel_cmd_y" valueReference="141" description="Commanded horizontal acceleration after the safety filter, world y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 143 -->
-    <ScalarVariable name="memory_count" valueReference="142" description="Obstacle memory: the number of live points (memory_1 .. memory_count)" causality="local" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="blocked" valueReference="142" description="The trail ahead leads through a gap narrower than 2 (body_radius + safety_margin), or the filter held the drone without progress for stall_time: the drone holds its position; changed at samples (CS) and time events (ME)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 144 -->
-    <ScalarVariable name="trail_head" valueReference="143" description="Trail: the ring slot of the newest crumb (0-based: trail_{head+1})" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_count" valueReference="143" description="Obstacle memory: the number of live points (memory_1 .. memory_count)" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <!-- index 145 -->
-    <ScalarVariable name="trail_count" valueReference="144" description="Trail: the number of crumbs laid" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_head" valueReference="144" description="Trail: the ring slot of the newest crumb (0-based: trail_{head+1})" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <!-- index 146 -->
-    <ScalarVariable name="hold_x" valueReference="145" description="Blocked: where the drone holds, world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="trail_count" valueReference="145" description="Trail: the number of crumbs laid" causality="local" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 147 -->
-    <ScalarVariable name="hold_y" valueReference="146" description="Blocked: where the drone holds, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="hold_x" valueReference="146" description="Blocked: where the drone holds, world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 148 -->
-    <ScalarVariable name="stall_timer" valueReference="147" description="Blocked: how long the stall condition has held" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="hold_y" valueReference="147" description="Blocked: where the drone holds, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 149 -->
-    <ScalarVariable name="blocked_timer" valueReference="148" description="Blocked: how long the drone has been blocked" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="stall_timer" valueReference="148" description="Blocked: how long the stall condition has held" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 150 -->
-    <ScalarVariable name="update_time" valueReference="149" description="Time of the last discrete update" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="blocked_timer" valueReference="149" description="Blocked: how long the drone has been blocked" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 151 -->
-    <ScalarVariable name="avoidance_active" valueReference="150" description="Avoidance mode (hysteresis state), changed at samples (CS) and events (ME)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="update_time" valueReference="150" description="Time of the last discrete update" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 152 -->
-    <ScalarVariable name="rho" valueReference="151" description="Vortex direction: +1 counter-clockwise, -1 clockwise, chosen when avoidance engages" causality="local" variability="discrete" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="avoidance_active" valueReference="151" description="Avoidance mode (hysteresis state), changed at samples (CS) and events (ME)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 153 -->
-    <ScalarVariable name="switching_function" valueReference="152" description="Event indicator of the hysteresis: d_min - d_off while active, d_min - d_on otherwise" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="rho" valueReference="152" description="Vortex direction: +1 counter-clockwise, -1 clockwise, chosen when avoidance engages" causality="local" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 154 -->
-    <ScalarVariable name="memory_1_x" valueReference="153" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="switching_function" valueReference="153" description="Event indicator of the hysteresis: d_min - d_off while active, d_min - d_on otherwise" causality="local" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 155 -->
-    <ScalarVariable name="memory_1_y" valueReference="154" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_1_x" valueReference="154" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 156 -->
-    <ScalarVariable name="memory_1_seen" valueReference="155" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 157 -->
-    <ScalarVariable name="memory_2_x" valueReference="156" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_1_y" valueReference="155" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 157 -->
+    <ScalarVariable name="memory_1_seen" valueReference="156" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 158 -->
-    <ScalarVariable name="memory_2_y" valueReference="157" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_2_x" valueReference="157" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 159 -->
-    <ScalarVariable name="memory_2_seen" valueReference="158" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 160 -->
-    <ScalarVariable name="memory_3_x" valueReference="159" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_2_y" valueReference="158" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 160 -->
+    <ScalarVariable name="memory_2_seen" valueReference="159" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 161 -->
-    <ScalarVariable name="memory_3_y" valueReference="160" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_3_x" valueReference="160" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 162 -->
-    <ScalarVariable name="memory_3_seen" valueReference="161" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 163 -->
-    <ScalarVariable name="memory_4_x" valueReference="162" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_3_y" valueReference="161" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 163 -->
+    <ScalarVariable name="memory_3_seen" valueReference="162" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 164 -->
-    <ScalarVariable name="memory_4_y" valueReference="163" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_4_x" valueReference="163" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 165 -->
-    <ScalarVariable name="memory_4_seen" valueReference="164" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 166 -->
-    <ScalarVariable name="memory_5_x" valueReference="165" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_4_y" valueReference="164" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 166 -->
+    <ScalarVariable name="memory_4_seen" valueReference="165" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 167 -->
-    <ScalarVariable name="memory_5_y" valueReference="166" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_5_x" valueReference="166" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 168 -->
-    <ScalarVariable name="memory_5_seen" valueReference="167" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 169 -->
-    <ScalarVariable name="memory_6_x" valueReference="168" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_5_y" valueReference="167" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 169 -->
+    <ScalarVariable name="memory_5_seen" valueReference="168" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 170 -->
-    <ScalarVariable name="memory_6_y" valueReference="169" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_6_x" valueReference="169" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 171 -->
-    <ScalarVariable name="memory_6_seen" valueReference="170" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 172 -->
-    <ScalarVariable name="memory_7_x" valueReference="171" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_6_y" valueReference="170" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 172 -->
+    <ScalarVariable name="memory_6_seen" valueReference="171" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 173 -->
-    <ScalarVariable name="memory_7_y" valueReference="172" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_7_x" valueReference="172" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 174 -->
-    <ScalarVariable name="memory_7_seen" valueReference="173" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 175 -->
-    <ScalarVariable name="memory_8_x" valueReference="174" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_7_y" valueReference="173" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 175 -->
+    <ScalarVariable name="memory_7_seen" valueReference="174" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 176 -->
-    <ScalarVariable name="memory_8_y" valueReference="175" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_8_x" valueReference="175" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 177 -->
-    <ScalarVariable name="memory_8_seen" valueReference="176" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 178 -->
-    <ScalarVariable name="memory_9_x" valueReference="177" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_8_y" valueReference="176" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 178 -->
+    <ScalarVariable name="memory_8_seen" valueReference="177" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 179 -->
-    <ScalarVariable name="memory_9_y" valueReference="178" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_9_x" valueReference="178" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 180 -->
-    <ScalarVariable name="memory_9_seen" valueReference="179" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 181 -->
-    <ScalarVariable name="memory_10_x" valueReference="180" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_9_y" valueReference="179" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 181 -->
+    <ScalarVariable name="memory_9_seen" valueReference="180" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 182 -->
-    <ScalarVariable name="memory_10_y" valueReference="181" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_10_x" valueReference="181" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 183 -->
-    <ScalarVariable name="memory_10_seen" valueReference="182" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 184 -->
-    <ScalarVariable name="memory_11_x" valueReference="183" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_10_y" valueReference="182" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 184 -->
+    <ScalarVariable name="memory_10_seen" valueReference="183" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 185 -->
-    <ScalarVariable name="memory_11_y" valueReference="184" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_11_x" valueReference="184" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 186 -->
-    <ScalarVariable name="memory_11_seen" valueReference="185" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 187 -->
-    <ScalarVariable name="memory_12_x" valueReference="186" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_11_y" valueReference="185" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 187 -->
+    <ScalarVariable name="memory_11_seen" valueReference="186" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 188 -->
-    <ScalarVariable name="memory_12_y" valueReference="187" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_12_x" valueReference="187" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 189 -->
-    <ScalarVariable name="memory_12_seen" valueReference="188" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 190 -->
-    <ScalarVariable name="memory_13_x" valueReference="189" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_12_y" valueReference="188" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 190 -->
+    <ScalarVariable name="memory_12_seen" valueReference="189" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 191 -->
-    <ScalarVariable name="memory_13_y" valueReference="190" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_13_x" valueReference="190" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 192 -->
-    <ScalarVariable name="memory_13_seen" valueReference="191" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 193 -->
-    <ScalarVariable name="memory_14_x" valueReference="192" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_13_y" valueReference="191" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 193 -->
+    <ScalarVariable name="memory_13_seen" valueReference="192" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 194 -->
-    <ScalarVariable name="memory_14_y" valueReference="193" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_14_x" valueReference="193" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 195 -->
-    <ScalarVariable name="memory_14_seen" valueReference="194" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 196 -->
-    <ScalarVariable name="memory_15_x" valueReference="195" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_14_y" valueReference="194" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 196 -->
+    <ScalarVariable name="memory_14_seen" valueReference="195" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 197 -->
-    <ScalarVariable name="memory_15_y" valueReference="196" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_15_x" valueReference="196" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 198 -->
-    <ScalarVariable name="memory_15_seen" valueReference="197" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 199 -->
-    <ScalarVariable name="memory_16_x" valueReference="198" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_15_y" valueReference="197" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 199 -->
+    <ScalarVariable name="memory_15_seen" valueReference="198" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 200 -->
-    <ScalarVariable name="memory_16_y" valueReference="199" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_16_x" valueReference="199" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 201 -->
-    <ScalarVariable name="memory_16_seen" valueReference="200" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 202 -->
-    <ScalarVariable name="memory_17_x" valueReference="201" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_16_y" valueReference="200" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 202 -->
+    <ScalarVariable name="memory_16_seen" valueReference="201" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 203 -->
-    <ScalarVariable name="memory_17_y" valueReference="202" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_17_x" valueReference="202" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 204 -->
-    <ScalarVariable name="memory_17_seen" valueReference="203" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 205 -->
-    <ScalarVariable name="memory_18_x" valueReference="204" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_17_y" valueReference="203" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 205 -->
+    <ScalarVariable name="memory_17_seen" valueReference="204" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 206 -->
-    <ScalarVariable name="memory_18_y" valueReference="205" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_18_x" valueReference="205" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 207 -->
-    <ScalarVariable name="memory_18_seen" valueReference="206" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 208 -->
-    <ScalarVariable name="memory_19_x" valueReference="207" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_18_y" valueReference="206" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 208 -->
+    <ScalarVariable name="memory_18_seen" valueReference="207" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 209 -->
-    <ScalarVariable name="memory_19_y" valueReference="208" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_19_x" valueReference="208" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 210 -->
-    <ScalarVariable name="memory_19_seen" valueReference="209" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 211 -->
-    <ScalarVariable name="memory_20_x" valueReference="210" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_19_y" valueReference="209" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 211 -->
+    <ScalarVariable name="memory_19_seen" valueReference="210" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 212 -->
-    <ScalarVariable name="memory_20_y" valueReference="211" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_20_x" valueReference="211" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 213 -->
-    <ScalarVariable name="memory_20_seen" valueReference="212" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 214 -->
-    <ScalarVariable name="memory_21_x" valueReference="213" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_20_y" valueReference="212" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 214 -->
+    <ScalarVariable name="memory_20_seen" valueReference="213" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 215 -->
-    <ScalarVariable name="memory_21_y" valueReference="214" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_21_x" valueReference="214" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 216 -->
-    <ScalarVariable name="memory_21_seen" valueReference="215" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 217 -->
-    <ScalarVariable name="memory_22_x" valueReference="216" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_21_y" valueReference="215" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 217 -->
+    <ScalarVariable name="memory_21_seen" valueReference="216" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 218 -->
-    <ScalarVariable name="memory_22_y" valueReference="217" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_22_x" valueReference="217" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 219 -->
-    <ScalarVariable name="memory_22_seen" valueReference="218" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 220 -->
-    <ScalarVariable name="memory_23_x" valueReference="219" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_22_y" valueReference="218" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 220 -->
+    <ScalarVariable name="memory_22_seen" valueReference="219" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 221 -->
-    <ScalarVariable name="memory_23_y" valueReference="220" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_23_x" valueReference="220" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 222 -->
-    <ScalarVariable name="memory_23_seen" valueReference="221" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 223 -->
-    <ScalarVariable name="memory_24_x" valueReference="222" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_23_y" valueReference="221" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 223 -->
+    <ScalarVariable name="memory_23_seen" valueReference="222" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 224 -->
-    <ScalarVariable name="memory_24_y" valueReference="223" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_24_x" valueReference="223" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 225 -->
-    <ScalarVariable name="memory_24_seen" valueReference="224" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 226 -->
-    <ScalarVariable name="memory_25_x" valueReference="225" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_24_y" valueReference="224" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 226 -->
+    <ScalarVariable name="memory_24_seen" valueReference="225" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 227 -->
-    <ScalarVariable name="memory_25_y" valueReference="226" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_25_x" valueReference="226" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 228 -->
-    <ScalarVariable name="memory_25_seen" valueReference="227" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 229 -->
-    <ScalarVariable name="memory_26_x" valueReference="228" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_25_y" valueReference="227" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 229 -->
+    <ScalarVariable name="memory_25_seen" valueReference="228" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 230 -->
-    <ScalarVariable name="memory_26_y" valueReference="229" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_26_x" valueReference="229" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 231 -->
-    <ScalarVariable name="memory_26_seen" valueReference="230" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 232 -->
-    <ScalarVariable name="memory_27_x" valueReference="231" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_26_y" valueReference="230" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 232 -->
+    <ScalarVariable name="memory_26_seen" valueReference="231" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 233 -->
-    <ScalarVariable name="memory_27_y" valueReference="232" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_27_x" valueReference="232" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 234 -->
-    <ScalarVariable name="memory_27_seen" valueReference="233" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 235 -->
-    <ScalarVariable name="memory_28_x" valueReference="234" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_27_y" valueReference="233" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 235 -->
+    <ScalarVariable name="memory_27_seen" valueReference="234" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 236 -->
-    <ScalarVariable name="memory_28_y" valueReference="235" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_28_x" valueReference="235" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 237 -->
-    <ScalarVariable name="memory_28_seen" valueReference="236" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 238 -->
-    <ScalarVariable name="memory_29_x" valueReference="237" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_28_y" valueReference="236" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 238 -->
+    <ScalarVariable name="memory_28_seen" valueReference="237" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 239 -->
-    <ScalarVariable name="memory_29_y" valueReference="238" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_29_x" valueReference="238" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 240 -->
-    <ScalarVariable name="memory_29_seen" valueReference="239" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 241 -->
-    <ScalarVariable name="memory_30_x" valueReference="240" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_29_y" valueReference="239" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 241 -->
+    <ScalarVariable name="memory_29_seen" valueReference="240" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 242 -->
-    <ScalarVariable name="memory_30_y" valueReference="241" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_30_x" valueReference="241" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 243 -->
-    <ScalarVariable name="memory_30_seen" valueReference="242" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 244 -->
-    <ScalarVariable name="memory_31_x" valueReference="243" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_30_y" valueReference="242" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 244 -->
+    <ScalarVariable name="memory_30_seen" valueReference="243" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 245 -->
-    <ScalarVariable name="memory_31_y" valueReference="244" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_31_x" valueReference="244" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 246 -->
-    <ScalarVariable name="memory_31_seen" valueReference="245" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 247 -->
-    <ScalarVariable name="memory_32_x" valueReference="246" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_31_y" valueReference="245" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 247 -->
+    <ScalarVariable name="memory_31_seen" valueReference="246" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 248 -->
-    <ScalarVariable name="memory_32_y" valueReference="247" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_32_x" valueReference="247" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 249 -->
-    <ScalarVariable name="memory_32_seen" valueReference="248" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 250 -->
-    <ScalarVariable name="memory_33_x" valueReference="249" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_32_y" valueReference="248" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 250 -->
+    <ScalarVariable name="memory_32_seen" valueReference="249" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 251 -->
-    <ScalarVariable name="memory_33_y" valueReference="250" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_33_x" valueReference="250" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 252 -->
-    <ScalarVariable name="memory_33_seen" valueReference="251" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 253 -->
-    <ScalarVariable name="memory_34_x" valueReference="252" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_33_y" valueReference="251" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 253 -->
+    <ScalarVariable name="memory_33_seen" valueReference="252" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 254 -->
-    <ScalarVariable name="memory_34_y" valueReference="253" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_34_x" valueReference="253" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 255 -->
-    <ScalarVariable name="memory_34_seen" valueReference="254" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 256 -->
-    <ScalarVariable name="memory_35_x" valueReference="255" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_34_y" valueReference="254" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 256 -->
+    <ScalarVariable name="memory_34_seen" valueReference="255" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 257 -->
-    <ScalarVariable name="memory_35_y" valueReference="256" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_35_x" valueReference="256" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 258 -->
-    <ScalarVariable name="memory_35_seen" valueReference="257" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 259 -->
-    <ScalarVariable name="memory_36_x" valueReference="258" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_35_y" valueReference="257" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 259 -->
+    <ScalarVariable name="memory_35_seen" valueReference="258" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 260 -->
-    <ScalarVariable name="memory_36_y" valueReference="259" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_36_x" valueReference="259" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 261 -->
-    <ScalarVariable name="memory_36_seen" valueReference="260" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 262 -->
-    <ScalarVariable name="memory_37_x" valueReference="261" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_36_y" valueReference="260" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 262 -->
+    <ScalarVariable name="memory_36_seen" valueReference="261" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 263 -->
-    <ScalarVariable name="memory_37_y" valueReference="262" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_37_x" valueReference="262" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 264 -->
-    <ScalarVariable name="memory_37_seen" valueReference="263" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 265 -->
-    <ScalarVariable name="memory_38_x" valueReference="264" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_37_y" valueReference="263" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 265 -->
+    <ScalarVariable name="memory_37_seen" valueReference="264" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 266 -->
-    <ScalarVariable name="memory_38_y" valueReference="265" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_38_x" valueReference="265" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 267 -->
-    <ScalarVariable name="memory_38_seen" valueReference="266" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 268 -->
-    <ScalarVariable name="memory_39_x" valueReference="267" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_38_y" valueReference="266" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 268 -->
+    <ScalarVariable name="memory_38_seen" valueReference="267" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 269 -->
-    <ScalarVariable name="memory_39_y" valueReference="268" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_39_x" valueReference="268" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 270 -->
-    <ScalarVariable name="memory_39_seen" valueReference="269" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 271 -->
-    <ScalarVariable name="memory_40_x" valueReference="270" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_39_y" valueReference="269" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 271 -->
+    <ScalarVariable name="memory_39_seen" valueReference="270" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 272 -->
-    <ScalarVariable name="memory_40_y" valueReference="271" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_40_x" valueReference="271" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 273 -->
-    <ScalarVariable name="memory_40_seen" valueReference="272" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 274 -->
-    <ScalarVariable name="memory_41_x" valueReference="273" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_40_y" valueReference="272" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 274 -->
+    <ScalarVariable name="memory_40_seen" valueReference="273" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 275 -->
-    <ScalarVariable name="memory_41_y" valueReference="274" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_41_x" valueReference="274" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 276 -->
-    <ScalarVariable name="memory_41_seen" valueReference="275" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 277 -->
-    <ScalarVariable name="memory_42_x" valueReference="276" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_41_y" valueReference="275" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 277 -->
+    <ScalarVariable name="memory_41_seen" valueReference="276" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 278 -->
-    <ScalarVariable name="memory_42_y" valueReference="277" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_42_x" valueReference="277" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 279 -->
-    <ScalarVariable name="memory_42_seen" valueReference="278" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 280 -->
-    <ScalarVariable name="memory_43_x" valueReference="279" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_42_y" valueReference="278" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 280 -->
+    <ScalarVariable name="memory_42_seen" valueReference="279" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 281 -->
-    <ScalarVariable name="memory_43_y" valueReference="280" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_43_x" valueReference="280" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 282 -->
-    <ScalarVariable name="memory_43_seen" valueReference="281" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 283 -->
-    <ScalarVariable name="memory_44_x" valueReference="282" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_43_y" valueReference="281" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 283 -->
+    <ScalarVariable name="memory_43_seen" valueReference="282" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 284 -->
-    <ScalarVariable name="memory_44_y" valueReference="283" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_44_x" valueReference="283" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 285 -->
-    <ScalarVariable name="memory_44_seen" valueReference="284" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 286 -->
-    <ScalarVariable name="memory_45_x" valueReference="285" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_44_y" valueReference="284" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 286 -->
+    <ScalarVariable name="memory_44_seen" valueReference="285" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 287 -->
-    <ScalarVariable name="memory_45_y" valueReference="286" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_45_x" valueReference="286" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 288 -->
-    <ScalarVariable name="memory_45_seen" valueReference="287" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 289 -->
-    <ScalarVariable name="memory_46_x" valueReference="288" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_45_y" valueReference="287" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 289 -->
+    <ScalarVariable name="memory_45_seen" valueReference="288" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 290 -->
-    <ScalarVariable name="memory_46_y" valueReference="289" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_46_x" valueReference="289" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 291 -->
-    <ScalarVariable name="memory_46_seen" valueReference="290" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 292 -->
-    <ScalarVariable name="memory_47_x" valueReference="291" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_46_y" valueReference="290" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 292 -->
+    <ScalarVariable name="memory_46_seen" valueReference="291" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 293 -->
-    <ScalarVariable name="memory_47_y" valueReference="292" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_47_x" valueReference="292" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 294 -->
-    <ScalarVariable name="memory_47_seen" valueReference="293" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 295 -->
-    <ScalarVariable name="memory_48_x" valueReference="294" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_47_y" valueReference="293" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 295 -->
+    <ScalarVariable name="memory_47_seen" valueReference="294" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 296 -->
-    <ScalarVariable name="memory_48_y" valueReference="295" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_48_x" valueReference="295" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 297 -->
-    <ScalarVariable name="memory_48_seen" valueReference="296" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 298 -->
-    <ScalarVariable name="memory_49_x" valueReference="297" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_48_y" valueReference="296" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 298 -->
+    <ScalarVariable name="memory_48_seen" valueReference="297" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 299 -->
-    <ScalarVariable name="memory_49_y" valueReference="298" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_49_x" valueReference="298" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 300 -->
-    <ScalarVariable name="memory_49_seen" valueReference="299" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 301 -->
-    <ScalarVariable name="memory_50_x" valueReference="300" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_49_y" valueReference="299" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 301 -->
+    <ScalarVariable name="memory_49_seen" valueReference="300" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 302 -->
-    <ScalarVariable name="memory_50_y" valueReference="301" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_50_x" valueReference="301" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 303 -->
-    <ScalarVariable name="memory_50_seen" valueReference="302" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 304 -->
-    <ScalarVariable name="memory_51_x" valueReference="303" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_50_y" valueReference="302" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 304 -->
+    <ScalarVariable name="memory_50_seen" valueReference="303" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 305 -->
-    <ScalarVariable name="memory_51_y" valueReference="304" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_51_x" valueReference="304" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 306 -->
-    <ScalarVariable name="memory_51_seen" valueReference="305" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 307 -->
-    <ScalarVariable name="memory_52_x" valueReference="306" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_51_y" valueReference="305" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 307 -->
+    <ScalarVariable name="memory_51_seen" valueReference="306" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 308 -->
-    <ScalarVariable name="memory_52_y" valueReference="307" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_52_x" valueReference="307" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 309 -->
-    <ScalarVariable name="memory_52_seen" valueReference="308" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 310 -->
-    <ScalarVariable name="memory_53_x" valueReference="309" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_52_y" valueReference="308" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 310 -->
+    <ScalarVariable name="memory_52_seen" valueReference="309" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 311 -->
-    <ScalarVariable name="memory_53_y" valueReference="310" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_53_x" valueReference="310" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 312 -->
-    <ScalarVariable name="memory_53_seen" valueReference="311" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 313 -->
-    <ScalarVariable name="memory_54_x" valueReference="312" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_53_y" valueReference="311" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 313 -->
+    <ScalarVariable name="memory_53_seen" valueReference="312" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 314 -->
-    <ScalarVariable name="memory_54_y" valueReference="313" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_54_x" valueReference="313" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 315 -->
-    <ScalarVariable name="memory_54_seen" valueReference="314" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 316 -->
-    <ScalarVariable name="memory_55_x" valueReference="315" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_54_y" valueReference="314" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 316 -->
+    <ScalarVariable name="memory_54_seen" valueReference="315" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 317 -->
-    <ScalarVariable name="memory_55_y" valueReference="316" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_55_x" valueReference="316" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 318 -->
-    <ScalarVariable name="memory_55_seen" valueReference="317" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 319 -->
-    <ScalarVariable name="memory_56_x" valueReference="318" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_55_y" valueReference="317" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 319 -->
+    <ScalarVariable name="memory_55_seen" valueReference="318" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 320 -->
-    <ScalarVariable name="memory_56_y" valueReference="319" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_56_x" valueReference="319" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 321 -->
-    <ScalarVariable name="memory_56_seen" valueReference="320" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 322 -->
-    <ScalarVariable name="memory_57_x" valueReference="321" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_56_y" valueReference="320" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 322 -->
+    <ScalarVariable name="memory_56_seen" valueReference="321" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 323 -->
-    <ScalarVariable name="memory_57_y" valueReference="322" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_57_x" valueReference="322" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 324 -->
-    <ScalarVariable name="memory_57_seen" valueReference="323" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 325 -->
-    <ScalarVariable name="memory_58_x" valueReference="324" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_57_y" valueReference="323" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 325 -->
+    <ScalarVariable name="memory_57_seen" valueReference="324" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 326 -->
-    <ScalarVariable name="memory_58_y" valueReference="325" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_58_x" valueReference="325" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 327 -->
-    <ScalarVariable name="memory_58_seen" valueReference="326" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 328 -->
-    <ScalarVariable name="memory_59_x" valueReference="327" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_58_y" valueReference="326" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 328 -->
+    <ScalarVariable name="memory_58_seen" valueReference="327" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 329 -->
-    <ScalarVariable name="memory_59_y" valueReference="328" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_59_x" valueReference="328" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 330 -->
-    <ScalarVariable name="memory_59_seen" valueReference="329" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 331 -->
-    <ScalarVariable name="memory_60_x" valueReference="330" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_59_y" valueReference="329" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 331 -->
+    <ScalarVariable name="memory_59_seen" valueReference="330" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 332 -->
-    <ScalarVariable name="memory_60_y" valueReference="331" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_60_x" valueReference="331" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 333 -->
-    <ScalarVariable name="memory_60_seen" valueReference="332" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 334 -->
-    <ScalarVariable name="memory_61_x" valueReference="333" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_60_y" valueReference="332" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 334 -->
+    <ScalarVariable name="memory_60_seen" valueReference="333" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 335 -->
-    <ScalarVariable name="memory_61_y" valueReference="334" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_61_x" valueReference="334" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 336 -->
-    <ScalarVariable name="memory_61_seen" valueReference="335" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 337 -->
-    <ScalarVariable name="memory_62_x" valueReference="336" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_61_y" valueReference="335" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 337 -->
+    <ScalarVariable name="memory_61_seen" valueReference="336" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 338 -->
-    <ScalarVariable name="memory_62_y" valueReference="337" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_62_x" valueReference="337" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 339 -->
-    <ScalarVariable name="memory_62_seen" valueReference="338" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 340 -->
-    <ScalarVariable name="memory_63_x" valueReference="339" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_62_y" valueReference="338" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 340 -->
+    <ScalarVariable name="memory_62_seen" valueReference="339" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 341 -->
-    <ScalarVariable name="memory_63_y" valueReference="340" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_63_x" valueReference="340" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 342 -->
-    <ScalarVariable name="memory_63_seen" valueReference="341" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 343 -->
-    <ScalarVariable name="memory_64_x" valueReference="342" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_63_y" valueReference="341" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 343 -->
+    <ScalarVariable name="memory_63_seen" valueReference="342" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 344 -->
-    <ScalarVariable name="memory_64_y" valueReference="343" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_64_x" valueReference="343" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 345 -->
-    <ScalarVariable name="memory_64_seen" valueReference="344" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 346 -->
-    <ScalarVariable name="trail_1_x" valueReference="345" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_64_y" valueReference="344" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 346 -->
+    <ScalarVariable name="memory_64_seen" valueReference="345" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 347 -->
-    <ScalarVariable name="trail_1_y" valueReference="346" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_1_x" valueReference="346" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 348 -->
-    <ScalarVariable name="trail_2_x" valueReference="347" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_1_y" valueReference="347" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 349 -->
-    <ScalarVariable name="trail_2_y" valueReference="348" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_2_x" valueReference="348" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 350 -->
-    <ScalarVariable name="trail_3_x" valueReference="349" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_2_y" valueReference="349" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 351 -->
-    <ScalarVariable name="trail_3_y" valueReference="350" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_3_x" valueReference="350" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 352 -->
-    <ScalarVariable name="trail_4_x" valueReference="351" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_3_y" valueReference="351" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 353 -->
-    <ScalarVariable name="trail_4_y" valueReference="352" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_4_x" valueReference="352" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 354 -->
-    <ScalarVariable name="trail_5_x" valueReference="353" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_4_y" valueReference="353" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 355 -->
-    <ScalarVariable name="trail_5_y" valueReference="354" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_5_x" valueReference="354" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 356 -->
-    <ScalarVariable name="trail_6_x" valueReference="355" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_5_y" valueReference="355" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 357 -->
-    <ScalarVariable name="trail_6_y" valueReference="356" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_6_x" valueReference="356" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 358 -->
-    <ScalarVariable name="trail_7_x" valueReference="357" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_6_y" valueReference="357" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 359 -->
-    <ScalarVariable name="trail_7_y" valueReference="358" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_7_x" valueReference="358" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 360 -->
-    <ScalarVariable name="trail_8_x" valueReference="359" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_7_y" valueReference="359" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 361 -->
-    <ScalarVariable name="trail_8_y" valueReference="360" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_8_x" valueReference="360" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 362 -->
-    <ScalarVariable name="trail_9_x" valueReference="361" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_8_y" valueReference="361" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 363 -->
-    <ScalarVariable name="trail_9_y" valueReference="362" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_9_x" valueReference="362" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 364 -->
-    <ScalarVariable name="trail_10_x" valueReference="363" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_9_y" valueReference="363" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 365 -->
-    <ScalarVariable name="trail_10_y" valueReference="364" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_10_x" valueReference="364" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 366 -->
-    <ScalarVariable name="trail_11_x" valueReference="365" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_10_y" valueReference="365" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 367 -->
-    <ScalarVariable name="trail_11_y" valueReference="366" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_11_x" valueReference="366" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 368 -->
-    <ScalarVariable name="trail_12_x" valueReference="367" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_11_y" valueReference="367" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 369 -->
-    <ScalarVariable name="trail_12_y" valueReference="368" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_12_x" valueReference="368" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 370 -->
-    <ScalarVariable name="trail_13_x" valueReference="369" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_12_y" valueReference="369" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 371 -->
-    <ScalarVariable name="trail_13_y" valueReference="370" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_13_x" valueReference="370" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 372 -->
-    <ScalarVariable name="trail_14_x" valueReference="371" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_13_y" valueReference="371" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 373 -->
-    <ScalarVariable name="trail_14_y" valueReference="372" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_14_x" valueReference="372" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 374 -->
-    <ScalarVariable name="trail_15_x" valueReference="373" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_14_y" valueReference="373" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 375 -->
-    <ScalarVariable name="trail_15_y" valueReference="374" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_15_x" valueReference="374" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 376 -->
-    <ScalarVariable name="trail_16_x" valueReference="375" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_15_y" valueReference="375" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 377 -->
-    <ScalarVariable name="trail_16_y" valueReference="376" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_16_x" valueReference="376" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 378 -->
-    <ScalarVariable name="trail_17_x" valueReference="377" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_16_y" valueReference="377" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 379 -->
-    <ScalarVariable name="trail_17_y" valueReference="378" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_17_x" valueReference="378" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 380 -->
-    <ScalarVariable name="trail_18_x" valueReference="379" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_17_y" valueReference="379" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 381 -->
-    <ScalarVariable name="trail_18_y" valueReference="380" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_18_x" valueReference="380" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 382 -->
-    <ScalarVariable name="trail_19_x" valueReference="381" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_18_y" valueReference="381" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 383 -->
-    <ScalarVariable name="trail_19_y" valueReference="382" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_19_x" valueReference="382" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 384 -->
-    <ScalarVariable name="trail_20_x" valueReference="383" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_19_y" valueReference="383" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 385 -->
-    <ScalarVariable name="trail_20_y" valueReference="384" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_20_x" valueReference="384" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 386 -->
-    <ScalarVariable name="trail_21_x" valueReference="385" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_20_y" valueReference="385" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 387 -->
-    <ScalarVariable name="trail_21_y" valueReference="386" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_21_x" valueReference="386" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 388 -->
-    <ScalarVariable name="trail_22_x" valueReference="387" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_21_y" valueReference="387" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 389 -->
-    <ScalarVariable name="trail_22_y" valueReference="388" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_22_x" valueReference="388" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 390 -->
-    <ScalarVariable name="trail_23_x" valueReference="389" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_22_y" valueReference="389" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 391 -->
-    <ScalarVariable name="trail_23_y" valueReference="390" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_23_x" valueReference="390" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 392 -->
-    <ScalarVariable name="trail_24_x" valueReference="391" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_23_y" valueReference="391" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 393 -->
-    <ScalarVariable name="trail_24_y" valueReference="392" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_24_x" valueReference="392" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 394 -->
-    <ScalarVariable name="trail_25_x" valueReference="393" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_24_y" valueReference="393" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 395 -->
-    <ScalarVariable name="trail_25_y" valueReference="394" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_25_x" valueReference="394" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 396 -->
-    <ScalarVariable name="trail_26_x" valueReference="395" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_25_y" valueReference="395" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 397 -->
-    <ScalarVariable name="trail_26_y" valueReference="396" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_26_x" valueReference="396" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 398 -->
-    <ScalarVariable name="trail_27_x" valueReference="397" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_26_y" valueReference="397" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 399 -->
-    <ScalarVariable name="trail_27_y" valueReference="398" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_27_x" valueReference="398" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 400 -->
-    <ScalarVariable name="trail_28_x" valueReference="399" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_27_y" valueReference="399" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 401 -->
-    <ScalarVariable name="trail_28_y" valueReference="400" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_28_x" valueReference="400" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 402 -->
-    <ScalarVariable name="trail_29_x" valueReference="401" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_28_y" valueReference="401" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 403 -->
-    <ScalarVariable name="trail_29_y" valueReference="402" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_29_x" valueReference="402" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 404 -->
-    <ScalarVariable name="trail_30_x" valueReference="403" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_29_y" valueReference="403" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 405 -->
-    <ScalarVariable name="trail_30_y" valueReference="404" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_30_x" valueReference="404" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 406 -->
-    <ScalarVariable name="trail_31_x" valueReference="405" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_30_y" valueReference="405" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 407 -->
-    <ScalarVariable name="trail_31_y" valueReference="406" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_31_x" valueReference="406" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 408 -->
-    <ScalarVariable name="trail_32_x" valueReference="407" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_31_y" valueReference="407" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 409 -->
-    <ScalarVariable name="trail_32_y" valueReference="408" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_32_x" valueReference="408" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 410 -->
-    <ScalarVariable name="trail_33_x" valueReference="409" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_32_y" valueReference="409" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 411 -->
-    <ScalarVariable name="trail_33_y" valueReference="410" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_33_x" valueReference="410" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 412 -->
-    <ScalarVariable name="trail_34_x" valueReference="411" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_33_y" valueReference="411" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 413 -->
-    <ScalarVariable name="trail_34_y" valueReference="412" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_34_x" valueReference="412" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 414 -->
-    <ScalarVariable name="trail_35_x" valueReference="413" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_34_y" valueReference="413" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 415 -->
-    <ScalarVariable name="trail_35_y" valueReference="414" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_35_x" valueReference="414" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 416 -->
-    <ScalarVariable name="trail_36_x" valueReference="415" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_35_y" valueReference="415" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 417 -->
-    <ScalarVariable name="trail_36_y" valueReference="416" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_36_x" valueReference="416" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 418 -->
-    <ScalarVariable name="trail_37_x" valueReference="417" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_36_y" valueReference="417" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 419 -->
-    <ScalarVariable name="trail_37_y" valueReference="418" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_37_x" valueReference="418" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 420 -->
-    <ScalarVariable name="trail_38_x" valueReference="419" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_37_y" valueReference="419" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 421 -->
-    <ScalarVariable name="trail_38_y" valueReference="420" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_38_x" valueReference="420" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 422 -->
-    <ScalarVariable name="trail_39_x" valueReference="421" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_38_y" valueReference="421" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 423 -->
-    <ScalarVariable name="trail_39_y" valueReference="422" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_39_x" valueReference="422" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 424 -->
-    <ScalarVariable name="trail_40_x" valueReference="423" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_39_y" valueReference="423" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 425 -->
-    <ScalarVariable name="trail_40_y" valueReference="424" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_40_x" valueReference="424" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 426 -->
-    <ScalarVariable name="trail_41_x" valueReference="425" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_40_y" valueReference="425" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 427 -->
-    <ScalarVariable name="trail_41_y" valueReference="426" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_41_x" valueReference="426" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 428 -->
-    <ScalarVariable name="trail_42_x" valueReference="427" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_41_y" valueReference="427" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 429 -->
-    <ScalarVariable name="trail_42_y" valueReference="428" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_42_x" valueReference="428" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 430 -->
-    <ScalarVariable name="trail_43_x" valueReference="429" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_42_y" valueReference="429" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 431 -->
-    <ScalarVariable name="trail_43_y" valueReference="430" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_43_x" valueReference="430" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 432 -->
-    <ScalarVariable name="trail_44_x" valueReference="431" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_43_y" valueReference="431" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 433 -->
-    <ScalarVariable name="trail_44_y" valueReference="432" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_44_x" valueReference="432" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 434 -->
-    <ScalarVariable name="trail_45_x" valueReference="433" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_44_y" valueReference="433" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 435 -->
-    <ScalarVariable name="trail_45_y" valueReference="434" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_45_x" valueReference="434" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 436 -->
-    <ScalarVariable name="trail_46_x" valueReference="435" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_45_y" valueReference="435" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 437 -->
-    <ScalarVariable name="trail_46_y" valueReference="436" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_46_x" valueReference="436" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 438 -->
-    <ScalarVariable name="trail_47_x" valueReference="437" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_46_y" valueReference="437" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 439 -->
-    <ScalarVariable name="trail_47_y" valueReference="438" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_47_x" valueReference="438" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 440 -->
-    <ScalarVariable name="trail_48_x" valueReference="439" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_47_y" valueReference="439" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 441 -->
-    <ScalarVariable name="trail_48_y" valueReference="440" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_48_x" valueReference="440" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 442 -->
-    <ScalarVariable name="trail_49_x" valueReference="441" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_48_y" valueReference="441" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 443 -->
-    <ScalarVariable name="trail_49_y" valueReference="442" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_49_x" valueReference="442" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 444 -->
-    <ScalarVariable name="trail_50_x" valueReference="443" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_49_y" valueReference="443" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 445 -->
-    <ScalarVariable name="trail_50_y" valueReference="444" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_50_x" valueReference="444" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 446 -->
-    <ScalarVariable name="trail_51_x" valueReference="445" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_50_y" valueReference="445" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 447 -->
-    <ScalarVariable name="trail_51_y" valueReference="446" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_51_x" valueReference="446" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 448 -->
-    <ScalarVariable name="trail_52_x" valueReference="447" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_51_y" valueReference="447" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 449 -->
-    <ScalarVariable name="trail_52_y" valueReference="448" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_52_x" valueReference="448" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 450 -->
-    <ScalarVariable name="trail_53_x" valueReference="449" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_52_y" valueReference="449" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 451 -->
-    <ScalarVariable name="trail_53_y" valueReference="450" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_53_x" valueReference="450" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 452 -->
-    <ScalarVariable name="trail_54_x" valueReference="451" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_53_y" valueReference="451" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 453 -->
-    <ScalarVariable name="trail_54_y" valueReference="452" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_54_x" valueReference="452" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 454 -->
-    <ScalarVariable name="trail_55_x" valueReference="453" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_54_y" valueReference="453" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 455 -->
-    <ScalarVariable name="trail_55_y" valueReference="454" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_55_x" valueReference="454" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 456 -->
-    <ScalarVariable name="trail_56_x" valueReference="455" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_55_y" valueReference="455" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 457 -->
-    <ScalarVariable name="trail_56_y" valueReference="456" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_56_x" valueReference="456" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 458 -->
-    <ScalarVariable name="trail_57_x" valueReference="457" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_56_y" valueReference="457" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 459 -->
-    <ScalarVariable name="trail_57_y" valueReference="458" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_57_x" valueReference="458" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 460 -->
-    <ScalarVariable name="trail_58_x" valueReference="459" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_57_y" valueReference="459" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 461 -->
-    <ScalarVariable name="trail_58_y" valueReference="460" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_58_x" valueReference="460" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 462 -->
-    <ScalarVariable name="trail_59_x" valueReference="461" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_58_y" valueReference="461" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 463 -->
-    <ScalarVariable name="trail_59_y" valueReference="462" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_59_x" valueReference="462" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 464 -->
-    <ScalarVariable name="trail_60_x" valueReference="463" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_59_y" valueReference="463" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 465 -->
-    <ScalarVariable name="trail_60_y" valueReference="464" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_60_x" valueReference="464" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 466 -->
-    <ScalarVariable name="trail_61_x" valueReference="465" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_60_y" valueReference="465" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 467 -->
-    <ScalarVariable name="trail_61_y" valueReference="466" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_61_x" valueReference="466" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 468 -->
-    <ScalarVariable name="trail_62_x" valueReference="467" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_61_y" valueReference="467" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 469 -->
-    <ScalarVariable name="trail_62_y" valueReference="468" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_62_x" valueReference="468" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 470 -->
-    <ScalarVariable name="trail_63_x" valueReference="469" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_62_y" valueReference="469" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 471 -->
-    <ScalarVariable name="trail_63_y" valueReference="470" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_63_x" valueReference="470" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 472 -->
-    <ScalarVariable name="trail_64_x" valueReference="471" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_63_y" valueReference="471" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 473 -->
-    <ScalarVariable name="trail_64_y" valueReference="472" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_64_x" valueReference="472" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 474 -->
-    <ScalarVariable name="trail_65_x" valueReference="473" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_64_y" valueReference="473" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 475 -->
-    <ScalarVariable name="trail_65_y" valueReference="474" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_65_x" valueReference="474" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 476 -->
-    <ScalarVariable name="trail_66_x" valueReference="475" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_65_y" valueReference="475" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 477 -->
-    <ScalarVariable name="trail_66_y" valueReference="476" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_66_x" valueReference="476" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 478 -->
-    <ScalarVariable name="trail_67_x" valueReference="477" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_66_y" valueReference="477" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 479 -->
-    <ScalarVariable name="trail_67_y" valueReference="478" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_67_x" valueReference="478" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 480 -->
-    <ScalarVariable name="trail_68_x" valueReference="479" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_67_y" valueReference="479" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 481 -->
-    <ScalarVariable name="trail_68_y" valueReference="480" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_68_x" valueReference="480" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 482 -->
-    <ScalarVariable name="trail_69_x" valueReference="481" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_68_y" valueReference="481" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 483 -->
-    <ScalarVariable name="trail_69_y" valueReference="482" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_69_x" valueReference="482" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 484 -->
-    <ScalarVariable name="trail_70_x" valueReference="483" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_69_y" valueReference="483" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 485 -->
-    <ScalarVariable name="trail_70_y" valueReference="484" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_70_x" valueReference="484" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 486 -->
-    <ScalarVariable name="trail_71_x" valueReference="485" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_70_y" valueReference="485" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 487 -->
-    <ScalarVariable name="trail_71_y" valueReference="486" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_71_x" valueReference="486" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 488 -->
-    <ScalarVariable name="trail_72_x" valueReference="487" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_71_y" valueReference="487" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 489 -->
-    <ScalarVariable name="trail_72_y" valueReference="488" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_72_x" valueReference="488" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 490 -->
-    <ScalarVariable name="trail_73_x" valueReference="489" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_72_y" valueReference="489" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 491 -->
-    <ScalarVariable name="trail_73_y" valueReference="490" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_73_x" valueReference="490" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 492 -->
-    <ScalarVariable name="trail_74_x" valueReference="491" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_73_y" valueReference="491" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 493 -->
-    <ScalarVariable name="trail_74_y" valueReference="492" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_74_x" valueReference="492" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 494 -->
-    <ScalarVariable name="trail_75_x" valueReference="493" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_74_y" valueReference="493" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 495 -->
-    <ScalarVariable name="trail_75_y" valueReference="494" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_75_x" valueReference="494" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 496 -->
-    <ScalarVariable name="trail_76_x" valueReference="495" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_75_y" valueReference="495" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 497 -->
-    <ScalarVariable name="trail_76_y" valueReference="496" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_76_x" valueReference="496" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 498 -->
-    <ScalarVariable name="trail_77_x" valueReference="497" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_76_y" valueReference="497" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 499 -->
-    <ScalarVariable name="trail_77_y" valueReference="498" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_77_x" valueReference="498" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 500 -->
-    <ScalarVariable name="trail_78_x" valueReference="499" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_77_y" valueReference="499" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 501 -->
-    <ScalarVariable name="trail_78_y" valueReference="500" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_78_x" valueReference="500" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 502 -->
-    <ScalarVariable name="trail_79_x" valueReference="501" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_78_y" valueReference="501" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 503 -->
-    <ScalarVariable name="trail_79_y" valueReference="502" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_79_x" valueReference="502" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 504 -->
-    <ScalarVariable name="trail_80_x" valueReference="503" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_79_y" valueReference="503" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 505 -->
-    <ScalarVariable name="trail_80_y" valueReference="504" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_80_x" valueReference="504" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 506 -->
-    <ScalarVariable name="trail_81_x" valueReference="505" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_80_y" valueReference="505" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 507 -->
-    <ScalarVariable name="trail_81_y" valueReference="506" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_81_x" valueReference="506" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 508 -->
-    <ScalarVariable name="trail_82_x" valueReference="507" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_81_y" valueReference="507" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 509 -->
-    <ScalarVariable name="trail_82_y" valueReference="508" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_82_x" valueReference="508" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 510 -->
-    <ScalarVariable name="trail_83_x" valueReference="509" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_82_y" valueReference="509" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 511 -->
-    <ScalarVariable name="trail_83_y" valueReference="510" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_83_x" valueReference="510" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 512 -->
-    <ScalarVariable name="trail_84_x" valueReference="511" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_83_y" valueReference="511" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 513 -->
-    <ScalarVariable name="trail_84_y" valueReference="512" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_84_x" valueReference="512" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 514 -->
-    <ScalarVariable name="trail_85_x" valueReference="513" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_84_y" valueReference="513" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 515 -->
-    <ScalarVariable name="trail_85_y" valueReference="514" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_85_x" valueReference="514" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 516 -->
-    <ScalarVariable name="trail_86_x" valueReference="515" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_85_y" valueReference="515" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 517 -->
-    <ScalarVariable name="trail_86_y" valueReference="516" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_86_x" valueReference="516" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 518 -->
-    <ScalarVariable name="trail_87_x" valueReference="517" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_86_y" valueReference="517" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 519 -->
-    <ScalarVariable name="trail_87_y" valueReference="518" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_87_x" valueReference="518" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 520 -->
-    <ScalarVariable name="trail_88_x" valueReference="519" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_87_y" valueReference="519" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 521 -->
-    <ScalarVariable name="trail_88_y" valueReference="520" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_88_x" valueReference="520" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 522 -->
-    <ScalarVariable name="trail_89_x" valueReference="521" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_88_y" valueReference="521" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 523 -->
-    <ScalarVariable name="trail_89_y" valueReference="522" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_89_x" valueReference="522" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 524 -->
-    <ScalarVariable name="trail_90_x" valueReference="523" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_89_y" valueReference="523" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 525 -->
-    <ScalarVariable name="trail_90_y" valueReference="524" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_90_x" valueReference="524" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 526 -->
-    <ScalarVariable name="trail_91_x" valueReference="525" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_90_y" valueReference="525" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 527 -->
-    <ScalarVariable name="trail_91_y" valueReference="526" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_91_x" valueReference="526" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 528 -->
-    <ScalarVariable name="trail_92_x" valueReference="527" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_91_y" valueReference="527" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 529 -->
-    <ScalarVariable name="trail_92_y" valueReference="528" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_92_x" valueReference="528" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 530 -->
-    <ScalarVariable name="trail_93_x" valueReference="529" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_92_y" valueReference="529" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 531 -->
-    <ScalarVariable name="trail_93_y" valueReference="530" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_93_x" valueReference="530" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 532 -->
-    <ScalarVariable name="trail_94_x" valueReference="531" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_93_y" valueReference="531" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 533 -->
-    <ScalarVariable name="trail_94_y" valueReference="532" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_94_x" valueReference="532" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 534 -->
-    <ScalarVariable name="trail_95_x" valueReference="533" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_94_y" valueReference="533" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 535 -->
-    <ScalarVariable name="trail_95_y" valueReference="534" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_95_x" valueReference="534" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 536 -->
-    <ScalarVariable name="trail_96_x" valueReference="535" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_95_y" valueReference="535" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 537 -->
-    <ScalarVariable name="trail_96_y" valueReference="536" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_96_x" valueReference="536" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 538 -->
-    <ScalarVariable name="trail_97_x" valueReference="537" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_96_y" valueReference="537" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 539 -->
-    <ScalarVariable name="trail_97_y" valueReference="538" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_97_x" valueReference="538" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 540 -->
-    <ScalarVariable name="trail_98_x" valueReference="539" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_97_y" valueReference="539" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 541 -->
-    <ScalarVariable name="trail_98_y" valueReference="540" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_98_x" valueReference="540" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 542 -->
-    <ScalarVariable name="trail_99_x" valueReference="541" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_98_y" valueReference="541" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 543 -->
-    <ScalarVariable name="trail_99_y" valueReference="542" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_99_x" valueReference="542" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 544 -->
-    <ScalarVariable name="trail_100_x" valueReference="543" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_99_y" valueReference="543" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 545 -->
-    <ScalarVariable name="trail_100_y" valueReference="544" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_100_x" valueReference="544" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 546 -->
-    <ScalarVariable name="trail_101_x" valueReference="545" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_100_y" valueReference="545" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 547 -->
-    <ScalarVariable name="trail_101_y" valueReference="546" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_101_x" valueReference="546" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 548 -->
-    <ScalarVariable name="trail_102_x" valueReference="547" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_101_y" valueReference="547" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 549 -->
-    <ScalarVariable name="trail_102_y" valueReference="548" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_102_x" valueReference="548" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 550 -->
-    <ScalarVariable name="trail_103_x" valueReference="549" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_102_y" valueReference="549" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 551 -->
-    <ScalarVariable name="trail_103_y" valueReference="550" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_103_x" valueReference="550" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 552 -->
-    <ScalarVariable name="trail_104_x" valueReference="551" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_103_y" valueReference="551" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 553 -->
-    <ScalarVariable name="trail_104_y" valueReference="552" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_104_x" valueReference="552" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 554 -->
-    <ScalarVariable name="trail_105_x" valueReference="553" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_104_y" valueReference="553" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 555 -->
-    <ScalarVariable name="trail_105_y" valueReference="554" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_105_x" valueReference="554" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 556 -->
-    <ScalarVariable name="trail_106_x" valueReference="555" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_105_y" valueReference="555" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 557 -->
-    <ScalarVariable name="trail_106_y" valueReference="556" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_106_x" valueReference="556" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 558 -->
-    <ScalarVariable name="trail_107_x" valueReference="557" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_106_y" valueReference="557" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 559 -->
-    <ScalarVariable name="trail_107_y" valueReference="558" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_107_x" valueReference="558" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 560 -->
-    <ScalarVariable name="trail_108_x" valueReference="559" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_107_y" valueReference="559" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 561 -->
-    <ScalarVariable name="trail_108_y" valueReference="560" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_108_x" valueReference="560" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 562 -->
-    <ScalarVariable name="trail_109_x" valueReference="561" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_108_y" valueReference="561" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 563 -->
-    <ScalarVariable name="trail_109_y" valueReference="562" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_109_x" valueReference="562" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 564 -->
-    <ScalarVariable name="trail_110_x" valueReference="563" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_109_y" valueReference="563" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 565 -->
-    <ScalarVariable name="trail_110_y" valueReference="564" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_110_x" valueReference="564" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 566 -->
-    <ScalarVariable name="trail_111_x" valueReference="565" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_110_y" valueReference="565" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 567 -->
-    <ScalarVariable name="trail_111_y" valueReference="566" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_111_x" valueReference="566" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 568 -->
-    <ScalarVariable name="trail_112_x" valueReference="567" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_111_y" valueReference="567" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 569 -->
-    <ScalarVariable name="trail_112_y" valueReference="568" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_112_x" valueReference="568" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 570 -->
-    <ScalarVariable name="trail_113_x" valueReference="569" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_112_y" valueReference="569" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 571 -->
-    <ScalarVariable name="trail_113_y" valueReference="570" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_113_x" valueReference="570" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 572 -->
-    <ScalarVariable name="trail_114_x" valueReference="571" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_113_y" valueReference="571" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 573 -->
-    <ScalarVariable name="trail_114_y" valueReference="572" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_114_x" valueReference="572" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 574 -->
-    <ScalarVariable name="trail_115_x" valueReference="573" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_114_y" valueReference="573" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 575 -->
-    <ScalarVariable name="trail_115_y" valueReference="574" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_115_x" valueReference="574" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 576 -->
-    <ScalarVariable name="trail_116_x" valueReference="575" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_115_y" valueReference="575" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 577 -->
-    <ScalarVariable name="trail_116_y" valueReference="576" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_116_x" valueReference="576" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 578 -->
-    <ScalarVariable name="trail_117_x" valueReference="577" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_116_y" valueReference="577" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 579 -->
-    <ScalarVariable name="trail_117_y" valueReference="578" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_117_x" valueReference="578" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 580 -->
-    <ScalarVariable name="trail_118_x" valueReference="579" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_117_y" valueReference="579" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 581 -->
-    <ScalarVariable name="trail_118_y" valueReference="580" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_118_x" valueReference="580" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 582 -->
-    <ScalarVariable name="trail_119_x" valueReference="581" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_118_y" valueReference="581" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 583 -->
-    <ScalarVariable name="trail_119_y" valueReference="582" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_119_x" valueReference="582" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 584 -->
-    <ScalarVariable name="trail_120_x" valueReference="583" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_119_y" valueReference="583" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 585 -->
-    <ScalarVariable name="trail_120_y" valueReference="584" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_120_x" valueReference="584" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 586 -->
-    <ScalarVariable name="trail_121_x" valueReference="585" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_120_y" valueReference="585" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 587 -->
-    <ScalarVariable name="trail_121_y" valueReference="586" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_121_x" valueReference="586" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 588 -->
-    <ScalarVariable name="trail_122_x" valueReference="587" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_121_y" valueReference="587" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 589 -->
-    <ScalarVariable name="trail_122_y" valueReference="588" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_122_x" valueReference="588" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 590 -->
-    <ScalarVariable name="trail_123_x" valueReference="589" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_122_y" valueReference="589" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 591 -->
-    <ScalarVariable name="trail_123_y" valueReference="590" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_123_x" valueReference="590" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 592 -->
-    <ScalarVariable name="trail_124_x" valueReference="591" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_123_y" valueReference="591" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 593 -->
-    <ScalarVariable name="trail_124_y" valueReference="592" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_124_x" valueReference="592" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 594 -->
-    <ScalarVariable name="trail_125_x" valueReference="593" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_124_y" valueReference="593" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 595 -->
-    <ScalarVariable name="trail_125_y" valueReference="594" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_125_x" valueReference="594" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 596 -->
-    <ScalarVariable name="trail_126_x" valueReference="595" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_125_y" valueReference="595" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 597 -->
-    <ScalarVariable name="trail_126_y" valueReference="596" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_126_x" valueReference="596" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 598 -->
-    <ScalarVariable name="trail_127_x" valueReference="597" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_126_y" valueReference="597" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 599 -->
-    <ScalarVariable name="trail_127_y" valueReference="598" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_127_x" valueReference="598" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 600 -->
-    <ScalarVariable name="trail_128_x" valueReference="599" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_127_y" valueReference="599" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 601 -->
-    <ScalarVariable name="trail_128_y" valueReference="600" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_128_x" valueReference="600" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 602 -->
+    <ScalarVariable name="trail_128_y" valueReference="601" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="114" dependencies="55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 108 109 110"/>
-      <Unknown index="115" dependencies="55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 108 109 110"/>
-      <Unknown index="116" dependencies="55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 108 109 110"/>
-      <Unknown index="117" dependencies="55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110"/>
-      <Unknown index="118" dependencies="68 73"/>
-      <Unknown index="119" dependencies="69 73"/>
-      <Unknown index="120" dependencies="70"/>
-      <Unknown index="121" dependencies="55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
-      <Unknown index="122" dependencies="55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
-      <Unknown index="123" dependencies="73"/>
-      <Unknown index="124" dependencies="57 60 61 62 63 64 70 108"/>
-      <Unknown index="125" dependencies="55 56 58 59 61 62 63 64 65 68 69 71 72 73 74 109 110"/>
-      <Unknown index="126" dependencies="55 56 58 59 61 62 63 64 66 68 69 71 72 73 74 109 110"/>
-      <Unknown index="127" dependencies="61 62 63 64 67 73 74"/>
-      <Unknown index="128" dependencies=""/>
+      <Unknown index="115" dependencies="56 57 58 59 60 61 62 63 64 65 67 68 69 70 71 72 73 74 75 109 110 111"/>
+      <Unknown index="116" dependencies="56 57 58 59 60 61 62 63 64 65 66 68 69 70 71 72 73 74 75 109 110 111"/>
+      <Unknown index="117" dependencies="56 57 58 59 60 61 62 63 64 65 67 68 69 70 71 72 73 74 75 109 110 111"/>
+      <Unknown index="118" dependencies="56 57 58 59 60 61 62 63 64 65 66 68 69 70 71 72 73 74 75 109 110 111"/>
+      <Unknown index="119" dependencies="69 74"/>
+      <Unknown index="120" dependencies="70 74"/>
+      <Unknown index="121" dependencies="71"/>
+      <Unknown index="122" dependencies="56 57 59 60 62 63 64 65 69 70 72 73 74 75 110 111"/>
+      <Unknown index="123" dependencies="56 57 59 60 62 63 64 65 69 70 72 73 74 75 110 111"/>
+      <Unknown index="124" dependencies="74"/>
+      <Unknown index="125" dependencies="58 61 62 63 64 65 71 109"/>
+      <Unknown index="126" dependencies="56 57 59 60 62 63 64 65 66 69 70 72 73 74 75 110 111"/>
+      <Unknown index="127" dependencies="56 57 59 60 62 63 64 65 67 69 70 72 73 74 75 110 111"/>
+      <Unknown index="128" dependencies="62 63 64 65 68 74 75"/>
       <Unknown index="129" dependencies=""/>
       <Unknown index="130" dependencies=""/>
       <Unknown index="131" dependencies=""/>
-      <Unknown index="132" dependencies="109"/>
+      <Unknown index="132" dependencies=""/>
       <Unknown index="133" dependencies="110"/>
-      <Unknown index="134" dependencies=""/>
-      <Unknown index="135" dependencies="55 68 73"/>
-      <Unknown index="136" dependencies="56 69 73"/>
-      <Unknown index="137" dependencies="57 70"/>
-      <Unknown index="138" dependencies="107"/>
-      <Unknown index="139" dependencies="55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110"/>
-      <Unknown index="140" dependencies="55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
-      <Unknown index="141" dependencies="55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
-      <Unknown index="142" dependencies=""/>
-      <Unknown index="151" dependencies=""/>
+      <Unknown index="134" dependencies="111"/>
+      <Unknown index="135" dependencies=""/>
+      <Unknown index="136" dependencies="56 69 74"/>
+      <Unknown index="137" dependencies="57 70 74"/>
+      <Unknown index="138" dependencies="58 71"/>
+      <Unknown index="139" dependencies="108"/>
+      <Unknown index="140" dependencies="56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="141" dependencies="56 57 59 60 62 63 64 65 69 70 72 73 74 75 110 111"/>
+      <Unknown index="142" dependencies="56 57 59 60 62 63 64 65 69 70 72 73 74 75 110 111"/>
+      <Unknown index="143" dependencies=""/>
+      <Unknown index="152" dependencies=""/>
     </Outputs>
     <Derivatives>
-      <Unknown index="111" dependencies="57 70"/>
-      <Unknown index="112" dependencies="109"/>
+      <Unknown index="112" dependencies="58 71"/>
       <Unknown index="113" dependencies="110"/>
+      <Unknown index="114" dependencies="111"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="111" dependencies="5 39 57 70"/>
-      <Unknown index="112" dependencies="25 26 39 50 109"/>
-      <Unknown index="113" dependencies="25 26 39 50 110"/>
-      <Unknown index="114" dependencies="3 4 5 6 7 8 10 11 12 14 15 16 17 28 29 30 31 32 33 34 35 37 39 48 49 53 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 108 109 110"/>
-      <Unknown index="115" dependencies="3 4 5 6 7 8 10 11 14 15 16 17 28 29 30 31 32 33 34 35 37 39 48 49 53 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 108 109 110"/>
-      <Unknown index="116" dependencies="3 4 5 6 7 8 10 11 12 14 15 16 17 28 29 30 31 32 33 34 35 37 39 48 49 53 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 108 109 110"/>
-      <Unknown index="117" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 39 40 41 42 43 44 45 46 47 48 49 53 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110"/>
-      <Unknown index="118" dependencies="3 4 39 68 73"/>
-      <Unknown index="119" dependencies="3 4 39 69 73"/>
-      <Unknown index="120" dependencies="5 39 70"/>
-      <Unknown index="121" dependencies="3 4 10 11 29 39 53 55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
-      <Unknown index="122" dependencies="3 4 10 11 12 29 39 53 55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
-      <Unknown index="123" dependencies="39 73"/>
-      <Unknown index="124" dependencies="5 6 7 8 28 29 39 57 60 61 62 63 64 70 108"/>
-      <Unknown index="125" dependencies="3 4 10 11 14 15 29 30 39 53 55 56 58 59 61 62 63 64 65 68 69 71 72 73 74 109 110"/>
-      <Unknown index="126" dependencies="3 4 10 11 12 14 15 29 31 39 53 55 56 58 59 61 62 63 64 66 68 69 71 72 73 74 109 110"/>
-      <Unknown index="127" dependencies="16 17 32 39 48 49 61 62 63 64 67 73 74"/>
-      <Unknown index="128" dependencies="39 50"/>
-      <Unknown index="129" dependencies="39 50"/>
-      <Unknown index="130" dependencies="39 50"/>
-      <Unknown index="131" dependencies="39 50"/>
-      <Unknown index="132" dependencies="39 53 109"/>
-      <Unknown index="133" dependencies="39 53 110"/>
-      <Unknown index="134" dependencies="39"/>
-      <Unknown index="135" dependencies="3 4 39 55 68 73"/>
-      <Unknown index="136" dependencies="3 4 39 56 69 73"/>
-      <Unknown index="137" dependencies="5 39 57 70"/>
-      <Unknown index="138" dependencies="39 40 41 107"/>
-      <Unknown index="139" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 53 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110"/>
-      <Unknown index="140" dependencies="3 4 10 11 12 29 38 39 53 55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
-      <Unknown index="141" dependencies="3 4 10 11 12 29 38 39 53 55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
-      <Unknown index="142" dependencies="39"/>
-      <Unknown index="151" dependencies="39"/>
+      <Unknown index="112" dependencies="5 40 58 71"/>
+      <Unknown index="113" dependencies="26 27 40 51 110"/>
+      <Unknown index="114" dependencies="26 27 40 51 111"/>
+      <Unknown index="115" dependencies="3 4 5 6 7 8 10 11 12 14 15 16 17 18 29 30 32 33 34 35 36 40 49 50 54 56 57 58 59 60 61 62 63 64 65 67 68 69 70 71 72 73 74 75 109 110 111"/>
+      <Unknown index="116" dependencies="3 4 5 6 7 8 10 11 14 15 16 17 18 29 30 31 33 34 35 36 40 49 50 54 56 57 58 59 60 61 62 63 64 65 66 68 69 70 71 72 73 74 75 109 110 111"/>
+      <Unknown index="117" dependencies="3 4 5 6 7 8 10 11 12 14 15 16 17 18 29 30 32 33 34 35 36 40 49 50 54 56 57 58 59 60 61 62 63 64 65 67 68 69 70 71 72 73 74 75 109 110 111"/>
+      <Unknown index="118" dependencies="3 4 5 6 7 8 10 11 14 15 16 17 18 29 30 31 33 34 35 36 40 49 50 54 56 57 58 59 60 61 62 63 64 65 66 68 69 70 71 72 73 74 75 109 110 111"/>
+      <Unknown index="119" dependencies="3 4 40 69 74"/>
+      <Unknown index="120" dependencies="3 4 40 70 74"/>
+      <Unknown index="121" dependencies="5 40 71"/>
+      <Unknown index="122" dependencies="3 4 10 11 30 40 54 56 57 59 60 62 63 64 65 69 70 72 73 74 75 110 111"/>
+      <Unknown index="123" dependencies="3 4 10 11 12 30 40 54 56 57 59 60 62 63 64 65 69 70 72 73 74 75 110 111"/>
+      <Unknown index="124" dependencies="40 74"/>
+      <Unknown index="125" dependencies="5 6 7 8 29 30 40 58 61 62 63 64 65 71 109"/>
+      <Unknown index="126" dependencies="3 4 10 11 14 15 30 31 40 54 56 57 59 60 62 63 64 65 66 69 70 72 73 74 75 110 111"/>
+      <Unknown index="127" dependencies="3 4 10 11 12 14 15 30 32 40 54 56 57 59 60 62 63 64 65 67 69 70 72 73 74 75 110 111"/>
+      <Unknown index="128" dependencies="16 17 18 33 40 49 50 62 63 64 65 68 74 75"/>
+      <Unknown index="129" dependencies="40 51"/>
+      <Unknown index="130" dependencies="40 51"/>
+      <Unknown index="131" dependencies="40 51"/>
+      <Unknown index="132" dependencies="40 51"/>
+      <Unknown index="133" dependencies="40 54 110"/>
+      <Unknown index="134" dependencies="40 54 111"/>
+      <Unknown index="135" dependencies="40"/>
+      <Unknown index="136" dependencies="3 4 40 56 69 74"/>
+      <Unknown index="137" dependencies="3 4 40 57 70 74"/>
+      <Unknown index="138" dependencies="5 40 58 71"/>
+      <Unknown index="139" dependencies="40 41 42 108"/>
+      <Unknown index="140" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 54 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="141" dependencies="3 4 10 11 12 30 39 40 54 56 57 59 60 62 63 64 65 69 70 72 73 74 75 110 111"/>
+      <Unknown index="142" dependencies="3 4 10 11 12 30 39 40 54 56 57 59 60 62 63 64 65 69 70 72 73 74 75 110 111"/>
+      <Unknown index="143" dependencies="40"/>
+      <Unknown index="152" dependencies="40"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PersonFollowing" guid="{b82066ba-191c-587b-bd07-7aedfc106d3c}" description="The person-following closed loop (Quadrotor, ProximitySensors, PersonTarget, FollowController) in one Co-Simulation FMU, with the metrics as outputs" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PersonFollowing" guid="{60034048-38f8-4508-0432-c478f8c6a195}" description="The person-following closed loop (Quadrotor, ProximitySensors, PersonTarget, FollowController) in one Co-Simulation FMU, with the metrics as outputs" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PersonFollowing" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -76,184 +76,187 @@
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="yaw_scan_period" valueReference="11" description="FollowController: period of the yaw scan" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.01" max="1000.0" start="2.0"/>
+      <Real unit="s" min="0.01" max="1000.0" start="2.5"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="safety_margin" valueReference="12" description="FollowController: margin of the safety filter beyond the body radius" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" max="10.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="cbf_delay" valueReference="13" description="FollowController: prediction horizon of the safety filter" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" max="1.0" start="0.1"/>
+    <ScalarVariable name="memory_merge" valueReference="13" description="FollowController: merge radius of the obstacle memory" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10.0" start="0.1"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="cbf_rate" valueReference="14" description="FollowController: pole lambda of the safety filter&apos;s barrier dynamics" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.01" max="100.0" start="4.0"/>
+    <ScalarVariable name="cbf_delay" valueReference="14" description="FollowController: prediction horizon of the safety filter" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="1.0" start="0.1"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="avoidance_enabled" valueReference="15" description="FollowController: apply seed 000&apos;s repulsive + vortex field" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="false"/>
+    <ScalarVariable name="cbf_rate" valueReference="15" description="FollowController: pole lambda of the safety filter&apos;s barrier dynamics" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.01" max="100.0" start="4.0"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="blending" valueReference="16" description="FollowController heuristic: blending" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="avoidance_enabled" valueReference="16" description="FollowController: apply seed 000&apos;s repulsive + vortex field" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="hysteresis" valueReference="17" description="FollowController heuristic: hysteresis" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="blending" valueReference="17" description="FollowController heuristic: blending" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="smoothing" valueReference="18" description="FollowController heuristic: smoothing" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hysteresis" valueReference="18" description="FollowController heuristic: hysteresis" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="saturation" valueReference="19" description="FollowController heuristic: saturation" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="smoothing" valueReference="19" description="FollowController heuristic: smoothing" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="follow_dist" valueReference="20" description="Follow distance (FollowController and the follow-error metric)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" max="100.0" start="1.2"/>
+    <ScalarVariable name="saturation" valueReference="20" description="FollowController heuristic: saturation" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="altitude" valueReference="21" description="Desired altitude above the person&apos;s ground" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" max="100.0" start="1.5"/>
+    <ScalarVariable name="follow_dist" valueReference="21" description="Follow distance (FollowController and the follow-error metric)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="100.0" start="1.2"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="drone_radius" valueReference="22" description="Drone radius for the clearance metric" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" max="10.0" start="0.35"/>
+    <ScalarVariable name="altitude" valueReference="22" description="Desired altitude above the person&apos;s ground" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="100.0" start="1.5"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="clearance_threshold" valueReference="23" description="Clearance below which time is counted" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" max="100.0" start="0.3"/>
+    <ScalarVariable name="drone_radius" valueReference="23" description="Drone radius for the clearance metric" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="10.0" start="0.35"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="x" valueReference="24" description="Drone position, world x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="clearance_threshold" valueReference="24" description="Clearance below which time is counted" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="100.0" start="0.3"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="y" valueReference="25" description="Drone position, world y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="x" valueReference="25" description="Drone position, world x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="z" valueReference="26" description="Drone position, world z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="y" valueReference="26" description="Drone position, world y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="roll" valueReference="27" description="Drone roll" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="z" valueReference="27" description="Drone position, world z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="pitch" valueReference="28" description="Drone pitch" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="roll" valueReference="28" description="Drone roll" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="yaw" valueReference="29" description="Drone yaw" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pitch" valueReference="29" description="Drone pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="attitude_norm_error" valueReference="30" description="| |q| - 1 | of the plant&apos;s attitude quaternion (held near 0 by its norm stabilization)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="yaw" valueReference="30" description="Drone yaw" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="person_x" valueReference="31" description="Person position, world x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="attitude_norm_error" valueReference="31" description="| |q| - 1 | of the plant&apos;s attitude quaternion (held near 0 by its norm stabilization)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="person_y" valueReference="32" description="Person position, world y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="person_x" valueReference="32" description="Person position, world x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="person_yaw" valueReference="33" description="Person heading" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
-    </ScalarVariable>
-    <!-- index 35 -->
-    <ScalarVariable name="follow_error" valueReference="34" description="|planar distance(drone, person) - follow_dist|" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="person_y" valueReference="33" description="Person position, world y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="person_yaw" valueReference="34" description="Person heading" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="clearance" valueReference="35" description="Exact clearance: distance to the nearest obstacle surface minus the drone radius" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="follow_error" valueReference="35" description="|planar distance(drone, person) - follow_dist|" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="min_clearance" valueReference="36" description="Smallest clearance so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="clearance" valueReference="36" description="Exact clearance: distance to the nearest obstacle surface minus the drone radius" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="time_below_threshold" valueReference="37" description="Time spent with clearance below clearance_threshold" causality="output" variability="continuous" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="min_clearance" valueReference="37" description="Smallest clearance so far" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="avoidance_switches" valueReference="38" description="Number of avoidance on/off switches so far" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- index 40 -->
-    <ScalarVariable name="saturation_time" valueReference="39" description="Time with any rotor command at its speed limit" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="time_below_threshold" valueReference="38" description="Time spent with clearance below clearance_threshold" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="avoidance_switches" valueReference="39" description="Number of avoidance on/off switches so far" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="longest_saturation" valueReference="40" description="Longest stretch with a rotor command at its speed limit" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="saturation_time" valueReference="40" description="Time with any rotor command at its speed limit" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="last_avoidance_time" valueReference="41" description="Last time the avoidance was active (-1 before the first)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="longest_saturation" valueReference="41" description="Longest stretch with a rotor command at its speed limit" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="saturation_stretch" valueReference="42" description="Length of the current saturation stretch" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="last_avoidance_time" valueReference="42" description="Last time the avoidance was active (-1 before the first)" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="setpoint_x" valueReference="43" description="The controller&apos;s setpoint, world x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="saturation_stretch" valueReference="43" description="Length of the current saturation stretch" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="setpoint_y" valueReference="44" description="The controller&apos;s setpoint, world y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="setpoint_x" valueReference="44" description="The controller&apos;s setpoint, world x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="setpoint_error" valueReference="45" description="Planar distance from the drone to the controller&apos;s setpoint" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="setpoint_y" valueReference="45" description="The controller&apos;s setpoint, world y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="barrier" valueReference="46" description="The controller&apos;s safety barrier h (distance to the nearest known obstacle point less body radius and margin)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="setpoint_error" valueReference="46" description="Planar distance from the drone to the controller&apos;s setpoint" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="min_barrier" valueReference="47" description="Smallest barrier so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="barrier" valueReference="47" description="The controller&apos;s safety barrier h (distance to the nearest known obstacle point less body radius and margin)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="filter_correction" valueReference="48" description="What the safety filter changed in the commanded acceleration" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="min_barrier" valueReference="48" description="Smallest barrier so far" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="filter_active_time" valueReference="49" description="Time with the safety filter&apos;s correction above 0.01 m/s2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="filter_correction" valueReference="49" description="What the safety filter changed in the commanded acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="blocked_time" valueReference="50" description="Time the controller reported blocked" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="filter_active_time" valueReference="50" description="Time with the safety filter&apos;s correction above 0.01 m/s2" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="blocked" valueReference="51" description="The controller holds: the trail ahead is impassable for the drone" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="blocked_time" valueReference="51" description="Time the controller reported blocked" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="collision" valueReference="52" description="True once the clearance has been negative" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="blocked" valueReference="52" description="The controller holds: the trail ahead is impassable for the drone" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="avoidance_active" valueReference="53" description="The controller&apos;s avoidance mode" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="collision" valueReference="53" description="True once the clearance has been negative" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="arrived" valueReference="54" description="The person has reached the goal" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="avoidance_active" valueReference="54" description="The controller&apos;s avoidance mode" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="arrived" valueReference="55" description="The person has reached the goal" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="25" dependencies=""/>
       <Unknown index="26" dependencies=""/>
       <Unknown index="27" dependencies=""/>
       <Unknown index="28" dependencies=""/>
@@ -271,7 +274,7 @@
       <Unknown index="40" dependencies=""/>
       <Unknown index="41" dependencies=""/>
       <Unknown index="42" dependencies=""/>
-      <Unknown index="44" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
       <Unknown index="45" dependencies=""/>
       <Unknown index="46" dependencies=""/>
       <Unknown index="47" dependencies=""/>
@@ -283,38 +286,39 @@
       <Unknown index="53" dependencies=""/>
       <Unknown index="54" dependencies=""/>
       <Unknown index="55" dependencies=""/>
+      <Unknown index="56" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="25" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="26" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="27" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="28" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="29" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="30" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="31" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="32" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="33" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="34" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="35" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="36" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="37" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="38" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="39" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="40" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="41" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="42" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="44" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="45" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="46" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="47" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="48" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="49" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="50" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="51" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="52" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="53" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="54" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="55" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
+      <Unknown index="26" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="27" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="28" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="29" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="30" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="31" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="32" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="33" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="34" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="35" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="36" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="37" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="38" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="39" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="40" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="41" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="42" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="43" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="45" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="46" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="47" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="48" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="49" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="50" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="51" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="52" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="53" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="54" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="55" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="56" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

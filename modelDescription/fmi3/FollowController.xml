@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FollowController" instantiationToken="{b2be13a1-02ab-f6de-8de8-48a47df5ee47}" description="Avoidance-augmented cascaded controller: setpoint behind the person, repulsive + vortex field with blending, hysteresis, smoothing, saturation; altitude PID, position PD, attitude PD, yaw PD, priority mixer" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="FollowController" instantiationToken="{a40327f8-a8d0-ba02-7829-0c48df11ecaf}" description="Avoidance-augmented cascaded controller: setpoint behind the person, repulsive + vortex field with blending, hysteresis, smoothing, saturation; altitude PID, position PD, attitude PD, yaw PD, priority mixer" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="FollowController" needsCompletedIntegratorStep="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>
   <CoSimulation modelIdentifier="FollowController" canHandleVariableCommunicationStepSize="true" hasEventMode="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>
   <UnitDefinitions>
@@ -83,660 +83,661 @@
     <Float64 name="kd_att" valueReference="14" description="Roll/pitch D gain on the body rate (0.8 damping)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="100000.0" start="20.0"/>
     <Float64 name="kp_yaw" valueReference="15" description="Yaw P gain on the wrapped heading error" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="9.0"/>
     <Float64 name="kd_yaw" valueReference="16" description="Yaw D gain on the yaw rate error" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="100000.0" start="6.0"/>
-    <Float64 name="k_rep" valueReference="17" description="Repulsive gain k_rep: reference shift at full strength (seed 000: 0.7 in CoppeliaSim units)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="1000.0" start="3.0"/>
-    <Float64 name="k_vor" valueReference="18" description="Vortex gain k_vor: tangential reference shift at full strength (seed 000: 0.7)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="1000.0" start="1.5"/>
-    <Float64 name="d_influence" valueReference="19" description="Influence radius d0 of the field, from the vehicle center" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="1000.0" start="2.5"/>
-    <Float64 name="d_full" valueReference="20" description="Distance at which sigma(d) reaches 1 (full strength)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="1000.0" start="0.8"/>
-    <Float64 name="d_on" valueReference="21" description="Avoidance turns on when d_min falls below d_on (seed 000: 0.3 in its units)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="1000.0" start="1.5"/>
-    <Float64 name="d_off" valueReference="22" description="Avoidance turns off when d_min exceeds d_off; must exceed d_on (seed 000: 1.0)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="1000.0" start="2.2"/>
-    <Float64 name="d_soft" valueReference="23" description="Blending buffer d_soft" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="1000.0" start="0.2"/>
-    <Float64 name="smoothing_factor" valueReference="24" description="Force smoothing a in F_k = (1 - a) F_k-1 + a F_raw at the sample period (time constant period / a = 0.1 s; the seed&apos;s 0.4 at its 50 ms step is 0.125 s)" causality="parameter" variability="fixed" initial="exact" unit="1" min="1e-6" max="1.0" start="0.02"/>
-    <Float64 name="sample_period" valueReference="25" description="Controller sample period: Co-Simulation samples the inputs and steps the states every period" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-5" max="1.0" start="0.002"/>
-    <Float64 name="f_max" valueReference="26" description="Saturation F_max of the avoidance reference shift" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="1000.0" start="2.5"/>
-    <Float64 name="mass" valueReference="27" description="Vehicle mass (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0.001" max="1000.0" start="1.5"/>
-    <Float64 name="g" valueReference="28" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact" unit="m/s2" min="0.0" max="100.0" start="9.80665"/>
-    <Float64 name="Ixx" valueReference="29" description="Inertia about body x (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="1e-9" max="1000.0" start="0.029125"/>
-    <Float64 name="Iyy" valueReference="30" description="Inertia about body y (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="1e-9" max="1000.0" start="0.029125"/>
-    <Float64 name="Izz" valueReference="31" description="Inertia about body z (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="1e-9" max="1000.0" start="0.055225"/>
-    <Float64 name="arm_length" valueReference="32" description="Arm length l of the &apos;+&apos; mixer (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10.0" start="0.255"/>
-    <Float64 name="k_f" valueReference="33" description="Rotor thrust coefficient (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="N.s2/rad2" min="1e-12" max="1.0" start="5.84e-6"/>
-    <Float64 name="k_m" valueReference="34" description="Rotor drag-torque coefficient (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="N.m.s2/rad2" min="0.0" max="1.0" start="3.5039999999999996e-7"/>
-    <Float64 name="w_min" valueReference="35" description="Minimum rotor speed command (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="rad/s" min="0.0" max="100000.0" start="0.0"/>
-    <Float64 name="w_max" valueReference="36" description="Maximum rotor speed command (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="rad/s" min="0.0" max="100000.0" start="1100.0"/>
-    <Boolean name="safety_filter" valueReference="37" description="Safety filter on the commanded horizontal acceleration: keeps every remembered or detected obstacle point beyond body_radius + safety_margin (exponential CBF, exact projection)" causality="parameter" variability="fixed" initial="exact" start="true"/>
-    <String name="setpoint_mode" valueReference="38" description="Setpoint: trail (follow_dist of path length behind the person along the trail they walked) or behind (seed 000&apos;s rigid point behind the person along the heading)" causality="parameter" variability="fixed" initial="exact">
+    <Float64 name="yaw_accel_max" valueReference="17" description="Bound of the yaw acceleration the heading PD asks for [rad/s^2]: 4 rad/s^2 is 0.22 N.m on the Iris, a quarter of its yaw authority at hover, so a sharp turn of the heading does not run rotors at their limit" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="4.0"/>
+    <Float64 name="k_rep" valueReference="18" description="Repulsive gain k_rep: reference shift at full strength (seed 000: 0.7 in CoppeliaSim units)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="1000.0" start="3.0"/>
+    <Float64 name="k_vor" valueReference="19" description="Vortex gain k_vor: tangential reference shift at full strength (seed 000: 0.7)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="1000.0" start="1.5"/>
+    <Float64 name="d_influence" valueReference="20" description="Influence radius d0 of the field, from the vehicle center" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="1000.0" start="2.5"/>
+    <Float64 name="d_full" valueReference="21" description="Distance at which sigma(d) reaches 1 (full strength)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="1000.0" start="0.8"/>
+    <Float64 name="d_on" valueReference="22" description="Avoidance turns on when d_min falls below d_on (seed 000: 0.3 in its units)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="1000.0" start="1.5"/>
+    <Float64 name="d_off" valueReference="23" description="Avoidance turns off when d_min exceeds d_off; must exceed d_on (seed 000: 1.0)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="1000.0" start="2.2"/>
+    <Float64 name="d_soft" valueReference="24" description="Blending buffer d_soft" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="1000.0" start="0.2"/>
+    <Float64 name="smoothing_factor" valueReference="25" description="Force smoothing a in F_k = (1 - a) F_k-1 + a F_raw at the sample period (time constant period / a = 0.1 s; the seed&apos;s 0.4 at its 50 ms step is 0.125 s)" causality="parameter" variability="fixed" initial="exact" unit="1" min="1e-6" max="1.0" start="0.02"/>
+    <Float64 name="sample_period" valueReference="26" description="Controller sample period: Co-Simulation samples the inputs and steps the states every period" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-5" max="1.0" start="0.002"/>
+    <Float64 name="f_max" valueReference="27" description="Saturation F_max of the avoidance reference shift" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="1000.0" start="2.5"/>
+    <Float64 name="mass" valueReference="28" description="Vehicle mass (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0.001" max="1000.0" start="1.5"/>
+    <Float64 name="g" valueReference="29" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact" unit="m/s2" min="0.0" max="100.0" start="9.80665"/>
+    <Float64 name="Ixx" valueReference="30" description="Inertia about body x (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="1e-9" max="1000.0" start="0.029125"/>
+    <Float64 name="Iyy" valueReference="31" description="Inertia about body y (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="1e-9" max="1000.0" start="0.029125"/>
+    <Float64 name="Izz" valueReference="32" description="Inertia about body z (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="1e-9" max="1000.0" start="0.055225"/>
+    <Float64 name="arm_length" valueReference="33" description="Arm length l of the &apos;+&apos; mixer (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10.0" start="0.255"/>
+    <Float64 name="k_f" valueReference="34" description="Rotor thrust coefficient (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="N.s2/rad2" min="1e-12" max="1.0" start="5.84e-6"/>
+    <Float64 name="k_m" valueReference="35" description="Rotor drag-torque coefficient (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="N.m.s2/rad2" min="0.0" max="1.0" start="3.5039999999999996e-7"/>
+    <Float64 name="w_min" valueReference="36" description="Minimum rotor speed command (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="rad/s" min="0.0" max="100000.0" start="0.0"/>
+    <Float64 name="w_max" valueReference="37" description="Maximum rotor speed command (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="rad/s" min="0.0" max="100000.0" start="1100.0"/>
+    <Boolean name="safety_filter" valueReference="38" description="Safety filter on the commanded horizontal acceleration: keeps every remembered or detected obstacle point beyond body_radius + safety_margin (exponential CBF, exact projection)" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <String name="setpoint_mode" valueReference="39" description="Setpoint: trail (follow_dist of path length behind the person along the trail they walked) or behind (seed 000&apos;s rigid point behind the person along the heading)" causality="parameter" variability="fixed" initial="exact">
       <Start value="trail"/>
     </String>
-    <Float64 name="body_radius" valueReference="39" description="Radius of the drone&apos;s body for the safety filter (Quadrotor: arm 0.255 m + a 10-inch rotor&apos;s 0.127 m, less the overlap)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="10.0" start="0.35"/>
-    <Float64 name="safety_margin" valueReference="40" description="Margin added to body_radius by the safety filter; gaps narrower than 2 (body_radius + safety_margin) block the drone" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="10.0" start="0.05"/>
-    <Float64 name="cbf_rate" valueReference="41" description="Safety filter: double pole lambda of the barrier dynamics h&apos;&apos; + 2 lambda h&apos; + lambda^2 h &gt;= 0 (approach speed towards a point at most about lambda h)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.01" max="100.0" start="4.0"/>
-    <Float64 name="cbf_delay" valueReference="42" description="Safety filter: the conditions hold at the state predicted this far ahead with the present tilt&apos;s acceleration (the attitude loop&apos;s and motors&apos; delay)" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.0" max="1.0" start="0.1"/>
-    <Float64 name="memory_merge" valueReference="43" description="Obstacle memory: a hit closer than this to a remembered point replaces it" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10.0" start="0.1"/>
-    <Float64 name="memory_age" valueReference="44" description="Obstacle memory: a point not detected again for this long is forgotten" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.0" max="1000000.0" start="30.0"/>
-    <Float64 name="trail_spacing" valueReference="45" description="Trail: spacing of the person&apos;s breadcrumbs (raised to (follow_dist + 2 m) / 127 when smaller, so the 128-crumb trail covers the follow distance)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.01" max="10.0" start="0.1"/>
-    <Float64 name="stall_time" valueReference="46" description="Blocked: how long the safety filter must hold the drone without progress (slower than 0.2 m/s, setpoint farther than 0.3 m, correction above 0.5 m/s2)" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.0" max="100.0" start="0.3"/>
-    <Float64 name="yaw_scan" valueReference="47" description="Amplitude of a yaw scan added to the person&apos;s heading, yaw_scan sin(2 pi t / yaw_scan_period): 0.39 rad (half the 45 deg ray spacing) sweeps every bearing, so thin obstacles between rays are detected and remembered early" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="0.0" max="1.6" start="0.39"/>
-    <Float64 name="yaw_scan_period" valueReference="48" description="Period of the yaw scan" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.01" max="1000.0" start="2.0"/>
-    <Boolean name="avoidance_enabled" valueReference="49" description="Apply seed 000&apos;s repulsive + vortex field (off by default: with the safety filter it only pushes the drone off the trail; on with safety_filter off and setpoint_mode behind is seed 000&apos;s method)" causality="parameter" variability="fixed" initial="exact" start="false"/>
-    <Boolean name="blending" valueReference="50" description="Heuristic: blend the field in with the cubic weight w(d_min)" causality="parameter" variability="fixed" initial="exact" start="true"/>
-    <Boolean name="hysteresis" valueReference="51" description="Heuristic: switch avoidance on below d_on and off above d_off (off: on whenever d_min &lt; d_on)" causality="parameter" variability="fixed" initial="exact" start="true"/>
-    <Boolean name="smoothing" valueReference="52" description="Heuristic: low-pass the field (exponential smoothing)" causality="parameter" variability="fixed" initial="exact" start="true"/>
-    <Boolean name="saturation" valueReference="53" description="Heuristic: bound the field by f_max" causality="parameter" variability="fixed" initial="exact" start="true"/>
-    <Float64 name="x" valueReference="54" description="Vehicle position, world x (Quadrotor.x)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="y" valueReference="55" description="Vehicle position, world y (Quadrotor.y)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="z" valueReference="56" description="Vehicle position, world z (Quadrotor.z)" causality="input" variability="continuous" unit="m" start="1.5"/>
-    <Float64 name="vx" valueReference="57" description="Vehicle velocity, world x (Quadrotor.vx)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
-    <Float64 name="vy" valueReference="58" description="Vehicle velocity, world y (Quadrotor.vy)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
-    <Float64 name="vz" valueReference="59" description="Vehicle velocity, world z (Quadrotor.vz)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
-    <Float64 name="qw" valueReference="60" description="Attitude quaternion w (Quadrotor.qw)" causality="input" variability="continuous" unit="1" start="1.0"/>
-    <Float64 name="qx" valueReference="61" description="Attitude quaternion x (Quadrotor.qx)" causality="input" variability="continuous" unit="1" start="0.0"/>
-    <Float64 name="qy" valueReference="62" description="Attitude quaternion y (Quadrotor.qy)" causality="input" variability="continuous" unit="1" start="0.0"/>
-    <Float64 name="qz" valueReference="63" description="Attitude quaternion z (Quadrotor.qz)" causality="input" variability="continuous" unit="1" start="0.0"/>
-    <Float64 name="p" valueReference="64" description="Body rate x (Quadrotor.p)" causality="input" variability="continuous" unit="rad/s" start="0.0"/>
-    <Float64 name="q" valueReference="65" description="Body rate y (Quadrotor.q)" causality="input" variability="continuous" unit="rad/s" start="0.0"/>
-    <Float64 name="r" valueReference="66" description="Body rate z (Quadrotor.r)" causality="input" variability="continuous" unit="rad/s" start="0.0"/>
-    <Float64 name="person_x" valueReference="67" description="Person position x (PersonTarget.x)" causality="input" variability="continuous" unit="m" start="1.2"/>
-    <Float64 name="person_y" valueReference="68" description="Person position y (PersonTarget.y)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="person_z" valueReference="69" description="Person ground level (PersonTarget.z)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="person_vx" valueReference="70" description="Person velocity x (PersonTarget.vx)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
-    <Float64 name="person_vy" valueReference="71" description="Person velocity y (PersonTarget.vy)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
-    <Float64 name="person_yaw" valueReference="72" description="Person heading (PersonTarget.yaw)" causality="input" variability="continuous" unit="rad" start="0.0"/>
-    <Float64 name="person_yaw_rate" valueReference="73" description="Person heading rate (PersonTarget.yaw_rate)" causality="input" variability="continuous" unit="rad/s" start="0.0"/>
-    <Boolean name="hit_N" valueReference="74" description="Ray N detects an obstacle (ProximitySensors.hit_N)" causality="input" variability="discrete" start="false"/>
-    <Boolean name="hit_NE" valueReference="75" description="Ray NE detects an obstacle (ProximitySensors.hit_NE)" causality="input" variability="discrete" start="false"/>
-    <Boolean name="hit_E" valueReference="76" description="Ray E detects an obstacle (ProximitySensors.hit_E)" causality="input" variability="discrete" start="false"/>
-    <Boolean name="hit_SE" valueReference="77" description="Ray SE detects an obstacle (ProximitySensors.hit_SE)" causality="input" variability="discrete" start="false"/>
-    <Boolean name="hit_S" valueReference="78" description="Ray S detects an obstacle (ProximitySensors.hit_S)" causality="input" variability="discrete" start="false"/>
-    <Boolean name="hit_SW" valueReference="79" description="Ray SW detects an obstacle (ProximitySensors.hit_SW)" causality="input" variability="discrete" start="false"/>
-    <Boolean name="hit_W" valueReference="80" description="Ray W detects an obstacle (ProximitySensors.hit_W)" causality="input" variability="discrete" start="false"/>
-    <Boolean name="hit_NW" valueReference="81" description="Ray NW detects an obstacle (ProximitySensors.hit_NW)" causality="input" variability="discrete" start="false"/>
-    <Float64 name="hit_N_x" valueReference="82" description="Detected point of ray N, world x (ProximitySensors.hit_N_x)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_N_y" valueReference="83" description="Detected point of ray N, world y (ProximitySensors.hit_N_y)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_N_z" valueReference="84" description="Detected point of ray N, world z (ProximitySensors.hit_N_z)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_NE_x" valueReference="85" description="Detected point of ray NE, world x (ProximitySensors.hit_NE_x)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_NE_y" valueReference="86" description="Detected point of ray NE, world y (ProximitySensors.hit_NE_y)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_NE_z" valueReference="87" description="Detected point of ray NE, world z (ProximitySensors.hit_NE_z)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_E_x" valueReference="88" description="Detected point of ray E, world x (ProximitySensors.hit_E_x)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_E_y" valueReference="89" description="Detected point of ray E, world y (ProximitySensors.hit_E_y)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_E_z" valueReference="90" description="Detected point of ray E, world z (ProximitySensors.hit_E_z)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_SE_x" valueReference="91" description="Detected point of ray SE, world x (ProximitySensors.hit_SE_x)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_SE_y" valueReference="92" description="Detected point of ray SE, world y (ProximitySensors.hit_SE_y)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_SE_z" valueReference="93" description="Detected point of ray SE, world z (ProximitySensors.hit_SE_z)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_S_x" valueReference="94" description="Detected point of ray S, world x (ProximitySensors.hit_S_x)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_S_y" valueReference="95" description="Detected point of ray S, world y (ProximitySensors.hit_S_y)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_S_z" valueReference="96" description="Detected point of ray S, world z (ProximitySensors.hit_S_z)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_SW_x" valueReference="97" description="Detected point of ray SW, world x (ProximitySensors.hit_SW_x)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_SW_y" valueReference="98" description="Detected point of ray SW, world y (ProximitySensors.hit_SW_y)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_SW_z" valueReference="99" description="Detected point of ray SW, world z (ProximitySensors.hit_SW_z)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_W_x" valueReference="100" description="Detected point of ray W, world x (ProximitySensors.hit_W_x)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_W_y" valueReference="101" description="Detected point of ray W, world y (ProximitySensors.hit_W_y)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_W_z" valueReference="102" description="Detected point of ray W, world z (ProximitySensors.hit_W_z)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_NW_x" valueReference="103" description="Detected point of ray NW, world x (ProximitySensors.hit_NW_x)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_NW_y" valueReference="104" description="Detected point of ray NW, world y (ProximitySensors.hit_NW_y)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_NW_z" valueReference="105" description="Detected point of ray NW, world z (ProximitySensors.hit_NW_z)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="d_min" valueReference="106" description="Nearest detection (ProximitySensors.d_min)" causality="input" variability="continuous" unit="m" start="5.0"/>
-    <Float64 name="altitude_integral" valueReference="107" description="State: integral of the altitude error" causality="local" variability="continuous" initial="exact" unit="m.s" start="0.0"/>
-    <Float64 name="force_x" valueReference="108" description="State: smoothed avoidance reference shift, x" causality="local" variability="continuous" initial="exact" unit="m" start="0.0"/>
-    <Float64 name="force_y" valueReference="109" description="State: smoothed avoidance reference shift, y" causality="local" variability="continuous" initial="exact" unit="m" start="0.0"/>
-    <Float64 name="der(altitude_integral)" valueReference="110" description="Altitude error (anti-windup applied)" causality="local" variability="continuous" initial="calculated" unit="m" derivative="107"/>
-    <Float64 name="der(force_x)" valueReference="111" description="Rate of the smoothed force, x" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="108"/>
-    <Float64 name="der(force_y)" valueReference="112" description="Rate of the smoothed force, y" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="109"/>
-    <Float64 name="rotor_speed_cmd_1" valueReference="113" description="Speed command of rotor 1 (to Quadrotor.rotor_speed_cmd_1)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="rotor_speed_cmd_2" valueReference="114" description="Speed command of rotor 2" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="rotor_speed_cmd_3" valueReference="115" description="Speed command of rotor 3" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="rotor_speed_cmd_4" valueReference="116" description="Speed command of rotor 4" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="setpoint_x" valueReference="117" description="Virtual setpoint x" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="setpoint_y" valueReference="118" description="Virtual setpoint y" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="setpoint_z" valueReference="119" description="Virtual setpoint z" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="roll_des" valueReference="120" description="Desired roll" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="pitch_des" valueReference="121" description="Desired pitch" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="yaw_des" valueReference="122" description="Desired yaw (the person&apos;s heading)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="thrust_cmd" valueReference="123" description="Collective thrust command" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="torque_x" valueReference="124" description="Roll torque command" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="torque_y" valueReference="125" description="Pitch torque command" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="torque_z" valueReference="126" description="Yaw torque command" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="f_rep_x" valueReference="127" description="Raw repulsive component, x" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="f_rep_y" valueReference="128" description="Raw repulsive component, y" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="f_vor_x" valueReference="129" description="Raw vortex component, x" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="f_vor_y" valueReference="130" description="Raw vortex component, y" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="force_applied_x" valueReference="131" description="Avoidance shift applied to the reference, x (after blending, smoothing, saturation)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="force_applied_y" valueReference="132" description="Avoidance shift applied to the reference, y" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="blend_weight" valueReference="133" description="Blend weight w" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="error_x" valueReference="134" description="Tracking error to the setpoint, x" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="error_y" valueReference="135" description="Tracking error to the setpoint, y" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="error_z" valueReference="136" description="Tracking error to the setpoint, z" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="barrier" valueReference="137" description="Safety barrier h: the smallest distance from the vehicle center to a remembered or detected obstacle point, less body_radius + safety_margin (d_min - that when nothing is known)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="filter_correction" valueReference="138" description="Change the safety filter made to the commanded horizontal acceleration (0 with the filter off or inactive)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="accel_cmd_x" valueReference="139" description="Commanded horizontal acceleration after the safety filter, world x" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="accel_cmd_y" valueReference="140" description="Commanded horizontal acceleration after the safety filter, world y" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Boolean name="blocked" valueReference="141" description="The trail ahead leads through a gap narrower than 2 (body_radius + safety_margin), or the filter held the drone without progress for stall_time: the drone holds its position; changed at samples (CS) and time events (ME)" causality="output" variability="discrete" initial="calculated"/>
-    <Int32 name="memory_count" valueReference="142" description="Obstacle memory: the number of live points (memory_1 .. memory_count)" causality="local" variability="discrete" initial="calculated"/>
-    <Int32 name="trail_head" valueReference="143" description="Trail: the ring slot of the newest crumb (0-based: trail_{head+1})" causality="local" variability="discrete" initial="calculated"/>
-    <Int32 name="trail_count" valueReference="144" description="Trail: the number of crumbs laid" causality="local" variability="discrete" initial="calculated"/>
-    <Float64 name="hold_x" valueReference="145" description="Blocked: where the drone holds, world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="hold_y" valueReference="146" description="Blocked: where the drone holds, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="stall_timer" valueReference="147" description="Blocked: how long the stall condition has held" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="blocked_timer" valueReference="148" description="Blocked: how long the drone has been blocked" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="update_time" valueReference="149" description="Time of the last discrete update" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Boolean name="avoidance_active" valueReference="150" description="Avoidance mode (hysteresis state), changed at samples (CS) and events (ME)" causality="output" variability="discrete" initial="calculated"/>
-    <Float64 name="rho" valueReference="151" description="Vortex direction: +1 counter-clockwise, -1 clockwise, chosen when avoidance engages" causality="local" variability="discrete" initial="calculated" unit="1"/>
-    <Float64 name="switching_function" valueReference="152" description="Event indicator of the hysteresis: d_min - d_off while active, d_min - d_on otherwise" causality="local" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="memory_1_x" valueReference="153" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_1_y" valueReference="154" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_1_seen" valueReference="155" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_2_x" valueReference="156" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_2_y" valueReference="157" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_2_seen" valueReference="158" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_3_x" valueReference="159" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_3_y" valueReference="160" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_3_seen" valueReference="161" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_4_x" valueReference="162" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_4_y" valueReference="163" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_4_seen" valueReference="164" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_5_x" valueReference="165" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_5_y" valueReference="166" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_5_seen" valueReference="167" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_6_x" valueReference="168" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_6_y" valueReference="169" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_6_seen" valueReference="170" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_7_x" valueReference="171" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_7_y" valueReference="172" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_7_seen" valueReference="173" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_8_x" valueReference="174" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_8_y" valueReference="175" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_8_seen" valueReference="176" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_9_x" valueReference="177" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_9_y" valueReference="178" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_9_seen" valueReference="179" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_10_x" valueReference="180" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_10_y" valueReference="181" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_10_seen" valueReference="182" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_11_x" valueReference="183" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_11_y" valueReference="184" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_11_seen" valueReference="185" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_12_x" valueReference="186" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_12_y" valueReference="187" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_12_seen" valueReference="188" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_13_x" valueReference="189" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_13_y" valueReference="190" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_13_seen" valueReference="191" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_14_x" valueReference="192" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_14_y" valueReference="193" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_14_seen" valueReference="194" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_15_x" valueReference="195" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_15_y" valueReference="196" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_15_seen" valueReference="197" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_16_x" valueReference="198" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_16_y" valueReference="199" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_16_seen" valueReference="200" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_17_x" valueReference="201" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_17_y" valueReference="202" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_17_seen" valueReference="203" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_18_x" valueReference="204" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_18_y" valueReference="205" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_18_seen" valueReference="206" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_19_x" valueReference="207" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_19_y" valueReference="208" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_19_seen" valueReference="209" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_20_x" valueReference="210" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_20_y" valueReference="211" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_20_seen" valueReference="212" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_21_x" valueReference="213" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_21_y" valueReference="214" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_21_seen" valueReference="215" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_22_x" valueReference="216" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_22_y" valueReference="217" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_22_seen" valueReference="218" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_23_x" valueReference="219" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_23_y" valueReference="220" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_23_seen" valueReference="221" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_24_x" valueReference="222" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_24_y" valueReference="223" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_24_seen" valueReference="224" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_25_x" valueReference="225" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_25_y" valueReference="226" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_25_seen" valueReference="227" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_26_x" valueReference="228" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_26_y" valueReference="229" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_26_seen" valueReference="230" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_27_x" valueReference="231" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_27_y" valueReference="232" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_27_seen" valueReference="233" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_28_x" valueReference="234" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_28_y" valueReference="235" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_28_seen" valueReference="236" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_29_x" valueReference="237" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_29_y" valueReference="238" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_29_seen" valueReference="239" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_30_x" valueReference="240" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_30_y" valueReference="241" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_30_seen" valueReference="242" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_31_x" valueReference="243" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_31_y" valueReference="244" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_31_seen" valueReference="245" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_32_x" valueReference="246" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_32_y" valueReference="247" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_32_seen" valueReference="248" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_33_x" valueReference="249" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_33_y" valueReference="250" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_33_seen" valueReference="251" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_34_x" valueReference="252" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_34_y" valueReference="253" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_34_seen" valueReference="254" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_35_x" valueReference="255" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_35_y" valueReference="256" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_35_seen" valueReference="257" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_36_x" valueReference="258" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_36_y" valueReference="259" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_36_seen" valueReference="260" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_37_x" valueReference="261" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_37_y" valueReference="262" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_37_seen" valueReference="263" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_38_x" valueReference="264" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_38_y" valueReference="265" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_38_seen" valueReference="266" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_39_x" valueReference="267" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_39_y" valueReference="268" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_39_seen" valueReference="269" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_40_x" valueReference="270" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_40_y" valueReference="271" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_40_seen" valueReference="272" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_41_x" valueReference="273" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_41_y" valueReference="274" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_41_seen" valueReference="275" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_42_x" valueReference="276" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_42_y" valueReference="277" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_42_seen" valueReference="278" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_43_x" valueReference="279" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_43_y" valueReference="280" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_43_seen" valueReference="281" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_44_x" valueReference="282" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_44_y" valueReference="283" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_44_seen" valueReference="284" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_45_x" valueReference="285" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_45_y" valueReference="286" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_45_seen" valueReference="287" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_46_x" valueReference="288" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_46_y" valueReference="289" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_46_seen" valueReference="290" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_47_x" valueReference="291" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_47_y" valueReference="292" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_47_seen" valueReference="293" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_48_x" valueReference="294" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_48_y" valueReference="295" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_48_seen" valueReference="296" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_49_x" valueReference="297" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_49_y" valueReference="298" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_49_seen" valueReference="299" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_50_x" valueReference="300" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_50_y" valueReference="301" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_50_seen" valueReference="302" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_51_x" valueReference="303" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_51_y" valueReference="304" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_51_seen" valueReference="305" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_52_x" valueReference="306" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_52_y" valueReference="307" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_52_seen" valueReference="308" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_53_x" valueReference="309" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_53_y" valueReference="310" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_53_seen" valueReference="311" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_54_x" valueReference="312" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_54_y" valueReference="313" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_54_seen" valueReference="314" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_55_x" valueReference="315" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_55_y" valueReference="316" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_55_seen" valueReference="317" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_56_x" valueReference="318" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_56_y" valueReference="319" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_56_seen" valueReference="320" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_57_x" valueReference="321" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_57_y" valueReference="322" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_57_seen" valueReference="323" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_58_x" valueReference="324" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_58_y" valueReference="325" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_58_seen" valueReference="326" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_59_x" valueReference="327" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_59_y" valueReference="328" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_59_seen" valueReference="329" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_60_x" valueReference="330" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_60_y" valueReference="331" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_60_seen" valueReference="332" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_61_x" valueReference="333" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_61_y" valueReference="334" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_61_seen" valueReference="335" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_62_x" valueReference="336" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_62_y" valueReference="337" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_62_seen" valueReference="338" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_63_x" valueReference="339" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_63_y" valueReference="340" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_63_seen" valueReference="341" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_64_x" valueReference="342" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_64_y" valueReference="343" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_64_seen" valueReference="344" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="trail_1_x" valueReference="345" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_1_y" valueReference="346" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_2_x" valueReference="347" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_2_y" valueReference="348" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_3_x" valueReference="349" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_3_y" valueReference="350" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_4_x" valueReference="351" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_4_y" valueReference="352" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_5_x" valueReference="353" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_5_y" valueReference="354" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_6_x" valueReference="355" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_6_y" valueReference="356" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_7_x" valueReference="357" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_7_y" valueReference="358" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_8_x" valueReference="359" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_8_y" valueReference="360" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_9_x" valueReference="361" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_9_y" valueReference="362" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_10_x" valueReference="363" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_10_y" valueReference="364" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_11_x" valueReference="365" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_11_y" valueReference="366" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_12_x" valueReference="367" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_12_y" valueReference="368" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_13_x" valueReference="369" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_13_y" valueReference="370" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_14_x" valueReference="371" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_14_y" valueReference="372" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_15_x" valueReference="373" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_15_y" valueReference="374" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_16_x" valueReference="375" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_16_y" valueReference="376" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_17_x" valueReference="377" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_17_y" valueReference="378" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_18_x" valueReference="379" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_18_y" valueReference="380" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_19_x" valueReference="381" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_19_y" valueReference="382" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_20_x" valueReference="383" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_20_y" valueReference="384" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_21_x" valueReference="385" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_21_y" valueReference="386" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_22_x" valueReference="387" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_22_y" valueReference="388" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_23_x" valueReference="389" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_23_y" valueReference="390" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_24_x" valueReference="391" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_24_y" valueReference="392" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_25_x" valueReference="393" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_25_y" valueReference="394" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_26_x" valueReference="395" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_26_y" valueReference="396" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_27_x" valueReference="397" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_27_y" valueReference="398" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_28_x" valueReference="399" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_28_y" valueReference="400" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_29_x" valueReference="401" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_29_y" valueReference="402" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_30_x" valueReference="403" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_30_y" valueReference="404" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_31_x" valueReference="405" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_31_y" valueReference="406" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_32_x" valueReference="407" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_32_y" valueReference="408" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_33_x" valueReference="409" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_33_y" valueReference="410" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_34_x" valueReference="411" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_34_y" valueReference="412" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_35_x" valueReference="413" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_35_y" valueReference="414" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_36_x" valueReference="415" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_36_y" valueReference="416" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_37_x" valueReference="417" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_37_y" valueReference="418" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_38_x" valueReference="419" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_38_y" valueReference="420" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_39_x" valueReference="421" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_39_y" valueReference="422" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_40_x" valueReference="423" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_40_y" valueReference="424" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_41_x" valueReference="425" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_41_y" valueReference="426" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_42_x" valueReference="427" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_42_y" valueReference="428" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_43_x" valueReference="429" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_43_y" valueReference="430" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_44_x" valueReference="431" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_44_y" valueReference="432" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_45_x" valueReference="433" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_45_y" valueReference="434" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_46_x" valueReference="435" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_46_y" valueReference="436" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_47_x" valueReference="437" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_47_y" valueReference="438" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_48_x" valueReference="439" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_48_y" valueReference="440" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_49_x" valueReference="441" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_49_y" valueReference="442" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_50_x" valueReference="443" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_50_y" valueReference="444" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_51_x" valueReference="445" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_51_y" valueReference="446" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_52_x" valueReference="447" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_52_y" valueReference="448" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_53_x" valueReference="449" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_53_y" valueReference="450" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_54_x" valueReference="451" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_54_y" valueReference="452" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_55_x" valueReference="453" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_55_y" valueReference="454" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_56_x" valueReference="455" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_56_y" valueReference="456" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_57_x" valueReference="457" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_57_y" valueReference="458" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_58_x" valueReference="459" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_58_y" valueReference="460" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_59_x" valueReference="461" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_59_y" valueReference="462" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_60_x" valueReference="463" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_60_y" valueReference="464" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_61_x" valueReference="465" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_61_y" valueReference="466" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_62_x" valueReference="467" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_62_y" valueReference="468" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_63_x" valueReference="469" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_63_y" valueReference="470" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_64_x" valueReference="471" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_64_y" valueReference="472" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_65_x" valueReference="473" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_65_y" valueReference="474" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_66_x" valueReference="475" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_66_y" valueReference="476" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_67_x" valueReference="477" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_67_y" valueReference="478" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_68_x" valueReference="479" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_68_y" valueReference="480" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_69_x" valueReference="481" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_69_y" valueReference="482" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_70_x" valueReference="483" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_70_y" valueReference="484" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_71_x" valueReference="485" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_71_y" valueReference="486" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_72_x" valueReference="487" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_72_y" valueReference="488" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_73_x" valueReference="489" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_73_y" valueReference="490" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_74_x" valueReference="491" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_74_y" valueReference="492" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_75_x" valueReference="493" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_75_y" valueReference="494" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_76_x" valueReference="495" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_76_y" valueReference="496" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_77_x" valueReference="497" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_77_y" valueReference="498" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_78_x" valueReference="499" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_78_y" valueReference="500" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_79_x" valueReference="501" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_79_y" valueReference="502" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_80_x" valueReference="503" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_80_y" valueReference="504" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_81_x" valueReference="505" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_81_y" valueReference="506" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_82_x" valueReference="507" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_82_y" valueReference="508" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_83_x" valueReference="509" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_83_y" valueReference="510" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_84_x" valueReference="511" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_84_y" valueReference="512" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_85_x" valueReference="513" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_85_y" valueReference="514" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_86_x" valueReference="515" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_86_y" valueReference="516" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_87_x" valueReference="517" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_87_y" valueReference="518" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_88_x" valueReference="519" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_88_y" valueReference="520" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_89_x" valueReference="521" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_89_y" valueReference="522" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_90_x" valueReference="523" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_90_y" valueReference="524" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_91_x" valueReference="525" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_91_y" valueReference="526" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_92_x" valueReference="527" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_92_y" valueReference="528" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_93_x" valueReference="529" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_93_y" valueReference="530" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_94_x" valueReference="531" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_94_y" valueReference="532" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_95_x" valueReference="533" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_95_y" valueReference="534" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_96_x" valueReference="535" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_96_y" valueReference="536" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_97_x" valueReference="537" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_97_y" valueReference="538" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_98_x" valueReference="539" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_98_y" valueReference="540" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_99_x" valueReference="541" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_99_y" valueReference="542" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_100_x" valueReference="543" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_100_y" valueReference="544" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_101_x" valueReference="545" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_101_y" valueReference="546" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_102_x" valueReference="547" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_102_y" valueReference="548" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_103_x" valueReference="549" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_103_y" valueReference="550" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_104_x" valueReference="551" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_104_y" valueReference="552" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_105_x" valueReference="553" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_105_y" valueReference="554" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_106_x" valueReference="555" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_106_y" valueReference="556" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_107_x" valueReference="557" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_107_y" valueReference="558" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_108_x" valueReference="559" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_108_y" valueReference="560" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_109_x" valueReference="561" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_109_y" valueReference="562" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_110_x" valueReference="563" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_110_y" valueReference="564" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_111_x" valueReference="565" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_111_y" valueReference="566" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_112_x" valueReference="567" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_112_y" valueReference="568" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_113_x" valueReference="569" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_113_y" valueReference="570" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_114_x" valueReference="571" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_114_y" valueReference="572" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_115_x" valueReference="573" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_115_y" valueReference="574" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_116_x" valueReference="575" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_116_y" valueReference="576" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_117_x" valueReference="577" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_117_y" valueReference="578" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_118_x" valueReference="579" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_118_y" valueReference="580" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_119_x" valueReference="581" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_119_y" valueReference="582" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_120_x" valueReference="583" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_120_y" valueReference="584" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_121_x" valueReference="585" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_121_y" valueReference="586" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_122_x" valueReference="587" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_122_y" valueReference="588" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_123_x" valueReference="589" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_123_y" valueReference="590" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_124_x" valueReference="591" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_124_y" valueReference="592" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_125_x" valueReference="593" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_125_y" valueReference="594" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_126_x" valueReference="595" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_126_y" valueReference="596" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_127_x" valueReference="597" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_127_y" valueReference="598" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_128_x" valueReference="599" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_128_y" valueReference="600" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="body_radius" valueReference="40" description="Radius of the drone&apos;s body for the safety filter (Quadrotor: arm 0.255 m + a 10-inch rotor&apos;s 0.127 m, less the overlap)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="10.0" start="0.35"/>
+    <Float64 name="safety_margin" valueReference="41" description="Margin added to body_radius by the safety filter; gaps narrower than 2 (body_radius + safety_margin) block the drone" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="10.0" start="0.05"/>
+    <Float64 name="cbf_rate" valueReference="42" description="Safety filter: double pole lambda of the barrier dynamics h&apos;&apos; + 2 lambda h&apos; + lambda^2 h &gt;= 0 (approach speed towards a point at most about lambda h)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.01" max="100.0" start="4.0"/>
+    <Float64 name="cbf_delay" valueReference="43" description="Safety filter: the conditions hold at the state predicted this far ahead with the present tilt&apos;s acceleration (the attitude loop&apos;s and motors&apos; delay)" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.0" max="1.0" start="0.1"/>
+    <Float64 name="memory_merge" valueReference="44" description="Obstacle memory: a hit closer than this to a remembered point replaces it" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10.0" start="0.1"/>
+    <Float64 name="memory_age" valueReference="45" description="Obstacle memory: a point not detected again for this long is forgotten" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.0" max="1000000.0" start="30.0"/>
+    <Float64 name="trail_spacing" valueReference="46" description="Trail: spacing of the person&apos;s breadcrumbs (raised to (follow_dist + 2 m) / 127 when smaller, so the 128-crumb trail covers the follow distance)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.01" max="10.0" start="0.1"/>
+    <Float64 name="stall_time" valueReference="47" description="Blocked: how long the safety filter must hold the drone without progress (slower than 0.2 m/s, setpoint farther than 0.3 m, correction above 0.5 m/s2)" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.0" max="100.0" start="0.3"/>
+    <Float64 name="yaw_scan" valueReference="48" description="Amplitude of a yaw scan added to the person&apos;s heading, yaw_scan sin(2 pi t / yaw_scan_period): 0.39 rad (half the 45 deg ray spacing) sweeps every bearing, so thin obstacles between rays are detected and remembered early" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="0.0" max="1.6" start="0.39"/>
+    <Float64 name="yaw_scan_period" valueReference="49" description="Period of the yaw scan" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.01" max="1000.0" start="2.5"/>
+    <Boolean name="avoidance_enabled" valueReference="50" description="Apply seed 000&apos;s repulsive + vortex field (off by default: with the safety filter it only pushes the drone off the trail; on with safety_filter off and setpoint_mode behind is seed 000&apos;s method)" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Boolean name="blending" valueReference="51" description="Heuristic: blend the field in with the cubic weight w(d_min)" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Boolean name="hysteresis" valueReference="52" description="Heuristic: switch avoidance on below d_on and off above d_off (off: on whenever d_min &lt; d_on)" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Boolean name="smoothing" valueReference="53" description="Heuristic: low-pass the field (exponential smoothing)" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Boolean name="saturation" valueReference="54" description="Heuristic: bound the field by f_max" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Float64 name="x" valueReference="55" description="Vehicle position, world x (Quadrotor.x)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="y" valueReference="56" description="Vehicle position, world y (Quadrotor.y)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="z" valueReference="57" description="Vehicle position, world z (Quadrotor.z)" causality="input" variability="continuous" unit="m" start="1.5"/>
+    <Float64 name="vx" valueReference="58" description="Vehicle velocity, world x (Quadrotor.vx)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="vy" valueReference="59" description="Vehicle velocity, world y (Quadrotor.vy)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="vz" valueReference="60" description="Vehicle velocity, world z (Quadrotor.vz)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="qw" valueReference="61" description="Attitude quaternion w (Quadrotor.qw)" causality="input" variability="continuous" unit="1" start="1.0"/>
+    <Float64 name="qx" valueReference="62" description="Attitude quaternion x (Quadrotor.qx)" causality="input" variability="continuous" unit="1" start="0.0"/>
+    <Float64 name="qy" valueReference="63" description="Attitude quaternion y (Quadrotor.qy)" causality="input" variability="continuous" unit="1" start="0.0"/>
+    <Float64 name="qz" valueReference="64" description="Attitude quaternion z (Quadrotor.qz)" causality="input" variability="continuous" unit="1" start="0.0"/>
+    <Float64 name="p" valueReference="65" description="Body rate x (Quadrotor.p)" causality="input" variability="continuous" unit="rad/s" start="0.0"/>
+    <Float64 name="q" valueReference="66" description="Body rate y (Quadrotor.q)" causality="input" variability="continuous" unit="rad/s" start="0.0"/>
+    <Float64 name="r" valueReference="67" description="Body rate z (Quadrotor.r)" causality="input" variability="continuous" unit="rad/s" start="0.0"/>
+    <Float64 name="person_x" valueReference="68" description="Person position x (PersonTarget.x)" causality="input" variability="continuous" unit="m" start="1.2"/>
+    <Float64 name="person_y" valueReference="69" description="Person position y (PersonTarget.y)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="person_z" valueReference="70" description="Person ground level (PersonTarget.z)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="person_vx" valueReference="71" description="Person velocity x (PersonTarget.vx)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="person_vy" valueReference="72" description="Person velocity y (PersonTarget.vy)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="person_yaw" valueReference="73" description="Person heading (PersonTarget.yaw)" causality="input" variability="continuous" unit="rad" start="0.0"/>
+    <Float64 name="person_yaw_rate" valueReference="74" description="Person heading rate (PersonTarget.yaw_rate)" causality="input" variability="continuous" unit="rad/s" start="0.0"/>
+    <Boolean name="hit_N" valueReference="75" description="Ray N detects an obstacle (ProximitySensors.hit_N)" causality="input" variability="discrete" start="false"/>
+    <Boolean name="hit_NE" valueReference="76" description="Ray NE detects an obstacle (ProximitySensors.hit_NE)" causality="input" variability="discrete" start="false"/>
+    <Boolean name="hit_E" valueReference="77" description="Ray E detects an obstacle (ProximitySensors.hit_E)" causality="input" variability="discrete" start="false"/>
+    <Boolean name="hit_SE" valueReference="78" description="Ray SE detects an obstacle (ProximitySensors.hit_SE)" causality="input" variability="discrete" start="false"/>
+    <Boolean name="hit_S" valueReference="79" description="Ray S detects an obstacle (ProximitySensors.hit_S)" causality="input" variability="discrete" start="false"/>
+    <Boolean name="hit_SW" valueReference="80" description="Ray SW detects an obstacle (ProximitySensors.hit_SW)" causality="input" variability="discrete" start="false"/>
+    <Boolean name="hit_W" valueReference="81" description="Ray W detects an obstacle (ProximitySensors.hit_W)" causality="input" variability="discrete" start="false"/>
+    <Boolean name="hit_NW" valueReference="82" description="Ray NW detects an obstacle (ProximitySensors.hit_NW)" causality="input" variability="discrete" start="false"/>
+    <Float64 name="hit_N_x" valueReference="83" description="Detected point of ray N, world x (ProximitySensors.hit_N_x)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_N_y" valueReference="84" description="Detected point of ray N, world y (ProximitySensors.hit_N_y)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_N_z" valueReference="85" description="Detected point of ray N, world z (ProximitySensors.hit_N_z)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_NE_x" valueReference="86" description="Detected point of ray NE, world x (ProximitySensors.hit_NE_x)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_NE_y" valueReference="87" description="Detected point of ray NE, world y (ProximitySensors.hit_NE_y)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_NE_z" valueReference="88" description="Detected point of ray NE, world z (ProximitySensors.hit_NE_z)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_E_x" valueReference="89" description="Detected point of ray E, world x (ProximitySensors.hit_E_x)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_E_y" valueReference="90" description="Detected point of ray E, world y (ProximitySensors.hit_E_y)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_E_z" valueReference="91" description="Detected point of ray E, world z (ProximitySensors.hit_E_z)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_SE_x" valueReference="92" description="Detected point of ray SE, world x (ProximitySensors.hit_SE_x)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_SE_y" valueReference="93" description="Detected point of ray SE, world y (ProximitySensors.hit_SE_y)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_SE_z" valueReference="94" description="Detected point of ray SE, world z (ProximitySensors.hit_SE_z)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_S_x" valueReference="95" description="Detected point of ray S, world x (ProximitySensors.hit_S_x)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_S_y" valueReference="96" description="Detected point of ray S, world y (ProximitySensors.hit_S_y)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_S_z" valueReference="97" description="Detected point of ray S, world z (ProximitySensors.hit_S_z)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_SW_x" valueReference="98" description="Detected point of ray SW, world x (ProximitySensors.hit_SW_x)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_SW_y" valueReference="99" description="Detected point of ray SW, world y (ProximitySensors.hit_SW_y)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_SW_z" valueReference="100" description="Detected point of ray SW, world z (ProximitySensors.hit_SW_z)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_W_x" valueReference="101" description="Detected point of ray W, world x (ProximitySensors.hit_W_x)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_W_y" valueReference="102" description="Detected point of ray W, world y (ProximitySensors.hit_W_y)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_W_z" valueReference="103" description="Detected point of ray W, world z (ProximitySensors.hit_W_z)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_NW_x" valueReference="104" description="Detected point of ray NW, world x (ProximitySensors.hit_NW_x)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_NW_y" valueReference="105" description="Detected point of ray NW, world y (ProximitySensors.hit_NW_y)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_NW_z" valueReference="106" description="Detected point of ray NW, world z (ProximitySensors.hit_NW_z)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="d_min" valueReference="107" description="Nearest detection (ProximitySensors.d_min)" causality="input" variability="continuous" unit="m" start="5.0"/>
+    <Float64 name="altitude_integral" valueReference="108" description="State: integral of the altitude error" causality="local" variability="continuous" initial="exact" unit="m.s" start="0.0"/>
+    <Float64 name="force_x" valueReference="109" description="State: smoothed avoidance reference shift, x" causality="local" variability="continuous" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="force_y" valueReference="110" description="State: smoothed avoidance reference shift, y" causality="local" variability="continuous" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="der(altitude_integral)" valueReference="111" description="Altitude error (anti-windup applied)" causality="local" variability="continuous" initial="calculated" unit="m" derivative="108"/>
+    <Float64 name="der(force_x)" valueReference="112" description="Rate of the smoothed force, x" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="109"/>
+    <Float64 name="der(force_y)" valueReference="113" description="Rate of the smoothed force, y" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="110"/>
+    <Float64 name="rotor_speed_cmd_1" valueReference="114" description="Speed command of rotor 1 (to Quadrotor.rotor_speed_cmd_1)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="rotor_speed_cmd_2" valueReference="115" description="Speed command of rotor 2" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="rotor_speed_cmd_3" valueReference="116" description="Speed command of rotor 3" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="rotor_speed_cmd_4" valueReference="117" description="Speed command of rotor 4" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="setpoint_x" valueReference="118" description="Virtual setpoint x" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="setpoint_y" valueReference="119" description="Virtual setpoint y" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="setpoint_z" valueReference="120" description="Virtual setpoint z" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="roll_des" valueReference="121" description="Desired roll" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="pitch_des" valueReference="122" description="Desired pitch" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="yaw_des" valueReference="123" description="Desired yaw (the person&apos;s heading)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="thrust_cmd" valueReference="124" description="Collective thrust command" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="torque_x" valueReference="125" description="Roll torque command" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="torque_y" valueReference="126" description="Pitch torque command" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="torque_z" valueReference="127" description="Yaw torque command" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="f_rep_x" valueReference="128" description="Raw repulsive component, x" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="f_rep_y" valueReference="129" description="Raw repulsive component, y" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="f_vor_x" valueReference="130" description="Raw vortex component, x" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="f_vor_y" valueReference="131" description="Raw vortex component, y" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="force_applied_x" valueReference="132" description="Avoidance shift applied to the reference, x (after blending, smoothing, saturation)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="force_applied_y" valueReference="133" description="Avoidance shift applied to the reference, y" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="blend_weight" valueReference="134" description="Blend weight w" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="error_x" valueReference="135" description="Tracking error to the setpoint, x" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="error_y" valueReference="136" description="Tracking error to the setpoint, y" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="error_z" valueReference="137" description="Tracking error to the setpoint, z" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="barrier" valueReference="138" description="Safety barrier h: the smallest distance from the vehicle center to a remembered or detected obstacle point, less body_radius + safety_margin (d_min - that when nothing is known)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="filter_correction" valueReference="139" description="Change the safety filter made to the commanded horizontal acceleration (0 with the filter off or inactive)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="accel_cmd_x" valueReference="140" description="Commanded horizontal acceleration after the safety filter, world x" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="accel_cmd_y" valueReference="141" description="Commanded horizontal acceleration after the safety filter, world y" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Boolean name="blocked" valueReference="142" description="The trail ahead leads through a gap narrower than 2 (body_radius + safety_margin), or the filter held the drone without progress for stall_time: the drone holds its position; changed at samples (CS) and time events (ME)" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="memory_count" valueReference="143" description="Obstacle memory: the number of live points (memory_1 .. memory_count)" causality="local" variability="discrete" initial="calculated"/>
+    <Int32 name="trail_head" valueReference="144" description="Trail: the ring slot of the newest crumb (0-based: trail_{head+1})" causality="local" variability="discrete" initial="calculated"/>
+    <Int32 name="trail_count" valueReference="145" description="Trail: the number of crumbs laid" causality="local" variability="discrete" initial="calculated"/>
+    <Float64 name="hold_x" valueReference="146" description="Blocked: where the drone holds, world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="hold_y" valueReference="147" description="Blocked: where the drone holds, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="stall_timer" valueReference="148" description="Blocked: how long the stall condition has held" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="blocked_timer" valueReference="149" description="Blocked: how long the drone has been blocked" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="update_time" valueReference="150" description="Time of the last discrete update" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Boolean name="avoidance_active" valueReference="151" description="Avoidance mode (hysteresis state), changed at samples (CS) and events (ME)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="rho" valueReference="152" description="Vortex direction: +1 counter-clockwise, -1 clockwise, chosen when avoidance engages" causality="local" variability="discrete" initial="calculated" unit="1"/>
+    <Float64 name="switching_function" valueReference="153" description="Event indicator of the hysteresis: d_min - d_off while active, d_min - d_on otherwise" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="memory_1_x" valueReference="154" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_1_y" valueReference="155" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_1_seen" valueReference="156" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_2_x" valueReference="157" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_2_y" valueReference="158" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_2_seen" valueReference="159" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_3_x" valueReference="160" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_3_y" valueReference="161" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_3_seen" valueReference="162" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_4_x" valueReference="163" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_4_y" valueReference="164" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_4_seen" valueReference="165" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_5_x" valueReference="166" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_5_y" valueReference="167" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_5_seen" valueReference="168" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_6_x" valueReference="169" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_6_y" valueReference="170" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_6_seen" valueReference="171" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_7_x" valueReference="172" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_7_y" valueReference="173" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_7_seen" valueReference="174" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_8_x" valueReference="175" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_8_y" valueReference="176" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_8_seen" valueReference="177" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_9_x" valueReference="178" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_9_y" valueReference="179" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_9_seen" valueReference="180" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_10_x" valueReference="181" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_10_y" valueReference="182" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_10_seen" valueReference="183" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_11_x" valueReference="184" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_11_y" valueReference="185" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_11_seen" valueReference="186" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_12_x" valueReference="187" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_12_y" valueReference="188" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_12_seen" valueReference="189" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_13_x" valueReference="190" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_13_y" valueReference="191" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_13_seen" valueReference="192" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_14_x" valueReference="193" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_14_y" valueReference="194" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_14_seen" valueReference="195" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_15_x" valueReference="196" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_15_y" valueReference="197" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_15_seen" valueReference="198" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_16_x" valueReference="199" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_16_y" valueReference="200" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_16_seen" valueReference="201" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_17_x" valueReference="202" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_17_y" valueReference="203" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_17_seen" valueReference="204" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_18_x" valueReference="205" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_18_y" valueReference="206" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_18_seen" valueReference="207" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_19_x" valueReference="208" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_19_y" valueReference="209" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_19_seen" valueReference="210" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_20_x" valueReference="211" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_20_y" valueReference="212" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_20_seen" valueReference="213" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_21_x" valueReference="214" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_21_y" valueReference="215" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_21_seen" valueReference="216" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_22_x" valueReference="217" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_22_y" valueReference="218" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_22_seen" valueReference="219" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_23_x" valueReference="220" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_23_y" valueReference="221" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_23_seen" valueReference="222" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_24_x" valueReference="223" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_24_y" valueReference="224" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_24_seen" valueReference="225" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_25_x" valueReference="226" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_25_y" valueReference="227" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_25_seen" valueReference="228" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_26_x" valueReference="229" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_26_y" valueReference="230" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_26_seen" valueReference="231" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_27_x" valueReference="232" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_27_y" valueReference="233" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_27_seen" valueReference="234" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_28_x" valueReference="235" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_28_y" valueReference="236" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_28_seen" valueReference="237" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_29_x" valueReference="238" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_29_y" valueReference="239" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_29_seen" valueReference="240" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_30_x" valueReference="241" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_30_y" valueReference="242" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_30_seen" valueReference="243" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_31_x" valueReference="244" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_31_y" valueReference="245" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_31_seen" valueReference="246" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_32_x" valueReference="247" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_32_y" valueReference="248" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_32_seen" valueReference="249" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_33_x" valueReference="250" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_33_y" valueReference="251" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_33_seen" valueReference="252" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_34_x" valueReference="253" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_34_y" valueReference="254" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_34_seen" valueReference="255" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_35_x" valueReference="256" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_35_y" valueReference="257" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_35_seen" valueReference="258" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_36_x" valueReference="259" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_36_y" valueReference="260" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_36_seen" valueReference="261" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_37_x" valueReference="262" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_37_y" valueReference="263" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_37_seen" valueReference="264" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_38_x" valueReference="265" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_38_y" valueReference="266" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_38_seen" valueReference="267" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_39_x" valueReference="268" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_39_y" valueReference="269" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_39_seen" valueReference="270" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_40_x" valueReference="271" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_40_y" valueReference="272" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_40_seen" valueReference="273" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_41_x" valueReference="274" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_41_y" valueReference="275" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_41_seen" valueReference="276" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_42_x" valueReference="277" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_42_y" valueReference="278" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_42_seen" valueReference="279" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_43_x" valueReference="280" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_43_y" valueReference="281" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_43_seen" valueReference="282" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_44_x" valueReference="283" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_44_y" valueReference="284" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_44_seen" valueReference="285" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_45_x" valueReference="286" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_45_y" valueReference="287" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_45_seen" valueReference="288" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_46_x" valueReference="289" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_46_y" valueReference="290" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_46_seen" valueReference="291" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_47_x" valueReference="292" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_47_y" valueReference="293" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_47_seen" valueReference="294" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_48_x" valueReference="295" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_48_y" valueReference="296" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_48_seen" valueReference="297" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_49_x" valueReference="298" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_49_y" valueReference="299" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_49_seen" valueReference="300" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_50_x" valueReference="301" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_50_y" valueReference="302" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_50_seen" valueReference="303" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_51_x" valueReference="304" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_51_y" valueReference="305" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_51_seen" valueReference="306" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_52_x" valueReference="307" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_52_y" valueReference="308" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_52_seen" valueReference="309" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_53_x" valueReference="310" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_53_y" valueReference="311" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_53_seen" valueReference="312" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_54_x" valueReference="313" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_54_y" valueReference="314" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_54_seen" valueReference="315" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_55_x" valueReference="316" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_55_y" valueReference="317" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_55_seen" valueReference="318" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_56_x" valueReference="319" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_56_y" valueReference="320" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_56_seen" valueReference="321" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_57_x" valueReference="322" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_57_y" valueReference="323" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_57_seen" valueReference="324" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_58_x" valueReference="325" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_58_y" valueReference="326" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_58_seen" valueReference="327" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_59_x" valueReference="328" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_59_y" valueReference="329" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_59_seen" valueReference="330" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_60_x" valueReference="331" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_60_y" valueReference="332" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_60_seen" valueReference="333" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_61_x" valueReference="334" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_61_y" valueReference="335" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_61_seen" valueReference="336" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_62_x" valueReference="337" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_62_y" valueReference="338" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_62_seen" valueReference="339" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_63_x" valueReference="340" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_63_y" valueReference="341" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_63_seen" valueReference="342" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_64_x" valueReference="343" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_64_y" valueReference="344" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_64_seen" valueReference="345" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="trail_1_x" valueReference="346" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_1_y" valueReference="347" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_2_x" valueReference="348" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_2_y" valueReference="349" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_3_x" valueReference="350" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_3_y" valueReference="351" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_4_x" valueReference="352" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_4_y" valueReference="353" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_5_x" valueReference="354" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_5_y" valueReference="355" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_6_x" valueReference="356" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_6_y" valueReference="357" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_7_x" valueReference="358" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_7_y" valueReference="359" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_8_x" valueReference="360" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_8_y" valueReference="361" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_9_x" valueReference="362" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_9_y" valueReference="363" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_10_x" valueReference="364" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_10_y" valueReference="365" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_11_x" valueReference="366" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_11_y" valueReference="367" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_12_x" valueReference="368" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_12_y" valueReference="369" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_13_x" valueReference="370" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_13_y" valueReference="371" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_14_x" valueReference="372" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_14_y" valueReference="373" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_15_x" valueReference="374" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_15_y" valueReference="375" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_16_x" valueReference="376" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_16_y" valueReference="377" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_17_x" valueReference="378" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_17_y" valueReference="379" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_18_x" valueReference="380" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_18_y" valueReference="381" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_19_x" valueReference="382" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_19_y" valueReference="383" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_20_x" valueReference="384" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_20_y" valueReference="385" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_21_x" valueReference="386" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_21_y" valueReference="387" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_22_x" valueReference="388" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_22_y" valueReference="389" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_23_x" valueReference="390" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_23_y" valueReference="391" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_24_x" valueReference="392" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_24_y" valueReference="393" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_25_x" valueReference="394" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_25_y" valueReference="395" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_26_x" valueReference="396" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_26_y" valueReference="397" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_27_x" valueReference="398" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_27_y" valueReference="399" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_28_x" valueReference="400" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_28_y" valueReference="401" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_29_x" valueReference="402" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_29_y" valueReference="403" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_30_x" valueReference="404" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_30_y" valueReference="405" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_31_x" valueReference="406" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_31_y" valueReference="407" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_32_x" valueReference="408" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_32_y" valueReference="409" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_33_x" valueReference="410" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_33_y" valueReference="411" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_34_x" valueReference="412" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_34_y" valueReference="413" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_35_x" valueReference="414" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_35_y" valueReference="415" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_36_x" valueReference="416" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_36_y" valueReference="417" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_37_x" valueReference="418" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_37_y" valueReference="419" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_38_x" valueReference="420" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_38_y" valueReference="421" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_39_x" valueReference="422" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_39_y" valueReference="423" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_40_x" valueReference="424" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_40_y" valueReference="425" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_41_x" valueReference="426" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_41_y" valueReference="427" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_42_x" valueReference="428" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_42_y" valueReference="429" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_43_x" valueReference="430" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_43_y" valueReference="431" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_44_x" valueReference="432" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_44_y" valueReference="433" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_45_x" valueReference="434" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_45_y" valueReference="435" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_46_x" valueReference="436" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_46_y" valueReference="437" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_47_x" valueReference="438" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_47_y" valueReference="439" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_48_x" valueReference="440" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_48_y" valueReference="441" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_49_x" valueReference="442" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_49_y" valueReference="443" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_50_x" valueReference="444" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_50_y" valueReference="445" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_51_x" valueReference="446" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_51_y" valueReference="447" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_52_x" valueReference="448" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_52_y" valueReference="449" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_53_x" valueReference="450" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_53_y" valueReference="451" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_54_x" valueReference="452" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_54_y" valueReference="453" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_55_x" valueReference="454" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_55_y" valueReference="455" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_56_x" valueReference="456" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_56_y" valueReference="457" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_57_x" valueReference="458" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_57_y" valueReference="459" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_58_x" valueReference="460" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_58_y" valueReference="461" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_59_x" valueReference="462" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_59_y" valueReference="463" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_60_x" valueReference="464" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_60_y" valueReference="465" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_61_x" valueReference="466" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_61_y" valueReference="467" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_62_x" valueReference="468" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_62_y" valueReference="469" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_63_x" valueReference="470" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_63_y" valueReference="471" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_64_x" valueReference="472" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_64_y" valueReference="473" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_65_x" valueReference="474" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_65_y" valueReference="475" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_66_x" valueReference="476" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_66_y" valueReference="477" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_67_x" valueReference="478" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_67_y" valueReference="479" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_68_x" valueReference="480" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_68_y" valueReference="481" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_69_x" valueReference="482" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_69_y" valueReference="483" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_70_x" valueReference="484" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_70_y" valueReference="485" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_71_x" valueReference="486" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_71_y" valueReference="487" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_72_x" valueReference="488" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_72_y" valueReference="489" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_73_x" valueReference="490" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_73_y" valueReference="491" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_74_x" valueReference="492" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_74_y" valueReference="493" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_75_x" valueReference="494" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_75_y" valueReference="495" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_76_x" valueReference="496" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_76_y" valueReference="497" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_77_x" valueReference="498" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_77_y" valueReference="499" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_78_x" valueReference="500" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_78_y" valueReference="501" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_79_x" valueReference="502" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_79_y" valueReference="503" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_80_x" valueReference="504" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_80_y" valueReference="505" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_81_x" valueReference="506" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_81_y" valueReference="507" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_82_x" valueReference="508" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_82_y" valueReference="509" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_83_x" valueReference="510" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_83_y" valueReference="511" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_84_x" valueReference="512" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_84_y" valueReference="513" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_85_x" valueReference="514" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_85_y" valueReference="515" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_86_x" valueReference="516" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_86_y" valueReference="517" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_87_x" valueReference="518" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_87_y" valueReference="519" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_88_x" valueReference="520" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_88_y" valueReference="521" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_89_x" valueReference="522" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_89_y" valueReference="523" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_90_x" valueReference="524" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_90_y" valueReference="525" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_91_x" valueReference="526" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_91_y" valueReference="527" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_92_x" valueReference="528" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_92_y" valueReference="529" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_93_x" valueReference="530" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_93_y" valueReference="531" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_94_x" valueReference="532" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_94_y" valueReference="533" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_95_x" valueReference="534" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_95_y" valueReference="535" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_96_x" valueReference="536" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_96_y" valueReference="537" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_97_x" valueReference="538" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_97_y" valueReference="539" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_98_x" valueReference="540" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_98_y" valueReference="541" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_99_x" valueReference="542" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_99_y" valueReference="543" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_100_x" valueReference="544" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_100_y" valueReference="545" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_101_x" valueReference="546" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_101_y" valueReference="547" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_102_x" valueReference="548" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_102_y" valueReference="549" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_103_x" valueReference="550" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_103_y" valueReference="551" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_104_x" valueReference="552" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_104_y" valueReference="553" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_105_x" valueReference="554" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_105_y" valueReference="555" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_106_x" valueReference="556" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_106_y" valueReference="557" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_107_x" valueReference="558" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_107_y" valueReference="559" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_108_x" valueReference="560" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_108_y" valueReference="561" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_109_x" valueReference="562" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_109_y" valueReference="563" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_110_x" valueReference="564" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_110_y" valueReference="565" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_111_x" valueReference="566" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_111_y" valueReference="567" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_112_x" valueReference="568" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_112_y" valueReference="569" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_113_x" valueReference="570" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_113_y" valueReference="571" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_114_x" valueReference="572" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_114_y" valueReference="573" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_115_x" valueReference="574" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_115_y" valueReference="575" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_116_x" valueReference="576" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_116_y" valueReference="577" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_117_x" valueReference="578" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_117_y" valueReference="579" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_118_x" valueReference="580" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_118_y" valueReference="581" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_119_x" valueReference="582" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_119_y" valueReference="583" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_120_x" valueReference="584" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_120_y" valueReference="585" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_121_x" valueReference="586" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_121_y" valueReference="587" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_122_x" valueReference="588" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_122_y" valueReference="589" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_123_x" valueReference="590" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_123_y" valueReference="591" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_124_x" valueReference="592" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_124_y" valueReference="593" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_125_x" valueReference="594" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_125_y" valueReference="595" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_126_x" valueReference="596" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_126_y" valueReference="597" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_127_x" valueReference="598" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_127_y" valueReference="599" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_128_x" valueReference="600" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_128_y" valueReference="601" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="113" dependencies="54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 107 108 109"/>
-    <Output valueReference="114" dependencies="54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 107 108 109"/>
-    <Output valueReference="115" dependencies="54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 107 108 109"/>
-    <Output valueReference="116" dependencies="54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109"/>
-    <Output valueReference="117" dependencies="67 72"/>
-    <Output valueReference="118" dependencies="68 72"/>
-    <Output valueReference="119" dependencies="69"/>
-    <Output valueReference="120" dependencies="54 55 57 58 60 61 62 63 67 68 70 71 72 73 108 109"/>
-    <Output valueReference="121" dependencies="54 55 57 58 60 61 62 63 67 68 70 71 72 73 108 109"/>
-    <Output valueReference="122" dependencies="72"/>
-    <Output valueReference="123" dependencies="56 59 60 61 62 63 69 107"/>
-    <Output valueReference="124" dependencies="54 55 57 58 60 61 62 63 64 67 68 70 71 72 73 108 109"/>
-    <Output valueReference="125" dependencies="54 55 57 58 60 61 62 63 65 67 68 70 71 72 73 108 109"/>
-    <Output valueReference="126" dependencies="60 61 62 63 66 72 73"/>
-    <Output valueReference="127" dependencies=""/>
+    <Output valueReference="114" dependencies="55 56 57 58 59 60 61 62 63 64 66 67 68 69 70 71 72 73 74 108 109 110"/>
+    <Output valueReference="115" dependencies="55 56 57 58 59 60 61 62 63 64 65 67 68 69 70 71 72 73 74 108 109 110"/>
+    <Output valueReference="116" dependencies="55 56 57 58 59 60 61 62 63 64 66 67 68 69 70 71 72 73 74 108 109 110"/>
+    <Output valueReference="117" dependencies="55 56 57 58 59 60 61 62 63 64 65 67 68 69 70 71 72 73 74 108 109 110"/>
+    <Output valueReference="118" dependencies="68 73"/>
+    <Output valueReference="119" dependencies="69 73"/>
+    <Output valueReference="120" dependencies="70"/>
+    <Output valueReference="121" dependencies="55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
+    <Output valueReference="122" dependencies="55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
+    <Output valueReference="123" dependencies="73"/>
+    <Output valueReference="124" dependencies="57 60 61 62 63 64 70 108"/>
+    <Output valueReference="125" dependencies="55 56 58 59 61 62 63 64 65 68 69 71 72 73 74 109 110"/>
+    <Output valueReference="126" dependencies="55 56 58 59 61 62 63 64 66 68 69 71 72 73 74 109 110"/>
+    <Output valueReference="127" dependencies="61 62 63 64 67 73 74"/>
     <Output valueReference="128" dependencies=""/>
     <Output valueReference="129" dependencies=""/>
     <Output valueReference="130" dependencies=""/>
-    <Output valueReference="131" dependencies="108"/>
+    <Output valueReference="131" dependencies=""/>
     <Output valueReference="132" dependencies="109"/>
-    <Output valueReference="133" dependencies=""/>
-    <Output valueReference="134" dependencies="54 67 72"/>
-    <Output valueReference="135" dependencies="55 68 72"/>
-    <Output valueReference="136" dependencies="56 69"/>
-    <Output valueReference="137" dependencies="106"/>
-    <Output valueReference="138" dependencies="54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109"/>
-    <Output valueReference="139" dependencies="54 55 57 58 60 61 62 63 67 68 70 71 72 73 108 109"/>
-    <Output valueReference="140" dependencies="54 55 57 58 60 61 62 63 67 68 70 71 72 73 108 109"/>
-    <Output valueReference="141" dependencies=""/>
-    <Output valueReference="150" dependencies=""/>
-    <ContinuousStateDerivative valueReference="110" dependencies="56 69"/>
-    <ContinuousStateDerivative valueReference="111" dependencies="108"/>
+    <Output valueReference="133" dependencies="110"/>
+    <Output valueReference="134" dependencies=""/>
+    <Output valueReference="135" dependencies="55 68 73"/>
+    <Output valueReference="136" dependencies="56 69 73"/>
+    <Output valueReference="137" dependencies="57 70"/>
+    <Output valueReference="138" dependencies="107"/>
+    <Output valueReference="139" dependencies="55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110"/>
+    <Output valueReference="140" dependencies="55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
+    <Output valueReference="141" dependencies="55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
+    <Output valueReference="142" dependencies=""/>
+    <Output valueReference="151" dependencies=""/>
+    <ContinuousStateDerivative valueReference="111" dependencies="57 70"/>
     <ContinuousStateDerivative valueReference="112" dependencies="109"/>
-    <InitialUnknown valueReference="110" dependencies="4 38 56 69"/>
-    <InitialUnknown valueReference="111" dependencies="24 25 38 49 108"/>
-    <InitialUnknown valueReference="112" dependencies="24 25 38 49 109"/>
-    <InitialUnknown valueReference="113" dependencies="2 3 4 5 6 7 9 10 11 13 14 15 16 27 28 29 30 31 32 33 34 36 38 47 48 52 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 107 108 109"/>
-    <InitialUnknown valueReference="114" dependencies="2 3 4 5 6 7 9 10 13 14 15 16 27 28 29 30 31 32 33 34 36 38 47 48 52 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 107 108 109"/>
-    <InitialUnknown valueReference="115" dependencies="2 3 4 5 6 7 9 10 11 13 14 15 16 27 28 29 30 31 32 33 34 36 38 47 48 52 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 107 108 109"/>
-    <InitialUnknown valueReference="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45 46 47 48 52 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109"/>
-    <InitialUnknown valueReference="117" dependencies="2 3 38 67 72"/>
-    <InitialUnknown valueReference="118" dependencies="2 3 38 68 72"/>
-    <InitialUnknown valueReference="119" dependencies="4 38 69"/>
-    <InitialUnknown valueReference="120" dependencies="2 3 9 10 28 38 52 54 55 57 58 60 61 62 63 67 68 70 71 72 73 108 109"/>
-    <InitialUnknown valueReference="121" dependencies="2 3 9 10 11 28 38 52 54 55 57 58 60 61 62 63 67 68 70 71 72 73 108 109"/>
-    <InitialUnknown valueReference="122" dependencies="38 72"/>
-    <InitialUnknown valueReference="123" dependencies="4 5 6 7 27 28 38 56 59 60 61 62 63 69 107"/>
-    <InitialUnknown valueReference="124" dependencies="2 3 9 10 13 14 28 29 38 52 54 55 57 58 60 61 62 63 64 67 68 70 71 72 73 108 109"/>
-    <InitialUnknown valueReference="125" dependencies="2 3 9 10 11 13 14 28 30 38 52 54 55 57 58 60 61 62 63 65 67 68 70 71 72 73 108 109"/>
-    <InitialUnknown valueReference="126" dependencies="15 16 31 38 47 48 60 61 62 63 66 72 73"/>
-    <InitialUnknown valueReference="127" dependencies="38 49"/>
-    <InitialUnknown valueReference="128" dependencies="38 49"/>
-    <InitialUnknown valueReference="129" dependencies="38 49"/>
-    <InitialUnknown valueReference="130" dependencies="38 49"/>
-    <InitialUnknown valueReference="131" dependencies="38 52 108"/>
-    <InitialUnknown valueReference="132" dependencies="38 52 109"/>
-    <InitialUnknown valueReference="133" dependencies="38"/>
-    <InitialUnknown valueReference="134" dependencies="2 3 38 54 67 72"/>
-    <InitialUnknown valueReference="135" dependencies="2 3 38 55 68 72"/>
-    <InitialUnknown valueReference="136" dependencies="4 38 56 69"/>
-    <InitialUnknown valueReference="137" dependencies="38 39 40 106"/>
-    <InitialUnknown valueReference="138" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 52 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109"/>
-    <InitialUnknown valueReference="139" dependencies="2 3 9 10 11 28 37 38 52 54 55 57 58 60 61 62 63 67 68 70 71 72 73 108 109"/>
-    <InitialUnknown valueReference="140" dependencies="2 3 9 10 11 28 37 38 52 54 55 57 58 60 61 62 63 67 68 70 71 72 73 108 109"/>
-    <InitialUnknown valueReference="141" dependencies="38"/>
-    <InitialUnknown valueReference="150" dependencies="38"/>
-    <EventIndicator valueReference="152" dependencies=""/>
+    <ContinuousStateDerivative valueReference="113" dependencies="110"/>
+    <InitialUnknown valueReference="111" dependencies="4 39 57 70"/>
+    <InitialUnknown valueReference="112" dependencies="25 26 39 50 109"/>
+    <InitialUnknown valueReference="113" dependencies="25 26 39 50 110"/>
+    <InitialUnknown valueReference="114" dependencies="2 3 4 5 6 7 9 10 11 13 14 15 16 17 28 29 31 32 33 34 35 39 48 49 53 55 56 57 58 59 60 61 62 63 64 66 67 68 69 70 71 72 73 74 108 109 110"/>
+    <InitialUnknown valueReference="115" dependencies="2 3 4 5 6 7 9 10 13 14 15 16 17 28 29 30 32 33 34 35 39 48 49 53 55 56 57 58 59 60 61 62 63 64 65 67 68 69 70 71 72 73 74 108 109 110"/>
+    <InitialUnknown valueReference="116" dependencies="2 3 4 5 6 7 9 10 11 13 14 15 16 17 28 29 31 32 33 34 35 39 48 49 53 55 56 57 58 59 60 61 62 63 64 66 67 68 69 70 71 72 73 74 108 109 110"/>
+    <InitialUnknown valueReference="117" dependencies="2 3 4 5 6 7 9 10 13 14 15 16 17 28 29 30 32 33 34 35 39 48 49 53 55 56 57 58 59 60 61 62 63 64 65 67 68 69 70 71 72 73 74 108 109 110"/>
+    <InitialUnknown valueReference="118" dependencies="2 3 39 68 73"/>
+    <InitialUnknown valueReference="119" dependencies="2 3 39 69 73"/>
+    <InitialUnknown valueReference="120" dependencies="4 39 70"/>
+    <InitialUnknown valueReference="121" dependencies="2 3 9 10 29 39 53 55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
+    <InitialUnknown valueReference="122" dependencies="2 3 9 10 11 29 39 53 55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
+    <InitialUnknown valueReference="123" dependencies="39 73"/>
+    <InitialUnknown valueReference="124" dependencies="4 5 6 7 28 29 39 57 60 61 62 63 64 70 108"/>
+    <InitialUnknown valueReference="125" dependencies="2 3 9 10 13 14 29 30 39 53 55 56 58 59 61 62 63 64 65 68 69 71 72 73 74 109 110"/>
+    <InitialUnknown valueReference="126" dependencies="2 3 9 10 11 13 14 29 31 39 53 55 56 58 59 61 62 63 64 66 68 69 71 72 73 74 109 110"/>
+    <InitialUnknown valueReference="127" dependencies="15 16 17 32 39 48 49 61 62 63 64 67 73 74"/>
+    <InitialUnknown valueReference="128" dependencies="39 50"/>
+    <InitialUnknown valueReference="129" dependencies="39 50"/>
+    <InitialUnknown valueReference="130" dependencies="39 50"/>
+    <InitialUnknown valueReference="131" dependencies="39 50"/>
+    <InitialUnknown valueReference="132" dependencies="39 53 109"/>
+    <InitialUnknown valueReference="133" dependencies="39 53 110"/>
+    <InitialUnknown valueReference="134" dependencies="39"/>
+    <InitialUnknown valueReference="135" dependencies="2 3 39 55 68 73"/>
+    <InitialUnknown valueReference="136" dependencies="2 3 39 56 69 73"/>
+    <InitialUnknown valueReference="137" dependencies="4 39 57 70"/>
+    <InitialUnknown valueReference="138" dependencies="39 40 41 107"/>
+    <InitialUnknown valueReference="139" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 53 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110"/>
+    <InitialUnknown valueReference="140" dependencies="2 3 9 10 11 29 38 39 53 55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
+    <InitialUnknown valueReference="141" dependencies="2 3 9 10 11 29 38 39 53 55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
+    <InitialUnknown valueReference="142" dependencies="39"/>
+    <InitialUnknown valueReference="151" dependencies="39"/>
+    <EventIndicator valueReference="153" dependencies=""/>
   </ModelStructure>
 </fmiModelDescription>

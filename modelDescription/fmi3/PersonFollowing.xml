@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="PersonFollowing" instantiationToken="{b82066ba-191c-587b-bd07-7aedfc106d3c}" description="The person-following closed loop (Quadrotor, ProximitySensors, PersonTarget, FollowController) in one Co-Simulation FMU, with the metrics as outputs" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="PersonFollowing" instantiationToken="{60034048-38f8-4508-0432-c478f8c6a195}" description="The person-following closed loop (Quadrotor, ProximitySensors, PersonTarget, FollowController) in one Co-Simulation FMU, with the metrics as outputs" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="PersonFollowing" canHandleVariableCommunicationStepSize="true" hasEventMode="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" canGetAndSetFMUState="true" canSerializeFMUState="false" providesDirectionalDerivatives="false" providesAdjointDerivatives="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -45,53 +45,53 @@
     <Float64 name="dropout_probability" valueReference="8" description="ProximitySensors: probability that a ray reports no return" causality="parameter" variability="fixed" initial="exact" unit="1" min="0.0" max="1.0" start="0.0"/>
     <Int32 name="noise_seed" valueReference="9" description="ProximitySensors: seed of the noise and dropout" causality="parameter" variability="fixed" initial="exact" start="0"/>
     <Float64 name="yaw_scan" valueReference="10" description="FollowController: amplitude of the yaw scan" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="0.0" max="1.6" start="0.39"/>
-    <Float64 name="yaw_scan_period" valueReference="11" description="FollowController: period of the yaw scan" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.01" max="1000.0" start="2.0"/>
+    <Float64 name="yaw_scan_period" valueReference="11" description="FollowController: period of the yaw scan" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.01" max="1000.0" start="2.5"/>
     <Float64 name="safety_margin" valueReference="12" description="FollowController: margin of the safety filter beyond the body radius" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="10.0" start="0.05"/>
-    <Float64 name="cbf_delay" valueReference="13" description="FollowController: prediction horizon of the safety filter" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.0" max="1.0" start="0.1"/>
-    <Float64 name="cbf_rate" valueReference="14" description="FollowController: pole lambda of the safety filter&apos;s barrier dynamics" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.01" max="100.0" start="4.0"/>
-    <Boolean name="avoidance_enabled" valueReference="15" description="FollowController: apply seed 000&apos;s repulsive + vortex field" causality="parameter" variability="fixed" initial="exact" start="false"/>
-    <Boolean name="blending" valueReference="16" description="FollowController heuristic: blending" causality="parameter" variability="fixed" initial="exact" start="true"/>
-    <Boolean name="hysteresis" valueReference="17" description="FollowController heuristic: hysteresis" causality="parameter" variability="fixed" initial="exact" start="true"/>
-    <Boolean name="smoothing" valueReference="18" description="FollowController heuristic: smoothing" causality="parameter" variability="fixed" initial="exact" start="true"/>
-    <Boolean name="saturation" valueReference="19" description="FollowController heuristic: saturation" causality="parameter" variability="fixed" initial="exact" start="true"/>
-    <Float64 name="follow_dist" valueReference="20" description="Follow distance (FollowController and the follow-error metric)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="100.0" start="1.2"/>
-    <Float64 name="altitude" valueReference="21" description="Desired altitude above the person&apos;s ground" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="100.0" start="1.5"/>
-    <Float64 name="drone_radius" valueReference="22" description="Drone radius for the clearance metric" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="10.0" start="0.35"/>
-    <Float64 name="clearance_threshold" valueReference="23" description="Clearance below which time is counted" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="100.0" start="0.3"/>
-    <Float64 name="x" valueReference="24" description="Drone position, world x" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="y" valueReference="25" description="Drone position, world y" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="z" valueReference="26" description="Drone position, world z" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="roll" valueReference="27" description="Drone roll" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="pitch" valueReference="28" description="Drone pitch" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="yaw" valueReference="29" description="Drone yaw" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="attitude_norm_error" valueReference="30" description="| |q| - 1 | of the plant&apos;s attitude quaternion (held near 0 by its norm stabilization)" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="person_x" valueReference="31" description="Person position, world x" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="person_y" valueReference="32" description="Person position, world y" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="person_yaw" valueReference="33" description="Person heading" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="follow_error" valueReference="34" description="|planar distance(drone, person) - follow_dist|" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="clearance" valueReference="35" description="Exact clearance: distance to the nearest obstacle surface minus the drone radius" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="min_clearance" valueReference="36" description="Smallest clearance so far" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="time_below_threshold" valueReference="37" description="Time spent with clearance below clearance_threshold" causality="output" variability="continuous" initial="calculated" unit="s"/>
-    <Float64 name="avoidance_switches" valueReference="38" description="Number of avoidance on/off switches so far" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="saturation_time" valueReference="39" description="Time with any rotor command at its speed limit" causality="output" variability="continuous" initial="calculated" unit="s"/>
-    <Float64 name="longest_saturation" valueReference="40" description="Longest stretch with a rotor command at its speed limit" causality="output" variability="continuous" initial="calculated" unit="s"/>
-    <Float64 name="last_avoidance_time" valueReference="41" description="Last time the avoidance was active (-1 before the first)" causality="output" variability="continuous" initial="calculated" unit="s"/>
-    <Float64 name="saturation_stretch" valueReference="42" description="Length of the current saturation stretch" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="setpoint_x" valueReference="43" description="The controller&apos;s setpoint, world x" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="setpoint_y" valueReference="44" description="The controller&apos;s setpoint, world y" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="setpoint_error" valueReference="45" description="Planar distance from the drone to the controller&apos;s setpoint" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="barrier" valueReference="46" description="The controller&apos;s safety barrier h (distance to the nearest known obstacle point less body radius and margin)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="min_barrier" valueReference="47" description="Smallest barrier so far" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="filter_correction" valueReference="48" description="What the safety filter changed in the commanded acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="filter_active_time" valueReference="49" description="Time with the safety filter&apos;s correction above 0.01 m/s2" causality="output" variability="continuous" initial="calculated" unit="s"/>
-    <Float64 name="blocked_time" valueReference="50" description="Time the controller reported blocked" causality="output" variability="continuous" initial="calculated" unit="s"/>
-    <Boolean name="blocked" valueReference="51" description="The controller holds: the trail ahead is impassable for the drone" causality="output" variability="discrete" initial="calculated"/>
-    <Boolean name="collision" valueReference="52" description="True once the clearance has been negative" causality="output" variability="discrete" initial="calculated"/>
-    <Boolean name="avoidance_active" valueReference="53" description="The controller&apos;s avoidance mode" causality="output" variability="discrete" initial="calculated"/>
-    <Boolean name="arrived" valueReference="54" description="The person has reached the goal" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="memory_merge" valueReference="13" description="FollowController: merge radius of the obstacle memory" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10.0" start="0.1"/>
+    <Float64 name="cbf_delay" valueReference="14" description="FollowController: prediction horizon of the safety filter" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.0" max="1.0" start="0.1"/>
+    <Float64 name="cbf_rate" valueReference="15" description="FollowController: pole lambda of the safety filter&apos;s barrier dynamics" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.01" max="100.0" start="4.0"/>
+    <Boolean name="avoidance_enabled" valueReference="16" description="FollowController: apply seed 000&apos;s repulsive + vortex field" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Boolean name="blending" valueReference="17" description="FollowController heuristic: blending" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Boolean name="hysteresis" valueReference="18" description="FollowController heuristic: hysteresis" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Boolean name="smoothing" valueReference="19" description="FollowController heuristic: smoothing" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Boolean name="saturation" valueReference="20" description="FollowController heuristic: saturation" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Float64 name="follow_dist" valueReference="21" description="Follow distance (FollowController and the follow-error metric)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="100.0" start="1.2"/>
+    <Float64 name="altitude" valueReference="22" description="Desired altitude above the person&apos;s ground" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="100.0" start="1.5"/>
+    <Float64 name="drone_radius" valueReference="23" description="Drone radius for the clearance metric" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="10.0" start="0.35"/>
+    <Float64 name="clearance_threshold" valueReference="24" description="Clearance below which time is counted" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="100.0" start="0.3"/>
+    <Float64 name="x" valueReference="25" description="Drone position, world x" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="y" valueReference="26" description="Drone position, world y" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="z" valueReference="27" description="Drone position, world z" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="roll" valueReference="28" description="Drone roll" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="pitch" valueReference="29" description="Drone pitch" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="yaw" valueReference="30" description="Drone yaw" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="attitude_norm_error" valueReference="31" description="| |q| - 1 | of the plant&apos;s attitude quaternion (held near 0 by its norm stabilization)" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="person_x" valueReference="32" description="Person position, world x" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="person_y" valueReference="33" description="Person position, world y" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="person_yaw" valueReference="34" description="Person heading" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="follow_error" valueReference="35" description="|planar distance(drone, person) - follow_dist|" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="clearance" valueReference="36" description="Exact clearance: distance to the nearest obstacle surface minus the drone radius" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="min_clearance" valueReference="37" description="Smallest clearance so far" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="time_below_threshold" valueReference="38" description="Time spent with clearance below clearance_threshold" causality="output" variability="continuous" initial="calculated" unit="s"/>
+    <Float64 name="avoidance_switches" valueReference="39" description="Number of avoidance on/off switches so far" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="saturation_time" valueReference="40" description="Time with any rotor command at its speed limit" causality="output" variability="continuous" initial="calculated" unit="s"/>
+    <Float64 name="longest_saturation" valueReference="41" description="Longest stretch with a rotor command at its speed limit" causality="output" variability="continuous" initial="calculated" unit="s"/>
+    <Float64 name="last_avoidance_time" valueReference="42" description="Last time the avoidance was active (-1 before the first)" causality="output" variability="continuous" initial="calculated" unit="s"/>
+    <Float64 name="saturation_stretch" valueReference="43" description="Length of the current saturation stretch" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="setpoint_x" valueReference="44" description="The controller&apos;s setpoint, world x" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="setpoint_y" valueReference="45" description="The controller&apos;s setpoint, world y" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="setpoint_error" valueReference="46" description="Planar distance from the drone to the controller&apos;s setpoint" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="barrier" valueReference="47" description="The controller&apos;s safety barrier h (distance to the nearest known obstacle point less body radius and margin)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="min_barrier" valueReference="48" description="Smallest barrier so far" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="filter_correction" valueReference="49" description="What the safety filter changed in the commanded acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="filter_active_time" valueReference="50" description="Time with the safety filter&apos;s correction above 0.01 m/s2" causality="output" variability="continuous" initial="calculated" unit="s"/>
+    <Float64 name="blocked_time" valueReference="51" description="Time the controller reported blocked" causality="output" variability="continuous" initial="calculated" unit="s"/>
+    <Boolean name="blocked" valueReference="52" description="The controller holds: the trail ahead is impassable for the drone" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="collision" valueReference="53" description="True once the clearance has been negative" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="avoidance_active" valueReference="54" description="The controller&apos;s avoidance mode" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="arrived" valueReference="55" description="The person has reached the goal" causality="output" variability="discrete" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="24" dependencies=""/>
     <Output valueReference="25" dependencies=""/>
     <Output valueReference="26" dependencies=""/>
     <Output valueReference="27" dependencies=""/>
@@ -109,7 +109,7 @@
     <Output valueReference="39" dependencies=""/>
     <Output valueReference="40" dependencies=""/>
     <Output valueReference="41" dependencies=""/>
-    <Output valueReference="43" dependencies=""/>
+    <Output valueReference="42" dependencies=""/>
     <Output valueReference="44" dependencies=""/>
     <Output valueReference="45" dependencies=""/>
     <Output valueReference="46" dependencies=""/>
@@ -121,35 +121,36 @@
     <Output valueReference="52" dependencies=""/>
     <Output valueReference="53" dependencies=""/>
     <Output valueReference="54" dependencies=""/>
-    <InitialUnknown valueReference="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-    <InitialUnknown valueReference="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-    <InitialUnknown valueReference="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-    <InitialUnknown valueReference="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-    <InitialUnknown valueReference="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-    <InitialUnknown valueReference="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-    <InitialUnknown valueReference="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-    <InitialUnknown valueReference="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-    <InitialUnknown valueReference="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-    <InitialUnknown valueReference="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-    <InitialUnknown valueReference="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-    <InitialUnknown valueReference="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-    <InitialUnknown valueReference="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-    <InitialUnknown valueReference="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-    <InitialUnknown valueReference="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-    <InitialUnknown valueReference="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-    <InitialUnknown valueReference="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-    <InitialUnknown valueReference="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-    <InitialUnknown valueReference="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-    <InitialUnknown valueReference="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-    <InitialUnknown valueReference="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-    <InitialUnknown valueReference="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-    <InitialUnknown valueReference="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-    <InitialUnknown valueReference="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-    <InitialUnknown valueReference="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-    <InitialUnknown valueReference="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-    <InitialUnknown valueReference="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-    <InitialUnknown valueReference="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-    <InitialUnknown valueReference="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-    <InitialUnknown valueReference="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+    <Output valueReference="55" dependencies=""/>
+    <InitialUnknown valueReference="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
+    <InitialUnknown valueReference="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
+    <InitialUnknown valueReference="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
+    <InitialUnknown valueReference="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
+    <InitialUnknown valueReference="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
+    <InitialUnknown valueReference="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
+    <InitialUnknown valueReference="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
+    <InitialUnknown valueReference="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
+    <InitialUnknown valueReference="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
+    <InitialUnknown valueReference="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
+    <InitialUnknown valueReference="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
+    <InitialUnknown valueReference="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
+    <InitialUnknown valueReference="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
+    <InitialUnknown valueReference="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
+    <InitialUnknown valueReference="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
+    <InitialUnknown valueReference="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
+    <InitialUnknown valueReference="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
+    <InitialUnknown valueReference="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
+    <InitialUnknown valueReference="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
+    <InitialUnknown valueReference="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
+    <InitialUnknown valueReference="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
+    <InitialUnknown valueReference="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
+    <InitialUnknown valueReference="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
+    <InitialUnknown valueReference="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
+    <InitialUnknown valueReference="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
+    <InitialUnknown valueReference="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
+    <InitialUnknown valueReference="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
+    <InitialUnknown valueReference="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
+    <InitialUnknown valueReference="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
+    <InitialUnknown valueReference="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -44,10 +44,11 @@ OUTPUTS = ["x", "y", "roll", "pitch", "person_x", "person_y", "follow_error", "s
 TRANSIENT = 3.0
 
 
-def run_one(scene_path: pathlib.Path, method: str, stop: float, noisy: bool, seed: int) -> dict[str, float]:
+def run_one(scene_path: pathlib.Path, method: str, stop: float, noisy: bool, seed: int,
+            overrides: dict | None = None) -> dict[str, float]:
     from fmpy import simulate_fmu
 
-    start = {"scene": str(scene_path), **(SEED_METHOD if method == "seed" else {})}
+    start = {"scene": str(scene_path), **(SEED_METHOD if method == "seed" else overrides or {})}
     if noisy:
         start.update(range_noise_std=0.01, dropout_probability=0.05, noise_seed=seed)
     r = simulate_fmu(str(fmu_path("PersonFollowing", "fmi3")), stop_time=stop, step_size=0.01, output_interval=0.01,
@@ -87,13 +88,18 @@ def run_one(scene_path: pathlib.Path, method: str, stop: float, noisy: bool, see
         "hold_deviation": float("nan"),
     }
     if blocked.any():
+        # the delay from stopping (speed below 0.1 m/s for good) to blocked, and how far the
+        # drone moves from where it stopped while the first episode lasts
         first = int(np.argmax(blocked))
-        moving = np.flatnonzero(speed[:first] >= 0.1)
-        stopped = t[moving[-1] + 1] if len(moving) else t[0]
-        row["block_delay_s"] = float(t[first] - stopped)
         episode = blocked[first:]
         last = first + (int(np.argmin(episode)) if not episode.all() else len(episode))
-        row["hold_deviation"] = float(np.max(np.hypot(r["x"][first:last] - r["x"][first], r["y"][first:last] - r["y"][first])))
+        moving = np.flatnonzero(speed[:last] >= 0.1)
+        stop_index = moving[-1] + 1 if len(moving) else 0
+        row["block_delay_s"] = float(max(0.0, t[first] - t[min(stop_index, len(t) - 1)]))
+        held = slice(max(first, stop_index), last)
+        if held.stop > held.start:
+            x0, y0 = r["x"][held.start], r["y"][held.start]
+            row["hold_deviation"] = float(np.max(np.hypot(r["x"][held] - x0, r["y"][held] - y0)))
     row["followed"] = float(row["arrived"] and not row["blocked_at_end"] and end < 2.0 + 1.2 and not row["collision"])
     return row
 
@@ -104,14 +110,14 @@ def run_task(task: dict) -> dict:
         path = pathlib.Path(directory) / f"{task['family']}-{task['seed']}.json"
         path.write_text(task["scene_json"])
         try:
-            m = run_one(path, task["method"], task["stop"], task["seed"] % 2 == 1, task["seed"])
+            m = run_one(path, task["method"], task["stop"], task["seed"] % 2 == 1, task["seed"], task.get("overrides"))
         except Exception as error:  # an FMU error (e.g. no walk for this seed) is a failed run
             m = {"error": str(error)[:120]}
     return {"family": task["family"], "seed": task["seed"], "method": task["method"], "density": task["density"],
             "min_gap": task["min_gap"], **m}
 
 
-def tasks_for(kinds: list[str], seeds: int, stop: float, ablation: bool = True) -> list[dict]:
+def tasks_for(kinds: list[str], seeds: int, stop: float, ablation: bool = True, overrides: dict | None = None) -> list[dict]:
     tasks = []
     for kind in kinds:
         for seed in range(1, seeds + 1):
@@ -119,6 +125,7 @@ def tasks_for(kinds: list[str], seeds: int, stop: float, ablation: bool = True) 
             text = json.dumps(scene)
             for method in ("filter", "seed") if ablation else ("filter",):
                 tasks.append({"family": kind, "seed": seed, "method": method, "stop": stop, "scene_json": text,
+                              "overrides": overrides or {},
                               "density": traversable.density(scene), "min_gap": traversable.min_gap(scene)})
     return tasks
 
@@ -213,6 +220,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--dask", default=None, help='"local" for a LocalCluster, or a scheduler address')
     parser.add_argument("--workers", type=int, default=None, help="LocalCluster worker processes (default: one per core)")
     parser.add_argument("--no-ablation", action="store_true", help="skip the seed-000-method runs")
+    parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                        help="a PersonFollowing start value for the filter runs (repeatable), e.g. --set cbf_rate=5")
     args = parser.parse_args(argv)
     subprocess.run(["cargo", "build", "--release", "-q", "--bin", "scene-gen"], cwd=ROOT, check=True)
     out = pathlib.Path(args.out)
@@ -221,8 +230,12 @@ def main(argv: list[str] | None = None) -> int:
     unknown = [k for k in kinds if k not in families.FAMILIES]
     if unknown:
         parser.error(f"unknown families {unknown}; the families are {', '.join(families.FAMILIES)}")
+    overrides = {}
+    for item in args.set:
+        name, _, value = item.partition("=")
+        overrides[name] = json.loads(value) if value not in ("trail", "behind") else value
     started = time.monotonic()
-    rows = run_tasks(tasks_for(kinds, args.seeds, args.stop, not args.no_ablation), args.dask, args.workers)
+    rows = run_tasks(tasks_for(kinds, args.seeds, args.stop, not args.no_ablation, overrides), args.dask, args.workers)
     keys = list(dict.fromkeys(k for r in rows for k in r))
     with open(out / "bench.csv", "w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=keys)

@@ -1,5 +1,5 @@
 """The seed's figures from a recorded run: top view, follow distance, attitude and thrust,
-avoidance forces, clearance."""
+avoidance forces, clearance, and the safety filter (barrier, correction, blocked intervals)."""
 
 from __future__ import annotations
 
@@ -31,6 +31,9 @@ def figures(r: np.ndarray, scene: dict, out: pathlib.Path, threshold: float = 0.
     draw_scene(ax, scene)
     ax.plot(r["PersonTarget.x"], r["PersonTarget.y"], color="tab:green", lw=2, label="person")
     ax.plot(r["Quadrotor.x"], r["Quadrotor.y"], color="tab:blue", lw=1.2, label="drone")
+    held = r["FollowController.blocked"] > 0.5
+    if held.any():
+        ax.plot(r["Quadrotor.x"][held], r["Quadrotor.y"][held], "o", color="tab:red", ms=3, label="blocked (holding)")
     ax.legend(loc="upper left")
     ax.set_title(f"{scene['name']}: top view")
     save(fig, "top_view.png")
@@ -75,4 +78,21 @@ def figures(r: np.ndarray, scene: dict, out: pathlib.Path, threshold: float = 0.
     ax.set_ylabel("clearance [m]")
     ax.legend()
     save(fig, "clearance.png")
+
+    fig, axes = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
+    axes[0].plot(t, r["FollowController.barrier"], label="barrier h (remembered points, body radius + margin)")
+    axes[0].axhline(0.0, color="k", lw=0.8)
+    axes[0].set_ylim(-0.1, 2.0)
+    axes[0].set_ylabel("h [m]")
+    axes[1].plot(t, r["FollowController.filter_correction"], color="tab:purple", label="filter correction")
+    axes[1].set_ylabel("correction [m/s²]")
+    axes[1].set_xlabel("time [s]")
+    for ax in axes:
+        blocked = r["FollowController.blocked"] > 0.5
+        edges = np.flatnonzero(np.diff(np.r_[0, blocked.astype(int), 0]))
+        for a, b in zip(edges[::2], edges[1::2]):
+            ax.axvspan(t[a], t[min(b, len(t) - 1)], color="tab:red", alpha=0.2, lw=0)
+        ax.legend(loc="upper right")
+    axes[0].set_title("safety filter (red: blocked, holding)")
+    save(fig, "safety.png")
     return written

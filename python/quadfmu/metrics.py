@@ -44,6 +44,9 @@ def metrics(r: np.ndarray, transient: float = 5.0, threshold: float = 0.3, chatt
         f"roll/pitch power above {chatter_hz} Hz [share]": share,
         "path length ratio (drone/person)": float(path / person_path) if person_path > 0 else float("nan"),
         "person arrived": float(r["PersonTarget.arrived"][-1]),
+        "min barrier [m]": float(np.min(r["FollowController.barrier"])),
+        "safety filter active [share]": float(np.sum(dt[r["FollowController.filter_correction"] > 0.01]) / max(t[-1] - t[0], 1e-9)),
+        "blocked time [s]": float(np.sum(dt[r["FollowController.blocked"] > 0.5])),
     }
 
 

@@ -16,8 +16,12 @@ pub fn wrap_angle<T: Real>(angle: T) -> T {
 
 /// Body torques from the attitude and heading PDs, scaled by the inertia so the gains are
 /// closed-loop accelerations: tau_x = Ixx (kp e_roll - kd p), tau_y = Iyy (kp e_pitch - kd q),
-/// tau_z = Izz (kp_yaw wrap(yaw_des - yaw) + kd_yaw (yaw_rate_des - r)). Rates, not error
-/// derivatives, damp the loops (no derivative kick when the setpoint jumps).
+/// tau_z = Izz clamp(kp_yaw wrap(yaw_des - yaw) + kd_yaw (yaw_rate_des - r), +-yaw_accel_max).
+/// Rates, not error derivatives, damp the loops (no derivative kick when the setpoint jumps).
+/// The yaw acceleration limit keeps a sharp turn of the person's heading from asking more yaw
+/// torque than the rotors have left after roll, pitch and thrust (a quadrotor's yaw authority
+/// is the drag torque, about 6 % of the thrust authority): the mixer would otherwise run rotors
+/// at their speed limit for the whole turn.
 #[allow(clippy::too_many_arguments)]
 pub fn attitude_torques<T: Real>(
     inertia: &Vector3<T>,
@@ -27,6 +31,7 @@ pub fn attitude_torques<T: Real>(
     yaw_rate_desired: T,
     roll_pitch_gains: (T, T),
     yaw_gains: (T, T),
+    yaw_accel_max: T,
 ) -> Vector3<T> {
     let (roll_des, pitch_des, yaw_des) = desired;
     let (kp, kd) = roll_pitch_gains;
@@ -34,7 +39,10 @@ pub fn attitude_torques<T: Real>(
     Vector3::new(
         inertia.x * (kp * (roll_des - euler.x) - kd * rates.x),
         inertia.y * (kp * (pitch_des - euler.y) - kd * rates.y),
-        inertia.z * (kp_yaw * wrap_angle(yaw_des - euler.z) + kd_yaw * (yaw_rate_desired - rates.z)),
+        inertia.z
+            * (kp_yaw * wrap_angle(yaw_des - euler.z) + kd_yaw * (yaw_rate_desired - rates.z))
+                .max(-yaw_accel_max)
+                .min(yaw_accel_max),
     )
 }
 
@@ -53,6 +61,7 @@ mod tests {
             0.0,
             (225.0, 24.0),
             (16.0, 8.0),
+            1e9,
         );
         assert!((tau.x - 0.03 * (225.0 * -0.1 - 24.0 * 0.5)).abs() < 1e-12);
         assert!((tau.y - 0.03 * 225.0 * 0.1).abs() < 1e-12);

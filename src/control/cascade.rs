@@ -27,6 +27,8 @@ pub struct Cascade<T> {
     pub kd_att: T,
     pub kp_yaw: T,
     pub kd_yaw: T,
+    /// The bound of the yaw acceleration the heading PD asks for [rad/s^2].
+    pub yaw_accel_max: T,
     pub mass: T,
     pub gravity: T,
     pub inertia: Vector3<T>,
@@ -84,6 +86,7 @@ impl<T: Real> TrackingLaw<T> for Cascade<T> {
             r.yaw_rate,
             (self.kp_att, self.kd_att),
             (self.kp_yaw, self.kd_yaw),
+            self.yaw_accel_max,
         );
         Tracked {
             wrench: Wrench { thrust, torque },

@@ -66,9 +66,13 @@ impl Options {
         safety_filter: false,
         setpoint: SetpointMode::Behind,
     };
-    /// The default: seed 000's heuristics, the trail setpoint and the safety filter.
+    /// The default: the trail setpoint and the safety filter, seed 000's field off (its
+    /// heuristics set, should it be switched on).
     pub const SAFE: Self = Self {
-        heuristics: Heuristics::ALL,
+        heuristics: Heuristics {
+            avoidance: false,
+            ..Heuristics::ALL
+        },
         safety_filter: true,
         setpoint: SetpointMode::Trail,
     };
@@ -475,7 +479,7 @@ impl Params<f64> {
             lateral_offset: 0.0,
             altitude: 1.5,
             yaw_scan: 0.39,
-            yaw_scan_period: 2.0,
+            yaw_scan_period: 2.5,
             field: FieldParams {
                 k_rep: 3.0,
                 k_vor: 1.5,
@@ -501,6 +505,7 @@ impl Params<f64> {
                 kd_att: 20.0,
                 kp_yaw: 9.0,
                 kd_yaw: 6.0,
+                yaw_accel_max: 4.0,
                 mass: a.mass,
                 gravity: 9.80665,
                 inertia: Vector3::new(a.inertia[0], a.inertia[1], a.inertia[2]),

@@ -69,7 +69,7 @@ pub fn project<T: Real>(a0: [T; 2], planes: &[HalfPlane<T>]) -> Option<[T; 2]> {
 
 #[cfg(test)]
 mod tests {
-    #![allow(clippy::unwrap_used)]
+    #![allow(clippy::unwrap_used, clippy::panic)]
     use super::*;
     use crate::math::rng::SplitMix64;
 
