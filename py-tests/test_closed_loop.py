@@ -8,8 +8,8 @@ from quadfmu.cosim import CoSimulation
 from quadfmu.metrics import metrics
 
 
-def run(scene, version="fmi3", stop=12.0):
-    sim = CoSimulation({"scene": scene}, version=version)
+def run(scene, version="fmi3", stop=12.0, controller=None):
+    sim = CoSimulation({"scene": scene, "controller": controller or {}}, version=version)
     r = sim.run(stop, progress=False)
     sim.close()
     return r
@@ -35,10 +35,20 @@ def test_fmi2_and_fmi3_give_the_same_trajectory():
     assert gap < 0.01, gap
 
 
-def test_avoidance_keeps_clear_in_the_sparse_forest():
-    m = metrics(run("forest-sparse", stop=20.0))
+def test_the_safe_default_keeps_clear_in_the_dense_forest():
+    m = metrics(run("forest-dense", stop=25.0))
+    # the bars: clearance >= 0.03 m, barrier >= -1e-3 m at every output
+    assert m["collision"] == 0.0 and m["min clearance [m]"] >= 0.03, m
+    assert m["min barrier [m]"] >= -1e-3 and m["safety filter active [share]"] > 0.0, m
+
+
+SEED_METHOD = {"safety_filter": False, "setpoint_mode": "behind", "avoidance_enabled": True, "yaw_scan": 0.0}
+
+
+def test_seed_000s_method_stays_reachable_and_its_field_engages():
+    m = metrics(run("forest-sparse", stop=20.0, controller=SEED_METHOD))
     assert m["collision"] == 0.0 and m["min clearance [m]"] > 0.3, m
-    assert m["avoidance switches"] >= 1
+    assert m["avoidance switches"] >= 1 and m["safety filter active [share]"] == 0.0
 
 
 def person_following(version="fmi3", stop=12.0, **start):
@@ -55,14 +65,14 @@ def test_person_following_validates_and_matches_the_four_fmu_co_simulation(versi
     from harness import fmu_path
 
     assert validate_fmu(str(fmu_path(version, "PersonFollowing"))) == []
-    pf = person_following(version, stop=12.0, scene="forest-sparse")
-    four = run("forest-sparse", version, stop=12.0)
+    pf = person_following(version, stop=12.0, scene="forest-dense")
+    four = run("forest-dense", version, stop=12.0)
     t4 = np.round(four["time"], 9)
     idx = np.searchsorted(np.round(pf["time"], 9), t4)
     assert np.array_equal(np.round(pf["time"][idx], 9), t4)
     gap = max(np.max(np.abs(four[f"Quadrotor.{n}"] - pf[n][idx])) for n in ("x", "y", "z"))
     assert gap < 0.01, gap  # the bar; measured ~3e-14 m (the same step, order and models)
-    assert pf["avoidance_switches"][-1] >= 1 and not pf["collision"][-1]
+    assert not pf["collision"][-1] and pf["min_clearance"][-1] >= 0.03
 
 
 def test_person_following_is_co_simulation_only_and_refuses_to_serialize():
@@ -99,11 +109,14 @@ def test_person_following_is_co_simulation_only_and_refuses_to_serialize():
 def test_follow_bench_command_writes_its_csv_and_table(tmp_path):
     from quadfmu import bench
 
-    assert bench.main(["--seeds", "1", "--scenes", "open,city", "--stop", "40", "--out", str(tmp_path)]) == 0
+    assert bench.main(["--seeds", "1", "--families", "open,narrow-door", "--stop", "40", "--out", str(tmp_path)]) == 0
     table = (tmp_path / "bench.md").read_text()
-    assert "| open | on | 1 | 1 | 0 |" in table and "| city | off | 1 |" in table
+    # open: passable, followed, no collision; the narrow door: impassable, blocked, no collision
+    assert "| open | filter | 1 | 1 | 0 | 1/1 | 0 / 0 of 0 |" in table, table
+    assert "| narrow-door | filter | 1 | 0 | 0 | 0/0 | 0 / 1 of 1 |" in table, table
+    assert "| narrow-door | seed | 1 |" in table
     rows = (tmp_path / "bench.csv").read_text().splitlines()
-    assert len(rows) == 1 + 4 and rows[0].startswith("scene,seed,heuristics")
+    assert len(rows) == 1 + 4 and rows[0].startswith("family,seed,method")
 
 
 def test_ssp_package_is_built_from_the_wiring_and_reads_in_fmpy(tmp_path):
@@ -150,7 +163,7 @@ def test_container_fmu_validates_applies_its_parameters_and_agrees_within_5_cm()
 def test_follow_bench_on_a_dask_local_cluster_gives_the_serial_rows():
     from quadfmu import bench
 
-    tasks = bench.tasks_for(["open", "city"], 1, 6.0)
+    tasks = bench.tasks_for(["open", "slalom"], 1, 6.0)
     serial = bench.run_tasks(tasks)
     parallel = bench.run_tasks(tasks, dask="local", workers=2)
     assert len(serial) == len(parallel) == 4

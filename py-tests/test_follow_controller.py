@@ -13,6 +13,8 @@ from harness import Fmu, expect_error, fmu_path
 
 W0 = math.sqrt(1.5 * 9.80665 / (4 * 5.84e-6))
 DIRS = ["N", "NE", "E", "SE", "S", "SW", "W", "NW"]
+#: seed 000's method alone: its field and hysteresis, the rigid setpoint, no safety filter, no scan
+SEED = dict(avoidance_enabled=True, safety_filter=False, setpoint_mode="behind", yaw_scan=0.0)
 
 
 @pytest.mark.parametrize("version", VERSIONS)
@@ -38,7 +40,7 @@ def recorded_inputs():
 
 def run(version, interface, **start):
     return simulate_fmu(str(fmu_path(version, "FollowController")), fmi_type=interface, stop_time=4.0,
-                        input=recorded_inputs(), start_values=start, step_size=0.002, output_interval=0.01,
+                        input=recorded_inputs(), start_values={**SEED, **start}, step_size=0.002, output_interval=0.01,
                         output=["rotor_speed_cmd_1", "rotor_speed_cmd_2", "rotor_speed_cmd_3", "rotor_speed_cmd_4",
                                 "thrust_cmd", "pitch_des", "error_x", "altitude_integral", "blend_weight", "avoidance_active",
                                 "switching_function"])
@@ -83,7 +85,7 @@ def test_hysteresis_switches_through_model_exchange_events(version):
     from ctypes import c_double
 
     fmu = Fmu(version, "ModelExchange", model="FollowController")
-    fmu.initialize()
+    fmu.initialize(**SEED)
 
     def indicator():
         z = (c_double * 1)()

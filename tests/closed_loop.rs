@@ -3,7 +3,9 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use nalgebra::{Quaternion, Vector3};
-use quadfmu::control::follow::{Discrete, DiscreteParams, Heuristics, Inputs, Options, Params, discrete_update, evaluate};
+use quadfmu::control::follow::{
+    Discrete, DiscreteParams, Heuristics, Inputs, Options, Params, discrete_update, evaluate,
+};
 use quadfmu::physics::airframe::Airframe;
 use quadfmu::physics::quadrotor::{QuadrotorInputs, QuadrotorParams, QuadrotorState, quadrotor_response};
 use quadfmu::scene::generate::open_field;
@@ -136,11 +138,17 @@ fn fly(
             d_min,
         };
         let now = k as f64 * p.field.sample_period;
-        let inputs = Inputs {
-            time: now,
-            ..inputs
-        };
-        let next = discrete_update(&p, &options, &DiscreteParams::DEFAULT, &inputs, integral, smoothed, &discrete, now);
+        let inputs = Inputs { time: now, ..inputs };
+        let next = discrete_update(
+            &p,
+            &options,
+            &DiscreteParams::DEFAULT,
+            &inputs,
+            integral,
+            smoothed,
+            &discrete,
+            now,
+        );
         trace.switches += usize::from(next.mode.active != discrete.mode.active);
         trace.blocked |= next.blocked.blocked;
         discrete = next;
@@ -307,7 +315,10 @@ fn the_safety_filter_keeps_off_an_obstacle_between_drone_and_setpoint() {
         // deadlock; the person's trail goes round obstacles, this setpoint does not): the drone
         // holds and says so
         let reached = (end - trace.setpoint).norm() < 0.2;
-        assert!(reached || trace.blocked, "{name}: stopped at {end:?} without reporting it");
+        assert!(
+            reached || trace.blocked,
+            "{name}: stopped at {end:?} without reporting it"
+        );
     }
 }
 
@@ -322,7 +333,10 @@ fn the_safety_filter_holds_the_drone_off_a_wall_it_cannot_pass_and_reports_block
     let trace = around(wall, Options::SAFE);
     let front = trace.position.iter().map(|p| p.x).fold(f64::MIN, f64::max);
     let last_second = &trace.position[trace.position.len() - 500..];
-    let drift = last_second.iter().map(|p| (p - last_second[0]).norm()).fold(0.0, f64::max);
+    let drift = last_second
+        .iter()
+        .map(|p| (p - last_second[0]).norm())
+        .fold(0.0, f64::max);
     println!(
         "safe long wall: min clearance {:.3} m, min barrier {:.4} m, blocked {}, farthest x {front:.3}, drift {drift:.3} m in the last second",
         trace.min_clearance, trace.min_barrier, trace.blocked

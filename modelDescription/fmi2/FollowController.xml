@@ -2502,7 +2502,7 @@
       <Unknown index="137" dependencies="57 70 74"/>
       <Unknown index="138" dependencies="58 71"/>
       <Unknown index="139" dependencies="108"/>
-      <Unknown index="140" dependencies="56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="140" dependencies="62 63 64"/>
       <Unknown index="141" dependencies="56 57 59 60 62 63 64 65 69 70 72 73 74 75 110 111"/>
       <Unknown index="142" dependencies="56 57 59 60 62 63 64 65 69 70 72 73 74 75 110 111"/>
       <Unknown index="143" dependencies=""/>
@@ -2542,7 +2542,7 @@
       <Unknown index="137" dependencies="3 4 40 57 70 74"/>
       <Unknown index="138" dependencies="5 40 58 71"/>
       <Unknown index="139" dependencies="40 41 42 108"/>
-      <Unknown index="140" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 54 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="140" dependencies="12 39 40 54 62 63 64"/>
       <Unknown index="141" dependencies="3 4 10 11 12 30 39 40 54 56 57 59 60 62 63 64 65 69 70 72 73 74 75 110 111"/>
       <Unknown index="142" dependencies="3 4 10 11 12 30 39 40 54 56 57 59 60 62 63 64 65 69 70 72 73 74 75 110 111"/>
       <Unknown index="143" dependencies="40"/>

@@ -697,7 +697,7 @@
     <Output valueReference="136" dependencies="56 69 73"/>
     <Output valueReference="137" dependencies="57 70"/>
     <Output valueReference="138" dependencies="107"/>
-    <Output valueReference="139" dependencies="55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110"/>
+    <Output valueReference="139" dependencies="61 62 63"/>
     <Output valueReference="140" dependencies="55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
     <Output valueReference="141" dependencies="55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
     <Output valueReference="142" dependencies=""/>
@@ -733,7 +733,7 @@
     <InitialUnknown valueReference="136" dependencies="2 3 39 56 69 73"/>
     <InitialUnknown valueReference="137" dependencies="4 39 57 70"/>
     <InitialUnknown valueReference="138" dependencies="39 40 41 107"/>
-    <InitialUnknown valueReference="139" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 53 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110"/>
+    <InitialUnknown valueReference="139" dependencies="11 38 39 53 61 62 63"/>
     <InitialUnknown valueReference="140" dependencies="2 3 9 10 11 29 38 39 53 55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
     <InitialUnknown valueReference="141" dependencies="2 3 9 10 11 29 38 39 53 55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
     <InitialUnknown valueReference="142" dependencies="39"/>

@@ -207,9 +207,10 @@ def table(results: dict[str, list[Margins]], separations: dict[str, dict[str, fl
 
 
 def default_points(directory) -> list:
-    from .trim import near_wall
+    from .trim import near_wall, wall_following
 
-    return [hover(), following(1.5), turn(1.5), near_wall(0.5, directory), near_wall(0.8, directory)]
+    return [hover(), following(1.5), turn(1.5), near_wall(0.5, directory), near_wall(0.8, directory),
+            wall_following(0.42, 1.0, directory)]
 
 
 def bode_figure(loops: dict[str, control.StateSpace], rows: list[Margins], title: str, path: pathlib.Path) -> None:

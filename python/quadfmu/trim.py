@@ -34,6 +34,9 @@ ROTOR_SPEEDS = [f"rotor_speed_{i}" for i in range(1, 5)]
 WRENCH = ["thrust_cmd", "torque_x", "torque_y", "torque_z"]
 CONTROLLER_STATES = ["altitude_integral", "force_x", "force_y"]
 POSE = ["x", "y", "z", "qw", "qx", "qy", "qz"]  # what the sensors read
+#: The controller's settings in every trim and linear model: the yaw scan is a reference signal
+#: (a sinusoid added to the heading), not part of the loops, so the loops are analysed without it.
+ANALYSIS = {"yaw_scan": 0.0}
 PERSON = ["person_x", "person_y", "person_z", "person_vx", "person_vy", "person_yaw", "person_yaw_rate"]
 
 
@@ -91,6 +94,20 @@ def near_wall(distance: float, directory) -> Motion:
     return Motion(f"wall at {distance:g} m (frozen)", scene=str(wall_scene(distance, directory)), frozen_at=(0.0, 0.0))
 
 
+def wall_following(gap: float, speed: float, directory) -> Motion:
+    """Following a person who walks parallel to a wall, `speed` m/s along it, with the wall face
+    `gap` from the drone's centre (just beyond the safety filter's body radius + margin) and the
+    setpoint 0.3 m from the face, inside that radius: the filter's constraint on the nearest
+    remembered wall point is active, and the lateral loop closes through it (the barrier
+    dynamics h'' + 2 lambda h' + lambda^2 h = 0 replace the position PD across the wall). The
+    drone is pinned beside the wall (a frozen point: the constraint holds it, so the residual
+    lateral acceleration is the constraint's); the memory holds the rays' hits there."""
+    person = (1.2, gap - 0.3)
+    return Motion(f"wall following at {gap:g} m, {speed:g} m/s (constraint active, frozen)",
+                  person=person, person_velocity=(speed, 0.0), scene=str(wall_scene(gap, directory)),
+                  frozen_at=(0.0, 0.0))
+
+
 @dataclass
 class OperatingPoint:
     motion: Motion
@@ -108,7 +125,8 @@ class Loop:
     def __init__(self, motion: Motion, version: str = "fmi3"):
         self.motion = motion
         self.plant = MEInstance(fmu_path("Quadrotor", version), {}, "trim-plant")
-        self.controller = MEInstance(fmu_path("FollowController", version), motion.controller, "trim-controller")
+        self.controller = MEInstance(fmu_path("FollowController", version), {**ANALYSIS, **motion.controller},
+                                     "trim-controller")
         self.sensors = None
         links = load().into("FollowController")
         self.sensor_links = [c for c in links if c.source == "ProximitySensors"]
@@ -192,7 +210,7 @@ def trim(motion: Motion, version: str = "fmi3", guess: OperatingPoint | None = N
             _, values = _evaluate(loop, z0)
             _, flags = loop.sensor_readings(values["sensors"])
             loop.controller.close()
-            loop.controller = MEInstance(fmu_path("FollowController", version), {**motion.controller, **flags,
+            loop.controller = MEInstance(fmu_path("FollowController", version), {**ANALYSIS, **motion.controller, **flags,
                                          **{k: v for k, v in values["controller"].items() if k not in CONTROLLER_STATES}},
                                          "trim-controller")
             # start the smoothed force at the field there: the hybrid Newton stalls from zero
@@ -202,7 +220,7 @@ def trim(motion: Motion, version: str = "fmi3", guess: OperatingPoint | None = N
         solution = root(lambda z: _evaluate(loop, z)[0], z0, method="hybr", tol=1e-13)
         residual, values = _evaluate(loop, solution.x)
         values["controller"].update(loop.sensor_readings(values["sensors"])[1])
-        values["controller"].update(motion.controller)
+        values["controller"].update({**ANALYSIS, **motion.controller})
         return OperatingPoint(motion, values["plant"], values["controller"], values["sensors"], float(np.max(np.abs(residual))),
                               values["acceleration"])
     finally:

@@ -245,8 +245,10 @@ fn setpoint<T: Real>(p: &Params<T>, o: &Options, x: &Inputs<T>, d: &Discrete, sp
     let at = point_behind(&trail, person, p.follow_dist, heading);
     let [dx, dy] = at.direction;
     let point = [at.point[0] - p.lateral_offset * dy, at.point[1] + p.lateral_offset * dx];
+    // the setpoint moves along the trail at the person's speed along it (the projection, not
+    // the norm: smooth at a standing person)
     let [vx, vy] = x.person_velocity;
-    let speed = (vx * vx + vy * vy).sqrt();
+    let speed = vx * dx + vy * dy;
     (point, [speed * dx, speed * dy], at.newer)
 }
 

@@ -143,8 +143,14 @@ pub fn filter<T: Real>(
     }
     // the nominal within the tilt box (what the cascade would fly without the filter)
     let (forward, left) = (c * nominal[0] + s * nominal[1], -s * nominal[0] + c * nominal[1]);
+    let inside = forward.abs() <= limit && left.abs() <= limit;
     let (forward, left) = (forward.max(-limit).min(limit), left.max(-limit).min(limit));
-    let boxed = [c * forward - s * left, s * forward + c * left];
+    // inside the box the nominal is its own projection (taken as is: no rounding from the turn)
+    let boxed = if inside {
+        nominal
+    } else {
+        [c * forward - s * left, s * forward + c * left]
+    };
     let (acceleration, feasible) = match project(nominal, &planes[..n]) {
         Some(a) => (a, true),
         None => match project(nominal, &planes[4..n]) {
@@ -159,10 +165,12 @@ pub fn filter<T: Real>(
         },
     };
     let (ex, ey) = (acceleration[0] - boxed[0], acceleration[1] - boxed[1]);
+    let squared = ex * ex + ey * ey;
     Filtered {
         acceleration,
         barrier,
-        correction: (ex * ex + ey * ey).sqrt(),
+        // |.| has no derivative at 0: there the correction's is taken as 0 (a subgradient)
+        correction: if squared > zero { squared.sqrt() } else { zero },
         feasible,
     }
 }
