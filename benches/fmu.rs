@@ -6,6 +6,10 @@
 //! - `sensor_query/N` and `clearance/N`: an 8-ray query and an exact clearance query at random
 //!   poses in a forest of N pillars (density 0.03 /m2: the field grows with N).
 //! - `controller_step`: one 2 ms FollowController step (sampled, through `Instance::do_step`).
+//! - `safety_filter/full_memory`: one safety-filter evaluation with the obstacle memory full
+//!   (64 points 0.45-3 m around the drone, the drone flying towards them), and
+//!   `controller_evaluate/{seed,safe}`: the controller's whole evaluation, seed 000's method
+//!   alone (the floor) and the default with the full memory.
 //! - `closed_loop_step`: one 2 ms PersonFollowing exchange (person, sensors, controller, plant:
 //!   two 1 ms plant RK4 steps) in forest-sparse.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, unsafe_code)]
@@ -255,6 +259,68 @@ fn sensor_queries(c: &mut Criterion) {
     clearance.finish();
 }
 
+fn safety_filter(c: &mut Criterion) {
+    use quadfmu::control::follow::{Discrete, Inputs, Options, Params, evaluate};
+    use quadfmu::control::memory::{MEMORY_CAPACITY, Remembered};
+    use quadfmu::control::safety::filter;
+
+    let p = Params::iris();
+    let mut rng = SplitMix64::new(17);
+    let points: Vec<[f64; 2]> = (0..MEMORY_CAPACITY)
+        .map(|_| {
+            let (angle, range) = (rng.uniform(-0.8, 0.8), rng.uniform(0.45, 3.0));
+            [range * f64::cos(angle), range * f64::sin(angle)]
+        })
+        .collect();
+    let mut group = c.benchmark_group("safety_filter");
+    group.bench_function("full_memory", |b| {
+        b.iter(|| {
+            black_box(filter(
+                black_box([2.0, 0.5]),
+                [0.0, 0.0],
+                [1.2, 0.1],
+                [0.3, 0.0],
+                0.05,
+                points.iter().copied(),
+                4.6,
+                &p.safety,
+                true,
+            ))
+        })
+    });
+    group.finish();
+    let mut discrete = Discrete::new(0.0);
+    for (slot, point) in discrete.memory.iter_mut().zip(&points) {
+        *slot = Remembered {
+            x: point[0],
+            y: point[1],
+            seen: 0.0,
+        };
+    }
+    discrete.memory_count = MEMORY_CAPACITY;
+    let x = Inputs {
+        time: 0.0,
+        position: Vector3::new(0.0, 0.0, 1.5),
+        velocity: Vector3::new(1.2, 0.1, 0.0),
+        attitude: Quaternion::identity(),
+        rates: Vector3::zeros(),
+        person: Vector3::new(3.0, 0.0, 0.0),
+        person_velocity: [1.2, 0.0],
+        person_yaw: 0.0,
+        person_yaw_rate: 0.0,
+        hits: [[0.0; 3]; 8],
+        hit: [false; 8],
+        d_min: 5.0,
+    };
+    let mut group = c.benchmark_group("controller_evaluate");
+    for (label, options) in [("seed", Options::SEED), ("safe", Options::SAFE)] {
+        group.bench_function(label, |b| {
+            b.iter(|| black_box(evaluate(&p, &options, black_box(&x), 0.0, [0.0; 2], &discrete, 0.1)))
+        });
+    }
+    group.finish();
+}
+
 fn controller_and_closed_loop(c: &mut Criterion) {
     let mut controller = instance("FollowController");
     let mut t = 0.0;
@@ -274,5 +340,5 @@ fn controller_and_closed_loop(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, plant_rk4_step, sensor_queries, controller_and_closed_loop);
+criterion_group!(benches, plant_rk4_step, sensor_queries, safety_filter, controller_and_closed_loop);
 criterion_main!(benches);
