@@ -133,6 +133,10 @@ class Fmu:
     def get_bools(self, *names: str) -> list[bool]:
         return [bool(b) for b in self.fmu.getBoolean([self.vr[n] for n in names])]
 
+    def get_ints(self, *names: str) -> list[int]:
+        refs = [self.vr[n] for n in names]
+        return list((self.fmu.getInteger if self.version == "fmi2" else self.fmu.getInt32)(refs))
+
     def get(self, *names: str) -> list[float]:
         refs = [self.vr[n] for n in names]
         return list((self.fmu.getReal if self.version == "fmi2" else self.fmu.getFloat64)(refs))

@@ -141,8 +141,12 @@ def test_bad_parameters_and_inputs(case):
     expect_error(fmu, lambda: fmu.set(smoothing_factor=0.0), "smoothing_factor = 0.0")
     expect_error(fmu, lambda: fmu.set(smoothing_factor=1.5), "smoothing_factor = 1.5")
     expect_error(fmu, lambda: fmu.set(sample_period=0.0), "sample_period = 0.0")
-    fmu.set(d_on=2.0, d_off=1.0)
+    expect_error(fmu, lambda: fmu.set(cbf_rate=0.0), "cbf_rate = 0.0")
+    expect_error(fmu, lambda: fmu.set(safety_margin=-0.1), "safety_margin = -0.1")
+    fmu.set(d_on=2.0, d_off=1.0, setpoint_mode="sideways")
     fmu.enter_initialization()
+    expect_error(fmu, fmu.fmu.exitInitializationMode, "setpoint_mode", "trail", "behind")
+    fmu.set(setpoint_mode="behind")
     expect_error(fmu, fmu.fmu.exitInitializationMode, "d_off", "must exceed d_on")
     fmu.set(d_off=2.5)
     fmu.fmu.exitInitializationMode()
@@ -154,3 +158,34 @@ def test_bad_parameters_and_inputs(case):
     expect_error(fmu, lambda: fmu.set(d_min=math.inf), "d_min = inf")
     assert fmu.get("rotor_speed_cmd_1") == before, "a refused input leaves the last good command"
     fmu.free()
+
+
+@pytest.mark.parametrize("version", VERSIONS)
+def test_the_memory_and_the_trail_are_discrete_states_that_serialize(version):
+    """A CS run in front of a pillar: the memory fills from the hit inputs, the trail grows with
+    the person's walk; a serialized state restored into a fresh instance continues bit for bit,
+    and the filter keeps the commanded acceleration off the remembered point."""
+    def make():
+        fmu = Fmu(version, "CoSimulation", model="FollowController")
+        fmu.initialize(x=-1.2, z=1.5, person_x=0.0, d_min=0.9, hit_E=True, hit_E_x=-0.3, hit_E_y=0.0, hit_E_z=1.5)
+        return fmu
+
+    fmu = make()
+    t = 0.0
+    for k in range(50):
+        fmu.set(person_x=0.01 * k)  # the person walks east at 5 m/s: a crumb every 0.1 m
+        fmu.step(t, 0.002)
+        t += 0.002
+    assert fmu.get_ints("memory_count")[0] == 1 and fmu.get_ints("trail_count")[0] >= 14
+    # the point 0.9 m ahead: barrier 0.9 - 0.4, and the filter cut the pull towards it
+    assert abs(fmu.get("barrier")[0] - 0.5) < 1e-12
+    blob = fmu.fmu.serializeFMUState(fmu.fmu.getFMUState())
+    other = make()
+    other.fmu.setFMUState(other.fmu.deserializeFMUState(blob))
+    for f in (fmu, other):
+        f.set(person_x=1.5)
+        f.step(t, 0.01)
+    names = ["rotor_speed_cmd_1", "barrier", "accel_cmd_x", "setpoint_x", "trail_1_x", "memory_1_x"]
+    assert fmu.get(*names) == other.get(*names)
+    fmu.free()
+    other.free()

@@ -87,3 +87,19 @@ def test_linear_loops_match_the_nonlinear_fmus_up_to_crossover(hover_model):
         assert len(points) >= 5 and max(p.omega for p in points) >= 0.99 * crossover
         for p in points:
             assert abs(p.gain_error_db) < 1.0 and abs(p.phase_error_deg) < 5.0, p
+
+
+def test_the_wall_following_point_closes_through_the_active_constraint_and_meets_the_margin_bar(tmp_path):
+    from quadfmu.linearize import MEInstance
+
+    point = trim.trim(trim.wall_following(0.42, 1.0, tmp_path))
+    controller = MEInstance(fmu_path("fmi3", "FollowController"), point.controller, "wall-following")
+    correction, barrier = controller.get(["filter_correction", "barrier"])
+    controller.close()
+    # the filter is active there (the setpoint lies inside the body radius + margin of the wall)
+    assert correction > 0.1 and 0.0 < barrier < 0.05, (correction, barrier)
+    model, rows = loops.analyse(point)
+    assert loops.closed_loop_is_stable(model)
+    for r in rows:
+        assert r.gain_margin_db >= 6.0 and r.phase_margin_deg >= 45.0, r
+        assert 0.0 < r.disk_margin and r.peak_sensitivity < 2.0, r

@@ -145,7 +145,10 @@ def _crossings(values: np.ndarray) -> np.ndarray:
 def margins(L: control.StateSpace, name: str) -> Margins:
     """Classical margins from L's frequency response on a dense grid (interpolated crossings:
     python-control's polynomial method is ill-conditioned for these 20-state sampled loops),
-    the disk margin (python-control) and Ms."""
+    the disk margin (python-control) and Ms. The phase margin is the smallest phase change, lag
+    or lead, that brings a gain crossover onto -180 deg (through the active constraint of the
+    wall-following point the x loop crosses over at +66 deg: 114 deg from -180 either way);
+    stability itself is checked on the closed loop's eigenvalues."""
     omega = frequency_grid(L.dt)
     l_jw = L.frequency_response(omega).complex.ravel()
     log_mag = np.log10(np.abs(l_jw))
@@ -154,7 +157,7 @@ def margins(L: control.StateSpace, name: str) -> Margins:
     pm, crossover = math.inf, math.nan
     for i in _crossings(log_mag):
         f = log_mag[i] / (log_mag[i] - log_mag[i + 1])
-        pm = min(pm, from_minus_180[i] + f * (from_minus_180[i + 1] - from_minus_180[i]))
+        pm = min(pm, abs(from_minus_180[i] + f * (from_minus_180[i + 1] - from_minus_180[i])))
         crossover = omega[i] * (omega[i + 1] / omega[i]) ** f
     gm_up, gm_down = math.inf, -math.inf
     for i in _crossings(from_minus_180):
