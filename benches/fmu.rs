@@ -7,7 +7,7 @@
 //!   poses in a forest of N pillars (density 0.03 /m2: the field grows with N).
 //! - `controller_step`: one 2 ms FollowController step (sampled, through `Instance::do_step`).
 //! - `safety_filter/full_memory`: one safety-filter evaluation with the obstacle memory full
-//!   (64 points 0.45-3 m around the drone, the drone flying towards them), and
+//!   (128 points 0.45-3 m around the drone, the drone flying towards them), and
 //!   `controller_evaluate/{seed,safe}`: the controller's whole evaluation, seed 000's method
 //!   alone (the floor) and the default with the full memory.
 //! - `closed_loop_step`: one 2 ms PersonFollowing exchange (person, sensors, controller, plant:
@@ -340,5 +340,11 @@ fn controller_and_closed_loop(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, plant_rk4_step, sensor_queries, safety_filter, controller_and_closed_loop);
+criterion_group!(
+    benches,
+    plant_rk4_step,
+    sensor_queries,
+    safety_filter,
+    controller_and_closed_loop
+);
 criterion_main!(benches);

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FollowController" guid="{a40327f8-a8d0-ba02-7829-0c48df11ecaf}" description="Avoidance-augmented cascaded controller: setpoint behind the person, repulsive + vortex field with blending, hysteresis, smoothing, saturation; altitude PID, position PD, attitude PD, yaw PD, priority mixer" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="1">
+<fmiModelDescription fmiVersion="2.0" modelName="FollowController" guid="{1eb5fbe3-2f2d-21e0-72be-29c910b01f2b}" description="Avoidance-augmented cascaded controller: setpoint behind the person, repulsive + vortex field with blending, hysteresis, smoothing, saturation; altitude PID, position PD, attitude PD, yaw PD, priority mixer" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="1">
   <ModelExchange modelIdentifier="FollowController" completedIntegratorStepNotNeeded="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="FollowController" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -244,7 +244,7 @@
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable name="memory_merge" valueReference="44" description="Obstacle memory: a hit closer than this to a remembered point replaces it" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10.0" start="0.1"/>
+      <Real unit="m" min="0.001" max="10.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 46 -->
     <ScalarVariable name="memory_age" valueReference="45" description="Obstacle memory: a point not detected again for this long is forgotten" causality="parameter" variability="fixed" initial="exact">
@@ -1451,1027 +1451,1795 @@
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 347 -->
-    <ScalarVariable name="trail_1_x" valueReference="346" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_65_x" valueReference="346" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 348 -->
-    <ScalarVariable name="trail_1_y" valueReference="347" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_65_y" valueReference="347" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 349 -->
-    <ScalarVariable name="trail_2_x" valueReference="348" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_65_seen" valueReference="348" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 350 -->
-    <ScalarVariable name="trail_2_y" valueReference="349" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_66_x" valueReference="349" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 351 -->
-    <ScalarVariable name="trail_3_x" valueReference="350" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_66_y" valueReference="350" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 352 -->
-    <ScalarVariable name="trail_3_y" valueReference="351" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_66_seen" valueReference="351" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 353 -->
-    <ScalarVariable name="trail_4_x" valueReference="352" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_67_x" valueReference="352" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 354 -->
-    <ScalarVariable name="trail_4_y" valueReference="353" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_67_y" valueReference="353" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 355 -->
-    <ScalarVariable name="trail_5_x" valueReference="354" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_67_seen" valueReference="354" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 356 -->
-    <ScalarVariable name="trail_5_y" valueReference="355" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_68_x" valueReference="355" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 357 -->
-    <ScalarVariable name="trail_6_x" valueReference="356" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_68_y" valueReference="356" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 358 -->
-    <ScalarVariable name="trail_6_y" valueReference="357" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_68_seen" valueReference="357" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 359 -->
-    <ScalarVariable name="trail_7_x" valueReference="358" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_69_x" valueReference="358" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 360 -->
-    <ScalarVariable name="trail_7_y" valueReference="359" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_69_y" valueReference="359" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 361 -->
-    <ScalarVariable name="trail_8_x" valueReference="360" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_69_seen" valueReference="360" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 362 -->
-    <ScalarVariable name="trail_8_y" valueReference="361" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_70_x" valueReference="361" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 363 -->
-    <ScalarVariable name="trail_9_x" valueReference="362" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_70_y" valueReference="362" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 364 -->
-    <ScalarVariable name="trail_9_y" valueReference="363" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_70_seen" valueReference="363" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 365 -->
-    <ScalarVariable name="trail_10_x" valueReference="364" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_71_x" valueReference="364" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 366 -->
-    <ScalarVariable name="trail_10_y" valueReference="365" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_71_y" valueReference="365" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 367 -->
-    <ScalarVariable name="trail_11_x" valueReference="366" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_71_seen" valueReference="366" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 368 -->
-    <ScalarVariable name="trail_11_y" valueReference="367" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_72_x" valueReference="367" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 369 -->
-    <ScalarVariable name="trail_12_x" valueReference="368" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_72_y" valueReference="368" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 370 -->
-    <ScalarVariable name="trail_12_y" valueReference="369" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_72_seen" valueReference="369" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 371 -->
-    <ScalarVariable name="trail_13_x" valueReference="370" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_73_x" valueReference="370" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 372 -->
-    <ScalarVariable name="trail_13_y" valueReference="371" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_73_y" valueReference="371" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 373 -->
-    <ScalarVariable name="trail_14_x" valueReference="372" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_73_seen" valueReference="372" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 374 -->
-    <ScalarVariable name="trail_14_y" valueReference="373" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_74_x" valueReference="373" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 375 -->
-    <ScalarVariable name="trail_15_x" valueReference="374" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_74_y" valueReference="374" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 376 -->
-    <ScalarVariable name="trail_15_y" valueReference="375" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_74_seen" valueReference="375" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 377 -->
-    <ScalarVariable name="trail_16_x" valueReference="376" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_75_x" valueReference="376" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 378 -->
-    <ScalarVariable name="trail_16_y" valueReference="377" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_75_y" valueReference="377" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 379 -->
-    <ScalarVariable name="trail_17_x" valueReference="378" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_75_seen" valueReference="378" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 380 -->
-    <ScalarVariable name="trail_17_y" valueReference="379" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_76_x" valueReference="379" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 381 -->
-    <ScalarVariable name="trail_18_x" valueReference="380" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_76_y" valueReference="380" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 382 -->
-    <ScalarVariable name="trail_18_y" valueReference="381" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_76_seen" valueReference="381" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 383 -->
-    <ScalarVariable name="trail_19_x" valueReference="382" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_77_x" valueReference="382" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 384 -->
-    <ScalarVariable name="trail_19_y" valueReference="383" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_77_y" valueReference="383" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 385 -->
-    <ScalarVariable name="trail_20_x" valueReference="384" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_77_seen" valueReference="384" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 386 -->
-    <ScalarVariable name="trail_20_y" valueReference="385" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_78_x" valueReference="385" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 387 -->
-    <ScalarVariable name="trail_21_x" valueReference="386" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_78_y" valueReference="386" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 388 -->
-    <ScalarVariable name="trail_21_y" valueReference="387" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_78_seen" valueReference="387" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 389 -->
-    <ScalarVariable name="trail_22_x" valueReference="388" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_79_x" valueReference="388" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 390 -->
-    <ScalarVariable name="trail_22_y" valueReference="389" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_79_y" valueReference="389" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 391 -->
-    <ScalarVariable name="trail_23_x" valueReference="390" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_79_seen" valueReference="390" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 392 -->
-    <ScalarVariable name="trail_23_y" valueReference="391" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_80_x" valueReference="391" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 393 -->
-    <ScalarVariable name="trail_24_x" valueReference="392" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_80_y" valueReference="392" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 394 -->
-    <ScalarVariable name="trail_24_y" valueReference="393" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_80_seen" valueReference="393" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 395 -->
-    <ScalarVariable name="trail_25_x" valueReference="394" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_81_x" valueReference="394" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 396 -->
-    <ScalarVariable name="trail_25_y" valueReference="395" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_81_y" valueReference="395" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 397 -->
-    <ScalarVariable name="trail_26_x" valueReference="396" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_81_seen" valueReference="396" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 398 -->
-    <ScalarVariable name="trail_26_y" valueReference="397" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_82_x" valueReference="397" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 399 -->
-    <ScalarVariable name="trail_27_x" valueReference="398" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_82_y" valueReference="398" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 400 -->
-    <ScalarVariable name="trail_27_y" valueReference="399" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_82_seen" valueReference="399" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 401 -->
-    <ScalarVariable name="trail_28_x" valueReference="400" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_83_x" valueReference="400" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 402 -->
-    <ScalarVariable name="trail_28_y" valueReference="401" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_83_y" valueReference="401" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 403 -->
-    <ScalarVariable name="trail_29_x" valueReference="402" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_83_seen" valueReference="402" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 404 -->
-    <ScalarVariable name="trail_29_y" valueReference="403" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_84_x" valueReference="403" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 405 -->
-    <ScalarVariable name="trail_30_x" valueReference="404" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_84_y" valueReference="404" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 406 -->
-    <ScalarVariable name="trail_30_y" valueReference="405" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_84_seen" valueReference="405" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 407 -->
-    <ScalarVariable name="trail_31_x" valueReference="406" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_85_x" valueReference="406" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 408 -->
-    <ScalarVariable name="trail_31_y" valueReference="407" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_85_y" valueReference="407" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 409 -->
-    <ScalarVariable name="trail_32_x" valueReference="408" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_85_seen" valueReference="408" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 410 -->
-    <ScalarVariable name="trail_32_y" valueReference="409" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_86_x" valueReference="409" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 411 -->
-    <ScalarVariable name="trail_33_x" valueReference="410" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_86_y" valueReference="410" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 412 -->
-    <ScalarVariable name="trail_33_y" valueReference="411" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_86_seen" valueReference="411" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 413 -->
-    <ScalarVariable name="trail_34_x" valueReference="412" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_87_x" valueReference="412" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 414 -->
-    <ScalarVariable name="trail_34_y" valueReference="413" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_87_y" valueReference="413" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 415 -->
-    <ScalarVariable name="trail_35_x" valueReference="414" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_87_seen" valueReference="414" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 416 -->
-    <ScalarVariable name="trail_35_y" valueReference="415" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_88_x" valueReference="415" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 417 -->
-    <ScalarVariable name="trail_36_x" valueReference="416" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_88_y" valueReference="416" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 418 -->
-    <ScalarVariable name="trail_36_y" valueReference="417" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_88_seen" valueReference="417" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 419 -->
-    <ScalarVariable name="trail_37_x" valueReference="418" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_89_x" valueReference="418" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 420 -->
-    <ScalarVariable name="trail_37_y" valueReference="419" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_89_y" valueReference="419" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 421 -->
-    <ScalarVariable name="trail_38_x" valueReference="420" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_89_seen" valueReference="420" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 422 -->
-    <ScalarVariable name="trail_38_y" valueReference="421" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_90_x" valueReference="421" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 423 -->
-    <ScalarVariable name="trail_39_x" valueReference="422" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_90_y" valueReference="422" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 424 -->
-    <ScalarVariable name="trail_39_y" valueReference="423" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_90_seen" valueReference="423" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 425 -->
-    <ScalarVariable name="trail_40_x" valueReference="424" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_91_x" valueReference="424" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 426 -->
-    <ScalarVariable name="trail_40_y" valueReference="425" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_91_y" valueReference="425" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 427 -->
-    <ScalarVariable name="trail_41_x" valueReference="426" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_91_seen" valueReference="426" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 428 -->
-    <ScalarVariable name="trail_41_y" valueReference="427" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_92_x" valueReference="427" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 429 -->
-    <ScalarVariable name="trail_42_x" valueReference="428" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_92_y" valueReference="428" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 430 -->
-    <ScalarVariable name="trail_42_y" valueReference="429" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_92_seen" valueReference="429" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 431 -->
-    <ScalarVariable name="trail_43_x" valueReference="430" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_93_x" valueReference="430" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 432 -->
-    <ScalarVariable name="trail_43_y" valueReference="431" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_93_y" valueReference="431" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 433 -->
-    <ScalarVariable name="trail_44_x" valueReference="432" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_93_seen" valueReference="432" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 434 -->
-    <ScalarVariable name="trail_44_y" valueReference="433" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_94_x" valueReference="433" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 435 -->
-    <ScalarVariable name="trail_45_x" valueReference="434" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_94_y" valueReference="434" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 436 -->
-    <ScalarVariable name="trail_45_y" valueReference="435" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_94_seen" valueReference="435" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 437 -->
-    <ScalarVariable name="trail_46_x" valueReference="436" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_95_x" valueReference="436" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 438 -->
-    <ScalarVariable name="trail_46_y" valueReference="437" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_95_y" valueReference="437" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 439 -->
-    <ScalarVariable name="trail_47_x" valueReference="438" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_95_seen" valueReference="438" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 440 -->
-    <ScalarVariable name="trail_47_y" valueReference="439" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_96_x" valueReference="439" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 441 -->
-    <ScalarVariable name="trail_48_x" valueReference="440" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_96_y" valueReference="440" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 442 -->
-    <ScalarVariable name="trail_48_y" valueReference="441" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_96_seen" valueReference="441" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 443 -->
-    <ScalarVariable name="trail_49_x" valueReference="442" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_97_x" valueReference="442" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 444 -->
-    <ScalarVariable name="trail_49_y" valueReference="443" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_97_y" valueReference="443" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 445 -->
-    <ScalarVariable name="trail_50_x" valueReference="444" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_97_seen" valueReference="444" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 446 -->
-    <ScalarVariable name="trail_50_y" valueReference="445" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_98_x" valueReference="445" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 447 -->
-    <ScalarVariable name="trail_51_x" valueReference="446" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_98_y" valueReference="446" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 448 -->
-    <ScalarVariable name="trail_51_y" valueReference="447" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_98_seen" valueReference="447" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 449 -->
-    <ScalarVariable name="trail_52_x" valueReference="448" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_99_x" valueReference="448" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 450 -->
-    <ScalarVariable name="trail_52_y" valueReference="449" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_99_y" valueReference="449" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 451 -->
-    <ScalarVariable name="trail_53_x" valueReference="450" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_99_seen" valueReference="450" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 452 -->
-    <ScalarVariable name="trail_53_y" valueReference="451" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_100_x" valueReference="451" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 453 -->
-    <ScalarVariable name="trail_54_x" valueReference="452" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_100_y" valueReference="452" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 454 -->
-    <ScalarVariable name="trail_54_y" valueReference="453" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_100_seen" valueReference="453" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 455 -->
-    <ScalarVariable name="trail_55_x" valueReference="454" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_101_x" valueReference="454" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 456 -->
-    <ScalarVariable name="trail_55_y" valueReference="455" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_101_y" valueReference="455" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 457 -->
-    <ScalarVariable name="trail_56_x" valueReference="456" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_101_seen" valueReference="456" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 458 -->
-    <ScalarVariable name="trail_56_y" valueReference="457" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_102_x" valueReference="457" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 459 -->
-    <ScalarVariable name="trail_57_x" valueReference="458" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_102_y" valueReference="458" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 460 -->
-    <ScalarVariable name="trail_57_y" valueReference="459" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_102_seen" valueReference="459" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 461 -->
-    <ScalarVariable name="trail_58_x" valueReference="460" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_103_x" valueReference="460" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 462 -->
-    <ScalarVariable name="trail_58_y" valueReference="461" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_103_y" valueReference="461" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 463 -->
-    <ScalarVariable name="trail_59_x" valueReference="462" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_103_seen" valueReference="462" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 464 -->
-    <ScalarVariable name="trail_59_y" valueReference="463" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_104_x" valueReference="463" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 465 -->
-    <ScalarVariable name="trail_60_x" valueReference="464" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_104_y" valueReference="464" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 466 -->
-    <ScalarVariable name="trail_60_y" valueReference="465" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_104_seen" valueReference="465" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 467 -->
-    <ScalarVariable name="trail_61_x" valueReference="466" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_105_x" valueReference="466" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 468 -->
-    <ScalarVariable name="trail_61_y" valueReference="467" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_105_y" valueReference="467" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 469 -->
-    <ScalarVariable name="trail_62_x" valueReference="468" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_105_seen" valueReference="468" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 470 -->
-    <ScalarVariable name="trail_62_y" valueReference="469" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_106_x" valueReference="469" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 471 -->
-    <ScalarVariable name="trail_63_x" valueReference="470" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_106_y" valueReference="470" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 472 -->
-    <ScalarVariable name="trail_63_y" valueReference="471" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_106_seen" valueReference="471" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 473 -->
-    <ScalarVariable name="trail_64_x" valueReference="472" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_107_x" valueReference="472" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 474 -->
-    <ScalarVariable name="trail_64_y" valueReference="473" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_107_y" valueReference="473" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 475 -->
-    <ScalarVariable name="trail_65_x" valueReference="474" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_107_seen" valueReference="474" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 476 -->
-    <ScalarVariable name="trail_65_y" valueReference="475" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_108_x" valueReference="475" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 477 -->
-    <ScalarVariable name="trail_66_x" valueReference="476" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_108_y" valueReference="476" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 478 -->
-    <ScalarVariable name="trail_66_y" valueReference="477" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_108_seen" valueReference="477" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 479 -->
-    <ScalarVariable name="trail_67_x" valueReference="478" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_109_x" valueReference="478" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 480 -->
-    <ScalarVariable name="trail_67_y" valueReference="479" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_109_y" valueReference="479" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 481 -->
-    <ScalarVariable name="trail_68_x" valueReference="480" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_109_seen" valueReference="480" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 482 -->
-    <ScalarVariable name="trail_68_y" valueReference="481" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_110_x" valueReference="481" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 483 -->
-    <ScalarVariable name="trail_69_x" valueReference="482" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_110_y" valueReference="482" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 484 -->
-    <ScalarVariable name="trail_69_y" valueReference="483" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_110_seen" valueReference="483" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 485 -->
-    <ScalarVariable name="trail_70_x" valueReference="484" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_111_x" valueReference="484" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 486 -->
-    <ScalarVariable name="trail_70_y" valueReference="485" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_111_y" valueReference="485" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 487 -->
-    <ScalarVariable name="trail_71_x" valueReference="486" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_111_seen" valueReference="486" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 488 -->
-    <ScalarVariable name="trail_71_y" valueReference="487" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_112_x" valueReference="487" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 489 -->
-    <ScalarVariable name="trail_72_x" valueReference="488" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_112_y" valueReference="488" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 490 -->
-    <ScalarVariable name="trail_72_y" valueReference="489" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_112_seen" valueReference="489" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 491 -->
-    <ScalarVariable name="trail_73_x" valueReference="490" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_113_x" valueReference="490" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 492 -->
-    <ScalarVariable name="trail_73_y" valueReference="491" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_113_y" valueReference="491" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 493 -->
-    <ScalarVariable name="trail_74_x" valueReference="492" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_113_seen" valueReference="492" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 494 -->
-    <ScalarVariable name="trail_74_y" valueReference="493" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_114_x" valueReference="493" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 495 -->
-    <ScalarVariable name="trail_75_x" valueReference="494" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_114_y" valueReference="494" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 496 -->
-    <ScalarVariable name="trail_75_y" valueReference="495" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_114_seen" valueReference="495" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 497 -->
-    <ScalarVariable name="trail_76_x" valueReference="496" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_115_x" valueReference="496" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 498 -->
-    <ScalarVariable name="trail_76_y" valueReference="497" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_115_y" valueReference="497" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 499 -->
-    <ScalarVariable name="trail_77_x" valueReference="498" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_115_seen" valueReference="498" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 500 -->
-    <ScalarVariable name="trail_77_y" valueReference="499" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_116_x" valueReference="499" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 501 -->
-    <ScalarVariable name="trail_78_x" valueReference="500" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_116_y" valueReference="500" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 502 -->
-    <ScalarVariable name="trail_78_y" valueReference="501" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_116_seen" valueReference="501" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 503 -->
-    <ScalarVariable name="trail_79_x" valueReference="502" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_117_x" valueReference="502" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 504 -->
-    <ScalarVariable name="trail_79_y" valueReference="503" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_117_y" valueReference="503" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 505 -->
-    <ScalarVariable name="trail_80_x" valueReference="504" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_117_seen" valueReference="504" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 506 -->
-    <ScalarVariable name="trail_80_y" valueReference="505" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_118_x" valueReference="505" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 507 -->
-    <ScalarVariable name="trail_81_x" valueReference="506" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_118_y" valueReference="506" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 508 -->
-    <ScalarVariable name="trail_81_y" valueReference="507" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_118_seen" valueReference="507" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 509 -->
-    <ScalarVariable name="trail_82_x" valueReference="508" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_119_x" valueReference="508" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 510 -->
-    <ScalarVariable name="trail_82_y" valueReference="509" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_119_y" valueReference="509" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 511 -->
-    <ScalarVariable name="trail_83_x" valueReference="510" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_119_seen" valueReference="510" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 512 -->
-    <ScalarVariable name="trail_83_y" valueReference="511" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_120_x" valueReference="511" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 513 -->
-    <ScalarVariable name="trail_84_x" valueReference="512" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_120_y" valueReference="512" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 514 -->
-    <ScalarVariable name="trail_84_y" valueReference="513" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_120_seen" valueReference="513" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 515 -->
-    <ScalarVariable name="trail_85_x" valueReference="514" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_121_x" valueReference="514" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 516 -->
-    <ScalarVariable name="trail_85_y" valueReference="515" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_121_y" valueReference="515" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 517 -->
-    <ScalarVariable name="trail_86_x" valueReference="516" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_121_seen" valueReference="516" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 518 -->
-    <ScalarVariable name="trail_86_y" valueReference="517" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_122_x" valueReference="517" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 519 -->
-    <ScalarVariable name="trail_87_x" valueReference="518" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_122_y" valueReference="518" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 520 -->
-    <ScalarVariable name="trail_87_y" valueReference="519" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_122_seen" valueReference="519" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 521 -->
-    <ScalarVariable name="trail_88_x" valueReference="520" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_123_x" valueReference="520" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 522 -->
-    <ScalarVariable name="trail_88_y" valueReference="521" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_123_y" valueReference="521" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 523 -->
-    <ScalarVariable name="trail_89_x" valueReference="522" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_123_seen" valueReference="522" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 524 -->
-    <ScalarVariable name="trail_89_y" valueReference="523" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_124_x" valueReference="523" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 525 -->
-    <ScalarVariable name="trail_90_x" valueReference="524" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_124_y" valueReference="524" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 526 -->
-    <ScalarVariable name="trail_90_y" valueReference="525" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_124_seen" valueReference="525" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 527 -->
-    <ScalarVariable name="trail_91_x" valueReference="526" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_125_x" valueReference="526" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 528 -->
-    <ScalarVariable name="trail_91_y" valueReference="527" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_125_y" valueReference="527" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 529 -->
-    <ScalarVariable name="trail_92_x" valueReference="528" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_125_seen" valueReference="528" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 530 -->
-    <ScalarVariable name="trail_92_y" valueReference="529" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_126_x" valueReference="529" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 531 -->
-    <ScalarVariable name="trail_93_x" valueReference="530" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_126_y" valueReference="530" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 532 -->
-    <ScalarVariable name="trail_93_y" valueReference="531" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_126_seen" valueReference="531" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 533 -->
-    <ScalarVariable name="trail_94_x" valueReference="532" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_127_x" valueReference="532" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 534 -->
-    <ScalarVariable name="trail_94_y" valueReference="533" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_127_y" valueReference="533" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 535 -->
-    <ScalarVariable name="trail_95_x" valueReference="534" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_127_seen" valueReference="534" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 536 -->
-    <ScalarVariable name="trail_95_y" valueReference="535" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_128_x" valueReference="535" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 537 -->
-    <ScalarVariable name="trail_96_x" valueReference="536" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_128_y" valueReference="536" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 538 -->
-    <ScalarVariable name="trail_96_y" valueReference="537" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_128_seen" valueReference="537" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 539 -->
-    <ScalarVariable name="trail_97_x" valueReference="538" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_1_x" valueReference="538" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 540 -->
-    <ScalarVariable name="trail_97_y" valueReference="539" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_1_y" valueReference="539" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 541 -->
-    <ScalarVariable name="trail_98_x" valueReference="540" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_2_x" valueReference="540" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 542 -->
-    <ScalarVariable name="trail_98_y" valueReference="541" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_2_y" valueReference="541" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 543 -->
-    <ScalarVariable name="trail_99_x" valueReference="542" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_3_x" valueReference="542" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 544 -->
-    <ScalarVariable name="trail_99_y" valueReference="543" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_3_y" valueReference="543" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 545 -->
-    <ScalarVariable name="trail_100_x" valueReference="544" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_4_x" valueReference="544" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 546 -->
-    <ScalarVariable name="trail_100_y" valueReference="545" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_4_y" valueReference="545" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 547 -->
-    <ScalarVariable name="trail_101_x" valueReference="546" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_5_x" valueReference="546" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 548 -->
-    <ScalarVariable name="trail_101_y" valueReference="547" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_5_y" valueReference="547" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 549 -->
-    <ScalarVariable name="trail_102_x" valueReference="548" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_6_x" valueReference="548" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 550 -->
-    <ScalarVariable name="trail_102_y" valueReference="549" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_6_y" valueReference="549" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 551 -->
-    <ScalarVariable name="trail_103_x" valueReference="550" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_7_x" valueReference="550" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 552 -->
-    <ScalarVariable name="trail_103_y" valueReference="551" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_7_y" valueReference="551" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 553 -->
-    <ScalarVariable name="trail_104_x" valueReference="552" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_8_x" valueReference="552" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 554 -->
-    <ScalarVariable name="trail_104_y" valueReference="553" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_8_y" valueReference="553" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 555 -->
-    <ScalarVariable name="trail_105_x" valueReference="554" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_9_x" valueReference="554" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 556 -->
-    <ScalarVariable name="trail_105_y" valueReference="555" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_9_y" valueReference="555" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 557 -->
-    <ScalarVariable name="trail_106_x" valueReference="556" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_10_x" valueReference="556" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 558 -->
-    <ScalarVariable name="trail_106_y" valueReference="557" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_10_y" valueReference="557" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 559 -->
-    <ScalarVariable name="trail_107_x" valueReference="558" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_11_x" valueReference="558" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 560 -->
-    <ScalarVariable name="trail_107_y" valueReference="559" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_11_y" valueReference="559" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 561 -->
-    <ScalarVariable name="trail_108_x" valueReference="560" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_12_x" valueReference="560" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 562 -->
-    <ScalarVariable name="trail_108_y" valueReference="561" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_12_y" valueReference="561" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 563 -->
-    <ScalarVariable name="trail_109_x" valueReference="562" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_13_x" valueReference="562" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 564 -->
-    <ScalarVariable name="trail_109_y" valueReference="563" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_13_y" valueReference="563" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 565 -->
-    <ScalarVariable name="trail_110_x" valueReference="564" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_14_x" valueReference="564" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 566 -->
-    <ScalarVariable name="trail_110_y" valueReference="565" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_14_y" valueReference="565" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 567 -->
-    <ScalarVariable name="trail_111_x" valueReference="566" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_15_x" valueReference="566" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 568 -->
-    <ScalarVariable name="trail_111_y" valueReference="567" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_15_y" valueReference="567" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 569 -->
-    <ScalarVariable name="trail_112_x" valueReference="568" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_16_x" valueReference="568" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 570 -->
-    <ScalarVariable name="trail_112_y" valueReference="569" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_16_y" valueReference="569" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 571 -->
-    <ScalarVariable name="trail_113_x" valueReference="570" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_17_x" valueReference="570" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 572 -->
-    <ScalarVariable name="trail_113_y" valueReference="571" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_17_y" valueReference="571" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 573 -->
-    <ScalarVariable name="trail_114_x" valueReference="572" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_18_x" valueReference="572" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 574 -->
-    <ScalarVariable name="trail_114_y" valueReference="573" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_18_y" valueReference="573" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 575 -->
-    <ScalarVariable name="trail_115_x" valueReference="574" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_19_x" valueReference="574" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 576 -->
-    <ScalarVariable name="trail_115_y" valueReference="575" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_19_y" valueReference="575" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 577 -->
-    <ScalarVariable name="trail_116_x" valueReference="576" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_20_x" valueReference="576" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 578 -->
-    <ScalarVariable name="trail_116_y" valueReference="577" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_20_y" valueReference="577" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 579 -->
-    <ScalarVariable name="trail_117_x" valueReference="578" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_21_x" valueReference="578" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 580 -->
-    <ScalarVariable name="trail_117_y" valueReference="579" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_21_y" valueReference="579" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 581 -->
-    <ScalarVariable name="trail_118_x" valueReference="580" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_22_x" valueReference="580" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 582 -->
-    <ScalarVariable name="trail_118_y" valueReference="581" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_22_y" valueReference="581" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 583 -->
-    <ScalarVariable name="trail_119_x" valueReference="582" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_23_x" valueReference="582" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 584 -->
-    <ScalarVariable name="trail_119_y" valueReference="583" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_23_y" valueReference="583" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 585 -->
-    <ScalarVariable name="trail_120_x" valueReference="584" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_24_x" valueReference="584" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 586 -->
-    <ScalarVariable name="trail_120_y" valueReference="585" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_24_y" valueReference="585" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 587 -->
-    <ScalarVariable name="trail_121_x" valueReference="586" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_25_x" valueReference="586" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 588 -->
-    <ScalarVariable name="trail_121_y" valueReference="587" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_25_y" valueReference="587" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 589 -->
-    <ScalarVariable name="trail_122_x" valueReference="588" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_26_x" valueReference="588" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 590 -->
-    <ScalarVariable name="trail_122_y" valueReference="589" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_26_y" valueReference="589" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 591 -->
-    <ScalarVariable name="trail_123_x" valueReference="590" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_27_x" valueReference="590" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 592 -->
-    <ScalarVariable name="trail_123_y" valueReference="591" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_27_y" valueReference="591" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 593 -->
-    <ScalarVariable name="trail_124_x" valueReference="592" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_28_x" valueReference="592" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 594 -->
-    <ScalarVariable name="trail_124_y" valueReference="593" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_28_y" valueReference="593" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 595 -->
-    <ScalarVariable name="trail_125_x" valueReference="594" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_29_x" valueReference="594" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 596 -->
-    <ScalarVariable name="trail_125_y" valueReference="595" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_29_y" valueReference="595" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 597 -->
-    <ScalarVariable name="trail_126_x" valueReference="596" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_30_x" valueReference="596" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 598 -->
-    <ScalarVariable name="trail_126_y" valueReference="597" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_30_y" valueReference="597" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 599 -->
-    <ScalarVariable name="trail_127_x" valueReference="598" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_31_x" valueReference="598" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 600 -->
-    <ScalarVariable name="trail_127_y" valueReference="599" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_31_y" valueReference="599" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 601 -->
-    <ScalarVariable name="trail_128_x" valueReference="600" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_32_x" valueReference="600" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 602 -->
-    <ScalarVariable name="trail_128_y" valueReference="601" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_32_y" valueReference="601" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 603 -->
+    <ScalarVariable name="trail_33_x" valueReference="602" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 604 -->
+    <ScalarVariable name="trail_33_y" valueReference="603" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 605 -->
+    <ScalarVariable name="trail_34_x" valueReference="604" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 606 -->
+    <ScalarVariable name="trail_34_y" valueReference="605" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 607 -->
+    <ScalarVariable name="trail_35_x" valueReference="606" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 608 -->
+    <ScalarVariable name="trail_35_y" valueReference="607" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 609 -->
+    <ScalarVariable name="trail_36_x" valueReference="608" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 610 -->
+    <ScalarVariable name="trail_36_y" valueReference="609" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 611 -->
+    <ScalarVariable name="trail_37_x" valueReference="610" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 612 -->
+    <ScalarVariable name="trail_37_y" valueReference="611" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 613 -->
+    <ScalarVariable name="trail_38_x" valueReference="612" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 614 -->
+    <ScalarVariable name="trail_38_y" valueReference="613" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 615 -->
+    <ScalarVariable name="trail_39_x" valueReference="614" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 616 -->
+    <ScalarVariable name="trail_39_y" valueReference="615" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 617 -->
+    <ScalarVariable name="trail_40_x" valueReference="616" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 618 -->
+    <ScalarVariable name="trail_40_y" valueReference="617" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 619 -->
+    <ScalarVariable name="trail_41_x" valueReference="618" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 620 -->
+    <ScalarVariable name="trail_41_y" valueReference="619" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 621 -->
+    <ScalarVariable name="trail_42_x" valueReference="620" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 622 -->
+    <ScalarVariable name="trail_42_y" valueReference="621" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 623 -->
+    <ScalarVariable name="trail_43_x" valueReference="622" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 624 -->
+    <ScalarVariable name="trail_43_y" valueReference="623" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 625 -->
+    <ScalarVariable name="trail_44_x" valueReference="624" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 626 -->
+    <ScalarVariable name="trail_44_y" valueReference="625" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 627 -->
+    <ScalarVariable name="trail_45_x" valueReference="626" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 628 -->
+    <ScalarVariable name="trail_45_y" valueReference="627" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 629 -->
+    <ScalarVariable name="trail_46_x" valueReference="628" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 630 -->
+    <ScalarVariable name="trail_46_y" valueReference="629" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 631 -->
+    <ScalarVariable name="trail_47_x" valueReference="630" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 632 -->
+    <ScalarVariable name="trail_47_y" valueReference="631" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 633 -->
+    <ScalarVariable name="trail_48_x" valueReference="632" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 634 -->
+    <ScalarVariable name="trail_48_y" valueReference="633" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 635 -->
+    <ScalarVariable name="trail_49_x" valueReference="634" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 636 -->
+    <ScalarVariable name="trail_49_y" valueReference="635" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 637 -->
+    <ScalarVariable name="trail_50_x" valueReference="636" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 638 -->
+    <ScalarVariable name="trail_50_y" valueReference="637" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 639 -->
+    <ScalarVariable name="trail_51_x" valueReference="638" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 640 -->
+    <ScalarVariable name="trail_51_y" valueReference="639" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 641 -->
+    <ScalarVariable name="trail_52_x" valueReference="640" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 642 -->
+    <ScalarVariable name="trail_52_y" valueReference="641" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 643 -->
+    <ScalarVariable name="trail_53_x" valueReference="642" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 644 -->
+    <ScalarVariable name="trail_53_y" valueReference="643" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 645 -->
+    <ScalarVariable name="trail_54_x" valueReference="644" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 646 -->
+    <ScalarVariable name="trail_54_y" valueReference="645" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 647 -->
+    <ScalarVariable name="trail_55_x" valueReference="646" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 648 -->
+    <ScalarVariable name="trail_55_y" valueReference="647" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 649 -->
+    <ScalarVariable name="trail_56_x" valueReference="648" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 650 -->
+    <ScalarVariable name="trail_56_y" valueReference="649" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 651 -->
+    <ScalarVariable name="trail_57_x" valueReference="650" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 652 -->
+    <ScalarVariable name="trail_57_y" valueReference="651" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 653 -->
+    <ScalarVariable name="trail_58_x" valueReference="652" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 654 -->
+    <ScalarVariable name="trail_58_y" valueReference="653" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 655 -->
+    <ScalarVariable name="trail_59_x" valueReference="654" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 656 -->
+    <ScalarVariable name="trail_59_y" valueReference="655" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 657 -->
+    <ScalarVariable name="trail_60_x" valueReference="656" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 658 -->
+    <ScalarVariable name="trail_60_y" valueReference="657" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 659 -->
+    <ScalarVariable name="trail_61_x" valueReference="658" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 660 -->
+    <ScalarVariable name="trail_61_y" valueReference="659" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 661 -->
+    <ScalarVariable name="trail_62_x" valueReference="660" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 662 -->
+    <ScalarVariable name="trail_62_y" valueReference="661" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 663 -->
+    <ScalarVariable name="trail_63_x" valueReference="662" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 664 -->
+    <ScalarVariable name="trail_63_y" valueReference="663" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 665 -->
+    <ScalarVariable name="trail_64_x" valueReference="664" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 666 -->
+    <ScalarVariable name="trail_64_y" valueReference="665" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 667 -->
+    <ScalarVariable name="trail_65_x" valueReference="666" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 668 -->
+    <ScalarVariable name="trail_65_y" valueReference="667" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 669 -->
+    <ScalarVariable name="trail_66_x" valueReference="668" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 670 -->
+    <ScalarVariable name="trail_66_y" valueReference="669" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 671 -->
+    <ScalarVariable name="trail_67_x" valueReference="670" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 672 -->
+    <ScalarVariable name="trail_67_y" valueReference="671" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 673 -->
+    <ScalarVariable name="trail_68_x" valueReference="672" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 674 -->
+    <ScalarVariable name="trail_68_y" valueReference="673" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 675 -->
+    <ScalarVariable name="trail_69_x" valueReference="674" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 676 -->
+    <ScalarVariable name="trail_69_y" valueReference="675" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 677 -->
+    <ScalarVariable name="trail_70_x" valueReference="676" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 678 -->
+    <ScalarVariable name="trail_70_y" valueReference="677" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 679 -->
+    <ScalarVariable name="trail_71_x" valueReference="678" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 680 -->
+    <ScalarVariable name="trail_71_y" valueReference="679" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 681 -->
+    <ScalarVariable name="trail_72_x" valueReference="680" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 682 -->
+    <ScalarVariable name="trail_72_y" valueReference="681" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 683 -->
+    <ScalarVariable name="trail_73_x" valueReference="682" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 684 -->
+    <ScalarVariable name="trail_73_y" valueReference="683" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 685 -->
+    <ScalarVariable name="trail_74_x" valueReference="684" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 686 -->
+    <ScalarVariable name="trail_74_y" valueReference="685" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 687 -->
+    <ScalarVariable name="trail_75_x" valueReference="686" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 688 -->
+    <ScalarVariable name="trail_75_y" valueReference="687" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 689 -->
+    <ScalarVariable name="trail_76_x" valueReference="688" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 690 -->
+    <ScalarVariable name="trail_76_y" valueReference="689" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 691 -->
+    <ScalarVariable name="trail_77_x" valueReference="690" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 692 -->
+    <ScalarVariable name="trail_77_y" valueReference="691" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 693 -->
+    <ScalarVariable name="trail_78_x" valueReference="692" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 694 -->
+    <ScalarVariable name="trail_78_y" valueReference="693" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 695 -->
+    <ScalarVariable name="trail_79_x" valueReference="694" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 696 -->
+    <ScalarVariable name="trail_79_y" valueReference="695" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 697 -->
+    <ScalarVariable name="trail_80_x" valueReference="696" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 698 -->
+    <ScalarVariable name="trail_80_y" valueReference="697" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 699 -->
+    <ScalarVariable name="trail_81_x" valueReference="698" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 700 -->
+    <ScalarVariable name="trail_81_y" valueReference="699" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 701 -->
+    <ScalarVariable name="trail_82_x" valueReference="700" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 702 -->
+    <ScalarVariable name="trail_82_y" valueReference="701" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 703 -->
+    <ScalarVariable name="trail_83_x" valueReference="702" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 704 -->
+    <ScalarVariable name="trail_83_y" valueReference="703" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 705 -->
+    <ScalarVariable name="trail_84_x" valueReference="704" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 706 -->
+    <ScalarVariable name="trail_84_y" valueReference="705" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 707 -->
+    <ScalarVariable name="trail_85_x" valueReference="706" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 708 -->
+    <ScalarVariable name="trail_85_y" valueReference="707" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 709 -->
+    <ScalarVariable name="trail_86_x" valueReference="708" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 710 -->
+    <ScalarVariable name="trail_86_y" valueReference="709" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 711 -->
+    <ScalarVariable name="trail_87_x" valueReference="710" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 712 -->
+    <ScalarVariable name="trail_87_y" valueReference="711" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 713 -->
+    <ScalarVariable name="trail_88_x" valueReference="712" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 714 -->
+    <ScalarVariable name="trail_88_y" valueReference="713" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 715 -->
+    <ScalarVariable name="trail_89_x" valueReference="714" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 716 -->
+    <ScalarVariable name="trail_89_y" valueReference="715" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 717 -->
+    <ScalarVariable name="trail_90_x" valueReference="716" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 718 -->
+    <ScalarVariable name="trail_90_y" valueReference="717" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 719 -->
+    <ScalarVariable name="trail_91_x" valueReference="718" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 720 -->
+    <ScalarVariable name="trail_91_y" valueReference="719" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 721 -->
+    <ScalarVariable name="trail_92_x" valueReference="720" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 722 -->
+    <ScalarVariable name="trail_92_y" valueReference="721" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 723 -->
+    <ScalarVariable name="trail_93_x" valueReference="722" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 724 -->
+    <ScalarVariable name="trail_93_y" valueReference="723" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 725 -->
+    <ScalarVariable name="trail_94_x" valueReference="724" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 726 -->
+    <ScalarVariable name="trail_94_y" valueReference="725" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 727 -->
+    <ScalarVariable name="trail_95_x" valueReference="726" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 728 -->
+    <ScalarVariable name="trail_95_y" valueReference="727" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 729 -->
+    <ScalarVariable name="trail_96_x" valueReference="728" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 730 -->
+    <ScalarVariable name="trail_96_y" valueReference="729" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 731 -->
+    <ScalarVariable name="trail_97_x" valueReference="730" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 732 -->
+    <ScalarVariable name="trail_97_y" valueReference="731" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 733 -->
+    <ScalarVariable name="trail_98_x" valueReference="732" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 734 -->
+    <ScalarVariable name="trail_98_y" valueReference="733" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 735 -->
+    <ScalarVariable name="trail_99_x" valueReference="734" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 736 -->
+    <ScalarVariable name="trail_99_y" valueReference="735" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 737 -->
+    <ScalarVariable name="trail_100_x" valueReference="736" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 738 -->
+    <ScalarVariable name="trail_100_y" valueReference="737" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 739 -->
+    <ScalarVariable name="trail_101_x" valueReference="738" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 740 -->
+    <ScalarVariable name="trail_101_y" valueReference="739" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 741 -->
+    <ScalarVariable name="trail_102_x" valueReference="740" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 742 -->
+    <ScalarVariable name="trail_102_y" valueReference="741" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 743 -->
+    <ScalarVariable name="trail_103_x" valueReference="742" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 744 -->
+    <ScalarVariable name="trail_103_y" valueReference="743" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 745 -->
+    <ScalarVariable name="trail_104_x" valueReference="744" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 746 -->
+    <ScalarVariable name="trail_104_y" valueReference="745" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 747 -->
+    <ScalarVariable name="trail_105_x" valueReference="746" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 748 -->
+    <ScalarVariable name="trail_105_y" valueReference="747" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 749 -->
+    <ScalarVariable name="trail_106_x" valueReference="748" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 750 -->
+    <ScalarVariable name="trail_106_y" valueReference="749" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 751 -->
+    <ScalarVariable name="trail_107_x" valueReference="750" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 752 -->
+    <ScalarVariable name="trail_107_y" valueReference="751" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 753 -->
+    <ScalarVariable name="trail_108_x" valueReference="752" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 754 -->
+    <ScalarVariable name="trail_108_y" valueReference="753" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 755 -->
+    <ScalarVariable name="trail_109_x" valueReference="754" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 756 -->
+    <ScalarVariable name="trail_109_y" valueReference="755" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 757 -->
+    <ScalarVariable name="trail_110_x" valueReference="756" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 758 -->
+    <ScalarVariable name="trail_110_y" valueReference="757" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 759 -->
+    <ScalarVariable name="trail_111_x" valueReference="758" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 760 -->
+    <ScalarVariable name="trail_111_y" valueReference="759" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 761 -->
+    <ScalarVariable name="trail_112_x" valueReference="760" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 762 -->
+    <ScalarVariable name="trail_112_y" valueReference="761" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 763 -->
+    <ScalarVariable name="trail_113_x" valueReference="762" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 764 -->
+    <ScalarVariable name="trail_113_y" valueReference="763" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 765 -->
+    <ScalarVariable name="trail_114_x" valueReference="764" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 766 -->
+    <ScalarVariable name="trail_114_y" valueReference="765" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 767 -->
+    <ScalarVariable name="trail_115_x" valueReference="766" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 768 -->
+    <ScalarVariable name="trail_115_y" valueReference="767" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 769 -->
+    <ScalarVariable name="trail_116_x" valueReference="768" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 770 -->
+    <ScalarVariable name="trail_116_y" valueReference="769" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 771 -->
+    <ScalarVariable name="trail_117_x" valueReference="770" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 772 -->
+    <ScalarVariable name="trail_117_y" valueReference="771" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 773 -->
+    <ScalarVariable name="trail_118_x" valueReference="772" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 774 -->
+    <ScalarVariable name="trail_118_y" valueReference="773" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 775 -->
+    <ScalarVariable name="trail_119_x" valueReference="774" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 776 -->
+    <ScalarVariable name="trail_119_y" valueReference="775" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 777 -->
+    <ScalarVariable name="trail_120_x" valueReference="776" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 778 -->
+    <ScalarVariable name="trail_120_y" valueReference="777" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 779 -->
+    <ScalarVariable name="trail_121_x" valueReference="778" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 780 -->
+    <ScalarVariable name="trail_121_y" valueReference="779" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 781 -->
+    <ScalarVariable name="trail_122_x" valueReference="780" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 782 -->
+    <ScalarVariable name="trail_122_y" valueReference="781" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 783 -->
+    <ScalarVariable name="trail_123_x" valueReference="782" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 784 -->
+    <ScalarVariable name="trail_123_y" valueReference="783" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 785 -->
+    <ScalarVariable name="trail_124_x" valueReference="784" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 786 -->
+    <ScalarVariable name="trail_124_y" valueReference="785" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 787 -->
+    <ScalarVariable name="trail_125_x" valueReference="786" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 788 -->
+    <ScalarVariable name="trail_125_y" valueReference="787" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 789 -->
+    <ScalarVariable name="trail_126_x" valueReference="788" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 790 -->
+    <ScalarVariable name="trail_126_y" valueReference="789" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 791 -->
+    <ScalarVariable name="trail_127_x" valueReference="790" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 792 -->
+    <ScalarVariable name="trail_127_y" valueReference="791" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 793 -->
+    <ScalarVariable name="trail_128_x" valueReference="792" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 794 -->
+    <ScalarVariable name="trail_128_y" valueReference="793" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
   </ModelVariables>

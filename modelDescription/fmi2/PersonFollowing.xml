@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PersonFollowing" guid="{60034048-38f8-4508-0432-c478f8c6a195}" description="The person-following closed loop (Quadrotor, ProximitySensors, PersonTarget, FollowController) in one Co-Simulation FMU, with the metrics as outputs" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PersonFollowing" guid="{3f82afe9-6edf-4e47-a7ec-66354456ca62}" description="The person-following closed loop (Quadrotor, ProximitySensors, PersonTarget, FollowController) in one Co-Simulation FMU, with the metrics as outputs" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PersonFollowing" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -84,7 +84,7 @@
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="memory_merge" valueReference="13" description="FollowController: merge radius of the obstacle memory" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10.0" start="0.1"/>
+      <Real unit="m" min="0.001" max="10.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable name="cbf_delay" valueReference="14" description="FollowController: prediction horizon of the safety filter" causality="parameter" variability="fixed" initial="exact">

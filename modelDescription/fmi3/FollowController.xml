@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FollowController" instantiationToken="{a40327f8-a8d0-ba02-7829-0c48df11ecaf}" description="Avoidance-augmented cascaded controller: setpoint behind the person, repulsive + vortex field with blending, hysteresis, smoothing, saturation; altitude PID, position PD, attitude PD, yaw PD, priority mixer" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="FollowController" instantiationToken="{1eb5fbe3-2f2d-21e0-72be-29c910b01f2b}" description="Avoidance-augmented cascaded controller: setpoint behind the person, repulsive + vortex field with blending, hysteresis, smoothing, saturation; altitude PID, position PD, attitude PD, yaw PD, priority mixer" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="FollowController" needsCompletedIntegratorStep="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>
   <CoSimulation modelIdentifier="FollowController" canHandleVariableCommunicationStepSize="true" hasEventMode="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>
   <UnitDefinitions>
@@ -112,7 +112,7 @@
     <Float64 name="safety_margin" valueReference="41" description="Margin added to body_radius by the safety filter; gaps narrower than 2 (body_radius + safety_margin) block the drone" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="10.0" start="0.05"/>
     <Float64 name="cbf_rate" valueReference="42" description="Safety filter: double pole lambda of the barrier dynamics h&apos;&apos; + 2 lambda h&apos; + lambda^2 h &gt;= 0 (approach speed towards a point at most about lambda h)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.01" max="100.0" start="4.0"/>
     <Float64 name="cbf_delay" valueReference="43" description="Safety filter: the conditions hold at the state predicted this far ahead with the present tilt&apos;s acceleration (the attitude loop&apos;s and motors&apos; delay)" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.0" max="1.0" start="0.1"/>
-    <Float64 name="memory_merge" valueReference="44" description="Obstacle memory: a hit closer than this to a remembered point replaces it" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10.0" start="0.1"/>
+    <Float64 name="memory_merge" valueReference="44" description="Obstacle memory: a hit closer than this to a remembered point replaces it" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10.0" start="0.05"/>
     <Float64 name="memory_age" valueReference="45" description="Obstacle memory: a point not detected again for this long is forgotten" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.0" max="1000000.0" start="30.0"/>
     <Float64 name="trail_spacing" valueReference="46" description="Trail: spacing of the person&apos;s breadcrumbs (raised to (follow_dist + 2 m) / 127 when smaller, so the 128-crumb trail covers the follow distance)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.01" max="10.0" start="0.1"/>
     <Float64 name="stall_time" valueReference="47" description="Blocked: how long the safety filter must hold the drone without progress (slower than 0.2 m/s, setpoint farther than 0.3 m, correction above 0.5 m/s2)" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.0" max="100.0" start="0.3"/>
@@ -414,262 +414,454 @@
     <Float64 name="memory_64_x" valueReference="343" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
     <Float64 name="memory_64_y" valueReference="344" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
     <Float64 name="memory_64_seen" valueReference="345" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="trail_1_x" valueReference="346" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_1_y" valueReference="347" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_2_x" valueReference="348" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_2_y" valueReference="349" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_3_x" valueReference="350" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_3_y" valueReference="351" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_4_x" valueReference="352" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_4_y" valueReference="353" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_5_x" valueReference="354" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_5_y" valueReference="355" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_6_x" valueReference="356" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_6_y" valueReference="357" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_7_x" valueReference="358" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_7_y" valueReference="359" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_8_x" valueReference="360" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_8_y" valueReference="361" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_9_x" valueReference="362" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_9_y" valueReference="363" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_10_x" valueReference="364" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_10_y" valueReference="365" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_11_x" valueReference="366" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_11_y" valueReference="367" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_12_x" valueReference="368" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_12_y" valueReference="369" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_13_x" valueReference="370" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_13_y" valueReference="371" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_14_x" valueReference="372" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_14_y" valueReference="373" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_15_x" valueReference="374" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_15_y" valueReference="375" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_16_x" valueReference="376" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_16_y" valueReference="377" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_17_x" valueReference="378" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_17_y" valueReference="379" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_18_x" valueReference="380" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_18_y" valueReference="381" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_19_x" valueReference="382" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_19_y" valueReference="383" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_20_x" valueReference="384" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_20_y" valueReference="385" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_21_x" valueReference="386" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_21_y" valueReference="387" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_22_x" valueReference="388" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_22_y" valueReference="389" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_23_x" valueReference="390" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_23_y" valueReference="391" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_24_x" valueReference="392" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_24_y" valueReference="393" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_25_x" valueReference="394" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_25_y" valueReference="395" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_26_x" valueReference="396" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_26_y" valueReference="397" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_27_x" valueReference="398" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_27_y" valueReference="399" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_28_x" valueReference="400" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_28_y" valueReference="401" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_29_x" valueReference="402" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_29_y" valueReference="403" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_30_x" valueReference="404" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_30_y" valueReference="405" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_31_x" valueReference="406" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_31_y" valueReference="407" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_32_x" valueReference="408" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_32_y" valueReference="409" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_33_x" valueReference="410" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_33_y" valueReference="411" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_34_x" valueReference="412" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_34_y" valueReference="413" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_35_x" valueReference="414" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_35_y" valueReference="415" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_36_x" valueReference="416" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_36_y" valueReference="417" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_37_x" valueReference="418" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_37_y" valueReference="419" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_38_x" valueReference="420" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_38_y" valueReference="421" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_39_x" valueReference="422" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_39_y" valueReference="423" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_40_x" valueReference="424" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_40_y" valueReference="425" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_41_x" valueReference="426" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_41_y" valueReference="427" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_42_x" valueReference="428" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_42_y" valueReference="429" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_43_x" valueReference="430" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_43_y" valueReference="431" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_44_x" valueReference="432" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_44_y" valueReference="433" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_45_x" valueReference="434" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_45_y" valueReference="435" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_46_x" valueReference="436" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_46_y" valueReference="437" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_47_x" valueReference="438" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_47_y" valueReference="439" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_48_x" valueReference="440" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_48_y" valueReference="441" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_49_x" valueReference="442" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_49_y" valueReference="443" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_50_x" valueReference="444" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_50_y" valueReference="445" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_51_x" valueReference="446" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_51_y" valueReference="447" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_52_x" valueReference="448" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_52_y" valueReference="449" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_53_x" valueReference="450" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_53_y" valueReference="451" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_54_x" valueReference="452" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_54_y" valueReference="453" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_55_x" valueReference="454" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_55_y" valueReference="455" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_56_x" valueReference="456" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_56_y" valueReference="457" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_57_x" valueReference="458" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_57_y" valueReference="459" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_58_x" valueReference="460" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_58_y" valueReference="461" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_59_x" valueReference="462" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_59_y" valueReference="463" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_60_x" valueReference="464" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_60_y" valueReference="465" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_61_x" valueReference="466" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_61_y" valueReference="467" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_62_x" valueReference="468" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_62_y" valueReference="469" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_63_x" valueReference="470" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_63_y" valueReference="471" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_64_x" valueReference="472" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_64_y" valueReference="473" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_65_x" valueReference="474" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_65_y" valueReference="475" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_66_x" valueReference="476" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_66_y" valueReference="477" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_67_x" valueReference="478" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_67_y" valueReference="479" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_68_x" valueReference="480" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_68_y" valueReference="481" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_69_x" valueReference="482" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_69_y" valueReference="483" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_70_x" valueReference="484" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_70_y" valueReference="485" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_71_x" valueReference="486" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_71_y" valueReference="487" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_72_x" valueReference="488" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_72_y" valueReference="489" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_73_x" valueReference="490" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_73_y" valueReference="491" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_74_x" valueReference="492" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_74_y" valueReference="493" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_75_x" valueReference="494" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_75_y" valueReference="495" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_76_x" valueReference="496" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_76_y" valueReference="497" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_77_x" valueReference="498" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_77_y" valueReference="499" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_78_x" valueReference="500" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_78_y" valueReference="501" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_79_x" valueReference="502" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_79_y" valueReference="503" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_80_x" valueReference="504" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_80_y" valueReference="505" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_81_x" valueReference="506" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_81_y" valueReference="507" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_82_x" valueReference="508" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_82_y" valueReference="509" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_83_x" valueReference="510" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_83_y" valueReference="511" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_84_x" valueReference="512" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_84_y" valueReference="513" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_85_x" valueReference="514" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_85_y" valueReference="515" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_86_x" valueReference="516" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_86_y" valueReference="517" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_87_x" valueReference="518" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_87_y" valueReference="519" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_88_x" valueReference="520" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_88_y" valueReference="521" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_89_x" valueReference="522" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_89_y" valueReference="523" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_90_x" valueReference="524" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_90_y" valueReference="525" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_91_x" valueReference="526" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_91_y" valueReference="527" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_92_x" valueReference="528" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_92_y" valueReference="529" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_93_x" valueReference="530" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_93_y" valueReference="531" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_94_x" valueReference="532" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_94_y" valueReference="533" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_95_x" valueReference="534" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_95_y" valueReference="535" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_96_x" valueReference="536" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_96_y" valueReference="537" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_97_x" valueReference="538" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_97_y" valueReference="539" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_98_x" valueReference="540" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_98_y" valueReference="541" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_99_x" valueReference="542" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_99_y" valueReference="543" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_100_x" valueReference="544" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_100_y" valueReference="545" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_101_x" valueReference="546" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_101_y" valueReference="547" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_102_x" valueReference="548" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_102_y" valueReference="549" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_103_x" valueReference="550" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_103_y" valueReference="551" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_104_x" valueReference="552" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_104_y" valueReference="553" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_105_x" valueReference="554" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_105_y" valueReference="555" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_106_x" valueReference="556" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_106_y" valueReference="557" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_107_x" valueReference="558" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_107_y" valueReference="559" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_108_x" valueReference="560" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_108_y" valueReference="561" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_109_x" valueReference="562" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_109_y" valueReference="563" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_110_x" valueReference="564" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_110_y" valueReference="565" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_111_x" valueReference="566" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_111_y" valueReference="567" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_112_x" valueReference="568" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_112_y" valueReference="569" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_113_x" valueReference="570" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_113_y" valueReference="571" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_114_x" valueReference="572" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_114_y" valueReference="573" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_115_x" valueReference="574" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_115_y" valueReference="575" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_116_x" valueReference="576" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_116_y" valueReference="577" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_117_x" valueReference="578" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_117_y" valueReference="579" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_118_x" valueReference="580" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_118_y" valueReference="581" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_119_x" valueReference="582" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_119_y" valueReference="583" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_120_x" valueReference="584" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_120_y" valueReference="585" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_121_x" valueReference="586" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_121_y" valueReference="587" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_122_x" valueReference="588" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_122_y" valueReference="589" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_123_x" valueReference="590" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_123_y" valueReference="591" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_124_x" valueReference="592" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_124_y" valueReference="593" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_125_x" valueReference="594" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_125_y" valueReference="595" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_126_x" valueReference="596" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_126_y" valueReference="597" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_127_x" valueReference="598" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_127_y" valueReference="599" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_128_x" valueReference="600" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_128_y" valueReference="601" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_65_x" valueReference="346" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_65_y" valueReference="347" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_65_seen" valueReference="348" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_66_x" valueReference="349" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_66_y" valueReference="350" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_66_seen" valueReference="351" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_67_x" valueReference="352" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_67_y" valueReference="353" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_67_seen" valueReference="354" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_68_x" valueReference="355" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_68_y" valueReference="356" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_68_seen" valueReference="357" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_69_x" valueReference="358" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_69_y" valueReference="359" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_69_seen" valueReference="360" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_70_x" valueReference="361" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_70_y" valueReference="362" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_70_seen" valueReference="363" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_71_x" valueReference="364" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_71_y" valueReference="365" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_71_seen" valueReference="366" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_72_x" valueReference="367" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_72_y" valueReference="368" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_72_seen" valueReference="369" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_73_x" valueReference="370" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_73_y" valueReference="371" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_73_seen" valueReference="372" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_74_x" valueReference="373" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_74_y" valueReference="374" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_74_seen" valueReference="375" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_75_x" valueReference="376" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_75_y" valueReference="377" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_75_seen" valueReference="378" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_76_x" valueReference="379" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_76_y" valueReference="380" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_76_seen" valueReference="381" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_77_x" valueReference="382" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_77_y" valueReference="383" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_77_seen" valueReference="384" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_78_x" valueReference="385" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_78_y" valueReference="386" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_78_seen" valueReference="387" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_79_x" valueReference="388" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_79_y" valueReference="389" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_79_seen" valueReference="390" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_80_x" valueReference="391" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_80_y" valueReference="392" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_80_seen" valueReference="393" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_81_x" valueReference="394" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_81_y" valueReference="395" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_81_seen" valueReference="396" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_82_x" valueReference="397" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_82_y" valueReference="398" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_82_seen" valueReference="399" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_83_x" valueReference="400" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_83_y" valueReference="401" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_83_seen" valueReference="402" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_84_x" valueReference="403" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_84_y" valueReference="404" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_84_seen" valueReference="405" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_85_x" valueReference="406" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_85_y" valueReference="407" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_85_seen" valueReference="408" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_86_x" valueReference="409" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_86_y" valueReference="410" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_86_seen" valueReference="411" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_87_x" valueReference="412" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_87_y" valueReference="413" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_87_seen" valueReference="414" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_88_x" valueReference="415" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_88_y" valueReference="416" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_88_seen" valueReference="417" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_89_x" valueReference="418" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_89_y" valueReference="419" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_89_seen" valueReference="420" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_90_x" valueReference="421" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_90_y" valueReference="422" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_90_seen" valueReference="423" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_91_x" valueReference="424" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_91_y" valueReference="425" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_91_seen" valueReference="426" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_92_x" valueReference="427" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_92_y" valueReference="428" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_92_seen" valueReference="429" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_93_x" valueReference="430" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_93_y" valueReference="431" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_93_seen" valueReference="432" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_94_x" valueReference="433" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_94_y" valueReference="434" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_94_seen" valueReference="435" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_95_x" valueReference="436" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_95_y" valueReference="437" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_95_seen" valueReference="438" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_96_x" valueReference="439" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_96_y" valueReference="440" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_96_seen" valueReference="441" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_97_x" valueReference="442" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_97_y" valueReference="443" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_97_seen" valueReference="444" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_98_x" valueReference="445" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_98_y" valueReference="446" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_98_seen" valueReference="447" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_99_x" valueReference="448" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_99_y" valueReference="449" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_99_seen" valueReference="450" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_100_x" valueReference="451" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_100_y" valueReference="452" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_100_seen" valueReference="453" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_101_x" valueReference="454" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_101_y" valueReference="455" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_101_seen" valueReference="456" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_102_x" valueReference="457" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_102_y" valueReference="458" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_102_seen" valueReference="459" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_103_x" valueReference="460" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_103_y" valueReference="461" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_103_seen" valueReference="462" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_104_x" valueReference="463" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_104_y" valueReference="464" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_104_seen" valueReference="465" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_105_x" valueReference="466" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_105_y" valueReference="467" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_105_seen" valueReference="468" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_106_x" valueReference="469" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_106_y" valueReference="470" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_106_seen" valueReference="471" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_107_x" valueReference="472" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_107_y" valueReference="473" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_107_seen" valueReference="474" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_108_x" valueReference="475" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_108_y" valueReference="476" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_108_seen" valueReference="477" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_109_x" valueReference="478" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_109_y" valueReference="479" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_109_seen" valueReference="480" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_110_x" valueReference="481" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_110_y" valueReference="482" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_110_seen" valueReference="483" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_111_x" valueReference="484" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_111_y" valueReference="485" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_111_seen" valueReference="486" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_112_x" valueReference="487" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_112_y" valueReference="488" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_112_seen" valueReference="489" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_113_x" valueReference="490" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_113_y" valueReference="491" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_113_seen" valueReference="492" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_114_x" valueReference="493" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_114_y" valueReference="494" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_114_seen" valueReference="495" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_115_x" valueReference="496" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_115_y" valueReference="497" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_115_seen" valueReference="498" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_116_x" valueReference="499" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_116_y" valueReference="500" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_116_seen" valueReference="501" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_117_x" valueReference="502" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_117_y" valueReference="503" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_117_seen" valueReference="504" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_118_x" valueReference="505" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_118_y" valueReference="506" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_118_seen" valueReference="507" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_119_x" valueReference="508" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_119_y" valueReference="509" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_119_seen" valueReference="510" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_120_x" valueReference="511" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_120_y" valueReference="512" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_120_seen" valueReference="513" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_121_x" valueReference="514" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_121_y" valueReference="515" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_121_seen" valueReference="516" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_122_x" valueReference="517" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_122_y" valueReference="518" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_122_seen" valueReference="519" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_123_x" valueReference="520" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_123_y" valueReference="521" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_123_seen" valueReference="522" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_124_x" valueReference="523" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_124_y" valueReference="524" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_124_seen" valueReference="525" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_125_x" valueReference="526" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_125_y" valueReference="527" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_125_seen" valueReference="528" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_126_x" valueReference="529" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_126_y" valueReference="530" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_126_seen" valueReference="531" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_127_x" valueReference="532" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_127_y" valueReference="533" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_127_seen" valueReference="534" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_128_x" valueReference="535" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_128_y" valueReference="536" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_128_seen" valueReference="537" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="trail_1_x" valueReference="538" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_1_y" valueReference="539" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_2_x" valueReference="540" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_2_y" valueReference="541" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_3_x" valueReference="542" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_3_y" valueReference="543" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_4_x" valueReference="544" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_4_y" valueReference="545" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_5_x" valueReference="546" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_5_y" valueReference="547" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_6_x" valueReference="548" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_6_y" valueReference="549" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_7_x" valueReference="550" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_7_y" valueReference="551" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_8_x" valueReference="552" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_8_y" valueReference="553" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_9_x" valueReference="554" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_9_y" valueReference="555" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_10_x" valueReference="556" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_10_y" valueReference="557" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_11_x" valueReference="558" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_11_y" valueReference="559" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_12_x" valueReference="560" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_12_y" valueReference="561" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_13_x" valueReference="562" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_13_y" valueReference="563" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_14_x" valueReference="564" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_14_y" valueReference="565" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_15_x" valueReference="566" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_15_y" valueReference="567" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_16_x" valueReference="568" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_16_y" valueReference="569" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_17_x" valueReference="570" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_17_y" valueReference="571" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_18_x" valueReference="572" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_18_y" valueReference="573" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_19_x" valueReference="574" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_19_y" valueReference="575" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_20_x" valueReference="576" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_20_y" valueReference="577" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_21_x" valueReference="578" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_21_y" valueReference="579" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_22_x" valueReference="580" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_22_y" valueReference="581" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_23_x" valueReference="582" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_23_y" valueReference="583" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_24_x" valueReference="584" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_24_y" valueReference="585" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_25_x" valueReference="586" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_25_y" valueReference="587" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_26_x" valueReference="588" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_26_y" valueReference="589" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_27_x" valueReference="590" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_27_y" valueReference="591" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_28_x" valueReference="592" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_28_y" valueReference="593" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_29_x" valueReference="594" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_29_y" valueReference="595" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_30_x" valueReference="596" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_30_y" valueReference="597" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_31_x" valueReference="598" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_31_y" valueReference="599" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_32_x" valueReference="600" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_32_y" valueReference="601" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_33_x" valueReference="602" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_33_y" valueReference="603" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_34_x" valueReference="604" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_34_y" valueReference="605" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_35_x" valueReference="606" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_35_y" valueReference="607" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_36_x" valueReference="608" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_36_y" valueReference="609" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_37_x" valueReference="610" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_37_y" valueReference="611" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_38_x" valueReference="612" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_38_y" valueReference="613" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_39_x" valueReference="614" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_39_y" valueReference="615" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_40_x" valueReference="616" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_40_y" valueReference="617" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_41_x" valueReference="618" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_41_y" valueReference="619" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_42_x" valueReference="620" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_42_y" valueReference="621" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_43_x" valueReference="622" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_43_y" valueReference="623" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_44_x" valueReference="624" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_44_y" valueReference="625" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_45_x" valueReference="626" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_45_y" valueReference="627" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_46_x" valueReference="628" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_46_y" valueReference="629" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_47_x" valueReference="630" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_47_y" valueReference="631" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_48_x" valueReference="632" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_48_y" valueReference="633" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_49_x" valueReference="634" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_49_y" valueReference="635" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_50_x" valueReference="636" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_50_y" valueReference="637" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_51_x" valueReference="638" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_51_y" valueReference="639" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_52_x" valueReference="640" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_52_y" valueReference="641" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_53_x" valueReference="642" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_53_y" valueReference="643" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_54_x" valueReference="644" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_54_y" valueReference="645" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_55_x" valueReference="646" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_55_y" valueReference="647" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_56_x" valueReference="648" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_56_y" valueReference="649" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_57_x" valueReference="650" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_57_y" valueReference="651" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_58_x" valueReference="652" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_58_y" valueReference="653" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_59_x" valueReference="654" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_59_y" valueReference="655" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_60_x" valueReference="656" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_60_y" valueReference="657" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_61_x" valueReference="658" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_61_y" valueReference="659" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_62_x" valueReference="660" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_62_y" valueReference="661" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_63_x" valueReference="662" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_63_y" valueReference="663" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_64_x" valueReference="664" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_64_y" valueReference="665" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_65_x" valueReference="666" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_65_y" valueReference="667" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_66_x" valueReference="668" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_66_y" valueReference="669" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_67_x" valueReference="670" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_67_y" valueReference="671" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_68_x" valueReference="672" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_68_y" valueReference="673" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_69_x" valueReference="674" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_69_y" valueReference="675" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_70_x" valueReference="676" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_70_y" valueReference="677" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_71_x" valueReference="678" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_71_y" valueReference="679" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_72_x" valueReference="680" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_72_y" valueReference="681" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_73_x" valueReference="682" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_73_y" valueReference="683" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_74_x" valueReference="684" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_74_y" valueReference="685" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_75_x" valueReference="686" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_75_y" valueReference="687" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_76_x" valueReference="688" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_76_y" valueReference="689" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_77_x" valueReference="690" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_77_y" valueReference="691" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_78_x" valueReference="692" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_78_y" valueReference="693" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_79_x" valueReference="694" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_79_y" valueReference="695" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_80_x" valueReference="696" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_80_y" valueReference="697" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_81_x" valueReference="698" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_81_y" valueReference="699" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_82_x" valueReference="700" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_82_y" valueReference="701" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_83_x" valueReference="702" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_83_y" valueReference="703" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_84_x" valueReference="704" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_84_y" valueReference="705" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_85_x" valueReference="706" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_85_y" valueReference="707" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_86_x" valueReference="708" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_86_y" valueReference="709" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_87_x" valueReference="710" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_87_y" valueReference="711" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_88_x" valueReference="712" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_88_y" valueReference="713" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_89_x" valueReference="714" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_89_y" valueReference="715" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_90_x" valueReference="716" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_90_y" valueReference="717" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_91_x" valueReference="718" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_91_y" valueReference="719" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_92_x" valueReference="720" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_92_y" valueReference="721" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_93_x" valueReference="722" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_93_y" valueReference="723" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_94_x" valueReference="724" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_94_y" valueReference="725" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_95_x" valueReference="726" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_95_y" valueReference="727" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_96_x" valueReference="728" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_96_y" valueReference="729" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_97_x" valueReference="730" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_97_y" valueReference="731" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_98_x" valueReference="732" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_98_y" valueReference="733" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_99_x" valueReference="734" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_99_y" valueReference="735" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_100_x" valueReference="736" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_100_y" valueReference="737" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_101_x" valueReference="738" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_101_y" valueReference="739" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_102_x" valueReference="740" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_102_y" valueReference="741" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_103_x" valueReference="742" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_103_y" valueReference="743" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_104_x" valueReference="744" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_104_y" valueReference="745" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_105_x" valueReference="746" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_105_y" valueReference="747" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_106_x" valueReference="748" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_106_y" valueReference="749" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_107_x" valueReference="750" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_107_y" valueReference="751" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_108_x" valueReference="752" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_108_y" valueReference="753" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_109_x" valueReference="754" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_109_y" valueReference="755" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_110_x" valueReference="756" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_110_y" valueReference="757" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_111_x" valueReference="758" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_111_y" valueReference="759" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_112_x" valueReference="760" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_112_y" valueReference="761" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_113_x" valueReference="762" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_113_y" valueReference="763" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_114_x" valueReference="764" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_114_y" valueReference="765" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_115_x" valueReference="766" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_115_y" valueReference="767" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_116_x" valueReference="768" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_116_y" valueReference="769" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_117_x" valueReference="770" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_117_y" valueReference="771" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_118_x" valueReference="772" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_118_y" valueReference="773" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_119_x" valueReference="774" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_119_y" valueReference="775" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_120_x" valueReference="776" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_120_y" valueReference="777" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_121_x" valueReference="778" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_121_y" valueReference="779" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_122_x" valueReference="780" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_122_y" valueReference="781" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_123_x" valueReference="782" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_123_y" valueReference="783" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_124_x" valueReference="784" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_124_y" valueReference="785" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_125_x" valueReference="786" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_125_y" valueReference="787" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_126_x" valueReference="788" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_126_y" valueReference="789" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_127_x" valueReference="790" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_127_y" valueReference="791" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_128_x" valueReference="792" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_128_y" valueReference="793" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="114" dependencies="55 56 57 58 59 60 61 62 63 64 66 67 68 69 70 71 72 73 74 108 109 110"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="PersonFollowing" instantiationToken="{60034048-38f8-4508-0432-c478f8c6a195}" description="The person-following closed loop (Quadrotor, ProximitySensors, PersonTarget, FollowController) in one Co-Simulation FMU, with the metrics as outputs" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="PersonFollowing" instantiationToken="{3f82afe9-6edf-4e47-a7ec-66354456ca62}" description="The person-following closed loop (Quadrotor, ProximitySensors, PersonTarget, FollowController) in one Co-Simulation FMU, with the metrics as outputs" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="PersonFollowing" canHandleVariableCommunicationStepSize="true" hasEventMode="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" canGetAndSetFMUState="true" canSerializeFMUState="false" providesDirectionalDerivatives="false" providesAdjointDerivatives="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -47,7 +47,7 @@
     <Float64 name="yaw_scan" valueReference="10" description="FollowController: amplitude of the yaw scan" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="0.0" max="1.6" start="0.39"/>
     <Float64 name="yaw_scan_period" valueReference="11" description="FollowController: period of the yaw scan" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.01" max="1000.0" start="2.5"/>
     <Float64 name="safety_margin" valueReference="12" description="FollowController: margin of the safety filter beyond the body radius" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="10.0" start="0.05"/>
-    <Float64 name="memory_merge" valueReference="13" description="FollowController: merge radius of the obstacle memory" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10.0" start="0.1"/>
+    <Float64 name="memory_merge" valueReference="13" description="FollowController: merge radius of the obstacle memory" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10.0" start="0.05"/>
     <Float64 name="cbf_delay" valueReference="14" description="FollowController: prediction horizon of the safety filter" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.0" max="1.0" start="0.1"/>
     <Float64 name="cbf_rate" valueReference="15" description="FollowController: pole lambda of the safety filter&apos;s barrier dynamics" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.01" max="100.0" start="4.0"/>
     <Boolean name="avoidance_enabled" valueReference="16" description="FollowController: apply seed 000&apos;s repulsive + vortex field" causality="parameter" variability="fixed" initial="exact" start="false"/>

@@ -211,6 +211,39 @@ def table(rows: list[dict], kinds: list[str]) -> str:
     return "\n".join(lines)
 
 
+def summary(rows: list[dict]) -> str:
+    """The issue's bars over every run of each method (cluttered = every family but open)."""
+    lines = ["| method | runs | collisions | min clearance [m] | worst run's clearance p5 [m] | min barrier [m] "
+             "| passable followed | blocked falsely (passable) | impassable blocked | block delay max [s] | hold max [m] "
+             "| cluttered passable setpoint error p95 / max [m] | roll/pitch peak [deg] | longest saturation [s] "
+             "| switches per 2 s max |", "|" + "---|" * 15]
+    for method in ("filter", "seed"):
+        ok = [r for r in rows if r["method"] == method and "error" not in r]
+        if not ok:
+            continue
+        failed = sum(1 for r in rows if r["method"] == method and "error" in r)
+        passable = [r for r in ok if r["passable"]]
+        impassable = [r for r in ok if not r["passable"]]
+        cluttered = [r for r in passable if r["family"] != "open"]
+
+        def worst(key, group, f=np.nanmax):
+            values = [r[key] for r in group if not math.isnan(r[key])]
+            return f(values) if values else float("nan")
+
+        lines.append(
+            f"| {method} | {len(ok)}{f' (+{failed} failed)' if failed else ''} | {sum(r['collision'] for r in ok):.0f} "
+            f"| {worst('min_clearance', ok, np.nanmin):.3f} | {worst('clearance_p5', ok, np.nanmin):.3f} "
+            f"| {worst('min_barrier', ok, np.nanmin):.4f} "
+            f"| {sum(r['followed'] for r in passable):.0f}/{len(passable)} "
+            f"| {sum(r['blocked_time'] > 0 for r in passable)}/{len(passable)} "
+            f"| {sum(r['blocked_time'] > 0 for r in impassable)}/{len(impassable)} "
+            f"| {worst('block_delay_s', impassable):.2f} | {worst('hold_deviation', impassable):.3f} "
+            f"| {worst('setpoint_error_p95', cluttered):.2f} / {worst('setpoint_error_max', cluttered):.2f} "
+            f"| {worst('roll_pitch_peak_deg', ok):.1f} | {worst('longest_saturation_s', ok):.3f} "
+            f"| {worst('switches_per_2s', ok):.2f} |")
+    return "\n".join(lines)
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seeds", type=int, default=50, help="seeds per family (default 50: 650 runs per method)")
@@ -241,7 +274,7 @@ def main(argv: list[str] | None = None) -> int:
         writer = csv.DictWriter(f, fieldnames=keys)
         writer.writeheader()
         writer.writerows(rows)
-    text = table(rows, kinds)
+    text = summary(rows) + "\n\n" + table(rows, kinds)
     (out / "bench.md").write_text(text + "\n")
     print(text)
     print(f"wrote {out / 'bench.csv'} and {out / 'bench.md'} ({time.monotonic() - started:.1f} s)")

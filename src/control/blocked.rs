@@ -39,7 +39,7 @@ pub struct BlockedState {
 pub fn trail_ahead(trail: &Trail, setpoint_newer: usize, setpoint: [f64; 2], drone: [f64; 2]) -> Vec<[f64; 2]> {
     let start = (setpoint_newer..trail.len()).find(|&k| {
         let c = trail.crumb(k);
-        (c[0] - drone[0]).hypot(c[1] - drone[1]) <= REACH
+        (c[0] - drone[0]).powi(2) + (c[1] - drone[1]).powi(2) <= REACH * REACH
     });
     let Some(start) = start else {
         return Vec::new();
@@ -60,7 +60,7 @@ fn segments_cross(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> bool {
     d1 * d2 <= 0.0 && d3 * d4 <= 0.0 && !(d1 == 0.0 && d2 == 0.0)
 }
 
-fn distance_to_segment(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+fn squared_distance_to_segment(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
     let (ab, ap) = ([b[0] - a[0], b[1] - a[1]], [p[0] - a[0], p[1] - a[1]]);
     let length2 = ab[0] * ab[0] + ab[1] * ab[1];
     let t = if length2 > 0.0 {
@@ -68,7 +68,7 @@ fn distance_to_segment(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
     } else {
         0.0
     };
-    (ap[0] - t * ab[0]).hypot(ap[1] - t * ab[1])
+    (ap[0] - t * ab[0]).powi(2) + (ap[1] - t * ab[1]).powi(2)
 }
 
 /// True when `path` crosses a segment between two `points` closer than `width`.
@@ -76,11 +76,16 @@ pub fn narrow_gap(path: &[[f64; 2]], points: &[Remembered], width: f64) -> bool 
     let near: Vec<[f64; 2]> = points
         .iter()
         .map(|m| [m.x, m.y])
-        .filter(|&p| path.windows(2).any(|s| distance_to_segment(p, s[0], s[1]) < width))
+        .filter(|&p| {
+            path.windows(2)
+                .any(|s| squared_distance_to_segment(p, s[0], s[1]) < width * width)
+        })
         .collect();
     for (i, &a) in near.iter().enumerate() {
         for &b in &near[i + 1..] {
-            if (a[0] - b[0]).hypot(a[1] - b[1]) < width && path.windows(2).any(|s| segments_cross(a, b, s[0], s[1])) {
+            if (a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) < width * width
+                && path.windows(2).any(|s| segments_cross(a, b, s[0], s[1]))
+            {
                 return true;
             }
         }

@@ -110,7 +110,7 @@ impl DiscreteParams {
     /// The defaults of the FollowController FMU.
     pub const DEFAULT: Self = Self {
         memory: MemoryParams {
-            merge_radius: 0.1,
+            merge_radius: 0.05,
             max_age: 30.0,
         },
         trail_spacing: 0.1,
@@ -517,7 +517,7 @@ impl Params<f64> {
             },
             safety: SafetyParams {
                 radius: 0.35 + 0.05,
-                sampling_margin: super::safety::sampling_margin(0.4, 2.0 * 0.1),
+                sampling_margin: super::safety::sampling_margin(0.35 + 0.05, 2.0 * 0.05),
                 rate: 4.0,
                 accel_limit: 9.80665 * 0.35,
                 delay: 0.1,

@@ -12,7 +12,7 @@
 //! state in the FMU's store, so it serializes and restores exactly.
 
 /// How many points the memory holds.
-pub const MEMORY_CAPACITY: usize = 64;
+pub const MEMORY_CAPACITY: usize = 128;
 
 /// One remembered point: world x, y [m] and the time it was last seen [s].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -55,16 +55,17 @@ pub fn remember(
             y: hit[1],
             seen: now,
         };
+        let merge2 = p.merge_radius * p.merge_radius;
         let near = points[..count]
             .iter()
-            .position(|m| (m.x - hit[0]).hypot(m.y - hit[1]) < p.merge_radius);
+            .position(|m| (m.x - hit[0]).powi(2) + (m.y - hit[1]).powi(2) < merge2);
         if let Some(k) = near {
             points[k].seen = now;
         } else if count < MEMORY_CAPACITY {
             points[count] = new;
             count += 1;
         } else {
-            let distance = |m: &Remembered| (m.x - vehicle[0]).hypot(m.y - vehicle[1]);
+            let distance = |m: &Remembered| (m.x - vehicle[0]).powi(2) + (m.y - vehicle[1]).powi(2);
             let farthest = (0..count).fold(0, |best, k| {
                 let (a, b) = (distance(&points[k]), distance(&points[best]));
                 if a > b || (a == b && points[k].seen < points[best].seen) {

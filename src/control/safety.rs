@@ -58,6 +58,11 @@ pub fn sampling_margin(radius: f64, spacing: f64) -> f64 {
     radius - (radius * radius - half * half).sqrt()
 }
 
+fn speed<T: Real>(v: [T; 2]) -> T {
+    let squared = v[0] * v[0] + v[1] * v[1];
+    if squared > T::zero() { squared.sqrt() } else { T::zero() }
+}
+
 /// What the filter returns.
 #[derive(Clone, Copy, Debug)]
 pub struct Filtered<T> {
@@ -110,10 +115,24 @@ pub fn filter<T: Real>(
     ];
     let predicted = [velocity[0] + acceleration[0] * tau, velocity[1] + acceleration[1] * tau];
     let states = [(position, velocity), (ahead, predicted)];
+    // a point binds only if its bound exceeds never_binds; with d >= epsilon that needs
+    // lambda^2 h < 2 lambda |v| + |v|^2 / epsilon + sqrt(2) limit: farther points are skipped
+    // without a square root (the barrier takes the nearest point's distance, squared until then)
+    let fastest = speed(velocity).max(speed(predicted)).re();
+    let (lambda_f, radius_f) = (lambda.re(), (p.radius + p.sampling_margin).re());
+    let shift = speed(velocity).re() * tau.re() + speed(acceleration).re() * half_tau2.re();
+    let reach = radius_f
+        + (2.0 * lambda_f * fastest + fastest * fastest / p.radius.re().max(1e-3) - never_binds.re())
+            / (lambda_f * lambda_f)
+        + shift
+        + 1e-6;
+    let mut nearest2 = T::from(f64::MAX);
     for point in points {
-        let now = ((position[0] - point[0]).powi(2) + (position[1] - point[1]).powi(2)).sqrt();
-        barrier = barrier.min(now - p.radius);
-        if !enforce {
+        let now2 = (position[0] - point[0]).powi(2) + (position[1] - point[1]).powi(2);
+        if now2 < nearest2 {
+            nearest2 = now2;
+        }
+        if !enforce || now2.re() > reach * reach {
             continue;
         }
         for (at, v) in states {
@@ -132,6 +151,9 @@ pub fn filter<T: Real>(
                 n += 1;
             }
         }
+    }
+    if nearest2.re() < f64::MAX {
+        barrier = barrier.min(nearest2.sqrt() - p.radius);
     }
     if !enforce {
         return Filtered {

@@ -69,7 +69,7 @@ variable_table! {
         safety_margin = Variable::parameter("safety_margin", 0.05, "m", "Margin added to body_radius by the safety filter; gaps narrower than 2 (body_radius + safety_margin) block the drone").min(0.0).max(10.0),
         cbf_rate = Variable::parameter("cbf_rate", 4.0, "1/s", "Safety filter: double pole lambda of the barrier dynamics h'' + 2 lambda h' + lambda^2 h >= 0 (approach speed towards a point at most about lambda h)").min(0.01).max(100.0),
         cbf_delay = Variable::parameter("cbf_delay", 0.1, "s", "Safety filter: the conditions hold at the state predicted this far ahead with the present tilt's acceleration (the attitude loop's and motors' delay)").min(0.0).max(1.0),
-        memory_merge = Variable::parameter("memory_merge", 0.1, "m", "Obstacle memory: a hit closer than this to a remembered point replaces it").min(0.001).max(10.0),
+        memory_merge = Variable::parameter("memory_merge", 0.05, "m", "Obstacle memory: a hit closer than this to a remembered point replaces it").min(0.001).max(10.0),
         memory_age = Variable::parameter("memory_age", 30.0, "s", "Obstacle memory: a point not detected again for this long is forgotten").min(0.0).max(1e6),
         trail_spacing = Variable::parameter("trail_spacing", 0.1, "m", "Trail: spacing of the person's breadcrumbs (raised to (follow_dist + 2 m) / 127 when smaller, so the 128-crumb trail covers the follow distance)").min(0.01).max(10.0),
         stall_time = Variable::parameter("stall_time", 0.3, "s", "Blocked: how long the safety filter must hold the drone without progress (slower than 0.2 m/s, setpoint farther than 0.3 m, correction above 0.5 m/s2)").min(0.0).max(100.0),

@@ -25,7 +25,7 @@ variable_table! {
         yaw_scan = Variable::parameter("yaw_scan", 0.39, "rad", "FollowController: amplitude of the yaw scan").min(0.0).max(1.6).display("deg"),
         yaw_scan_period = Variable::parameter("yaw_scan_period", 2.5, "s", "FollowController: period of the yaw scan").min(0.01).max(1000.0),
         safety_margin = Variable::parameter("safety_margin", 0.05, "m", "FollowController: margin of the safety filter beyond the body radius").min(0.0).max(10.0),
-        memory_merge = Variable::parameter("memory_merge", 0.1, "m", "FollowController: merge radius of the obstacle memory").min(0.001).max(10.0),
+        memory_merge = Variable::parameter("memory_merge", 0.05, "m", "FollowController: merge radius of the obstacle memory").min(0.001).max(10.0),
         cbf_delay = Variable::parameter("cbf_delay", 0.1, "s", "FollowController: prediction horizon of the safety filter").min(0.0).max(1.0),
         cbf_rate = Variable::parameter("cbf_rate", 4.0, "1/s", "FollowController: pole lambda of the safety filter's barrier dynamics").min(0.01).max(100.0),
         avoidance_enabled = Variable::flag("avoidance_enabled", false, "FollowController: apply seed 000's repulsive + vortex field"),
