@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FollowController" guid="{1eb5fbe3-2f2d-21e0-72be-29c910b01f2b}" description="Avoidance-augmented cascaded controller: setpoint behind the person, repulsive + vortex field with blending, hysteresis, smoothing, saturation; altitude PID, position PD, attitude PD, yaw PD, priority mixer" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="1">
+<fmiModelDescription fmiVersion="2.0" modelName="FollowController" guid="{6b1e0760-758a-b8e4-6eec-508b3f58ad7b}" description="Safe person following: setpoint on the person&apos;s trail, a safety filter (exponential CBF on remembered range points) on the commanded acceleration, a blocked state; seed 000&apos;s cascade (altitude PID, position PD, attitude PD, yaw PD, priority mixer); seed 000&apos;s repulsive + vortex field and rigid setpoint selectable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="1">
   <ModelExchange modelIdentifier="FollowController" completedIntegratorStepNotNeeded="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="FollowController" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -219,7 +219,7 @@
       <Real unit="rad/s" min="0.0" max="100000.0" start="1100.0"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="safety_filter" valueReference="38" description="Safety filter on the commanded horizontal acceleration: keeps every remembered or detected obstacle point beyond body_radius + safety_margin (exponential CBF, exact projection)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="safety_filter" valueReference="38" description="Safety filter on the commanded horizontal acceleration: keeps every remembered obstacle point (the memory takes every detected one at each sample) beyond body_radius + safety_margin (exponential CBF, exact projection)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 40 -->
@@ -243,7 +243,7 @@
       <Real unit="s" min="0.0" max="1.0" start="0.1"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="memory_merge" valueReference="44" description="Obstacle memory: a hit closer than this to a remembered point replaces it" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="memory_merge" valueReference="44" description="Obstacle memory: a hit closer than this to a remembered point refreshes that point (and is not kept)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="10.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 46 -->
@@ -259,8 +259,8 @@
       <Real unit="s" min="0.0" max="100.0" start="0.3"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="yaw_scan" valueReference="48" description="Amplitude of a yaw scan added to the person&apos;s heading, yaw_scan sin(2 pi t / yaw_scan_period): 0.39 rad (half the 45 deg ray spacing) sweeps every bearing, so thin obstacles between rays are detected and remembered early" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="0.0" max="1.6" start="0.39"/>
+    <ScalarVariable name="yaw_scan" valueReference="48" description="Amplitude of a yaw scan added to the person&apos;s heading, yaw_scan sin(2 pi t / yaw_scan_period): pi/8 (half the 45 deg ray spacing) sweeps every bearing, so thin obstacles between rays are detected and remembered early" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.0" max="1.6" start="0.39269908169872414"/>
     </ScalarVariable>
     <!-- index 50 -->
     <ScalarVariable name="yaw_scan_period" valueReference="49" description="Period of the yaw scan" causality="parameter" variability="fixed" initial="exact">
@@ -619,7 +619,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 139 -->
-    <ScalarVariable name="barrier" valueReference="138" description="Safety barrier h: the smallest distance from the vehicle center to a remembered or detected obstacle point, less body_radius + safety_margin (d_min - that when nothing is known)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="barrier" valueReference="138" description="Safety barrier h: the smallest distance from the vehicle center to a remembered obstacle point, less body_radius + safety_margin (d_min less that while the memory is empty)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 140 -->

@@ -54,6 +54,7 @@ def run_one(scene_path: pathlib.Path, method: str, stop: float, noisy: bool, see
     r = simulate_fmu(str(fmu_path("PersonFollowing", "fmi3")), stop_time=stop, step_size=0.01, output_interval=0.01,
                      start_values=start, output=OUTPUTS)
     t = r["time"]
+    follow_dist = float(start.get("follow_dist", 1.2))
     blocked = r["blocked"].astype(bool)
     speed = np.hypot(np.gradient(r["x"], t), np.gradient(r["y"], t))
     late = t >= TRANSIENT
@@ -63,7 +64,7 @@ def run_one(scene_path: pathlib.Path, method: str, stop: float, noisy: bool, see
     for e in ends:
         after_block |= (t > t[e]) & (t <= t[e] + 2.0)
     free = late & ~blocked & ~after_block
-    se = r["setpoint_error"][free] if free.any() else np.array([0.0])
+    se = r["setpoint_error"][free] if free.any() else np.array([np.nan])
     fe = r["follow_error"][late]
     end = math.hypot(r["x"][-1] - r["person_x"][-1], r["y"][-1] - r["person_y"][-1])
     row = {
@@ -93,14 +94,18 @@ def run_one(scene_path: pathlib.Path, method: str, stop: float, noisy: bool, see
         first = int(np.argmax(blocked))
         episode = blocked[first:]
         last = first + (int(np.argmin(episode)) if not episode.all() else len(episode))
-        moving = np.flatnonzero(speed[:last] >= 0.1)
+        moving = np.flatnonzero(speed[:first] >= 0.1)
         stop_index = moving[-1] + 1 if len(moving) else 0
+        # raised before the drone stopped: the delay is 0 (then the hold counts from the stop)
         row["block_delay_s"] = float(max(0.0, t[first] - t[min(stop_index, len(t) - 1)]))
+        if stop_index >= first:
+            after = np.flatnonzero(speed[first:last] < 0.1)
+            stop_index = first + (after[0] if len(after) else last - first)
         held = slice(max(first, stop_index), last)
         if held.stop > held.start:
             x0, y0 = r["x"][held.start], r["y"][held.start]
             row["hold_deviation"] = float(np.max(np.hypot(r["x"][held] - x0, r["y"][held] - y0)))
-    row["followed"] = float(row["arrived"] and not row["blocked_at_end"] and end < 2.0 + 1.2 and not row["collision"])
+    row["followed"] = float(row["arrived"] and not row["blocked_at_end"] and end < 2.0 + follow_dist and not row["collision"])
     return row
 
 

@@ -177,7 +177,8 @@ narrow_door = _door("narrow-door", 0.7, 0.78)
 
 
 def boxes(seed: int, rng) -> dict:
-    """Yawed boxes 0.4-1.2 m wide scattered between start and goal (kept 2 m from both)."""
+    """Yawed boxes 0.4-1.2 m wide scattered between start and goal (kept 2.5 m from both and from
+    the drone's start)."""
     scene = _base("boxes", (-15, rng.uniform(-3, 3)), (15, rng.uniform(-3, 3)), rng.uniform(0.8, 1.6))
     keep = [scene["person"]["start"], scene["person"]["goal"], scene["drone"]["start"][:2]]
     obstacles = []

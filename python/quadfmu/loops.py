@@ -147,7 +147,7 @@ def margins(L: control.StateSpace, name: str) -> Margins:
     python-control's polynomial method is ill-conditioned for these 20-state sampled loops),
     the disk margin (python-control) and Ms. The phase margin is the smallest phase change, lag
     or lead, that brings a gain crossover onto -180 deg (through the active constraint of the
-    wall-following point the x loop crosses over at +66 deg: 114 deg from -180 either way);
+    wall-following point the x loop crosses over at +70 deg: 110 deg from -180 either way);
     stability itself is checked on the closed loop's eigenvalues."""
     omega = frequency_grid(L.dt)
     l_jw = L.frequency_response(omega).complex.ravel()

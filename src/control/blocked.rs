@@ -3,8 +3,8 @@
 //! itself when the trail ahead becomes passable. Safety never depends on this logic (the
 //! filter runs either way); it is liveness and reporting (follow-avoid-anchors §6.4).
 //!
-//! The trail ahead is the part of the trail from the newest crumb within `reach` of the drone
-//! that is not newer than the setpoint, up to the setpoint. A gap is narrow when the trail
+//! The trail ahead is the drone's way onto the trail (to the newest crumb within `reach` that is
+//! not newer than the setpoint) and the trail from there up to the setpoint. A gap is narrow when the trail
 //! ahead crosses the segment between two remembered points closer than 2 epsilon (body radius
 //! plus margin, on both sides): the person walked between them, the drone cannot.
 
@@ -34,8 +34,9 @@ pub struct BlockedState {
     pub blocked_time: f64,
 }
 
-/// The trail ahead of `drone`, in walking order, ending at `setpoint`; empty when no crumb
-/// not newer than the setpoint is within [`REACH`].
+/// The trail ahead of `drone`, in walking order: the drone, the crumb it joins the trail at,
+/// the crumbs after it, and the `setpoint`; empty when no crumb not newer than the setpoint is
+/// within [`REACH`].
 pub fn trail_ahead(trail: &Trail, setpoint_newer: usize, setpoint: [f64; 2], drone: [f64; 2]) -> Vec<[f64; 2]> {
     let start = (setpoint_newer..trail.len()).find(|&k| {
         let c = trail.crumb(k);
@@ -44,7 +45,8 @@ pub fn trail_ahead(trail: &Trail, setpoint_newer: usize, setpoint: [f64; 2], dro
     let Some(start) = start else {
         return Vec::new();
     };
-    let mut ahead: Vec<[f64; 2]> = (setpoint_newer..=start).rev().map(|k| trail.crumb(k)).collect();
+    let mut ahead = vec![drone];
+    ahead.extend((setpoint_newer..=start).rev().map(|k| trail.crumb(k)));
     ahead.push(setpoint);
     ahead
 }
@@ -112,7 +114,7 @@ pub fn step(state: &BlockedState, x: &Progress, stall_limit: f64) -> BlockedStat
         && (x.setpoint[0] - x.drone[0]).hypot(x.setpoint[1] - x.drone[1]) > STALL_DISTANCE;
     let stall_time = if stalled { state.stall_time + x.dt } else { 0.0 };
     if !state.blocked {
-        let blocked = x.gap_ahead || stall_time >= stall_limit;
+        let blocked = x.gap_ahead || (stalled && stall_time >= stall_limit);
         return BlockedState {
             blocked,
             hold: if blocked { x.drone } else { state.hold },

@@ -245,10 +245,11 @@ fn setpoint<T: Real>(p: &Params<T>, o: &Options, x: &Inputs<T>, d: &Discrete, sp
     let at = point_behind(&trail, person, p.follow_dist, heading);
     let [dx, dy] = at.direction;
     let point = [at.point[0] - p.lateral_offset * dy, at.point[1] + p.lateral_offset * dx];
-    // the setpoint moves along the trail at the person's speed along it (the projection, not
-    // the norm: smooth at a standing person)
+    // the setpoint moves along the trail at the rate the trail grows: the person's velocity
+    // along the newest segment (a projection, not the norm: smooth at a standing person)
     let [vx, vy] = x.person_velocity;
-    let speed = vx * dx + vy * dy;
+    let [nx, ny] = at.newest_direction;
+    let speed = vx * nx + vy * ny;
     (point, [speed * dx, speed * dy], at.newer)
 }
 
@@ -454,7 +455,9 @@ pub fn discrete_update(
         let out = evaluate(p, o, x, integral, smoothed, &next, dp.trail_spacing);
         let sp = [out.setpoint.x, out.setpoint.y];
         let ahead = trail_ahead(&next.trail(), out.setpoint_newer, sp, vehicle);
-        let width = 2.0 * p.safety.radius;
+        // the drone's own way onto the trail counts too (the crumb it starts from may lie past a
+        // gap the drone is in front of)
+        let width = 2.0 * (p.safety.radius + p.safety.sampling_margin);
         let gap_ahead = narrow_gap(&ahead, next.remembered(), width) || (d.blocked.blocked && ahead.is_empty());
         let progress = Progress {
             drone: vehicle,
@@ -480,7 +483,7 @@ impl Params<f64> {
             follow_dist: 1.2,
             lateral_offset: 0.0,
             altitude: 1.5,
-            yaw_scan: 0.39,
+            yaw_scan: std::f64::consts::FRAC_PI_8,
             yaw_scan_period: 2.5,
             field: FieldParams {
                 k_rep: 3.0,

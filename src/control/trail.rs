@@ -38,12 +38,17 @@ impl Trail<'_> {
     }
 }
 
-/// Where the trail setpoint lies: the point, the unit direction the person walked there, and
-/// the number of crumbs newer than it (the segment it lies on ends at crumb `newer`).
+/// Where the trail setpoint lies: the point, the unit direction the person walked there, the
+/// direction of the newest laid segment (from the second newest crumb to the newest: where the
+/// trail grows, so the setpoint advances at the rate the person walks along it; the partial
+/// segment to the person is left out, its direction is undefined while the person stands on a
+/// crumb), and the number of crumbs newer than it (the segment it lies on ends at crumb
+/// `newer`).
 #[derive(Clone, Copy, Debug)]
 pub struct TrailPoint<T> {
     pub point: [T; 2],
     pub direction: [T; 2],
+    pub newest_direction: [T; 2],
     pub newer: usize,
 }
 
@@ -54,6 +59,14 @@ pub fn point_behind<T: Real>(trail: &Trail, person: [T; 2], distance: T, heading
     let mut remaining = distance;
     let mut newer = person;
     let mut direction = heading;
+    let newest_direction = (trail.len() >= 2)
+        .then(|| {
+            let (a, b) = (trail.crumb(0), trail.crumb(1));
+            let length = (a[0] - b[0]).hypot(a[1] - b[1]);
+            (length > 1e-9).then(|| [T::from((a[0] - b[0]) / length), T::from((a[1] - b[1]) / length)])
+        })
+        .flatten()
+        .unwrap_or(heading);
     for k in 0..trail.len() {
         let c = trail.crumb(k);
         let older = [T::from(c[0]), T::from(c[1])];
@@ -65,6 +78,7 @@ pub fn point_behind<T: Real>(trail: &Trail, person: [T; 2], distance: T, heading
                 return TrailPoint {
                     point: [newer[0] - direction[0] * remaining, newer[1] - direction[1] * remaining],
                     direction,
+                    newest_direction,
                     newer: k,
                 };
             }
@@ -75,6 +89,7 @@ pub fn point_behind<T: Real>(trail: &Trail, person: [T; 2], distance: T, heading
     TrailPoint {
         point: newer,
         direction,
+        newest_direction,
         newer: trail.len(),
     }
 }
@@ -138,6 +153,8 @@ mod tests {
         let at = point_behind::<f64>(&trail, [0.0, 0.5], 1.2, [0.0, 1.0]);
         assert!((at.point[0] + 0.7).abs() < 1e-9 && at.point[1].abs() < 1e-9, "{at:?}");
         assert!((at.direction[0] - 1.0).abs() < 1e-12);
+        // the setpoint advances at the rate the newest (northbound) segment grows
+        assert!(at.newest_direction[0].abs() < 1e-12 && (at.newest_direction[1] - 1.0).abs() < 1e-12);
         // the rigid point behind the person would be (0, -0.7), through the corner's wall
         // a person between crumbs: the newest segment is partial
         let at = point_behind::<f64>(&trail, [0.0, 0.55], 0.05, [0.0, 1.0]);

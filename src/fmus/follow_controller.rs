@@ -1,11 +1,13 @@
-//! The `FollowController` FMU: seed 000's avoidance-augmented cascaded controller. Laws:
-//! [`crate::control`]; this file maps the variables.
+//! The `FollowController` FMU: safe following (trail setpoint, obstacle memory, safety filter,
+//! blocked state) around seed 000's cascade, with seed 000's field and rigid setpoint
+//! selectable. Laws: [`crate::control`]; this file maps the variables.
 //!
-//! Time: in Co-Simulation it samples every `sample_period` with its inputs held, updates the
-//! hysteresis and rho at each sample and steps its continuous states (altitude integral,
-//! smoothed force) by forward Euler at the period, which is exactly the seed's discrete
-//! smoothing with a = period / time constant. Model Exchange exposes the same states and
-//! derivatives; the hysteresis switches at the events of `switching_function`.
+//! Time: in Co-Simulation it samples every `sample_period` with its inputs held, runs the
+//! discrete update at each sample (hysteresis and rho, the memory, the trail, the blocked state)
+//! and steps its continuous states (altitude integral, smoothed force) by forward Euler at the
+//! period, which is exactly the seed's discrete smoothing with a = period / time constant. Model
+//! Exchange exposes the same states and derivatives; the discrete update runs at a time event
+//! every `sample_period` and at the hysteresis events of `switching_function`.
 //!
 //! A non-finite input is refused when it is set (Error, logged, nothing changes): the
 //! controller keeps the last good input, so its command stays the last good command.
@@ -63,17 +65,17 @@ variable_table! {
         k_m = Variable::parameter("k_m", 3.5039999999999996e-07, "N.m.s2/rad2", "Rotor drag-torque coefficient (Quadrotor default)").min(0.0).max(1.0),
         w_min = Variable::parameter("w_min", 0.0, "rad/s", "Minimum rotor speed command (Quadrotor default)").min(0.0).max(100000.0),
         w_max = Variable::parameter("w_max", 1100.0, "rad/s", "Maximum rotor speed command (Quadrotor default)").min(0.0).max(100000.0),
-        safety_filter = Variable::flag("safety_filter", true, "Safety filter on the commanded horizontal acceleration: keeps every remembered or detected obstacle point beyond body_radius + safety_margin (exponential CBF, exact projection)"),
+        safety_filter = Variable::flag("safety_filter", true, "Safety filter on the commanded horizontal acceleration: keeps every remembered obstacle point (the memory takes every detected one at each sample) beyond body_radius + safety_margin (exponential CBF, exact projection)"),
         setpoint_mode = Variable::text("setpoint_mode", "trail", "Setpoint: trail (follow_dist of path length behind the person along the trail they walked) or behind (seed 000's rigid point behind the person along the heading)"),
         body_radius = Variable::parameter("body_radius", 0.35, "m", "Radius of the drone's body for the safety filter (Quadrotor: arm 0.255 m + a 10-inch rotor's 0.127 m, less the overlap)").min(0.0).max(10.0),
         safety_margin = Variable::parameter("safety_margin", 0.05, "m", "Margin added to body_radius by the safety filter; gaps narrower than 2 (body_radius + safety_margin) block the drone").min(0.0).max(10.0),
         cbf_rate = Variable::parameter("cbf_rate", 4.0, "1/s", "Safety filter: double pole lambda of the barrier dynamics h'' + 2 lambda h' + lambda^2 h >= 0 (approach speed towards a point at most about lambda h)").min(0.01).max(100.0),
         cbf_delay = Variable::parameter("cbf_delay", 0.1, "s", "Safety filter: the conditions hold at the state predicted this far ahead with the present tilt's acceleration (the attitude loop's and motors' delay)").min(0.0).max(1.0),
-        memory_merge = Variable::parameter("memory_merge", 0.05, "m", "Obstacle memory: a hit closer than this to a remembered point replaces it").min(0.001).max(10.0),
+        memory_merge = Variable::parameter("memory_merge", 0.05, "m", "Obstacle memory: a hit closer than this to a remembered point refreshes that point (and is not kept)").min(0.001).max(10.0),
         memory_age = Variable::parameter("memory_age", 30.0, "s", "Obstacle memory: a point not detected again for this long is forgotten").min(0.0).max(1e6),
         trail_spacing = Variable::parameter("trail_spacing", 0.1, "m", "Trail: spacing of the person's breadcrumbs (raised to (follow_dist + 2 m) / 127 when smaller, so the 128-crumb trail covers the follow distance)").min(0.01).max(10.0),
         stall_time = Variable::parameter("stall_time", 0.3, "s", "Blocked: how long the safety filter must hold the drone without progress (slower than 0.2 m/s, setpoint farther than 0.3 m, correction above 0.5 m/s2)").min(0.0).max(100.0),
-        yaw_scan = Variable::parameter("yaw_scan", 0.39, "rad", "Amplitude of a yaw scan added to the person's heading, yaw_scan sin(2 pi t / yaw_scan_period): 0.39 rad (half the 45 deg ray spacing) sweeps every bearing, so thin obstacles between rays are detected and remembered early").min(0.0).max(1.6).display("deg"),
+        yaw_scan = Variable::parameter("yaw_scan", 0.39269908169872414, "rad", "Amplitude of a yaw scan added to the person's heading, yaw_scan sin(2 pi t / yaw_scan_period): pi/8 (half the 45 deg ray spacing) sweeps every bearing, so thin obstacles between rays are detected and remembered early").min(0.0).max(1.6).display("deg"),
         yaw_scan_period = Variable::parameter("yaw_scan_period", 2.5, "s", "Period of the yaw scan").min(0.01).max(1000.0),
         avoidance_enabled = Variable::flag("avoidance_enabled", false, "Apply seed 000's repulsive + vortex field (off by default: with the safety filter it only pushes the drone off the trail; on with safety_filter off and setpoint_mode behind is seed 000's method)"),
         blending = Variable::flag("blending", true, "Heuristic: blend the field in with the cubic weight w(d_min)"),
@@ -163,7 +165,7 @@ variable_table! {
         error_x = Variable::output("error_x", "m", "Tracking error to the setpoint, x"),
         error_y = Variable::output("error_y", "m", "Tracking error to the setpoint, y"),
         error_z = Variable::output("error_z", "m", "Tracking error to the setpoint, z"),
-        barrier = Variable::output("barrier", "m", "Safety barrier h: the smallest distance from the vehicle center to a remembered or detected obstacle point, less body_radius + safety_margin (d_min - that when nothing is known)"),
+        barrier = Variable::output("barrier", "m", "Safety barrier h: the smallest distance from the vehicle center to a remembered obstacle point, less body_radius + safety_margin (d_min less that while the memory is empty)"),
         filter_correction = Variable::output("filter_correction", "m/s2", "Change the safety filter made to the commanded horizontal acceleration (0 with the filter off or inactive)"),
         accel_cmd_x = Variable::output("accel_cmd_x", "m/s2", "Commanded horizontal acceleration after the safety filter, world x"),
         accel_cmd_y = Variable::output("accel_cmd_y", "m/s2", "Commanded horizontal acceleration after the safety filter, world y"),
@@ -365,7 +367,7 @@ fn inputs<T: Real>(store: &Store, v: &[T]) -> Inputs<T> {
 
 impl Model for FollowController {
     const IDENTIFIER: &'static str = "FollowController";
-    const DESCRIPTION: &'static str = "Avoidance-augmented cascaded controller: setpoint behind the person, repulsive + vortex field with blending, hysteresis, smoothing, saturation; altitude PID, position PD, attitude PD, yaw PD, priority mixer";
+    const DESCRIPTION: &'static str = "Safe person following: setpoint on the person's trail, a safety filter (exponential CBF on remembered range points) on the commanded acceleration, a blocked state; seed 000's cascade (altitude PID, position PD, attitude PD, yaw PD, priority mixer); seed 000's repulsive + vortex field and rigid setpoint selectable";
 
     fn variables() -> Vec<Variable> {
         variable_table()
