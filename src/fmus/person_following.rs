@@ -22,7 +22,7 @@ variable_table! {
         range_noise_std = Variable::parameter("range_noise_std", 0.0, "m", "ProximitySensors: standard deviation of the range noise").min(0.0).max(10.0),
         dropout_probability = Variable::parameter("dropout_probability", 0.0, "1", "ProximitySensors: probability that a ray reports no return").min(0.0).max(1.0),
         noise_seed = Variable::integer("noise_seed", 0, "ProximitySensors: seed of the noise and dropout"),
-        yaw_scan = Variable::parameter("yaw_scan", 0.39269908169872414, "rad", "FollowController: amplitude of the yaw scan").min(0.0).max(1.6).display("deg"),
+        yaw_scan = Variable::parameter("yaw_scan", std::f64::consts::FRAC_PI_8, "rad", "FollowController: amplitude of the yaw scan").min(0.0).max(1.6).display("deg"),
         yaw_scan_period = Variable::parameter("yaw_scan_period", 2.5, "s", "FollowController: period of the yaw scan").min(0.01).max(1000.0),
         safety_margin = Variable::parameter("safety_margin", 0.05, "m", "FollowController: margin of the safety filter beyond the body radius").min(0.0).max(10.0),
         memory_merge = Variable::parameter("memory_merge", 0.05, "m", "FollowController: merge radius of the obstacle memory").min(0.001).max(10.0),
