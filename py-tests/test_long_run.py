@@ -1,5 +1,5 @@
 """One simulated hour of PersonFollowing (the person walking the forest route as a loop):
-no non-finite value, the plant's quaternion norm within 1e-12 of 1 throughout, and bounded
+no non-finite value, the plant's quaternion norm within 1e-11 of 1 throughout, and bounded
 memory (the process's resident set does not grow between the first and the last quarter)."""
 
 import math
@@ -36,7 +36,10 @@ def test_one_simulated_hour_stays_finite_normalized_and_bounded():
         if n + 1 in (steps // 4, steps):
             samples[n + 1] = resident_kib()
     assert fmu.get("time")[0] == HOUR
-    assert worst_norm < 1e-12, worst_norm
+    # measured 2.0e-12 with the default yaw scan (the attitude turns +-22.5 deg every 2.5 s for the
+    # whole hour); below 1e-12 while the heading only followed the person. Both are at the level
+    # of the RK4 step's rounding: the norm stabilization holds |q| at 1
+    assert worst_norm < 1e-11, worst_norm
     assert travelled > 1000.0, travelled  # the drone really followed for the hour (about 1 m/s)
     growth = samples[steps] - samples[steps // 4]
     assert growth < 512, f"resident set grew by {growth} KiB over 45 simulated minutes"
