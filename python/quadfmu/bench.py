@@ -176,6 +176,12 @@ def run_tasks(tasks: list[dict], dask: str | None = None, workers: int | None = 
             cluster.close()
 
 
+def worst(key: str, group: list[dict], f=np.nanmax) -> float:
+    """f over the non-NaN values of `key` in `group` (NaN when there are none)."""
+    values = [r[key] for r in group if not math.isnan(r[key])]
+    return f(values) if values else float("nan")
+
+
 HEADER = ("| family | method | runs | passable | collisions | followed (passable) | blocked: false (passable) / raised "
           "(impassable) | block delay max [s] | hold max [m] | min clearance / p5 [m] | min barrier [m] | setpoint error "
           "p95 / max [m] | filter share | roll/pitch peak [deg] | longest saturation [s] | switches per 2 s | density "
@@ -197,21 +203,17 @@ def table(rows: list[dict], kinds: list[str]) -> str:
             impassable = [r for r in ok if not r["passable"]]
             quality = passable if passable else ok
 
-            def worst(key, group=ok, f=np.nanmax):
-                values = [r[key] for r in group if not math.isnan(r[key])]
-                return f(values) if values else float("nan")
-
             lines.append(
                 f"| {kind} | {method} | {len(ok)}{'' if len(ok) == len(runs) else f' (+{len(runs) - len(ok)} failed)'} "
                 f"| {len(passable)} | {sum(r['collision'] for r in ok):.0f} "
                 f"| {sum(r['followed'] for r in passable):.0f}/{len(passable)} "
                 f"| {sum(r['blocked_time'] > 0 for r in passable)} / {sum(r['blocked_time'] > 0 for r in impassable)} of {len(impassable)} "
                 f"| {worst('block_delay_s', impassable):.2f} | {worst('hold_deviation', impassable):.3f} "
-                f"| {worst('min_clearance', f=np.nanmin):.3f} / {np.percentile([r['clearance_p5'] for r in ok], 5):.3f} "
-                f"| {worst('min_barrier', f=np.nanmin):.4f} "
+                f"| {worst('min_clearance', ok, np.nanmin):.3f} / {np.percentile([r['clearance_p5'] for r in ok], 5):.3f} "
+                f"| {worst('min_barrier', ok, np.nanmin):.4f} "
                 f"| {worst('setpoint_error_p95', quality):.2f} / {worst('setpoint_error_max', quality):.2f} "
-                f"| {np.mean([r['filter_share'] for r in ok]):.2f} | {worst('roll_pitch_peak_deg'):.1f} "
-                f"| {worst('longest_saturation_s'):.3f} | {worst('switches_per_2s'):.2f} "
+                f"| {np.mean([r['filter_share'] for r in ok]):.2f} | {worst('roll_pitch_peak_deg', ok):.1f} "
+                f"| {worst('longest_saturation_s', ok):.3f} | {worst('switches_per_2s', ok):.2f} "
                 f"| {ok[0]['density']:.4f} | {np.nanmean([r['min_gap'] for r in ok]) if any(not math.isnan(r['min_gap']) for r in ok) else float('nan'):.2f} |")
     return "\n".join(lines)
 
@@ -230,10 +232,6 @@ def summary(rows: list[dict]) -> str:
         passable = [r for r in ok if r["passable"]]
         impassable = [r for r in ok if not r["passable"]]
         cluttered = [r for r in passable if r["family"] != "open"]
-
-        def worst(key, group, f=np.nanmax):
-            values = [r[key] for r in group if not math.isnan(r[key])]
-            return f(values) if values else float("nan")
 
         lines.append(
             f"| {method} | {len(ok)}{f' (+{failed} failed)' if failed else ''} | {sum(r['collision'] for r in ok):.0f} "

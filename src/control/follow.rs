@@ -208,7 +208,6 @@ pub struct Output<T> {
     pub barrier: T,
     /// What the filter changed [m/s^2] (0 with the filter off).
     pub filter_correction: T,
-    pub filter_feasible: bool,
     /// The number of trail crumbs newer than the setpoint (trail mode).
     pub setpoint_newer: usize,
 }
@@ -223,20 +222,21 @@ fn setpoint_velocity<T: Real>(p: &Params<T>, x: &Inputs<T>) -> [T; 2] {
     ]
 }
 
-/// A person this far from the newest crumb [m] has not walked the trail (the first update,
-/// or a person moved by the importer): the trail is laid again behind them.
-pub fn trail_reset_distance(spacing: f64) -> f64 {
-    (10.0 * spacing).max(1.0)
+/// True when the person at `person` is walking the trail: it has a crumb, and the person is
+/// closer than max(10 spacing, 1 m) to the newest one. Otherwise (the first update, or a person
+/// moved by the importer) the trail is laid again behind them.
+fn on_trail(trail: &Trail, person: [f64; 2], spacing: f64) -> bool {
+    !trail.is_empty() && {
+        let newest = trail.crumb(0);
+        (person[0] - newest[0]).hypot(person[1] - newest[1]) < (10.0 * spacing).max(1.0)
+    }
 }
 
 /// The setpoint (planar), its velocity and the number of crumbs newer than it.
 fn setpoint<T: Real>(p: &Params<T>, o: &Options, x: &Inputs<T>, d: &Discrete, spacing: f64) -> ([T; 2], [T; 2], usize) {
     let trail = d.trail();
     let person = [x.person.x, x.person.y];
-    let walked = !trail.is_empty() && {
-        let newest = trail.crumb(0);
-        (person[0].re() - newest[0]).hypot(person[1].re() - newest[1]) < trail_reset_distance(spacing)
-    };
+    let walked = on_trail(&trail, [person[0].re(), person[1].re()], spacing);
     if o.setpoint == SetpointMode::Behind || !walked {
         let sp = virtual_setpoint(&x.person, x.person_yaw, p.follow_dist, p.lateral_offset, p.altitude);
         return ([sp.x, sp.y], setpoint_velocity(p, x), 0);
@@ -387,7 +387,6 @@ pub fn evaluate<T: Real>(
         acceleration: filtered.acceleration,
         barrier: filtered.barrier,
         filter_correction: filtered.correction,
-        filter_feasible: filtered.feasible,
         setpoint_newer,
     }
 }
@@ -440,11 +439,7 @@ pub fn discrete_update(
         .map(|(point, _)| [point[0], point[1]]);
     next.memory_count = remember(&mut next.memory, d.memory_count, detected, vehicle, now, &dp.memory);
     let person = [x.person.x, x.person.y];
-    let on_trail = d.trail_count > 0 && {
-        let newest = d.trail().crumb(0);
-        (person[0] - newest[0]).hypot(person[1] - newest[1]) < trail_reset_distance(dp.trail_spacing)
-    };
-    (next.trail_head, next.trail_count) = if on_trail {
+    (next.trail_head, next.trail_count) = if on_trail(&d.trail(), person, dp.trail_spacing) {
         extend(&mut next.trail, d.trail_head, d.trail_count, person, dp.trail_spacing)
     } else {
         straight(&mut next.trail, person, x.person_yaw, p.follow_dist, dp.trail_spacing)
