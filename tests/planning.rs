@@ -3,7 +3,7 @@
 //! bounded failure on an unreachable goal.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
-use quadfmu::planning::{PlanError, PlanRequest, Walk, plan_route, smooth};
+use quadfmu::planning::{Effort, PlanError, PlanRequest, Walk, plan_route, smooth};
 use quadfmu::scene::generate::{self, BUNDLED};
 use quadfmu::scene::{Obstacle, Scene, ground_clearance};
 
@@ -14,13 +14,15 @@ fn request(scene: &Scene, seed: u64) -> PlanRequest {
         seed,
         budget: 20_000,
         shortcut: true,
+        time_limit: 8.0,
     }
 }
 
 fn walk_of(scene: &Scene, seed: u64) -> Walk {
-    let pruned = plan_route(scene, &request(scene, seed)).unwrap().pruned;
+    let effort = Effort::new(8.0);
+    let pruned = plan_route(scene, &request(scene, seed), &effort).unwrap().pruned;
     Walk {
-        path: smooth(scene, &pruned, 0.3, true, false),
+        path: smooth(scene, &pruned, 0.3, (true, false), &effort).unwrap(),
         speed: 1.0,
         acceleration: 0.5,
     }
@@ -80,8 +82,8 @@ fn paths_in_every_bundled_scene_are_clear_smooth_and_walked_at_constant_speed() 
 #[test]
 fn the_seed_decides_the_path() {
     let scene = generate::bundled("forest-dense").unwrap();
-    let a = plan_route(&scene, &request(&scene, 5678)).unwrap();
-    let b = plan_route(&scene, &request(&scene, 5678)).unwrap();
+    let a = plan_route(&scene, &request(&scene, 5678), &Effort::new(8.0)).unwrap();
+    let b = plan_route(&scene, &request(&scene, 5678), &Effort::new(8.0)).unwrap();
     assert!(
         a.raw
             .iter()
@@ -90,14 +92,13 @@ fn the_seed_decides_the_path() {
             .all(|(x, y)| x.to_bits() == y.to_bits())
     );
     assert_eq!(a.raw.len(), b.raw.len());
-    let c = plan_route(&scene, &request(&scene, 1234)).unwrap();
+    let c = plan_route(&scene, &request(&scene, 1234), &Effort::new(8.0)).unwrap();
     assert_ne!(a.raw, c.raw);
 }
 
-#[test]
-fn an_unreachable_goal_fails_within_the_budget() {
+/// The open field with a closed ring of boxes around (15, 0).
+fn walled_goal() -> Scene {
     let mut scene = generate::open_field();
-    // a closed ring of boxes around the goal
     for (cx, cy, hx, hy) in [
         (15.0, 2.0, 2.2, 0.2),
         (15.0, -2.0, 2.2, 0.2),
@@ -110,19 +111,57 @@ fn an_unreachable_goal_fails_within_the_budget() {
             yaw: 0.0,
         });
     }
+    scene
+}
+
+#[test]
+fn an_unreachable_goal_fails_within_the_budget() {
+    let scene = walled_goal();
     let mut r = request(&scene, 1);
     r.budget = 2_000;
     let started = std::time::Instant::now();
-    let error = plan_route(&scene, &r).unwrap_err();
+    let error = plan_route(&scene, &r, &Effort::new(8.0)).unwrap_err();
     assert!(matches!(error, PlanError::Exhausted { budget: 2_000, .. }), "{error}");
     assert!(started.elapsed().as_secs() < 60, "bounded by the budget");
     r.route[1] = [13.0, 0.0];
-    assert!(plan_route(&scene, &r).unwrap_err().to_string().contains("goal"));
+    assert!(
+        plan_route(&scene, &r, &Effort::new(8.0))
+            .unwrap_err()
+            .to_string()
+            .contains("goal")
+    );
     r.route[1] = [25.0, 0.0];
     assert!(
-        plan_route(&scene, &r)
+        plan_route(&scene, &r, &Effort::new(8.0))
             .unwrap_err()
             .to_string()
             .contains("outside the bounds")
     );
+}
+
+/// In a scene 2,000 km wide the connect phase would take 2e7 steps per iteration, and the
+/// largest budget with a walled-in goal far more: the plan stops at its wall-clock limit
+/// (and its test cap) with an error that names the limit, instead of running for minutes.
+#[test]
+fn huge_scenes_and_the_largest_budget_stop_at_the_work_limit() {
+    let mut scene = walled_goal();
+    scene.bounds.min = [-1e6, -1e6, 0.0];
+    scene.bounds.max = [1e6, 1e6, 10.0];
+    let mut r = request(&scene, 1);
+    r.route[1] = [15.0, 0.0];
+    r.budget = 1_000_000;
+    let effort = Effort::new(0.5);
+    let error = plan_route(&scene, &r, &effort).unwrap_err();
+    assert!(matches!(&error, PlanError::TooMuchWork { what, .. } if what == "time"), "{error}");
+    assert!(error.to_string().contains("plan_time_limit = 0.5 s"), "{error}");
+    // the declared maximum budget finishes in the bundled scene size: it runs out as a
+    // budget, inside the clearance-test cap (1.5e6 of 3e6 tests measured)
+    let effort = Effort::new(1e6);
+    let small = walled_goal();
+    let mut r = request(&small, 1);
+    r.budget = 1_000_000;
+    r.route[1] = [15.0, 0.0];
+    let error = plan_route(&small, &r, &effort).unwrap_err();
+    assert!(matches!(error, PlanError::Exhausted { .. }), "{error}");
+    assert!(effort.tests() < quadfmu::planning::MAX_CLEARANCE_TESTS, "{error}");
 }

@@ -160,7 +160,22 @@ fn malformed_scenes_name_the_file_and_the_field() {
         (
             GOOD.replace("\"radius\": 0.3", "\"radius\": -0.3"),
             "obstacles[0].radius",
-            "positive",
+            "size between",
+        ),
+        (
+            GOOD.replace("\"radius\": 0.3", "\"radius\": 1e-9"),
+            "obstacles[0].radius",
+            "size between",
+        ),
+        (
+            GOOD.replace("\"min\": [-20.0, -20.0, 0.0]", "\"min\": [-1e308, -20.0, 0.0]"),
+            "bounds.min[0]",
+            "farther than the limit",
+        ),
+        (
+            GOOD.replace("[3.0, 4.0]", "[3.0, 2e6]"),
+            "obstacles[0].center[1]",
+            "farther than the limit",
         ),
         (
             GOOD.replace("\"radius\": 0.3", "\"radius\": 1e999"),
@@ -175,7 +190,7 @@ fn malformed_scenes_name_the_file_and_the_field() {
         (
             GOOD.replace("\"speed\": 1.0", "\"speed\": 0.0"),
             "person.speed",
-            "positive",
+            "size between",
         ),
         (
             GOOD.replace("\"yaw\": 0.0", "\"yaw\": 0.0, \"pitch\": 0.0"),
@@ -205,6 +220,45 @@ fn malformed_scenes_name_the_file_and_the_field() {
         missing.contains("/nonexistent/scene.json") && missing.contains("cannot read"),
         "{missing}"
     );
+}
+
+/// Reads, parses and validates are bounded: only regular files of at most 64 MiB are read
+/// (a named pipe would block in open() and /dev/zero would read without end), and a scene
+/// holds at most MAX_OBSTACLES obstacles.
+#[test]
+fn only_bounded_regular_files_are_read() {
+    use quadfmu::scene::{MAX_OBSTACLES, MAX_SCENE_BYTES};
+    let dir = std::env::temp_dir().join(format!("quadfmu-scenes-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let pipe = dir.join("pipe.json");
+    let made = std::process::Command::new("mkfifo").arg(&pipe).status().unwrap();
+    assert!(made.success());
+    let big = dir.join("big.json");
+    std::fs::File::create(&big)
+        .unwrap()
+        .set_len(MAX_SCENE_BYTES + 1)
+        .unwrap();
+    for (path, words) in [
+        (pipe.as_path(), "named pipe"),
+        (std::path::Path::new("/dev/zero"), "character device"),
+        (dir.as_path(), "directory"),
+        (big.as_path(), "larger than the limit"),
+    ] {
+        let message = Scene::from_file(path).unwrap_err().to_string();
+        assert!(
+            message.contains(&path.display().to_string()) && message.contains(words),
+            "{message} lacks {words}"
+        );
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+    let one = r#"{"type": "sphere", "center": [0.0, 0.0, 3.0], "radius": 0.1}"#;
+    let many = vec![one; MAX_OBSTACLES + 1].join(", ");
+    let message = parse_error(&GOOD.replace(
+        r#"{"type": "cylinder", "center": [3.0, 4.0], "radius": 0.3, "height": 3.0}"#,
+        &many,
+    ))
+    .to_string();
+    assert!(message.contains("obstacles: 100001 obstacles"), "{message}");
 }
 
 #[test]

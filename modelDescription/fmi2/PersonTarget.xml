@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PersonTarget" guid="{f44dfba4-3ab1-ecd4-9a5f-838bb2d8e68b}" description="The walking person: a seeded RRT-Connect path through the scene, Bezier-smoothed, walked at constant speed with bounded acceleration, yaw along the tangent" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PersonTarget" guid="{a850bbc6-b366-dada-3cd3-286da8e2b221}" description="The walking person: a seeded RRT-Connect path through the scene, Bezier-smoothed, walked at constant speed with bounded acceleration, yaw along the tangent" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="PersonTarget" completedIntegratorStepNotNeeded="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="PersonTarget" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -91,68 +91,71 @@
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable name="budget" valueReference="14" description="Planning budget: RRT-Connect iterations per leg; an exhausted budget is an Error" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="100000000" start="20000"/>
+      <Integer min="1" max="1000000" start="20000"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="smoothing" valueReference="15" description="Round every corner with a quadratic Bezier curve" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="plan_time_limit" valueReference="15" description="Wall-clock limit of planning at initialization (search, pruning, rounding); passing it, or 3e6 clearance tests, or 1.5e9 obstacle-distance evaluations, is an Error that names the limit" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.01" max="8.0" start="5.0"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="shortcut" valueReference="16" description="Prune the raw RRT-Connect path by shortcuts before smoothing" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="smoothing" valueReference="16" description="Round every corner with a quadratic Bezier curve" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="x" valueReference="17" description="Person position, world x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="shortcut" valueReference="17" description="Prune the raw RRT-Connect path by shortcuts before smoothing" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="y" valueReference="18" description="Person position, world y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="x" valueReference="18" description="Person position, world x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="z" valueReference="19" description="Ground level under the person (the scene&apos;s floor)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="y" valueReference="19" description="Person position, world y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="vx" valueReference="20" description="Person velocity, world x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="z" valueReference="20" description="Ground level under the person (the scene&apos;s floor)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="vy" valueReference="21" description="Person velocity, world y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vx" valueReference="21" description="Person velocity, world x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="speed" valueReference="22" description="Person speed along the path" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vy" valueReference="22" description="Person velocity, world y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="yaw" valueReference="23" description="Heading = tangent angle of the path, unwrapped (continuous)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="speed" valueReference="23" description="Person speed along the path" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="yaw_rate" valueReference="24" description="Rate of the heading (curvature x speed)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="yaw" valueReference="24" description="Heading = tangent angle of the path, unwrapped (continuous)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="path_length" valueReference="25" description="Length of the smoothed path (one lap in loop mode)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="yaw_rate" valueReference="25" description="Rate of the heading (curvature x speed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="arrival_time" valueReference="26" description="Time at which the person reaches the goal (a time event in Model Exchange); the largest double (never) in loop mode" causality="output" variability="continuous" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="path_length" valueReference="26" description="Length of the smoothed path (one lap in loop mode)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="arrived" valueReference="27" description="True once the person has reached the goal" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="arrival_time" valueReference="27" description="Time at which the person reaches the goal (a time event in Model Exchange); the largest double (never) in loop mode" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="walk_start" valueReference="28" description="Simulation time at which the walk starts (the start time of the experiment)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="arrived" valueReference="28" description="True once the person has reached the goal" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="walk_start" valueReference="29" description="Simulation time at which the walk starts (the start time of the experiment)" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="18" dependencies=""/>
       <Unknown index="19" dependencies=""/>
       <Unknown index="20" dependencies=""/>
       <Unknown index="21" dependencies=""/>
@@ -163,19 +166,20 @@
       <Unknown index="26" dependencies=""/>
       <Unknown index="27" dependencies=""/>
       <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="18" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
-      <Unknown index="19" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
-      <Unknown index="20" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
-      <Unknown index="21" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
-      <Unknown index="22" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
-      <Unknown index="23" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
-      <Unknown index="24" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
-      <Unknown index="25" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
-      <Unknown index="26" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
-      <Unknown index="27" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
-      <Unknown index="28" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="19" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
+      <Unknown index="20" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
+      <Unknown index="21" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
+      <Unknown index="22" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
+      <Unknown index="23" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
+      <Unknown index="24" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
+      <Unknown index="25" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
+      <Unknown index="26" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
+      <Unknown index="27" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
+      <Unknown index="28" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
+      <Unknown index="29" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

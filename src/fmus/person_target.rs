@@ -6,7 +6,7 @@
 use std::sync::Arc;
 
 use crate::model::{Context, DefaultExperiment, Model, ModelError, Real, Store, Variable};
-use crate::planning::{PlanRequest, Route, Walk, plan_route, smooth};
+use crate::planning::{Effort, PlanRequest, Route, Walk, plan_route, smooth};
 use crate::scene::{Scene, generate};
 use crate::variable_table;
 
@@ -24,7 +24,8 @@ variable_table! {
         walk_speed = Variable::parameter("walk_speed", 1.0, "m/s", "Walking speed between the ramps").min(1e-3).max(20.0),
         acceleration = Variable::parameter("acceleration", 0.5, "m/s2", "Acceleration limit at the start and the stop of the walk").min(1e-3).max(100.0),
         person_radius = Variable::parameter("person_radius", 0.3, "m", "Radius by which obstacles are inflated for the walk").min(0.0).max(10.0),
-        budget = Variable::integer("budget", 20000, "Planning budget: RRT-Connect iterations per leg; an exhausted budget is an Error").min(1.0).max(1e8),
+        budget = Variable::integer("budget", 20000, "Planning budget: RRT-Connect iterations per leg; an exhausted budget is an Error").min(1.0).max(1e6),
+        plan_time_limit = Variable::parameter("plan_time_limit", 5.0, "s", "Wall-clock limit of planning at initialization (search, pruning, rounding); passing it, or 3e6 clearance tests, or 1.5e9 obstacle-distance evaluations, is an Error that names the limit").min(0.01).max(8.0),
         smoothing = Variable::flag("smoothing", true, "Round every corner with a quadratic Bezier curve"),
         shortcut = Variable::flag("shortcut", true, "Prune the raw RRT-Connect path by shortcuts before smoothing"),
         x = Variable::output("x", "m", "Person position, world x"),
@@ -101,16 +102,19 @@ pub fn plan_walk(scene: Scene, store: &Store) -> Result<Plan, ModelError> {
         seed: u64::from(store.integers[V::seed.i()] as u32),
         budget: store.integers[V::budget.i()].max(1) as usize,
         shortcut: store.booleans[V::shortcut.i()],
+        time_limit: r[V::plan_time_limit.i()],
     };
-    let planned = plan_route(&scene, &request)
-        .map_err(|e| ModelError::Failed(format!("planning the walk in \"{}\": {e}", scene.name)))?;
+    let failed = |e| ModelError::Failed(format!("planning the walk in \"{}\": {e}", scene.name));
+    let effort = Effort::new(request.time_limit);
+    let planned = plan_route(&scene, &request, &effort).map_err(failed)?;
     let path = smooth(
         &scene,
         &planned.pruned,
         request.person_radius,
-        store.booleans[V::smoothing.i()],
-        closed,
-    );
+        (store.booleans[V::smoothing.i()], closed),
+        &effort,
+    )
+    .map_err(failed)?;
     let walk = Walk {
         path,
         speed: r[V::walk_speed.i()],

@@ -4,11 +4,14 @@
 #![forbid(unsafe_code)]
 
 mod bezier;
+mod effort;
 mod path;
+mod rrt_connect;
 mod search;
 mod walk;
 
 pub use bezier::QuadraticBezier;
+pub use effort::{Effort, MAX_CLEARANCE_TESTS, MAX_DISTANCE_EVALUATIONS};
 pub use path::{PathPoint, Segment, SmoothPath, smooth};
 pub use search::{PlanError, PlanRequest, Route, plan_route};
 pub use walk::{Walk, WalkState};

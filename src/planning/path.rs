@@ -2,7 +2,8 @@
 //! length, with a continuous (unwrapped) tangent angle.
 
 use super::bezier::QuadraticBezier;
-use super::search::CHECK_STEP;
+use super::effort::Effort;
+use super::search::{CHECK_STEP, PlanError};
 use crate::scene::{Scene, ground_clearance};
 
 /// One piece of the path.
@@ -105,17 +106,22 @@ impl Segment {
 }
 
 /// True when the curve keeps `clearance` (sampled about every CHECK_STEP of its length).
-fn curve_clear(scene: &Scene, curve: &QuadraticBezier, clearance: f64) -> bool {
+fn curve_clear(scene: &Scene, curve: &QuadraticBezier, clearance: f64, effort: &Effort) -> bool {
     let n = (curve.length_to(1.0) / CHECK_STEP).ceil().max(1.0) as usize;
     (0..=n).all(|k| {
         let p = curve.point(k as f64 / n as f64);
-        ground_clearance(scene, p[0], p[1]) >= clearance
+        effort.spend(scene.obstacles.len()) && ground_clearance(scene, p[0], p[1]) >= clearance
     })
 }
 
 /// The corner at `p` between the directions from `prev` and to `next`, as large as the two
 /// half-segments allow, halved until it keeps `clearance` (None: leave the corner sharp).
-fn corner(scene: &Scene, prev: [f64; 2], p: [f64; 2], next: [f64; 2], clearance: f64) -> Option<QuadraticBezier> {
+fn corner(
+    scene: &Scene,
+    (prev, p, next): ([f64; 2], [f64; 2], [f64; 2]),
+    clearance: f64,
+    effort: &Effort,
+) -> Option<QuadraticBezier> {
     let (din, dout) = (sub(p, prev), sub(next, p));
     let (lin, lout) = (norm(din), norm(dout));
     if lin == 0.0 || lout == 0.0 {
@@ -132,7 +138,7 @@ fn corner(scene: &Scene, prev: [f64; 2], p: [f64; 2], next: [f64; 2], clearance:
             p,
             c: [p[0] + d * uout[0], p[1] + d * uout[1]],
         };
-        if curve_clear(scene, &curve, clearance) {
+        if curve_clear(scene, &curve, clearance, effort) {
             return Some(curve);
         }
         d *= 0.5;
@@ -143,8 +149,15 @@ fn corner(scene: &Scene, prev: [f64; 2], p: [f64; 2], next: [f64; 2], clearance:
 /// Builds the path through `points`, rounding every corner with a quadratic Bezier when
 /// `rounded` (each corner uses at most half of each adjacent straight piece, so corners never
 /// overlap, and is rounded less where the full curve would come closer than `clearance` to an
-/// obstacle). A `closed` path also rounds the corner where it returns to its start.
-pub fn smooth(scene: &Scene, points: &[[f64; 2]], clearance: f64, rounded: bool, closed: bool) -> SmoothPath {
+/// obstacle). A `closed` path also rounds the corner where it returns to its start. Fails when
+/// `effort` runs out.
+pub fn smooth(
+    scene: &Scene,
+    points: &[[f64; 2]],
+    clearance: f64,
+    (rounded, closed): (bool, bool),
+    effort: &Effort,
+) -> Result<SmoothPath, PlanError> {
     let n = points.len();
     let corner_at = |i: usize| -> Option<QuadraticBezier> {
         if !rounded || n < 3 {
@@ -157,9 +170,10 @@ pub fn smooth(scene: &Scene, points: &[[f64; 2]], clearance: f64, rounded: bool,
             (i, true) if i + 1 == n => return None, // the same corner as at 0
             (i, _) => (points[i - 1], points[i + 1]),
         };
-        corner(scene, prev, points[i], next, clearance)
+        corner(scene, (prev, points[i], next), clearance, effort)
     };
     let corners: Vec<Option<QuadraticBezier>> = (0..n).map(corner_at).collect();
+    effort.check()?;
     let mut segments = Vec::new();
     let start = corners.first().copied().flatten().map(|c| c.c).unwrap_or(points[0]);
     let mut cursor = start;
@@ -186,12 +200,12 @@ pub fn smooth(scene: &Scene, points: &[[f64; 2]], clearance: f64, rounded: bool,
         let last = headings.last().copied().unwrap_or(0.0);
         headings.push(last + s.turn());
     }
-    SmoothPath {
+    Ok(SmoothPath {
         segments,
         starts,
         headings,
         closed,
-    }
+    })
 }
 
 impl SmoothPath {

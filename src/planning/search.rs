@@ -1,8 +1,9 @@
-//! The search: dual RRT-Connect from the `rrt` crate, with our seeded sampler and a
-//! free-space test on the scene's footprints, then optional shortcut pruning.
+//! The search: dual RRT-Connect ([`super::rrt_connect`]) with our seeded sampler and a
+//! free-space test on the scene's footprints, then optional shortcut pruning, all within one
+//! [`Effort`].
 
-use std::cell::RefCell;
-
+use super::effort::Effort;
+use super::rrt_connect::dual_rrt_connect;
 use crate::math::rng::SplitMix64;
 use crate::scene::{Scene, ground_clearance};
 
@@ -23,6 +24,8 @@ pub struct PlanRequest {
     /// RRT-Connect iterations allowed per leg.
     pub budget: usize,
     pub shortcut: bool,
+    /// Wall-clock limit of the whole plan (search, pruning, rounding) [s].
+    pub time_limit: f64,
 }
 
 /// Why no path was found.
@@ -34,6 +37,8 @@ pub enum PlanError {
         point: [f64; 2],
         problem: String,
     },
+    #[error("planning stopped: too much work ({what}): {detail}")]
+    TooMuchWork { what: String, detail: String },
     #[error("no path from {from:?} to {to:?} within the budget of {budget} iterations (the goal may be unreachable)")]
     Exhausted {
         from: [f64; 2],
@@ -42,13 +47,15 @@ pub enum PlanError {
     },
 }
 
-/// True when the straight segment a-b keeps `clearance` (sampled every CHECK_STEP).
-pub(crate) fn segment_clear(scene: &Scene, a: [f64; 2], b: [f64; 2], clearance: f64) -> bool {
+/// True when the straight segment a-b keeps `clearance` (sampled every CHECK_STEP); false
+/// as well once `effort` is spent (the caller then fails with the effort's error).
+pub(crate) fn segment_clear(scene: &Scene, a: [f64; 2], b: [f64; 2], clearance: f64, effort: &Effort) -> bool {
     let length = (b[0] - a[0]).hypot(b[1] - a[1]);
     let n = (length / CHECK_STEP).ceil().max(1.0) as usize;
     (0..=n).all(|k| {
         let f = k as f64 / n as f64;
-        ground_clearance(scene, a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])) >= clearance
+        effort.spend(scene.obstacles.len())
+            && ground_clearance(scene, a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])) >= clearance
     })
 }
 
@@ -75,19 +82,21 @@ fn check_point(scene: &Scene, field: &str, p: [f64; 2], radius: f64) -> Result<(
 }
 
 /// Greedy shortcut pruning: from each kept point jump to the farthest later point in view.
-fn shortcut(scene: &Scene, points: &[[f64; 2]], radius: f64) -> Vec<[f64; 2]> {
+fn shortcut(scene: &Scene, points: &[[f64; 2]], radius: f64, effort: &Effort) -> Result<Vec<[f64; 2]>, PlanError> {
     let mut kept = Vec::with_capacity(points.len());
     let mut i = 0;
     while i + 1 < points.len() {
         kept.push(points[i]);
         let mut j = points.len() - 1;
-        while j > i + 1 && !segment_clear(scene, points[i], points[j], radius) {
+        while j > i + 1 && !segment_clear(scene, points[i], points[j], radius, effort) {
+            effort.check()?;
             j -= 1;
         }
         i = j;
     }
+    effort.check()?;
     kept.extend(points.last());
-    kept
+    Ok(kept)
 }
 
 /// One leg by RRT-Connect, with a sampler seeded per leg.
@@ -97,27 +106,22 @@ fn leg(
     to: [f64; 2],
     request: &PlanRequest,
     leg_index: u64,
+    effort: &Effort,
 ) -> Result<Vec<[f64; 2]>, PlanError> {
     let b = &scene.bounds;
-    let rng = RefCell::new(SplitMix64::new(
-        request.seed ^ leg_index.wrapping_mul(0x9e37_79b9_7f4a_7c15),
-    ));
-    let sample = || {
-        let mut r = rng.borrow_mut();
-        vec![r.uniform(b.min[0], b.max[0]), r.uniform(b.min[1], b.max[1])]
+    let mut rng = SplitMix64::new(request.seed ^ leg_index.wrapping_mul(0x9e37_79b9_7f4a_7c15));
+    let sample = || [rng.uniform(b.min[0], b.max[0]), rng.uniform(b.min[1], b.max[1])];
+    let free = |q: &[f64; 2]| {
+        effort.spend(scene.obstacles.len())
+            && ground_clearance(scene, q[0], q[1]) >= request.person_radius + SEARCH_MARGIN
     };
-    let free = |q: &[f64]| q.len() == 2 && ground_clearance(scene, q[0], q[1]) >= request.person_radius + SEARCH_MARGIN;
-    let raw = rrt::dual_rrt_connect(&from, &to, free, sample, 2.0 * SEARCH_MARGIN, request.budget).map_err(|_| {
-        PlanError::Exhausted {
-            from,
-            to,
-            budget: request.budget,
-        }
-    })?;
-    Ok(raw
-        .into_iter()
-        .filter_map(|q| (q.len() == 2).then(|| [q[0], q[1]]))
-        .collect())
+    let found = dual_rrt_connect((from, to), free, sample, 2.0 * SEARCH_MARGIN, request.budget, effort);
+    effort.check()?;
+    found.ok_or(PlanError::Exhausted {
+        from,
+        to,
+        budget: request.budget,
+    })
 }
 
 /// A planned route: the raw RRT-Connect polyline and the pruned one (equal when pruning is off).
@@ -127,8 +131,8 @@ pub struct Route {
     pub pruned: Vec<[f64; 2]>,
 }
 
-/// Plans the whole route.
-pub fn plan_route(scene: &Scene, request: &PlanRequest) -> Result<Route, PlanError> {
+/// Plans the whole route within `effort`.
+pub fn plan_route(scene: &Scene, request: &PlanRequest, effort: &Effort) -> Result<Route, PlanError> {
     for (i, p) in request.route.iter().enumerate() {
         let field = match i {
             0 => "start".to_owned(),
@@ -140,9 +144,9 @@ pub fn plan_route(scene: &Scene, request: &PlanRequest) -> Result<Route, PlanErr
     let mut raw: Vec<[f64; 2]> = Vec::new();
     let mut pruned: Vec<[f64; 2]> = Vec::new();
     for (k, pair) in request.route.windows(2).enumerate() {
-        let points = leg(scene, pair[0], pair[1], request, k as u64)?;
+        let points = leg(scene, pair[0], pair[1], request, k as u64, effort)?;
         let short = if request.shortcut {
-            shortcut(scene, &points, request.person_radius)
+            shortcut(scene, &points, request.person_radius, effort)?
         } else {
             points.clone()
         };

@@ -1,9 +1,24 @@
 //! The scene file format, parsed strictly: unknown keys and missing fields are errors, and
 //! every number is checked after parsing (finite, positive sizes, inside the bounds).
+//!
+//! Limits, so that loading and every computation on a scene stay bounded and finite: a scene
+//! file is a regular file of at most [`MAX_SCENE_BYTES`], with at most [`MAX_OBSTACLES`]
+//! obstacles; every coordinate is within [`MAX_COORDINATE`] of the origin and every size is
+//! between [`MIN_SIZE`] and [`MAX_COORDINATE`].
 
 use serde::{Deserialize, Serialize};
 
 use super::error::SceneError;
+
+/// The largest scene file read [bytes] (64 MiB).
+pub const MAX_SCENE_BYTES: u64 = 64 << 20;
+/// The most obstacles a scene may hold.
+pub const MAX_OBSTACLES: usize = 100_000;
+/// The largest coordinate magnitude and size [m]: differences of coordinates stay finite and
+/// keep a resolution far below a millimetre.
+pub const MAX_COORDINATE: f64 = 1e6;
+/// The smallest obstacle size (radius, height, half extent) [m].
+pub const MIN_SIZE: f64 = 1e-6;
 
 /// The axis-aligned region the scene lives in [m].
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -108,6 +123,7 @@ fn invalid(file: &str, field: impl Into<String>, reason: impl Into<String>) -> S
     }
 }
 
+/// Every value finite and within MAX_COORDINATE of zero.
 fn finite(file: &str, field: &str, values: &[f64]) -> Result<(), SceneError> {
     match values.iter().position(|v| !v.is_finite()) {
         Some(i) => Err(invalid(
@@ -115,15 +131,48 @@ fn finite(file: &str, field: &str, values: &[f64]) -> Result<(), SceneError> {
             format!("{field}[{i}]"),
             format!("{} is not a finite number", values[i]),
         )),
-        None => Ok(()),
+        None => match values.iter().position(|v| v.abs() > MAX_COORDINATE) {
+            Some(i) => Err(invalid(
+                file,
+                format!("{field}[{i}]"),
+                format!(
+                    "{:e} m is farther than the limit of {MAX_COORDINATE:e} m from the origin",
+                    values[i]
+                ),
+            )),
+            None => Ok(()),
+        },
     }
 }
 
+/// A size in [MIN_SIZE, MAX_COORDINATE].
 fn positive(file: &str, field: &str, value: f64) -> Result<(), SceneError> {
-    if value.is_finite() && value > 0.0 {
+    if value.is_finite() && (MIN_SIZE..=MAX_COORDINATE).contains(&value) {
         Ok(())
     } else {
-        Err(invalid(file, field, format!("{value} must be a positive, finite size")))
+        Err(invalid(
+            file,
+            field,
+            format!("{value:e} must be a finite size between {MIN_SIZE:e} m and {MAX_COORDINATE:e} m"),
+        ))
+    }
+}
+
+/// What kind of file system entry this is, in words.
+fn describe(kind: &std::fs::FileType) -> &'static str {
+    use std::os::unix::fs::FileTypeExt;
+    if kind.is_dir() {
+        "directory"
+    } else if kind.is_fifo() {
+        "named pipe"
+    } else if kind.is_char_device() {
+        "character device"
+    } else if kind.is_block_device() {
+        "block device"
+    } else if kind.is_socket() {
+        "socket"
+    } else {
+        "special file"
     }
 }
 
@@ -140,13 +189,45 @@ impl Scene {
         Ok(scene)
     }
 
-    /// Reads, parses and validates a scene file.
+    /// Reads, parses and validates a scene file. Only a regular file of at most
+    /// MAX_SCENE_BYTES is read: a named pipe, a device or a directory is refused before it is
+    /// opened, so that loading never blocks and never reads without end.
     pub fn from_file(path: &std::path::Path) -> Result<Self, SceneError> {
+        use std::io::Read;
         let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| SceneError::Unreadable {
+        let unreadable = |reason: String| SceneError::Unreadable {
             file: file.clone(),
-            reason: e.to_string(),
-        })?;
+            reason,
+        };
+        let regular = |meta: &std::fs::Metadata| -> Result<(), SceneError> {
+            if !meta.is_file() {
+                return Err(unreadable(format!(
+                    "not a regular file (a {}); a scene must be a JSON file",
+                    describe(&meta.file_type())
+                )));
+            }
+            if meta.len() > MAX_SCENE_BYTES {
+                return Err(unreadable(format!(
+                    "{} bytes is larger than the limit of {MAX_SCENE_BYTES} bytes (64 MiB)",
+                    meta.len()
+                )));
+            }
+            Ok(())
+        };
+        regular(&std::fs::metadata(path).map_err(|e| unreadable(e.to_string()))?)?;
+        let handle = std::fs::File::open(path).map_err(|e| unreadable(e.to_string()))?;
+        regular(&handle.metadata().map_err(|e| unreadable(e.to_string()))?)?;
+        let mut bytes = Vec::new();
+        handle
+            .take(MAX_SCENE_BYTES + 1)
+            .read_to_end(&mut bytes)
+            .map_err(|e| unreadable(e.to_string()))?;
+        if bytes.len() as u64 > MAX_SCENE_BYTES {
+            return Err(unreadable(format!(
+                "it grew past the limit of {MAX_SCENE_BYTES} bytes while it was read"
+            )));
+        }
+        let text = String::from_utf8(bytes).map_err(|e| unreadable(format!("not UTF-8 text: {e}")))?;
         Self::from_json(&text, &file)
     }
 
@@ -170,6 +251,16 @@ impl Scene {
                     format!("{} must exceed bounds.min[{axis}] = {}", b.max[axis], b.min[axis]),
                 ));
             }
+        }
+        if self.obstacles.len() > MAX_OBSTACLES {
+            return Err(invalid(
+                file,
+                "obstacles",
+                format!(
+                    "{} obstacles is more than the limit of {MAX_OBSTACLES}",
+                    self.obstacles.len()
+                ),
+            ));
         }
         let inside = |p: [f64; 3]| (0..3).all(|a| p[a] >= b.min[a] && p[a] <= b.max[a]);
         for (i, obstacle) in self.obstacles.iter().enumerate() {

@@ -1,4 +1,4 @@
-//! Scenes: the JSON format of ../shared/design/system.md, strict parsing and validation, the
+//! Scenes: the JSON format (docs/scene-format.md), strict parsing and validation, the
 //! parry3d world that answers ray casts and exact clearance, and seeded scene generators.
 #![forbid(unsafe_code)]
 
@@ -13,6 +13,8 @@ mod world;
 
 pub use error::SceneError;
 pub use footprint::{PERSON_HEIGHT, blocks_walker, footprint_distance, ground_clearance};
-pub use format::{Bounds, DroneStart, Obstacle, PersonWalk, Scene};
+pub use format::{
+    Bounds, DroneStart, MAX_COORDINATE, MAX_OBSTACLES, MAX_SCENE_BYTES, MIN_SIZE, Obstacle, PersonWalk, Scene,
+};
 pub use walkable::walkable;
 pub use world::{RayHit, World};
