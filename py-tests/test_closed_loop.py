@@ -15,8 +15,15 @@ def run(scene, version="fmi3", stop=12.0, controller=None):
     return r
 
 
+def measured(scene, stop=12.0, controller=None):
+    sim = CoSimulation({"scene": scene, "controller": controller or {}})
+    r = sim.run(stop, progress=False)
+    sim.close()
+    return metrics(r, sim.scenario)
+
+
 def test_open_field_following_meets_the_bar():
-    m = metrics(run("open"))
+    m = measured("open")
     # the issue's bar after a 5 s transient: RMS <= 0.10 m, max <= 0.25 m
     assert m["follow error RMS [m]"] <= 0.10, m
     assert m["follow error max [m]"] <= 0.25, m
@@ -36,7 +43,7 @@ def test_fmi2_and_fmi3_give_the_same_trajectory():
 
 
 def test_the_safe_default_keeps_clear_in_the_dense_forest():
-    m = metrics(run("forest-dense", stop=25.0))
+    m = measured("forest-dense", stop=25.0)
     # the bars: clearance >= 0.03 m, barrier >= -1e-3 m at every output
     assert m["collision"] == 0.0 and m["min clearance [m]"] >= 0.03, m
     assert m["min barrier [m]"] >= -1e-3 and m["safety filter active [share]"] > 0.0, m
@@ -46,7 +53,7 @@ SEED_METHOD = {"safety_filter": False, "setpoint_mode": "behind", "avoidance_ena
 
 
 def test_seed_000s_method_stays_reachable_and_its_field_engages():
-    m = metrics(run("forest-sparse", stop=20.0, controller=SEED_METHOD))
+    m = measured("forest-sparse", stop=20.0, controller=SEED_METHOD)
     assert m["collision"] == 0.0 and m["min clearance [m]"] > 0.3, m
     assert m["avoidance switches"] >= 1 and m["safety filter active [share]"] == 0.0
 

@@ -12,8 +12,6 @@ Jacobi (everyone reads the previous step's outputs) would add a step of delay pe
 
 from __future__ import annotations
 
-import math
-import sys
 import tempfile
 
 import numpy as np
@@ -22,6 +20,8 @@ from fmpy.fmi2 import FMU2Slave
 from fmpy.fmi3 import FMU3Slave
 
 from . import fmu_path
+from .progress import Progress
+from .scenario import Scenario
 from .values import set_values
 from .wiring import load
 
@@ -33,27 +33,8 @@ RECORD = {
     "FollowController": ["setpoint_x", "setpoint_y", "roll_des", "pitch_des", "thrust_cmd", "f_rep_x", "f_rep_y",
                          "f_vor_x", "f_vor_y", "force_applied_x", "force_applied_y", "blend_weight", "avoidance_active",
                          "rotor_speed_cmd_1", "rotor_speed_cmd_2", "rotor_speed_cmd_3", "rotor_speed_cmd_4",
-                         "barrier", "filter_correction", "accel_cmd_x", "accel_cmd_y", "blocked"],
+                         "barrier", "filter_correction", "accel_cmd_x", "accel_cmd_y", "blocked", "setpoint_z"],
 }
-
-
-def start_values(scenario: dict) -> dict[str, dict]:
-    """Start values per FMU for a scenario: {"scene", optional "person_seed", and optional
-    per-FMU overrides "person", "sensors", "controller" (dicts of start values)}."""
-    from .scenes import scene_data
-
-    scene = scene_data(scenario["scene"])
-    yaw = scene["drone"]["yaw"]
-    drone = dict(zip(("x", "y", "z"), scene["drone"]["start"]))
-    drone.update(qw=math.cos(yaw / 2), qz=math.sin(yaw / 2))
-    controller = {k: v for k, v in scenario.get("controller", {}).items()}
-    return {
-        "PersonTarget": {"scene": scenario["scene"], "seed": int(scenario.get("person_seed", scene["person"]["seed"])),
-                         **scenario.get("person", {})},
-        "Quadrotor": drone,
-        "ProximitySensors": {"scene": scenario["scene"], **scenario.get("sensors", {})},
-        "FollowController": controller,
-    }
 
 
 class Unit:
@@ -88,14 +69,16 @@ class Unit:
 class CoSimulation:
     """The four FMUs wired by `wiring/person_following.json`, stepped by a fixed-step master."""
 
-    def __init__(self, scenario: dict, version: str = "fmi3", fmus: dict | None = None):
-        """`fmus` may name other .fmu files for some units (the fmpy floor benchmark)."""
+    def __init__(self, scenario, version: str = "fmi3", fmus: dict | None = None):
+        """`scenario`: a Scenario or its dict form; `fmus` may name other .fmu files for some
+        units (the fmpy floor benchmark)."""
+        self.scenario = Scenario.of(scenario)
         self.wiring = load()
         self.step = self.wiring.step
         self.directory = tempfile.mkdtemp(prefix="quadfmu-cosim-")
+        starts = self.scenario.start_values()  # checks the scene and the start before any FMU loads
         fmus = fmus or {}
         self.units = {name: Unit(name, version, f"{self.directory}/{name}", fmus.get(name)) for name in self.wiring.order}
-        starts = start_values(scenario)
         for name, unit in self.units.items():
             unit.set_start(starts.get(name, {}))
             if version == "fmi2":
@@ -148,6 +131,7 @@ class CoSimulation:
         """Runs to `stop`, recording every `every` steps; returns a structured array."""
         n = int(round(stop / self.step))
         rows = [self.record_row()]
+        bar = Progress("co-simulation", n) if progress else None
         for k in range(n):
             self._exchange()
             for unit in self.units.values():
@@ -156,12 +140,8 @@ class CoSimulation:
             if (k + 1) % every == 0:
                 self._exchange()
                 rows.append(self.record_row())
-            if progress and (k % max(1, n // 50) == 0 or k + 1 == n):
-                done = (k + 1) / n
-                sys.stderr.write(f"\r  co-simulation [{'#' * int(40 * done):<40}] {100 * done:5.1f} %  t = {self.time:6.2f} s")
-                sys.stderr.flush()
-        if progress:
-            sys.stderr.write("\n")
+            if bar is not None and (k % max(1, n // 50) == 0 or k + 1 == n):
+                bar.update(k + 1, f"t = {self.time:6.2f} s")
         return np.array([tuple(r) for r in rows], dtype=[(c, float) for c in self.columns()])
 
     def close(self):
