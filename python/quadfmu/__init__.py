@@ -18,11 +18,11 @@ def fmu_path(model: str = "Quadrotor", version: str = "fmi3") -> pathlib.Path:
 def report_main(argv, doc: str, seconds: float, out_name: str, produce) -> int:
     """The command line of a timing report (`peers`, `floor`): --seconds of simulated time,
     --out for the markdown `produce(seconds)` returns, which is also printed."""
-    import argparse
+    from .cli import parser as make_parser
 
-    parser = argparse.ArgumentParser(description=doc.splitlines()[0])
-    parser.add_argument("--seconds", type=float, default=seconds, help="simulated time per run")
-    parser.add_argument("--out", type=pathlib.Path, default=ROOT / "results" / out_name)
+    parser = make_parser(doc, None)
+    parser.add_argument("--seconds", type=float, default=seconds, help="simulated time per run [s]")
+    parser.add_argument("--out", type=pathlib.Path, default=ROOT / "results" / out_name, help="the markdown file to write")
     args = parser.parse_args(argv)
     text = produce(args.seconds)
     args.out.parent.mkdir(parents=True, exist_ok=True)

@@ -12,12 +12,11 @@ differently, so they agree only to within that delay's effect.
 
 from __future__ import annotations
 
-import argparse
 import sys
 
 import numpy as np
 
-from . import fmu_path
+from . import cli, fmu_path
 from .cosim import CoSimulation
 from .ssp import DEFAULT_SCENARIO
 from .wiring import load
@@ -40,7 +39,7 @@ def person_following(version: str, stop: float) -> dict:
     from fmpy import simulate_fmu
 
     r = simulate_fmu(str(fmu_path("PersonFollowing", version)), stop_time=stop, step_size=0.01, output_interval=0.01,
-                     start_values={"scene": DEFAULT_SCENARIO["scene"]}, output=list(AXES))
+                     start_values={"scene": DEFAULT_SCENARIO.scene}, output=list(AXES))
     return _trajectory(r["time"], [r[a] for a in AXES])
 
 
@@ -71,8 +70,8 @@ def gap(a: dict, b: dict) -> float:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--stop", type=float, default=30.0)
+    parser = cli.parser(__doc__, "python -m quadfmu.agreement")
+    parser.add_argument("--stop", type=float, default=30.0, help="simulated time of each run [s]")
     args = parser.parse_args(argv)
     reference = four_fmus("fmi3", args.stop)
     runs = {

@@ -4,11 +4,12 @@ container runtime (`fmpy.container_fmu`), which orders the exchange its own way:
 copies every connection from the previous step's outputs and then steps the FMUs in the wiring
 order (Jacobi), unlike our Gauss-Seidel master.
 
-The container exposes the default scenario's start pose of the drone and the person's seed as
-parameters (the scene is the FMUs' start value: the container cannot set Strings) and, as
-outputs, the drone's pose, the person's position and the clearance.
+The container exposes the scenario's start values as parameters (the drone's start pose at the
+scenario's setpoint, the person's seed, every --set), and, as outputs, the drone's pose, the
+person's position and the clearance. The runtime cannot set Strings, so the scene and any String
+setting must be the FMUs' start values (forest-sparse); another one is refused.
 
-    python -m quadfmu.container [--out dist/fmi3/PersonFollowingContainer.fmu]
+    python -m quadfmu.container [--out dist/fmi3/PersonFollowingContainer.fmu] [--set NAME=VALUE]
 """
 
 from __future__ import annotations
@@ -23,8 +24,9 @@ from fmpy.container_fmu.cli import create_container_fmu
 from fmpy.container_fmu.config import Component, Configuration, Connection
 from fmpy.model_description import CoSimulation, DefaultExperiment, ModelDescription, ModelVariable, Unknown
 
-from . import DIST, fmu_path
-from .cosim import start_values
+from . import DIST, cli, fmu_path
+from .parameters import ParameterError
+from .scenario import Scenario
 from .ssp import DEFAULT_SCENARIO
 from .wiring import load
 
@@ -45,7 +47,7 @@ def _variable(name: str, source: ModelVariable, causality: str, start=None) -> M
     return v
 
 
-def configuration(scenario: dict = DEFAULT_SCENARIO, stop: float = 36.0) -> Configuration:
+def configuration(scenario=DEFAULT_SCENARIO, stop: float = 36.0) -> Configuration:
     wiring = load()
     components, variables = {}, {}
     for name in wiring.order:
@@ -60,10 +62,14 @@ def configuration(scenario: dict = DEFAULT_SCENARIO, stop: float = 36.0) -> Conf
     md.coSimulation.fixedInternalStepSize = wiring.step
     md.defaultExperiment = DefaultExperiment(startTime="0.0", stopTime=str(stop), stepSize=str(wiring.step))
     mappings = {}
-    for name, values in start_values(scenario).items():
+    for name, values in Scenario.of(scenario).start_values().items():
         for variable, value in values.items():
             if isinstance(value, str):
-                continue  # the container runtime has no String variables; the FMUs' start is the scene
+                # the container runtime has no String variables: the FMU's own start value is used
+                if value != variables[name][variable].start:
+                    raise ParameterError(f"fmpy's container runtime cannot set the String {name}.{variable} = "
+                                         f"{value!r} (the FMU's start value {variables[name][variable].start!r} is used)")
+                continue
             label = f"{name}.{variable}_start" if variable in OUTPUTS.get(name, []) else f"{name}.{variable}"
             container_variable = _variable(label, variables[name][variable], "parameter", value)
             mappings[container_variable] = [(components[name], variables[name][variable])]
@@ -90,7 +96,7 @@ def configuration(scenario: dict = DEFAULT_SCENARIO, stop: float = 36.0) -> Conf
                          connections=connections, variableMappings=mappings)
 
 
-def build(out: pathlib.Path = OUT, scenario: dict = DEFAULT_SCENARIO) -> pathlib.Path:
+def build(out: pathlib.Path = OUT, scenario=DEFAULT_SCENARIO) -> pathlib.Path:
     out.parent.mkdir(parents=True, exist_ok=True)
     if out.exists():
         out.unlink()
@@ -99,11 +105,14 @@ def build(out: pathlib.Path = OUT, scenario: dict = DEFAULT_SCENARIO) -> pathlib
     return out
 
 
+@cli.one_line_errors
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", default=str(OUT))
-    args = parser.parse_args(argv)
-    print("wrote", build(pathlib.Path(args.out)))
+    p = cli.parser(__doc__, "python -m quadfmu.container")
+    cli.add_scenario_options(p)
+    p.add_argument("--out", default=str(OUT), help="the container FMU to write")
+    args = p.parse_args(argv)
+    scenario = cli.scenario(args)
+    print(f"wrote {build(pathlib.Path(args.out), scenario)} (scenario {scenario.label()})")
     return 0
 
 

@@ -9,14 +9,13 @@ the measured response next to the first-principles prediction, and writes a CSV 
 
 from __future__ import annotations
 
-import argparse
 import math
 import pathlib
 import sys
 
 import numpy as np
 
-from . import ROOT, fmu_path
+from . import ROOT, cli, fmu_path
 
 MASS, K_F, G, TAU = 1.5, 5.84e-6, 9.80665, 0.0125
 W0 = math.sqrt(MASS * G / (4 * K_F))
@@ -115,8 +114,8 @@ def plot(cs, me, path: pathlib.Path) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", default=str(ROOT / "results"), help="output folder (default: results/)")
+    parser = cli.parser(__doc__, "python -m quadfmu.demo")
+    parser.add_argument("--out", default=str(ROOT / "results"), help="folder for hover_step.csv, .png and .txt (added to it)")
     args = parser.parse_args(argv)
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)

@@ -16,12 +16,12 @@ a wall) are linearized from their directional derivatives (linearize.py), and in
   closed: L = -(wrench the controller commands) / (wrench injected at the plant). The outer
   position loops are cut at the controller's position measurements x, y, z the same way.
 
-    python -m quadfmu.loops [--out results] [--version fmi3]
+    python -m quadfmu.loops [--out results] [--version fmi3] [--set NAME=VALUE]
 """
 
 from __future__ import annotations
 
-import argparse
+import dataclasses
 import math
 import pathlib
 import sys
@@ -31,8 +31,9 @@ from dataclasses import dataclass
 import control
 import numpy as np
 
-from . import ROOT, fmu_path
+from . import ROOT, cli, fmu_path
 from .linearize import linearize
+from .parameters import parameters, parse_settings
 from .trim import POSE, PLANT_OUTPUTS, ROTOR_COMMANDS, WRENCH, OperatingPoint, following, hover, trim, turn
 from .wiring import load
 
@@ -304,15 +305,19 @@ def step_figure(models: dict[str, LoopModel], path: pathlib.Path, duration: floa
     plt.close(fig)
 
 
+@cli.one_line_errors
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", default=str(ROOT / "results"))
-    parser.add_argument("--version", default="fmi3", choices=["fmi2", "fmi3"])
-    args = parser.parse_args(argv)
+    p = cli.parser(__doc__, "python -m quadfmu.loops")
+    p.add_argument("--out", default=str(ROOT / "results"), help="folder for margins.md and the figures (added to it)")
+    p.add_argument("--version", default="fmi3", choices=["fmi2", "fmi3"], help="the FMI version of the FMUs")
+    cli.add_set_option(p, "FollowController, at every operating point", "--set kp_att=120")
+    args = p.parse_args(argv)
+    settings = parse_settings(args.set, {"FollowController": parameters("FollowController")}).get("FollowController", {})
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     results, separations, models = {}, {}, {}
     for motion in default_points(out):
+        motion = dataclasses.replace(motion, controller={**motion.controller, **settings})
         point = trim(motion, args.version)
         model, rows = analyse(point, args.version)
         results[motion.name], separations[motion.name], models[motion.name] = rows, separation(rows), model

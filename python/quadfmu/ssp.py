@@ -1,10 +1,10 @@
 """The SSP package of the closed loop, generated from `wiring/person_following.json`:
 `dist/PersonFollowing.ssp` holds SystemStructure.ssd (the four FMUs, their connectors and the
 64 connections), the four FMI 2 FMUs in resources/, and a parameter-value file with the default
-scenario's start values (scene, person seed, the drone's start pose), bound at the system level
-with component-qualified names ("Quadrotor.x").
+scenario's start values (scene, person seed, the drone's start pose at the scenario's setpoint,
+and every --set), bound at the system level with component-qualified names ("Quadrotor.x").
 
-    python -m quadfmu.ssp [--out dist/PersonFollowing.ssp] [--run 30]
+    python -m quadfmu.ssp [--out dist/PersonFollowing.ssp] [--run 30] [--scene S] [--set NAME=VALUE]
 
 `simulate` runs the package through fmpy's own SSP master (`fmpy.ssp.simulation.simulate_ssp`),
 which differs from ours: it steps every FMU with the outputs of the previous step (Jacobi), and
@@ -23,13 +23,14 @@ from xml.sax.saxutils import quoteattr
 from fmpy import read_model_description
 
 from . import DIST, fmu_path
-from .cosim import start_values
+from . import cli
+from .scenario import Scenario
 from .wiring import load
 
 SSD = "http://ssp-standard.org/SSP1/SystemStructureDescription"
 SSC = "http://ssp-standard.org/SSP1/SystemStructureCommon"
 SSV = "http://ssp-standard.org/SSP1/SystemStructureParameterValues"
-DEFAULT_SCENARIO = {"scene": "forest-sparse"}
+DEFAULT_SCENARIO = Scenario()
 SSV_RESOURCE = "resources/PersonFollowing.ssv"
 
 
@@ -47,10 +48,10 @@ def _literal(value) -> str:
     return ("true" if value else "false") if isinstance(value, bool) else repr(value) if isinstance(value, float) else str(value)
 
 
-def system_structure(scenario: dict = DEFAULT_SCENARIO, stop: float = 36.0) -> tuple[str, str]:
+def system_structure(scenario=DEFAULT_SCENARIO, stop: float = 36.0) -> tuple[str, str]:
     """The SystemStructure.ssd and the .ssv texts."""
     wiring = load()
-    starts = start_values(scenario)
+    starts = Scenario.of(scenario).start_values()
     used: dict[str, dict[str, str]] = {name: {} for name in wiring.order}
     for name, values in starts.items():
         for variable in values:
@@ -89,7 +90,7 @@ def system_structure(scenario: dict = DEFAULT_SCENARIO, stop: float = 36.0) -> t
     return "\n".join(lines), ssv
 
 
-def build(out: pathlib.Path = DIST / "PersonFollowing.ssp", scenario: dict = DEFAULT_SCENARIO) -> pathlib.Path:
+def build(out: pathlib.Path = DIST / "PersonFollowing.ssp", scenario=DEFAULT_SCENARIO) -> pathlib.Path:
     ssd, ssv = system_structure(scenario)
     out.parent.mkdir(parents=True, exist_ok=True)
     with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:
@@ -121,13 +122,16 @@ def simulate(path: pathlib.Path = DIST / "PersonFollowing.ssp", stop: float = 30
     return simulate_ssp(str(path), stop_time=stop, step_size=load().step, parameter_set=parameters)
 
 
+@cli.one_line_errors
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", default=str(DIST / "PersonFollowing.ssp"))
-    parser.add_argument("--run", type=float, default=0.0, help="also run it through fmpy's SSP master for this long [s]")
-    args = parser.parse_args(argv)
-    path = build(pathlib.Path(args.out))
-    print("wrote", path)
+    p = cli.parser(__doc__, "python -m quadfmu.ssp")
+    cli.add_scenario_options(p)
+    p.add_argument("--out", default=str(DIST / "PersonFollowing.ssp"), help="the SSP file to write")
+    p.add_argument("--run", type=float, default=0.0, help="also run it through fmpy's SSP master for this long [s] (0: do not)")
+    args = p.parse_args(argv)
+    scenario = cli.scenario(args)
+    path = build(pathlib.Path(args.out), scenario)
+    print(f"wrote {path} (scenario {scenario.label()})")
     if args.run > 0:
         r = simulate(path, args.run)
         print(f"fmpy's SSP master: {len(r)} rows, drone at t = {r['time'][-1]:.3f} s: "

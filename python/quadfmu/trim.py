@@ -26,6 +26,7 @@ from scipy.spatial.transform import Rotation
 
 from . import fmu_path
 from .linearize import MEInstance
+from .parameters import parameters
 from .wiring import load
 
 PLANT_OUTPUTS = ["x", "y", "z", "vx", "vy", "vz", "qw", "qx", "qy", "qz", "p", "q", "r"]
@@ -198,7 +199,9 @@ def _evaluate(loop: Loop, z) -> tuple[np.ndarray, dict]:
 
 def trim(motion: Motion, version: str = "fmi3", guess: OperatingPoint | None = None) -> OperatingPoint:
     """The operating point of `motion`: Newton (MINPACK hybrd) on the FMUs' derivatives."""
-    setpoint_guess = [motion.person[0] - 1.2 * math.cos(motion.person_yaw), motion.person[1] - 1.2 * math.sin(motion.person_yaw), 1.5]
+    setting = {**{n: p.start for n, p in parameters("FollowController").items()}, **motion.controller}
+    d, altitude = setting["follow_dist"], setting["altitude"]
+    setpoint_guess = [motion.person[0] - d * math.cos(motion.person_yaw), motion.person[1] - d * math.sin(motion.person_yaw), altitude]
     yaw = motion.person_yaw
     z0 = np.array([0.0, 0.0, math.sin(yaw / 2), *[793.5] * 4, 0.0, 0.0, 0.0, *setpoint_guess])
     if motion.frozen_at is not None:
