@@ -33,10 +33,11 @@ import time
 
 import numpy as np
 
-from . import ROOT, families, fmu_path, traversable
+from . import ROOT, cli, families, fmu_path, traversable
+from .parameters import parameters, parse_settings
+from .progress import Progress
+from .scenario import setpoint_start
 
-#: Body radius + safety margin: the drone's size for the passability label and the filter.
-RADIUS = 0.35 + 0.05
 SEED_METHOD = {"safety_filter": False, "setpoint_mode": "behind", "avoidance_enabled": True, "yaw_scan": 0.0}
 OUTPUTS = ["x", "y", "roll", "pitch", "person_x", "person_y", "follow_error", "setpoint_error", "clearance",
            "min_clearance", "barrier", "min_barrier", "blocked", "blocked_time", "filter_active_time",
@@ -44,17 +45,39 @@ OUTPUTS = ["x", "y", "roll", "pitch", "person_x", "person_y", "follow_error", "s
 TRANSIENT = 3.0
 
 
+def value(start: dict, name: str):
+    """A PersonFollowing parameter as a run sets it: its start value, or the FMU's default."""
+    return start[name] if name in start else parameters("PersonFollowing")[name].start
+
+
+def passable_radius(start: dict) -> float:
+    """The drone's size for the passability label: drone_radius + safety_margin (0.40 m)."""
+    return float(value(start, "drone_radius")) + float(value(start, "safety_margin"))
+
+
+def start_values(method: str, overrides: dict | None) -> dict:
+    """PersonFollowing's start values for a method (the seed method ignores the overrides)."""
+    return dict(SEED_METHOD) if method == "seed" else dict(overrides or {})
+
+
+def with_setpoint_start(scene: dict, start: dict) -> dict:
+    """The scene with the drone starting at the run's setpoint: follow_dist behind the person's
+    start along the scene's yaw, at altitude (the families' own start at 1.2 m and 1.5 m)."""
+    x, y, z, yaw = setpoint_start(scene, float(value(start, "follow_dist")), float(value(start, "altitude")))
+    return {**scene, "drone": {"start": [x, y, z], "yaw": yaw}}
+
+
 def run_one(scene_path: pathlib.Path, method: str, stop: float, noisy: bool, seed: int,
             overrides: dict | None = None) -> dict[str, float]:
     from fmpy import simulate_fmu
 
-    start = {"scene": str(scene_path), **(SEED_METHOD if method == "seed" else overrides or {})}
+    start = {"scene": str(scene_path), **start_values(method, overrides)}
     if noisy:
         start.update(range_noise_std=0.01, dropout_probability=0.05, noise_seed=seed)
     r = simulate_fmu(str(fmu_path("PersonFollowing", "fmi3")), stop_time=stop, step_size=0.01, output_interval=0.01,
                      start_values=start, output=OUTPUTS)
     t = r["time"]
-    follow_dist = float(start.get("follow_dist", 1.2))
+    follow_dist = float(value(start, "follow_dist"))
     blocked = r["blocked"].astype(bool)
     speed = np.hypot(np.gradient(r["x"], t), np.gradient(r["y"], t))
     late = t >= TRANSIENT
@@ -68,7 +91,8 @@ def run_one(scene_path: pathlib.Path, method: str, stop: float, noisy: bool, see
     fe = r["follow_error"][late]
     end = math.hypot(r["x"][-1] - r["person_x"][-1], r["y"][-1] - r["person_y"][-1])
     row = {
-        "passable": float(traversable.passable(json.loads(scene_path.read_text()), r["person_x"], r["person_y"], RADIUS)),
+        "passable": float(traversable.passable(json.loads(scene_path.read_text()), r["person_x"], r["person_y"],
+                                                 passable_radius(start))),
         "collision": float(r["collision"][-1]),
         "arrived": float(r["arrived"][-1]),
         "blocked_at_end": float(blocked[-1]),
@@ -110,10 +134,12 @@ def run_one(scene_path: pathlib.Path, method: str, stop: float, noisy: bool, see
 
 
 def run_task(task: dict) -> dict:
-    """One bench run (a Dask task): the scene JSON is written to a private temporary file."""
+    """One bench run (a Dask task): the scene JSON, with the drone at the run's setpoint, is
+    written to a private temporary file."""
+    scene = with_setpoint_start(json.loads(task["scene_json"]), start_values(task["method"], task.get("overrides")))
     with tempfile.TemporaryDirectory(prefix="follow-bench-task-") as directory:
         path = pathlib.Path(directory) / f"{task['family']}-{task['seed']}.json"
-        path.write_text(task["scene_json"])
+        path.write_text(json.dumps(scene))
         try:
             m = run_one(path, task["method"], task["stop"], task["seed"] % 2 == 1, task["seed"], task.get("overrides"))
         except Exception as error:  # an FMU error (e.g. no walk for this seed) is a failed run
@@ -135,25 +161,20 @@ def tasks_for(kinds: list[str], seeds: int, stop: float, ablation: bool = True, 
     return tasks
 
 
-def progress(done: int, total: int, started: float) -> None:
-    if sys.stderr.isatty():
-        sys.stderr.write(f"\r  follow-bench [{'#' * int(40 * done / total):<40}] {done}/{total}  {time.monotonic() - started:6.1f} s")
-    elif done == total or done % max(1, total // 10) == 0:
-        sys.stderr.write(f"  follow-bench {done}/{total} runs, {time.monotonic() - started:.0f} s\n")
-    sys.stderr.flush()
-
-
 def run_tasks(tasks: list[dict], dask: str | None = None, workers: int | None = None) -> list[dict]:
     """Every task's row, in task order: serially, or on a Dask cluster (a LocalCluster for
     "local", else the scheduler at that address)."""
     started = time.monotonic()
+    bar = Progress("follow-bench", len(tasks))
+
+    def progress(done: int) -> None:
+        bar.update(done, f"{done}/{len(tasks)} runs, {time.monotonic() - started:.0f} s")
+
     if dask is None:
         rows = []
         for task in tasks:
             rows.append(run_task(task))
-            progress(len(rows), len(tasks), started)
-        if sys.stderr.isatty():
-            sys.stderr.write("\n")
+            progress(len(rows))
         return rows
     from dask.distributed import Client, LocalCluster, as_completed
 
@@ -166,9 +187,7 @@ def run_tasks(tasks: list[dict], dask: str | None = None, workers: int | None = 
         rows: list[dict | None] = [None] * len(tasks)
         for n, future in enumerate(as_completed(futures), 1):
             rows[index[future.key]] = future.result()
-            progress(n, len(tasks), started)
-        if sys.stderr.isatty():
-            sys.stderr.write("\n")
+            progress(n)
         return [r for r in rows if r is not None]
     finally:
         client.close()
@@ -186,6 +205,54 @@ HEADER = ("| family | method | runs | passable | collisions | followed (passable
           "(impassable) | block delay max [s] | hold max [m] | min clearance / p5 [m] | min barrier [m] | setpoint error "
           "p95 / max [m] | filter share | roll/pitch peak [deg] | longest saturation [s] | switches per 2 s | density "
           "[1/m²] | min gap [m] |")
+
+
+def clearance_cells(ok: list[dict]) -> str:
+    """The min clearance / p5 and min barrier cells; "no obstacles" where the scenes have none
+    (the clearance output is then the bounds' diagonal, the barrier the sensors' range)."""
+    if all(r["density"] == 0.0 for r in ok):
+        return "no obstacles | no obstacles"
+    return (f"{worst('min_clearance', ok, np.nanmin):.3f} / {np.percentile([r['clearance_p5'] for r in ok], 5):.3f} "
+            f"| {worst('min_barrier', ok, np.nanmin):.4f}")
+
+
+LEGEND = """Legend (both tables; a "run" is one seed of a family flown for --stop seconds with one method):
+- **method**: `filter` = the default FollowController (trail setpoint, safety filter, yaw scan, no
+  force field); `seed` = seed 000's method alone (rigid setpoint behind, repulsive + vortex field,
+  no filter, no scan).
+- **runs**: runs flown; "(+n failed)" = runs whose FMU reported an error (e.g. the person's planner
+  found no walk), not counted anywhere else.
+- **passable**: runs whose free space at drone_radius + safety_margin (0.40 m) within 1 m of the
+  person's path connects the drone's start to the person's end (`quadfmu.traversable`).
+- **collisions**: runs whose clearance went below 0 at any output (the body met an obstacle; the
+  simulation has no contact, so the drone flew on through it).
+- **followed (passable)**: passable runs in which the person arrived, the drone was not blocked at
+  the end, ended within follow_dist + 2 m of the person, and never collided.
+- **blocked: false (passable) / raised (impassable)**: passable runs in which `blocked` was ever
+  raised (false alarms) / impassable runs in which it was (correct holds), of the impassable runs.
+- **block delay max [s]**: over impassable runs, the longest time from the drone stopping (speed
+  below 0.1 m/s for good) to `blocked` (0: raised before it stopped).
+- **hold max [m]**: over impassable runs, the farthest the drone moved from where it stopped while
+  its first blocked episode lasted.
+- **min clearance / p5 [m]**: the smallest clearance of any run (distance from the drone's surface,
+  its centre less drone_radius 0.35 m, to the nearest obstacle) / the 5th percentile over the runs
+  of each run's 5th-percentile clearance ("worst run's clearance p5": the smallest of those).
+  "no obstacles": the scenes have none, so there is nothing to measure.
+- **min barrier [m]**: the smallest safety barrier h (distance to the nearest remembered obstacle
+  point less body radius and margin; below 0 the filter's certificate is violated).
+- **setpoint error p95 / max [m]**: the worst run's 95th percentile / maximum of the planar distance
+  from the drone to the controller's setpoint, after a 3 s transient, outside blocked episodes
+  and the 2 s after each (passable runs when there are any; "cluttered": every family but open).
+- **filter share**: the mean share of the run time with the filter's correction above 0.01 m/s².
+- **roll/pitch peak [deg]**: the largest |roll| or |pitch| of any run.
+- **longest saturation [s]**: the longest stretch of any run with a rotor command at its limit.
+- **switches per 2 s**: the most avoidance on/off switches per 2 s of any run (seed 000's field;
+  0 for the filter, whose field is off).
+- **density [1/m²]**: obstacles per square metre of the scene's bounds (the family's first seed).
+- **nan**: nothing to measure (e.g. block delay and hold when no run was blocked).
+- **min gap [m]**: the mean over the seeds of the narrowest surface-to-surface gap between two
+  upright cylinders (nan: fewer than two cylinders, as in walls and boxes).
+"""
 
 
 def table(rows: list[dict], kinds: list[str]) -> str:
@@ -209,8 +276,7 @@ def table(rows: list[dict], kinds: list[str]) -> str:
                 f"| {sum(r['followed'] for r in passable):.0f}/{len(passable)} "
                 f"| {sum(r['blocked_time'] > 0 for r in passable)} / {sum(r['blocked_time'] > 0 for r in impassable)} of {len(impassable)} "
                 f"| {worst('block_delay_s', impassable):.2f} | {worst('hold_deviation', impassable):.3f} "
-                f"| {worst('min_clearance', ok, np.nanmin):.3f} / {np.percentile([r['clearance_p5'] for r in ok], 5):.3f} "
-                f"| {worst('min_barrier', ok, np.nanmin):.4f} "
+                f"| {clearance_cells(ok)} "
                 f"| {worst('setpoint_error_p95', quality):.2f} / {worst('setpoint_error_max', quality):.2f} "
                 f"| {np.mean([r['filter_share'] for r in ok]):.2f} | {worst('roll_pitch_peak_deg', ok):.1f} "
                 f"| {worst('longest_saturation_s', ok):.3f} | {worst('switches_per_2s', ok):.2f} "
@@ -247,29 +313,54 @@ def summary(rows: list[dict]) -> str:
     return "\n".join(lines)
 
 
+def read_rows(path: pathlib.Path) -> list[dict]:
+    """The rows of a stored bench.csv, typed as run_task returns them."""
+    rows = []
+    with open(path, newline="") as f:
+        for record in csv.DictReader(f):
+            row = {"family": record.pop("family"), "seed": int(record.pop("seed")), "method": record.pop("method")}
+            error = record.pop("error", "")
+            row.update({k: float(v) for k, v in record.items() if v != ""})
+            if error:
+                row["error"] = error
+            rows.append(row)
+    return rows
+
+
+def render(rows: list[dict], kinds: list[str]) -> str:
+    """bench.md: the bars, the per-family table and the legend."""
+    return summary(rows) + "\n\n" + table(rows, kinds) + "\n\n" + LEGEND
+
+
+@cli.one_line_errors
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--seeds", type=int, default=50, help="seeds per family (default 50: 650 runs per method)")
-    parser.add_argument("--stop", type=float, default=60.0, help="simulated seconds per run")
-    parser.add_argument("--families", default=",".join(families.FAMILIES), help="comma-separated families")
-    parser.add_argument("--out", default=str(ROOT / "results" / "bench"), help="directory for bench.csv and bench.md")
-    parser.add_argument("--dask", default=None, help='"local" for a LocalCluster, or a scheduler address')
-    parser.add_argument("--workers", type=int, default=None, help="LocalCluster worker processes (default: one per core)")
-    parser.add_argument("--no-ablation", action="store_true", help="skip the seed-000-method runs")
-    parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
-                        help="a PersonFollowing start value for the filter runs (repeatable), e.g. --set cbf_rate=5")
-    args = parser.parse_args(argv)
-    subprocess.run(["cargo", "build", "--release", "-q", "--bin", "scene-gen"], cwd=ROOT, check=True)
-    out = pathlib.Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
+    p = cli.parser(__doc__, "python -m quadfmu.bench")
+    p.add_argument("--seeds", type=int, default=50, help="seeds per family (50: 650 runs per method)")
+    p.add_argument("--stop", type=float, default=60.0, help="simulated time per run [s]")
+    p.add_argument("--families", default=",".join(families.FAMILIES), help="comma-separated families")
+    p.add_argument("--out", default=str(ROOT / "results" / "bench"), help="folder for bench.csv and bench.md")
+    p.add_argument("--force", action="store_true", help="write into --out even when it already holds files")
+    p.add_argument("--dask", default=None, help='"local" for a LocalCluster, or a scheduler address (default: serial runs)')
+    p.add_argument("--workers", type=int, default=None, help="LocalCluster worker processes (default: one per core)")
+    p.add_argument("--no-ablation", action="store_true", help="skip the seed-000-method runs")
+    cli.add_set_option(p, "PersonFollowing (docs/fmus/PersonFollowing.md), for the filter runs",
+                       "--set cbf_rate=5 --set follow_dist=2")
+    p.add_argument("--from-csv", default=None, metavar="BENCH_CSV",
+                   help="no runs: re-render bench.md from a stored bench.csv (rows in their stored order)")
+    args = p.parse_args(argv)
     kinds = args.families.split(",")
     unknown = [k for k in kinds if k not in families.FAMILIES]
     if unknown:
-        parser.error(f"unknown families {unknown}; the families are {', '.join(families.FAMILIES)}")
-    overrides = {}
-    for item in args.set:
-        name, _, value = item.partition("=")
-        overrides[name] = json.loads(value) if value not in ("trail", "behind") else value
+        p.error(f"unknown families {unknown}; the families are {', '.join(families.FAMILIES)}")
+    overrides = parse_settings(args.set, {"PersonFollowing": parameters("PersonFollowing")}).get("PersonFollowing", {})
+    out = cli.output_folder(args.out, "bench", args.force)
+    if args.from_csv:
+        rows = read_rows(pathlib.Path(args.from_csv))
+        kinds = [k for k in kinds if any(r["family"] == k for r in rows)]
+        (out / "bench.md").write_text(render(rows, kinds))
+        print(f"wrote {out / 'bench.md'} from {args.from_csv} ({len(rows)} rows)")
+        return 0
+    subprocess.run(["cargo", "build", "--release", "-q", "--bin", "scene-gen"], cwd=ROOT, check=True)
     started = time.monotonic()
     rows = run_tasks(tasks_for(kinds, args.seeds, args.stop, not args.no_ablation, overrides), args.dask, args.workers)
     keys = list(dict.fromkeys(k for r in rows for k in r))
@@ -277,8 +368,8 @@ def main(argv: list[str] | None = None) -> int:
         writer = csv.DictWriter(f, fieldnames=keys)
         writer.writeheader()
         writer.writerows(rows)
-    text = summary(rows) + "\n\n" + table(rows, kinds)
-    (out / "bench.md").write_text(text + "\n")
+    text = render(rows, kinds)
+    (out / "bench.md").write_text(text)
     print(text)
     print(f"wrote {out / 'bench.csv'} and {out / 'bench.md'} ({time.monotonic() - started:.1f} s)")
     return 0
