@@ -1,17 +1,16 @@
-"""Generates docs/interfaces.md, every FMU's interface table (parameters, inputs, outputs), from
-the checked-in modelDescription.xml files.
+"""Generates docs/fmus/<Model>.md, each FMU's interface table (parameters, inputs, outputs, with
+units, start values and descriptions), from the checked-in modelDescription/fmi3/*.xml files.
 
-    python -m quadfmu.docs            # rewrite docs/interfaces.md
-    python -m quadfmu.docs --check    # exit 1 if docs/interfaces.md is stale
+    python -m quadfmu.docs            # rewrite docs/fmus/
+    python -m quadfmu.docs --check    # exit 1 if a file in docs/fmus/ is stale, missing or extra
 """
 
 from __future__ import annotations
 
-import argparse
 import sys
 import xml.etree.ElementTree as ET
 
-from . import ROOT
+from . import ROOT, cli
 
 ORDER = {"parameter": 0, "input": 1, "output": 2}
 
@@ -43,30 +42,45 @@ def models() -> list[str]:
     return sorted(p.stem for p in (ROOT / "modelDescription" / "fmi3").glob("*.xml"))
 
 
-HEADER = """# FMU interfaces
+FOLDER = ROOT / "docs" / "fmus"
 
-Generated from `modelDescription/fmi3/*.xml` by `python -m quadfmu.docs` (the test command
+HEADER = """# {model}: interface
+
+Generated from `modelDescription/fmi3/{model}.xml` by `python -m quadfmu.docs` (the test command
 checks it is current). Local variables (states, the controller's obstacle memory and trail) are
-in the modelDescription files, not here.
+in the modelDescription file, not here. Any parameter can be set from the command line with
+`--set NAME=VALUE` (README, "Recipes").
 """
 
 
-def render() -> str:
-    return HEADER + "\n" + "\n\n".join(interface_table(m) for m in models()) + "\n"
+def render() -> dict[str, str]:
+    """File name -> text, one per FMU."""
+    return {f"{m}.md": HEADER.format(model=m) + "\n" + interface_table(m) + "\n" for m in models()}
+
+
+def stale() -> list[str]:
+    """The files of docs/fmus/ that differ from a fresh render, are missing, or are extra."""
+    fresh = render()
+    present = {p.name for p in FOLDER.glob("*.md")} if FOLDER.is_dir() else set()
+    wrong = [n for n, text in fresh.items() if n not in present or (FOLDER / n).read_text() != text]
+    return sorted(wrong + list(present - set(fresh)))
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--check", action="store_true")
+    parser = cli.parser(__doc__, "python -m quadfmu.docs")
+    parser.add_argument("--check", action="store_true", help="only check that docs/fmus/ is current (exit 1 if not)")
     args = parser.parse_args(argv)
-    path = ROOT / "docs" / "interfaces.md"
-    fresh = render()
     if args.check:
-        if not path.is_file() or path.read_text() != fresh:
-            print("docs/interfaces.md is stale: run python -m quadfmu.docs", file=sys.stderr)
+        wrong = stale()
+        if wrong:
+            print(f"docs/fmus/ is stale ({', '.join(wrong)}): run python -m quadfmu.docs", file=sys.stderr)
             return 1
         return 0
-    path.write_text(fresh)
+    FOLDER.mkdir(parents=True, exist_ok=True)
+    for p in FOLDER.glob("*.md"):
+        p.unlink()
+    for name, text in render().items():
+        (FOLDER / name).write_text(text)
     return 0
 
 
