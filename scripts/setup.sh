@@ -1,9 +1,16 @@
 #!/usr/bin/env bash
 # Installs what the main job and the tests need: the Python venv with pinned packages (fmpy,
-# numpy, matplotlib, pytest, ...) and the project's Python package. Rust crates are fetched by
-# cargo itself. Idempotent.
+# numpy, matplotlib, pytest, jsonschema, ...) and the project's Python package, and Debian's
+# ffmpeg for the animated top view (through apt, as root or with sudo, only when it is missing;
+# without it the animation is a GIF). Rust crates are fetched by cargo itself. Idempotent.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+if ! command -v ffmpeg >/dev/null 2>&1 && command -v apt-get >/dev/null 2>&1; then
+  sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo=sudo
+  { $sudo apt-get update -q && DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q ffmpeg; } \
+    || echo "setup.sh: could not install ffmpeg; the animation will be a GIF" >&2
+fi
 if [ ! -x .venv/bin/python ]; then
   python3 -m venv .venv
 fi

@@ -1,8 +1,16 @@
 #!/usr/bin/env bash
 # Every test: formatting and lints, the FMU build, Rust unit and integration tests (including
-# the modelDescription drift check), and the Python tests against the built FMUs.
+# the modelDescription drift check), memcheck, and the Python tests against the built FMUs.
+#   scripts/test.sh           everything (first run on a clean clone about 16 min, of which
+#                             building fmi-sim is about 10; setup may call apt as root)
+#   scripts/test.sh --quick   the Python side only, against the FMUs already in dist/: the docs
+#                             check and pytest (about 5 min); no setup, no Rust, no memcheck
 set -euo pipefail
 cd "$(dirname "$0")/.."
+if [ "${1:-}" = "--quick" ]; then
+  .venv/bin/python -m quadfmu.docs --check
+  exec .venv/bin/python -m pytest -q py-tests
+fi
 scripts/setup.sh
 scripts/setup-test-tools.sh
 cargo fmt --all -- --check
