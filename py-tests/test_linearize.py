@@ -105,6 +105,6 @@ def test_the_wall_following_point_closes_through_the_active_constraint_and_meets
     # measured: the frozen-time closed loop has one slow real mode outside the unit circle
     # (|z| = 1.0007 per 2 ms, +0.34 rad/s): the point is not an equilibrium (the wall points the
     # constraint acts on stay fixed while the drone flies past them), so the frozen model is
-    # only local; README "Linear models" reports it
+    # only local; docs/margins.md reports it
     eigenvalues = np.abs(np.linalg.eigvals(model.closed(loops.PERSON_POSITION, trim.PLANT_OUTPUTS).A))
     assert np.sort(eigenvalues)[-2] < 1.0 and eigenvalues.max() < 1.002, np.sort(eigenvalues)[-3:]

@@ -1,4 +1,4 @@
-"""The measurements of a recorded four-FMU run (docs/scene-format.md and the README name them),
+"""The measurements of a recorded four-FMU run (defined in docs/conventions.md, "Metrics"),
 with every reference read from the run's scenario: the follow distance and the altitude
 (FollowController), the drone's radius and the clearance threshold (PersonFollowing's metric
 parameters), the rotor command limits (FollowController)."""

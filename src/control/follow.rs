@@ -470,8 +470,8 @@ pub fn discrete_update(
 }
 
 impl Params<f64> {
-    /// Defaults for the Iris airframe of the Quadrotor FMU (reasoning in the FMU's README
-    /// section and in each variable's description).
+    /// Defaults for the Iris airframe of the Quadrotor FMU (reasoning in docs/follow-controller.md
+    /// and in each variable's description).
     pub fn iris() -> Self {
         let a = crate::physics::airframe::Airframe::IRIS;
         Self {

@@ -1,4 +1,4 @@
-//! The `Quadrotor` FMU: the plant of ../shared/design/system.md (rigid body, four rotors with
+//! The `Quadrotor` FMU: the plant of docs/conventions.md (rigid body, four rotors with
 //! first-order motor lag, "+" mixer, gravity, linear drag against the wind, optional ground
 //! and ceiling effect, external wrench). Equations: [`crate::physics::quadrotor`].
 

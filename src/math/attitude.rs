@@ -1,6 +1,6 @@
 //! Unit quaternions (w, x, y, z), rotation matrices and ZYX Euler angles.
 //!
-//! Convention (../shared/design/system.md): R = Rz(yaw) Ry(pitch) Rx(roll) maps body (FLU)
+//! Convention (docs/conventions.md): R = Rz(yaw) Ry(pitch) Rx(roll) maps body (FLU)
 //! vectors into the world (ENU) frame.
 
 use nalgebra::{Matrix3, Quaternion, Vector3};

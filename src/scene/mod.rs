@@ -1,4 +1,4 @@
-//! Scenes: the JSON format of ../shared/design/system.md, strict parsing and validation, the
+//! Scenes: the JSON format of docs/scene-format.md, strict parsing and validation, the
 //! parry3d world that answers ray casts and exact clearance, and seeded scene generators.
 #![forbid(unsafe_code)]
 
