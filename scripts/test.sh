@@ -4,7 +4,7 @@
 #   scripts/test.sh           everything (first run on a clean clone about 16 min, of which
 #                             building fmi-sim is about 10; setup may call apt as root)
 #   scripts/test.sh --quick   the Python side only, against the FMUs already in dist/: the docs
-#                             check and pytest (about 5 min); no setup, no Rust, no memcheck
+#                             check and pytest (about 4.5 min); no setup, no Rust, no memcheck
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ "${1:-}" = "--quick" ]; then

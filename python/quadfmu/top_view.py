@@ -59,4 +59,4 @@ def draw_run(ax, r: np.ndarray, scene: dict, scenario) -> None:
     ax.plot(x[0], y[0], "^", color="tab:blue", ms=9, label="drone start")
     ax.plot(*scene["person"]["start"], "^", color="tab:green", ms=9, label="person start")
     ax.plot(*scene["person"]["goal"], "*", color="k", ms=13, label="goal")
-    ax.legend(loc="best", fontsize=7, framealpha=0.6)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.3), ncol=3, fontsize=7)  # below: never over the paths
