@@ -50,10 +50,14 @@ BROKEN = {
     # name: (change, the field the message names, a word of the reason, text on the reported line)
     "unknown key": (lambda s: s["person"].update(sed=1), "person", "unknown field", '"person"'),
     "missing field": (lambda s: s["drone"].pop("yaw"), "drone", "'yaw' is a required property", '"drone"'),
-    "negative radius": (lambda s: s["obstacles"][0].update(radius=-0.3), "obstacles[0].radius", "less than or equal",
+    "negative radius": (lambda s: s["obstacles"][0].update(radius=-0.3), "obstacles[0].radius", "less than the minimum",
                         '"radius": -0.3'),
     "zero half extent": (lambda s: s["obstacles"][1]["half_extents"].__setitem__(1, 0.0), "obstacles[1].half_extents[1]",
-                         "less than or equal", "0.0"),
+                         "less than the minimum", "0.0"),
+    "huge coordinate": (lambda s: s["bounds"].update(min=[-1e308, -20.0, 0.0]), "bounds.min[0]",
+                        "less than the minimum", "-1e+308"),
+    "tiny radius": (lambda s: s["obstacles"][0].update(radius=1e-9), "obstacles[0].radius", "less than the minimum",
+                    '"radius": 1e-09'),
     "wrong type": (lambda s: s["person"].update(speed="fast"), "person.speed", "not of type", '"speed": "fast"'),
     "unknown obstacle type": (lambda s: s["obstacles"][1].update(type="cone"), "obstacles[1].type", "is not one of",
                               '"type": "cone"'),
@@ -80,7 +84,8 @@ def test_a_broken_scene_is_one_located_error(case, tmp_path):
     assert on_line in text.splitlines()[error.value.line - 1], (message, text.splitlines()[error.value.line - 1])
 
 
-@pytest.mark.parametrize("case", ["unknown key", "negative radius", "inverted bounds", "obstacle outside"])
+@pytest.mark.parametrize("case", ["unknown key", "negative radius", "inverted bounds", "obstacle outside",
+                                  "huge coordinate", "tiny radius"])
 def test_the_rust_parser_refuses_the_broken_examples_too(case, tmp_path):
     from fmpy import simulate_fmu
     from harness import fmu_path
