@@ -57,7 +57,7 @@ fn instance(model: &str) -> Instance {
         logger,
         Some(root()),
     );
-    inst.setup_experiment(0.0, None).unwrap();
+    inst.setup_experiment(0.0, None, None).unwrap();
     inst.enter(Mode::InitializationMode);
     inst.exit_initialization().unwrap();
     inst

@@ -141,3 +141,66 @@ fn sixteen_instances_of_every_fmu_on_four_threads_equal_a_sequential_run() {
         }
     }
 }
+
+/// Two threads calling into one instance at once is forbidden by the standard; it used to be
+/// a data race (one crash in two tries). Each call now either runs alone or is refused with
+/// Error and a logged reason, and the instance works normally afterwards.
+#[test]
+fn concurrent_calls_into_one_instance_are_refused_not_raced() {
+    let fmu = Fmu3::new(true);
+    let handle = fmu.handle as usize;
+    let mass = common::vr("mass");
+    let table = &quadfmu::fmus::by_identifier("Quadrotor").unwrap().variables;
+    let all: Vec<u32> = (0..table.len() as u32)
+        .filter(|&v| matches!(table[v as usize].kind, quadfmu::model::Kind::Real { .. }))
+        .collect();
+    let start = std::sync::Barrier::new(2);
+    let statuses: Vec<Vec<Status>> = std::thread::scope(|scope| {
+        let workers: Vec<_> = (0..2)
+            .map(|k| {
+                let (all, start) = (&all, &start);
+                scope.spawn(move || {
+                    let h = handle as quadfmu::fmi::types::fmi3Instance;
+                    let mut values = vec![0.0; all.len()];
+                    start.wait();
+                    (0..20_000)
+                        .map(|i| unsafe {
+                            if (i + k) % 2 == 0 {
+                                let value = 1.4 + 1e-6 * i as f64;
+                                quadfmu::fmi::fmi3::fmi3SetFloat64(h, &mass, 1, &value, 1)
+                            } else {
+                                quadfmu::fmi::fmi3::fmi3GetFloat64(
+                                    h,
+                                    all.as_ptr(),
+                                    all.len(),
+                                    values.as_mut_ptr(),
+                                    values.len(),
+                                )
+                            }
+                        })
+                        .collect()
+                })
+            })
+            .collect();
+        workers.into_iter().map(|w| w.join().unwrap()).collect()
+    });
+    let refused = statuses.iter().flatten().filter(|s| **s == Status::Error).count();
+    assert!(
+        statuses
+            .iter()
+            .flatten()
+            .all(|s| matches!(s, Status::OK | Status::Error))
+    );
+    let errors = fmu.errors();
+    assert_eq!(errors.len(), refused, "one logged reason per refused call");
+    let other: Vec<&String> = errors
+        .iter()
+        .filter(|m| !m.contains("another call into this instance is running"))
+        .take(3)
+        .collect();
+    assert!(other.is_empty(), "{other:?}");
+    println!("{refused} of 40000 concurrent calls refused");
+    fmu.initialize();
+    assert_eq!(fmu.step(0.0, 0.01), Status::OK);
+    assert!(fmu.get("z").is_finite());
+}

@@ -167,6 +167,38 @@ impl Discrete {
         }
     }
 
+    /// Why this state is not one the controller can hold at time `now`, if it is not: counts
+    /// beyond the capacity, a head outside the ring, a remembered point or an update from the
+    /// future, a vortex direction other than +-1, negative timers.
+    pub fn inconsistency(&self, now: f64) -> Option<String> {
+        let late = |t: f64| t > now + 1e-9 * now.abs().max(1.0);
+        if self.memory_count > MEMORY_CAPACITY {
+            return Some(format!(
+                "memory_count = {} exceeds the capacity {MEMORY_CAPACITY}",
+                self.memory_count
+            ));
+        }
+        if self.trail_count > TRAIL_CAPACITY || self.trail_head >= TRAIL_CAPACITY {
+            return Some(format!(
+                "trail_count = {} / trail_head = {} do not fit the ring of {TRAIL_CAPACITY}",
+                self.trail_count, self.trail_head
+            ));
+        }
+        if let Some(k) = self.memory[..self.memory_count].iter().position(|m| late(m.seen)) {
+            return Some(format!("memory_{}_seen is after the time {now}", k + 1));
+        }
+        if late(self.updated) {
+            return Some(format!("update_time = {} is after the time {now}", self.updated));
+        }
+        if self.mode.rho.abs() != 1.0 {
+            return Some(format!("rho = {} is neither +1 nor -1", self.mode.rho));
+        }
+        if self.blocked.stall_time < 0.0 || self.blocked.blocked_time < 0.0 {
+            return Some("stall_timer and blocked_timer cannot be negative".to_owned());
+        }
+        None
+    }
+
     /// The trail as a view.
     pub fn trail(&self) -> Trail<'_> {
         Trail {

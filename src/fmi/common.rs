@@ -3,9 +3,9 @@
 
 use std::ffi::{c_char, c_void};
 
-use super::instance::Instance;
+use super::handle::Handle;
 use super::sequence::{Mode, Op};
-use super::shim::{guarded, instance_mut, out, slice, slice_mut, texts, with_instance};
+use super::shim::{guarded, out, slice, slice_mut, texts, with_instance};
 use super::types::Status;
 
 /// fmiXFreeInstance: NULL and dead handles are ignored.
@@ -15,11 +15,10 @@ use super::types::Status;
 pub unsafe fn free_instance(handle: *mut c_void) {
     guarded((), || {
         // SAFETY: forwarded contract.
-        if let Some(instance) = unsafe { instance_mut(handle) } {
-            super::shim::free_all_snapshots(instance);
-            instance.kill();
-            // SAFETY: the handle came from Box::into_raw in an instantiate function.
-            drop(unsafe { Box::from_raw(handle as *mut Instance) });
+        if let Some(in_use) = unsafe { Handle::acquire(handle, "fmiXFreeInstance") } {
+            super::shim::free_all_snapshots(in_use.instance);
+            // SAFETY: `in_use` was acquired from `handle`, which the importer no longer uses.
+            unsafe { Handle::free(in_use, handle) };
         }
     })
 }

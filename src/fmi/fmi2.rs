@@ -106,7 +106,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             &format!("instantiated {} ({interface:?})", info.identifier),
         );
         instance.report_resources();
-        Box::into_raw(Box::new(instance)) as fmi2Component
+        super::handle::Handle::into_raw(instance) as fmi2Component
     })
 }
 
@@ -136,15 +136,19 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetupExperiment(
     c: fmi2Component,
-    _toleranceDefined: fmi2Boolean,
-    _tolerance: fmi2Real,
+    toleranceDefined: fmi2Boolean,
+    tolerance: fmi2Real,
     startTime: fmi2Real,
     stopTimeDefined: fmi2Boolean,
     stopTime: fmi2Real,
 ) -> Status {
     unsafe {
         with_instance(c, "fmi2SetupExperiment", Some(Op::SetupExperiment), |inst| {
-            inst.setup_experiment(startTime, (stopTimeDefined != FMI2_FALSE).then_some(stopTime))?;
+            inst.setup_experiment(
+                startTime,
+                (stopTimeDefined != FMI2_FALSE).then_some(stopTime),
+                (toleranceDefined != FMI2_FALSE).then_some(tolerance),
+            )?;
             Ok(Status::OK)
         })
     }

@@ -82,7 +82,7 @@ unsafe fn instantiate(
             &format!("instantiated {} ({interface:?})", info.identifier),
         );
         instance.report_resources();
-        Box::into_raw(Box::new(instance)) as fmi3Instance
+        super::handle::Handle::into_raw(instance) as fmi3Instance
     })
 }
 
@@ -198,8 +198,8 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3EnterInitializationMode(
     instance: fmi3Instance,
-    _toleranceDefined: fmi3Boolean,
-    _tolerance: fmi3Float64,
+    toleranceDefined: fmi3Boolean,
+    tolerance: fmi3Float64,
     startTime: fmi3Float64,
     stopTimeDefined: fmi3Boolean,
     stopTime: fmi3Float64,
@@ -210,7 +210,11 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
             "fmi3EnterInitializationMode",
             Some(Op::EnterInitializationMode),
             |inst| {
-                inst.setup_experiment(startTime, stopTimeDefined.then_some(stopTime))?;
+                inst.setup_experiment(
+                    startTime,
+                    stopTimeDefined.then_some(stopTime),
+                    toleranceDefined.then_some(tolerance),
+                )?;
                 inst.enter(Mode::InitializationMode);
                 Ok(Status::OK)
             },

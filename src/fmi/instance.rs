@@ -19,8 +19,6 @@ pub type Rejection = String;
 /// The outcome of an operation.
 pub type Outcome<T = ()> = Result<T, Rejection>;
 
-const INSTANCE_COOKIE: u64 = 0x7175_6164_666d_7531; // "quadfmu1"
-
 /// Largest number of internal steps one doStep may take (a bound, so a huge step is an
 /// error rather than a hang).
 pub const MAX_SUBSTEPS: f64 = 1e7;
@@ -88,7 +86,6 @@ impl ValueCheck {
 
 /// Everything an instance holds.
 pub struct Instance {
-    cookie: u64,
     pub version: Version,
     pub interface: Interface,
     pub name: String,
@@ -133,7 +130,6 @@ impl Instance {
         let store_copy = store.clone();
         let rk4 = Rk4::new(info.states.len(), store.reals.len());
         Self {
-            cookie: INSTANCE_COOKIE,
             version,
             interface,
             name: name.to_owned(),
@@ -175,16 +171,6 @@ impl Instance {
             ),
             None => self.log(Status::OK, Category::Events, "no resource location given"),
         }
-    }
-
-    /// True when this looks like a live instance (guards against stale or foreign handles).
-    pub fn is_live(&self) -> bool {
-        self.cookie == INSTANCE_COOKIE
-    }
-
-    /// Marks the instance dead before its memory is released.
-    pub fn kill(&mut self) {
-        self.cookie = 0;
     }
 
     /// Logs under `category`.
@@ -373,13 +359,18 @@ impl Instance {
 
     /// Whether variable `index` may be set in the current mode (the standard's table).
     fn may_set(&self, index: usize) -> bool {
+        self.may_set_in(self.mode, index)
+    }
+
+    /// Whether variable `index` may be set in `mode`.
+    fn may_set_in(&self, mode: Mode, index: usize) -> bool {
         let v = &self.info.variables[index];
         let input = v.causality == Causality::Input;
         let tunable = v.causality == Causality::Parameter && v.variability == Variability::Tunable;
         let is_state = || self.info.states.iter().any(|&(s, _)| s == index);
         v.variability != Variability::Constant
             && v.causality != Causality::Independent
-            && match self.mode {
+            && match mode {
                 Mode::Instantiated => input || matches!(v.initial, Some(Initial::Exact | Initial::Approx)),
                 Mode::InitializationMode => input || v.initial == Some(Initial::Exact),
                 Mode::EventMode => input || tunable,
@@ -457,8 +448,16 @@ impl Instance {
         Ok(())
     }
 
-    /// fmi2SetupExperiment / the arguments of fmi3EnterInitializationMode.
-    pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Outcome {
+    /// fmi2SetupExperiment / the arguments of fmi3EnterInitializationMode. A defined tolerance
+    /// must be finite and not negative (the fixed-step models do not use it otherwise).
+    pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>, tolerance: Option<f64>) -> Outcome {
+        if let Some(tolerance) = tolerance
+            && !(tolerance.is_finite() && tolerance >= 0.0)
+        {
+            return Err(format!(
+                "tolerance = {tolerance}: must be a finite number, not negative"
+            ));
+        }
         if !start_time.is_finite() {
             return Err(format!("startTime = {start_time}: not a finite number"));
         }
@@ -769,6 +768,49 @@ impl Instance {
             }
         }
         Ok((unknown_indices, known_indices))
+    }
+
+    /// Why a restored store with `mode` and `last_step_time` is not a state this instance
+    /// could be in, if it is not: the mode must be reachable for the version and interface;
+    /// every value a setter could have written obeys the setters' rules; after
+    /// initialization, the cross-parameter checks hold; the discrete states are consistent
+    /// (the model's own check); the last step time is not after the time.
+    pub fn check_restorable(&self, store: &Store, mode: Mode, last_step_time: f64) -> Outcome {
+        if !super::sequence::reachable_modes(self.version, self.interface).contains(&mode) {
+            return Err(format!(
+                "the FMU state is in {mode:?}, which a {:?} {:?} instance is never in",
+                self.version, self.interface
+            ));
+        }
+        for (index, v) in self.info.variables.iter().enumerate() {
+            if !self.may_set_in(Mode::Instantiated, index) {
+                continue;
+            }
+            let value = match v.kind {
+                Kind::Real { .. } => Value::Real(store.reals[index]),
+                Kind::Integer { .. } => Value::Integer(store.integers[index]),
+                _ => continue,
+            };
+            self.check_value(index, &value)
+                .map_err(|e| format!("the FMU state holds a value no setter accepts: {e}"))?;
+        }
+        // before initialization the parameters may still disagree (exit checks them) and the
+        // discrete states are start values that initialization replaces
+        if !matches!(mode, Mode::Instantiated | Mode::InitializationMode) {
+            self.model
+                .check_parameters(store)
+                .map_err(|e| format!("the FMU state's parameters fail their checks: {e}"))?;
+            self.model
+                .check_discrete_states(store)
+                .map_err(|e| format!("the FMU state's discrete states are inconsistent: {e}"))?;
+        }
+        let now = store.time();
+        if !last_step_time.is_finite() || last_step_time > now + time_tolerance(now) {
+            return Err(format!(
+                "the FMU state's last step time {last_step_time} is after its time {now}"
+            ));
+        }
+        Ok(())
     }
 
     /// Replaces the values and model state (FMU state restore).

@@ -41,6 +41,7 @@ impl Category {
 }
 
 /// The importer's callback, whichever standard it came through.
+#[derive(Clone, Copy)]
 pub enum Callback {
     Fmi2 {
         logger: fmi2CallbackLogger,
@@ -73,6 +74,16 @@ impl Logger {
             instance_name: c_string(instance_name),
             logging_on,
             enabled: [true; 4],
+        }
+    }
+
+    /// A logger on the same callback that passes errors and warnings only.
+    pub fn errors_only(&self) -> Self {
+        Self {
+            callback: self.callback,
+            instance_name: self.instance_name.clone(),
+            logging_on: false,
+            enabled: [false; 4],
         }
     }
 

@@ -4,6 +4,7 @@
 pub mod common;
 pub mod fmi2;
 pub mod fmi3;
+pub mod handle;
 pub mod instance;
 pub mod logger;
 pub mod resources;

@@ -144,6 +144,33 @@ pub fn allowed_modes(op: Op, version: Version, interface: Interface) -> &'static
     }
 }
 
+/// The modes an instance of this version and interface type can be in (so the modes a
+/// restored FMU state may carry): FMI 3 has no error mode, ME no step mode, CS no event or
+/// continuous-time mode (this FMU declares no event mode in Co-Simulation).
+pub fn reachable_modes(version: Version, interface: Interface) -> &'static [Mode] {
+    use Interface::{CoSimulation as Cs, ModelExchange as Me};
+    use Version::{Fmi2, Fmi3};
+    match (version, interface) {
+        (Fmi2, Me) => &[
+            Instantiated,
+            InitializationMode,
+            EventMode,
+            ContinuousTimeMode,
+            Terminated,
+            Error,
+        ],
+        (Fmi3, Me) => &[
+            Instantiated,
+            InitializationMode,
+            EventMode,
+            ContinuousTimeMode,
+            Terminated,
+        ],
+        (Fmi2, Cs) => &[Instantiated, InitializationMode, StepMode, Terminated, Error],
+        (Fmi3, Cs) => &[Instantiated, InitializationMode, StepMode, Terminated],
+    }
+}
+
 /// True when `op` is legal in `mode`.
 pub fn is_allowed(op: Op, version: Version, interface: Interface, mode: Mode) -> bool {
     allowed_modes(op, version, interface).contains(&mode)

@@ -4,6 +4,7 @@
 use std::ffi::{CStr, c_char, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
+use super::handle::{Handle, in_call};
 use super::instance::{Instance, Outcome, TypeTag};
 use super::logger::Category;
 use super::sequence::Op;
@@ -22,22 +23,12 @@ fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
     }
 }
 
-/// The instance behind `handle`, if it is a live one.
-///
-/// # Safety
-/// `handle` must be NULL or a pointer returned by one of our instantiate functions.
-pub unsafe fn instance_mut<'a>(handle: *mut c_void) -> Option<&'a mut Instance> {
-    // SAFETY: by the contract above a non-NULL handle points to an Instance we boxed.
-    let instance = unsafe { (handle as *mut Instance).as_mut()? };
-    instance.is_live().then_some(instance)
-}
-
 /// Runs `body` on the instance behind `handle`: checks the handle and (if given) the call
 /// sequence, logs rejections under logStatusError, and turns a panic into a logged Error
 /// that moves the instance to the standard's error state.
 ///
 /// # Safety
-/// As for [`instance_mut`].
+/// As for [`Handle::acquire`].
 pub unsafe fn with_instance(
     handle: *mut c_void,
     function: &str,
@@ -45,16 +36,19 @@ pub unsafe fn with_instance(
     body: impl FnOnce(&mut Instance) -> Outcome<Status>,
 ) -> Status {
     // SAFETY: forwarded contract.
-    let Some(instance) = (unsafe { instance_mut(handle) }) else {
+    let Some(in_use) = (unsafe { Handle::acquire(handle, function) }) else {
         return Status::Error;
     };
+    let instance = &mut *in_use.instance;
     instance.log(Status::OK, Category::All, function);
-    let outcome = catch_unwind(AssertUnwindSafe(|| {
-        if let Some(op) = op {
-            instance.check_sequence(op)?;
-        }
-        body(instance)
-    }));
+    let outcome = in_call(|| {
+        catch_unwind(AssertUnwindSafe(|| {
+            if let Some(op) = op {
+                instance.check_sequence(op)?;
+            }
+            body(instance)
+        }))
+    });
     match outcome {
         Ok(Ok(status)) => status,
         Ok(Err(message)) => {
@@ -79,7 +73,7 @@ pub unsafe fn with_instance(
 
 /// Runs `body` with panics caught (for functions without an instance).
 pub fn guarded<T>(fallback: T, body: impl FnOnce() -> T) -> T {
-    catch_unwind(AssertUnwindSafe(body)).unwrap_or(fallback)
+    in_call(|| catch_unwind(AssertUnwindSafe(body))).unwrap_or(fallback)
 }
 
 /// A slice over an importer's array; NULL is fine only when `n` is 0.
@@ -445,13 +439,15 @@ mod tests {
                 true,
             );
             let instance = Instance::new(info, version, Interface::CoSimulation, "p", logger, None);
-            let handle = Box::into_raw(Box::new(instance)) as *mut c_void;
+            let handle = Handle::into_raw(instance);
             // SAFETY: a handle we just boxed.
             let status = unsafe { with_instance(handle, "fmiTest", None, |_| panic!("injected failure")) };
             assert_eq!(status, Status::Error);
             // SAFETY: as above; freed right after.
-            let instance = unsafe { Box::from_raw(handle as *mut Instance) };
-            assert_eq!(instance.mode, expected);
+            let in_use = unsafe { Handle::acquire(handle, "fmiTest") }.unwrap();
+            assert_eq!(in_use.instance.mode, expected);
+            // SAFETY: acquired from this handle, not used afterwards.
+            unsafe { Handle::free(in_use, handle) };
             assert!(
                 LOG.lock()
                     .unwrap()

@@ -9,7 +9,9 @@
 //! | u64 FNV-1a checksum of every byte before it
 //! ```
 //! A blob from another model (token), another format version, another interface, with a
-//! wrong length or checksum, non-finite reals or invalid UTF-8 is refused with a message.
+//! wrong length or checksum, non-finite reals or invalid UTF-8 is refused with a message. The
+//! checksum catches accidents; a blob that was edited and resealed must also describe a state
+//! the instance could be in ([`Instance::check_restorable`]), or it is refused.
 
 use super::instance::Instance;
 use super::sequence::Mode;
@@ -213,6 +215,7 @@ impl Snapshot {
                 body.len() - reader.at
             ));
         }
+        instance.check_restorable(&store, mode, last_step_time)?;
         let mut model = instance.info.new_model();
         if !matches!(mode, Mode::Instantiated | Mode::InitializationMode) {
             model

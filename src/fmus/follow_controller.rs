@@ -531,6 +531,23 @@ impl Model for FollowController {
         zero_attitude_warning(q[0], q[1], q[2], q[3])
     }
 
+    fn check_discrete_states(&self, store: &Store) -> Result<(), ModelError> {
+        for (slot, name) in [
+            (V::memory_count, "memory_count"),
+            (V::trail_head, "trail_head"),
+            (V::trail_count, "trail_count"),
+        ] {
+            let n = store.integers[slot.i()];
+            if n < 0 {
+                return Err(ModelError::Failed(format!("{name} = {n} cannot be negative")));
+            }
+        }
+        match discrete(store, &store.reals).inconsistency(store.time()) {
+            Some(reason) => Err(ModelError::Failed(reason)),
+            None => Ok(()),
+        }
+    }
+
     fn co_simulation_step(&self, store: &Store) -> Option<f64> {
         Some(store.reals[V::sample_period.i()])
     }

@@ -165,6 +165,17 @@ impl Model for PersonTarget {
         self.reload(store, context)
     }
 
+    fn check_discrete_states(&self, store: &Store) -> Result<(), ModelError> {
+        let start = store.reals[V::walk_start.i()];
+        if start > store.time() + 1e-9 * store.time().abs().max(1.0) {
+            return Err(ModelError::Failed(format!(
+                "walk_start = {start} is after the time {}",
+                store.time()
+            )));
+        }
+        Ok(())
+    }
+
     fn reload(&mut self, store: &Store, context: &Context) -> Result<(), ModelError> {
         let scene = crate::fmus::load_scene(&store.strings[V::scene.i()], context)?;
         self.plan = Some(Arc::new(plan_walk(scene.scene, store)?));

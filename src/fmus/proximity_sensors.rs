@@ -236,6 +236,23 @@ impl Model for ProximitySensors {
         self.reload(store, context)
     }
 
+    fn check_discrete_states(&self, store: &Store) -> Result<(), ModelError> {
+        let held = store.reals[V::held_sample.i()];
+        let period = store.reals[V::update_period.i()];
+        let latest = if period > 0.0 {
+            (store.time() / period + 1e-9).floor().max(0.0) + 1.0
+        } else {
+            0.0
+        };
+        if held < 0.0 || held.fract() != 0.0 || held > latest {
+            return Err(ModelError::Failed(format!(
+                "held_sample = {held} is not 0 or 1 + the index of a sample at or before the time {} (at most {latest})",
+                store.time()
+            )));
+        }
+        Ok(())
+    }
+
     fn reload(&mut self, store: &Store, context: &Context) -> Result<(), ModelError> {
         self.world = Some(Arc::new(crate::fmus::load_scene(
             &store.strings[V::scene.i()],

@@ -21,6 +21,8 @@ pub trait DynModel: Send + Sync {
     fn equations_dual(&self, store: &Store, reals: &mut [Dual64]);
     /// See [`Model::check_parameters`].
     fn check_parameters(&self, store: &Store) -> Result<(), ModelError>;
+    /// See [`Model::check_discrete_states`].
+    fn check_discrete_states(&self, store: &Store) -> Result<(), ModelError>;
     /// See [`Model::initialize`].
     fn initialize(&mut self, store: &mut Store, context: &Context) -> Result<(), ModelError>;
     /// See [`Model::reload`].
@@ -58,6 +60,9 @@ impl<M: Model> DynModel for M {
     }
     fn check_parameters(&self, store: &Store) -> Result<(), ModelError> {
         Model::check_parameters(self, store)
+    }
+    fn check_discrete_states(&self, store: &Store) -> Result<(), ModelError> {
+        Model::check_discrete_states(self, store)
     }
     fn initialize(&mut self, store: &mut Store, context: &Context) -> Result<(), ModelError> {
         Model::initialize(self, store, context)

@@ -99,6 +99,13 @@ pub trait Model: Clone + Send + Sync + 'static {
     /// a scene from the resources).
     fn initialize(&mut self, store: &mut Store, context: &Context) -> Result<(), ModelError>;
 
+    /// Checks that the discrete states of a restored FMU state are ones the model can hold
+    /// (counts within their capacity, timers not negative, sample and update times not after
+    /// the store's time). The default has no discrete state to check.
+    fn check_discrete_states(&self, _store: &Store) -> Result<(), ModelError> {
+        Ok(())
+    }
+
     /// Rebuilds what the model derives from its parameters (a loaded scene, ...) after a
     /// serialized FMU state was restored into a fresh model. The default has nothing to do.
     fn reload(&mut self, _store: &Store, _context: &Context) -> Result<(), ModelError> {
