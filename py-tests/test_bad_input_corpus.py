@@ -179,6 +179,36 @@ def with_scene(text: str, suffix=".json"):
     return action
 
 
+def with_scene_path(make):
+    """Sets the `scene` parameter to the path `make()` returns (a pipe, a device, a directory)."""
+
+    def action(fmu: Fmu):
+        assert set_string(fmu, "scene", str(make())) == OK
+        return exit_initialization(fmu)
+
+    return action
+
+
+def named_pipe():
+    import os
+    import tempfile
+
+    path = os.path.join(tempfile.mkdtemp(prefix="quadfmu-pipe-"), "scene.json")
+    os.mkfifo(path)
+    return path
+
+
+def resealed(blob: bytes, at: int, new: bytes) -> bytes:
+    """`blob` with bytes at `at` replaced and its FNV-1a checksum recomputed (an edit, not an accident)."""
+    body = bytearray(blob[:-8])
+    body[at:at + len(new)] = new
+    return bytes(body) + fnv1a(bytes(body)).to_bytes(8, "little")
+
+
+def mode_offset(blob: bytes) -> int:
+    return 16 + int.from_bytes(blob[12:16], "little") + 1
+
+
 def fix_scene(fmu: Fmu):
     """The user's recovery after a bad scene: a bundled scene, then leave initialization."""
     assert set_string(fmu, "scene", "open") == OK
@@ -318,9 +348,49 @@ def _cases() -> list[Case]:
         ]:
             add(Case(f"{model} {version}: scene with {label}", model, version, "CoSimulation", "instantiated",
                      with_scene(text), ERROR, ("scene", *words), repair=fix_scene))
+        # scene files that would block, read without end, or overflow the arithmetic
+        for label, make, words in [
+            ("a named pipe", named_pipe, ("named pipe",)),
+            ("/dev/zero", lambda: "/dev/zero", ("character device",)),
+            ("a directory", lambda: __import__("tempfile").mkdtemp(), ("directory",)),
+        ]:
+            add(Case(f"{model} {version}: scene is {label}", model, version, "CoSimulation", "instantiated",
+                     with_scene_path(make), ERROR, ("not a regular file", *words), repair=fix_scene))
+        for label, text, words in [
+            ("bounds of 1e308", scene_with(bounds={"min": [-1e308, -1e308, 0.0], "max": [1e308, 1e308, 10.0]}),
+             ("bounds.min[0]", "farther than the limit")),
+            ("a 1e-9 m radius", scene_with(obstacles=[{**CYLINDER, "radius": 1e-9}]), ("radius", "size between")),
+        ]:
+            add(Case(f"{model} {version}: scene with {label}", model, version, "CoSimulation", "instantiated",
+                     with_scene(text), ERROR, ("scene", *words), repair=fix_scene))
         add(Case(f"{model} {version}: scene file that does not exist", model, version, "CoSimulation", "instantiated",
                  lambda f: (set_string(f, "scene", "/no/such/scene.json"), exit_initialization(f))[1], ERROR,
                  ("/no/such/scene.json",), repair=fix_scene))
+    # a valid scene 2,000 km wide: planning stops at its wall-clock limit with a named Error
+    huge = scene_with(bounds={"min": [-1e6, -1e6, 0.0], "max": [1e6, 1e6, 10.0]},
+                      person={**GOOD_SCENE["person"], "start": [-9e5, 0.0], "goal": [9e5, 0.0]})
+
+    def plan_huge(f):
+        assert set_real(f, "plan_time_limit", 0.5) == OK
+        return with_scene(huge)(f)
+
+    for version in ("fmi2", "fmi3"):
+        add(Case(f"PersonTarget {version}: a 2,000 km scene stops at plan_time_limit", "PersonTarget", version,
+                 "CoSimulation", "instantiated", plan_huge, ERROR, ("too much work (time)", "plan_time_limit = 0.5 s"),
+                 repair=fix_scene))
+    # a non-finite tolerance (FMI 3 passes it to EnterInitializationMode)
+    add(Case("Quadrotor fmi3: tolerance NaN", "Quadrotor", "fmi3", "CoSimulation", "instantiated",
+             lambda f: call(f.fmu.fmi3EnterInitializationMode, f.fmu.component, True, math.nan, 0.0, False, 0.0),
+             ERROR, ("tolerance = NaN",)))
+    add(Case("Quadrotor fmi2: tolerance Inf", "Quadrotor", "fmi2", "CoSimulation", "instantiated",
+             lambda f: call(f.fmu.fmi2SetupExperiment, f.fmu.component, 1, math.inf, 0.0, 0, 0.0),
+             ERROR, ("tolerance = inf",)))
+    # edited and resealed blobs: a mode the interface never has (tests/restore.rs edits every field)
+    for model, version, code, words in [("Quadrotor", "fmi3", 3, "ContinuousTimeMode"), ("Quadrotor", "fmi3", 6, "Error"),
+                                        ("FollowController", "fmi2", 2, "EventMode")]:
+        add(Case(f"{model} {version}: a resealed CS blob in mode {words}", model, version, "CoSimulation", "initialized",
+                 lambda f, c=code: deserialize(f, resealed(blob := state_blob(f.md.modelName, f.version), mode_offset(blob),
+                                                            bytes([c]))), ERROR, (words, "never in")))
     return cases
 
 

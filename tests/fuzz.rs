@@ -241,8 +241,125 @@ fn run(model: &'static str, co_simulation: bool, calls: &[Call]) -> Result<(), S
     Ok(())
 }
 
+/// Magnitudes at and past every limit of the scene format (1e-6 .. 1e6 m), and the finite
+/// extremes that overflowed max - min inside the old path search.
+fn magnitude() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        Just(1e-300),
+        Just(1e-9),
+        Just(1e-6),
+        Just(0.3),
+        Just(30.0),
+        Just(1e6),
+        Just(1.0000001e6),
+        Just(1e7),
+        Just(1e308),
+        0.0..1e3f64,
+    ]
+}
+
+/// A scene file's text with extreme but finite geometry.
+fn extreme_scene() -> impl Strategy<Value = String> {
+    let obstacle = (0..3usize, -1.0..1.0f64, -1.0..1.0f64, magnitude(), magnitude(), magnitude()).prop_map(
+        |(kind, u, v, scale, size, height)| match kind {
+            0 => format!(
+                r#"{{"type": "cylinder", "center": [{:e}, {:e}], "radius": {size:e}, "height": {height:e}}}"#,
+                u * scale,
+                v * scale
+            ),
+            1 => format!(
+                r#"{{"type": "box", "center": [{:e}, {:e}, 1.0], "half_extents": [{size:e}, {height:e}, 1.0], "yaw": {u:e}}}"#,
+                u * scale,
+                v * scale
+            ),
+            _ => format!(
+                r#"{{"type": "sphere", "center": [{:e}, {:e}, 2.0], "radius": {size:e}}}"#,
+                u * scale,
+                v * scale
+            ),
+        },
+    );
+    (
+        magnitude(),
+        proptest::collection::vec(obstacle, 0..6),
+        -1.0..1.0f64,
+        magnitude(),
+    )
+        .prop_map(|(half, obstacles, at, reach)| {
+            let (start, goal) = (-(at.abs() * reach).min(half * 0.9), (at.abs() * reach).min(half * 0.9));
+            format!(
+                r#"{{"name": "fuzz", "bounds": {{"min": [{:e}, {:e}, 0.0], "max": [{half:e}, {half:e}, 10.0]}},
+"obstacles": [{}], "person": {{"start": [{start:e}, 0.0], "goal": [{goal:e}, 0.0], "seed": 1, "speed": 1.0}},
+"drone": {{"start": [{start:e}, 0.0, 1.5], "yaw": 0.0}}}}"#,
+                -half,
+                -half,
+                obstacles.join(", ")
+            )
+        })
+}
+
+/// Loads `scene` into `model` with the settings, initializes and steps; Err when a panic was
+/// caught at the C ABI (the log says "internal error") or a status is not OK/Warning/Error.
+fn run_scene(model: &'static str, scene: &str, settings: &[(usize, f64)]) -> Result<(), String> {
+    let path = std::env::temp_dir().join(format!("quadfmu-fuzz-{}-{model}.json", std::process::id()));
+    std::fs::write(&path, scene).unwrap();
+    let fmu = Fmu3::of(model, true);
+    let reals: Vec<usize> = by_identifier(model)
+        .unwrap()
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| {
+            matches!(v.kind, quadfmu::model::Kind::Real { .. }) && v.causality == quadfmu::model::Causality::Parameter
+        })
+        .map(|(i, _)| i)
+        .collect();
+    fmu.set_value(
+        "scene",
+        &common::Value::Text(Box::leak(path.display().to_string().into_boxed_str())),
+    );
+    if model == "PersonTarget" {
+        fmu.set("plan_time_limit", 0.2);
+    }
+    let mut statuses = Vec::new();
+    for &(k, x) in settings {
+        let vr = reals[k % reals.len()] as u32;
+        statuses.push(unsafe { fmi3SetFloat64(fmu.handle, &vr, 1, &x, 1) });
+    }
+    unsafe {
+        statuses.push(fmi3EnterInitializationMode(fmu.handle, false, 0.0, 0.0, false, 0.0));
+        statuses.push(fmi3ExitInitializationMode(fmu.handle));
+    }
+    for k in 0..5 {
+        statuses.push(fmu.step(k as f64 * 0.02, 0.02));
+    }
+    if let Some(s) = statuses
+        .iter()
+        .find(|s| !matches!(s, Status::OK | Status::Warning | Status::Error))
+    {
+        return Err(format!("status {s:?}"));
+    }
+    let log = fmu.log.0.lock().unwrap();
+    match log.iter().find(|(_, m)| m.contains("internal error")) {
+        Some((_, m)) => Err(format!("a panic was caught at the C ABI: {m}")),
+        None => Ok(()),
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { max_shrink_iters: 2000, ..ProptestConfig::default() })]
+
+    /// Scene files and parameters: no dependency ever panics (each caught panic is logged as
+    /// "internal error"; the count must be 0).
+    #[test]
+    fn extreme_scenes_and_parameters_never_panic(
+        model in 0..3usize,
+        scene in extreme_scene(),
+        settings in proptest::collection::vec((0..100usize, number()), 0..6),
+    ) {
+        let model = ["PersonTarget", "ProximitySensors", "PersonFollowing"][model];
+        prop_assert_eq!(run_scene(model, &scene, &settings), Ok(()));
+    }
 
     #[test]
     fn random_call_sequences_never_panic_or_return_garbage(

@@ -66,10 +66,7 @@ impl Snapshot {
             ));
         }
         if self.interface != instance.interface {
-            return Err(format!(
-                "the FMU state was taken from a {:?} instance; this one is {:?}",
-                self.interface, instance.interface
-            ));
+            return Err(interface_mismatch(self.interface, instance.interface));
         }
         Ok(())
     }
@@ -170,6 +167,9 @@ impl Snapshot {
             1 => Interface::CoSimulation,
             other => return Err(format!("unknown interface code {other}")),
         };
+        if interface != instance.interface {
+            return Err(interface_mismatch(interface, instance.interface));
+        }
         let mode = Mode::from_code(reader.u8()?).ok_or_else(|| "unknown mode code".to_owned())?;
         let last_step_time = f64::from_bits(reader.u64()?);
         let table = &instance.info.variables;
@@ -234,6 +234,10 @@ impl Snapshot {
         snapshot.check_fits(instance)?;
         Ok(snapshot)
     }
+}
+
+fn interface_mismatch(taken: Interface, this: Interface) -> String {
+    format!("the FMU state was taken from a {taken:?} instance; this one is {this:?}")
 }
 
 struct Reader<'a> {
