@@ -178,3 +178,44 @@ fn a_token_from_another_build_is_refused_with_a_logged_reason() {
         "{messages:?}"
     );
 }
+
+/// A request for intermediate variables is ignored with a warning, not refused: this FMU never
+/// calls intermediateUpdate (providesIntermediateUpdate = false), as the Reference FMUs do.
+#[test]
+fn intermediate_variables_requested_are_ignored_with_a_warning() {
+    use quadfmu::fmi::fmi3::*;
+    let info = quadfmu::fmus::by_identifier("Quadrotor").unwrap();
+    let log = Box::new(common::Messages(std::sync::Mutex::new(Vec::new())));
+    let name = std::ffi::CString::new("intermediate").unwrap();
+    let token = std::ffi::CString::new(info.token.clone()).unwrap();
+    let resources = common::resources();
+    let wanted = [common::vr("x"), common::vr("z")];
+    let handle = unsafe {
+        fmi3InstantiateCoSimulation(
+            name.as_ptr(),
+            token.as_ptr(),
+            resources.as_ptr(),
+            false,
+            true,
+            false,
+            false,
+            wanted.as_ptr(),
+            wanted.len(),
+            &*log as *const common::Messages as *mut std::ffi::c_void,
+            Some(common::collect),
+            None,
+        )
+    };
+    assert!(!handle.is_null());
+    let warned = log.0.lock().unwrap().iter().any(|(s, m)| {
+        *s == quadfmu::fmi::types::Status::Warning && m.contains("2 intermediate variables were requested")
+    });
+    assert!(warned);
+    let fmu = common::Fmu3 {
+        handle,
+        log,
+        model: "Quadrotor",
+    };
+    fmu.initialize();
+    assert_eq!(fmu.step(0.0, 0.01), quadfmu::fmi::types::Status::OK);
+}

@@ -1,6 +1,8 @@
 //! The checked-in modelDescription.xml files equal what the variable tables generate now,
 //! and the probed ModelStructure says what the physics says.
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, unsafe_code)]
+
+mod common;
 
 use std::path::Path;
 
@@ -121,4 +123,48 @@ fn initial_unknowns_depend_on_parameters_and_flags() {
         );
     }
     assert!(!names.contains(&"Ixx") && !names.contains(&"internal_step"));
+}
+
+/// Every count an FMI 3 function reports equals what the checked-in XML declares, for every
+/// registered Model Exchange model, and the functions that take those counts accept them.
+#[test]
+fn counts_the_functions_report_equal_the_xml() {
+    use quadfmu::fmi::fmi3::*;
+    use quadfmu::fmi::types::Status;
+    for info in quadfmu::fmus::registry().iter().filter(|m| m.model_exchange) {
+        let xml = std::fs::read_to_string(format!(
+            "{}/modelDescription/fmi3/{}.xml",
+            env!("CARGO_MANIFEST_DIR"),
+            info.identifier
+        ))
+        .unwrap();
+        let declared_indicators = xml.matches("<EventIndicator ").count();
+        let declared_states = xml.matches("<ContinuousStateDerivative ").count();
+        let fmu = common::Fmu3::of(info.identifier, false);
+        fmu.initialize();
+        let (mut indicators, mut states) = (usize::MAX, usize::MAX);
+        unsafe {
+            assert_eq!(fmi3GetNumberOfEventIndicators(fmu.handle, &mut indicators), Status::OK);
+            assert_eq!(fmi3GetNumberOfContinuousStates(fmu.handle, &mut states), Status::OK);
+        }
+        assert_eq!(indicators, declared_indicators, "{}: event indicators", info.identifier);
+        assert_eq!(states, declared_states, "{}: continuous states", info.identifier);
+        let mut values = vec![0.0; indicators.max(states)];
+        unsafe {
+            assert_eq!(
+                fmi3GetEventIndicators(fmu.handle, values.as_mut_ptr(), indicators),
+                Status::OK,
+                "{}",
+                info.identifier
+            );
+            assert_eq!(
+                fmi3GetNominalsOfContinuousStates(fmu.handle, values.as_mut_ptr(), states),
+                Status::OK
+            );
+            assert_eq!(
+                fmi3GetContinuousStates(fmu.handle, values.as_mut_ptr(), states),
+                Status::OK
+            );
+        }
+    }
 }

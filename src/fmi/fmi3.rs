@@ -31,7 +31,7 @@ unsafe fn instantiate(
     loggingOn: fmi3Boolean,
     instanceEnvironment: fmi3InstanceEnvironment,
     logMessage: fmi3LogMessageCallback,
-    extra_check: Option<String>,
+    (extra_check, notice): (Option<String>, Option<String>),
 ) -> fmi3Instance {
     guarded(std::ptr::null_mut(), || {
         // SAFETY: NULL or NUL-terminated strings, per the standard.
@@ -82,6 +82,13 @@ unsafe fn instantiate(
             &format!("instantiated {} ({interface:?})", info.identifier),
         );
         instance.report_resources();
+        if let Some(notice) = notice {
+            instance.log(
+                Status::Warning,
+                Category::StatusWarning,
+                &format!("{function}: {notice}"),
+            );
+        }
         super::handle::Handle::into_raw(instance) as fmi3Instance
     })
 }
@@ -106,7 +113,7 @@ pub unsafe extern "C" fn fmi3InstantiateModelExchange(
             loggingOn,
             instanceEnvironment,
             logMessage,
-            None,
+            (None, None),
         )
     }
 }
@@ -128,14 +135,17 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
 ) -> fmi3Instance {
     let problem = if eventModeUsed {
         Some("eventModeUsed = true, but this FMU declares hasEventMode = false".to_owned())
-    } else if nRequiredIntermediateVariables != 0 {
-        Some(
-            "intermediate variables were requested, but this FMU declares providesIntermediateUpdate = false"
-                .to_owned(),
-        )
     } else {
         None
     };
+    // FMI 3.0.2 §4.2.1: without providesIntermediateUpdate the FMU never calls intermediateUpdate;
+    // a request for intermediate variables is then moot, so it is ignored (as the Reference
+    // FMUs do) with a warning rather than refused.
+    let notice = (nRequiredIntermediateVariables != 0).then(|| {
+        format!(
+            "{nRequiredIntermediateVariables} intermediate variables were requested; this FMU declares providesIntermediateUpdate = false, so intermediateUpdate is never called and the request is ignored"
+        )
+    });
     unsafe {
         instantiate(
             "fmi3InstantiateCoSimulation",
@@ -146,7 +156,7 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
             loggingOn,
             instanceEnvironment,
             logMessage,
-            problem,
+            (problem, notice),
         )
     }
 }
@@ -856,8 +866,8 @@ pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(
             instance,
             "fmi3GetNumberOfEventIndicators",
             Some(Op::CountStates),
-            |_| {
-                *out(nEventIndicators, "nEventIndicators")? = 0;
+            |inst| {
+                *out(nEventIndicators, "nEventIndicators")? = inst.event_indicator_count();
                 Ok(Status::OK)
             },
         )

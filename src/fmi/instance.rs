@@ -512,6 +512,11 @@ impl Instance {
         self.enter(Mode::Instantiated);
     }
 
+    /// The number of event indicators (the model's, as the XML lists them).
+    pub fn event_indicator_count(&self) -> usize {
+        self.info.event_indicators.len()
+    }
+
     /// The number of continuous states.
     pub fn state_count(&self) -> usize {
         self.info.states.len()
