@@ -171,7 +171,7 @@
       <Real unit="1" min="1e-6" max="1.0" start="0.02"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="sample_period" valueReference="26" description="Controller sample period: Co-Simulation samples the inputs and steps the states every period" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sample_period" valueReference="26" description="Controller sample period. Co-Simulation: the discrete update (memory, trail, blocked, hysteresis) and one Euler step of the continuous states happen at the instants k * sample_period only, whatever the communication step; between samples the states hold, and every output is recomputed from the current inputs and the held states when it is read (read outputs after doStep, after setting the inputs). Model Exchange: a time event at every k * sample_period" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-5" max="1.0" start="0.002"/>
     </ScalarVariable>
     <!-- index 28 -->

@@ -53,7 +53,7 @@ variable_table! {
         d_off = Variable::parameter("d_off", 2.2, "m", "Avoidance turns off when d_min exceeds d_off; must exceed d_on (seed 000: 1.0)").min(0.0).max(1000.0),
         d_soft = Variable::parameter("d_soft", 0.2, "m", "Blending buffer d_soft").min(0.0).max(1000.0),
         smoothing_factor = Variable::parameter("smoothing_factor", 0.02, "1", "Force smoothing a in F_k = (1 - a) F_k-1 + a F_raw at the sample period (time constant period / a = 0.1 s; the seed's 0.4 at its 50 ms step is 0.125 s)").min(1e-06).max(1.0),
-        sample_period = Variable::parameter("sample_period", 0.002, "s", "Controller sample period: Co-Simulation samples the inputs and steps the states every period").min(1e-05).max(1.0),
+        sample_period = Variable::parameter("sample_period", 0.002, "s", "Controller sample period. Co-Simulation: the discrete update (memory, trail, blocked, hysteresis) and one Euler step of the continuous states happen at the instants k * sample_period only, whatever the communication step; between samples the states hold, and every output is recomputed from the current inputs and the held states when it is read (read outputs after doStep, after setting the inputs). Model Exchange: a time event at every k * sample_period").min(1e-05).max(1.0),
         f_max = Variable::parameter("f_max", 2.5, "m", "Saturation F_max of the avoidance reference shift").min(0.0).max(1000.0),
         mass = Variable::parameter("mass", 1.5, "kg", "Vehicle mass (Quadrotor default)").min(0.001).max(1000.0),
         g = Variable::parameter("g", 9.80665, "m/s2", "Gravitational acceleration").min(0.0).max(100.0),

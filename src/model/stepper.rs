@@ -108,22 +108,30 @@ impl Rk4 {
     }
 }
 
-/// A sampled model's step over `h`: at each sample the discrete update runs with the inputs
-/// held, then the continuous states advance by forward Euler over the sample period (a
-/// shorter last one when h is not a multiple).
+/// A sampled model's step from the store's time over `h`. Its samples are the instants
+/// k * `period` (k an integer) in [t, t + h): at each, with the inputs held, the discrete update
+/// runs and the continuous states take one forward-Euler step over the whole period. The
+/// states therefore change only at sample instants, whatever the communication steps: shorter
+/// than the period, longer, not a multiple of it, or variable. A sample at t + h belongs to the
+/// next step, so consecutive steps handle every sample exactly once. The time ends at t + h.
 pub fn sampled_euler(model: &dyn DynModel, store: &mut Store, states: &[(usize, usize)], h: f64, period: f64) {
-    let (n, regular, last) = Rk4::substeps(h, period);
-    for i in 0..n {
-        let dt = if i + 1 == n { last } else { regular };
+    let start = store.time();
+    let end = start + h;
+    // a communication point within a millionth of a period of a sample is at that sample
+    let slack = 1e-6 * period;
+    let mut k = ((start - slack) / period).ceil();
+    while k * period < end - slack {
+        store.set_time(k * period);
         model.event_update(store);
         let mut reals = std::mem::take(&mut store.reals);
         model.equations_f64(store, &mut reals);
         for &(state, derivative) in states {
-            reals[state] += dt * reals[derivative];
+            reals[state] += period * reals[derivative];
         }
-        reals[0] += dt;
         store.reals = reals;
+        k += 1.0;
     }
+    store.set_time(end);
 }
 
 #[cfg(test)]
