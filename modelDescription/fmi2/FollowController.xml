@@ -287,63 +287,63 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="x" valueReference="55" description="Vehicle position, world x (Quadrotor.x)" causality="input" variability="continuous">
+    <ScalarVariable name="x" valueReference="55" description="Vehicle position, world ENU x (Quadrotor.x)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="y" valueReference="56" description="Vehicle position, world y (Quadrotor.y)" causality="input" variability="continuous">
+    <ScalarVariable name="y" valueReference="56" description="Vehicle position, world ENU y (Quadrotor.y)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="z" valueReference="57" description="Vehicle position, world z (Quadrotor.z)" causality="input" variability="continuous">
+    <ScalarVariable name="z" valueReference="57" description="Vehicle position, world ENU z (Quadrotor.z)" causality="input" variability="continuous">
       <Real unit="m" start="1.5"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="vx" valueReference="58" description="Vehicle velocity, world x (Quadrotor.vx)" causality="input" variability="continuous">
+    <ScalarVariable name="vx" valueReference="58" description="Vehicle velocity, world ENU x (Quadrotor.vx)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="vy" valueReference="59" description="Vehicle velocity, world y (Quadrotor.vy)" causality="input" variability="continuous">
+    <ScalarVariable name="vy" valueReference="59" description="Vehicle velocity, world ENU y (Quadrotor.vy)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="vz" valueReference="60" description="Vehicle velocity, world z (Quadrotor.vz)" causality="input" variability="continuous">
+    <ScalarVariable name="vz" valueReference="60" description="Vehicle velocity, world ENU z (Quadrotor.vz)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="qw" valueReference="61" description="Attitude quaternion w (Quadrotor.qw)" causality="input" variability="continuous">
+    <ScalarVariable name="qw" valueReference="61" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component w (Quadrotor.qw)" causality="input" variability="continuous">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="qx" valueReference="62" description="Attitude quaternion x (Quadrotor.qx)" causality="input" variability="continuous">
+    <ScalarVariable name="qx" valueReference="62" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component x (Quadrotor.qx)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="qy" valueReference="63" description="Attitude quaternion y (Quadrotor.qy)" causality="input" variability="continuous">
+    <ScalarVariable name="qy" valueReference="63" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component y (Quadrotor.qy)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="qz" valueReference="64" description="Attitude quaternion z (Quadrotor.qz)" causality="input" variability="continuous">
+    <ScalarVariable name="qz" valueReference="64" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component z (Quadrotor.qz)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="p" valueReference="65" description="Body rate x (Quadrotor.p)" causality="input" variability="continuous">
+    <ScalarVariable name="p" valueReference="65" description="Angular rate about body FLU x (forward), in the body frame (Quadrotor.p)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="q" valueReference="66" description="Body rate y (Quadrotor.q)" causality="input" variability="continuous">
+    <ScalarVariable name="q" valueReference="66" description="Angular rate about body FLU y (left), in the body frame (Quadrotor.q)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="r" valueReference="67" description="Body rate z (Quadrotor.r)" causality="input" variability="continuous">
+    <ScalarVariable name="r" valueReference="67" description="Angular rate about body FLU z (up), in the body frame (Quadrotor.r)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="person_x" valueReference="68" description="Person position x (PersonTarget.x)" causality="input" variability="continuous">
+    <ScalarVariable name="person_x" valueReference="68" description="Person position, world ENU x (PersonTarget.x)" causality="input" variability="continuous">
       <Real unit="m" start="1.2"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="person_y" valueReference="69" description="Person position y (PersonTarget.y)" causality="input" variability="continuous">
+    <ScalarVariable name="person_y" valueReference="69" description="Person position, world ENU y (PersonTarget.y)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 71 -->
@@ -351,15 +351,15 @@
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="person_vx" valueReference="71" description="Person velocity x (PersonTarget.vx)" causality="input" variability="continuous">
+    <ScalarVariable name="person_vx" valueReference="71" description="Person velocity, world ENU x (PersonTarget.vx)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="person_vy" valueReference="72" description="Person velocity y (PersonTarget.vy)" causality="input" variability="continuous">
+    <ScalarVariable name="person_vy" valueReference="72" description="Person velocity, world ENU y (PersonTarget.vy)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="person_yaw" valueReference="73" description="Person heading (PersonTarget.yaw)" causality="input" variability="continuous">
+    <ScalarVariable name="person_yaw" valueReference="73" description="Person heading, counter-clockwise from world +x (east), unwrapped (PersonTarget.yaw)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 75 -->
@@ -367,135 +367,135 @@
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="hit_N" valueReference="75" description="Ray N detects an obstacle (ProximitySensors.hit_N)" causality="input" variability="discrete">
+    <ScalarVariable name="hit_N" valueReference="75" description="Ray N has a return (ProximitySensors.hit_N); false = no return, and hit_N_x/y/z are then ignored" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="hit_NE" valueReference="76" description="Ray NE detects an obstacle (ProximitySensors.hit_NE)" causality="input" variability="discrete">
+    <ScalarVariable name="hit_NE" valueReference="76" description="Ray NE has a return (ProximitySensors.hit_NE); false = no return, and hit_NE_x/y/z are then ignored" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="hit_E" valueReference="77" description="Ray E detects an obstacle (ProximitySensors.hit_E)" causality="input" variability="discrete">
+    <ScalarVariable name="hit_E" valueReference="77" description="Ray E has a return (ProximitySensors.hit_E); false = no return, and hit_E_x/y/z are then ignored" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="hit_SE" valueReference="78" description="Ray SE detects an obstacle (ProximitySensors.hit_SE)" causality="input" variability="discrete">
+    <ScalarVariable name="hit_SE" valueReference="78" description="Ray SE has a return (ProximitySensors.hit_SE); false = no return, and hit_SE_x/y/z are then ignored" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="hit_S" valueReference="79" description="Ray S detects an obstacle (ProximitySensors.hit_S)" causality="input" variability="discrete">
+    <ScalarVariable name="hit_S" valueReference="79" description="Ray S has a return (ProximitySensors.hit_S); false = no return, and hit_S_x/y/z are then ignored" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="hit_SW" valueReference="80" description="Ray SW detects an obstacle (ProximitySensors.hit_SW)" causality="input" variability="discrete">
+    <ScalarVariable name="hit_SW" valueReference="80" description="Ray SW has a return (ProximitySensors.hit_SW); false = no return, and hit_SW_x/y/z are then ignored" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="hit_W" valueReference="81" description="Ray W detects an obstacle (ProximitySensors.hit_W)" causality="input" variability="discrete">
+    <ScalarVariable name="hit_W" valueReference="81" description="Ray W has a return (ProximitySensors.hit_W); false = no return, and hit_W_x/y/z are then ignored" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="hit_NW" valueReference="82" description="Ray NW detects an obstacle (ProximitySensors.hit_NW)" causality="input" variability="discrete">
+    <ScalarVariable name="hit_NW" valueReference="82" description="Ray NW has a return (ProximitySensors.hit_NW); false = no return, and hit_NW_x/y/z are then ignored" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="hit_N_x" valueReference="83" description="Detected point of ray N, world x (ProximitySensors.hit_N_x)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_N_x" valueReference="83" description="Detected point of ray N, world ENU x; read only while hit_N is true (ProximitySensors.hit_N_x)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="hit_N_y" valueReference="84" description="Detected point of ray N, world y (ProximitySensors.hit_N_y)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_N_y" valueReference="84" description="Detected point of ray N, world ENU y; read only while hit_N is true (ProximitySensors.hit_N_y)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="hit_N_z" valueReference="85" description="Detected point of ray N, world z (ProximitySensors.hit_N_z)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_N_z" valueReference="85" description="Detected point of ray N, world ENU z; read only while hit_N is true (ProximitySensors.hit_N_z)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="hit_NE_x" valueReference="86" description="Detected point of ray NE, world x (ProximitySensors.hit_NE_x)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_NE_x" valueReference="86" description="Detected point of ray NE, world ENU x; read only while hit_NE is true (ProximitySensors.hit_NE_x)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="hit_NE_y" valueReference="87" description="Detected point of ray NE, world y (ProximitySensors.hit_NE_y)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_NE_y" valueReference="87" description="Detected point of ray NE, world ENU y; read only while hit_NE is true (ProximitySensors.hit_NE_y)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="hit_NE_z" valueReference="88" description="Detected point of ray NE, world z (ProximitySensors.hit_NE_z)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_NE_z" valueReference="88" description="Detected point of ray NE, world ENU z; read only while hit_NE is true (ProximitySensors.hit_NE_z)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="hit_E_x" valueReference="89" description="Detected point of ray E, world x (ProximitySensors.hit_E_x)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_E_x" valueReference="89" description="Detected point of ray E, world ENU x; read only while hit_E is true (ProximitySensors.hit_E_x)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="hit_E_y" valueReference="90" description="Detected point of ray E, world y (ProximitySensors.hit_E_y)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_E_y" valueReference="90" description="Detected point of ray E, world ENU y; read only while hit_E is true (ProximitySensors.hit_E_y)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="hit_E_z" valueReference="91" description="Detected point of ray E, world z (ProximitySensors.hit_E_z)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_E_z" valueReference="91" description="Detected point of ray E, world ENU z; read only while hit_E is true (ProximitySensors.hit_E_z)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="hit_SE_x" valueReference="92" description="Detected point of ray SE, world x (ProximitySensors.hit_SE_x)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_SE_x" valueReference="92" description="Detected point of ray SE, world ENU x; read only while hit_SE is true (ProximitySensors.hit_SE_x)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="hit_SE_y" valueReference="93" description="Detected point of ray SE, world y (ProximitySensors.hit_SE_y)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_SE_y" valueReference="93" description="Detected point of ray SE, world ENU y; read only while hit_SE is true (ProximitySensors.hit_SE_y)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="hit_SE_z" valueReference="94" description="Detected point of ray SE, world z (ProximitySensors.hit_SE_z)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_SE_z" valueReference="94" description="Detected point of ray SE, world ENU z; read only while hit_SE is true (ProximitySensors.hit_SE_z)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="hit_S_x" valueReference="95" description="Detected point of ray S, world x (ProximitySensors.hit_S_x)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_S_x" valueReference="95" description="Detected point of ray S, world ENU x; read only while hit_S is true (ProximitySensors.hit_S_x)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="hit_S_y" valueReference="96" description="Detected point of ray S, world y (ProximitySensors.hit_S_y)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_S_y" valueReference="96" description="Detected point of ray S, world ENU y; read only while hit_S is true (ProximitySensors.hit_S_y)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="hit_S_z" valueReference="97" description="Detected point of ray S, world z (ProximitySensors.hit_S_z)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_S_z" valueReference="97" description="Detected point of ray S, world ENU z; read only while hit_S is true (ProximitySensors.hit_S_z)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="hit_SW_x" valueReference="98" description="Detected point of ray SW, world x (ProximitySensors.hit_SW_x)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_SW_x" valueReference="98" description="Detected point of ray SW, world ENU x; read only while hit_SW is true (ProximitySensors.hit_SW_x)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="hit_SW_y" valueReference="99" description="Detected point of ray SW, world y (ProximitySensors.hit_SW_y)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_SW_y" valueReference="99" description="Detected point of ray SW, world ENU y; read only while hit_SW is true (ProximitySensors.hit_SW_y)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="hit_SW_z" valueReference="100" description="Detected point of ray SW, world z (ProximitySensors.hit_SW_z)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_SW_z" valueReference="100" description="Detected point of ray SW, world ENU z; read only while hit_SW is true (ProximitySensors.hit_SW_z)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="hit_W_x" valueReference="101" description="Detected point of ray W, world x (ProximitySensors.hit_W_x)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_W_x" valueReference="101" description="Detected point of ray W, world ENU x; read only while hit_W is true (ProximitySensors.hit_W_x)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="hit_W_y" valueReference="102" description="Detected point of ray W, world y (ProximitySensors.hit_W_y)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_W_y" valueReference="102" description="Detected point of ray W, world ENU y; read only while hit_W is true (ProximitySensors.hit_W_y)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="hit_W_z" valueReference="103" description="Detected point of ray W, world z (ProximitySensors.hit_W_z)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_W_z" valueReference="103" description="Detected point of ray W, world ENU z; read only while hit_W is true (ProximitySensors.hit_W_z)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="hit_NW_x" valueReference="104" description="Detected point of ray NW, world x (ProximitySensors.hit_NW_x)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_NW_x" valueReference="104" description="Detected point of ray NW, world ENU x; read only while hit_NW is true (ProximitySensors.hit_NW_x)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="hit_NW_y" valueReference="105" description="Detected point of ray NW, world y (ProximitySensors.hit_NW_y)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_NW_y" valueReference="105" description="Detected point of ray NW, world ENU y; read only while hit_NW is true (ProximitySensors.hit_NW_y)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="hit_NW_z" valueReference="106" description="Detected point of ray NW, world z (ProximitySensors.hit_NW_z)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_NW_z" valueReference="106" description="Detected point of ray NW, world ENU z; read only while hit_NW is true (ProximitySensors.hit_NW_z)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="d_min" valueReference="107" description="Nearest detection (ProximitySensors.d_min)" causality="input" variability="continuous">
+    <ScalarVariable name="d_min" valueReference="107" description="Nearest detection over the eight rays (ProximitySensors.d_min); with no return on any ray feed the sensors&apos; max_range (any value &gt;= d_off means nothing near); finite, as every input" causality="input" variability="continuous">
       <Real unit="m" start="5.0"/>
     </ScalarVariable>
     <!-- index 109 -->
@@ -523,19 +523,19 @@
       <Real unit="m/s" derivative="111"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="rotor_speed_cmd_1" valueReference="114" description="Speed command of rotor 1 (to Quadrotor.rotor_speed_cmd_1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rotor_speed_cmd_1" valueReference="114" description="Speed command of rotor 1 (front, body (+l, 0, 0), spins clockwise seen from above; &apos;+&apos; layout as Quadrotor.rotor_speed_cmd_1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="rotor_speed_cmd_2" valueReference="115" description="Speed command of rotor 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rotor_speed_cmd_2" valueReference="115" description="Speed command of rotor 2 (left, body (0, +l, 0), spins counter-clockwise seen from above; &apos;+&apos; layout)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="rotor_speed_cmd_3" valueReference="116" description="Speed command of rotor 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rotor_speed_cmd_3" valueReference="116" description="Speed command of rotor 3 (back, body (-l, 0, 0), spins clockwise seen from above; &apos;+&apos; layout)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="rotor_speed_cmd_4" valueReference="117" description="Speed command of rotor 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rotor_speed_cmd_4" valueReference="117" description="Speed command of rotor 4 (right, body (0, -l, 0), spins counter-clockwise seen from above; &apos;+&apos; layout)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 119 -->
@@ -3245,74 +3245,74 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="115" dependencies="56 57 58 59 60 61 62 63 64 65 67 68 69 70 71 72 73 74 75 109 110 111"/>
-      <Unknown index="116" dependencies="56 57 58 59 60 61 62 63 64 65 66 68 69 70 71 72 73 74 75 109 110 111"/>
-      <Unknown index="117" dependencies="56 57 58 59 60 61 62 63 64 65 67 68 69 70 71 72 73 74 75 109 110 111"/>
-      <Unknown index="118" dependencies="56 57 58 59 60 61 62 63 64 65 66 68 69 70 71 72 73 74 75 109 110 111"/>
+      <Unknown index="115" dependencies="56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="116" dependencies="56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="117" dependencies="56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="118" dependencies="56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
       <Unknown index="119" dependencies="69 74"/>
       <Unknown index="120" dependencies="70 74"/>
       <Unknown index="121" dependencies="71"/>
-      <Unknown index="122" dependencies="56 57 59 60 62 63 64 65 69 70 72 73 74 75 110 111"/>
-      <Unknown index="123" dependencies="56 57 59 60 62 63 64 65 69 70 72 73 74 75 110 111"/>
+      <Unknown index="122" dependencies="56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111"/>
+      <Unknown index="123" dependencies="56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111"/>
       <Unknown index="124" dependencies="74"/>
       <Unknown index="125" dependencies="58 61 62 63 64 65 71 109"/>
-      <Unknown index="126" dependencies="56 57 59 60 62 63 64 65 66 69 70 72 73 74 75 110 111"/>
-      <Unknown index="127" dependencies="56 57 59 60 62 63 64 65 67 69 70 72 73 74 75 110 111"/>
+      <Unknown index="126" dependencies="56 57 59 60 62 63 64 65 66 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111"/>
+      <Unknown index="127" dependencies="56 57 59 60 62 63 64 65 67 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111"/>
       <Unknown index="128" dependencies="62 63 64 65 68 74 75"/>
-      <Unknown index="129" dependencies=""/>
-      <Unknown index="130" dependencies=""/>
-      <Unknown index="131" dependencies=""/>
-      <Unknown index="132" dependencies=""/>
-      <Unknown index="133" dependencies="110"/>
-      <Unknown index="134" dependencies="111"/>
-      <Unknown index="135" dependencies=""/>
+      <Unknown index="129" dependencies="56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106"/>
+      <Unknown index="130" dependencies="56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106"/>
+      <Unknown index="131" dependencies="56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106"/>
+      <Unknown index="132" dependencies="56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106"/>
+      <Unknown index="133" dependencies="56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111"/>
+      <Unknown index="134" dependencies="56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111"/>
+      <Unknown index="135" dependencies="108"/>
       <Unknown index="136" dependencies="56 69 74"/>
       <Unknown index="137" dependencies="57 70 74"/>
       <Unknown index="138" dependencies="58 71"/>
       <Unknown index="139" dependencies="108"/>
-      <Unknown index="140" dependencies="62 63 64"/>
-      <Unknown index="141" dependencies="56 57 59 60 62 63 64 65 69 70 72 73 74 75 110 111"/>
-      <Unknown index="142" dependencies="56 57 59 60 62 63 64 65 69 70 72 73 74 75 110 111"/>
+      <Unknown index="140" dependencies="62 63 64 65 76 77 78 79 80 81 82 83"/>
+      <Unknown index="141" dependencies="56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111"/>
+      <Unknown index="142" dependencies="56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111"/>
       <Unknown index="143" dependencies=""/>
       <Unknown index="152" dependencies=""/>
     </Outputs>
     <Derivatives>
       <Unknown index="112" dependencies="58 71"/>
-      <Unknown index="113" dependencies="110"/>
-      <Unknown index="114" dependencies="111"/>
+      <Unknown index="113" dependencies="56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110"/>
+      <Unknown index="114" dependencies="56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 111"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="112" dependencies="5 40 58 71"/>
-      <Unknown index="113" dependencies="26 27 40 51 110"/>
-      <Unknown index="114" dependencies="26 27 40 51 111"/>
-      <Unknown index="115" dependencies="3 4 5 6 7 8 10 11 12 14 15 16 17 18 29 30 32 33 34 35 36 40 49 50 54 56 57 58 59 60 61 62 63 64 65 67 68 69 70 71 72 73 74 75 109 110 111"/>
-      <Unknown index="116" dependencies="3 4 5 6 7 8 10 11 14 15 16 17 18 29 30 31 33 34 35 36 40 49 50 54 56 57 58 59 60 61 62 63 64 65 66 68 69 70 71 72 73 74 75 109 110 111"/>
-      <Unknown index="117" dependencies="3 4 5 6 7 8 10 11 12 14 15 16 17 18 29 30 32 33 34 35 36 40 49 50 54 56 57 58 59 60 61 62 63 64 65 67 68 69 70 71 72 73 74 75 109 110 111"/>
-      <Unknown index="118" dependencies="3 4 5 6 7 8 10 11 14 15 16 17 18 29 30 31 33 34 35 36 40 49 50 54 56 57 58 59 60 61 62 63 64 65 66 68 69 70 71 72 73 74 75 109 110 111"/>
+      <Unknown index="113" dependencies="19 20 21 22 25 26 27 40 51 52 56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110"/>
+      <Unknown index="114" dependencies="19 20 21 22 25 26 27 40 51 52 56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 111"/>
+      <Unknown index="115" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="116" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="117" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="118" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
       <Unknown index="119" dependencies="3 4 40 69 74"/>
       <Unknown index="120" dependencies="3 4 40 70 74"/>
       <Unknown index="121" dependencies="5 40 71"/>
-      <Unknown index="122" dependencies="3 4 10 11 30 40 54 56 57 59 60 62 63 64 65 69 70 72 73 74 75 110 111"/>
-      <Unknown index="123" dependencies="3 4 10 11 12 30 40 54 56 57 59 60 62 63 64 65 69 70 72 73 74 75 110 111"/>
+      <Unknown index="122" dependencies="3 4 10 11 12 13 19 20 21 22 25 30 39 40 51 52 54 55 56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111"/>
+      <Unknown index="123" dependencies="3 4 10 11 12 13 19 20 21 22 25 30 39 40 51 52 54 55 56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111"/>
       <Unknown index="124" dependencies="40 74"/>
-      <Unknown index="125" dependencies="5 6 7 8 29 30 40 58 61 62 63 64 65 71 109"/>
-      <Unknown index="126" dependencies="3 4 10 11 14 15 30 31 40 54 56 57 59 60 62 63 64 65 66 69 70 72 73 74 75 110 111"/>
-      <Unknown index="127" dependencies="3 4 10 11 12 14 15 30 32 40 54 56 57 59 60 62 63 64 65 67 69 70 72 73 74 75 110 111"/>
+      <Unknown index="125" dependencies="5 6 7 8 29 30 35 37 38 40 58 61 62 63 64 65 71 109"/>
+      <Unknown index="126" dependencies="3 4 10 11 12 13 14 15 19 20 21 22 25 30 31 39 40 51 52 54 55 56 57 59 60 62 63 64 65 66 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111"/>
+      <Unknown index="127" dependencies="3 4 10 11 12 13 14 15 19 20 21 22 25 30 32 39 40 51 52 54 55 56 57 59 60 62 63 64 65 67 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111"/>
       <Unknown index="128" dependencies="16 17 18 33 40 49 50 62 63 64 65 68 74 75"/>
-      <Unknown index="129" dependencies="40 51"/>
-      <Unknown index="130" dependencies="40 51"/>
-      <Unknown index="131" dependencies="40 51"/>
-      <Unknown index="132" dependencies="40 51"/>
-      <Unknown index="133" dependencies="40 54 110"/>
-      <Unknown index="134" dependencies="40 54 111"/>
-      <Unknown index="135" dependencies="40"/>
+      <Unknown index="129" dependencies="19 21 22 40 51 56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106"/>
+      <Unknown index="130" dependencies="19 21 22 40 51 56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106"/>
+      <Unknown index="131" dependencies="20 21 22 40 51 56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106"/>
+      <Unknown index="132" dependencies="20 21 22 40 51 56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106"/>
+      <Unknown index="133" dependencies="19 20 21 22 25 28 40 51 52 54 55 56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111"/>
+      <Unknown index="134" dependencies="19 20 21 22 25 28 40 51 52 54 55 56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111"/>
+      <Unknown index="135" dependencies="25 40 52 108"/>
       <Unknown index="136" dependencies="3 4 40 56 69 74"/>
       <Unknown index="137" dependencies="3 4 40 57 70 74"/>
       <Unknown index="138" dependencies="5 40 58 71"/>
       <Unknown index="139" dependencies="40 41 42 108"/>
-      <Unknown index="140" dependencies="12 39 40 54 62 63 64"/>
-      <Unknown index="141" dependencies="3 4 10 11 12 30 39 40 54 56 57 59 60 62 63 64 65 69 70 72 73 74 75 110 111"/>
-      <Unknown index="142" dependencies="3 4 10 11 12 30 39 40 54 56 57 59 60 62 63 64 65 69 70 72 73 74 75 110 111"/>
+      <Unknown index="140" dependencies="12 30 39 40 54 55 62 63 64 65 76 77 78 79 80 81 82 83"/>
+      <Unknown index="141" dependencies="3 4 10 11 12 13 19 20 21 22 25 28 30 39 40 51 52 54 55 56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111"/>
+      <Unknown index="142" dependencies="3 4 10 11 12 13 19 20 21 22 25 28 30 39 40 51 52 54 55 56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111"/>
       <Unknown index="143" dependencies="40"/>
       <Unknown index="152" dependencies="40"/>
     </InitialUnknowns>

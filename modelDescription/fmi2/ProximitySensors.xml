@@ -62,31 +62,31 @@
       <Real unit="s" min="0.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 11 -->
-    <ScalarVariable name="x" valueReference="10" description="Vehicle position, world x (connect to Quadrotor.x)" causality="input" variability="continuous">
+    <ScalarVariable name="x" valueReference="10" description="Vehicle position, world ENU x (connect to Quadrotor.x)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="y" valueReference="11" description="Vehicle position, world y (connect to Quadrotor.y)" causality="input" variability="continuous">
+    <ScalarVariable name="y" valueReference="11" description="Vehicle position, world ENU y (connect to Quadrotor.y)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 13 -->
-    <ScalarVariable name="z" valueReference="12" description="Vehicle position, world z (connect to Quadrotor.z)" causality="input" variability="continuous">
+    <ScalarVariable name="z" valueReference="12" description="Vehicle position, world ENU z (connect to Quadrotor.z)" causality="input" variability="continuous">
       <Real unit="m" start="1.5"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="qw" valueReference="13" description="Attitude quaternion, scalar part (connect to Quadrotor.qw)" causality="input" variability="continuous">
+    <ScalarVariable name="qw" valueReference="13" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component w (connect to Quadrotor.qw)" causality="input" variability="continuous">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="qx" valueReference="14" description="Attitude quaternion, x part (connect to Quadrotor.qx)" causality="input" variability="continuous">
+    <ScalarVariable name="qx" valueReference="14" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component x (connect to Quadrotor.qx)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="qy" valueReference="15" description="Attitude quaternion, y part (connect to Quadrotor.qy)" causality="input" variability="continuous">
+    <ScalarVariable name="qy" valueReference="15" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component y (connect to Quadrotor.qy)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="qz" valueReference="16" description="Attitude quaternion, z part (connect to Quadrotor.qz)" causality="input" variability="continuous">
+    <ScalarVariable name="qz" valueReference="16" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component z (connect to Quadrotor.qz)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 18 -->

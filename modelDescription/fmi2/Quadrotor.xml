@@ -161,19 +161,19 @@
       <Real unit="1/s" min="0.0" max="1000.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="rotor_speed_cmd_1" valueReference="24" description="Speed command of rotor 1 (front, clockwise)" causality="input" variability="continuous">
+    <ScalarVariable name="rotor_speed_cmd_1" valueReference="24" description="Speed command of rotor 1 (front, body (+l, 0, 0), spins clockwise seen from above; &apos;+&apos; layout, l = arm_length)" causality="input" variability="continuous">
       <Real unit="rad/s" start="793.5413246354027"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="rotor_speed_cmd_2" valueReference="25" description="Speed command of rotor 2 (left, counter-clockwise)" causality="input" variability="continuous">
+    <ScalarVariable name="rotor_speed_cmd_2" valueReference="25" description="Speed command of rotor 2 (left, body (0, +l, 0), spins counter-clockwise seen from above; &apos;+&apos; layout, l = arm_length)" causality="input" variability="continuous">
       <Real unit="rad/s" start="793.5413246354027"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="rotor_speed_cmd_3" valueReference="26" description="Speed command of rotor 3 (back, clockwise)" causality="input" variability="continuous">
+    <ScalarVariable name="rotor_speed_cmd_3" valueReference="26" description="Speed command of rotor 3 (back, body (-l, 0, 0), spins clockwise seen from above; &apos;+&apos; layout, l = arm_length)" causality="input" variability="continuous">
       <Real unit="rad/s" start="793.5413246354027"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="rotor_speed_cmd_4" valueReference="27" description="Speed command of rotor 4 (right, counter-clockwise)" causality="input" variability="continuous">
+    <ScalarVariable name="rotor_speed_cmd_4" valueReference="27" description="Speed command of rotor 4 (right, body (0, -l, 0), spins counter-clockwise seen from above; &apos;+&apos; layout, l = arm_length)" causality="input" variability="continuous">
       <Real unit="rad/s" start="793.5413246354027"/>
     </ScalarVariable>
     <!-- index 29 -->
@@ -265,19 +265,19 @@
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="rotor_speed_1" valueReference="50" description="Speed of rotor 1" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="rotor_speed_1" valueReference="50" description="Speed of rotor 1 (front, body (+l, 0, 0), spins clockwise seen from above; &apos;+&apos; layout)" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" nominal="1000.0" start="793.5413246354027"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="rotor_speed_2" valueReference="51" description="Speed of rotor 2" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="rotor_speed_2" valueReference="51" description="Speed of rotor 2 (left, body (0, +l, 0), spins counter-clockwise seen from above; &apos;+&apos; layout)" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" nominal="1000.0" start="793.5413246354027"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="rotor_speed_3" valueReference="52" description="Speed of rotor 3" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="rotor_speed_3" valueReference="52" description="Speed of rotor 3 (back, body (-l, 0, 0), spins clockwise seen from above; &apos;+&apos; layout)" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" nominal="1000.0" start="793.5413246354027"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="rotor_speed_4" valueReference="53" description="Speed of rotor 4" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="rotor_speed_4" valueReference="53" description="Speed of rotor 4 (right, body (0, -l, 0), spins counter-clockwise seen from above; &apos;+&apos; layout)" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" nominal="1000.0" start="793.5413246354027"/>
     </ScalarVariable>
     <!-- index 55 -->
@@ -417,7 +417,7 @@
       <Unknown index="64" dependencies="44 45 46 47 48 49 50"/>
       <Unknown index="65" dependencies="32 40 49 50 52 54"/>
       <Unknown index="66" dependencies="33 40 48 50 51 53"/>
-      <Unknown index="67" dependencies="34 51 52 53 54"/>
+      <Unknown index="67" dependencies="34 48 49 51 52 53 54"/>
       <Unknown index="68" dependencies="25 51"/>
       <Unknown index="69" dependencies="26 52"/>
       <Unknown index="70" dependencies="27 53"/>
@@ -436,11 +436,11 @@
       <Unknown index="64" dependencies="24 44 45 46 47 48 49 50"/>
       <Unknown index="65" dependencies="4 5 6 7 8 17 18 19 20 21 22 23 32 40 49 50 52 54"/>
       <Unknown index="66" dependencies="4 5 6 7 8 17 18 19 20 21 22 23 33 40 48 50 51 53"/>
-      <Unknown index="67" dependencies="4 5 6 9 34 51 52 53 54"/>
-      <Unknown index="68" dependencies="10 25 51"/>
-      <Unknown index="69" dependencies="10 26 52"/>
-      <Unknown index="70" dependencies="10 27 53"/>
-      <Unknown index="71" dependencies="10 28 54"/>
+      <Unknown index="67" dependencies="4 5 6 9 34 48 49 51 52 53 54"/>
+      <Unknown index="68" dependencies="10 11 12 25 51"/>
+      <Unknown index="69" dependencies="10 11 12 26 52"/>
+      <Unknown index="70" dependencies="10 11 12 27 53"/>
+      <Unknown index="71" dependencies="10 11 12 28 54"/>
       <Unknown index="72" dependencies="44 45 46 47"/>
       <Unknown index="73" dependencies="44 45 46 47"/>
       <Unknown index="74" dependencies="44 45 46 47"/>

@@ -123,69 +123,69 @@
     <Boolean name="hysteresis" valueReference="52" description="Heuristic: switch avoidance on below d_on and off above d_off (off: on whenever d_min &lt; d_on)" causality="parameter" variability="fixed" initial="exact" start="true"/>
     <Boolean name="smoothing" valueReference="53" description="Heuristic: low-pass the field (exponential smoothing)" causality="parameter" variability="fixed" initial="exact" start="true"/>
     <Boolean name="saturation" valueReference="54" description="Heuristic: bound the field by f_max" causality="parameter" variability="fixed" initial="exact" start="true"/>
-    <Float64 name="x" valueReference="55" description="Vehicle position, world x (Quadrotor.x)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="y" valueReference="56" description="Vehicle position, world y (Quadrotor.y)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="z" valueReference="57" description="Vehicle position, world z (Quadrotor.z)" causality="input" variability="continuous" unit="m" start="1.5"/>
-    <Float64 name="vx" valueReference="58" description="Vehicle velocity, world x (Quadrotor.vx)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
-    <Float64 name="vy" valueReference="59" description="Vehicle velocity, world y (Quadrotor.vy)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
-    <Float64 name="vz" valueReference="60" description="Vehicle velocity, world z (Quadrotor.vz)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
-    <Float64 name="qw" valueReference="61" description="Attitude quaternion w (Quadrotor.qw)" causality="input" variability="continuous" unit="1" start="1.0"/>
-    <Float64 name="qx" valueReference="62" description="Attitude quaternion x (Quadrotor.qx)" causality="input" variability="continuous" unit="1" start="0.0"/>
-    <Float64 name="qy" valueReference="63" description="Attitude quaternion y (Quadrotor.qy)" causality="input" variability="continuous" unit="1" start="0.0"/>
-    <Float64 name="qz" valueReference="64" description="Attitude quaternion z (Quadrotor.qz)" causality="input" variability="continuous" unit="1" start="0.0"/>
-    <Float64 name="p" valueReference="65" description="Body rate x (Quadrotor.p)" causality="input" variability="continuous" unit="rad/s" start="0.0"/>
-    <Float64 name="q" valueReference="66" description="Body rate y (Quadrotor.q)" causality="input" variability="continuous" unit="rad/s" start="0.0"/>
-    <Float64 name="r" valueReference="67" description="Body rate z (Quadrotor.r)" causality="input" variability="continuous" unit="rad/s" start="0.0"/>
-    <Float64 name="person_x" valueReference="68" description="Person position x (PersonTarget.x)" causality="input" variability="continuous" unit="m" start="1.2"/>
-    <Float64 name="person_y" valueReference="69" description="Person position y (PersonTarget.y)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="x" valueReference="55" description="Vehicle position, world ENU x (Quadrotor.x)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="y" valueReference="56" description="Vehicle position, world ENU y (Quadrotor.y)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="z" valueReference="57" description="Vehicle position, world ENU z (Quadrotor.z)" causality="input" variability="continuous" unit="m" start="1.5"/>
+    <Float64 name="vx" valueReference="58" description="Vehicle velocity, world ENU x (Quadrotor.vx)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="vy" valueReference="59" description="Vehicle velocity, world ENU y (Quadrotor.vy)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="vz" valueReference="60" description="Vehicle velocity, world ENU z (Quadrotor.vz)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="qw" valueReference="61" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component w (Quadrotor.qw)" causality="input" variability="continuous" unit="1" start="1.0"/>
+    <Float64 name="qx" valueReference="62" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component x (Quadrotor.qx)" causality="input" variability="continuous" unit="1" start="0.0"/>
+    <Float64 name="qy" valueReference="63" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component y (Quadrotor.qy)" causality="input" variability="continuous" unit="1" start="0.0"/>
+    <Float64 name="qz" valueReference="64" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component z (Quadrotor.qz)" causality="input" variability="continuous" unit="1" start="0.0"/>
+    <Float64 name="p" valueReference="65" description="Angular rate about body FLU x (forward), in the body frame (Quadrotor.p)" causality="input" variability="continuous" unit="rad/s" start="0.0"/>
+    <Float64 name="q" valueReference="66" description="Angular rate about body FLU y (left), in the body frame (Quadrotor.q)" causality="input" variability="continuous" unit="rad/s" start="0.0"/>
+    <Float64 name="r" valueReference="67" description="Angular rate about body FLU z (up), in the body frame (Quadrotor.r)" causality="input" variability="continuous" unit="rad/s" start="0.0"/>
+    <Float64 name="person_x" valueReference="68" description="Person position, world ENU x (PersonTarget.x)" causality="input" variability="continuous" unit="m" start="1.2"/>
+    <Float64 name="person_y" valueReference="69" description="Person position, world ENU y (PersonTarget.y)" causality="input" variability="continuous" unit="m" start="0.0"/>
     <Float64 name="person_z" valueReference="70" description="Person ground level (PersonTarget.z)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="person_vx" valueReference="71" description="Person velocity x (PersonTarget.vx)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
-    <Float64 name="person_vy" valueReference="72" description="Person velocity y (PersonTarget.vy)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
-    <Float64 name="person_yaw" valueReference="73" description="Person heading (PersonTarget.yaw)" causality="input" variability="continuous" unit="rad" start="0.0"/>
+    <Float64 name="person_vx" valueReference="71" description="Person velocity, world ENU x (PersonTarget.vx)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="person_vy" valueReference="72" description="Person velocity, world ENU y (PersonTarget.vy)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="person_yaw" valueReference="73" description="Person heading, counter-clockwise from world +x (east), unwrapped (PersonTarget.yaw)" causality="input" variability="continuous" unit="rad" start="0.0"/>
     <Float64 name="person_yaw_rate" valueReference="74" description="Person heading rate (PersonTarget.yaw_rate)" causality="input" variability="continuous" unit="rad/s" start="0.0"/>
-    <Boolean name="hit_N" valueReference="75" description="Ray N detects an obstacle (ProximitySensors.hit_N)" causality="input" variability="discrete" start="false"/>
-    <Boolean name="hit_NE" valueReference="76" description="Ray NE detects an obstacle (ProximitySensors.hit_NE)" causality="input" variability="discrete" start="false"/>
-    <Boolean name="hit_E" valueReference="77" description="Ray E detects an obstacle (ProximitySensors.hit_E)" causality="input" variability="discrete" start="false"/>
-    <Boolean name="hit_SE" valueReference="78" description="Ray SE detects an obstacle (ProximitySensors.hit_SE)" causality="input" variability="discrete" start="false"/>
-    <Boolean name="hit_S" valueReference="79" description="Ray S detects an obstacle (ProximitySensors.hit_S)" causality="input" variability="discrete" start="false"/>
-    <Boolean name="hit_SW" valueReference="80" description="Ray SW detects an obstacle (ProximitySensors.hit_SW)" causality="input" variability="discrete" start="false"/>
-    <Boolean name="hit_W" valueReference="81" description="Ray W detects an obstacle (ProximitySensors.hit_W)" causality="input" variability="discrete" start="false"/>
-    <Boolean name="hit_NW" valueReference="82" description="Ray NW detects an obstacle (ProximitySensors.hit_NW)" causality="input" variability="discrete" start="false"/>
-    <Float64 name="hit_N_x" valueReference="83" description="Detected point of ray N, world x (ProximitySensors.hit_N_x)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_N_y" valueReference="84" description="Detected point of ray N, world y (ProximitySensors.hit_N_y)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_N_z" valueReference="85" description="Detected point of ray N, world z (ProximitySensors.hit_N_z)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_NE_x" valueReference="86" description="Detected point of ray NE, world x (ProximitySensors.hit_NE_x)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_NE_y" valueReference="87" description="Detected point of ray NE, world y (ProximitySensors.hit_NE_y)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_NE_z" valueReference="88" description="Detected point of ray NE, world z (ProximitySensors.hit_NE_z)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_E_x" valueReference="89" description="Detected point of ray E, world x (ProximitySensors.hit_E_x)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_E_y" valueReference="90" description="Detected point of ray E, world y (ProximitySensors.hit_E_y)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_E_z" valueReference="91" description="Detected point of ray E, world z (ProximitySensors.hit_E_z)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_SE_x" valueReference="92" description="Detected point of ray SE, world x (ProximitySensors.hit_SE_x)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_SE_y" valueReference="93" description="Detected point of ray SE, world y (ProximitySensors.hit_SE_y)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_SE_z" valueReference="94" description="Detected point of ray SE, world z (ProximitySensors.hit_SE_z)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_S_x" valueReference="95" description="Detected point of ray S, world x (ProximitySensors.hit_S_x)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_S_y" valueReference="96" description="Detected point of ray S, world y (ProximitySensors.hit_S_y)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_S_z" valueReference="97" description="Detected point of ray S, world z (ProximitySensors.hit_S_z)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_SW_x" valueReference="98" description="Detected point of ray SW, world x (ProximitySensors.hit_SW_x)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_SW_y" valueReference="99" description="Detected point of ray SW, world y (ProximitySensors.hit_SW_y)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_SW_z" valueReference="100" description="Detected point of ray SW, world z (ProximitySensors.hit_SW_z)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_W_x" valueReference="101" description="Detected point of ray W, world x (ProximitySensors.hit_W_x)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_W_y" valueReference="102" description="Detected point of ray W, world y (ProximitySensors.hit_W_y)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_W_z" valueReference="103" description="Detected point of ray W, world z (ProximitySensors.hit_W_z)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_NW_x" valueReference="104" description="Detected point of ray NW, world x (ProximitySensors.hit_NW_x)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_NW_y" valueReference="105" description="Detected point of ray NW, world y (ProximitySensors.hit_NW_y)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="hit_NW_z" valueReference="106" description="Detected point of ray NW, world z (ProximitySensors.hit_NW_z)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="d_min" valueReference="107" description="Nearest detection (ProximitySensors.d_min)" causality="input" variability="continuous" unit="m" start="5.0"/>
+    <Boolean name="hit_N" valueReference="75" description="Ray N has a return (ProximitySensors.hit_N); false = no return, and hit_N_x/y/z are then ignored" causality="input" variability="discrete" start="false"/>
+    <Boolean name="hit_NE" valueReference="76" description="Ray NE has a return (ProximitySensors.hit_NE); false = no return, and hit_NE_x/y/z are then ignored" causality="input" variability="discrete" start="false"/>
+    <Boolean name="hit_E" valueReference="77" description="Ray E has a return (ProximitySensors.hit_E); false = no return, and hit_E_x/y/z are then ignored" causality="input" variability="discrete" start="false"/>
+    <Boolean name="hit_SE" valueReference="78" description="Ray SE has a return (ProximitySensors.hit_SE); false = no return, and hit_SE_x/y/z are then ignored" causality="input" variability="discrete" start="false"/>
+    <Boolean name="hit_S" valueReference="79" description="Ray S has a return (ProximitySensors.hit_S); false = no return, and hit_S_x/y/z are then ignored" causality="input" variability="discrete" start="false"/>
+    <Boolean name="hit_SW" valueReference="80" description="Ray SW has a return (ProximitySensors.hit_SW); false = no return, and hit_SW_x/y/z are then ignored" causality="input" variability="discrete" start="false"/>
+    <Boolean name="hit_W" valueReference="81" description="Ray W has a return (ProximitySensors.hit_W); false = no return, and hit_W_x/y/z are then ignored" causality="input" variability="discrete" start="false"/>
+    <Boolean name="hit_NW" valueReference="82" description="Ray NW has a return (ProximitySensors.hit_NW); false = no return, and hit_NW_x/y/z are then ignored" causality="input" variability="discrete" start="false"/>
+    <Float64 name="hit_N_x" valueReference="83" description="Detected point of ray N, world ENU x; read only while hit_N is true (ProximitySensors.hit_N_x)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_N_y" valueReference="84" description="Detected point of ray N, world ENU y; read only while hit_N is true (ProximitySensors.hit_N_y)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_N_z" valueReference="85" description="Detected point of ray N, world ENU z; read only while hit_N is true (ProximitySensors.hit_N_z)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_NE_x" valueReference="86" description="Detected point of ray NE, world ENU x; read only while hit_NE is true (ProximitySensors.hit_NE_x)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_NE_y" valueReference="87" description="Detected point of ray NE, world ENU y; read only while hit_NE is true (ProximitySensors.hit_NE_y)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_NE_z" valueReference="88" description="Detected point of ray NE, world ENU z; read only while hit_NE is true (ProximitySensors.hit_NE_z)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_E_x" valueReference="89" description="Detected point of ray E, world ENU x; read only while hit_E is true (ProximitySensors.hit_E_x)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_E_y" valueReference="90" description="Detected point of ray E, world ENU y; read only while hit_E is true (ProximitySensors.hit_E_y)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_E_z" valueReference="91" description="Detected point of ray E, world ENU z; read only while hit_E is true (ProximitySensors.hit_E_z)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_SE_x" valueReference="92" description="Detected point of ray SE, world ENU x; read only while hit_SE is true (ProximitySensors.hit_SE_x)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_SE_y" valueReference="93" description="Detected point of ray SE, world ENU y; read only while hit_SE is true (ProximitySensors.hit_SE_y)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_SE_z" valueReference="94" description="Detected point of ray SE, world ENU z; read only while hit_SE is true (ProximitySensors.hit_SE_z)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_S_x" valueReference="95" description="Detected point of ray S, world ENU x; read only while hit_S is true (ProximitySensors.hit_S_x)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_S_y" valueReference="96" description="Detected point of ray S, world ENU y; read only while hit_S is true (ProximitySensors.hit_S_y)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_S_z" valueReference="97" description="Detected point of ray S, world ENU z; read only while hit_S is true (ProximitySensors.hit_S_z)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_SW_x" valueReference="98" description="Detected point of ray SW, world ENU x; read only while hit_SW is true (ProximitySensors.hit_SW_x)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_SW_y" valueReference="99" description="Detected point of ray SW, world ENU y; read only while hit_SW is true (ProximitySensors.hit_SW_y)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_SW_z" valueReference="100" description="Detected point of ray SW, world ENU z; read only while hit_SW is true (ProximitySensors.hit_SW_z)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_W_x" valueReference="101" description="Detected point of ray W, world ENU x; read only while hit_W is true (ProximitySensors.hit_W_x)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_W_y" valueReference="102" description="Detected point of ray W, world ENU y; read only while hit_W is true (ProximitySensors.hit_W_y)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_W_z" valueReference="103" description="Detected point of ray W, world ENU z; read only while hit_W is true (ProximitySensors.hit_W_z)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_NW_x" valueReference="104" description="Detected point of ray NW, world ENU x; read only while hit_NW is true (ProximitySensors.hit_NW_x)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_NW_y" valueReference="105" description="Detected point of ray NW, world ENU y; read only while hit_NW is true (ProximitySensors.hit_NW_y)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hit_NW_z" valueReference="106" description="Detected point of ray NW, world ENU z; read only while hit_NW is true (ProximitySensors.hit_NW_z)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="d_min" valueReference="107" description="Nearest detection over the eight rays (ProximitySensors.d_min); with no return on any ray feed the sensors&apos; max_range (any value &gt;= d_off means nothing near); finite, as every input" causality="input" variability="continuous" unit="m" start="5.0"/>
     <Float64 name="altitude_integral" valueReference="108" description="State: integral of the altitude error" causality="local" variability="continuous" initial="exact" unit="m.s" start="0.0"/>
     <Float64 name="force_x" valueReference="109" description="State: smoothed avoidance reference shift, x" causality="local" variability="continuous" initial="exact" unit="m" start="0.0"/>
     <Float64 name="force_y" valueReference="110" description="State: smoothed avoidance reference shift, y" causality="local" variability="continuous" initial="exact" unit="m" start="0.0"/>
     <Float64 name="der(altitude_integral)" valueReference="111" description="Altitude error (anti-windup applied)" causality="local" variability="continuous" initial="calculated" unit="m" derivative="108"/>
     <Float64 name="der(force_x)" valueReference="112" description="Rate of the smoothed force, x" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="109"/>
     <Float64 name="der(force_y)" valueReference="113" description="Rate of the smoothed force, y" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="110"/>
-    <Float64 name="rotor_speed_cmd_1" valueReference="114" description="Speed command of rotor 1 (to Quadrotor.rotor_speed_cmd_1)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="rotor_speed_cmd_2" valueReference="115" description="Speed command of rotor 2" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="rotor_speed_cmd_3" valueReference="116" description="Speed command of rotor 3" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="rotor_speed_cmd_4" valueReference="117" description="Speed command of rotor 4" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="rotor_speed_cmd_1" valueReference="114" description="Speed command of rotor 1 (front, body (+l, 0, 0), spins clockwise seen from above; &apos;+&apos; layout as Quadrotor.rotor_speed_cmd_1)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="rotor_speed_cmd_2" valueReference="115" description="Speed command of rotor 2 (left, body (0, +l, 0), spins counter-clockwise seen from above; &apos;+&apos; layout)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="rotor_speed_cmd_3" valueReference="116" description="Speed command of rotor 3 (back, body (-l, 0, 0), spins clockwise seen from above; &apos;+&apos; layout)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="rotor_speed_cmd_4" valueReference="117" description="Speed command of rotor 4 (right, body (0, -l, 0), spins counter-clockwise seen from above; &apos;+&apos; layout)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
     <Float64 name="setpoint_x" valueReference="118" description="Virtual setpoint x" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="setpoint_y" valueReference="119" description="Virtual setpoint y" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="setpoint_z" valueReference="120" description="Virtual setpoint z" causality="output" variability="continuous" initial="calculated" unit="m"/>
@@ -864,72 +864,72 @@
     <Float64 name="trail_128_y" valueReference="793" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="114" dependencies="55 56 57 58 59 60 61 62 63 64 66 67 68 69 70 71 72 73 74 108 109 110"/>
-    <Output valueReference="115" dependencies="55 56 57 58 59 60 61 62 63 64 65 67 68 69 70 71 72 73 74 108 109 110"/>
-    <Output valueReference="116" dependencies="55 56 57 58 59 60 61 62 63 64 66 67 68 69 70 71 72 73 74 108 109 110"/>
-    <Output valueReference="117" dependencies="55 56 57 58 59 60 61 62 63 64 65 67 68 69 70 71 72 73 74 108 109 110"/>
+    <Output valueReference="114" dependencies="55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110"/>
+    <Output valueReference="115" dependencies="55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110"/>
+    <Output valueReference="116" dependencies="55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110"/>
+    <Output valueReference="117" dependencies="55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110"/>
     <Output valueReference="118" dependencies="68 73"/>
     <Output valueReference="119" dependencies="69 73"/>
     <Output valueReference="120" dependencies="70"/>
-    <Output valueReference="121" dependencies="55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
-    <Output valueReference="122" dependencies="55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
+    <Output valueReference="121" dependencies="55 56 58 59 61 62 63 64 68 69 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110"/>
+    <Output valueReference="122" dependencies="55 56 58 59 61 62 63 64 68 69 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110"/>
     <Output valueReference="123" dependencies="73"/>
     <Output valueReference="124" dependencies="57 60 61 62 63 64 70 108"/>
-    <Output valueReference="125" dependencies="55 56 58 59 61 62 63 64 65 68 69 71 72 73 74 109 110"/>
-    <Output valueReference="126" dependencies="55 56 58 59 61 62 63 64 66 68 69 71 72 73 74 109 110"/>
+    <Output valueReference="125" dependencies="55 56 58 59 61 62 63 64 65 68 69 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110"/>
+    <Output valueReference="126" dependencies="55 56 58 59 61 62 63 64 66 68 69 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110"/>
     <Output valueReference="127" dependencies="61 62 63 64 67 73 74"/>
-    <Output valueReference="128" dependencies=""/>
-    <Output valueReference="129" dependencies=""/>
-    <Output valueReference="130" dependencies=""/>
-    <Output valueReference="131" dependencies=""/>
-    <Output valueReference="132" dependencies="109"/>
-    <Output valueReference="133" dependencies="110"/>
-    <Output valueReference="134" dependencies=""/>
+    <Output valueReference="128" dependencies="55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105"/>
+    <Output valueReference="129" dependencies="55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105"/>
+    <Output valueReference="130" dependencies="55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105"/>
+    <Output valueReference="131" dependencies="55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105"/>
+    <Output valueReference="132" dependencies="55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110"/>
+    <Output valueReference="133" dependencies="55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110"/>
+    <Output valueReference="134" dependencies="107"/>
     <Output valueReference="135" dependencies="55 68 73"/>
     <Output valueReference="136" dependencies="56 69 73"/>
     <Output valueReference="137" dependencies="57 70"/>
     <Output valueReference="138" dependencies="107"/>
-    <Output valueReference="139" dependencies="61 62 63"/>
-    <Output valueReference="140" dependencies="55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
-    <Output valueReference="141" dependencies="55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
+    <Output valueReference="139" dependencies="61 62 63 64 75 76 77 78 79 80 81 82"/>
+    <Output valueReference="140" dependencies="55 56 58 59 61 62 63 64 68 69 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110"/>
+    <Output valueReference="141" dependencies="55 56 58 59 61 62 63 64 68 69 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110"/>
     <Output valueReference="142" dependencies=""/>
     <Output valueReference="151" dependencies=""/>
     <ContinuousStateDerivative valueReference="111" dependencies="57 70"/>
-    <ContinuousStateDerivative valueReference="112" dependencies="109"/>
-    <ContinuousStateDerivative valueReference="113" dependencies="110"/>
+    <ContinuousStateDerivative valueReference="112" dependencies="55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109"/>
+    <ContinuousStateDerivative valueReference="113" dependencies="55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 110"/>
     <InitialUnknown valueReference="111" dependencies="4 39 57 70"/>
-    <InitialUnknown valueReference="112" dependencies="25 26 39 50 109"/>
-    <InitialUnknown valueReference="113" dependencies="25 26 39 50 110"/>
-    <InitialUnknown valueReference="114" dependencies="2 3 4 5 6 7 9 10 11 13 14 15 16 17 28 29 31 32 33 34 35 39 48 49 53 55 56 57 58 59 60 61 62 63 64 66 67 68 69 70 71 72 73 74 108 109 110"/>
-    <InitialUnknown valueReference="115" dependencies="2 3 4 5 6 7 9 10 13 14 15 16 17 28 29 30 32 33 34 35 39 48 49 53 55 56 57 58 59 60 61 62 63 64 65 67 68 69 70 71 72 73 74 108 109 110"/>
-    <InitialUnknown valueReference="116" dependencies="2 3 4 5 6 7 9 10 11 13 14 15 16 17 28 29 31 32 33 34 35 39 48 49 53 55 56 57 58 59 60 61 62 63 64 66 67 68 69 70 71 72 73 74 108 109 110"/>
-    <InitialUnknown valueReference="117" dependencies="2 3 4 5 6 7 9 10 13 14 15 16 17 28 29 30 32 33 34 35 39 48 49 53 55 56 57 58 59 60 61 62 63 64 65 67 68 69 70 71 72 73 74 108 109 110"/>
+    <InitialUnknown valueReference="112" dependencies="18 19 20 21 24 25 26 39 50 51 55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109"/>
+    <InitialUnknown valueReference="113" dependencies="18 19 20 21 24 25 26 39 50 51 55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 110"/>
+    <InitialUnknown valueReference="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110"/>
+    <InitialUnknown valueReference="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110"/>
+    <InitialUnknown valueReference="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110"/>
+    <InitialUnknown valueReference="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110"/>
     <InitialUnknown valueReference="118" dependencies="2 3 39 68 73"/>
     <InitialUnknown valueReference="119" dependencies="2 3 39 69 73"/>
     <InitialUnknown valueReference="120" dependencies="4 39 70"/>
-    <InitialUnknown valueReference="121" dependencies="2 3 9 10 29 39 53 55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
-    <InitialUnknown valueReference="122" dependencies="2 3 9 10 11 29 39 53 55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
+    <InitialUnknown valueReference="121" dependencies="2 3 9 10 11 12 18 19 20 21 24 29 38 39 50 51 53 54 55 56 58 59 61 62 63 64 68 69 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110"/>
+    <InitialUnknown valueReference="122" dependencies="2 3 9 10 11 12 18 19 20 21 24 29 38 39 50 51 53 54 55 56 58 59 61 62 63 64 68 69 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110"/>
     <InitialUnknown valueReference="123" dependencies="39 73"/>
-    <InitialUnknown valueReference="124" dependencies="4 5 6 7 28 29 39 57 60 61 62 63 64 70 108"/>
-    <InitialUnknown valueReference="125" dependencies="2 3 9 10 13 14 29 30 39 53 55 56 58 59 61 62 63 64 65 68 69 71 72 73 74 109 110"/>
-    <InitialUnknown valueReference="126" dependencies="2 3 9 10 11 13 14 29 31 39 53 55 56 58 59 61 62 63 64 66 68 69 71 72 73 74 109 110"/>
+    <InitialUnknown valueReference="124" dependencies="4 5 6 7 28 29 34 36 37 39 57 60 61 62 63 64 70 108"/>
+    <InitialUnknown valueReference="125" dependencies="2 3 9 10 11 12 13 14 18 19 20 21 24 29 30 38 39 50 51 53 54 55 56 58 59 61 62 63 64 65 68 69 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110"/>
+    <InitialUnknown valueReference="126" dependencies="2 3 9 10 11 12 13 14 18 19 20 21 24 29 31 38 39 50 51 53 54 55 56 58 59 61 62 63 64 66 68 69 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110"/>
     <InitialUnknown valueReference="127" dependencies="15 16 17 32 39 48 49 61 62 63 64 67 73 74"/>
-    <InitialUnknown valueReference="128" dependencies="39 50"/>
-    <InitialUnknown valueReference="129" dependencies="39 50"/>
-    <InitialUnknown valueReference="130" dependencies="39 50"/>
-    <InitialUnknown valueReference="131" dependencies="39 50"/>
-    <InitialUnknown valueReference="132" dependencies="39 53 109"/>
-    <InitialUnknown valueReference="133" dependencies="39 53 110"/>
-    <InitialUnknown valueReference="134" dependencies="39"/>
+    <InitialUnknown valueReference="128" dependencies="18 20 21 39 50 55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105"/>
+    <InitialUnknown valueReference="129" dependencies="18 20 21 39 50 55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105"/>
+    <InitialUnknown valueReference="130" dependencies="19 20 21 39 50 55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105"/>
+    <InitialUnknown valueReference="131" dependencies="19 20 21 39 50 55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105"/>
+    <InitialUnknown valueReference="132" dependencies="18 19 20 21 24 27 39 50 51 53 54 55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110"/>
+    <InitialUnknown valueReference="133" dependencies="18 19 20 21 24 27 39 50 51 53 54 55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110"/>
+    <InitialUnknown valueReference="134" dependencies="24 39 51 107"/>
     <InitialUnknown valueReference="135" dependencies="2 3 39 55 68 73"/>
     <InitialUnknown valueReference="136" dependencies="2 3 39 56 69 73"/>
     <InitialUnknown valueReference="137" dependencies="4 39 57 70"/>
     <InitialUnknown valueReference="138" dependencies="39 40 41 107"/>
-    <InitialUnknown valueReference="139" dependencies="11 38 39 53 61 62 63"/>
-    <InitialUnknown valueReference="140" dependencies="2 3 9 10 11 29 38 39 53 55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
-    <InitialUnknown valueReference="141" dependencies="2 3 9 10 11 29 38 39 53 55 56 58 59 61 62 63 64 68 69 71 72 73 74 109 110"/>
+    <InitialUnknown valueReference="139" dependencies="11 29 38 39 53 54 61 62 63 64 75 76 77 78 79 80 81 82"/>
+    <InitialUnknown valueReference="140" dependencies="2 3 9 10 11 12 18 19 20 21 24 27 29 38 39 50 51 53 54 55 56 58 59 61 62 63 64 68 69 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110"/>
+    <InitialUnknown valueReference="141" dependencies="2 3 9 10 11 12 18 19 20 21 24 27 29 38 39 50 51 53 54 55 56 58 59 61 62 63 64 68 69 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110"/>
     <InitialUnknown valueReference="142" dependencies="39"/>
     <InitialUnknown valueReference="151" dependencies="39"/>
-    <EventIndicator valueReference="153" dependencies=""/>
+    <EventIndicator valueReference="153" dependencies="107"/>
   </ModelStructure>
 </fmiModelDescription>

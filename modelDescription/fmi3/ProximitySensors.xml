@@ -35,13 +35,13 @@
     <Float64 name="dropout_probability" valueReference="7" description="Probability that a ray reports no return" causality="parameter" variability="fixed" initial="exact" unit="1" min="0.0" max="1.0" start="0.0"/>
     <Int32 name="noise_seed" valueReference="8" description="Seed of the counter-based noise and dropout (a hash of seed, ray and sample index)" causality="parameter" variability="fixed" initial="exact" start="0"/>
     <Float64 name="update_period" valueReference="9" description="Co-Simulation: sample-and-hold period of the readings (0 = every evaluation); must be 0 in Model Exchange" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.0" max="1000.0" start="0.0"/>
-    <Float64 name="x" valueReference="10" description="Vehicle position, world x (connect to Quadrotor.x)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="y" valueReference="11" description="Vehicle position, world y (connect to Quadrotor.y)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="z" valueReference="12" description="Vehicle position, world z (connect to Quadrotor.z)" causality="input" variability="continuous" unit="m" start="1.5"/>
-    <Float64 name="qw" valueReference="13" description="Attitude quaternion, scalar part (connect to Quadrotor.qw)" causality="input" variability="continuous" unit="1" start="1.0"/>
-    <Float64 name="qx" valueReference="14" description="Attitude quaternion, x part (connect to Quadrotor.qx)" causality="input" variability="continuous" unit="1" start="0.0"/>
-    <Float64 name="qy" valueReference="15" description="Attitude quaternion, y part (connect to Quadrotor.qy)" causality="input" variability="continuous" unit="1" start="0.0"/>
-    <Float64 name="qz" valueReference="16" description="Attitude quaternion, z part (connect to Quadrotor.qz)" causality="input" variability="continuous" unit="1" start="0.0"/>
+    <Float64 name="x" valueReference="10" description="Vehicle position, world ENU x (connect to Quadrotor.x)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="y" valueReference="11" description="Vehicle position, world ENU y (connect to Quadrotor.y)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="z" valueReference="12" description="Vehicle position, world ENU z (connect to Quadrotor.z)" causality="input" variability="continuous" unit="m" start="1.5"/>
+    <Float64 name="qw" valueReference="13" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component w (connect to Quadrotor.qw)" causality="input" variability="continuous" unit="1" start="1.0"/>
+    <Float64 name="qx" valueReference="14" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component x (connect to Quadrotor.qx)" causality="input" variability="continuous" unit="1" start="0.0"/>
+    <Float64 name="qy" valueReference="15" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component y (connect to Quadrotor.qy)" causality="input" variability="continuous" unit="1" start="0.0"/>
+    <Float64 name="qz" valueReference="16" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component z (connect to Quadrotor.qz)" causality="input" variability="continuous" unit="1" start="0.0"/>
     <Float64 name="range_N" valueReference="17" description="Range of the north (+y) ray from the vehicle center; max_range when there is no return" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="range_NE" valueReference="18" description="Range of the north-east ray from the vehicle center; max_range when there is no return" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="range_E" valueReference="19" description="Range of the east (+x) ray from the vehicle center; max_range when there is no return" causality="output" variability="continuous" initial="calculated" unit="m"/>

@@ -88,10 +88,10 @@
     <Float64 name="ceiling_k1" valueReference="21" description="Ceiling-effect constant k1 (seed 001, Sanchez-Cuevas 2017)" causality="parameter" variability="fixed" initial="exact" unit="1" min="0.001" max="1000.0" start="6.924"/>
     <Float64 name="ceiling_k2" valueReference="22" description="Ceiling-effect constant k2 (seed 001, Sanchez-Cuevas 2017)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="1000.0" start="3.782"/>
     <Float64 name="k_norm" valueReference="23" description="Gain of the quaternion norm stabilization k_norm (1 - |q|^2) q" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="1000.0" start="1.0"/>
-    <Float64 name="rotor_speed_cmd_1" valueReference="24" description="Speed command of rotor 1 (front, clockwise)" causality="input" variability="continuous" unit="rad/s" start="793.5413246354027"/>
-    <Float64 name="rotor_speed_cmd_2" valueReference="25" description="Speed command of rotor 2 (left, counter-clockwise)" causality="input" variability="continuous" unit="rad/s" start="793.5413246354027"/>
-    <Float64 name="rotor_speed_cmd_3" valueReference="26" description="Speed command of rotor 3 (back, clockwise)" causality="input" variability="continuous" unit="rad/s" start="793.5413246354027"/>
-    <Float64 name="rotor_speed_cmd_4" valueReference="27" description="Speed command of rotor 4 (right, counter-clockwise)" causality="input" variability="continuous" unit="rad/s" start="793.5413246354027"/>
+    <Float64 name="rotor_speed_cmd_1" valueReference="24" description="Speed command of rotor 1 (front, body (+l, 0, 0), spins clockwise seen from above; &apos;+&apos; layout, l = arm_length)" causality="input" variability="continuous" unit="rad/s" start="793.5413246354027"/>
+    <Float64 name="rotor_speed_cmd_2" valueReference="25" description="Speed command of rotor 2 (left, body (0, +l, 0), spins counter-clockwise seen from above; &apos;+&apos; layout, l = arm_length)" causality="input" variability="continuous" unit="rad/s" start="793.5413246354027"/>
+    <Float64 name="rotor_speed_cmd_3" valueReference="26" description="Speed command of rotor 3 (back, body (-l, 0, 0), spins clockwise seen from above; &apos;+&apos; layout, l = arm_length)" causality="input" variability="continuous" unit="rad/s" start="793.5413246354027"/>
+    <Float64 name="rotor_speed_cmd_4" valueReference="27" description="Speed command of rotor 4 (right, body (0, -l, 0), spins counter-clockwise seen from above; &apos;+&apos; layout, l = arm_length)" causality="input" variability="continuous" unit="rad/s" start="793.5413246354027"/>
     <Float64 name="force_ext_x" valueReference="28" description="External force on the vehicle, world x (east)" causality="input" variability="continuous" unit="N" start="0.0"/>
     <Float64 name="force_ext_y" valueReference="29" description="External force on the vehicle, world y (north)" causality="input" variability="continuous" unit="N" start="0.0"/>
     <Float64 name="force_ext_z" valueReference="30" description="External force on the vehicle, world z (up)" causality="input" variability="continuous" unit="N" start="0.0"/>
@@ -114,10 +114,10 @@
     <Float64 name="p" valueReference="47" description="Body rate about body x (roll rate)" causality="output" variability="continuous" initial="exact" unit="rad/s" displayUnit="deg/s" start="0.0"/>
     <Float64 name="q" valueReference="48" description="Body rate about body y (pitch rate)" causality="output" variability="continuous" initial="exact" unit="rad/s" displayUnit="deg/s" start="0.0"/>
     <Float64 name="r" valueReference="49" description="Body rate about body z (yaw rate)" causality="output" variability="continuous" initial="exact" unit="rad/s" displayUnit="deg/s" start="0.0"/>
-    <Float64 name="rotor_speed_1" valueReference="50" description="Speed of rotor 1" causality="output" variability="continuous" initial="exact" unit="rad/s" nominal="1000.0" start="793.5413246354027"/>
-    <Float64 name="rotor_speed_2" valueReference="51" description="Speed of rotor 2" causality="output" variability="continuous" initial="exact" unit="rad/s" nominal="1000.0" start="793.5413246354027"/>
-    <Float64 name="rotor_speed_3" valueReference="52" description="Speed of rotor 3" causality="output" variability="continuous" initial="exact" unit="rad/s" nominal="1000.0" start="793.5413246354027"/>
-    <Float64 name="rotor_speed_4" valueReference="53" description="Speed of rotor 4" causality="output" variability="continuous" initial="exact" unit="rad/s" nominal="1000.0" start="793.5413246354027"/>
+    <Float64 name="rotor_speed_1" valueReference="50" description="Speed of rotor 1 (front, body (+l, 0, 0), spins clockwise seen from above; &apos;+&apos; layout)" causality="output" variability="continuous" initial="exact" unit="rad/s" nominal="1000.0" start="793.5413246354027"/>
+    <Float64 name="rotor_speed_2" valueReference="51" description="Speed of rotor 2 (left, body (0, +l, 0), spins counter-clockwise seen from above; &apos;+&apos; layout)" causality="output" variability="continuous" initial="exact" unit="rad/s" nominal="1000.0" start="793.5413246354027"/>
+    <Float64 name="rotor_speed_3" valueReference="52" description="Speed of rotor 3 (back, body (-l, 0, 0), spins clockwise seen from above; &apos;+&apos; layout)" causality="output" variability="continuous" initial="exact" unit="rad/s" nominal="1000.0" start="793.5413246354027"/>
+    <Float64 name="rotor_speed_4" valueReference="53" description="Speed of rotor 4 (right, body (0, -l, 0), spins counter-clockwise seen from above; &apos;+&apos; layout)" causality="output" variability="continuous" initial="exact" unit="rad/s" nominal="1000.0" start="793.5413246354027"/>
     <Float64 name="der(x)" valueReference="54" description="Time derivative of x" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="37"/>
     <Float64 name="der(y)" valueReference="55" description="Time derivative of y" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="38"/>
     <Float64 name="der(z)" valueReference="56" description="Time derivative of z" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="39"/>
@@ -180,7 +180,7 @@
     <ContinuousStateDerivative valueReference="63" dependencies="43 44 45 46 47 48 49"/>
     <ContinuousStateDerivative valueReference="64" dependencies="31 39 48 49 51 53"/>
     <ContinuousStateDerivative valueReference="65" dependencies="32 39 47 49 50 52"/>
-    <ContinuousStateDerivative valueReference="66" dependencies="33 50 51 52 53"/>
+    <ContinuousStateDerivative valueReference="66" dependencies="33 47 48 50 51 52 53"/>
     <ContinuousStateDerivative valueReference="67" dependencies="24 50"/>
     <ContinuousStateDerivative valueReference="68" dependencies="25 51"/>
     <ContinuousStateDerivative valueReference="69" dependencies="26 52"/>
@@ -197,11 +197,11 @@
     <InitialUnknown valueReference="63" dependencies="23 43 44 45 46 47 48 49"/>
     <InitialUnknown valueReference="64" dependencies="3 4 5 6 7 16 17 18 19 20 21 22 31 39 48 49 51 53"/>
     <InitialUnknown valueReference="65" dependencies="3 4 5 6 7 16 17 18 19 20 21 22 32 39 47 49 50 52"/>
-    <InitialUnknown valueReference="66" dependencies="3 4 5 8 33 50 51 52 53"/>
-    <InitialUnknown valueReference="67" dependencies="9 24 50"/>
-    <InitialUnknown valueReference="68" dependencies="9 25 51"/>
-    <InitialUnknown valueReference="69" dependencies="9 26 52"/>
-    <InitialUnknown valueReference="70" dependencies="9 27 53"/>
+    <InitialUnknown valueReference="66" dependencies="3 4 5 8 33 47 48 50 51 52 53"/>
+    <InitialUnknown valueReference="67" dependencies="9 10 11 24 50"/>
+    <InitialUnknown valueReference="68" dependencies="9 10 11 25 51"/>
+    <InitialUnknown valueReference="69" dependencies="9 10 11 26 52"/>
+    <InitialUnknown valueReference="70" dependencies="9 10 11 27 53"/>
     <InitialUnknown valueReference="71" dependencies="43 44 45 46"/>
     <InitialUnknown valueReference="72" dependencies="43 44 45 46"/>
     <InitialUnknown valueReference="73" dependencies="43 44 45 46"/>

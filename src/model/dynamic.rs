@@ -129,6 +129,10 @@ pub struct ModelInfo {
     probe_points: fn(&Store) -> Vec<Store>,
     /// See [`Model::dependency_aliases`].
     pub dependency_aliases: Vec<(usize, usize)>,
+    /// See [`Model::symmetric_knowns`].
+    pub symmetric_knowns: Vec<Vec<usize>>,
+    /// See [`Model::symmetric_unknowns`].
+    pub symmetric_unknowns: Vec<Vec<usize>>,
     /// See [`Model::parameters_reach_all_outputs`].
     pub parameters_reach_all_outputs: bool,
     /// See [`Model::event_indicators`].
@@ -143,6 +147,9 @@ fn boxed_new<M: Model>() -> Box<dyn DynModel> {
 fn boxed_probe<M: Model>() -> Box<dyn DynModel> {
     Box::new(M::probe_model())
 }
+
+/// Random admissible points the structure probe adds to each model's own.
+const RANDOM_PROBES: usize = 64;
 
 impl ModelInfo {
     /// The static description of model `M`.
@@ -175,6 +182,8 @@ impl ModelInfo {
             probe_model: boxed_probe::<M>,
             probe_points: M::probe_points,
             dependency_aliases: M::dependency_aliases(),
+            symmetric_knowns: M::symmetric_knowns(),
+            symmetric_unknowns: M::symmetric_unknowns(),
             parameters_reach_all_outputs: M::parameters_reach_all_outputs(),
             event_indicators: M::event_indicators(),
             structure: OnceLock::new(),
@@ -199,12 +208,22 @@ impl ModelInfo {
         model.update_discrete(store);
     }
 
+    /// The model's own probe points (its crafted operating points).
+    pub fn probe_bases(&self) -> Vec<Store> {
+        (self.probe_points)(&self.defaults())
+    }
+
     /// The dependency structure, probed once from the equations and cached.
     pub fn structure(&self) -> &Structure {
         self.structure.get_or_init(|| {
-            let defaults = self.defaults();
+            // the model's crafted points, and random admissible ones around them: a term that
+            // vanishes at the defaults (Ixx = Iyy, an unsaturated mixer) shows somewhere
             let model = (self.probe_model)();
-            Structure::probe(self, model.as_ref(), &(self.probe_points)(&defaults))
+            let mut points = self.probe_bases();
+            let random =
+                super::admissible::admissible_points(self, model.as_ref(), &points, RANDOM_PROBES, 0x5eed_57c7);
+            points.extend(random);
+            Structure::probe(self, model.as_ref(), &points)
         })
     }
 }

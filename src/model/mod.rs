@@ -5,6 +5,7 @@
 //! simulation and with dual numbers for exact directional derivatives.
 #![forbid(unsafe_code)]
 
+pub mod admissible;
 mod dynamic;
 pub mod stepper;
 mod store;
@@ -177,6 +178,19 @@ pub trait Model: Clone + Send + Sync + 'static {
     /// flag of its range): `a` gets every dependency probed for `b`, since a discrete flag
     /// rarely flips under the probe's perturbations.
     fn dependency_aliases() -> Vec<(usize, usize)> {
+        Vec::new()
+    }
+
+    /// Groups of interchangeable knowns (the same law applied to each, as the eight rays'
+    /// hit points): an unknown that depends on one member depends on all of them, so the
+    /// structure is symmetric even where a probe saw only some members act.
+    fn symmetric_knowns() -> Vec<Vec<usize>> {
+        Vec::new()
+    }
+
+    /// Groups of unknowns computed by one law from the same quantities (the four rotor
+    /// commands of one mixer): each gets the union of the group's dependencies.
+    fn symmetric_unknowns() -> Vec<Vec<usize>> {
         Vec::new()
     }
 

@@ -136,6 +136,21 @@ impl Structure {
                 *mark |= from;
             }
         }
+        for group in &info.symmetric_knowns {
+            for row in depends.iter_mut() {
+                if group.iter().any(|&k| row[k]) {
+                    for &k in group {
+                        row[k] = true;
+                    }
+                }
+            }
+        }
+        for group in &info.symmetric_unknowns {
+            let union: Vec<bool> = (0..n).map(|k| group.iter().any(|&u| depends[u][k])).collect();
+            for &u in group {
+                depends[u].clone_from(&union);
+            }
+        }
         let knowns_of = |u: usize, accept: &dyn Fn(usize) -> bool| Dependencies {
             unknown: u,
             knowns: (0..n).filter(|&k| depends[u][k] && accept(k)).collect(),
