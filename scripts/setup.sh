@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs what the main job and the tests need: the Python venv with pinned packages (fmpy,
-# numpy, matplotlib, pytest, jsonschema, ...) and the project's Python package, and Debian's
-# ffmpeg for the animated top view (through apt, as root or with sudo, only when it is missing;
-# without it the animation is a GIF). Rust crates are fetched by cargo itself. Idempotent.
+# numpy, matplotlib, pytest, jsonschema, ...), the project's Python package, the pinned zig and
+# cargo-zigbuild that fmu-build links the library with for glibc 2.17 (fmu-build/requirements.txt),
+# and Debian's ffmpeg for the animated top view (through apt, as root or with sudo, only when it
+# is missing; without it the animation is a GIF). Rust crates are fetched by cargo. Idempotent.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if ! command -v ffmpeg >/dev/null 2>&1 && command -v apt-get >/dev/null 2>&1; then
@@ -14,5 +15,6 @@ fi
 if [ ! -x .venv/bin/python ]; then
   python3 -m venv .venv
 fi
-.venv/bin/python -m pip install --quiet --disable-pip-version-check -r py-tests/requirements.txt
+.venv/bin/python -m pip install --quiet --disable-pip-version-check -r py-tests/requirements.txt \
+  -r fmu-build/requirements.txt
 .venv/bin/python -m pip install --quiet --disable-pip-version-check --no-deps -e python
