@@ -2,7 +2,9 @@
 //!
 //! - `plant_rk4_step`: one 1 ms RK4 step of the Quadrotor, three ways: the model alone (the
 //!   `Rk4` stepper on its store), the FMI layer called from Rust (`Instance::do_step`), and the
-//!   C ABI `fmi3DoStep` of the built `libquadfmu.so`, loaded with dlopen like an importer.
+//!   C ABI `fmi3DoStep` of the built `libquadfmu.so`, loaded with dlopen like an importer (the
+//!   host build `target/release/libquadfmu.so` that `cargo bench` builds, not the glibc 2.17
+//!   build that fmu-build packs: same code, linked by the system's cc instead of zig).
 //! - `sensor_query/N` and `clearance/N`: an 8-ray query and an exact clearance query at random
 //!   poses in a forest of N pillars (density 0.03 /m2: the field grows with N).
 //! - `controller_step`: one 2 ms FollowController step (sampled, through `Instance::do_step`).
@@ -173,7 +175,7 @@ fn plant_rk4_step(c: &mut Criterion) {
         bench_abi(&mut group, "fmi3DoStep (C ABI, dlopen)", &loaded);
     } else {
         eprintln!(
-            "{} is missing: run `cargo build --release` for the C ABI benchmark",
+            "{} is missing: run `cargo build --release --lib` for the C ABI benchmark",
             path.display()
         );
     }

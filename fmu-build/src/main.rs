@@ -1,6 +1,7 @@
-//! `cargo run --release -p fmu-build`: builds the quadfmu shared library in release, writes
-//! every modelDescription.xml into `modelDescription/`, lays out each FMU and zips it to
-//! `dist/fmi2/<modelIdentifier>.fmu` and `dist/fmi3/<modelIdentifier>.fmu`.
+//! `cargo run --release -p fmu-build`: builds the quadfmu shared library in release against a
+//! glibc 2.17 baseline (`cargo zigbuild` and zig from `.venv`), writes every modelDescription.xml
+//! into `modelDescription/`, lays out each FMU and zips it to `dist/fmi2/<modelIdentifier>.fmu`
+//! and `dist/fmi3/<modelIdentifier>.fmu`.
 
 use std::fs;
 use std::io::Write;
@@ -20,20 +21,52 @@ fn root() -> PathBuf {
         .unwrap_or_else(|| PathBuf::from("."))
 }
 
+/// The target the shipped library is built for: x86_64 Linux against a glibc 2.17 baseline
+/// (manylinux2014), so the FMUs load on RHEL 7-9, Ubuntu 20.04, Debian 11 and later.
+const TARGET: &str = "x86_64-unknown-linux-gnu.2.17";
+
+/// Builds the library with `cargo zigbuild` (zig links it against glibc 2.17's symbol versions);
+/// both tools come from `.venv`, installed by `scripts/setup.sh`. There is no fallback to a
+/// plain `cargo build`: that would ship a library needing the build machine's glibc.
 fn build_library(root: &Path) -> Result<PathBuf> {
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned());
-    let status = Command::new(cargo)
-        .args(["build", "--release", "--lib", "-p", "quadfmu"])
+    let venv = root.join(".venv").join("bin");
+    let zigbuild = venv.join("cargo-zigbuild");
+    let python = venv.join("python");
+    if !zigbuild.is_file() || !python.is_file() {
+        bail!(
+            "{} or {} is missing: run scripts/setup.sh (it installs cargo-zigbuild and zig into .venv)",
+            zigbuild.display(),
+            python.display()
+        );
+    }
+    let zig = Command::new(&python)
+        .args(["-m", "ziglang", "version"])
+        .output()
+        .with_context(|| format!("running {} -m ziglang version", python.display()))?;
+    if !zig.status.success() {
+        bail!(
+            "zig is missing ({} -m ziglang version failed: {}): run scripts/setup.sh",
+            python.display(),
+            String::from_utf8_lossy(&zig.stderr).trim()
+        );
+    }
+    let status = Command::new(&zigbuild)
+        .args(["zigbuild", "--release", "--lib", "-p", "quadfmu", "--target", TARGET])
+        // zig is the venv's `ziglang` package, run as `python -m ziglang`
+        .env("CARGO_ZIGBUILD_PYTHON_PATH", &python)
         .current_dir(root)
         .status()
-        .context("running cargo build for the quadfmu library")?;
+        .with_context(|| format!("running {}", zigbuild.display()))?;
     if !status.success() {
-        bail!("cargo build --release -p quadfmu failed ({status})");
+        bail!("cargo zigbuild --release -p quadfmu --target {TARGET} failed ({status})");
     }
     let target = std::env::var_os("CARGO_TARGET_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| root.join("target"));
-    let library = target.join("release").join("libquadfmu.so");
+    let library = target
+        .join("x86_64-unknown-linux-gnu")
+        .join("release")
+        .join("libquadfmu.so");
     if !library.is_file() {
         bail!("the built library is not at {}", library.display());
     }
