@@ -56,9 +56,11 @@ def run_case(version, model, name, value, timer):
     fmu = timer(Fmu, version, "CoSimulation", model)
     experiment = fmu.md.defaultExperiment
     stop, h = float(experiment.stopTime), float(experiment.stepSize)
+    phase = "initialization"
     try:
         timer(fmu.set, **{name: value})
         timer(fmu.initialize, stop=stop)
+        phase = "simulation"
         steps = round(stop / h)
         for k in range(steps):
             timer(fmu.step, k * h, h)
@@ -68,7 +70,7 @@ def run_case(version, model, name, value, timer):
         outcome = "ran" if finite else "non-finite output"
     except FMICallException:
         errors = [m for (s, _, m) in fmu.messages if s >= 3]
-        outcome = "error: " + (errors[-1] if errors else "(nothing logged)")
+        outcome = f"error in {phase}: " + (errors[-1] if errors else "(nothing logged)")
     timer(fmu.free)
     return outcome
 

@@ -376,7 +376,7 @@ def _cases() -> list[Case]:
 
     for version in ("fmi2", "fmi3"):
         add(Case(f"PersonTarget {version}: a 2,000 km scene stops at plan_time_limit", "PersonTarget", version,
-                 "CoSimulation", "instantiated", plan_huge, ERROR, ("too much work (time)", "plan_time_limit = 0.5 s"),
+                 "CoSimulation", "instantiated", plan_huge, ERROR, ("too much work", "plan_time_limit = 0.5 s"),
                  repair=fix_scene))
     # a non-finite tolerance (FMI 3 passes it to EnterInitializationMode)
     add(Case("Quadrotor fmi3: tolerance NaN", "Quadrotor", "fmi3", "CoSimulation", "instantiated",

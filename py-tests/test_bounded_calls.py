@@ -45,5 +45,6 @@ def test_every_bound_of_every_parameter_finishes(results, version, model):
     assert cases, "no bounded parameters"
     for case in cases:
         outcome = case["outcome"]
-        assert outcome == "ran" or (outcome.startswith("error: ") and "(nothing logged)" not in outcome), case
+        assert outcome == "ran" or (outcome.startswith("error in initialization: ")
+                                    and "(nothing logged)" not in outcome), case
     assert any(c["outcome"] == "ran" for c in cases)

@@ -68,7 +68,9 @@ class NumpyQuadrotor:
         return dict(zip(names, self.x[:13]))
 
 
-def test_follow_controller_flies_a_numpy_plant_behind_a_walking_person():
+def fly(rotor_order=(0, 1, 2, 3), seconds=12.0):
+    """The closed loop; `rotor_order` maps the controller's commands onto the plant's rotors.
+    Returns the plant's final state and the setpoint errors after 8 s."""
     controller = Fmu("fmi3", "CoSimulation", "FollowController")
     plant = NumpyQuadrotor(airframe(), position=[-1.2, 0.0, 1.5])
     # no obstacles: every ray without a return, d_min at the sensors' range
@@ -76,20 +78,32 @@ def test_follow_controller_flies_a_numpy_plant_behind_a_walking_person():
     controller.initialize(d_min=5.0, **no_return, **plant.outputs())
     commands = [f"rotor_speed_cmd_{i}" for i in range(1, 5)]
     errors, t, speed = [], 0.0, 0.8
-    for k in range(int(12.0 / H)):
+    for k in range(int(seconds / H)):
         t = k * H
         person = {"person_x": speed * max(t - 2.0, 0.0), "person_vx": speed if t > 2.0 else 0.0}
         controller.set(**plant.outputs(), **person)
-        command = np.array(controller.get(*commands))
+        command = np.array(controller.get(*commands))[list(rotor_order)]
         controller.step(t, H)
         plant.advance(command, H)
         if t > 8.0:
             setpoint = np.array([person["person_x"] - 1.2, 0.0, 1.5])
             errors.append(np.linalg.norm(plant.x[:3] - setpoint))
     controller.free()
+    return plant.x, errors
+
+
+def test_follow_controller_flies_a_numpy_plant_behind_a_walking_person():
+    state, errors = fly()
     # the drone follows 1.2 m behind at 1.5 m: the steady error of seed 000's cascade on a
     # walking target is a few centimetres (our own Quadrotor: 0.08 m RMS in the open scene)
     print(f"setpoint error after 8 s: max {max(errors):.3f} m, RMS {np.sqrt(np.mean(np.square(errors))):.3f} m")
-    assert np.isfinite(plant.x).all()
+    assert np.isfinite(state).all()
     assert max(errors) < 0.15, max(errors)  # measured 0.058 m
     assert np.sqrt(np.mean(np.square(errors))) < 0.1
+
+
+def test_a_wrong_rotor_table_is_caught():
+    """The guide's rotor table is load-bearing: rotors 2 and 4 swapped (a plant that numbers
+    them the other way round) loses the vehicle within seconds."""
+    state, errors = fly(rotor_order=(0, 3, 2, 1), seconds=10.0)
+    assert not np.isfinite(state).all() or max(errors) > 5.0

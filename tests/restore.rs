@@ -210,8 +210,7 @@ fn every_edited_and_resealed_field_is_refused_or_replays() {
             );
             refused += 1;
         }
-        // an admissible edit: restores, and equals the legal calls' result (the unedited state,
-        // since the edited slot is an output the instance recomputes when it is read)
+        // the unedited blob still restores, byte for byte, after all those refusals
         restore(&fmu, &good).unwrap();
         assert_eq!(
             serialize(&fmu),

@@ -92,3 +92,23 @@ fn states_change_at_sample_instants_only_whatever_the_communication_step() {
         }
     }
 }
+
+/// Far from t = 0 consecutive sample instants k * period stop being distinct doubles: a step
+/// there is refused with a reason instead of looping (the sample count is also capped).
+#[test]
+fn a_step_beyond_the_sample_grid_is_refused() {
+    let fmu = Fmu3::of("FollowController", true);
+    unsafe {
+        assert_eq!(
+            quadfmu::fmi::fmi3::fmi3EnterInitializationMode(fmu.handle, false, 0.0, 1e13, false, 0.0),
+            Status::OK
+        );
+        assert_eq!(quadfmu::fmi::fmi3::fmi3ExitInitializationMode(fmu.handle), Status::OK);
+    }
+    assert_eq!(fmu.step(1e13, 0.002), Status::Error);
+    assert!(
+        fmu.errors().iter().any(|m| m.contains("beyond the sample grid")),
+        "{:?}",
+        fmu.errors()
+    );
+}

@@ -1,5 +1,5 @@
 //! The declared ModelStructure holds everywhere in the admissible region, not only at the
-//! probe points: at 1000 random admissible points per differentiable model (parameters
+//! probe points: at 2000 random admissible points per differentiable model (parameters
 //! anywhere in their declared ranges, flags either way, states and inputs scattered; another
 //! seed than the probe's), every non-zero entry of the exact Jacobian (forward-mode dual
 //! numbers) of the outputs and derivatives with respect to the states and inputs is declared.
@@ -36,9 +36,10 @@ fn no_jacobian_entry_is_undeclared_at_random_admissible_points() {
             })
             .collect();
         let bases = info.probe_bases();
-        let points = admissible_points(info, model.as_ref(), &bases, 1000, 0xc0ffee);
+        let mut points = admissible_points(info, model.as_ref(), &bases, 1000, 0xc0ffee);
+        points.extend(admissible_points(info, model.as_ref(), &bases, 1000, 0xbeef));
         assert!(
-            points.len() >= 900,
+            points.len() >= 1800,
             "{}: {} admissible points",
             info.identifier,
             points.len()

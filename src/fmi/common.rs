@@ -12,10 +12,10 @@ use super::types::Status;
 ///
 /// # Safety
 /// `handle` must be NULL or a handle from an instantiate function, not used afterwards.
-pub unsafe fn free_instance(handle: *mut c_void) {
+pub unsafe fn free_instance(handle: *mut c_void, function: &str) {
     guarded((), || {
         // SAFETY: forwarded contract.
-        if let Some(in_use) = unsafe { Handle::acquire(handle, "fmiXFreeInstance") } {
+        if let Some(in_use) = unsafe { Handle::acquire(handle, function) } {
             super::shim::free_all_snapshots(in_use.instance);
             // SAFETY: `in_use` was acquired from `handle`, which the importer no longer uses.
             unsafe { Handle::free(in_use, handle) };

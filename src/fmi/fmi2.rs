@@ -112,7 +112,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    unsafe { common::free_instance(c) }
+    unsafe { common::free_instance(c, "fmi2FreeInstance") }
 }
 
 #[unsafe(no_mangle)]

@@ -192,7 +192,7 @@ pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
-    unsafe { common::free_instance(instance) }
+    unsafe { common::free_instance(instance, "fmi3FreeInstance") }
 }
 
 #[unsafe(no_mangle)]

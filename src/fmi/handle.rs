@@ -63,11 +63,16 @@ impl Handle {
             return None;
         }
         if h.busy.swap(true, Ordering::Acquire) {
-            h.refusals.log(
-                Status::Error,
-                Category::StatusError,
-                &format!("{function}: refused: another call into this instance is running on another thread (FMI allows one call at a time per instance)"),
-            );
+            // a logger that calls back into the instance on every message would otherwise
+            // recurse through this refusal without end: log the first refusal only
+            if !REFUSING.with(|r| r.replace(true)) {
+                h.refusals.log(
+                    Status::Error,
+                    Category::StatusError,
+                    &format!("{function}: refused: another call into this instance is running (on another thread, or re-entered from a callback); FMI allows one call at a time per instance"),
+                );
+                REFUSING.with(|r| r.set(false));
+            }
             return None;
         }
         // SAFETY: this thread holds the in-use flag, so no other reference to the instance
@@ -90,8 +95,11 @@ impl Handle {
 }
 
 thread_local! {
-    /// True while this thread runs inside one of the exported functions.
+    /// True while this thread runs inside one of the exported functions (and not in a
+    /// callback of the importer's that such a function made).
     static IN_CALL: Cell<bool> = const { Cell::new(false) };
+    /// True while this thread logs a refusal.
+    static REFUSING: Cell<bool> = const { Cell::new(false) };
 }
 
 /// Runs `body` marked as inside an exported function (see [`install_panic_hook`]).
@@ -99,6 +107,15 @@ pub fn in_call<T>(body: impl FnOnce() -> T) -> T {
     let outer = IN_CALL.with(|c| c.replace(true));
     let result = body();
     IN_CALL.with(|c| c.set(outer));
+    result
+}
+
+/// Runs `body`, a call out to the importer (its logger), as outside our functions: a panic
+/// in the importer's own code then reaches the importer's hook.
+pub fn outside_call<T>(body: impl FnOnce() -> T) -> T {
+    let inside = IN_CALL.with(|c| c.replace(false));
+    let result = body();
+    IN_CALL.with(|c| c.set(inside));
     result
 }
 

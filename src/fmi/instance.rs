@@ -13,6 +13,10 @@ use super::types::{Interface, Status, Version};
 use crate::model::stepper::{Rk4, sampled_euler};
 use crate::model::{Causality, Context, DynModel, Initial, Kind, ModelInfo, Store, Value, Variability, Variable};
 
+/// The largest sample index a sampled step may reach: below 2^52 consecutive instants
+/// k * period stay distinct doubles.
+const SAMPLE_INDEX_LIMIT: f64 = 4e15;
+
 /// A rejected call: the message is logged under logStatusError and the call returns Error.
 pub type Rejection = String;
 
@@ -632,6 +636,14 @@ impl Instance {
             ));
         }
         let sample_period = self.model.co_simulation_step(&self.store);
+        if let Some(period) = sample_period
+            && (current + h).abs() / period > SAMPLE_INDEX_LIMIT
+        {
+            return Err(format!(
+                "a step to t = {} s is beyond the sample grid of period {period} s (at most {SAMPLE_INDEX_LIMIT:e} periods from t = 0, where the sample instants stay distinct)",
+                current + h
+            ));
+        }
         let dt = sample_period.unwrap_or(self.store.reals[1]);
         let ratio = h / dt;
         if ratio > MAX_SUBSTEPS {
@@ -668,7 +680,10 @@ impl Instance {
             }
             composite = Some(copy);
         } else if let Some(period) = sample_period {
-            sampled_euler(self.model.as_ref(), work, &self.info.states, h, period);
+            // the samples of [the instance's own time, current + h): consecutive steps then
+            // cover the time without gap or overlap, whatever the importer's rounding
+            work.set_time(now);
+            sampled_euler(self.model.as_ref(), work, &self.info.states, current + h, period);
         }
         work.set_time(current + h);
         // The outputs at the new time are computed when they are read (most importers set

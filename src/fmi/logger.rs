@@ -131,7 +131,7 @@ impl Logger {
                 // SAFETY: the importer gave us this callback for exactly this use; every
                 // string is a valid NUL-terminated C string that outlives the call, and the
                 // format is "%s" so the message is never interpreted.
-                unsafe {
+                super::handle::outside_call(|| unsafe {
                     logger(
                         environment,
                         self.instance_name.as_ptr(),
@@ -140,14 +140,16 @@ impl Logger {
                         c"%s".as_ptr(),
                         text.as_ptr(),
                     );
-                }
+                });
             }
             Callback::Fmi3 {
                 log_message: Some(log_message),
                 environment,
             } => {
                 // SAFETY: as above; FMI 3's callback is not variadic.
-                unsafe { log_message(environment, status, category_name.as_ptr(), text.as_ptr()) }
+                super::handle::outside_call(|| unsafe {
+                    log_message(environment, status, category_name.as_ptr(), text.as_ptr())
+                });
             }
             _ => {}
         }

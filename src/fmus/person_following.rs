@@ -267,7 +267,7 @@ impl Loop {
             let (model, info, store) = (unit.model.as_ref(), unit.info, &mut unit.store);
             store.set_time(time);
             match model.co_simulation_step(store) {
-                Some(period) => sampled_euler(model, store, &info.states, h, period),
+                Some(period) => sampled_euler(model, store, &info.states, time + h, period),
                 None => {
                     let dt = store.reals[1];
                     unit.rk4.integrate(model, store, &info.states, h, dt);

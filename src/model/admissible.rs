@@ -16,8 +16,20 @@ fn in_range(rng: &mut SplitMix64, start: f64, min: Option<f64>, max: Option<f64>
     let low = min.unwrap_or(start - 10.0 * scale);
     let high = max.unwrap_or(start + 10.0 * scale);
     if low >= 0.0 && high > 100.0 * low.max(1e-300) {
-        let floor = low.max(high * 1e-9);
-        (rng.uniform(floor.ln(), high.ln())).exp().clamp(low, high)
+        // a random decade, then uniform in it: only + and *, so the points (and the probed
+        // structure) are the same bits with any libm
+        let mut base = low.max(high * 1e-9);
+        let mut decades = 0u32;
+        let mut top = base;
+        while top * 10.0 <= high {
+            top *= 10.0;
+            decades += 1;
+        }
+        let pick = (rng.uniform(0.0, f64::from(decades) + 1.0) as u32).min(decades);
+        for _ in 0..pick {
+            base *= 10.0;
+        }
+        (base * rng.uniform(1.0, 10.0)).clamp(low, high)
     } else {
         rng.uniform(low, high)
     }

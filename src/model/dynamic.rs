@@ -149,7 +149,7 @@ fn boxed_probe<M: Model>() -> Box<dyn DynModel> {
 }
 
 /// Random admissible points the structure probe adds to each model's own.
-const RANDOM_PROBES: usize = 64;
+const RANDOM_PROBES: usize = 256;
 
 impl ModelInfo {
     /// The static description of model `M`.

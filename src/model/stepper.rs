@@ -108,20 +108,25 @@ impl Rk4 {
     }
 }
 
-/// A sampled model's step from the store's time over `h`. Its samples are the instants
-/// k * `period` (k an integer) in [t, t + h): at each, with the inputs held, the discrete update
+/// The most samples one sampled step may run (the instance refuses longer steps first).
+pub const MAX_SAMPLES: f64 = 1e7;
+
+/// A sampled model's step from the store's time to `end`. Its samples are the instants
+/// k * `period` (k an integer) in [t, end): at each, with the inputs held, the discrete update
 /// runs and the continuous states take one forward-Euler step over the whole period. The
 /// states therefore change only at sample instants, whatever the communication steps: shorter
-/// than the period, longer, not a multiple of it, or variable. A sample at t + h belongs to the
-/// next step, so consecutive steps handle every sample exactly once. The time ends at t + h.
-pub fn sampled_euler(model: &dyn DynModel, store: &mut Store, states: &[(usize, usize)], h: f64, period: f64) {
+/// than the period, longer, not a multiple of it, or variable. A sample at `end` belongs to
+/// the next step, so consecutive steps (each starting where the last ended) handle every
+/// sample exactly once. The sample count is fixed before the loop and at most MAX_SAMPLES.
+/// The time ends at `end`.
+pub fn sampled_euler(model: &dyn DynModel, store: &mut Store, states: &[(usize, usize)], end: f64, period: f64) {
     let start = store.time();
-    let end = start + h;
     // a communication point within a millionth of a period of a sample is at that sample
     let slack = 1e-6 * period;
-    let mut k = ((start - slack) / period).ceil();
-    while k * period < end - slack {
-        store.set_time(k * period);
+    let first = ((start - slack) / period).ceil();
+    let count = (((end - slack) / period).ceil() - first).clamp(0.0, MAX_SAMPLES) as u64;
+    for i in 0..count {
+        store.set_time((first + i as f64) * period);
         model.event_update(store);
         let mut reals = std::mem::take(&mut store.reals);
         model.equations_f64(store, &mut reals);
@@ -129,7 +134,6 @@ pub fn sampled_euler(model: &dyn DynModel, store: &mut Store, states: &[(usize, 
             reals[state] += period * reals[derivative];
         }
         store.reals = reals;
-        k += 1.0;
     }
     store.set_time(end);
 }

@@ -100,8 +100,10 @@ impl Structure {
                             let mut duals: Vec<Dual64> = point.reals.iter().map(|&x| Dual64::from(x)).collect();
                             duals[k].eps = 1.0;
                             model.equations_dual(point, &mut duals);
+                            // a NaN derivative part (sqrt at 0, say) says nothing: the
+                            // random points decide those entries
                             for (u, d) in duals.iter().enumerate() {
-                                if d.eps != 0.0 {
+                                if d.eps != 0.0 && d.eps.is_finite() {
                                     depends[u][k] = true;
                                 }
                             }

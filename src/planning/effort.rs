@@ -34,7 +34,12 @@ impl Effort {
             tests: Cell::new(0),
             evaluations: Cell::new(0),
             started: Instant::now(),
-            time_limit: Duration::from_secs_f64(time_limit_s.clamp(0.0, 1e6)),
+            // NaN (which clamp keeps) reads as no time at all
+            time_limit: Duration::from_secs_f64(if time_limit_s >= 0.0 {
+                time_limit_s.min(1e6)
+            } else {
+                0.0
+            }),
             exceeded: Cell::new(None),
         }
     }

@@ -215,7 +215,16 @@ impl Scene {
             Ok(())
         };
         regular(&std::fs::metadata(path).map_err(|e| unreadable(e.to_string()))?)?;
-        let handle = std::fs::File::open(path).map_err(|e| unreadable(e.to_string()))?;
+        // non-blocking, so that a path swapped for a named pipe after the check cannot block
+        // in open(); fstat below refuses it (the flag changes nothing for a regular file)
+        let handle = {
+            use std::os::unix::fs::OpenOptionsExt;
+            std::fs::OpenOptions::new()
+                .read(true)
+                .custom_flags(libc::O_NONBLOCK)
+                .open(path)
+                .map_err(|e| unreadable(e.to_string()))?
+        };
         regular(&handle.metadata().map_err(|e| unreadable(e.to_string()))?)?;
         let mut bytes = Vec::new();
         handle
