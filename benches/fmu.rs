@@ -133,8 +133,9 @@ fn plant_rk4_step(c: &mut Criterion) {
     let mut rk4 = Rk4::new(info.states.len(), store.reals.len());
     group.bench_function("model alone (Rk4 on the store)", |b| {
         b.iter(|| {
-            // the states only: the FMI layer too leaves the outputs to the next read
-            rk4.integrate(model.as_ref(), &mut store, &info.states, 0.001, 0.001);
+            // the states only (and the ground-contact check, as doStep does): the FMI layer
+            // too leaves the outputs to the next read
+            rk4.integrate(model.as_ref(), &mut store, &info.states, (0.001, 0.001), true);
             black_box(store.reals[2])
         })
     });

@@ -97,9 +97,11 @@ def test_the_roll_margins_and_the_control_margin_trap(monkeypatch):
     with pytest.warns(UserWarning, match="Falling back to 'frd'"):
         gm, pm, _, wcp = control.margin(L)
     # what the README warns of: python-control reports a loop on the edge (|GM| < 1 dB, PM < 1 deg)
-    # at a "crossover" where |L| is far from 1
-    assert abs(20 * np.log10(gm)) < 1.0 and abs(pm) < 1.0 and 0.5 < wcp < 2.0, (gm, pm, wcp)
-    assert abs(L.frequency_response([wcp]).complex.ravel()[0]) > 100.0
+    # at a "crossover" where |L| is far from 1. Where exactly is rounding noise of the triple pole
+    # at z = 1: 1.08 rad/s on one machine, 8.39 rad/s on another with the same packages
+    assert abs(20 * np.log10(gm)) < 1.0 and abs(pm) < 1.0, (gm, pm, wcp)
+    # and no crossover is there: |L| is far from 1 (345 and 2.7 on those machines)
+    assert abs(abs(L.frequency_response([wcp]).complex.ravel()[0]) - 1.0) > 0.5
     assert np.sum(np.abs(L.poles() - 1.0) < 1e-6) == 3  # the triple pole at z = 1
     gm_dense, pm_dense, _, _, wcp_dense, _ = control.stability_margins(namespace["dense"])
     assert pm_dense == pytest.approx(roll.phase_margin_deg, abs=0.05) and wcp_dense == pytest.approx(roll.crossover, rel=1e-3)

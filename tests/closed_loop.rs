@@ -7,14 +7,16 @@ use quadfmu::control::follow::{
     Discrete, DiscreteParams, Heuristics, Inputs, Options, Params, discrete_update, evaluate,
 };
 use quadfmu::physics::airframe::Airframe;
+use quadfmu::physics::layout::{Layout, RotorLayout};
 use quadfmu::physics::quadrotor::{QuadrotorInputs, QuadrotorParams, QuadrotorState, quadrotor_response};
 use quadfmu::scene::generate::open_field;
 use quadfmu::scene::{Obstacle, World};
 use quadfmu::sensing::{SensorConfig, SensorFrame, read_sensors};
 
-fn plant() -> QuadrotorParams<f64> {
+fn plant(rotors: RotorLayout) -> QuadrotorParams<f64> {
     let a = Airframe::IRIS;
     QuadrotorParams {
+        rotors,
         mass: a.mass,
         inertia: Vector3::new(a.inertia[0], a.inertia[1], a.inertia[2]),
         arm_length: a.arm_length,
@@ -60,6 +62,7 @@ fn rk4(p: &QuadrotorParams<f64>, x: &QuadrotorState<f64>, u: &QuadrotorInputs<f6
 
 struct Trace {
     position: Vec<Vector3<f64>>,
+    rates: Vec<Vector3<f64>>,
     yaw: Vec<f64>,
     roll_pitch_peak: f64,
     max_rotor: f64,
@@ -70,8 +73,22 @@ struct Trace {
     min_barrier: f64,
 }
 
+/// The plant's rotor layout and the one the controller's mixer assumes.
+#[derive(Clone, Copy, Debug)]
+struct Vehicle {
+    plant: RotorLayout,
+    mixer: RotorLayout,
+}
+
+/// Seed 000's "+" vehicle, flown by a "+" mixer.
+const PLUS: Vehicle = Vehicle {
+    plant: RotorLayout::PLUS,
+    mixer: RotorLayout::PLUS,
+};
+
 /// Person standing at `person` facing `person_yaw`; drone starting at `start`.
 fn fly(
+    vehicle: Vehicle,
     obstacles: Vec<Obstacle>,
     person: Vector3<f64>,
     person_yaw: f64,
@@ -83,10 +100,11 @@ fn fly(
     scene.obstacles = obstacles;
     let world = World::new(scene);
     let mut p = Params::iris();
+    p.rotors = vehicle.mixer;
     if !options.safety_filter {
         p.yaw_scan = 0.0; // seed 000's method has no yaw scan
     }
-    let plant = plant();
+    let plant = plant(vehicle.plant);
     let hover = Airframe::IRIS.hover_speed(9.80665);
     let sensors = SensorConfig {
         max_range: 5.0,
@@ -106,6 +124,7 @@ fn fly(
     let (mut integral, mut smoothed, mut discrete) = (0.0, [0.0; 2], Discrete::new(0.0));
     let mut trace = Trace {
         position: vec![],
+        rates: vec![],
         yaw: vec![],
         roll_pitch_peak: 0.0,
         max_rotor: 0.0,
@@ -187,6 +206,7 @@ fn fly(
             .max(out.rotor_speeds.iter().fold(0.0, |m: f64, &w| m.max(w)));
         trace.min_clearance = trace.min_clearance.min(world.clearance(&x.position) - 0.35);
         trace.position.push(x.position);
+        trace.rates.push(x.body_rates);
         trace.yaw.push(e.z);
         trace.setpoint = out.setpoint;
     }
@@ -197,6 +217,7 @@ fn fly(
 fn settles_from_a_1_m_offset_within_3_percent_and_tracks_the_heading() {
     let person = Vector3::new(0.0, 0.0, 0.0);
     let trace = fly(
+        PLUS,
         vec![],
         person,
         0.5,
@@ -204,13 +225,7 @@ fn settles_from_a_1_m_offset_within_3_percent_and_tracks_the_heading() {
         10.0,
         Options::SEED,
     );
-    let sp = trace.setpoint;
-    let settle = trace
-        .position
-        .iter()
-        .rposition(|p| (p - sp).norm() > 0.03)
-        .map(|k| (k + 1) as f64 * 0.002)
-        .unwrap_or(0.0);
+    let settle = settling_time(&trace);
     println!(
         "settling time to 3 % of 1 m: {settle:.3} s, roll/pitch peak {:.2} deg, max rotor {:.1} rad/s",
         trace.roll_pitch_peak.to_degrees(),
@@ -225,8 +240,100 @@ fn settles_from_a_1_m_offset_within_3_percent_and_tracks_the_heading() {
     );
 }
 
+/// The time after which the drone stays within 3 cm of its final setpoint.
+fn settling_time(trace: &Trace) -> f64 {
+    let sp = trace.setpoint;
+    trace
+        .position
+        .iter()
+        .rposition(|p| (p - sp).norm() > 0.03 || (p - sp).norm().is_nan())
+        .map(|k| (k + 1) as f64 * 0.002)
+        .unwrap_or(0.0)
+}
+
+/// Settling of [`settles_from_a_1_m_offset_within_3_percent_and_tracks_the_heading`]'s
+/// maneuver, its final yaw error, its attitude peak and its body rates.
+fn settle_maneuver(vehicle: Vehicle) -> (f64, f64, f64, Vec<Vector3<f64>>) {
+    let trace = fly(
+        vehicle,
+        vec![],
+        Vector3::zeros(),
+        0.5,
+        Vector3::new(-1.2 * 0.5f64.cos(), -1.2 * 0.5f64.sin() + 1.0, 1.5),
+        10.0,
+        Options::SEED,
+    );
+    let settle = settling_time(&trace);
+    let yaw_error = (trace.yaw.last().copied().unwrap_or(f64::NAN) - 0.5).abs();
+    (settle, yaw_error, trace.roll_pitch_peak, trace.rates)
+}
+
+/// The largest difference between two body-rate histories, relative to the first one's
+/// largest rate.
+fn largest_gap(a: &[Vector3<f64>], b: &[Vector3<f64>]) -> f64 {
+    let peak = b.iter().map(|w| w.norm()).fold(0.0, f64::max);
+    a.iter().zip(b).map(|(p, q)| (p - q).norm()).fold(0.0, f64::max) / peak
+}
+
+#[test]
+fn every_layout_flies_the_maneuver_and_a_mismatch_shows() {
+    let plus = settle_maneuver(PLUS);
+    for rotors in RotorLayout::ALL.into_iter().filter(|&r| r != RotorLayout::PLUS) {
+        let (settle, yaw_error, peak, path) = settle_maneuver(Vehicle {
+            plant: rotors,
+            mixer: rotors,
+        });
+        let gap = largest_gap(&path, &plus.3);
+        println!(
+            "{rotors:?}: settling {settle:.3} s, yaw error {yaw_error:.2e} rad, peak {:.2} deg, rate gap to '+' {:.1} %",
+            peak.to_degrees(),
+            100.0 * gap
+        );
+        // the mixer inverts the plant's geometry, so a matched layout gets the same wrench;
+        // the flights differ only while the lagged rotor speeds differ (thrust ~ w^2 of
+        // another speed split): measured 2.5-3.4 % of the peak rate
+        assert!(settle < 6.0 && yaw_error < 0.01, "{rotors:?}");
+        assert!(
+            gap < 0.1,
+            "{rotors:?}: rates {gap} of the peak away from the '+' flight"
+        );
+    }
+    for (plant, mixer) in [
+        (
+            RotorLayout {
+                layout: Layout::X,
+                rotor_1_clockwise: true,
+            },
+            RotorLayout::PLUS,
+        ),
+        (
+            RotorLayout {
+                layout: Layout::Plus,
+                rotor_1_clockwise: false,
+            },
+            RotorLayout::PLUS,
+        ),
+    ] {
+        let (settle, yaw_error, peak, path) = settle_maneuver(Vehicle { plant, mixer });
+        let gap = largest_gap(&path, &plus.3);
+        println!(
+            "plant {plant:?}, mixer {mixer:?}: settling {settle:.3} s, yaw error {yaw_error:.2e} rad, peak {:.2} deg, rate gap to '+' {:.1} %",
+            peak.to_degrees(),
+            100.0 * gap
+        );
+        // a cascade is robust enough to fly a 45 deg torque rotation (the "x" plant under a
+        // "+" mixer settles), so the mismatch shows as cross-coupled rates (measured 77 % of
+        // the peak rate) rather than a crash; reversed spins diverge in yaw
+        assert!(
+            gap >= 0.3 || gap.is_nan(),
+            "a mismatched layout went unnoticed: plant {plant:?}, mixer {mixer:?}"
+        );
+    }
+}
+
 fn around(obstacle: Obstacle, options: Options) -> Trace {
     fly(
+        PLUS,
         vec![obstacle],
         Vector3::new(0.0, 0.0, 0.0),
         0.0,

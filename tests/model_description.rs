@@ -168,3 +168,34 @@ fn counts_the_functions_report_equal_the_xml() {
         }
     }
 }
+
+/// The rotor table of docs/conventions.md and every rotor variable's description come from
+/// the one layout table (`src/physics/layout.rs`).
+#[test]
+fn rotor_docs_and_descriptions_follow_the_layout_table() {
+    use quadfmu::physics::layout::RotorLayout;
+    let page = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/conventions.md")).unwrap();
+    assert!(
+        page.contains(&RotorLayout::markdown_table()),
+        "docs/conventions.md's rotor table differs from:\n{}",
+        RotorLayout::markdown_table()
+    );
+    for (model, prefixes) in [
+        ("Quadrotor", &["rotor_speed_cmd_", "rotor_speed_"][..]),
+        ("FollowController", &["rotor_speed_cmd_"][..]),
+    ] {
+        let info = quadfmu::fmus::by_identifier(model).unwrap();
+        for prefix in prefixes {
+            for i in 1..=4 {
+                let name = format!("{prefix}{i}");
+                let variable = info.variables.iter().find(|v| v.name == name).unwrap();
+                assert!(
+                    variable.description.contains(&RotorLayout::rotor_sentence(i)),
+                    "{model}.{name}: {:?} does not state {:?}",
+                    variable.description,
+                    RotorLayout::rotor_sentence(i)
+                );
+            }
+        }
+    }
+}

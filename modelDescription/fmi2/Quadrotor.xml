@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Quadrotor" guid="{e9145228-3b35-a9ca-7c6b-b9406d45e5d9}" description="Quadrotor plant: rigid body, four rotors with first-order motor lag, &apos;+&apos; mixer, drag, wind, optional ground/ceiling effect" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Quadrotor" guid="{e871a04a-37e4-e8dc-1750-6af8ae25b69d}" description="Quadrotor plant: rigid body, four rotors with first-order motor lag (&apos;+&apos; or &apos;x&apos; layout), drag, wind, ground contact, optional ground/ceiling effect" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="1">
   <ModelExchange modelIdentifier="Quadrotor" completedIntegratorStepNotNeeded="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="Quadrotor" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -89,7 +89,7 @@
       <Real unit="kg.m2" min="1e-9" max="1000.0" start="0.055225"/>
     </ScalarVariable>
     <!-- index 7 -->
-    <ScalarVariable name="arm_length" valueReference="6" description="Distance l from the center to each rotor axis, &apos;+&apos; layout" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="arm_length" valueReference="6" description="Distance l from the center to each rotor axis" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="10.0" start="0.255"/>
     </ScalarVariable>
     <!-- index 8 -->
@@ -161,19 +161,19 @@
       <Real unit="1/s" min="0.0" max="1000.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="rotor_speed_cmd_1" valueReference="24" description="Speed command of rotor 1 (front, body (+l, 0, 0), spins clockwise seen from above; &apos;+&apos; layout, l = arm_length)" causality="input" variability="continuous">
+    <ScalarVariable name="rotor_speed_cmd_1" valueReference="24" description="Speed command of rotor 1 (&apos;+&apos;: front, body (+l, 0, 0); &apos;x&apos;: front-right, body (+c, -c, 0), c = l/sqrt(2); spins clockwise seen from above, the other way when rotor_1_clockwise = false)" causality="input" variability="continuous">
       <Real unit="rad/s" start="793.5413246354027"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="rotor_speed_cmd_2" valueReference="25" description="Speed command of rotor 2 (left, body (0, +l, 0), spins counter-clockwise seen from above; &apos;+&apos; layout, l = arm_length)" causality="input" variability="continuous">
+    <ScalarVariable name="rotor_speed_cmd_2" valueReference="25" description="Speed command of rotor 2 (&apos;+&apos;: left, body (0, +l, 0); &apos;x&apos;: front-left, body (+c, +c, 0), c = l/sqrt(2); spins counter-clockwise seen from above, the other way when rotor_1_clockwise = false)" causality="input" variability="continuous">
       <Real unit="rad/s" start="793.5413246354027"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="rotor_speed_cmd_3" valueReference="26" description="Speed command of rotor 3 (back, body (-l, 0, 0), spins clockwise seen from above; &apos;+&apos; layout, l = arm_length)" causality="input" variability="continuous">
+    <ScalarVariable name="rotor_speed_cmd_3" valueReference="26" description="Speed command of rotor 3 (&apos;+&apos;: back, body (-l, 0, 0); &apos;x&apos;: back-left, body (-c, +c, 0), c = l/sqrt(2); spins clockwise seen from above, the other way when rotor_1_clockwise = false)" causality="input" variability="continuous">
       <Real unit="rad/s" start="793.5413246354027"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="rotor_speed_cmd_4" valueReference="27" description="Speed command of rotor 4 (right, body (0, -l, 0), spins counter-clockwise seen from above; &apos;+&apos; layout, l = arm_length)" causality="input" variability="continuous">
+    <ScalarVariable name="rotor_speed_cmd_4" valueReference="27" description="Speed command of rotor 4 (&apos;+&apos;: right, body (0, -l, 0); &apos;x&apos;: back-right, body (-c, -c, 0), c = l/sqrt(2); spins counter-clockwise seen from above, the other way when rotor_1_clockwise = false)" causality="input" variability="continuous">
       <Real unit="rad/s" start="793.5413246354027"/>
     </ScalarVariable>
     <!-- index 29 -->
@@ -265,19 +265,19 @@
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="rotor_speed_1" valueReference="50" description="Speed of rotor 1 (front, body (+l, 0, 0), spins clockwise seen from above; &apos;+&apos; layout)" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="rotor_speed_1" valueReference="50" description="Speed of rotor 1 (&apos;+&apos;: front, body (+l, 0, 0); &apos;x&apos;: front-right, body (+c, -c, 0), c = l/sqrt(2); spins clockwise seen from above, the other way when rotor_1_clockwise = false)" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" nominal="1000.0" start="793.5413246354027"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="rotor_speed_2" valueReference="51" description="Speed of rotor 2 (left, body (0, +l, 0), spins counter-clockwise seen from above; &apos;+&apos; layout)" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="rotor_speed_2" valueReference="51" description="Speed of rotor 2 (&apos;+&apos;: left, body (0, +l, 0); &apos;x&apos;: front-left, body (+c, +c, 0), c = l/sqrt(2); spins counter-clockwise seen from above, the other way when rotor_1_clockwise = false)" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" nominal="1000.0" start="793.5413246354027"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="rotor_speed_3" valueReference="52" description="Speed of rotor 3 (back, body (-l, 0, 0), spins clockwise seen from above; &apos;+&apos; layout)" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="rotor_speed_3" valueReference="52" description="Speed of rotor 3 (&apos;+&apos;: back, body (-l, 0, 0); &apos;x&apos;: back-left, body (-c, +c, 0), c = l/sqrt(2); spins clockwise seen from above, the other way when rotor_1_clockwise = false)" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" nominal="1000.0" start="793.5413246354027"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="rotor_speed_4" valueReference="53" description="Speed of rotor 4 (right, body (0, -l, 0), spins counter-clockwise seen from above; &apos;+&apos; layout)" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="rotor_speed_4" valueReference="53" description="Speed of rotor 4 (&apos;+&apos;: right, body (0, -l, 0); &apos;x&apos;: back-right, body (-c, -c, 0), c = l/sqrt(2); spins counter-clockwise seen from above, the other way when rotor_1_clockwise = false)" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" nominal="1000.0" start="793.5413246354027"/>
     </ScalarVariable>
     <!-- index 55 -->
@@ -376,6 +376,26 @@
     <ScalarVariable name="az" valueReference="77" description="Acceleration, world z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="layout" valueReference="78" description="Rotor layout: &apos;+&apos; (rotor 1 on the nose, seed 000) or &apos;x&apos; (rotor 1 front-right, 45 deg off the nose); rotors count counter-clockwise seen from above, at arm_length from the center" causality="parameter" variability="fixed" initial="exact">
+      <String start="+"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="ground_contact" valueReference="79" description="The ground z = 0 holds the vehicle: it rests there level while the net force points down and lifts off when the free vertical acceleration reaches 0; a landing and a takeoff are state events (ME) or are checked after every internal step (CS). Off: nothing stops a fall" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="on_ground" valueReference="80" description="The vehicle rests on the ground (set by a touchdown, cleared by a takeoff)" causality="local" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="contact_indicator" valueReference="81" description="Event indicator of the ground contact: the height z [m] in flight, the free vertical acceleration [m/s2] on the ground; a landing and a takeoff are its sign changes (1 with ground_contact off)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="rotor_1_clockwise" valueReference="82" description="Rotors 1 and 3 spin clockwise seen from above (their drag torque on the body is about +z), rotors 2 and 4 counter-clockwise; false: the other way round" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -415,8 +435,8 @@
       <Unknown index="62" dependencies="44 45 46 47 48 49 50"/>
       <Unknown index="63" dependencies="44 45 46 47 48 49 50"/>
       <Unknown index="64" dependencies="44 45 46 47 48 49 50"/>
-      <Unknown index="65" dependencies="32 40 49 50 52 54"/>
-      <Unknown index="66" dependencies="33 40 48 50 51 53"/>
+      <Unknown index="65" dependencies="32 40 49 50 51 52 53 54"/>
+      <Unknown index="66" dependencies="33 40 48 50 51 52 53 54"/>
       <Unknown index="67" dependencies="34 48 49 51 52 53 54"/>
       <Unknown index="68" dependencies="25 51"/>
       <Unknown index="69" dependencies="26 52"/>
@@ -424,30 +444,30 @@
       <Unknown index="71" dependencies="28 54"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="55" dependencies="41"/>
-      <Unknown index="56" dependencies="42"/>
-      <Unknown index="57" dependencies="43"/>
-      <Unknown index="58" dependencies="3 8 13 14 15 17 18 19 20 21 22 23 29 35 36 37 40 41 42 43 44 45 46 47 51 52 53 54"/>
-      <Unknown index="59" dependencies="3 8 13 14 15 17 18 19 20 21 22 23 30 35 36 37 40 41 42 43 44 45 46 47 51 52 53 54"/>
-      <Unknown index="60" dependencies="3 8 13 14 15 16 17 18 19 20 21 22 23 31 35 36 37 40 41 42 43 44 45 46 47 51 52 53 54"/>
-      <Unknown index="61" dependencies="24 44 45 46 47 48 49 50"/>
-      <Unknown index="62" dependencies="24 44 45 46 47 48 49 50"/>
-      <Unknown index="63" dependencies="24 44 45 46 47 48 49 50"/>
-      <Unknown index="64" dependencies="24 44 45 46 47 48 49 50"/>
-      <Unknown index="65" dependencies="4 5 6 7 8 17 18 19 20 21 22 23 32 40 49 50 52 54"/>
-      <Unknown index="66" dependencies="4 5 6 7 8 17 18 19 20 21 22 23 33 40 48 50 51 53"/>
-      <Unknown index="67" dependencies="4 5 6 9 34 48 49 51 52 53 54"/>
-      <Unknown index="68" dependencies="10 11 12 25 51"/>
-      <Unknown index="69" dependencies="10 11 12 26 52"/>
-      <Unknown index="70" dependencies="10 11 12 27 53"/>
-      <Unknown index="71" dependencies="10 11 12 28 54"/>
-      <Unknown index="72" dependencies="44 45 46 47"/>
-      <Unknown index="73" dependencies="44 45 46 47"/>
-      <Unknown index="74" dependencies="44 45 46 47"/>
-      <Unknown index="75" dependencies="8 17 18 19 20 21 22 23 40 51 52 53 54"/>
-      <Unknown index="76" dependencies="3 8 13 14 15 17 18 19 20 21 22 23 29 35 36 37 40 41 42 43 44 45 46 47 51 52 53 54"/>
-      <Unknown index="77" dependencies="3 8 13 14 15 17 18 19 20 21 22 23 30 35 36 37 40 41 42 43 44 45 46 47 51 52 53 54"/>
-      <Unknown index="78" dependencies="3 8 13 14 15 16 17 18 19 20 21 22 23 31 35 36 37 40 41 42 43 44 45 46 47 51 52 53 54"/>
+      <Unknown index="55" dependencies="41 79 80"/>
+      <Unknown index="56" dependencies="42 79 80"/>
+      <Unknown index="57" dependencies="43 79 80"/>
+      <Unknown index="58" dependencies="3 8 13 14 15 17 18 19 20 21 22 23 29 35 36 37 40 41 42 43 44 45 46 47 51 52 53 54 79 80"/>
+      <Unknown index="59" dependencies="3 8 13 14 15 17 18 19 20 21 22 23 30 35 36 37 40 41 42 43 44 45 46 47 51 52 53 54 79 80"/>
+      <Unknown index="60" dependencies="3 8 13 14 15 16 17 18 19 20 21 22 23 31 35 36 37 40 41 42 43 44 45 46 47 51 52 53 54 79 80"/>
+      <Unknown index="61" dependencies="24 44 45 46 47 48 49 50 79 80"/>
+      <Unknown index="62" dependencies="24 44 45 46 47 48 49 50 79 80"/>
+      <Unknown index="63" dependencies="24 44 45 46 47 48 49 50 79 80"/>
+      <Unknown index="64" dependencies="24 44 45 46 47 48 49 50 79 80"/>
+      <Unknown index="65" dependencies="4 5 6 7 8 17 18 19 20 21 22 23 32 40 49 50 51 52 53 54 79 80"/>
+      <Unknown index="66" dependencies="4 5 6 7 8 17 18 19 20 21 22 23 33 40 48 50 51 52 53 54 79 80"/>
+      <Unknown index="67" dependencies="4 5 6 9 34 48 49 51 52 53 54 79 80 83"/>
+      <Unknown index="68" dependencies="10 11 12 25 51 79"/>
+      <Unknown index="69" dependencies="10 11 12 26 52 79"/>
+      <Unknown index="70" dependencies="10 11 12 27 53 79"/>
+      <Unknown index="71" dependencies="10 11 12 28 54 79"/>
+      <Unknown index="72" dependencies="44 45 46 47 79"/>
+      <Unknown index="73" dependencies="44 45 46 47 79"/>
+      <Unknown index="74" dependencies="44 45 46 47 79"/>
+      <Unknown index="75" dependencies="8 17 18 19 20 21 22 23 40 51 52 53 54 79"/>
+      <Unknown index="76" dependencies="3 8 13 14 15 17 18 19 20 21 22 23 29 35 36 37 40 41 42 43 44 45 46 47 51 52 53 54 79 80"/>
+      <Unknown index="77" dependencies="3 8 13 14 15 17 18 19 20 21 22 23 30 35 36 37 40 41 42 43 44 45 46 47 51 52 53 54 79 80"/>
+      <Unknown index="78" dependencies="3 8 13 14 15 16 17 18 19 20 21 22 23 31 35 36 37 40 41 42 43 44 45 46 47 51 52 53 54 79 80"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Quadrotor" instantiationToken="{e9145228-3b35-a9ca-7c6b-b9406d45e5d9}" description="Quadrotor plant: rigid body, four rotors with first-order motor lag, &apos;+&apos; mixer, drag, wind, optional ground/ceiling effect" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="Quadrotor" instantiationToken="{e871a04a-37e4-e8dc-1750-6af8ae25b69d}" description="Quadrotor plant: rigid body, four rotors with first-order motor lag (&apos;+&apos; or &apos;x&apos; layout), drag, wind, ground contact, optional ground/ceiling effect" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="Quadrotor" needsCompletedIntegratorStep="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>
   <CoSimulation modelIdentifier="Quadrotor" canHandleVariableCommunicationStepSize="true" hasEventMode="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>
   <UnitDefinitions>
@@ -70,7 +70,7 @@
     <Float64 name="Ixx" valueReference="3" description="Moment of inertia about body x (Iris, PX4 iris.sdf)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="1e-9" max="1000.0" start="0.029125"/>
     <Float64 name="Iyy" valueReference="4" description="Moment of inertia about body y (Iris, PX4 iris.sdf)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="1e-9" max="1000.0" start="0.029125"/>
     <Float64 name="Izz" valueReference="5" description="Moment of inertia about body z (Iris, PX4 iris.sdf)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="1e-9" max="1000.0" start="0.055225"/>
-    <Float64 name="arm_length" valueReference="6" description="Distance l from the center to each rotor axis, &apos;+&apos; layout" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10.0" start="0.255"/>
+    <Float64 name="arm_length" valueReference="6" description="Distance l from the center to each rotor axis" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10.0" start="0.255"/>
     <Float64 name="k_f" valueReference="7" description="Rotor thrust coefficient, T_i = k_f w_i^2 (PX4 motorConstant)" causality="parameter" variability="fixed" initial="exact" unit="N.s2/rad2" min="1e-12" max="1.0" start="5.84e-6"/>
     <Float64 name="k_m" valueReference="8" description="Rotor drag-torque coefficient, tau_i = k_m w_i^2 (PX4 momentConstant x k_f)" causality="parameter" variability="fixed" initial="exact" unit="N.m.s2/rad2" min="0.0" max="1.0" start="3.5039999999999996e-7"/>
     <Float64 name="tau_motor" valueReference="9" description="Motor time constant of the first-order speed lag (PX4 timeConstantUp)" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.0001" max="10.0" start="0.0125"/>
@@ -88,10 +88,10 @@
     <Float64 name="ceiling_k1" valueReference="21" description="Ceiling-effect constant k1 (seed 001, Sanchez-Cuevas 2017)" causality="parameter" variability="fixed" initial="exact" unit="1" min="0.001" max="1000.0" start="6.924"/>
     <Float64 name="ceiling_k2" valueReference="22" description="Ceiling-effect constant k2 (seed 001, Sanchez-Cuevas 2017)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="1000.0" start="3.782"/>
     <Float64 name="k_norm" valueReference="23" description="Gain of the quaternion norm stabilization k_norm (1 - |q|^2) q" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="1000.0" start="1.0"/>
-    <Float64 name="rotor_speed_cmd_1" valueReference="24" description="Speed command of rotor 1 (front, body (+l, 0, 0), spins clockwise seen from above; &apos;+&apos; layout, l = arm_length)" causality="input" variability="continuous" unit="rad/s" start="793.5413246354027"/>
-    <Float64 name="rotor_speed_cmd_2" valueReference="25" description="Speed command of rotor 2 (left, body (0, +l, 0), spins counter-clockwise seen from above; &apos;+&apos; layout, l = arm_length)" causality="input" variability="continuous" unit="rad/s" start="793.5413246354027"/>
-    <Float64 name="rotor_speed_cmd_3" valueReference="26" description="Speed command of rotor 3 (back, body (-l, 0, 0), spins clockwise seen from above; &apos;+&apos; layout, l = arm_length)" causality="input" variability="continuous" unit="rad/s" start="793.5413246354027"/>
-    <Float64 name="rotor_speed_cmd_4" valueReference="27" description="Speed command of rotor 4 (right, body (0, -l, 0), spins counter-clockwise seen from above; &apos;+&apos; layout, l = arm_length)" causality="input" variability="continuous" unit="rad/s" start="793.5413246354027"/>
+    <Float64 name="rotor_speed_cmd_1" valueReference="24" description="Speed command of rotor 1 (&apos;+&apos;: front, body (+l, 0, 0); &apos;x&apos;: front-right, body (+c, -c, 0), c = l/sqrt(2); spins clockwise seen from above, the other way when rotor_1_clockwise = false)" causality="input" variability="continuous" unit="rad/s" start="793.5413246354027"/>
+    <Float64 name="rotor_speed_cmd_2" valueReference="25" description="Speed command of rotor 2 (&apos;+&apos;: left, body (0, +l, 0); &apos;x&apos;: front-left, body (+c, +c, 0), c = l/sqrt(2); spins counter-clockwise seen from above, the other way when rotor_1_clockwise = false)" causality="input" variability="continuous" unit="rad/s" start="793.5413246354027"/>
+    <Float64 name="rotor_speed_cmd_3" valueReference="26" description="Speed command of rotor 3 (&apos;+&apos;: back, body (-l, 0, 0); &apos;x&apos;: back-left, body (-c, +c, 0), c = l/sqrt(2); spins clockwise seen from above, the other way when rotor_1_clockwise = false)" causality="input" variability="continuous" unit="rad/s" start="793.5413246354027"/>
+    <Float64 name="rotor_speed_cmd_4" valueReference="27" description="Speed command of rotor 4 (&apos;+&apos;: right, body (0, -l, 0); &apos;x&apos;: back-right, body (-c, -c, 0), c = l/sqrt(2); spins counter-clockwise seen from above, the other way when rotor_1_clockwise = false)" causality="input" variability="continuous" unit="rad/s" start="793.5413246354027"/>
     <Float64 name="force_ext_x" valueReference="28" description="External force on the vehicle, world x (east)" causality="input" variability="continuous" unit="N" start="0.0"/>
     <Float64 name="force_ext_y" valueReference="29" description="External force on the vehicle, world y (north)" causality="input" variability="continuous" unit="N" start="0.0"/>
     <Float64 name="force_ext_z" valueReference="30" description="External force on the vehicle, world z (up)" causality="input" variability="continuous" unit="N" start="0.0"/>
@@ -114,10 +114,10 @@
     <Float64 name="p" valueReference="47" description="Body rate about body x (roll rate)" causality="output" variability="continuous" initial="exact" unit="rad/s" displayUnit="deg/s" start="0.0"/>
     <Float64 name="q" valueReference="48" description="Body rate about body y (pitch rate)" causality="output" variability="continuous" initial="exact" unit="rad/s" displayUnit="deg/s" start="0.0"/>
     <Float64 name="r" valueReference="49" description="Body rate about body z (yaw rate)" causality="output" variability="continuous" initial="exact" unit="rad/s" displayUnit="deg/s" start="0.0"/>
-    <Float64 name="rotor_speed_1" valueReference="50" description="Speed of rotor 1 (front, body (+l, 0, 0), spins clockwise seen from above; &apos;+&apos; layout)" causality="output" variability="continuous" initial="exact" unit="rad/s" nominal="1000.0" start="793.5413246354027"/>
-    <Float64 name="rotor_speed_2" valueReference="51" description="Speed of rotor 2 (left, body (0, +l, 0), spins counter-clockwise seen from above; &apos;+&apos; layout)" causality="output" variability="continuous" initial="exact" unit="rad/s" nominal="1000.0" start="793.5413246354027"/>
-    <Float64 name="rotor_speed_3" valueReference="52" description="Speed of rotor 3 (back, body (-l, 0, 0), spins clockwise seen from above; &apos;+&apos; layout)" causality="output" variability="continuous" initial="exact" unit="rad/s" nominal="1000.0" start="793.5413246354027"/>
-    <Float64 name="rotor_speed_4" valueReference="53" description="Speed of rotor 4 (right, body (0, -l, 0), spins counter-clockwise seen from above; &apos;+&apos; layout)" causality="output" variability="continuous" initial="exact" unit="rad/s" nominal="1000.0" start="793.5413246354027"/>
+    <Float64 name="rotor_speed_1" valueReference="50" description="Speed of rotor 1 (&apos;+&apos;: front, body (+l, 0, 0); &apos;x&apos;: front-right, body (+c, -c, 0), c = l/sqrt(2); spins clockwise seen from above, the other way when rotor_1_clockwise = false)" causality="output" variability="continuous" initial="exact" unit="rad/s" nominal="1000.0" start="793.5413246354027"/>
+    <Float64 name="rotor_speed_2" valueReference="51" description="Speed of rotor 2 (&apos;+&apos;: left, body (0, +l, 0); &apos;x&apos;: front-left, body (+c, +c, 0), c = l/sqrt(2); spins counter-clockwise seen from above, the other way when rotor_1_clockwise = false)" causality="output" variability="continuous" initial="exact" unit="rad/s" nominal="1000.0" start="793.5413246354027"/>
+    <Float64 name="rotor_speed_3" valueReference="52" description="Speed of rotor 3 (&apos;+&apos;: back, body (-l, 0, 0); &apos;x&apos;: back-left, body (-c, +c, 0), c = l/sqrt(2); spins clockwise seen from above, the other way when rotor_1_clockwise = false)" causality="output" variability="continuous" initial="exact" unit="rad/s" nominal="1000.0" start="793.5413246354027"/>
+    <Float64 name="rotor_speed_4" valueReference="53" description="Speed of rotor 4 (&apos;+&apos;: right, body (0, -l, 0); &apos;x&apos;: back-right, body (-c, -c, 0), c = l/sqrt(2); spins counter-clockwise seen from above, the other way when rotor_1_clockwise = false)" causality="output" variability="continuous" initial="exact" unit="rad/s" nominal="1000.0" start="793.5413246354027"/>
     <Float64 name="der(x)" valueReference="54" description="Time derivative of x" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="37"/>
     <Float64 name="der(y)" valueReference="55" description="Time derivative of y" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="38"/>
     <Float64 name="der(z)" valueReference="56" description="Time derivative of z" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="39"/>
@@ -142,6 +142,13 @@
     <Float64 name="ax" valueReference="75" description="Acceleration, world x" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
     <Float64 name="ay" valueReference="76" description="Acceleration, world y" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
     <Float64 name="az" valueReference="77" description="Acceleration, world z" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <String name="layout" valueReference="78" description="Rotor layout: &apos;+&apos; (rotor 1 on the nose, seed 000) or &apos;x&apos; (rotor 1 front-right, 45 deg off the nose); rotors count counter-clockwise seen from above, at arm_length from the center" causality="parameter" variability="fixed" initial="exact">
+      <Start value="+"/>
+    </String>
+    <Boolean name="ground_contact" valueReference="79" description="The ground z = 0 holds the vehicle: it rests there level while the net force points down and lifts off when the free vertical acceleration reaches 0; a landing and a takeoff are state events (ME) or are checked after every internal step (CS). Off: nothing stops a fall" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Boolean name="on_ground" valueReference="80" description="The vehicle rests on the ground (set by a touchdown, cleared by a takeoff)" causality="local" variability="discrete" initial="calculated"/>
+    <Float64 name="contact_indicator" valueReference="81" description="Event indicator of the ground contact: the height z [m] in flight, the free vertical acceleration [m/s2] on the ground; a landing and a takeoff are its sign changes (1 with ground_contact off)" causality="local" variability="continuous" initial="calculated" unit="1"/>
+    <Boolean name="rotor_1_clockwise" valueReference="82" description="Rotors 1 and 3 spin clockwise seen from above (their drag torque on the body is about +z), rotors 2 and 4 counter-clockwise; false: the other way round" causality="parameter" variability="fixed" initial="exact" start="true"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="37" dependencies="37"/>
@@ -178,36 +185,37 @@
     <ContinuousStateDerivative valueReference="61" dependencies="43 44 45 46 47 48 49"/>
     <ContinuousStateDerivative valueReference="62" dependencies="43 44 45 46 47 48 49"/>
     <ContinuousStateDerivative valueReference="63" dependencies="43 44 45 46 47 48 49"/>
-    <ContinuousStateDerivative valueReference="64" dependencies="31 39 48 49 51 53"/>
-    <ContinuousStateDerivative valueReference="65" dependencies="32 39 47 49 50 52"/>
+    <ContinuousStateDerivative valueReference="64" dependencies="31 39 48 49 50 51 52 53"/>
+    <ContinuousStateDerivative valueReference="65" dependencies="32 39 47 49 50 51 52 53"/>
     <ContinuousStateDerivative valueReference="66" dependencies="33 47 48 50 51 52 53"/>
     <ContinuousStateDerivative valueReference="67" dependencies="24 50"/>
     <ContinuousStateDerivative valueReference="68" dependencies="25 51"/>
     <ContinuousStateDerivative valueReference="69" dependencies="26 52"/>
     <ContinuousStateDerivative valueReference="70" dependencies="27 53"/>
-    <InitialUnknown valueReference="54" dependencies="40"/>
-    <InitialUnknown valueReference="55" dependencies="41"/>
-    <InitialUnknown valueReference="56" dependencies="42"/>
-    <InitialUnknown valueReference="57" dependencies="2 7 12 13 14 16 17 18 19 20 21 22 28 34 35 36 39 40 41 42 43 44 45 46 50 51 52 53"/>
-    <InitialUnknown valueReference="58" dependencies="2 7 12 13 14 16 17 18 19 20 21 22 29 34 35 36 39 40 41 42 43 44 45 46 50 51 52 53"/>
-    <InitialUnknown valueReference="59" dependencies="2 7 12 13 14 15 16 17 18 19 20 21 22 30 34 35 36 39 40 41 42 43 44 45 46 50 51 52 53"/>
-    <InitialUnknown valueReference="60" dependencies="23 43 44 45 46 47 48 49"/>
-    <InitialUnknown valueReference="61" dependencies="23 43 44 45 46 47 48 49"/>
-    <InitialUnknown valueReference="62" dependencies="23 43 44 45 46 47 48 49"/>
-    <InitialUnknown valueReference="63" dependencies="23 43 44 45 46 47 48 49"/>
-    <InitialUnknown valueReference="64" dependencies="3 4 5 6 7 16 17 18 19 20 21 22 31 39 48 49 51 53"/>
-    <InitialUnknown valueReference="65" dependencies="3 4 5 6 7 16 17 18 19 20 21 22 32 39 47 49 50 52"/>
-    <InitialUnknown valueReference="66" dependencies="3 4 5 8 33 47 48 50 51 52 53"/>
-    <InitialUnknown valueReference="67" dependencies="9 10 11 24 50"/>
-    <InitialUnknown valueReference="68" dependencies="9 10 11 25 51"/>
-    <InitialUnknown valueReference="69" dependencies="9 10 11 26 52"/>
-    <InitialUnknown valueReference="70" dependencies="9 10 11 27 53"/>
-    <InitialUnknown valueReference="71" dependencies="43 44 45 46"/>
-    <InitialUnknown valueReference="72" dependencies="43 44 45 46"/>
-    <InitialUnknown valueReference="73" dependencies="43 44 45 46"/>
-    <InitialUnknown valueReference="74" dependencies="7 16 17 18 19 20 21 22 39 50 51 52 53"/>
-    <InitialUnknown valueReference="75" dependencies="2 7 12 13 14 16 17 18 19 20 21 22 28 34 35 36 39 40 41 42 43 44 45 46 50 51 52 53"/>
-    <InitialUnknown valueReference="76" dependencies="2 7 12 13 14 16 17 18 19 20 21 22 29 34 35 36 39 40 41 42 43 44 45 46 50 51 52 53"/>
-    <InitialUnknown valueReference="77" dependencies="2 7 12 13 14 15 16 17 18 19 20 21 22 30 34 35 36 39 40 41 42 43 44 45 46 50 51 52 53"/>
+    <InitialUnknown valueReference="54" dependencies="40 78 79"/>
+    <InitialUnknown valueReference="55" dependencies="41 78 79"/>
+    <InitialUnknown valueReference="56" dependencies="42 78 79"/>
+    <InitialUnknown valueReference="57" dependencies="2 7 12 13 14 16 17 18 19 20 21 22 28 34 35 36 39 40 41 42 43 44 45 46 50 51 52 53 78 79"/>
+    <InitialUnknown valueReference="58" dependencies="2 7 12 13 14 16 17 18 19 20 21 22 29 34 35 36 39 40 41 42 43 44 45 46 50 51 52 53 78 79"/>
+    <InitialUnknown valueReference="59" dependencies="2 7 12 13 14 15 16 17 18 19 20 21 22 30 34 35 36 39 40 41 42 43 44 45 46 50 51 52 53 78 79"/>
+    <InitialUnknown valueReference="60" dependencies="23 43 44 45 46 47 48 49 78 79"/>
+    <InitialUnknown valueReference="61" dependencies="23 43 44 45 46 47 48 49 78 79"/>
+    <InitialUnknown valueReference="62" dependencies="23 43 44 45 46 47 48 49 78 79"/>
+    <InitialUnknown valueReference="63" dependencies="23 43 44 45 46 47 48 49 78 79"/>
+    <InitialUnknown valueReference="64" dependencies="3 4 5 6 7 16 17 18 19 20 21 22 31 39 48 49 50 51 52 53 78 79"/>
+    <InitialUnknown valueReference="65" dependencies="3 4 5 6 7 16 17 18 19 20 21 22 32 39 47 49 50 51 52 53 78 79"/>
+    <InitialUnknown valueReference="66" dependencies="3 4 5 8 33 47 48 50 51 52 53 78 79 82"/>
+    <InitialUnknown valueReference="67" dependencies="9 10 11 24 50 78"/>
+    <InitialUnknown valueReference="68" dependencies="9 10 11 25 51 78"/>
+    <InitialUnknown valueReference="69" dependencies="9 10 11 26 52 78"/>
+    <InitialUnknown valueReference="70" dependencies="9 10 11 27 53 78"/>
+    <InitialUnknown valueReference="71" dependencies="43 44 45 46 78"/>
+    <InitialUnknown valueReference="72" dependencies="43 44 45 46 78"/>
+    <InitialUnknown valueReference="73" dependencies="43 44 45 46 78"/>
+    <InitialUnknown valueReference="74" dependencies="7 16 17 18 19 20 21 22 39 50 51 52 53 78"/>
+    <InitialUnknown valueReference="75" dependencies="2 7 12 13 14 16 17 18 19 20 21 22 28 34 35 36 39 40 41 42 43 44 45 46 50 51 52 53 78 79"/>
+    <InitialUnknown valueReference="76" dependencies="2 7 12 13 14 16 17 18 19 20 21 22 29 34 35 36 39 40 41 42 43 44 45 46 50 51 52 53 78 79"/>
+    <InitialUnknown valueReference="77" dependencies="2 7 12 13 14 15 16 17 18 19 20 21 22 30 34 35 36 39 40 41 42 43 44 45 46 50 51 52 53 78 79"/>
+    <EventIndicator valueReference="81" dependencies="30 34 35 36 39 40 41 42 43 44 45 46 50 51 52 53"/>
   </ModelStructure>
 </fmiModelDescription>

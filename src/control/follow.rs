@@ -23,6 +23,7 @@ use super::setpoint::virtual_setpoint;
 use super::tracking::{Reference, TrackingLaw, VehicleState};
 use super::trail::{TRAIL_CAPACITY, Trail, extend, point_behind, straight};
 use crate::model::Real;
+use crate::physics::layout::RotorLayout;
 use crate::physics::mixer::mix;
 
 /// The guidance parameters, the tracking law's gains, the safety filter's settings and the
@@ -40,6 +41,8 @@ pub struct Params<T> {
     pub safety: SafetyParams<T>,
     pub arm_length: T,
     pub k_m: T,
+    /// The mixer's rotor layout and spins (the plant's, or the mismatch shows).
+    pub rotors: RotorLayout,
 }
 
 /// Where the setpoint comes from.
@@ -388,6 +391,7 @@ pub fn evaluate<T: Real>(
     let wrench = tracked.wrench;
     let c = &p.cascade;
     let mixed = mix(
+        p.rotors,
         wrench.thrust,
         [wrench.torque.x, wrench.torque.y, wrench.torque.z],
         p.arm_length,
@@ -554,6 +558,7 @@ impl Params<f64> {
             },
             arm_length: a.arm_length,
             k_m: a.k_m,
+            rotors: RotorLayout::PLUS,
         }
     }
 }

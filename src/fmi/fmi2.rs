@@ -400,12 +400,12 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, eventInfo: *mut
     unsafe {
         with_instance(c, "fmi2NewDiscreteStates", Some(Op::UpdateDiscreteStates), |inst| {
             let info = out(eventInfo, "fmi2EventInfo")?;
-            let status = inst.event_update();
+            let (status, states_changed) = inst.event_update();
             let next = inst.next_event_time();
             info.new_discrete_states_needed = FMI2_FALSE;
             info.terminate_simulation = FMI2_FALSE;
             info.nominals_of_continuous_states_changed = FMI2_FALSE;
-            info.values_of_continuous_states_changed = FMI2_FALSE;
+            info.values_of_continuous_states_changed = fmi2Boolean::from(states_changed);
             info.next_event_time_defined = fmi2Boolean::from(next.is_some());
             info.next_event_time = next.unwrap_or(0.0);
             Ok(status)

@@ -740,10 +740,13 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
                 for (flag, name) in flags.into_iter().zip(names) {
                     slots.push(out(flag as *mut u8, name)?);
                 }
-                for slot in slots {
-                    *slot = 0;
+                for slot in &mut slots {
+                    **slot = 0;
                 }
-                let status = inst.event_update();
+                let (status, states_changed) = inst.event_update();
+                if let Some(values_changed) = slots.get_mut(3) {
+                    **values_changed = u8::from(states_changed);
+                }
                 let next = inst.next_event_time();
                 *defined = u8::from(next.is_some());
                 *time = next.unwrap_or(0.0);

@@ -253,12 +253,22 @@ impl Instance {
 
     /// ME event mode: the discrete-state update (hysteresis and the like); Warning when the
     /// model read some input in a substituted way (see [`Instance::input_status`]).
-    pub fn event_update(&mut self) -> Status {
+    /// The second value is true when the update changed a continuous state (a touchdown).
+    pub fn event_update(&mut self) -> (Status, bool) {
         self.update();
+        self.state_backup.clear();
+        self.state_backup
+            .extend(self.info.states.iter().map(|&(state, _)| self.store.reals[state]));
         self.model.event_update(&mut self.store);
+        let states_changed = self
+            .info
+            .states
+            .iter()
+            .zip(&self.state_backup)
+            .any(|(&(state, _), &before)| self.store.reals[state].to_bits() != before.to_bits());
         self.dirty = true;
         self.update();
-        self.input_status()
+        (self.input_status(), states_changed)
     }
 
     /// OK, or Warning with the model's logged message when it reads the current inputs in a
@@ -713,7 +723,9 @@ impl Instance {
         self.state_backup
             .extend(states.iter().map(|&(state, _)| self.store.reals[state]));
         self.store.set_time(current);
-        self.rk4.integrate(self.model.as_ref(), &mut self.store, states, h, dt);
+        let events = !self.info.event_indicators.is_empty();
+        self.rk4
+            .integrate(self.model.as_ref(), &mut self.store, states, (h, dt), events);
         self.store.set_time(current + h);
         self.dirty = true;
         if let Some(&(index, _)) = states.iter().find(|&&(state, _)| !self.store.reals[state].is_finite()) {

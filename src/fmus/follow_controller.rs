@@ -25,6 +25,7 @@ use crate::control::safety::{SafetyParams, sampling_margin};
 use crate::control::trail::TRAIL_CAPACITY;
 use crate::math::attitude::{attitude_input, zero_attitude_warning};
 use crate::model::{Context, DefaultExperiment, Model, ModelError, Real, Store, Variable};
+use crate::physics::layout::RotorLayout;
 use crate::variable_table;
 
 variable_table! {
@@ -60,7 +61,7 @@ variable_table! {
         Ixx = Variable::parameter("Ixx", 0.029125, "kg.m2", "Inertia about body x (Quadrotor default)").min(1e-09).max(1000.0),
         Iyy = Variable::parameter("Iyy", 0.029125, "kg.m2", "Inertia about body y (Quadrotor default)").min(1e-09).max(1000.0),
         Izz = Variable::parameter("Izz", 0.055225, "kg.m2", "Inertia about body z (Quadrotor default)").min(1e-09).max(1000.0),
-        arm_length = Variable::parameter("arm_length", 0.255, "m", "Arm length l of the '+' mixer (Quadrotor default)").min(0.001).max(10.0),
+        arm_length = Variable::parameter("arm_length", 0.255, "m", "Arm length l of the mixer (Quadrotor default)").min(0.001).max(10.0),
         k_f = Variable::parameter("k_f", 5.84e-06, "N.s2/rad2", "Rotor thrust coefficient (Quadrotor default)").min(1e-12).max(1.0),
         k_m = Variable::parameter("k_m", 3.5039999999999996e-07, "N.m.s2/rad2", "Rotor drag-torque coefficient (Quadrotor default)").min(0.0).max(1.0),
         w_min = Variable::parameter("w_min", 0.0, "rad/s", "Minimum rotor speed command (Quadrotor default)").min(0.0).max(100000.0),
@@ -141,10 +142,10 @@ variable_table! {
         der_altitude_integral = Variable::derivative("der(altitude_integral)", V::altitude_integral.i(), "m", "Altitude error (anti-windup applied)"),
         der_force_x = Variable::derivative("der(force_x)", V::force_x.i(), "m/s", "Rate of the smoothed force, x"),
         der_force_y = Variable::derivative("der(force_y)", V::force_y.i(), "m/s", "Rate of the smoothed force, y"),
-        rotor_speed_cmd_1 = Variable::output("rotor_speed_cmd_1", "rad/s", "Speed command of rotor 1 (front, body (+l, 0, 0), spins clockwise seen from above; '+' layout as Quadrotor.rotor_speed_cmd_1)"),
-        rotor_speed_cmd_2 = Variable::output("rotor_speed_cmd_2", "rad/s", "Speed command of rotor 2 (left, body (0, +l, 0), spins counter-clockwise seen from above; '+' layout)"),
-        rotor_speed_cmd_3 = Variable::output("rotor_speed_cmd_3", "rad/s", "Speed command of rotor 3 (back, body (-l, 0, 0), spins clockwise seen from above; '+' layout)"),
-        rotor_speed_cmd_4 = Variable::output("rotor_speed_cmd_4", "rad/s", "Speed command of rotor 4 (right, body (0, -l, 0), spins counter-clockwise seen from above; '+' layout)"),
+        rotor_speed_cmd_1 = Variable::output("rotor_speed_cmd_1", "rad/s", "Speed command of rotor 1 ('+': front, body (+l, 0, 0); 'x': front-right, body (+c, -c, 0), c = l/sqrt(2); spins clockwise seen from above, the other way when rotor_1_clockwise = false; the plant's layout and spins must match this controller's)"),
+        rotor_speed_cmd_2 = Variable::output("rotor_speed_cmd_2", "rad/s", "Speed command of rotor 2 ('+': left, body (0, +l, 0); 'x': front-left, body (+c, +c, 0), c = l/sqrt(2); spins counter-clockwise seen from above, the other way when rotor_1_clockwise = false; the plant's layout and spins must match this controller's)"),
+        rotor_speed_cmd_3 = Variable::output("rotor_speed_cmd_3", "rad/s", "Speed command of rotor 3 ('+': back, body (-l, 0, 0); 'x': back-left, body (-c, +c, 0), c = l/sqrt(2); spins clockwise seen from above, the other way when rotor_1_clockwise = false; the plant's layout and spins must match this controller's)"),
+        rotor_speed_cmd_4 = Variable::output("rotor_speed_cmd_4", "rad/s", "Speed command of rotor 4 ('+': right, body (0, -l, 0); 'x': back-right, body (-c, -c, 0), c = l/sqrt(2); spins counter-clockwise seen from above, the other way when rotor_1_clockwise = false; the plant's layout and spins must match this controller's)"),
         setpoint_x = Variable::output("setpoint_x", "m", "Virtual setpoint x"),
         setpoint_y = Variable::output("setpoint_y", "m", "Virtual setpoint y"),
         setpoint_z = Variable::output("setpoint_z", "m", "Virtual setpoint z"),
@@ -181,6 +182,8 @@ variable_table! {
         avoidance_active = Variable::flag_output("avoidance_active", "Avoidance mode (hysteresis state), changed at samples (CS) and events (ME)"),
         rho = Variable::discrete_local("rho", "1", "Vortex direction: +1 counter-clockwise, -1 clockwise, chosen when avoidance engages"),
         switching_function = Variable::local("switching_function", "m", "Event indicator of the hysteresis: d_min - d_off while active, d_min - d_on otherwise"),
+        layout = Variable::text("layout", "+", "Rotor layout of the mixer: '+' (rotor 1 on the nose, seed 000) or 'x' (rotor 1 front-right, 45 deg off the nose); rotors count counter-clockwise seen from above; must be the plant's"),
+        rotor_1_clockwise = Variable::flag("rotor_1_clockwise", true, "Mixer: rotors 1 and 3 spin clockwise seen from above, 2 and 4 counter-clockwise; false: the other way round; must be the plant's"),
     }
     then follow_state::rows()
 }
@@ -214,7 +217,7 @@ fn vec3<T: Real>(v: &[T], a: V, b: V, c: V) -> Vector3<T> {
     Vector3::new(v[a.i()], v[b.i()], v[c.i()])
 }
 
-fn params<T: Real>(v: &[T]) -> Params<T> {
+fn params<T: Real>(store: &Store, v: &[T]) -> Params<T> {
     let r = |slot: V| v[slot.i()];
     Params {
         follow_dist: r(V::follow_dist),
@@ -267,7 +270,12 @@ fn params<T: Real>(v: &[T]) -> Params<T> {
         },
         arm_length: r(V::arm_length),
         k_m: r(V::k_m),
+        rotors: rotor_layout(store),
     }
+}
+
+fn rotor_layout(store: &Store) -> RotorLayout {
+    RotorLayout::from_parameters(&store.strings[V::layout.i()], store.booleans[V::rotor_1_clockwise.i()])
 }
 
 fn options(store: &Store) -> Options {
@@ -387,6 +395,7 @@ impl Model for FollowController {
     }
 
     fn check_parameters(&self, store: &Store) -> Result<(), ModelError> {
+        super::check_layout(&store.strings[V::layout.i()])?;
         let mode = &store.strings[V::setpoint_mode.i()];
         if mode != "trail" && mode != "behind" {
             return Err(ModelError::InvalidValue {
@@ -426,7 +435,7 @@ impl Model for FollowController {
     }
 
     fn equations<T: Real>(&self, store: &Store, v: &mut [T]) {
-        let p = params(v);
+        let p = params(store, v);
         let o = options(store);
         let x = inputs(store, v);
         let d = discrete(store, v);
@@ -497,7 +506,7 @@ impl Model for FollowController {
 
     fn event_update(&self, store: &mut Store) {
         let r = &store.reals;
-        let (p, o, x) = (params(r), options(store), inputs(store, r));
+        let (p, o, x) = (params(store, r), options(store), inputs(store, r));
         let next = discrete_update(
             &p,
             &o,
@@ -579,9 +588,10 @@ impl Model for FollowController {
         // hover near the person with an obstacle point in range and avoidance on, so the
         // field's dependencies show; a tilted, turning state for the attitude terms
         let mut rng = crate::math::rng::SplitMix64::new(0x5eed_0005);
-        (0..3)
-            .map(|_| {
+        (0..4)
+            .map(|k| {
                 let mut s = defaults.clone();
+                super::vary_rotor_layout(&mut s, V::layout.i(), V::rotor_1_clockwise.i(), k);
                 let q = crate::math::attitude::quaternion_from_euler(
                     rng.uniform(-0.2, 0.2),
                     rng.uniform(-0.2, 0.2),
@@ -635,7 +645,7 @@ mod tests {
     #[test]
     fn table_defaults_equal_the_control_modules_iris_defaults() {
         let store = Store::from_table(&variable_table());
-        let from_table = params(&store.reals);
+        let from_table = params(&store, &store.reals);
         let iris = Params::iris();
         assert_eq!(format!("{from_table:?}"), format!("{iris:?}"));
     }

@@ -63,6 +63,25 @@ pub fn load_scene(name: &str, context: &Context) -> Result<World, ModelError> {
         .map_err(|e| ModelError::Failed(format!("scene = \"{name}\": {e}")))
 }
 
+/// Refuses a `layout` parameter that names no rotor layout.
+pub fn check_layout(layout: &str) -> Result<(), ModelError> {
+    match crate::physics::layout::Layout::parse(layout) {
+        Some(_) => Ok(()),
+        None => Err(ModelError::InvalidValue {
+            name: "layout",
+            value: format!("{layout:?}"),
+            reason: "must be \"+\" or \"x\"".to_owned(),
+        }),
+    }
+}
+
+/// Probe point `k`'s rotor layout: "+" and "x" in turn, rotor 1's spin flipped every other
+/// pair, so the probed structure covers every layout's torque terms.
+pub fn vary_rotor_layout(store: &mut crate::model::Store, layout: usize, rotor_1_clockwise: usize, k: usize) {
+    store.set_string(layout, if k % 2 == 0 { "+" } else { "x" }.to_owned());
+    store.booleans[rotor_1_clockwise] = k % 4 < 2;
+}
+
 #[cfg(test)]
 mod tests {
     use super::registry;

@@ -270,7 +270,8 @@ impl Loop {
                 Some(period) => sampled_euler(model, store, &info.states, time + h, period),
                 None => {
                     let dt = store.reals[1];
-                    unit.rk4.integrate(model, store, &info.states, h, dt);
+                    let events = !info.event_indicators.is_empty();
+                    unit.rk4.integrate(model, store, &info.states, (h, dt), events);
                 }
             }
             store.set_time(time + h);

@@ -1,12 +1,15 @@
 //! The `Quadrotor` FMU: the plant of docs/conventions.md (rigid body, four rotors with
-//! first-order motor lag, "+" mixer, gravity, linear drag against the wind, optional ground
-//! and ceiling effect, external wrench). Equations: [`crate::physics::quadrotor`].
+//! first-order motor lag in a "+" or "x" layout, gravity, linear drag against the wind, ground
+//! contact, optional ground and ceiling effect, external wrench). Equations:
+//! [`crate::physics::quadrotor`], [`crate::physics::layout`], [`crate::physics::ground`].
 
 use nalgebra::{Quaternion, Vector3};
 
 use crate::math::attitude::euler_zyx;
 use crate::model::{Context, DefaultExperiment, Model, ModelError, Real, Store, Variable};
 use crate::physics::airframe::Airframe;
+use crate::physics::ground::{contact_indicator, hold_on_ground, touchdown, touches_down};
+use crate::physics::layout::RotorLayout;
 use crate::physics::quadrotor::{QuadrotorInputs, QuadrotorParams, QuadrotorState, quadrotor_response};
 use crate::variable_table;
 
@@ -24,7 +27,7 @@ variable_table! {
         Ixx = Variable::parameter("Ixx", AF.inertia[0], "kg.m2", "Moment of inertia about body x (Iris, PX4 iris.sdf)").min(1e-9).max(1e3),
         Iyy = Variable::parameter("Iyy", AF.inertia[1], "kg.m2", "Moment of inertia about body y (Iris, PX4 iris.sdf)").min(1e-9).max(1e3),
         Izz = Variable::parameter("Izz", AF.inertia[2], "kg.m2", "Moment of inertia about body z (Iris, PX4 iris.sdf)").min(1e-9).max(1e3),
-        arm_length = Variable::parameter("arm_length", AF.arm_length, "m", "Distance l from the center to each rotor axis, '+' layout").min(1e-3).max(10.0),
+        arm_length = Variable::parameter("arm_length", AF.arm_length, "m", "Distance l from the center to each rotor axis").min(1e-3).max(10.0),
         k_f = Variable::parameter("k_f", AF.k_f, "N.s2/rad2", "Rotor thrust coefficient, T_i = k_f w_i^2 (PX4 motorConstant)").min(1e-12).max(1.0),
         k_m = Variable::parameter("k_m", AF.k_m, "N.m.s2/rad2", "Rotor drag-torque coefficient, tau_i = k_m w_i^2 (PX4 momentConstant x k_f)").min(0.0).max(1.0),
         tau_motor = Variable::parameter("tau_motor", AF.tau_motor, "s", "Motor time constant of the first-order speed lag (PX4 timeConstantUp)").min(1e-4).max(10.0),
@@ -42,10 +45,10 @@ variable_table! {
         ceiling_k1 = Variable::parameter("ceiling_k1", 6.924, "1", "Ceiling-effect constant k1 (seed 001, Sanchez-Cuevas 2017)").min(1e-3).max(1e3),
         ceiling_k2 = Variable::parameter("ceiling_k2", 3.782, "m", "Ceiling-effect constant k2 (seed 001, Sanchez-Cuevas 2017)").min(1e-3).max(1e3),
         k_norm = Variable::parameter("k_norm", 1.0, "1/s", "Gain of the quaternion norm stabilization k_norm (1 - |q|^2) q").min(0.0).max(1e3),
-        rotor_speed_cmd_1 = Variable::input("rotor_speed_cmd_1", hover(), "rad/s", "Speed command of rotor 1 (front, body (+l, 0, 0), spins clockwise seen from above; '+' layout, l = arm_length)"),
-        rotor_speed_cmd_2 = Variable::input("rotor_speed_cmd_2", hover(), "rad/s", "Speed command of rotor 2 (left, body (0, +l, 0), spins counter-clockwise seen from above; '+' layout, l = arm_length)"),
-        rotor_speed_cmd_3 = Variable::input("rotor_speed_cmd_3", hover(), "rad/s", "Speed command of rotor 3 (back, body (-l, 0, 0), spins clockwise seen from above; '+' layout, l = arm_length)"),
-        rotor_speed_cmd_4 = Variable::input("rotor_speed_cmd_4", hover(), "rad/s", "Speed command of rotor 4 (right, body (0, -l, 0), spins counter-clockwise seen from above; '+' layout, l = arm_length)"),
+        rotor_speed_cmd_1 = Variable::input("rotor_speed_cmd_1", hover(), "rad/s", "Speed command of rotor 1 ('+': front, body (+l, 0, 0); 'x': front-right, body (+c, -c, 0), c = l/sqrt(2); spins clockwise seen from above, the other way when rotor_1_clockwise = false)"),
+        rotor_speed_cmd_2 = Variable::input("rotor_speed_cmd_2", hover(), "rad/s", "Speed command of rotor 2 ('+': left, body (0, +l, 0); 'x': front-left, body (+c, +c, 0), c = l/sqrt(2); spins counter-clockwise seen from above, the other way when rotor_1_clockwise = false)"),
+        rotor_speed_cmd_3 = Variable::input("rotor_speed_cmd_3", hover(), "rad/s", "Speed command of rotor 3 ('+': back, body (-l, 0, 0); 'x': back-left, body (-c, +c, 0), c = l/sqrt(2); spins clockwise seen from above, the other way when rotor_1_clockwise = false)"),
+        rotor_speed_cmd_4 = Variable::input("rotor_speed_cmd_4", hover(), "rad/s", "Speed command of rotor 4 ('+': right, body (0, -l, 0); 'x': back-right, body (-c, -c, 0), c = l/sqrt(2); spins counter-clockwise seen from above, the other way when rotor_1_clockwise = false)"),
         force_ext_x = Variable::input("force_ext_x", 0.0, "N", "External force on the vehicle, world x (east)"),
         force_ext_y = Variable::input("force_ext_y", 0.0, "N", "External force on the vehicle, world y (north)"),
         force_ext_z = Variable::input("force_ext_z", 0.0, "N", "External force on the vehicle, world z (up)"),
@@ -68,10 +71,10 @@ variable_table! {
         p = Variable::state_output("p", 0.0, "rad/s", "Body rate about body x (roll rate)").display("deg/s"),
         q = Variable::state_output("q", 0.0, "rad/s", "Body rate about body y (pitch rate)").display("deg/s"),
         r = Variable::state_output("r", 0.0, "rad/s", "Body rate about body z (yaw rate)").display("deg/s"),
-        rotor_speed_1 = Variable::state_output("rotor_speed_1", hover(), "rad/s", "Speed of rotor 1 (front, body (+l, 0, 0), spins clockwise seen from above; '+' layout)").nominal(1000.0),
-        rotor_speed_2 = Variable::state_output("rotor_speed_2", hover(), "rad/s", "Speed of rotor 2 (left, body (0, +l, 0), spins counter-clockwise seen from above; '+' layout)").nominal(1000.0),
-        rotor_speed_3 = Variable::state_output("rotor_speed_3", hover(), "rad/s", "Speed of rotor 3 (back, body (-l, 0, 0), spins clockwise seen from above; '+' layout)").nominal(1000.0),
-        rotor_speed_4 = Variable::state_output("rotor_speed_4", hover(), "rad/s", "Speed of rotor 4 (right, body (0, -l, 0), spins counter-clockwise seen from above; '+' layout)").nominal(1000.0),
+        rotor_speed_1 = Variable::state_output("rotor_speed_1", hover(), "rad/s", "Speed of rotor 1 ('+': front, body (+l, 0, 0); 'x': front-right, body (+c, -c, 0), c = l/sqrt(2); spins clockwise seen from above, the other way when rotor_1_clockwise = false)").nominal(1000.0),
+        rotor_speed_2 = Variable::state_output("rotor_speed_2", hover(), "rad/s", "Speed of rotor 2 ('+': left, body (0, +l, 0); 'x': front-left, body (+c, +c, 0), c = l/sqrt(2); spins counter-clockwise seen from above, the other way when rotor_1_clockwise = false)").nominal(1000.0),
+        rotor_speed_3 = Variable::state_output("rotor_speed_3", hover(), "rad/s", "Speed of rotor 3 ('+': back, body (-l, 0, 0); 'x': back-left, body (-c, +c, 0), c = l/sqrt(2); spins clockwise seen from above, the other way when rotor_1_clockwise = false)").nominal(1000.0),
+        rotor_speed_4 = Variable::state_output("rotor_speed_4", hover(), "rad/s", "Speed of rotor 4 ('+': right, body (0, -l, 0); 'x': back-right, body (-c, -c, 0), c = l/sqrt(2); spins counter-clockwise seen from above, the other way when rotor_1_clockwise = false)").nominal(1000.0),
         der_x = Variable::derivative("der(x)", V::x.i(), "m/s", "Time derivative of x"),
         der_y = Variable::derivative("der(y)", V::y.i(), "m/s", "Time derivative of y"),
         der_z = Variable::derivative("der(z)", V::z.i(), "m/s", "Time derivative of z"),
@@ -96,6 +99,11 @@ variable_table! {
         ax = Variable::output("ax", "m/s2", "Acceleration, world x"),
         ay = Variable::output("ay", "m/s2", "Acceleration, world y"),
         az = Variable::output("az", "m/s2", "Acceleration, world z"),
+        layout = Variable::text("layout", "+", "Rotor layout: '+' (rotor 1 on the nose, seed 000) or 'x' (rotor 1 front-right, 45 deg off the nose); rotors count counter-clockwise seen from above, at arm_length from the center"),
+        ground_contact = Variable::flag("ground_contact", true, "The ground z = 0 holds the vehicle: it rests there level while the net force points down and lifts off when the free vertical acceleration reaches 0; a landing and a takeoff are state events (ME) or are checked after every internal step (CS). Off: nothing stops a fall"),
+        on_ground = Variable::discrete_flag("on_ground", "The vehicle rests on the ground (set by a touchdown, cleared by a takeoff)"),
+        contact_indicator = Variable::local("contact_indicator", "1", "Event indicator of the ground contact: the height z [m] in flight, the free vertical acceleration [m/s2] on the ground; a landing and a takeoff are its sign changes (1 with ground_contact off)"),
+        rotor_1_clockwise = Variable::flag("rotor_1_clockwise", true, "Rotors 1 and 3 spin clockwise seen from above (their drag torque on the body is about +z), rotors 2 and 4 counter-clockwise; false: the other way round"),
     }
 }
 
@@ -119,7 +127,17 @@ impl Quadrotor {
     fn right_hand_side<T: Real>(store: &Store, v: &mut [T]) {
         let params = Self::params(store, v);
         let response = quadrotor_response(&params, &Self::state(v), &Self::inputs(v));
-        let d = response.derivative;
+        let mut d = response.derivative;
+        let contact = store.booleans[V::ground_contact.i()];
+        let on_ground = contact && store.booleans[V::on_ground.i()];
+        v[V::contact_indicator.i()] = if contact {
+            contact_indicator(on_ground, v[V::z.i()], d.velocity.z)
+        } else {
+            T::one()
+        };
+        if on_ground {
+            hold_on_ground(&mut d);
+        }
         write3(v, [V::der_x, V::der_y, V::der_z], &d.position);
         write3(v, [V::der_vx, V::der_vy, V::der_vz], &d.velocity);
         write3(v, [V::ax, V::ay, V::az], &d.velocity);
@@ -145,6 +163,10 @@ impl Quadrotor {
             mass: v[V::mass.i()],
             inertia: vec3(v, V::Ixx, V::Iyy, V::Izz),
             arm_length: v[V::arm_length.i()],
+            rotors: RotorLayout::from_parameters(
+                &store.strings[V::layout.i()],
+                store.booleans[V::rotor_1_clockwise.i()],
+            ),
             k_f: v[V::k_f.i()],
             k_m: v[V::k_m.i()],
             tau_motor: v[V::tau_motor.i()],
@@ -173,6 +195,17 @@ impl Quadrotor {
         }
     }
 
+    fn write_state(v: &mut [f64], x: &QuadrotorState<f64>) {
+        write3(v, [V::x, V::y, V::z], &x.position);
+        write3(v, [V::vx, V::vy, V::vz], &x.velocity);
+        v[V::qw.i()] = x.attitude.w;
+        write3(v, [V::qx, V::qy, V::qz], &x.attitude.imag());
+        write3(v, [V::p, V::q, V::r], &x.body_rates);
+        for (i, w) in x.rotor_speeds.iter().enumerate() {
+            v[V::rotor_speed_1.i() + i] = *w;
+        }
+    }
+
     fn inputs<T: Real>(v: &[T]) -> QuadrotorInputs<T> {
         QuadrotorInputs {
             rotor_speed_cmd: [
@@ -191,7 +224,7 @@ impl Quadrotor {
 
 impl Model for Quadrotor {
     const IDENTIFIER: &'static str = "Quadrotor";
-    const DESCRIPTION: &'static str = "Quadrotor plant: rigid body, four rotors with first-order motor lag, '+' mixer, drag, wind, optional ground/ceiling effect";
+    const DESCRIPTION: &'static str = "Quadrotor plant: rigid body, four rotors with first-order motor lag ('+' or 'x' layout), drag, wind, ground contact, optional ground/ceiling effect";
 
     fn variables() -> Vec<Variable> {
         variable_table()
@@ -211,6 +244,7 @@ impl Model for Quadrotor {
     }
 
     fn check_parameters(&self, store: &Store) -> Result<(), ModelError> {
+        super::check_layout(&store.strings[V::layout.i()])?;
         let r = &store.reals;
         if r[V::w_max.i()] <= r[V::w_min.i()] {
             return Err(ModelError::invalid(
@@ -239,6 +273,8 @@ impl Model for Quadrotor {
         for i in slots {
             store.reals[i] /= norm;
         }
+        // a vehicle that starts on (or under) the ground rests there from the start
+        self.event_update(store);
         Ok(())
     }
 
@@ -251,11 +287,57 @@ impl Model for Quadrotor {
         Self::right_hand_side(store, v);
     }
 
+    fn event_indicators() -> Vec<usize> {
+        vec![V::contact_indicator.i()]
+    }
+
+    /// The ground contact's discrete update: a touchdown rests the vehicle on the ground
+    /// (see [`crate::physics::ground`]) unless it would lift off at once; a vehicle on the
+    /// ground lifts off when its free vertical acceleration is no longer negative.
+    fn event_update(&self, store: &mut Store) {
+        if !store.booleans[V::ground_contact.i()] {
+            return;
+        }
+        let on_ground = store.booleans[V::on_ground.i()];
+        if !on_ground && !touches_down(store.reals[V::z.i()], store.reals[V::vz.i()]) {
+            return;
+        }
+        if !on_ground {
+            let landed = touchdown(&Self::state(&store.reals));
+            Self::write_state(&mut store.reals, &landed);
+        }
+        let params = Self::params(store, &store.reals);
+        let free = quadrotor_response(&params, &Self::state(&store.reals), &Self::inputs(&store.reals));
+        store.booleans[V::on_ground.i()] = free.derivative.velocity.z < 0.0;
+    }
+
+    fn check_discrete_states(&self, store: &Store) -> Result<(), ModelError> {
+        let r = &store.reals;
+        if store.booleans[V::on_ground.i()]
+            && [V::z, V::vx, V::vy, V::vz, V::p, V::q, V::r]
+                .iter()
+                .any(|slot| r[slot.i()] != 0.0)
+        {
+            return Err(ModelError::Failed(format!(
+                "on_ground is set, but the vehicle is at z = {} m moving at ({}, {}, {}) m/s, rates ({}, {}, {}) rad/s: a vehicle on the ground is at z = 0 and at rest",
+                r[V::z.i()],
+                r[V::vx.i()],
+                r[V::vy.i()],
+                r[V::vz.i()],
+                r[V::p.i()],
+                r[V::q.i()],
+                r[V::r.i()]
+            )));
+        }
+        Ok(())
+    }
+
     fn probe_points(defaults: &Store) -> Vec<Store> {
         let mut rng = crate::math::rng::SplitMix64::new(0x5eed_0001);
-        (0..3)
-            .map(|_| {
+        (0..4)
+            .map(|k| {
                 let mut s = defaults.clone();
+                super::vary_rotor_layout(&mut s, V::layout.i(), V::rotor_1_clockwise.i(), k);
                 s.booleans[V::ground_effect.i()] = true;
                 s.booleans[V::ceiling_effect.i()] = true;
                 let r = &mut s.reals;
@@ -287,6 +369,10 @@ impl Model for Quadrotor {
                 for i in 0..4 {
                     r[V::rotor_speed_1.i() + i] = rng.uniform(200.0, 1000.0);
                     r[V::rotor_speed_cmd_1.i() + i] = rng.uniform(200.0, 1000.0);
+                }
+                if k == 3 {
+                    // on the ground: the contact indicator is the free vertical acceleration
+                    s.booleans[V::on_ground.i()] = true;
                 }
                 s
             })

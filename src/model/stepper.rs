@@ -98,12 +98,24 @@ impl Rk4 {
         store.set_time(t + h);
     }
 
-    /// Integrates over `h` with internal step `dt`.
-    pub fn integrate(&mut self, model: &dyn DynModel, store: &mut Store, states: &[(usize, usize)], h: f64, dt: f64) {
+    /// Integrates over `h` with internal step `dt`. With `events` (a model with state events,
+    /// such as the plant's ground contact), the discrete update runs after every substep:
+    /// an event is handled at the end of the substep in which it happened.
+    pub fn integrate(
+        &mut self,
+        model: &dyn DynModel,
+        store: &mut Store,
+        states: &[(usize, usize)],
+        (h, dt): (f64, f64),
+        events: bool,
+    ) {
         let (n, regular, last) = Self::substeps(h, dt);
         for i in 0..n {
             let step = if i + 1 == n { last } else { regular };
             self.step(model, store, states, step);
+            if events {
+                model.event_update(store);
+            }
         }
     }
 }

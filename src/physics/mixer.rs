@@ -1,13 +1,14 @@
 //! Allocation, the mixer (seed 000, "Mixing"): collective thrust and body torques to rotor
-//! thrusts and rotor speed commands w_i = sqrt(T_i / k_f), "+" layout. It is the inverse of
-//! the forward geometry beside it ([`super::rotors::mixer_torques`]), and its tests hold the
-//! two against each other.
+//! thrusts and rotor speed commands w_i = sqrt(T_i / k_f), for either layout. It is the
+//! inverse of the forward geometry ([`RotorLayout::torques`]), and its tests hold the two
+//! against each other.
 //!
 //! Saturation priority: roll and pitch torque first (they keep the vehicle upright), then the
 //! collective thrust (it keeps the altitude), then yaw torque (a heading error is harmless for
 //! a while). Roll/pitch differential thrust is scaled down only if it alone exceeds the rotor
 //! range; the collective then moves as far as the range allows; the yaw part gets what is left.
 
+use super::layout::RotorLayout;
 use crate::model::Real;
 
 /// The mixer's output.
@@ -30,21 +31,23 @@ fn smallest<T: Real>(values: &[T; 4]) -> T {
 }
 
 /// Allocates (T, tau) to the four rotors within [k_f w_min^2, k_f w_max^2] per rotor.
-/// Inverse of T = sum T_i, tau_x = l (T2 - T4), tau_y = l (T3 - T1),
-/// tau_z = (k_m / k_f) (T1 - T2 + T3 - T4).
-pub fn mix<T: Real>(thrust: T, torque: [T; 3], arm_length: T, k_f: T, k_m: T, speed_limits: (T, T)) -> Mixed<T> {
+/// Inverse of T = sum T_i, (tau_x, tau_y) of the layout ([`RotorLayout::attitude_thrusts`]),
+/// tau_z = (k_m / k_f) sum s_i T_i with the spin signs s_i.
+pub fn mix<T: Real>(
+    rotors: RotorLayout,
+    thrust: T,
+    torque: [T; 3],
+    arm_length: T,
+    k_f: T,
+    k_m: T,
+    speed_limits: (T, T),
+) -> Mixed<T> {
     let (t_min, t_max) = (
         k_f * speed_limits.0 * speed_limits.0,
         k_f * speed_limits.1 * speed_limits.1,
     );
-    let two_l = arm_length * T::from(2.0);
-    let yaw_signs = [T::one(), -T::one(), T::one(), -T::one()];
-    let mut attitude = [
-        -torque[1] / two_l,
-        torque[0] / two_l,
-        torque[1] / two_l,
-        -torque[0] / two_l,
-    ];
+    let yaw_signs = rotors.yaw_signs().map(T::from);
+    let mut attitude = rotors.attitude_thrusts(torque[0], torque[1], arm_length);
     let mut saturated = false;
     let spread = largest(&attitude) - smallest(&attitude);
     if spread > t_max - t_min {
@@ -83,15 +86,19 @@ mod tests {
     const KM: f64 = 0.06 * 5.84e-6;
 
     /// The plant's forward geometry applied to the mixer's thrusts.
-    fn wrench(t: &[f64; 4]) -> [f64; 4] {
+    fn wrench_of(rotors: RotorLayout, t: &[f64; 4]) -> [f64; 4] {
         let speeds = t.map(|thrust| (thrust / KF).sqrt());
-        let tau = super::super::rotors::mixer_torques(t, &speeds, L, KM);
+        let tau = rotors.torques(t, &speeds, L, KM);
         [t.iter().sum(), tau.x, tau.y, tau.z]
+    }
+
+    fn wrench(t: &[f64; 4]) -> [f64; 4] {
+        wrench_of(RotorLayout::PLUS, t)
     }
 
     #[test]
     fn unsaturated_mixing_inverts_the_plus_geometry() {
-        let m = mix(15.0_f64, [0.3, -0.2, 0.05], L, KF, KM, (0.0, 1100.0));
+        let m = mix(RotorLayout::PLUS, 15.0_f64, [0.3, -0.2, 0.05], L, KF, KM, (0.0, 1100.0));
         let w = wrench(&m.thrusts);
         for (a, b) in w.iter().zip([15.0, 0.3, -0.2, 0.05]) {
             assert!((a - b).abs() < 1e-12, "{w:?}");
@@ -104,14 +111,34 @@ mod tests {
     fn saturation_keeps_roll_and_pitch_first_then_thrust_then_yaw() {
         let t_max = KF * 1100.0 * 1100.0;
         // a big yaw demand near full thrust: roll/pitch exact, thrust kept, yaw cut
-        let m = mix(4.0_f64 * t_max - 2.0, [0.2, 0.1, 5.0], L, KF, KM, (0.0, 1100.0));
+        let m = mix(
+            RotorLayout::PLUS,
+            4.0_f64 * t_max - 2.0,
+            [0.2, 0.1, 5.0],
+            L,
+            KF,
+            KM,
+            (0.0, 1100.0),
+        );
         let w = wrench(&m.thrusts);
         assert!(m.saturated && (w[1] - 0.2).abs() < 1e-9 && (w[2] - 0.1).abs() < 1e-9);
         assert!(w[3] < 5.0 && w[3] >= 0.0);
         assert!(m.thrusts.iter().all(|&t| t <= t_max + 1e-12 && t >= 0.0));
         // a roll demand beyond the range: scaled, but the sign and the ratio to pitch kept
-        let m = mix(10.0_f64, [10.0, 5.0, 0.0], L, KF, KM, (0.0, 1100.0));
+        let m = mix(RotorLayout::PLUS, 10.0_f64, [10.0, 5.0, 0.0], L, KF, KM, (0.0, 1100.0));
         let w = wrench(&m.thrusts);
         assert!(m.saturated && w[1] > 0.0 && (w[1] / w[2] - 2.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn unsaturated_mixing_inverts_every_layout() {
+        for rotors in RotorLayout::ALL {
+            let m = mix(rotors, 15.0_f64, [0.3, -0.2, 0.05], L, KF, KM, (0.0, 1100.0));
+            let w = wrench_of(rotors, &m.thrusts);
+            for (a, b) in w.iter().zip([15.0, 0.3, -0.2, 0.05]) {
+                assert!((a - b).abs() < 1e-12, "{rotors:?}: {w:?}");
+            }
+            assert!(!m.saturated);
+        }
     }
 }

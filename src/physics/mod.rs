@@ -4,6 +4,8 @@
 
 pub mod aerodynamics;
 pub mod airframe;
+pub mod ground;
+pub mod layout;
 pub mod mixer;
 pub mod quadrotor;
 pub mod rigid_body;

@@ -4,8 +4,9 @@
 use nalgebra::{Quaternion, Vector3};
 
 use super::aerodynamics::{body_drag_force, ceiling_effect_factor, ground_effect_factor};
+use super::layout::RotorLayout;
 use super::rigid_body::{angular_acceleration, linear_acceleration};
-use super::rotors::{mixer_torques, motor_speed_derivative, rotor_thrust};
+use super::rotors::{motor_speed_derivative, rotor_thrust};
 use crate::math::attitude::{quaternion_derivative, rotation_matrix};
 use crate::model::Real;
 
@@ -15,6 +16,8 @@ pub struct QuadrotorParams<T> {
     pub mass: T,
     pub inertia: Vector3<T>,
     pub arm_length: T,
+    /// Where the rotors sit and which way they spin.
+    pub rotors: RotorLayout,
     pub k_f: T,
     pub k_m: T,
     pub tau_motor: T,
@@ -83,7 +86,7 @@ pub fn quadrotor_response<T: Real>(
     let factor = thrust_factor(p, x.position.z);
     let thrusts = x.rotor_speeds.map(|w| rotor_thrust(w, p.k_f, factor));
     let thrust = thrusts[0] + thrusts[1] + thrusts[2] + thrusts[3];
-    let torque = mixer_torques(&thrusts, &x.rotor_speeds, p.arm_length, p.k_m) + u.torque_ext;
+    let torque = p.rotors.torques(&thrusts, &x.rotor_speeds, p.arm_length, p.k_m) + u.torque_ext;
     let force = body_drag_force(&rotation, &x.velocity, &u.wind, &p.drag) + u.force_ext;
     let mut rotor_speeds = x.rotor_speeds;
     for (i, w_dot) in rotor_speeds.iter_mut().enumerate() {
