@@ -28,9 +28,10 @@ from . import DIST, cli, fmu_path
 from .parameters import ParameterError
 from .scenario import Scenario
 from .ssp import DEFAULT_SCENARIO
-from .wiring import load
+from .wiring import WIRING_FILE, load, start_values
 
 OUT = DIST / "fmi3" / "PersonFollowingContainer.fmu"
+# by model: every instance of it exposes "<instance>.<variable>"
 OUTPUTS = {"Quadrotor": ["x", "y", "z", "roll", "pitch", "yaw"], "PersonTarget": ["x", "y"],
            "ProximitySensors": ["clearance"]}
 TOKEN = "{6d7c1c55-quadfmu-container-person-following}"
@@ -47,14 +48,15 @@ def _variable(name: str, source: ModelVariable, causality: str, start=None) -> M
     return v
 
 
-def configuration(scenario=DEFAULT_SCENARIO, stop: float = 36.0) -> Configuration:
-    wiring = load()
-    components, variables = {}, {}
-    for name in wiring.order:
-        path = fmu_path(name, "fmi3")
+def configuration(scenario=DEFAULT_SCENARIO, stop: float = 36.0, wiring_file=WIRING_FILE) -> Configuration:
+    wiring = load(wiring_file)
+    components, variables, outputs_of = {}, {}, {}
+    for unit in wiring.units:
+        path = fmu_path(unit.model, "fmi3")
         md = read_model_description(str(path))
-        components[name] = Component(name=name, filename=path, modelDescription=md)
-        variables[name] = {v.name: v for v in md.modelVariables}
+        components[unit.name] = Component(name=unit.name, filename=path, modelDescription=md)
+        variables[unit.name] = {v.name: v for v in md.modelVariables}
+        outputs_of[unit.name] = OUTPUTS.get(unit.model, [])
     md = ModelDescription(fmiVersion="3.0", modelName="PersonFollowingContainer", instantiationToken=TOKEN,
                           description="The four quadfmu FMUs wired by wiring/person_following.json in fmpy's container",
                           generationTool="quadfmu.container (fmpy.container_fmu)")
@@ -62,7 +64,7 @@ def configuration(scenario=DEFAULT_SCENARIO, stop: float = 36.0) -> Configuratio
     md.coSimulation.fixedInternalStepSize = wiring.step
     md.defaultExperiment = DefaultExperiment(startTime="0.0", stopTime=str(stop), stepSize=str(wiring.step))
     mappings = {}
-    for name, values in Scenario.of(scenario).start_values().items():
+    for name, values in start_values(wiring, Scenario.of(scenario).start_values()).items():
         for variable, value in values.items():
             if isinstance(value, str):
                 # the container runtime has no String variables: the FMU's own start value is used
@@ -70,11 +72,11 @@ def configuration(scenario=DEFAULT_SCENARIO, stop: float = 36.0) -> Configuratio
                     raise ParameterError(f"fmpy's container runtime cannot set the String {name}.{variable} = "
                                          f"{value!r} (the FMU's start value {variables[name][variable].start!r} is used)")
                 continue
-            label = f"{name}.{variable}_start" if variable in OUTPUTS.get(name, []) else f"{name}.{variable}"
+            label = f"{name}.{variable}_start" if variable in outputs_of[name] else f"{name}.{variable}"
             container_variable = _variable(label, variables[name][variable], "parameter", value)
             mappings[container_variable] = [(components[name], variables[name][variable])]
-    for name, outputs in OUTPUTS.items():
-        for variable in outputs:
+    for name in (u.name for model in OUTPUTS for u in wiring.units if u.model == model):
+        for variable in outputs_of[name]:
             container_variable = _variable(f"{name}.{variable}", variables[name][variable], "output")
             mappings[container_variable] = [(components[name], variables[name][variable])]
     # the runtime keeps value reference 0 for the time and numbers the mapped variables from 1
@@ -96,12 +98,12 @@ def configuration(scenario=DEFAULT_SCENARIO, stop: float = 36.0) -> Configuratio
                          connections=connections, variableMappings=mappings)
 
 
-def build(out: pathlib.Path = OUT, scenario=DEFAULT_SCENARIO) -> pathlib.Path:
+def build(out: pathlib.Path = OUT, scenario=DEFAULT_SCENARIO, wiring_file=WIRING_FILE) -> pathlib.Path:
     out.parent.mkdir(parents=True, exist_ok=True)
     if out.exists():
         out.unlink()
     with tempfile.TemporaryDirectory() as work:
-        create_container_fmu(configuration(scenario), pathlib.Path(work), out)
+        create_container_fmu(configuration(scenario, wiring_file=wiring_file), pathlib.Path(work), out)
     return out
 
 

@@ -1,10 +1,13 @@
-"""A fixed-step co-simulation master over fmpy for the four FMUs of the closed loop.
+"""A fixed-step co-simulation master over fmpy for the FMU instances of a wiring file (the four
+FMUs of the closed loop by default, `wiring/person_following.json`; any other file, such as
+`wiring/two_drones.json`, with `wiring=`).
 
 Order and step: every `wiring.step` (2 ms, the controller's sample period) the master sets
 each FMU's inputs in the wiring order PersonTarget, ProximitySensors, FollowController,
 Quadrotor, reading the outputs it needs just before: the sensors get the plant's pose (a
 function of its state), the controller gets the plant, the person and the fresh sensor
 readings, and the plant gets the fresh rotor commands. Then all four FMUs step from t to t + h.
+With several instances of a model the order is the wiring's unit order.
 This is Gauss-Seidel through the direct-feedthrough chain sensors -> controller -> plant
 input at the same instant: a sampled controller with a zero-order hold and no extra delay.
 Jacobi (everyone reads the previous step's outputs) would add a step of delay per link.
@@ -23,9 +26,9 @@ from . import fmu_path
 from .progress import Progress
 from .scenario import Scenario
 from .values import set_values
-from .wiring import load
+from .wiring import WIRING_FILE, Wiring, check, load, start_values
 
-RECORD = {
+RECORD = {  # by model: every instance of it is recorded as "<instance>.<variable>"
     "Quadrotor": ["x", "y", "z", "vx", "vy", "roll", "pitch", "yaw", "thrust",
                   "rotor_speed_1", "rotor_speed_2", "rotor_speed_3", "rotor_speed_4"],
     "PersonTarget": ["x", "y", "yaw", "speed", "arrived"],
@@ -38,10 +41,12 @@ RECORD = {
 
 
 class Unit:
-    """One FMU instance with typed value references."""
+    """One FMU instance with typed value references: instance `name` of `model` (by default
+    the FMU named like the instance)."""
 
-    def __init__(self, name: str, version: str, directory: str, path=None):
-        path = path or fmu_path(name, version)
+    def __init__(self, name: str, version: str, directory: str, path=None, model: str | None = None):
+        self.model = model or name
+        path = path or fmu_path(self.model, version)
         self.md = read_model_description(str(path))
         self.version = version
         self.var = {v.name: v for v in self.md.modelVariables}
@@ -67,18 +72,24 @@ class Unit:
 
 
 class CoSimulation:
-    """The four FMUs wired by `wiring/person_following.json`, stepped by a fixed-step master."""
+    """The FMU instances of a wiring file (`wiring/person_following.json` unless told),
+    stepped by a fixed-step master."""
 
-    def __init__(self, scenario, version: str = "fmi3", fmus: dict | None = None):
+    def __init__(self, scenario, version: str = "fmi3", fmus: dict | None = None, wiring=WIRING_FILE):
         """`scenario`: a Scenario or its dict form; `fmus` may name other .fmu files for some
-        units (the fmpy floor benchmark)."""
+        units (the fmpy floor benchmark); `wiring`: a wiring file or a loaded Wiring. Each unit
+        starts from its model's start values in the scenario and its own literal bindings and
+        offsets (`wiring.start_values`)."""
         self.scenario = Scenario.of(scenario)
-        self.wiring = load()
+        self.wiring = wiring if isinstance(wiring, Wiring) else load(wiring)
         self.step = self.wiring.step
         self.directory = tempfile.mkdtemp(prefix="quadfmu-cosim-")
-        starts = self.scenario.start_values()  # checks the scene and the start before any FMU loads
+        # checks the scene and the start before any FMU loads
+        starts = start_values(self.wiring, self.scenario.start_values())
         fmus = fmus or {}
-        self.units = {name: Unit(name, version, f"{self.directory}/{name}", fmus.get(name)) for name in self.wiring.order}
+        self.units = {u.name: Unit(u.name, version, f"{self.directory}/{u.name}", fmus.get(u.name), u.model)
+                      for u in self.wiring.units}
+        check(self.wiring, {name: unit.var for name, unit in self.units.items()})
         for name, unit in self.units.items():
             unit.set_start(starts.get(name, {}))
             if version == "fmi2":
@@ -114,7 +125,7 @@ class CoSimulation:
 
     def record_row(self) -> list[float]:
         row = [self.time]
-        for name, names in RECORD.items():
+        for name, names in self._recorded():
             unit = self.units[name]
             reals = [n for n in names if not unit.is_bool(n)]
             bools = [n for n in names if unit.is_bool(n)]
@@ -123,9 +134,12 @@ class CoSimulation:
             row.extend(values[n] for n in names)
         return row
 
-    @staticmethod
-    def columns() -> list[str]:
-        return ["time"] + [f"{fmu}.{n}" for fmu, names in RECORD.items() for n in names]
+    def _recorded(self) -> list[tuple[str, list[str]]]:
+        """(instance, variables) in RECORD's model order, each model's instances in unit order."""
+        return [(u.name, names) for model, names in RECORD.items() for u in self.wiring.units if u.model == model]
+
+    def columns(self) -> list[str]:
+        return ["time"] + [f"{unit}.{n}" for unit, names in self._recorded() for n in names]
 
     def run(self, stop: float, every: int = 5, progress: bool = True) -> np.ndarray:
         """Runs to `stop`, recording every `every` steps; returns a structured array."""

@@ -1,6 +1,6 @@
 """The SSP package of the closed loop, generated from `wiring/person_following.json`:
-`dist/PersonFollowing.ssp` holds SystemStructure.ssd (the four FMUs, their connectors and the
-64 connections), the four FMI 2 FMUs in resources/, and a parameter-value file with the default
+`dist/PersonFollowing.ssp` holds SystemStructure.ssd (a component per unit: the four FMUs, their
+connectors and the 64 connections), the four FMI 2 FMUs in resources/, and a parameter-value file with the default
 scenario's start values (scene, person seed, the drone's start pose at the scenario's setpoint,
 and every --set), bound at the system level with component-qualified names ("Quadrotor.x").
 
@@ -25,7 +25,7 @@ from fmpy import read_model_description
 from . import DIST, fmu_path
 from . import cli
 from .scenario import Scenario
-from .wiring import load
+from .wiring import WIRING_FILE, load, start_values
 
 SSD = "http://ssp-standard.org/SSP1/SystemStructureDescription"
 SSC = "http://ssp-standard.org/SSP1/SystemStructureCommon"
@@ -48,10 +48,11 @@ def _literal(value) -> str:
     return ("true" if value else "false") if isinstance(value, bool) else repr(value) if isinstance(value, float) else str(value)
 
 
-def system_structure(scenario=DEFAULT_SCENARIO, stop: float = 36.0) -> tuple[str, str]:
-    """The SystemStructure.ssd and the .ssv texts."""
-    wiring = load()
-    starts = Scenario.of(scenario).start_values()
+def system_structure(scenario=DEFAULT_SCENARIO, stop: float = 36.0, wiring_file=WIRING_FILE) -> tuple[str, str]:
+    """The SystemStructure.ssd and the .ssv texts: one component per unit of the wiring, named
+    as the unit, its source the unit's model's FMU."""
+    wiring = load(wiring_file)
+    starts = start_values(wiring, Scenario.of(scenario).start_values())
     used: dict[str, dict[str, str]] = {name: {} for name in wiring.order}
     for name, values in starts.items():
         for variable in values:
@@ -64,10 +65,11 @@ def system_structure(scenario=DEFAULT_SCENARIO, stop: float = 36.0) -> tuple[str
              '  <ssd:System name="PersonFollowing">',
              f'    <ssd:ParameterBindings><ssd:ParameterBinding source="{SSV_RESOURCE}"/></ssd:ParameterBindings>',
              '    <ssd:Elements>']
-    for name in wiring.order:
-        md = read_model_description(str(fmu_path(name, "fmi2")))
+    for unit in wiring.units:
+        name = unit.name
+        md = read_model_description(str(fmu_path(unit.model, "fmi2")))
         types = {v.name: v.type for v in md.modelVariables}
-        lines.append(f'      <ssd:Component name={quoteattr(name)} type="application/x-fmu-sharedlibrary" source="resources/{name}.fmu">')
+        lines.append(f'      <ssd:Component name={quoteattr(name)} type="application/x-fmu-sharedlibrary" source="resources/{unit.model}.fmu">')
         lines.append("        <ssd:Connectors>")
         for variable, kind in used[name].items():
             lines.append(f"          <ssd:Connector name={quoteattr(variable)} kind=\"{kind}\"><ssc:{types[variable]}/></ssd:Connector>")
@@ -90,18 +92,18 @@ def system_structure(scenario=DEFAULT_SCENARIO, stop: float = 36.0) -> tuple[str
     return "\n".join(lines), ssv
 
 
-def build(out: pathlib.Path = DIST / "PersonFollowing.ssp", scenario=DEFAULT_SCENARIO) -> pathlib.Path:
-    ssd, ssv = system_structure(scenario)
+def build(out: pathlib.Path = DIST / "PersonFollowing.ssp", scenario=DEFAULT_SCENARIO, wiring_file=WIRING_FILE) -> pathlib.Path:
+    ssd, ssv = system_structure(scenario, wiring_file=wiring_file)
     out.parent.mkdir(parents=True, exist_ok=True)
     with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:
         z.writestr("SystemStructure.ssd", ssd)
         z.writestr(SSV_RESOURCE, ssv)
-        for name in load().order:
-            z.write(fmu_path(name, "fmi2"), f"resources/{name}.fmu")
+        for model in dict.fromkeys(u.model for u in load(wiring_file).units):
+            z.write(fmu_path(model, "fmi2"), f"resources/{model}.fmu")
     return out
 
 
-def simulate(path: pathlib.Path = DIST / "PersonFollowing.ssp", stop: float = 30.0):
+def simulate(path: pathlib.Path = DIST / "PersonFollowing.ssp", stop: float = 30.0, wiring_file=WIRING_FILE):
     """Runs the package through fmpy's SSP master with the package's own parameter set.
 
     fmpy's master can set Real, Integer and Boolean values but not Strings, so the String
@@ -111,15 +113,16 @@ def simulate(path: pathlib.Path = DIST / "PersonFollowing.ssp", stop: float = 30
     from fmpy.ssp.ssd import read_ssv
 
     parameters = read_ssv(str(path), resource=SSV_RESOURCE)
+    wiring = load(wiring_file)
     strings = [p for p in parameters.parameters if p.type == "String"]
     parameters.parameters = [p for p in parameters.parameters if p.type != "String"]
     for p in strings:
         component, variable = p.name.split(".", 1)
-        md = read_model_description(str(fmu_path(component, "fmi2")))
+        md = read_model_description(str(fmu_path(wiring.unit(component).model, "fmi2")))
         start = next(v.start for v in md.modelVariables if v.name == variable)
         if start != p.value:
             raise ValueError(f"fmpy's SSP master cannot set the String {p.name} = {p.value!r}; the FMU's start value is {start!r}")
-    return simulate_ssp(str(path), stop_time=stop, step_size=load().step, parameter_set=parameters)
+    return simulate_ssp(str(path), stop_time=stop, step_size=wiring.step, parameter_set=parameters)
 
 
 @cli.one_line_errors

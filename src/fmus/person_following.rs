@@ -5,11 +5,12 @@
 
 use std::sync::Arc;
 
-use crate::model::stepper::{Rk4, sampled_euler};
-use crate::model::{Context, DefaultExperiment, DynModel, Model, ModelError, ModelInfo, Real, Store, Variable};
+use crate::model::composite::{Loop, Tap, Wiring};
+use crate::model::{Causality, Context, DefaultExperiment, Model, ModelError, Real, Store, Value, Variable};
+use crate::scene::Scene;
 use crate::variable_table;
 
-use super::wiring::{Wiring, resolve};
+use super::wiring::{WIRING_JSON, resolve};
 use super::{by_identifier, load_scene};
 
 variable_table! {
@@ -71,49 +72,11 @@ variable_table! {
     }
 }
 
-/// One sub-model with its values, stepped as its own FMU would be. The model object is
-/// shared: after initialization a model only reads itself (its equations take `&self`).
-struct Unit {
-    info: &'static ModelInfo,
-    model: Arc<dyn DynModel>,
-    store: Store,
-    rk4: Rk4,
-    /// See [`Wiring::read_before_exchanged`]: false skips a dead evaluation per step (for the
-    /// sensors, a whole ray query).
-    evaluate_after_step: bool,
-}
-
-impl Clone for Unit {
-    fn clone(&self) -> Self {
-        Self {
-            info: self.info,
-            model: Arc::clone(&self.model),
-            store: self.store.clone(),
-            rk4: self.rk4.clone(),
-            evaluate_after_step: self.evaluate_after_step,
-        }
-    }
-
-    fn clone_from(&mut self, source: &Self) {
-        self.info = source.info;
-        self.model = Arc::clone(&source.model);
-        self.store.clone_from(&source.store);
-        self.rk4.clone_from(&source.rk4);
-        self.evaluate_after_step = source.evaluate_after_step;
-    }
-}
-
-impl std::fmt::Debug for Unit {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Unit({})", self.info.identifier)
-    }
-}
-
-/// The closed loop. Its copies (the FMI layer's per-step working copy) reuse their
-/// allocations: `clone_from` goes down to the units' stores.
+/// The closed loop, once initialized. Its copies (the FMI layer's per-step working copy)
+/// reuse their allocations: `clone_from` goes down to the units' stores.
 #[derive(Debug, Default)]
 pub struct PersonFollowing {
-    loop_: Option<Loop>,
+    loop_: Option<(Loop, Taps)>,
 }
 
 impl Clone for PersonFollowing {
@@ -128,35 +91,8 @@ impl Clone for PersonFollowing {
     }
 }
 
-#[derive(Debug)]
-struct Loop {
-    wiring: Arc<Wiring>,
-    units: Vec<Unit>,
-    taps: Taps,
-}
-
-impl Clone for Loop {
-    fn clone(&self) -> Self {
-        Self {
-            wiring: Arc::clone(&self.wiring),
-            units: self.units.clone(),
-            taps: self.taps,
-        }
-    }
-
-    fn clone_from(&mut self, source: &Self) {
-        self.wiring = Arc::clone(&source.wiring);
-        self.units.clone_from(&source.units);
-        self.taps = source.taps;
-    }
-}
-
-/// A sub-model variable, resolved once: (unit, slot).
-#[derive(Clone, Copy, Debug)]
-struct Tap(usize, usize);
-
-/// Every sub-model variable the metrics read, resolved by name when the loop is built (so a
-/// step looks nothing up by name).
+/// Every sub-model variable the metrics read, resolved by unit instance name when the loop
+/// is built (so a step looks nothing up by name).
 #[derive(Clone, Copy, Debug)]
 struct Taps {
     drone: [Tap; 6],
@@ -173,37 +109,27 @@ struct Taps {
     blocked: Tap,
 }
 
-fn tap(units: &[Unit], identifier: &str, name: &str) -> Result<Tap, ModelError> {
-    let unit = units
-        .iter()
-        .position(|u| u.info.identifier == identifier)
-        .ok_or_else(|| ModelError::Failed(format!("the loop has no {identifier}")))?;
-    Ok(Tap(unit, index(units[unit].info, name)?))
-}
-
-fn taps<const N: usize>(units: &[Unit], identifier: &str, names: [&str; N]) -> Result<[Tap; N], ModelError> {
-    let mut out = [Tap(0, 0); N];
-    for (slot, name) in out.iter_mut().zip(names) {
-        *slot = tap(units, identifier, name)?;
-    }
-    Ok(out)
-}
+/// The units of `wiring/person_following.json` the metrics read.
+const DRONE: &str = "Quadrotor";
+const PERSON: &str = "PersonTarget";
+const SENSORS: &str = "ProximitySensors";
+const CONTROLLER: &str = "FollowController";
 
 impl Taps {
-    fn resolve(units: &[Unit]) -> Result<Self, ModelError> {
+    fn resolve(w: &Wiring) -> Result<Self, ModelError> {
         Ok(Self {
-            drone: taps(units, "Quadrotor", ["x", "y", "z", "roll", "pitch", "yaw"])?,
-            attitude: taps(units, "Quadrotor", ["qw", "qx", "qy", "qz"])?,
-            person: taps(units, "PersonTarget", ["x", "y", "yaw"])?,
-            arrived: tap(units, "PersonTarget", "arrived")?,
-            clearance: tap(units, "ProximitySensors", "clearance")?,
-            rotor_commands: taps(units, "FollowController", ROTOR_COMMANDS)?,
-            speed_limits: taps(units, "FollowController", ["w_min", "w_max"])?,
-            avoidance_active: tap(units, "FollowController", "avoidance_active")?,
-            setpoint: taps(units, "FollowController", ["setpoint_x", "setpoint_y"])?,
-            barrier: tap(units, "FollowController", "barrier")?,
-            filter_correction: tap(units, "FollowController", "filter_correction")?,
-            blocked: tap(units, "FollowController", "blocked")?,
+            drone: Tap::resolve_all(w, DRONE, ["x", "y", "z", "roll", "pitch", "yaw"])?,
+            attitude: Tap::resolve_all(w, DRONE, ["qw", "qx", "qy", "qz"])?,
+            person: Tap::resolve_all(w, PERSON, ["x", "y", "yaw"])?,
+            arrived: Tap::resolve(w, PERSON, "arrived")?,
+            clearance: Tap::resolve(w, SENSORS, "clearance")?,
+            rotor_commands: Tap::resolve_all(w, CONTROLLER, ROTOR_COMMANDS)?,
+            speed_limits: Tap::resolve_all(w, CONTROLLER, ["w_min", "w_max"])?,
+            avoidance_active: Tap::resolve(w, CONTROLLER, "avoidance_active")?,
+            setpoint: Tap::resolve_all(w, CONTROLLER, ["setpoint_x", "setpoint_y"])?,
+            barrier: Tap::resolve(w, CONTROLLER, "barrier")?,
+            filter_correction: Tap::resolve(w, CONTROLLER, "filter_correction")?,
+            blocked: Tap::resolve(w, CONTROLLER, "blocked")?,
         })
     }
 }
@@ -215,70 +141,42 @@ const ROTOR_COMMANDS: [&str; 4] = [
     "rotor_speed_cmd_4",
 ];
 
-fn index(info: &ModelInfo, name: &str) -> Result<usize, ModelError> {
-    info.variables
+/// The values a wiring's bindings may name: every PersonFollowing parameter by its name, and
+/// the scene's drone start as `drone.x`, `drone.y`, `drone.z` and the yaw quaternion's
+/// `drone.qw`, `drone.qz`.
+pub fn host_value(store: &Store, scene: &Scene, name: &str) -> Option<Value> {
+    let (start, yaw) = (scene.drone.start, scene.drone.yaw);
+    let derived = match name {
+        "drone.x" => Some(start[0]),
+        "drone.y" => Some(start[1]),
+        "drone.z" => Some(start[2]),
+        "drone.qw" => Some((yaw / 2.0).cos()),
+        "drone.qz" => Some((yaw / 2.0).sin()),
+        _ => None,
+    };
+    if let Some(x) = derived {
+        return Some(Value::Real(x));
+    }
+    let table = variable_table();
+    let index = table
         .iter()
-        .position(|v| v.name == name)
-        .ok_or_else(|| ModelError::Failed(format!("{} has no variable {name}", info.identifier)))
+        .position(|v| v.name == name && v.causality == Causality::Parameter)?;
+    Some(store.value(&table, index))
 }
 
-impl Loop {
-    fn real(&self, tap: Tap) -> f64 {
-        self.units[tap.0].store.reals[tap.1]
-    }
-
-    fn flag(&self, tap: Tap) -> bool {
-        self.units[tap.0].store.booleans[tap.1]
-    }
-
-    /// Every unit computes its outputs from its store.
-    fn evaluate_all(&mut self) {
-        for unit in &mut self.units {
-            unit.info.evaluate(unit.model.as_ref(), &mut unit.store);
-        }
-    }
-
-    /// The exchange at the current time, as the Python master does it: in wiring order each
-    /// unit gets its inputs and recomputes (so the sensors see the plant's pose, the controller
-    /// the fresh readings, the plant the fresh commands). Every unit's outputs must be current
-    /// (after `step`, or [`Loop::evaluate_all`]).
-    fn exchange(&mut self) {
-        for target in 0..self.units.len() {
-            for &link in self.wiring.links_into(target) {
-                let source = &self.units[link.source].store;
-                let (real, boolean) = (source.reals[link.output], source.booleans[link.output]);
-                let dest = &mut self.units[link.target].store;
-                if link.boolean {
-                    dest.booleans[link.input] = boolean;
-                } else {
-                    dest.reals[link.input] = real;
-                }
-            }
-            let unit = &mut self.units[target];
-            unit.info.evaluate(unit.model.as_ref(), &mut unit.store);
-        }
-    }
-
-    /// Every unit steps from `time` over `h` as its FMU's doStep does. The outputs the
-    /// exchange does not read before recomputing them are left to the exchange (the results
-    /// are the same: an evaluation is a function of the store).
-    fn step(&mut self, time: f64, h: f64) {
-        for unit in &mut self.units {
-            let (model, info, store) = (unit.model.as_ref(), unit.info, &mut unit.store);
-            store.set_time(time);
-            match model.co_simulation_step(store) {
-                Some(period) => sampled_euler(model, store, &info.states, time + h, period),
-                None => {
-                    let dt = store.reals[1];
-                    unit.rk4.integrate(model, store, &info.states, h, dt);
-                }
-            }
-            store.set_time(time + h);
-            if unit.evaluate_after_step {
-                info.evaluate(model, store);
-            }
-        }
-    }
+/// Builds the composite engine's loop for `wiring_json` with this PersonFollowing store's
+/// parameters (and its scene) as the host values, at the store's time. PersonFollowing runs
+/// `wiring/person_following.json`; any other wiring over the same host values runs the same
+/// way (the two-drone loop in the tests).
+pub fn build_loop(wiring_json: &str, store: &Store, context: &Context) -> Result<Loop, ModelError> {
+    let wiring = resolve(wiring_json, by_identifier).map_err(ModelError::Failed)?;
+    let scene = load_scene(&store.strings[V::scene.i()], context)?.scene;
+    Loop::build(
+        Arc::new(wiring),
+        store.time(),
+        &|name| host_value(store, &scene, name),
+        context,
+    )
 }
 
 impl Model for PersonFollowing {
@@ -311,131 +209,31 @@ impl Model for PersonFollowing {
     }
 
     fn initialize(&mut self, store: &mut Store, context: &Context) -> Result<(), ModelError> {
-        let wiring = resolve(super::wiring::WIRING_JSON, by_identifier).map_err(ModelError::Failed)?;
-        let scene_name = store.strings[V::scene.i()].clone();
-        let scene = load_scene(&scene_name, context)?.scene;
-        let mut units = Vec::with_capacity(wiring.units.len());
-        for &info in &wiring.units {
-            let mut sub = info.defaults();
-            sub.set_time(store.time());
-            let set_real = |s: &mut Store, name: &str, value: f64| index(info, name).map(|i| s.reals[i] = value);
-            match info.identifier {
-                "Quadrotor" => {
-                    let (start, yaw) = (scene.drone.start, scene.drone.yaw);
-                    for (name, value) in [
-                        ("x", start[0]),
-                        ("y", start[1]),
-                        ("z", start[2]),
-                        ("qw", (yaw / 2.0).cos()),
-                        ("qz", (yaw / 2.0).sin()),
-                    ] {
-                        set_real(&mut sub, name, value)?;
-                    }
-                }
-                "ProximitySensors" => {
-                    sub.set_string(index(info, "scene")?, scene_name.clone());
-                    set_real(&mut sub, "range_noise_std", store.reals[V::range_noise_std.i()])?;
-                    set_real(&mut sub, "dropout_probability", store.reals[V::dropout_probability.i()])?;
-                    sub.integers[index(info, "noise_seed")?] = store.integers[V::noise_seed.i()];
-                }
-                "PersonTarget" => {
-                    sub.set_string(index(info, "scene")?, scene_name.clone());
-                    sub.integers[index(info, "seed")?] = store.integers[V::person_seed.i()];
-                    sub.booleans[index(info, "loop_walk")?] = store.booleans[V::loop_walk.i()];
-                }
-                "FollowController" => {
-                    sub.set_string(
-                        index(info, "setpoint_mode")?,
-                        store.strings[V::setpoint_mode.i()].clone(),
-                    );
-                    for (name, flag) in [
-                        ("safety_filter", V::safety_filter),
-                        ("avoidance_enabled", V::avoidance_enabled),
-                        ("blending", V::blending),
-                        ("hysteresis", V::hysteresis),
-                        ("smoothing", V::smoothing),
-                        ("saturation", V::saturation),
-                    ] {
-                        sub.booleans[index(info, name)?] = store.booleans[flag.i()];
-                    }
-                    set_real(&mut sub, "follow_dist", store.reals[V::follow_dist.i()])?;
-                    set_real(&mut sub, "altitude", store.reals[V::altitude.i()])?;
-                    for (name, slot) in [
-                        ("yaw_scan", V::yaw_scan),
-                        ("yaw_scan_period", V::yaw_scan_period),
-                        ("safety_margin", V::safety_margin),
-                        ("cbf_rate", V::cbf_rate),
-                        ("cbf_delay", V::cbf_delay),
-                        ("memory_merge", V::memory_merge),
-                    ] {
-                        set_real(&mut sub, name, store.reals[slot.i()])?;
-                    }
-                }
-                _ => {}
-            }
-            let mut model = info.new_model();
-            model
-                .check_parameters(&sub)
-                .map_err(|e| ModelError::Failed(format!("{}: {e}", info.identifier)))?;
-            let sub_context = Context {
-                resources: context.resources.clone(),
-                co_simulation: true,
-            };
-            model
-                .initialize(&mut sub, &sub_context)
-                .map_err(|e| ModelError::Failed(format!("{}: {e}", info.identifier)))?;
-            let rk4 = Rk4::new(info.states.len(), sub.reals.len());
-            units.push(Unit {
-                info,
-                model: Arc::from(model),
-                store: sub,
-                rk4,
-                evaluate_after_step: wiring.read_before_exchanged(units.len()),
-            });
-        }
-        let taps = Taps::resolve(&units)?;
-        let mut the_loop = Loop {
-            wiring: Arc::new(wiring),
-            units,
-            taps,
-        };
-        the_loop.evaluate_all();
-        the_loop.exchange();
-        for unit in &mut the_loop.units {
-            unit.model.event_update(&mut unit.store);
-        }
-        the_loop.evaluate_all();
-        the_loop.exchange();
+        let the_loop = build_loop(WIRING_JSON, store, context)?;
+        let taps = Taps::resolve(the_loop.wiring())?;
         store.reals[V::min_clearance.i()] = f64::MAX;
         store.reals[V::min_barrier.i()] = f64::MAX;
         store.reals[V::last_avoidance_time.i()] = -1.0;
         let now = store.time();
-        record(&the_loop, store, 0.0, now);
-        self.loop_ = Some(the_loop);
+        record(&the_loop, &taps, store, 0.0, now);
+        self.loop_ = Some((the_loop, taps));
         Ok(())
     }
 
     fn equations<T: Real>(&self, _store: &Store, _reals: &mut [T]) {}
 
     fn advance(&mut self, store: &mut Store, h: f64) -> Option<Result<(), ModelError>> {
-        let Some(the_loop) = self.loop_.as_mut() else {
+        let Some((the_loop, taps)) = self.loop_.as_mut() else {
             return Some(Err(ModelError::Failed("PersonFollowing is not initialized".to_owned())));
         };
         let start = store.time();
-        let (n, regular, last) = Rk4::substeps(h, the_loop.wiring.step);
-        let mut time = start;
-        for k in 0..n {
-            let dt = if k + 1 == n { last } else { regular };
-            // the loop is exchanged already: at initialization and at the end of every sub-step
-            the_loop.step(time, dt);
-            time = if k + 1 == n { start + h } else { time + dt };
-            the_loop.exchange();
+        the_loop.advance(start, h, |the_loop, dt, time| {
             let was_active = store.booleans[V::avoidance_active.i()];
-            record(the_loop, store, dt, time);
+            record(the_loop, taps, store, dt, time);
             if store.booleans[V::avoidance_active.i()] != was_active {
                 store.reals[V::avoidance_switches.i()] += 1.0;
             }
-        }
+        });
         Some(Ok(()))
     }
 
@@ -449,12 +247,11 @@ impl Model for PersonFollowing {
 }
 
 /// Copies the units' outputs into the store and accumulates the metrics over `dt`.
-fn record(l: &Loop, store: &mut Store, dt: f64, now: f64) {
+fn record(l: &Loop, t: &Taps, store: &mut Store, dt: f64, now: f64) {
     {
         let r = &mut store.reals;
-        let t = &l.taps;
-        let [x, y, z, roll, pitch, yaw] = t.drone.map(|tap| l.real(tap));
-        let [px, py, person_yaw] = t.person.map(|tap| l.real(tap));
+        let [x, y, z, roll, pitch, yaw] = t.drone.map(|tap| tap.real(l));
+        let [px, py, person_yaw] = t.person.map(|tap| tap.real(l));
         r[V::x.i()] = x;
         r[V::y.i()] = y;
         r[V::z.i()] = z;
@@ -463,7 +260,7 @@ fn record(l: &Loop, store: &mut Store, dt: f64, now: f64) {
         r[V::yaw.i()] = yaw;
         let norm = t
             .attitude
-            .map(|tap| l.real(tap))
+            .map(|tap| tap.real(l))
             .iter()
             .map(|c| c * c)
             .sum::<f64>()
@@ -473,16 +270,16 @@ fn record(l: &Loop, store: &mut Store, dt: f64, now: f64) {
         r[V::person_y.i()] = py;
         r[V::person_yaw.i()] = person_yaw;
         r[V::follow_error.i()] = ((x - px).hypot(y - py) - r[V::follow_dist.i()]).abs();
-        let clearance = l.real(l.taps.clearance) - r[V::drone_radius.i()];
+        let clearance = t.clearance.real(l) - r[V::drone_radius.i()];
         r[V::clearance.i()] = clearance;
         r[V::min_clearance.i()] = r[V::min_clearance.i()].min(clearance);
         if clearance < r[V::clearance_threshold.i()] {
             r[V::time_below_threshold.i()] += dt;
         }
         store.booleans[V::collision.i()] |= clearance < 0.0;
-        let [w_min, w_max] = l.taps.speed_limits.map(|tap| l.real(tap));
-        let saturated = l.taps.rotor_commands.iter().any(|&tap| {
-            let w = l.real(tap);
+        let [w_min, w_max] = t.speed_limits.map(|tap| tap.real(l));
+        let saturated = t.rotor_commands.iter().any(|&tap| {
+            let w = tap.real(l);
             w >= w_max || w <= w_min
         });
         let r = &mut store.reals;
@@ -493,27 +290,27 @@ fn record(l: &Loop, store: &mut Store, dt: f64, now: f64) {
         } else {
             r[V::saturation_stretch.i()] = 0.0;
         }
-        if l.flag(l.taps.avoidance_active) {
+        if t.avoidance_active.flag(l) {
             r[V::last_avoidance_time.i()] = now;
         }
-        let [sx, sy] = l.taps.setpoint.map(|tap| l.real(tap));
+        let [sx, sy] = t.setpoint.map(|tap| tap.real(l));
         r[V::setpoint_x.i()] = sx;
         r[V::setpoint_y.i()] = sy;
         r[V::setpoint_error.i()] = (x - sx).hypot(y - sy);
-        let barrier = l.real(l.taps.barrier);
+        let barrier = t.barrier.real(l);
         r[V::barrier.i()] = barrier;
         r[V::min_barrier.i()] = r[V::min_barrier.i()].min(barrier);
-        let correction = l.real(l.taps.filter_correction);
+        let correction = t.filter_correction.real(l);
         r[V::filter_correction.i()] = correction;
         if correction > 0.01 {
             r[V::filter_active_time.i()] += dt;
         }
-        let blocked = l.flag(l.taps.blocked);
+        let blocked = t.blocked.flag(l);
         if blocked {
             r[V::blocked_time.i()] += dt;
         }
         store.booleans[V::blocked.i()] = blocked;
-        store.booleans[V::avoidance_active.i()] = l.flag(l.taps.avoidance_active);
-        store.booleans[V::arrived.i()] = l.flag(l.taps.arrived);
+        store.booleans[V::avoidance_active.i()] = t.avoidance_active.flag(l);
+        store.booleans[V::arrived.i()] = t.arrived.flag(l);
     }
 }

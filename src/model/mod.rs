@@ -6,6 +6,7 @@
 #![forbid(unsafe_code)]
 
 pub mod admissible;
+pub mod composite;
 mod dynamic;
 pub mod stepper;
 mod store;

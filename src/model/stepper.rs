@@ -138,6 +138,22 @@ pub fn sampled_euler(model: &dyn DynModel, store: &mut Store, states: &[(usize, 
     store.set_time(end);
 }
 
+/// One Co-Simulation step of a model from `start` over `h`, as its FMU's doStep advances
+/// the states: a sampled model by [`sampled_euler`] at its period, any other by RK4 at the
+/// store's internal step (`reals[1]`). The time ends at `start + h`; the outputs are left to
+/// the caller (they are a function of the store). A composite's units step by this.
+pub fn cs_step(model: &dyn DynModel, store: &mut Store, states: &[(usize, usize)], rk4: &mut Rk4, start: f64, h: f64) {
+    store.set_time(start);
+    match model.co_simulation_step(store) {
+        Some(period) => sampled_euler(model, store, states, start + h, period),
+        None => {
+            let dt = store.reals[1];
+            rk4.integrate(model, store, states, h, dt);
+        }
+    }
+    store.set_time(start + h);
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
