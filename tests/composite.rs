@@ -1,0 +1,113 @@
+//! The composite engine run from wiring files alone (no FMU around it): the two-drone loop of
+//! `wiring/two_drones.json`, built by the same engine and host values as PersonFollowing.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+use std::path::PathBuf;
+
+use quadfmu::fmus::by_identifier;
+use quadfmu::fmus::person_following::build_loop;
+use quadfmu::model::composite::{Loop, Tap};
+use quadfmu::model::{Context, Store};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn context() -> Context {
+    Context {
+        resources: Some(root()),
+        co_simulation: true,
+    }
+}
+
+fn wiring(name: &str) -> String {
+    std::fs::read_to_string(root().join("wiring").join(name)).unwrap()
+}
+
+/// PersonFollowing's default parameters on `scene`: the host values of every loop here.
+fn host(scene: &str) -> Store {
+    let info = by_identifier("PersonFollowing").unwrap();
+    let mut store = info.defaults();
+    let index = info.variables.iter().position(|v| v.name == "scene").unwrap();
+    store.set_string(index, scene.to_owned());
+    store
+}
+
+fn position(l: &Loop, unit: &str) -> [f64; 3] {
+    Tap::resolve_all(l.wiring(), unit, ["x", "y", "z"])
+        .unwrap()
+        .map(|t| t.real(l))
+}
+
+fn value(l: &Loop, unit: &str, name: &str) -> f64 {
+    Tap::resolve(l.wiring(), unit, name).unwrap().real(l)
+}
+
+#[test]
+fn two_drones_follow_one_person_and_the_first_flies_exactly_as_person_following() {
+    let store = host("open");
+    let ctx = context();
+    let mut two = build_loop(&wiring("two_drones.json"), &store, &ctx).unwrap();
+    let mut one = build_loop(&wiring("person_following.json"), &store, &ctx).unwrap();
+    let info = by_identifier("PersonFollowing").unwrap();
+    let mut fmu = info.new_model();
+    let mut fmu_store = store.clone();
+    fmu.initialize(&mut fmu_store, &ctx).unwrap();
+    let (h, steps) = (0.01, 1200);
+    let (mut closest, mut worst_follow) = (f64::MAX, 0.0_f64);
+    for k in 0..steps {
+        let t = k as f64 * h;
+        two.advance(t, h, |_, _, _| {});
+        one.advance(t, h, |_, _, _| {});
+        fmu_store.set_time(t);
+        fmu.advance(&mut fmu_store, h).unwrap().unwrap();
+        let d1 = position(&two, "drone1");
+        let single = position(&one, "Quadrotor");
+        let x = ["x", "y", "z"].map(|n| {
+            let i = info.variables.iter().position(|v| v.name == n).unwrap();
+            fmu_store.reals[i]
+        });
+        // drone 1 has its own units and the shared person: it is the single loop, bit for bit
+        assert_eq!(d1.map(f64::to_bits), single.map(f64::to_bits), "t = {}", t + h);
+        assert_eq!(d1.map(f64::to_bits), x.map(f64::to_bits), "t = {}", t + h);
+        let d2 = position(&two, "drone2");
+        closest = closest.min((d1[0] - d2[0]).hypot(d1[1] - d2[1]));
+        if t > 5.0 {
+            for i in [1, 2] {
+                let (drone, controller) = (format!("drone{i}"), format!("controller{i}"));
+                let p = position(&two, &drone);
+                let setpoint = [
+                    value(&two, &controller, "setpoint_x"),
+                    value(&two, &controller, "setpoint_y"),
+                ];
+                worst_follow = worst_follow.max((p[0] - setpoint[0]).hypot(p[1] - setpoint[1]));
+            }
+        }
+    }
+    let (d1, d2) = (position(&two, "drone1"), position(&two, "drone2"));
+    let person = [value(&two, "person", "x"), value(&two, "person", "y")];
+    println!(
+        "after 12 s: drone1 {d1:?}, drone2 {d2:?}, person {person:?}; closest approach {closest:.3} m, worst setpoint error after 5 s {worst_follow:.3} m"
+    );
+    // both follow (each within 0.5 m of its own setpoint), drone 2 about 1 m to drone 1's side
+    assert!(worst_follow < 0.5, "{worst_follow}");
+    assert!(closest > 0.6, "{closest}");
+    assert!(person[0] > -14.0, "the person walked: {person:?}");
+    for d in [d1, d2] {
+        let distance = (d[0] - person[0]).hypot(d[1] - person[1]);
+        assert!((0.6..2.5).contains(&distance), "{distance}");
+    }
+}
+
+#[test]
+fn a_wiring_naming_a_value_the_host_lacks_is_refused_before_anything_runs() {
+    let text = wiring("two_drones.json").replacen("\"person_seed\"", "\"person_sed\"", 1);
+    let e = build_loop(&text, &host("open"), &context()).unwrap_err().to_string();
+    assert!(
+        e.contains("unit person: parameter seed: the host has no value person_sed"),
+        "{e}"
+    );
+    let text = wiring("two_drones.json").replacen("\"seed\": \"person_seed\"", "\"seed\": \"scene\"", 1);
+    let e = build_loop(&text, &host("open"), &context()).unwrap_err().to_string();
+    assert!(e.contains("is an Integer, and the host's scene is a String"), "{e}");
+}
