@@ -1,7 +1,7 @@
 //! The Co-Simulation solver: classic fixed-step RK4 over any model's continuous states,
 //! inputs held constant over the communication step (zero-order hold).
 
-use super::{DynModel, Store};
+use super::{DynModel, ModelInfo, Store};
 
 /// Reusable RK4 buffers (no allocation per step). They are a workspace, not state: every
 /// step overwrites them before reading them, so a copy only needs buffers of the same sizes.
@@ -148,6 +148,23 @@ pub fn sampled_euler(model: &dyn DynModel, store: &mut Store, states: &[(usize, 
         store.reals = reals;
     }
     store.set_time(end);
+}
+
+/// One Co-Simulation step of a model from `start` over `h`, as its FMU's doStep advances
+/// the states: a sampled model by [`sampled_euler`] at its period, any other by RK4 at the
+/// store's internal step (`reals[1]`). The time ends at `start + h`; the outputs are left to
+/// the caller (they are a function of the store). A composite's units step by this.
+pub fn cs_step(model: &dyn DynModel, info: &ModelInfo, store: &mut Store, rk4: &mut Rk4, start: f64, h: f64) {
+    store.set_time(start);
+    match model.co_simulation_step(store) {
+        Some(period) => sampled_euler(model, store, &info.states, start + h, period),
+        None => {
+            let dt = store.reals[1];
+            let events = !info.event_indicators.is_empty();
+            rk4.integrate(model, store, &info.states, (h, dt), events);
+        }
+    }
+    store.set_time(start + h);
 }
 
 #[cfg(test)]
