@@ -1,7 +1,8 @@
 //! `cargo run --release -p fmu-build`: builds the quadfmu shared library in release against a
 //! glibc 2.17 baseline (`cargo zigbuild` and zig from `.venv`), writes every modelDescription.xml
 //! into `modelDescription/`, lays out each FMU and zips it to `dist/fmi2/<modelIdentifier>.fmu`
-//! and `dist/fmi3/<modelIdentifier>.fmu`.
+//! and `dist/fmi3/<modelIdentifier>.fmu`, and lists them all in `dist/manifest.json` (see
+//! `manifest.rs`).
 
 use std::fs;
 use std::io::Write;
@@ -12,6 +13,8 @@ use anyhow::{Context, Result, bail};
 use quadfmu::description::{fmi2_model_description, fmi3_model_description};
 use quadfmu::fmus::registry;
 use zip::write::SimpleFileOptions;
+
+mod manifest;
 
 /// The repository root (the parent of this crate).
 fn root() -> PathBuf {
@@ -164,6 +167,7 @@ fn run() -> Result<()> {
     let root = root();
     let library_path = build_library(&root)?;
     let library = fs::read(&library_path).with_context(|| format!("reading {}", library_path.display()))?;
+    let mut entries = Vec::new();
     for info in registry() {
         let id = info.identifier;
         let xml2 = fmi2_model_description(info);
@@ -192,7 +196,11 @@ fn run() -> Result<()> {
             info.variables.len(),
             info.token
         );
+        entries.push(manifest::entry(info, &[("fmi2", &xml2), ("fmi3", &xml3)]));
     }
+    let text = manifest::manifest(entries).context("serializing the manifest")?;
+    fs::write(root.join("dist/manifest.json"), text).context("writing dist/manifest.json")?;
+    println!("wrote dist/manifest.json ({} models)", registry().len());
     Ok(())
 }
 
