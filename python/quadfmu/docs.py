@@ -8,15 +8,15 @@ units, start values and descriptions), from the checked-in modelDescription/fmi3
 from __future__ import annotations
 
 import sys
-import xml.etree.ElementTree as ET
 
 from . import ROOT, cli
+from .model_description import root as description
 
 ORDER = {"parameter": 0, "input": 1, "output": 2}
 
 
 def interface_table(model: str) -> str:
-    root = ET.parse(ROOT / "modelDescription" / "fmi3" / f"{model}.xml").getroot()
+    root = description(model)
     interfaces = [tag for tag in ("ModelExchange", "CoSimulation") if root.find(tag) is not None]
     rows = []
     for v in root.find("ModelVariables"):

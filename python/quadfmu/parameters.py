@@ -6,10 +6,9 @@ from __future__ import annotations
 import difflib
 import functools
 import math
-import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 
-from . import ROOT
+from .model_description import root
 
 TYPES = {"Float64": float, "Int32": int, "Boolean": bool, "String": str}
 
@@ -60,9 +59,8 @@ def _typed(kind: str, text: str | None):
 @functools.cache
 def parameters(model: str) -> dict[str, Parameter]:
     """The parameters of `model` (a modelIdentifier), by name."""
-    root = ET.parse(ROOT / "modelDescription" / "fmi3" / f"{model}.xml").getroot()
     table = {}
-    for v in root.find("ModelVariables"):
+    for v in root(model).find("ModelVariables"):
         if v.get("causality") != "parameter" or v.tag not in TYPES:
             continue
         start = v.find("Start").get("value") if v.tag == "String" else v.get("start")
