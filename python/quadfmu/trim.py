@@ -3,11 +3,12 @@ when there is a scene), found by a Newton solve on the FMUs' own derivatives in 
 
 A trim is a steady motion: hover, straight following at constant speed, or a coordinated turn
 (the person walks a circle, everything turns rigidly at the person's yaw rate). The unknowns are
-the attitude (the quaternion's vector part), the four rotor speeds, the controller's three
-states and the drone's position (or, for a point at a given distance from a wall, the person's
-lateral position instead of the drone's). The residuals are every derivative that must vanish
-in the frame turning with the motion: the acceleration minus the centripetal one, the body-rate
-derivatives, the rotor-speed derivatives and the controller's state derivatives.
+the attitude (the quaternion's vector part), the four rotor speeds, the controller's states (as
+its modelDescription lists them) and the drone's position (or, for a point at a given distance
+from a wall, the person's lateral position instead of the drone's). The residuals are every
+derivative that must vanish in the frame turning with the motion: the acceleration minus the
+centripetal one, the body-rate derivatives, the rotor-speed derivatives and the controller's
+state derivatives.
 
     python -m quadfmu.trim
 """
@@ -26,15 +27,28 @@ from scipy.spatial.transform import Rotation
 
 from . import fmu_path
 from .linearize import MEInstance
+from .model_description import states
 from .parameters import parameters
 from .wiring import load
 
-PLANT_OUTPUTS = ["x", "y", "z", "vx", "vy", "vz", "qw", "qx", "qy", "qz", "p", "q", "r"]
-ROTOR_COMMANDS = [f"rotor_speed_cmd_{i}" for i in range(1, 5)]
+
+def wired(source: str, target: str) -> list[str]:
+    """The variables `wiring/person_following.json` connects from `source` into `target`, in
+    its order. The loop here uses one name for both ends, so a connection that renames is refused."""
+    links = [c for c in load().into(target) if c.source == source]
+    renamed = [f"{c.source}.{c.output} -> {c.target}.{c.input}" for c in links if c.output != c.input]
+    if renamed or not links:
+        raise ValueError(f"trim needs same-named connections from {source} into {target}: "
+                         + (", ".join(renamed) if renamed else "there are none"))
+    return [c.input for c in links]
+
+
+PLANT_OUTPUTS = wired("Quadrotor", "FollowController")  # what the controller measures
+ROTOR_COMMANDS = wired("FollowController", "Quadrotor")
 ROTOR_SPEEDS = [f"rotor_speed_{i}" for i in range(1, 5)]
 WRENCH = ["thrust_cmd", "torque_x", "torque_y", "torque_z"]
-CONTROLLER_STATES = ["altitude_integral", "force_x", "force_y"]
-POSE = ["x", "y", "z", "qw", "qx", "qy", "qz"]  # what the sensors read
+CONTROLLER_STATES = states("FollowController")  # in the order of its state vector
+POSE = wired("Quadrotor", "ProximitySensors")  # what the sensors read
 #: The controller's settings in every trim and linear model: the yaw scan is a reference signal
 #: (a sinusoid added to the heading), not part of the loops, so the loops are analysed without it.
 ANALYSIS = {"yaw_scan": 0.0}
@@ -159,11 +173,16 @@ def _quaternion(vector_part) -> np.ndarray:
     return np.concatenate([[math.sqrt(max(0.0, 1.0 - v @ v))], v])
 
 
+#: Where the position starts in the unknowns: after the quaternion's vector part, the four rotor
+#: speeds and the controller's states.
+_POSITION = 7 + len(CONTROLLER_STATES)
+
+
 def _unpack(motion: Motion, z) -> tuple[np.ndarray, np.ndarray, np.ndarray, dict]:
     """(plant state, controller state, position, person inputs) from the unknowns."""
     q = _quaternion(z[0:3])
-    rotors, controller = z[3:7], z[7:10]
-    position = np.array([*motion.frozen_at, z[10]]) if motion.frozen_at is not None else np.array(z[10:13])
+    rotors, controller = z[3:7], z[7:_POSITION]
+    position = np.array([*motion.frozen_at, z[_POSITION]]) if motion.frozen_at is not None else np.array(z[_POSITION:])
     person_y = motion.person[1]
     omega = motion.yaw_rate
     offset = position[:2] - np.array(motion.center)
@@ -203,9 +222,9 @@ def trim(motion: Motion, version: str = "fmi3", guess: OperatingPoint | None = N
     d, altitude = setting["follow_dist"], setting["altitude"]
     setpoint_guess = [motion.person[0] - d * math.cos(motion.person_yaw), motion.person[1] - d * math.sin(motion.person_yaw), altitude]
     yaw = motion.person_yaw
-    z0 = np.array([0.0, 0.0, math.sin(yaw / 2), *[793.5] * 4, 0.0, 0.0, 0.0, *setpoint_guess])
+    z0 = np.array([0.0, 0.0, math.sin(yaw / 2), *[793.5] * 4, *[0.0] * len(CONTROLLER_STATES), *setpoint_guess])
     if motion.frozen_at is not None:
-        z0 = np.concatenate([z0[:10], z0[12:]])
+        z0 = np.concatenate([z0[:_POSITION], z0[_POSITION + 2:]])
     loop = Loop(motion, version)
     try:
         if loop.sensors is not None:
@@ -219,7 +238,8 @@ def trim(motion: Motion, version: str = "fmi3", guess: OperatingPoint | None = N
             # start the smoothed force at the field there: the hybrid Newton stalls from zero
             _evaluate(loop, z0)
             f_rep_x, f_rep_y, f_vor_x, f_vor_y, weight = loop.controller.get(["f_rep_x", "f_rep_y", "f_vor_x", "f_vor_y", "blend_weight"])
-            z0[8:10] = [weight * (f_rep_x + f_vor_x), weight * (f_rep_y + f_vor_y)]
+            z0[7 + CONTROLLER_STATES.index("force_x")] = weight * (f_rep_x + f_vor_x)
+            z0[7 + CONTROLLER_STATES.index("force_y")] = weight * (f_rep_y + f_vor_y)
         solution = root(lambda z: _evaluate(loop, z)[0], z0, method="hybr", tol=1e-13)
         residual, values = _evaluate(loop, solution.x)
         values["controller"].update(loop.sensor_readings(values["sensors"])[1])
