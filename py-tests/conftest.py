@@ -12,10 +12,8 @@ INTERFACES = ["ModelExchange", "CoSimulation"]
 
 
 def pytest_sessionstart(session):
-    for version in VERSIONS:
-        path = harness.fmu_path(version)
-        if not path.is_file():
-            raise pytest.UsageError(f"{path} is missing: build the FMUs first (cargo run --release -p fmu-build)")
+    if not harness.MANIFEST.is_file():
+        raise pytest.UsageError(f"{harness.MANIFEST} is missing: build the FMUs first (cargo run --release -p fmu-build)")
 
 
 def pytest_sessionfinish(session, exitstatus):

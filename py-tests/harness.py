@@ -6,9 +6,15 @@ hides the small API differences between FMI 2 and FMI 3 so one test covers both.
 
 from __future__ import annotations
 
+import csv
+import functools
+import os
 import pathlib
+import re
 import shutil
+import subprocess
 import tempfile
+import zipfile
 from ctypes import byref
 
 from fmpy import extract, read_model_description
@@ -26,12 +32,50 @@ from fmpy.logging import addLoggerProxy
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 DIST = ROOT / "dist"
+MANIFEST = DIST / "manifest.json"
+#: rust-fmi's fmi-sim 0.7.0, the second importer (installed into .tools/ by scripts/setup-test-tools.sh)
+FMI_SIM = pathlib.Path(os.environ.get("QUADFMU_FMI_SIM", ROOT / ".tools" / "bin" / "fmi-sim"))
 
 _extracted: dict[pathlib.Path, str] = {}
 
 
 def fmu_path(version: str, model: str = "Quadrotor") -> pathlib.Path:
     return DIST / version / f"{model}.fmu"
+
+
+@functools.cache
+def manifest():
+    """The entries of dist/manifest.json (fmu-build writes one per model of the Rust registry)."""
+    from quadfmu.manifest import load
+
+    return tuple(load(MANIFEST))
+
+
+def importable(version: str, model: str, directory: pathlib.Path) -> pathlib.Path:
+    """The FMU as fmi-sim 0.7.0 can read it. Its FMI 3 parser rejects the `unit`, `displayUnit`
+    and `nominal` attributes of Float64 variables (valid in FMI 3.0), so an FMI 3 FMU is run from
+    a copy whose modelDescription.xml has those three attributes removed; the binaries and the
+    instantiationToken are untouched."""
+    path = fmu_path(version, model)
+    if version == "fmi2":
+        return path
+    copy = directory / f"{model}.fmu"
+    with zipfile.ZipFile(path) as source, zipfile.ZipFile(copy, "w", zipfile.ZIP_DEFLATED) as target:
+        for item in source.infolist():
+            data = source.read(item.filename)
+            if item.filename == "modelDescription.xml":
+                data = re.sub(rb' (unit|displayUnit|nominal)="[^"]*"', b"", data)
+            target.writestr(item, data)
+    return copy
+
+
+def fmi_sim(fmu: pathlib.Path, interface: str, out: pathlib.Path, *options: str) -> list[dict]:
+    """Runs fmi-sim on `fmu` through `interface` ("model-exchange" or "co-simulation"); its rows."""
+    result = subprocess.run([str(FMI_SIM), "--model", str(fmu), "-o", str(out), interface, *options],
+                            capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stderr[-2000:]
+    with out.open() as f:
+        return list(csv.DictReader(f))
 
 
 def unzipped(path: pathlib.Path) -> str:

@@ -1,6 +1,8 @@
 """Runs in its own process for test_state_sweep: "record" runs one FMU uninterrupted, saving
 the serialized state at 100 random steps and the outputs after every step; "restore" takes each
-saved state into a fresh instance in this (other) process and runs it to the end."""
+saved state into a fresh instance in this (other) process and runs it to the end. SETUP gives a
+model the start values and the inputs over time that make its outputs move; a model without an
+entry runs from its start values with constant inputs."""
 
 import pathlib
 import random
@@ -21,6 +23,7 @@ SETUP = {
     "PersonTarget": ({"scene": "forest-dense", "seed": 11}, lambda t: {}),
     "FollowController": ({}, lambda t: {"person_x": 1.2 + 0.3 * t, "person_y": 0.1 * t, "vx": 0.2}),
 }
+NO_SETUP = ({}, lambda t: {})
 
 
 def outputs(fmu: Fmu) -> list[str]:
@@ -30,7 +33,7 @@ def outputs(fmu: Fmu) -> list[str]:
 def run(fmu: Fmu, model: str, first: int, last: int) -> list[list[float]]:
     names, rows = outputs(fmu), []
     for n in range(first, last):
-        inputs = SETUP[model][1](n * H)
+        inputs = SETUP.get(model, NO_SETUP)[1](n * H)
         if inputs:
             fmu.set(**inputs)
         fmu.step(n * H, H)
@@ -43,7 +46,7 @@ def main(version: str, model: str, mode: str, directory: str) -> None:
     saves = sorted(random.Random(f"{version}-{model}").sample(range(1, STEPS), SAVES))
     if mode == "record":
         fmu = Fmu(version, "CoSimulation", model)
-        fmu.initialize(**SETUP[model][0])
+        fmu.initialize(**SETUP.get(model, NO_SETUP)[0])
         rows, at = [], 0
         for k in saves:
             rows += run(fmu, model, at, k)

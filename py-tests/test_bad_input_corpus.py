@@ -1,8 +1,9 @@
-"""The bad-input corpus: one table of cases over all five FMUs, FMI 2 and 3, ME and CS.
+"""The bad-input corpus, FMU by FMU: the cases about one FMU's own inputs, states and scenes
+(FMI 2 and 3, ME and CS). The cases every FMU must pass, for every interface it declares, are in
+test_every_fmu.py; the machinery (`Case`, the raw calls, `run`) is corpus.py.
 
 Each case drives the real shared library through its C functions (NULL for pointer
-arguments, counts off by one, unknown references, wrong types, non-finite and huge values,
-calls at the wrong time, bad steps, calls after terminate or after another instance was freed,
+arguments, counts off by one, steps after another instance was freed, non-finite tolerances,
 truncated, garbage and foreign state blobs, malformed scenes) and states:
 - the status it must return;
 - words the logged message must contain (it names the problem);
@@ -15,98 +16,12 @@ from __future__ import annotations
 
 import json
 import math
-from ctypes import POINTER, byref, c_bool, c_char_p, c_double, c_int, c_size_t, c_ubyte, c_uint32, c_void_p, create_string_buffer
-from dataclasses import dataclass
-from typing import Callable
+from ctypes import byref, c_bool, c_double, c_size_t, c_ubyte, c_void_p, create_string_buffer
 
 import pytest
 
-from harness import Fmu, FMICallException
-
-OK, WARNING, ERROR = 0, 1, 3
-NO_LOG = ()  # a NULL instance has no logger to write to
-
-
-@dataclass
-class Case:
-    name: str
-    model: str
-    version: str
-    interface: str
-    phase: str  # "instantiated" or "initialized": where the action runs
-    action: Callable  # fmu -> status
-    status: int
-    words: tuple = ()
-    usable: bool = True  # the instance still completes the legal calls afterwards
-    repair: Callable | None = None  # what a user does to recover first (for example fix the scene)
-
-
-def call(function, *args) -> int:
-    """The status of one raw FMI call (fmpy raises on Error; this returns it)."""
-    try:
-        result = function(*args)
-    except FMICallException as e:
-        return e.status
-    return int(result) if isinstance(result, int) else OK
-
-
-def vrs(fmu: Fmu, *names):
-    return (c_uint32 * len(names))(*[fmu.vr[n] for n in names])
-
-
-def reals(n: int):
-    return (c_double * n)()
-
-
-def real_names(fmu: Fmu, causalities=("input", "parameter")):
-    return [v.name for v in fmu.md.modelVariables if v.type in ("Real", "Float64") and v.causality in causalities]
-
-
-def get_real(fmu: Fmu, names, values=None, n=None):
-    refs = vrs(fmu, *names)
-    values = reals(len(names)) if values is None else values
-    if fmu.version == "fmi2":
-        return call(fmu.fmu.fmi2GetReal, fmu.fmu.component, refs, len(names), values)
-    return call(fmu.fmu.fmi3GetFloat64, fmu.fmu.component, refs, len(names), values, len(names) if n is None else n)
-
-
-def set_real(fmu: Fmu, name: str, value: float):
-    refs = vrs(fmu, name)
-    if fmu.version == "fmi2":
-        return call(fmu.fmu.fmi2SetReal, fmu.fmu.component, refs, 1, (c_double * 1)(value))
-    return call(fmu.fmu.fmi3SetFloat64, fmu.fmu.component, refs, 1, (c_double * 1)(value), 1)
-
-
-def set_string(fmu: Fmu, name: str, value: str):
-    refs = vrs(fmu, name)
-    values = (c_char_p * 1)(value.encode())
-    if fmu.version == "fmi2":
-        return call(fmu.fmu.fmi2SetString, fmu.fmu.component, refs, 1, values)
-    return call(fmu.fmu.fmi3SetString, fmu.fmu.component, refs, 1, values, 1)
-
-
-def do_step(fmu: Fmu, t: float, h: float, component="self"):
-    component = fmu.fmu.component if component == "self" else component
-    if fmu.version == "fmi2":
-        return call(fmu.fmu.fmi2DoStep, component, t, h, 1)
-    flags = [c_bool() for _ in range(3)]
-    last = c_double()
-    return call(fmu.fmu.fmi3DoStep, component, t, h, True, *[byref(f) for f in flags], byref(last))
-
-
-def every_non_finite(fmu: Fmu):
-    """NaN, +Inf and -Inf on every Real input and parameter: each one Error; the worst status."""
-    statuses = [set_real(fmu, n, bad) for n in real_names(fmu) for bad in (math.nan, math.inf, -math.inf)]
-    return min(statuses) if all(s == ERROR for s in statuses) else OK
-
-
-def every_huge(fmu: Fmu):
-    """1e300 on every bounded Real parameter: each one Error (above its maximum)."""
-    names = [v.name for v in fmu.md.modelVariables if v.type in ("Real", "Float64") and v.causality == "parameter"
-             and v.max is not None and float(v.max) < 1e300]
-    assert names
-    statuses = [set_real(fmu, n, 1e300) for n in names]
-    return ERROR if all(s == ERROR for s in statuses) else OK
+from corpus import ERROR, OK, Case, call, do_step, get_real, reals, run, set_real, set_string, vrs
+from harness import Fmu, manifest
 
 
 def state_blob(model: str, version: str, interface: str = "CoSimulation") -> bytes:
@@ -226,63 +141,11 @@ def scene_with(**changes) -> str:
 
 
 CYLINDER = {"type": "cylinder", "center": [3.0, 4.0], "radius": 0.3, "height": 3.0}
-MODELS = ["Quadrotor", "ProximitySensors", "PersonTarget", "FollowController", "PersonFollowing"]
-
-
-def interfaces(model):
-    return ["CoSimulation"] if model == "PersonFollowing" else ["ModelExchange", "CoSimulation"]
 
 
 def _cases() -> list[Case]:
     cases: list[Case] = []
     add = cases.append
-    for model in MODELS:
-        for version in ("fmi2", "fmi3"):
-            cs = "CoSimulation"
-            first = interfaces(model)[0]
-            # NULL arrays with a count > 0
-            add(Case(f"{model} {version}: get with NULL value references", model, version, cs, "initialized",
-                     lambda f: (call(f.fmu.fmi2GetReal, f.fmu.component, None, 1, reals(1)) if f.version == "fmi2" else
-                                call(f.fmu.fmi3GetFloat64, f.fmu.component, None, 1, reals(1), 1)), ERROR, ("NULL",)))
-            add(Case(f"{model} {version}: set with NULL values", model, version, first, "instantiated",
-                     lambda f: (call(f.fmu.fmi2SetReal, f.fmu.component, vrs(f, "time"), 1, None) if f.version == "fmi2" else
-                                call(f.fmu.fmi3SetFloat64, f.fmu.component, vrs(f, "time"), 1, None, 1)), ERROR, ("NULL",)))
-            # unknown value references, wrong types, a NULL instance
-            add(Case(f"{model} {version}: unknown value reference", model, version, cs, "initialized",
-                     lambda f: (call(f.fmu.fmi2GetReal, f.fmu.component, (c_uint32 * 1)(987654), 1, reals(1)) if f.version == "fmi2"
-                                else call(f.fmu.fmi3GetFloat64, f.fmu.component, (c_uint32 * 1)(987654), 1, reals(1), 1)),
-                     ERROR, ("987654",)))
-            add(Case(f"{model} {version}: Boolean set on a Real", model, version, first, "instantiated",
-                     lambda f: call(f.fmu.fmi2SetBoolean if f.version == "fmi2" else f.fmu.fmi3SetBoolean,
-                                    *([f.fmu.component, vrs(f, real_names(f)[0]), 1, (c_int * 1)(1)] if f.version == "fmi2" else
-                                      [f.fmu.component, vrs(f, real_names(f)[0]), 1, (c_bool * 1)(True), 1])),
-                     ERROR, ("not Boolean",)))
-            add(Case(f"{model} {version}: doStep on a NULL instance", model, version, cs, "initialized",
-                     lambda f: do_step(f, 0.0, 0.01, component=None), ERROR, NO_LOG))
-            # non-finite and huge values on every input and parameter
-            add(Case(f"{model} {version}: NaN/Inf on every Real input and parameter", model, version, first, "instantiated",
-                     every_non_finite, ERROR, ("not a finite number",)))
-            add(Case(f"{model} {version}: 1e300 on every bounded parameter", model, version, first, "instantiated",
-                     every_huge, ERROR, ("maximum",)))
-            # steps
-            add(Case(f"{model} {version}: doStep with a negative step", model, version, cs, "initialized",
-                     lambda f: do_step(f, 0.0, -0.01), ERROR, ("communicationStepSize = -0.01",)))
-            add(Case(f"{model} {version}: doStep with a zero step", model, version, cs, "initialized",
-                     lambda f: do_step(f, 0.0, 0.0), ERROR, ("must be positive",)))
-            add(Case(f"{model} {version}: doStep with a huge step", model, version, cs, "initialized",
-                     lambda f: do_step(f, 0.0, 1e9), ERROR, ("limit",)))
-            add(Case(f"{model} {version}: doStep going back in time", model, version, cs, "initialized",
-                     lambda f: (do_step(f, 0.0, 0.02), do_step(f, 0.0, 0.02))[1], ERROR, ("goes backwards",)))
-            add(Case(f"{model} {version}: doStep before initialization", model, version, cs, "instantiated",
-                     lambda f: do_step(f, 0.0, 0.01), ERROR, ("illegal call sequence",)))
-            add(Case(f"{model} {version}: doStep after terminate", model, version, cs, "initialized",
-                     lambda f: (call(f.fmu.terminate), do_step(f, 0.0, 0.01))[1], ERROR, ("illegal call sequence",), usable=False))
-    # fixed parameters set after initialization (each model's own)
-    for model, parameter in [("Quadrotor", "mass"), ("ProximitySensors", "max_range"), ("PersonTarget", "walk_speed"),
-                             ("FollowController", "kp_z"), ("PersonFollowing", "follow_dist")]:
-        for version in ("fmi2", "fmi3"):
-            add(Case(f"{model} {version}: fixed parameter {parameter} set after initialization", model, version,
-                     "CoSimulation", "initialized", lambda f, p=parameter: set_real(f, p, 1.0), ERROR, (parameter, "cannot be set")))
     # counts off by one (FMI 3 passes array sizes)
     add(Case("Quadrotor fmi3: nValues one short", "Quadrotor", "fmi3", "CoSimulation", "initialized",
              lambda f: get_real(f, ["x", "y"], n=1), ERROR, ("nValues",)))
@@ -337,9 +200,11 @@ def _cases() -> list[Case]:
             return do_step(f, 0.0, 0.01)
         add(Case(f"{model} fmi3: steps after another instance was freed", model, "fmi3", "CoSimulation", "initialized",
                  after_free, OK))
-    # malformed scenes, for each FMU that reads one
-    for model in ("ProximitySensors", "PersonTarget", "PersonFollowing"):
-        version = "fmi3" if model != "PersonTarget" else "fmi2"
+    # malformed scenes, for each FMU that reads one (has a `scene` parameter), FMI 3 and 2 in turn
+    readers = [e.identifier for e in manifest() if "scene" in e.parameters]
+    assert len(readers) >= 3, readers
+    for k, model in enumerate(readers):
+        version = ("fmi3", "fmi2")[k % 2]
         for label, text, words in [
             ("a JSON syntax error", '{"name": "x", "bounds": ', ("line",)),
             ("an unknown key", scene_with(colour="red"), ("colour",)),
@@ -397,36 +262,17 @@ def _cases() -> list[Case]:
 CASES = _cases()
 
 
-def still_usable(fmu: Fmu, initialized: bool) -> None:
-    if not initialized:
-        fmu.initialize()
-    if fmu.interface == "CoSimulation":
-        time = fmu.get("time")[0]
-        assert do_step(fmu, time, 0.01) in (OK, WARNING)
-    names = [v.name for v in fmu.md.modelVariables if v.type in ("Real", "Float64") and v.causality == "output"][:5]
-    assert all(math.isfinite(v) for v in fmu.get(*names))
-
-
 def test_the_corpus_is_large_enough():
+    """With the cases every FMU gets (test_every_fmu.py), every FMU of the manifest is covered."""
+    from test_every_fmu import CORPUS
+
     assert len(CASES) >= 60
-    assert {c.model for c in CASES} == set(MODELS)
+    assert len(CASES) + len(CORPUS) >= 200
+    models = {e.identifier for e in manifest()}
+    assert {c.model for c in CORPUS} == models
+    assert {c.model for c in CASES} <= models
 
 
 @pytest.mark.parametrize("case", CASES, ids=[c.name for c in CASES])
 def test_bad_input(case: Case):
-    fmu = Fmu(case.version, case.interface, case.model)
-    if case.phase == "initialized":
-        fmu.initialize()
-    before = len(fmu.messages)
-    status = case.action(fmu)
-    assert status == case.status, f"returned {status}, expected {case.status}"
-    logged = " | ".join(m for (s, _, m) in fmu.messages[before:] if s >= WARNING)
-    if case.status != OK and case.words is not NO_LOG:
-        assert logged, "nothing was logged"
-        for word in case.words:
-            assert word in logged, f"{word!r} not in: {logged}"
-    if case.repair is not None:
-        case.repair(fmu)
-    if case.usable:
-        still_usable(fmu, initialized=case.phase == "initialized" or case.repair is not None)
-    fmu.free()
+    run(case)

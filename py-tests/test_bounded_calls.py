@@ -1,5 +1,5 @@
 """Every call returns in bounded time and memory at the edges of the declared ranges: each
-FMU's default experiment with each bounded parameter at its minimum and at its maximum (FMI 2
+FMU's (every one in dist/manifest.json) default experiment with each bounded parameter at its minimum and at its maximum (FMI 2
 and 3, Co-Simulation), every call under a 10 s alarm and the process under a 1 GiB
 address-space allowance (py-tests/bounded_worker.py). A value at a bound either runs the whole
 experiment with finite outputs or is refused at initialization with a logged reason (a
@@ -14,9 +14,9 @@ from pathlib import Path
 
 import pytest
 
-from harness import ROOT
+from harness import ROOT, manifest
 
-MODELS = ["Quadrotor", "ProximitySensors", "PersonTarget", "FollowController", "PersonFollowing"]
+MODELS = [e.identifier for e in manifest()]
 WORKER = ROOT / "py-tests" / "bounded_worker.py"
 
 

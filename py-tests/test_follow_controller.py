@@ -1,4 +1,4 @@
-"""FollowController through the real FMUs: validate, ME and CS with recorded inputs, exact
+"""FollowController through the real FMUs: ME and CS with recorded inputs, exact
 Jacobian against central differences, hysteresis events, bad parameters and inputs."""
 
 import math
@@ -6,7 +6,6 @@ import math
 import numpy as np
 import pytest
 from fmpy import simulate_fmu
-from fmpy.validation import validate_fmu
 
 from conftest import INTERFACES, VERSIONS
 from harness import Fmu, expect_error, fmu_path
@@ -15,11 +14,6 @@ W0 = math.sqrt(1.5 * 9.80665 / (4 * 5.84e-6))
 DIRS = ["N", "NE", "E", "SE", "S", "SW", "W", "NW"]
 #: seed 000's method alone: its field and hysteresis, the rigid setpoint, no safety filter, no scan
 SEED = dict(avoidance_enabled=True, safety_filter=False, setpoint_mode="behind", yaw_scan=0.0)
-
-
-@pytest.mark.parametrize("version", VERSIONS)
-def test_fmpy_validate_reports_no_problems(version):
-    assert validate_fmu(str(fmu_path(version, "FollowController"))) == []
 
 
 def recorded_inputs():

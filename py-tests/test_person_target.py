@@ -6,7 +6,6 @@ import math
 import numpy as np
 import pytest
 from fmpy import simulate_fmu
-from fmpy.validation import validate_fmu
 
 from conftest import INTERFACES, VERSIONS
 from harness import Fmu, expect_error, fmu_path
@@ -18,11 +17,6 @@ OUT = ["x", "y", "vx", "vy", "speed", "yaw", "yaw_rate", "arrived", "arrival_tim
 def run(version, interface, stop=45.0, **start):
     return simulate_fmu(str(fmu_path(version, "PersonTarget")), fmi_type=interface, stop_time=stop,
                         start_values=start, output=OUT, output_interval=0.01, step_size=0.01)
-
-
-@pytest.mark.parametrize("version", VERSIONS)
-def test_fmpy_validate_reports_no_problems(version):
-    assert validate_fmu(str(fmu_path(version, "PersonTarget"))) == []
 
 
 @pytest.mark.parametrize("scene", SCENES)

@@ -8,7 +8,6 @@ import math
 import numpy as np
 import pytest
 from fmpy import simulate_fmu
-from fmpy.validation import validate_fmu
 
 from conftest import INTERFACES, VERSIONS
 from harness import Fmu, expect_error, fmu_path
@@ -49,11 +48,6 @@ def sensors(case, scene, **params):
     fmu = Fmu(version, interface, model="ProximitySensors")
     fmu.initialize(scene=scene, **params)
     return fmu
-
-
-@pytest.mark.parametrize("version", VERSIONS)
-def test_fmpy_validate_reports_no_problems(version):
-    assert validate_fmu(str(fmu_path(version, "ProximitySensors"))) == []
 
 
 @pytest.mark.parametrize("case", CASES)

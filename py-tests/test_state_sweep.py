@@ -9,11 +9,13 @@ import sys
 import numpy as np
 import pytest
 
+from harness import manifest
+
 WORKER = str(pathlib.Path(__file__).resolve().parent / "state_sweep_worker.py")
 
 
 @pytest.mark.parametrize("version", ["fmi2", "fmi3"])
-@pytest.mark.parametrize("model", ["Quadrotor", "ProximitySensors", "PersonTarget", "FollowController"])
+@pytest.mark.parametrize("model", [e.identifier for e in manifest() if e.serializable])
 def test_hundred_random_restores_in_another_process_are_bit_identical(version, model, tmp_path):
     subprocess.run([sys.executable, WORKER, version, model, "record", str(tmp_path)], check=True)
     subprocess.run([sys.executable, WORKER, version, model, "restore", str(tmp_path)], check=True)

@@ -1,21 +1,17 @@
-"""fmpy validate, and fmpy simulate_fmu through every declared interface of both versions."""
+"""The Quadrotor through fmpy's simulate_fmu, every interface of both versions: hover, free fall,
+ME against CS, the unit quaternion, the Crazyflie parameters, variable communication steps
+(fmpy's validation of every FMU is in test_every_fmu.py)."""
 
 import math
 
 import numpy as np
 import pytest
 from fmpy import simulate_fmu
-from fmpy.validation import validate_fmu
 
 from conftest import INTERFACES, VERSIONS
-from harness import fmu_path, read_model_description
+from harness import fmu_path
 
 G = 9.80665
-
-
-@pytest.mark.parametrize("version", VERSIONS)
-def test_fmpy_validate_reports_no_problems(version):
-    assert validate_fmu(str(fmu_path(version))) == []
 
 
 def hover_speed(mass=1.5, k_f=5.84e-6, g=G):
