@@ -58,9 +58,11 @@ def test_free_fall_with_stopped_rotors_matches_g_t2_over_2(version, interface):
 def maneuver_start(w):
     """A 5 s maneuver from start values alone (constant inputs, so ME and CS see the same
     signal): rotors spin up from hover towards unequal commands (collective, roll, pitch and
-    yaw torque at once) from a moving, rotating start; the vehicle tilts, turns and drifts."""
+    yaw torque at once) from a moving, rotating start; the vehicle tilts, turns and drifts,
+    and falls about 10 m: free flight, so the ground contact is off (test_ground_contact.py
+    covers it)."""
     return {
-        "z": 1.5, "vx": 1.0, "vy": -0.5, "r": 0.3,
+        "z": 1.5, "vx": 1.0, "vy": -0.5, "r": 0.3, "ground_contact": False,
         **{f"rotor_speed_{i}": w for i in range(1, 5)},
         "rotor_speed_cmd_1": w + 4.0, "rotor_speed_cmd_2": w + 6.0,
         "rotor_speed_cmd_3": w + 2.0, "rotor_speed_cmd_4": w - 1.0,

@@ -111,3 +111,17 @@ fn a_wiring_naming_a_value_the_host_lacks_is_refused_before_anything_runs() {
     let e = build_loop(&text, &host("open"), &context()).unwrap_err().to_string();
     assert!(e.contains("is an Integer, and the host's scene is a String"), "{e}");
 }
+
+#[test]
+fn a_wiring_whose_mixer_assumes_another_layout_than_its_plant_is_refused() {
+    let text = wiring("person_following.json");
+    // the Quadrotor's binding is the second one: make that plant an "x" vehicle alone
+    let at = text.rfind(r#""layout": "layout""#).unwrap();
+    let mut edited = text.clone();
+    edited.replace_range(at..at + r#""layout": "layout""#.len(), r#""layout": {"value": "x"}"#);
+    let store = host("open");
+    let error = build_loop(&edited, &store, &context()).unwrap_err().to_string();
+    assert!(error.contains("FollowController mixes for layout"), "{error}");
+    // the file as it is binds both to one parameter
+    assert!(build_loop(&text, &store, &context()).is_ok());
+}

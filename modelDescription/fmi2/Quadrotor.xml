@@ -381,7 +381,7 @@
       <String start="+"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="ground_contact" valueReference="79" description="The ground z = 0 holds the vehicle: it rests there level while the net force points down and lifts off when the free vertical acceleration reaches 0; a landing and a takeoff are state events (ME) or are checked after every internal step (CS). Off: nothing stops a fall" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ground_contact" valueReference="79" description="The ground z = 0 holds the vehicle: it rests there level while the net force points down and lifts off when the free vertical acceleration becomes positive; a landing and a takeoff are state events (ME) or are checked after every internal step (CS). Off: nothing stops a fall" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 81 -->

@@ -110,6 +110,9 @@ pub struct Instance {
     scratch: Store,
     /// The states before an in-place step (see `integrate_in_place`).
     state_backup: Vec<f64>,
+    /// The Boolean values before an in-place step of a model with state events (its event
+    /// update may set discrete flags such as the plant's `on_ground`).
+    flag_backup: Vec<bool>,
     /// [`ValueCheck`] of every variable.
     checks: Vec<ValueCheck>,
     /// [`Instance::may_set`] of every variable in the mode it was computed for.
@@ -150,6 +153,7 @@ impl Instance {
             rk4,
             scratch: store_copy,
             state_backup: Vec::with_capacity(info.states.len()),
+            flag_backup: Vec::new(),
             checks: info.variables.iter().map(ValueCheck::of).collect(),
             settable: (None, Vec::new()),
             scratch_model: None,
@@ -714,16 +718,20 @@ impl Instance {
     }
 
     /// A continuous model's Co-Simulation step: RK4 on the store itself. An integration
-    /// changes only the states and the time, so those are kept aside and put back when the
-    /// result is not finite (the step is rejected and changes nothing).
+    /// changes only the states, the time and (with state events, through the event update
+    /// after each substep) the Boolean discrete states, so those are kept aside and put back
+    /// when the result is not finite (the step is rejected and changes nothing).
     fn integrate_in_place(&mut self, current: f64, h: f64, dt: f64) -> Outcome {
         let now = self.store.time();
         let states = &self.info.states;
         self.state_backup.clear();
         self.state_backup
             .extend(states.iter().map(|&(state, _)| self.store.reals[state]));
-        self.store.set_time(current);
         let events = !self.info.event_indicators.is_empty();
+        if events {
+            self.flag_backup.clone_from(&self.store.booleans);
+        }
+        self.store.set_time(current);
         self.rk4
             .integrate(self.model.as_ref(), &mut self.store, states, (h, dt), events);
         self.store.set_time(current + h);
@@ -731,6 +739,9 @@ impl Instance {
         if let Some(&(index, _)) = states.iter().find(|&&(state, _)| !self.store.reals[state].is_finite()) {
             for (&(state, _), &x) in states.iter().zip(&self.state_backup) {
                 self.store.reals[state] = x;
+            }
+            if events {
+                self.store.booleans.clone_from(&self.flag_backup);
             }
             self.store.set_time(now);
             return Err(self.non_finite_step(current, h, index, now));

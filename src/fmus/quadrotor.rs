@@ -100,7 +100,7 @@ variable_table! {
         ay = Variable::output("ay", "m/s2", "Acceleration, world y"),
         az = Variable::output("az", "m/s2", "Acceleration, world z"),
         layout = Variable::text("layout", "+", "Rotor layout: '+' (rotor 1 on the nose, seed 000) or 'x' (rotor 1 front-right, 45 deg off the nose); rotors count counter-clockwise seen from above, at arm_length from the center"),
-        ground_contact = Variable::flag("ground_contact", true, "The ground z = 0 holds the vehicle: it rests there level while the net force points down and lifts off when the free vertical acceleration reaches 0; a landing and a takeoff are state events (ME) or are checked after every internal step (CS). Off: nothing stops a fall"),
+        ground_contact = Variable::flag("ground_contact", true, "The ground z = 0 holds the vehicle: it rests there level while the net force points down and lifts off when the free vertical acceleration becomes positive; a landing and a takeoff are state events (ME) or are checked after every internal step (CS). Off: nothing stops a fall"),
         on_ground = Variable::discrete_flag("on_ground", "The vehicle rests on the ground (set by a touchdown, cleared by a takeoff)"),
         contact_indicator = Variable::local("contact_indicator", "1", "Event indicator of the ground contact: the height z [m] in flight, the free vertical acceleration [m/s2] on the ground; a landing and a takeoff are its sign changes (1 with ground_contact off)"),
         rotor_1_clockwise = Variable::flag("rotor_1_clockwise", true, "Rotors 1 and 3 spin clockwise seen from above (their drag torque on the body is about +z), rotors 2 and 4 counter-clockwise; false: the other way round"),
@@ -293,7 +293,7 @@ impl Model for Quadrotor {
 
     /// The ground contact's discrete update: a touchdown rests the vehicle on the ground
     /// (see [`crate::physics::ground`]) unless it would lift off at once; a vehicle on the
-    /// ground lifts off when its free vertical acceleration is no longer negative.
+    /// ground lifts off when its free vertical acceleration is positive.
     fn event_update(&self, store: &mut Store) {
         if !store.booleans[V::ground_contact.i()] {
             return;
@@ -308,7 +308,9 @@ impl Model for Quadrotor {
         }
         let params = Self::params(store, &store.reals);
         let free = quadrotor_response(&params, &Self::state(&store.reals), &Self::inputs(&store.reals));
-        store.booleans[V::on_ground.i()] = free.derivative.velocity.z < 0.0;
+        // lift-off once the free acceleration is positive: the indicator's sign change from
+        // <= 0 to > 0 is the ME event, so CS uses the same rule
+        store.booleans[V::on_ground.i()] = free.derivative.velocity.z <= 0.0;
     }
 
     fn check_discrete_states(&self, store: &Store) -> Result<(), ModelError> {

@@ -223,6 +223,35 @@ impl Clone for Loop {
     }
 }
 
+/// A unit that commands another's rotors (`rotor_speed_cmd_*`) must assume the layout and
+/// spins the other has (`layout`, `rotor_1_clockwise`, where both units have them), as the
+/// Python master checks too: a mixer for another layout flies cross-coupled, a reversed spin
+/// diverges in yaw.
+fn check_rotor_layouts(wiring: &Wiring, units: &[Unit]) -> Result<(), ModelError> {
+    for link in &wiring.links {
+        let (source, target) = (&units[link.source], &units[link.target]);
+        if !target.info.variables[link.input].name.starts_with("rotor_speed_cmd_") {
+            continue;
+        }
+        for name in ["layout", "rotor_1_clockwise"] {
+            let find = |unit: &Unit| unit.info.variables.iter().position(|v| v.name == name);
+            if let (Some(a), Some(b)) = (find(source), find(target)) {
+                let (commanding, commanded) = (
+                    source.store.value(&source.info.variables, a),
+                    target.store.value(&target.info.variables, b),
+                );
+                if commanding != commanded {
+                    return Err(ModelError::Failed(format!(
+                        "{} mixes for {name} = {commanding:?}, but the {} it commands has {name} = {commanded:?}: set both to the plant's",
+                        wiring.names[link.source], wiring.names[link.target]
+                    )));
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
 impl Loop {
     /// Instantiates every unit at `time` with its defaults and its bindings (host values from
     /// `host`), checks and initializes it, then runs the initialization exchange as the
@@ -276,6 +305,7 @@ impl Loop {
                 evaluate_after_step: wiring.read_before_exchanged(u),
             });
         }
+        check_rotor_layouts(&wiring, &units)?;
         let mut the_loop = Self { wiring, units };
         the_loop.evaluate_all();
         the_loop.exchange();

@@ -195,6 +195,11 @@ impl ModelInfo {
         (self.new_model)()
     }
 
+    /// The model the structure is probed with (e.g. with a scene in which every ray hits).
+    pub fn probe_model(&self) -> Box<dyn DynModel> {
+        (self.probe_model)()
+    }
+
     /// The start values of every variable.
     pub fn defaults(&self) -> Store {
         Store::from_table(&self.variables)
@@ -218,7 +223,7 @@ impl ModelInfo {
         self.structure.get_or_init(|| {
             // the model's crafted points, and random admissible ones around them: a term that
             // vanishes at the defaults (Ixx = Iyy, an unsaturated mixer) shows somewhere
-            let model = (self.probe_model)();
+            let model = self.probe_model();
             let mut points = self.probe_bases();
             let random =
                 super::admissible::admissible_points(self, model.as_ref(), &points, RANDOM_PROBES, 0x5eed_57c7);

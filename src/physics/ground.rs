@@ -1,6 +1,6 @@
 //! Ground contact on the plane z = 0 (issue 15): a vehicle on the ground rests there, level,
-//! while the net force would push it down, and lifts off when its free vertical acceleration
-//! reaches zero. In Model Exchange a landing and a takeoff are state events (the sign change
+//! while the net force would not lift it, and lifts off when its free vertical acceleration
+//! is positive. In Model Exchange a landing and a takeoff are state events (the sign change
 //! of [`contact_indicator`]); in Co-Simulation they are checked after each integrator step.
 
 use nalgebra::{Quaternion, Vector3};
