@@ -196,6 +196,15 @@ fn every_edited_and_resealed_field_is_refused_or_replays() {
             blob[at.tags[seen] + 1..at.tags[seen] + 9].copy_from_slice(&1e6f64.to_le_bytes());
             must_refuse.push(("memory_1_seen in the future".into(), reseal(blob)));
         }
+        if info.identifier == "Quadrotor" {
+            // on the ground while in the air (stepped from 1.5 m, flying)
+            let on_ground = variables.iter().position(|v| v.name == "on_ground").unwrap();
+            let blob = edited(&good, at.tags[on_ground] + 1, &[1]);
+            let reason = restore(&fmu, &blob).unwrap_err();
+            assert!(reason.contains("on_ground is set"), "{reason}");
+            restore(&fmu, &good).unwrap();
+            must_refuse.push(("on_ground while in the air".into(), blob));
+        }
         for (what, blob) in &must_refuse {
             let before = serialize(&fmu);
             let reason = restore(&fmu, blob)
