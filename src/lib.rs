@@ -3,6 +3,9 @@
 //! The physics, math and model tables are plain Rust (`#![forbid(unsafe_code)]` in each);
 //! only [`fmi`] touches raw pointers, to expose the C ABI. See `ARCHITECTURE.md`.
 
+// the variable_table! macro takes one recursion step per row
+#![recursion_limit = "512"]
+
 pub mod control;
 pub mod description;
 pub mod fmi;

@@ -47,7 +47,7 @@ fn deps(name: &str) -> Vec<&'static str> {
         .chain(&s.derivatives)
         .find(|d| d.unknown == index)
         .unwrap();
-    d.knowns.iter().map(|&k| info.variables[k].name).collect()
+    d.knowns.iter().map(|&k| info.variables[k].name.as_ref()).collect()
 }
 
 #[test]
@@ -106,7 +106,7 @@ fn initial_unknowns_depend_on_parameters_and_flags() {
         .iter()
         .find(|d| d.unknown == index)
         .unwrap();
-    let names: Vec<_> = d.knowns.iter().map(|&k| info.variables[k].name).collect();
+    let names: Vec<&str> = d.knowns.iter().map(|&k| info.variables[k].name.as_ref()).collect();
     for k in [
         "mass",
         "k_f",

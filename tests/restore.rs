@@ -177,7 +177,7 @@ fn every_edited_and_resealed_field_is_refused_or_replays() {
                 must_refuse.push((format!("{name} = {n}"), edited(&good, value, &n.to_le_bytes())));
             }
             let future = ["update_time", "walk_start", "held_sample"];
-            if future.contains(&v.name) {
+            if future.contains(&v.name.as_ref()) {
                 must_refuse.push((
                     format!("{} in the future", v.name),
                     edited(&good, value, &1e6f64.to_le_bytes()),
@@ -270,7 +270,7 @@ fn an_admissible_edit_before_initialization_replays_through_the_setters() {
         let blob = edited(&good, at.tags[index] + 1, &value.to_le_bytes());
         restore(&fmu, &blob).unwrap();
         let replay = Fmu3::of(model, true);
-        assert_eq!(replay.set(v.name, value), Status::OK);
+        assert_eq!(replay.set(&v.name, value), Status::OK);
         assert_eq!(serialize(&fmu), serialize(&replay), "{model}: {}", v.name);
     }
 }

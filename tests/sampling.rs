@@ -57,7 +57,7 @@ fn run(h: f64) -> Vec<(Vec<u64>, Vec<f64>)> {
         .variables
         .iter()
         .filter(|v| v.causality == Causality::Output && matches!(v.kind, Kind::Real { .. }))
-        .map(|v| v.name)
+        .map(|v| v.name.as_ref())
         .collect();
     let steps_per_mark = (0.03 / h).round() as usize;
     let mut t = 0.0;
@@ -67,7 +67,7 @@ fn run(h: f64) -> Vec<(Vec<u64>, Vec<f64>)> {
             assert_eq!(fmu.step(t, h), Status::OK);
             t += h;
         }
-        let names: Vec<&str> = held.iter().map(|&i| info.variables[i].name).collect();
+        let names: Vec<&str> = held.iter().map(|&i| info.variables[i].name.as_ref()).collect();
         marks.push((
             names.iter().map(|n| fmu.get(n).to_bits()).collect(),
             outputs.iter().map(|n| fmu.get(n)).collect(),

@@ -55,7 +55,9 @@ fn no_jacobian_entry_is_undeclared_at_random_admissible_points() {
                 model.equations_dual(point, &mut duals);
                 for &u in &unknowns {
                     if duals[u].eps != 0.0 && duals[u].eps.is_finite() && !declared[u][k] {
-                        *missing.entry((table[u].name, table[k].name)).or_insert(0usize) += 1;
+                        *missing
+                            .entry((table[u].name.clone(), table[k].name.clone()))
+                            .or_insert(0usize) += 1;
                     }
                 }
             }
@@ -114,7 +116,9 @@ fn no_output_moves_with_an_undeclared_input_of_a_model_without_derivatives() {
                             || base.booleans[u] != moved.booleans[u]
                             || base.integers[u] != moved.integers[u];
                         if changed && !d.knowns.contains(&k) {
-                            *missing.entry((table[u].name, table[k].name)).or_insert(0usize) += 1;
+                            *missing
+                                .entry((table[u].name.clone(), table[k].name.clone()))
+                                .or_insert(0usize) += 1;
                         }
                         moved_declared += usize::from(changed && d.knowns.contains(&k));
                     }

@@ -85,9 +85,9 @@ pub fn fmi2_model_description(info: &ModelInfo) -> String {
         let initial_attr = opt_attr("initial", v.initial.map(|i| initial(i).to_owned()));
         x.push_str(&format!(
             "    <ScalarVariable{}{}{}{}{}{}>\n",
-            attr("name", v.name),
+            attr("name", &v.name),
             attr("valueReference", &index.to_string()),
-            attr("description", v.description),
+            attr("description", &v.description),
             attr("causality", causality(v.causality)),
             attr("variability", variability(v.variability)),
             initial_attr

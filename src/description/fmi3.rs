@@ -49,9 +49,9 @@ pub fn fmi3_model_description(info: &ModelInfo) -> String {
         let (type_name, _) = v.type_names();
         let common = format!(
             "{}{}{}{}{}{}",
-            attr("name", v.name),
+            attr("name", &v.name),
             attr("valueReference", &vr.to_string()),
-            attr("description", v.description),
+            attr("description", &v.description),
             attr("causality", causality_name(v.causality)),
             attr("variability", variability(v.variability)),
             opt_attr(

@@ -214,8 +214,8 @@ impl Instance {
         };
     }
 
-    fn variable_name(&self, index: usize) -> &'static str {
-        self.info.variables[index].name
+    fn variable_name(&self, index: usize) -> &str {
+        &self.info.variables[index].name
     }
 
     /// The table index of `vr`, typed as `tag`.

@@ -288,7 +288,7 @@ pub fn resolve(text: &str, lookup: impl Fn(&str) -> Option<&'static ModelInfo>) 
             let variable = info
                 .variables
                 .iter()
-                .position(|v| v.name == key)
+                .position(|v| v.name == *key)
                 .ok_or_else(|| format!("wiring: unit {} ({}) has no variable {key}", entry.name, entry.model))?;
             if !bindable(&info.variables[variable]) {
                 return Err(format!(

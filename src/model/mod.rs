@@ -19,7 +19,7 @@ pub use store::{Store, Value};
 pub use structure::{Dependencies, Structure};
 pub use token::{checksum, interface_token};
 pub use variables::{
-    Causality, DefaultExperiment, Initial, Kind, Variability, Variable, internal_step_variable, time_variable,
+    Causality, DefaultExperiment, Initial, Kind, Text, Variability, Variable, internal_step_variable, time_variable,
 };
 
 use nalgebra::RealField;

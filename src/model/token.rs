@@ -66,7 +66,7 @@ mod tests {
         assert!(token.starts_with('{') && token.ends_with('}'));
         assert_ne!(token, interface_token("N", &table));
         let mut changed = table.clone();
-        changed[1].name = "h";
+        changed[1].name = "h".into();
         assert_ne!(token, interface_token("M", &changed));
         assert_eq!(token, interface_token("M", &table));
     }

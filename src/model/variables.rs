@@ -55,11 +55,14 @@ pub enum Kind {
     },
 }
 
+/// A name or a description: a literal, or generated (the rays' rows from their direction list).
+pub type Text = std::borrow::Cow<'static, str>;
+
 /// One row of a model's variable table. Its value reference is its index in the table.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Variable {
-    pub name: &'static str,
-    pub description: &'static str,
+    pub name: Text,
+    pub description: Text,
     pub causality: Causality,
     pub variability: Variability,
     pub initial: Option<Initial>,
@@ -89,10 +92,10 @@ fn real(start: Option<f64>, unit: &'static str) -> Kind {
 
 impl Variable {
     /// A fixed real parameter with a start value and a unit.
-    pub fn parameter(name: &'static str, start: f64, unit: &'static str, description: &'static str) -> Self {
+    pub fn parameter(name: impl Into<Text>, start: f64, unit: &'static str, description: impl Into<Text>) -> Self {
         Self {
-            name,
-            description,
+            name: name.into(),
+            description: description.into(),
             causality: Causality::Parameter,
             variability: Variability::Fixed,
             initial: Some(Initial::Exact),
@@ -101,10 +104,10 @@ impl Variable {
     }
 
     /// A fixed Boolean parameter.
-    pub fn flag(name: &'static str, start: bool, description: &'static str) -> Self {
+    pub fn flag(name: impl Into<Text>, start: bool, description: impl Into<Text>) -> Self {
         Self {
-            name,
-            description,
+            name: name.into(),
+            description: description.into(),
             causality: Causality::Parameter,
             variability: Variability::Fixed,
             initial: Some(Initial::Exact),
@@ -113,10 +116,10 @@ impl Variable {
     }
 
     /// A continuous real input.
-    pub fn input(name: &'static str, start: f64, unit: &'static str, description: &'static str) -> Self {
+    pub fn input(name: impl Into<Text>, start: f64, unit: &'static str, description: impl Into<Text>) -> Self {
         Self {
-            name,
-            description,
+            name: name.into(),
+            description: description.into(),
             causality: Causality::Input,
             variability: Variability::Continuous,
             initial: None,
@@ -125,10 +128,10 @@ impl Variable {
     }
 
     /// A continuous state that is also an output, with an exact start value.
-    pub fn state_output(name: &'static str, start: f64, unit: &'static str, description: &'static str) -> Self {
+    pub fn state_output(name: impl Into<Text>, start: f64, unit: &'static str, description: impl Into<Text>) -> Self {
         Self {
-            name,
-            description,
+            name: name.into(),
+            description: description.into(),
             causality: Causality::Output,
             variability: Variability::Continuous,
             initial: Some(Initial::Exact),
@@ -137,14 +140,14 @@ impl Variable {
     }
 
     /// The time derivative of the state at table index `state`.
-    pub fn derivative(name: &'static str, state: usize, unit: &'static str, description: &'static str) -> Self {
+    pub fn derivative(name: impl Into<Text>, state: usize, unit: &'static str, description: impl Into<Text>) -> Self {
         let mut kind = real(None, unit);
         if let Kind::Real { derivative_of, .. } = &mut kind {
             *derivative_of = Some(state);
         }
         Self {
-            name,
-            description,
+            name: name.into(),
+            description: description.into(),
             causality: Causality::Local,
             variability: Variability::Continuous,
             initial: Some(Initial::Calculated),
@@ -153,10 +156,10 @@ impl Variable {
     }
 
     /// A calculated continuous real output.
-    pub fn output(name: &'static str, unit: &'static str, description: &'static str) -> Self {
+    pub fn output(name: impl Into<Text>, unit: &'static str, description: impl Into<Text>) -> Self {
         Self {
-            name,
-            description,
+            name: name.into(),
+            description: description.into(),
             causality: Causality::Output,
             variability: Variability::Continuous,
             initial: Some(Initial::Calculated),
@@ -165,10 +168,10 @@ impl Variable {
     }
 
     /// A fixed string parameter (a scene name or path, a mode name).
-    pub fn text(name: &'static str, start: &'static str, description: &'static str) -> Self {
+    pub fn text(name: impl Into<Text>, start: &'static str, description: impl Into<Text>) -> Self {
         Self {
-            name,
-            description,
+            name: name.into(),
+            description: description.into(),
             causality: Causality::Parameter,
             variability: Variability::Fixed,
             initial: Some(Initial::Exact),
@@ -177,10 +180,10 @@ impl Variable {
     }
 
     /// A fixed integer parameter.
-    pub fn integer(name: &'static str, start: i32, description: &'static str) -> Self {
+    pub fn integer(name: impl Into<Text>, start: i32, description: impl Into<Text>) -> Self {
         Self {
-            name,
-            description,
+            name: name.into(),
+            description: description.into(),
             causality: Causality::Parameter,
             variability: Variability::Fixed,
             initial: Some(Initial::Exact),
@@ -193,10 +196,10 @@ impl Variable {
     }
 
     /// A discrete Boolean input.
-    pub fn flag_input(name: &'static str, description: &'static str) -> Self {
+    pub fn flag_input(name: impl Into<Text>, description: impl Into<Text>) -> Self {
         Self {
-            name,
-            description,
+            name: name.into(),
+            description: description.into(),
             causality: Causality::Input,
             variability: Variability::Discrete,
             initial: None,
@@ -205,10 +208,10 @@ impl Variable {
     }
 
     /// A continuous state that is not an output (local), with an exact start value.
-    pub fn local_state(name: &'static str, start: f64, unit: &'static str, description: &'static str) -> Self {
+    pub fn local_state(name: impl Into<Text>, start: f64, unit: &'static str, description: impl Into<Text>) -> Self {
         Self {
-            name,
-            description,
+            name: name.into(),
+            description: description.into(),
             causality: Causality::Local,
             variability: Variability::Continuous,
             initial: Some(Initial::Exact),
@@ -217,10 +220,10 @@ impl Variable {
     }
 
     /// A calculated continuous local real (an event indicator, an intermediate value).
-    pub fn local(name: &'static str, unit: &'static str, description: &'static str) -> Self {
+    pub fn local(name: impl Into<Text>, unit: &'static str, description: impl Into<Text>) -> Self {
         Self {
-            name,
-            description,
+            name: name.into(),
+            description: description.into(),
             causality: Causality::Local,
             variability: Variability::Continuous,
             initial: Some(Initial::Calculated),
@@ -229,10 +232,10 @@ impl Variable {
     }
 
     /// A calculated Boolean output (discrete).
-    pub fn flag_output(name: &'static str, description: &'static str) -> Self {
+    pub fn flag_output(name: impl Into<Text>, description: impl Into<Text>) -> Self {
         Self {
-            name,
-            description,
+            name: name.into(),
+            description: description.into(),
             causality: Causality::Output,
             variability: Variability::Discrete,
             initial: Some(Initial::Calculated),
@@ -242,10 +245,10 @@ impl Variable {
 
     /// A calculated discrete local real (held samples and other internal discrete state; it
     /// is part of the FMU state and visible for debugging).
-    pub fn discrete_local(name: &'static str, unit: &'static str, description: &'static str) -> Self {
+    pub fn discrete_local(name: impl Into<Text>, unit: &'static str, description: impl Into<Text>) -> Self {
         Self {
-            name,
-            description,
+            name: name.into(),
+            description: description.into(),
             causality: Causality::Local,
             variability: Variability::Discrete,
             initial: Some(Initial::Calculated),
@@ -254,10 +257,10 @@ impl Variable {
     }
 
     /// A calculated discrete local integer (a count or an index of the model's discrete state).
-    pub fn discrete_counter(name: &'static str, description: &'static str) -> Self {
+    pub fn discrete_counter(name: impl Into<Text>, description: impl Into<Text>) -> Self {
         Self {
-            name,
-            description,
+            name: name.into(),
+            description: description.into(),
             causality: Causality::Local,
             variability: Variability::Discrete,
             initial: Some(Initial::Calculated),
@@ -270,10 +273,10 @@ impl Variable {
     }
 
     /// A calculated discrete local Boolean (a flag of the model's discrete state).
-    pub fn discrete_flag(name: &'static str, description: &'static str) -> Self {
+    pub fn discrete_flag(name: impl Into<Text>, description: impl Into<Text>) -> Self {
         Self {
-            name,
-            description,
+            name: name.into(),
+            description: description.into(),
             causality: Causality::Local,
             variability: Variability::Discrete,
             initial: Some(Initial::Calculated),
@@ -357,8 +360,8 @@ impl Variable {
 /// Row 0 of every table: the independent variable.
 pub fn time_variable() -> Variable {
     Variable {
-        name: "time",
-        description: "Simulation time",
+        name: Text::Borrowed("time"),
+        description: Text::Borrowed("Simulation time"),
         causality: Causality::Independent,
         variability: Variability::Continuous,
         initial: None,
@@ -380,21 +383,38 @@ pub fn internal_step_variable() -> Variable {
 
 /// Declares a model's variable table and a matching index enum in one place, so value
 /// references, slots and the generated XML can never drift apart. `time` (vr 0) and
-/// `internal_step` (vr 1) come first in every table. An optional `then ROWS` appends
-/// generated rows (a block of slots) after the named ones, from index `COUNT` on.
+/// `internal_step` (vr 1) come first in every table. A row is `name = Variable::..`; a block
+/// of rows from a shared builder (a port, a parameter set) is `name[LEN] = builder`, where the
+/// builder returns `[Variable; LEN]` and `V::name` is the block's first index. An optional
+/// `then ROWS` appends generated rows after the table, from index `COUNT` on.
 #[macro_export]
 macro_rules! variable_table {
-    ($vis:vis enum $enum_name:ident { $( $id:ident = $def:expr ),* $(,)? } $(then $extra:expr)?) => {
-        /// Table index (= value reference) of each variable of this model.
+    ($vis:vis enum $enum_name:ident { $($body:tt)* } $(then $extra:expr)?) => {
+        $crate::variable_table!(@row [$vis $enum_name] [$($extra)?] [2usize] [] [] $($body)*);
+    };
+    (@row $head:tt $extra:tt [$($at:tt)*] [$($variants:tt)*] [$($rows:tt)*]
+        $id:ident = $def:expr $(, $($rest:tt)*)?) => {
+        $crate::variable_table!(@row $head $extra [$($at)* + 1] [$($variants)* $id = $($at)*,]
+            [$($rows)* ([$def])] $($($rest)*)?);
+    };
+    (@row $head:tt $extra:tt [$($at:tt)*] [$($variants:tt)*] [$($rows:tt)*]
+        $id:ident [$len:expr] = $def:expr $(, $($rest:tt)*)?) => {
+        $crate::variable_table!(@row $head $extra [$($at)* + $len] [$($variants)* $id = $($at)*,]
+            [$($rows)* ({ let block: [$crate::model::Variable; $len] = $def; block })]
+            $($($rest)*)?);
+    };
+    (@row [$vis:vis $enum_name:ident] [$($extra:expr)?] [$($at:tt)*] [$($variants:tt)*] [$($rows:tt)*]) => {
+        /// Table index (= value reference) of each variable of this model (of a block: its
+        /// first row).
         #[allow(non_camel_case_types, dead_code)]
         #[derive(Clone, Copy, Debug, PartialEq, Eq)]
         #[repr(usize)]
-        $vis enum $enum_name { time, internal_step, $($id),* }
+        $vis enum $enum_name { time = 0, internal_step = 1, $($variants)* }
 
         #[allow(dead_code)]
         impl $enum_name {
-            /// The number of named rows (generated rows start here).
-            pub const COUNT: usize = 2 + [$(stringify!($id)),*].len();
+            /// The number of declared rows (generated rows start here).
+            pub const COUNT: usize = $($at)*;
 
             /// The table index, also the value reference.
             #[inline]
@@ -405,12 +425,8 @@ macro_rules! variable_table {
 
         /// The variable table, in the order of the enum above, then any generated rows.
         fn variable_table() -> Vec<$crate::model::Variable> {
-            #[allow(unused_mut)]
-            let mut table = vec![
-                $crate::model::time_variable(),
-                $crate::model::internal_step_variable(),
-                $($def),*
-            ];
+            let mut table = vec![$crate::model::time_variable(), $crate::model::internal_step_variable()];
+            $(table.extend($rows);)*
             $(table.extend($extra);)?
             table
         }
