@@ -267,7 +267,7 @@ fn safety_filter(c: &mut Criterion) {
     use quadfmu::control::memory::{MEMORY_CAPACITY, Remembered};
     use quadfmu::control::safety::filter;
 
-    let p = Params::iris();
+    let p = Params::defaults();
     let mut rng = SplitMix64::new(17);
     let points: Vec<[f64; 2]> = (0..MEMORY_CAPACITY)
         .map(|_| {

@@ -99,10 +99,10 @@ fn fly(
     let mut scene = open_field();
     scene.obstacles = obstacles;
     let world = World::new(scene);
-    let mut p = Params::iris();
+    let mut p = Params::defaults();
     p.rotors = vehicle.mixer;
     if !options.safety_filter {
-        p.yaw_scan = 0.0; // seed 000's method has no yaw scan
+        p.scan.yaw_scan = 0.0; // seed 000's method has no yaw scan
     }
     let plant = plant(vehicle.plant);
     let hover = Airframe::IRIS.hover_speed(9.80665);
@@ -161,7 +161,7 @@ fn fly(
         let next = discrete_update(
             &p,
             &options,
-            &DiscreteParams::DEFAULT,
+            &DiscreteParams::defaults(),
             &inputs,
             integral,
             smoothed,

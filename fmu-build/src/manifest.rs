@@ -19,11 +19,11 @@ pub fn interfaces(xml: &str) -> Vec<&'static str> {
         .collect()
 }
 
-fn names(info: &ModelInfo, causality: Causality) -> Vec<&'static str> {
+fn names(info: &ModelInfo, causality: Causality) -> Vec<&str> {
     info.variables
         .iter()
         .filter(|v| v.causality == causality)
-        .map(|v| v.name)
+        .map(|v| v.name.as_ref())
         .collect()
 }
 
@@ -46,7 +46,7 @@ pub fn entry(info: &ModelInfo, xml: &[(&str, &str)]) -> Value {
         "differentiable": info.differentiable,
         "serializable": info.serializable,
         "continuous_states": info.states.len(),
-        "states": info.states.iter().map(|&(state, _)| info.variables[state].name).collect::<Vec<_>>(),
+        "states": info.states.iter().map(|&(state, _)| info.variables[state].name.as_ref()).collect::<Vec<_>>(),
         "event_indicators": info.event_indicators.len(),
         "inputs": names(info, Causality::Input),
         "outputs": names(info, Causality::Output),

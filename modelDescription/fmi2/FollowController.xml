@@ -287,15 +287,15 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="x" valueReference="55" description="Vehicle position, world ENU x (Quadrotor.x)" causality="input" variability="continuous">
+    <ScalarVariable name="x" valueReference="55" description="Vehicle position, world ENU x (east) (Quadrotor.x)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="y" valueReference="56" description="Vehicle position, world ENU y (Quadrotor.y)" causality="input" variability="continuous">
+    <ScalarVariable name="y" valueReference="56" description="Vehicle position, world ENU y (north) (Quadrotor.y)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="z" valueReference="57" description="Vehicle position, world ENU z (Quadrotor.z)" causality="input" variability="continuous">
+    <ScalarVariable name="z" valueReference="57" description="Vehicle position, world ENU z (up) (Quadrotor.z)" causality="input" variability="continuous">
       <Real unit="m" start="1.5"/>
     </ScalarVariable>
     <!-- index 59 -->
@@ -327,16 +327,16 @@
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="p" valueReference="65" description="Angular rate about body FLU x (forward), in the body frame (Quadrotor.p)" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+    <ScalarVariable name="p" valueReference="65" description="Angular rate about body FLU x (forward, roll rate), in the body frame (Quadrotor.p)" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="q" valueReference="66" description="Angular rate about body FLU y (left), in the body frame (Quadrotor.q)" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+    <ScalarVariable name="q" valueReference="66" description="Angular rate about body FLU y (left, pitch rate), in the body frame (Quadrotor.q)" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="r" valueReference="67" description="Angular rate about body FLU z (up), in the body frame (Quadrotor.r)" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+    <ScalarVariable name="r" valueReference="67" description="Angular rate about body FLU z (up, yaw rate), in the body frame (Quadrotor.r)" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 69 -->
     <ScalarVariable name="person_x" valueReference="68" description="Person position, world ENU x (PersonTarget.x)" causality="input" variability="continuous">

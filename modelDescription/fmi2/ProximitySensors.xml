@@ -62,31 +62,31 @@
       <Real unit="s" min="0.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 11 -->
-    <ScalarVariable name="x" valueReference="10" description="Vehicle position, world ENU x (connect to Quadrotor.x)" causality="input" variability="continuous">
+    <ScalarVariable name="x" valueReference="10" description="Vehicle position, world ENU x (east) (Quadrotor.x)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="y" valueReference="11" description="Vehicle position, world ENU y (connect to Quadrotor.y)" causality="input" variability="continuous">
+    <ScalarVariable name="y" valueReference="11" description="Vehicle position, world ENU y (north) (Quadrotor.y)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 13 -->
-    <ScalarVariable name="z" valueReference="12" description="Vehicle position, world ENU z (connect to Quadrotor.z)" causality="input" variability="continuous">
+    <ScalarVariable name="z" valueReference="12" description="Vehicle position, world ENU z (up) (Quadrotor.z)" causality="input" variability="continuous">
       <Real unit="m" start="1.5"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="qw" valueReference="13" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component w (connect to Quadrotor.qw)" causality="input" variability="continuous">
+    <ScalarVariable name="qw" valueReference="13" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component w (Quadrotor.qw)" causality="input" variability="continuous">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="qx" valueReference="14" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component x (connect to Quadrotor.qx)" causality="input" variability="continuous">
+    <ScalarVariable name="qx" valueReference="14" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component x (Quadrotor.qx)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="qy" valueReference="15" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component y (connect to Quadrotor.qy)" causality="input" variability="continuous">
+    <ScalarVariable name="qy" valueReference="15" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component y (Quadrotor.qy)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="qz" valueReference="16" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component z (connect to Quadrotor.qz)" causality="input" variability="continuous">
+    <ScalarVariable name="qz" valueReference="16" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component z (Quadrotor.qz)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 18 -->
@@ -154,99 +154,99 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="hit_N_x" valueReference="33" description="Detected point of the north (+y) ray, world x (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hit_N_x" valueReference="33" description="Detected point of the north (+y) ray, world ENU x (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="hit_N_y" valueReference="34" description="Detected point of the north (+y) ray, world y (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hit_N_y" valueReference="34" description="Detected point of the north (+y) ray, world ENU y (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="hit_N_z" valueReference="35" description="Detected point of the north (+y) ray, world z (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hit_N_z" valueReference="35" description="Detected point of the north (+y) ray, world ENU z (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="hit_NE_x" valueReference="36" description="Detected point of the north-east ray, world x (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hit_NE_x" valueReference="36" description="Detected point of the north-east ray, world ENU x (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="hit_NE_y" valueReference="37" description="Detected point of the north-east ray, world y (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hit_NE_y" valueReference="37" description="Detected point of the north-east ray, world ENU y (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="hit_NE_z" valueReference="38" description="Detected point of the north-east ray, world z (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hit_NE_z" valueReference="38" description="Detected point of the north-east ray, world ENU z (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="hit_E_x" valueReference="39" description="Detected point of the east (+x) ray, world x (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hit_E_x" valueReference="39" description="Detected point of the east (+x) ray, world ENU x (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="hit_E_y" valueReference="40" description="Detected point of the east (+x) ray, world y (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hit_E_y" valueReference="40" description="Detected point of the east (+x) ray, world ENU y (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="hit_E_z" valueReference="41" description="Detected point of the east (+x) ray, world z (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hit_E_z" valueReference="41" description="Detected point of the east (+x) ray, world ENU z (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="hit_SE_x" valueReference="42" description="Detected point of the south-east ray, world x (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hit_SE_x" valueReference="42" description="Detected point of the south-east ray, world ENU x (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="hit_SE_y" valueReference="43" description="Detected point of the south-east ray, world y (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hit_SE_y" valueReference="43" description="Detected point of the south-east ray, world ENU y (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="hit_SE_z" valueReference="44" description="Detected point of the south-east ray, world z (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hit_SE_z" valueReference="44" description="Detected point of the south-east ray, world ENU z (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="hit_S_x" valueReference="45" description="Detected point of the south (-y) ray, world x (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hit_S_x" valueReference="45" description="Detected point of the south (-y) ray, world ENU x (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="hit_S_y" valueReference="46" description="Detected point of the south (-y) ray, world y (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hit_S_y" valueReference="46" description="Detected point of the south (-y) ray, world ENU y (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="hit_S_z" valueReference="47" description="Detected point of the south (-y) ray, world z (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hit_S_z" valueReference="47" description="Detected point of the south (-y) ray, world ENU z (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="hit_SW_x" valueReference="48" description="Detected point of the south-west ray, world x (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hit_SW_x" valueReference="48" description="Detected point of the south-west ray, world ENU x (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="hit_SW_y" valueReference="49" description="Detected point of the south-west ray, world y (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hit_SW_y" valueReference="49" description="Detected point of the south-west ray, world ENU y (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="hit_SW_z" valueReference="50" description="Detected point of the south-west ray, world z (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hit_SW_z" valueReference="50" description="Detected point of the south-west ray, world ENU z (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="hit_W_x" valueReference="51" description="Detected point of the west (-x) ray, world x (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hit_W_x" valueReference="51" description="Detected point of the west (-x) ray, world ENU x (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="hit_W_y" valueReference="52" description="Detected point of the west (-x) ray, world y (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hit_W_y" valueReference="52" description="Detected point of the west (-x) ray, world ENU y (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="hit_W_z" valueReference="53" description="Detected point of the west (-x) ray, world z (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hit_W_z" valueReference="53" description="Detected point of the west (-x) ray, world ENU z (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="hit_NW_x" valueReference="54" description="Detected point of the north-west ray, world x (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hit_NW_x" valueReference="54" description="Detected point of the north-west ray, world ENU x (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="hit_NW_y" valueReference="55" description="Detected point of the north-west ray, world y (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hit_NW_y" valueReference="55" description="Detected point of the north-west ray, world ENU y (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="hit_NW_z" valueReference="56" description="Detected point of the north-west ray, world z (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hit_NW_z" valueReference="56" description="Detected point of the north-west ray, world ENU z (the ray end at max_range when there is no return)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 58 -->

@@ -213,55 +213,55 @@
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="x" valueReference="37" description="Position, world x (east)" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="x" valueReference="37" description="Vehicle position, world ENU x (east)" causality="output" variability="continuous" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="y" valueReference="38" description="Position, world y (north)" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="y" valueReference="38" description="Vehicle position, world ENU y (north)" causality="output" variability="continuous" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="z" valueReference="39" description="Position, world z (up)" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="z" valueReference="39" description="Vehicle position, world ENU z (up)" causality="output" variability="continuous" initial="exact">
       <Real unit="m" start="1.5"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="vx" valueReference="40" description="Velocity, world x" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="vx" valueReference="40" description="Vehicle velocity, world ENU x" causality="output" variability="continuous" initial="exact">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="vy" valueReference="41" description="Velocity, world y" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="vy" valueReference="41" description="Vehicle velocity, world ENU y" causality="output" variability="continuous" initial="exact">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="vz" valueReference="42" description="Velocity, world z" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="vz" valueReference="42" description="Vehicle velocity, world ENU z" causality="output" variability="continuous" initial="exact">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="qw" valueReference="43" description="Attitude quaternion, scalar part (body FLU to world ENU)" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="qw" valueReference="43" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component w" causality="output" variability="continuous" initial="exact">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="qx" valueReference="44" description="Attitude quaternion, x part" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="qx" valueReference="44" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component x" causality="output" variability="continuous" initial="exact">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="qy" valueReference="45" description="Attitude quaternion, y part" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="qy" valueReference="45" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component y" causality="output" variability="continuous" initial="exact">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="qz" valueReference="46" description="Attitude quaternion, z part" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="qz" valueReference="46" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component z" causality="output" variability="continuous" initial="exact">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="p" valueReference="47" description="Body rate about body x (roll rate)" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="p" valueReference="47" description="Angular rate about body FLU x (forward, roll rate), in the body frame" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="q" valueReference="48" description="Body rate about body y (pitch rate)" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="q" valueReference="48" description="Angular rate about body FLU y (left, pitch rate), in the body frame" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="r" valueReference="49" description="Body rate about body z (yaw rate)" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="r" valueReference="49" description="Angular rate about body FLU z (up, yaw rate), in the body frame" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 51 -->

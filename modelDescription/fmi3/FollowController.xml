@@ -123,9 +123,9 @@
     <Boolean name="hysteresis" valueReference="52" description="Heuristic: switch avoidance on below d_on and off above d_off (off: on whenever d_min &lt; d_on)" causality="parameter" variability="fixed" initial="exact" start="true"/>
     <Boolean name="smoothing" valueReference="53" description="Heuristic: low-pass the field (exponential smoothing)" causality="parameter" variability="fixed" initial="exact" start="true"/>
     <Boolean name="saturation" valueReference="54" description="Heuristic: bound the field by f_max" causality="parameter" variability="fixed" initial="exact" start="true"/>
-    <Float64 name="x" valueReference="55" description="Vehicle position, world ENU x (Quadrotor.x)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="y" valueReference="56" description="Vehicle position, world ENU y (Quadrotor.y)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="z" valueReference="57" description="Vehicle position, world ENU z (Quadrotor.z)" causality="input" variability="continuous" unit="m" start="1.5"/>
+    <Float64 name="x" valueReference="55" description="Vehicle position, world ENU x (east) (Quadrotor.x)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="y" valueReference="56" description="Vehicle position, world ENU y (north) (Quadrotor.y)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="z" valueReference="57" description="Vehicle position, world ENU z (up) (Quadrotor.z)" causality="input" variability="continuous" unit="m" start="1.5"/>
     <Float64 name="vx" valueReference="58" description="Vehicle velocity, world ENU x (Quadrotor.vx)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
     <Float64 name="vy" valueReference="59" description="Vehicle velocity, world ENU y (Quadrotor.vy)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
     <Float64 name="vz" valueReference="60" description="Vehicle velocity, world ENU z (Quadrotor.vz)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
@@ -133,9 +133,9 @@
     <Float64 name="qx" valueReference="62" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component x (Quadrotor.qx)" causality="input" variability="continuous" unit="1" start="0.0"/>
     <Float64 name="qy" valueReference="63" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component y (Quadrotor.qy)" causality="input" variability="continuous" unit="1" start="0.0"/>
     <Float64 name="qz" valueReference="64" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component z (Quadrotor.qz)" causality="input" variability="continuous" unit="1" start="0.0"/>
-    <Float64 name="p" valueReference="65" description="Angular rate about body FLU x (forward), in the body frame (Quadrotor.p)" causality="input" variability="continuous" unit="rad/s" start="0.0"/>
-    <Float64 name="q" valueReference="66" description="Angular rate about body FLU y (left), in the body frame (Quadrotor.q)" causality="input" variability="continuous" unit="rad/s" start="0.0"/>
-    <Float64 name="r" valueReference="67" description="Angular rate about body FLU z (up), in the body frame (Quadrotor.r)" causality="input" variability="continuous" unit="rad/s" start="0.0"/>
+    <Float64 name="p" valueReference="65" description="Angular rate about body FLU x (forward, roll rate), in the body frame (Quadrotor.p)" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    <Float64 name="q" valueReference="66" description="Angular rate about body FLU y (left, pitch rate), in the body frame (Quadrotor.q)" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    <Float64 name="r" valueReference="67" description="Angular rate about body FLU z (up, yaw rate), in the body frame (Quadrotor.r)" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0.0"/>
     <Float64 name="person_x" valueReference="68" description="Person position, world ENU x (PersonTarget.x)" causality="input" variability="continuous" unit="m" start="1.2"/>
     <Float64 name="person_y" valueReference="69" description="Person position, world ENU y (PersonTarget.y)" causality="input" variability="continuous" unit="m" start="0.0"/>
     <Float64 name="person_z" valueReference="70" description="Person ground level (PersonTarget.z)" causality="input" variability="continuous" unit="m" start="0.0"/>

@@ -14,36 +14,16 @@ use nalgebra::{Quaternion, Vector3};
 
 use super::avoidance::{avoidance_state, vortex_direction};
 use super::blocked::{self, BlockedState, Progress, narrow_gap, trail_ahead};
-use super::cascade::Cascade;
-use super::memory::{MEMORY_CAPACITY, MemoryParams, Remembered, remember};
+pub use super::follow_params::{DiscreteParams, Params};
+use super::memory::{MEMORY_CAPACITY, Remembered, remember};
 use super::reference::avoidance_field;
 pub use super::reference::{FieldParams, Heuristics};
-use super::safety::{SafetyParams, filter};
+use super::safety::filter;
 use super::setpoint::virtual_setpoint;
 use super::tracking::{Reference, TrackingLaw, VehicleState};
 use super::trail::{TRAIL_CAPACITY, Trail, extend, point_behind, straight};
 use crate::model::Real;
-use crate::physics::layout::RotorLayout;
 use crate::physics::mixer::mix;
-
-/// The guidance parameters, the tracking law's gains, the safety filter's settings and the
-/// allocation's airframe constants.
-#[derive(Clone, Copy, Debug)]
-pub struct Params<T> {
-    pub follow_dist: T,
-    pub lateral_offset: T,
-    pub altitude: T,
-    /// Amplitude [rad] and period [s] of the yaw scan added to the person's heading.
-    pub yaw_scan: T,
-    pub yaw_scan_period: T,
-    pub field: FieldParams<T>,
-    pub cascade: Cascade<T>,
-    pub safety: SafetyParams<T>,
-    pub arm_length: T,
-    pub k_m: T,
-    /// The mixer's rotor layout and spins (the plant's, or the mismatch shows).
-    pub rotors: RotorLayout,
-}
 
 /// Where the setpoint comes from.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -81,15 +61,6 @@ impl Options {
     };
 }
 
-/// The settings of the discrete parts (memory, trail, blocked).
-#[derive(Clone, Copy, Debug)]
-pub struct DiscreteParams {
-    pub memory: MemoryParams,
-    pub trail_spacing: f64,
-    /// How long the filter must hold the drone without progress before it is blocked [s].
-    pub stall_time: f64,
-}
-
 /// What the controller sees.
 #[derive(Clone, Copy, Debug)]
 pub struct Inputs<T> {
@@ -107,18 +78,6 @@ pub struct Inputs<T> {
     pub hits: [[T; 3]; 8],
     pub hit: [bool; 8],
     pub d_min: T,
-}
-
-impl DiscreteParams {
-    /// The defaults of the FollowController FMU.
-    pub const DEFAULT: Self = Self {
-        memory: MemoryParams {
-            merge_radius: 0.05,
-            max_age: 30.0,
-        },
-        trail_spacing: 0.1,
-        stall_time: 0.3,
-    };
 }
 
 /// The hysteresis mode and the vortex direction.
@@ -252,8 +211,8 @@ fn setpoint_velocity<T: Real>(p: &Params<T>, x: &Inputs<T>) -> [T; 2] {
     let (s, c) = (x.person_yaw.sin(), x.person_yaw.cos());
     let w = x.person_yaw_rate;
     [
-        x.person_velocity[0] + p.follow_dist * w * s - p.lateral_offset * w * c,
-        x.person_velocity[1] - p.follow_dist * w * c - p.lateral_offset * w * s,
+        x.person_velocity[0] + p.guidance.follow_dist * w * s - p.guidance.lateral_offset * w * c,
+        x.person_velocity[1] - p.guidance.follow_dist * w * c - p.guidance.lateral_offset * w * s,
     ]
 }
 
@@ -273,13 +232,22 @@ fn setpoint<T: Real>(p: &Params<T>, o: &Options, x: &Inputs<T>, d: &Discrete, sp
     let person = [x.person.x, x.person.y];
     let walked = on_trail(&trail, [person[0].re(), person[1].re()], spacing);
     if o.setpoint == SetpointMode::Behind || !walked {
-        let sp = virtual_setpoint(&x.person, x.person_yaw, p.follow_dist, p.lateral_offset, p.altitude);
+        let sp = virtual_setpoint(
+            &x.person,
+            x.person_yaw,
+            p.guidance.follow_dist,
+            p.guidance.lateral_offset,
+            p.guidance.altitude,
+        );
         return ([sp.x, sp.y], setpoint_velocity(p, x), 0);
     }
     let heading = [x.person_yaw.cos(), x.person_yaw.sin()];
-    let at = point_behind(&trail, person, p.follow_dist, heading);
+    let at = point_behind(&trail, person, p.guidance.follow_dist, heading);
     let [dx, dy] = at.direction;
-    let point = [at.point[0] - p.lateral_offset * dy, at.point[1] + p.lateral_offset * dx];
+    let point = [
+        at.point[0] - p.guidance.lateral_offset * dy,
+        at.point[1] + p.guidance.lateral_offset * dx,
+    ];
     // the setpoint moves along the trail at the rate the trail grows: the person's velocity
     // along the newest segment (a projection, not the norm: smooth at a standing person)
     let [vx, vy] = x.person_velocity;
@@ -293,9 +261,9 @@ fn setpoint<T: Real>(p: &Params<T>, o: &Options, x: &Inputs<T>, d: &Discrete, sp
 /// (follow-avoid-anchors §3.4); turning the rays by half their spacing either way sweeps every
 /// bearing once per half period, so the memory learns such a pillar while it is still far.
 fn yaw_scan<T: Real>(p: &Params<T>, time: T) -> (T, T) {
-    let omega = T::from(std::f64::consts::TAU) / p.yaw_scan_period;
+    let omega = T::from(std::f64::consts::TAU) / p.scan.yaw_scan_period;
     let phase = omega * time;
-    (p.yaw_scan * phase.sin(), p.yaw_scan * omega * phase.cos())
+    (p.scan.yaw_scan * phase.sin(), p.scan.yaw_scan * omega * phase.cos())
 }
 
 /// The horizontal acceleration the present tilt gives with the thrust holding the altitude:
@@ -336,7 +304,7 @@ pub fn evaluate<T: Real>(
     spacing: f64,
 ) -> Output<T> {
     let ([spx, spy], setpoint_v, setpoint_newer) = setpoint(p, o, x, d, spacing);
-    let setpoint = Vector3::new(spx, spy, x.person.z + p.altitude);
+    let setpoint = Vector3::new(spx, spy, x.person.z + p.guidance.altitude);
     let vehicle = [x.position.x, x.position.y];
     let field = avoidance_field(
         &p.field,
@@ -380,7 +348,7 @@ pub fn evaluate<T: Real>(
         nominal,
         vehicle,
         [x.velocity.x, x.velocity.y],
-        tilt_acceleration(&x.attitude, p.cascade.gravity),
+        tilt_acceleration(&x.attitude, p.cascade.airframe.g),
         super::cascade::heading(&x.attitude),
         remembered.iter().map(|m| [T::from(m.x), T::from(m.y)]),
         floor,
@@ -389,15 +357,15 @@ pub fn evaluate<T: Real>(
     );
     let tracked = law.wrench(&state, &reference, filtered.acceleration, integral);
     let wrench = tracked.wrench;
-    let c = &p.cascade;
+    let a = &p.cascade.airframe;
     let mixed = mix(
         p.rotors,
         wrench.thrust,
         [wrench.torque.x, wrench.torque.y, wrench.torque.z],
-        p.arm_length,
-        c.k_f,
-        p.k_m,
-        (c.w_min, c.w_max),
+        a.arm_length,
+        a.k_f,
+        a.k_m,
+        (a.w_min, a.w_max),
     );
     Output {
         rotor_speeds: mixed.speeds,
@@ -478,7 +446,13 @@ pub fn discrete_update(
     (next.trail_head, next.trail_count) = if on_trail(&d.trail(), person, dp.trail_spacing) {
         extend(&mut next.trail, d.trail_head, d.trail_count, person, dp.trail_spacing)
     } else {
-        straight(&mut next.trail, person, x.person_yaw, p.follow_dist, dp.trail_spacing)
+        straight(
+            &mut next.trail,
+            person,
+            x.person_yaw,
+            p.guidance.follow_dist,
+            dp.trail_spacing,
+        )
     };
     let dt = (now - d.updated).max(0.0);
     next.updated = now;
@@ -503,64 +477,6 @@ pub fn discrete_update(
         next.blocked = Discrete::new(now).blocked;
     }
     next
-}
-
-impl Params<f64> {
-    /// Defaults for the Iris airframe of the Quadrotor FMU (reasoning in docs/follow-controller.md
-    /// and in each variable's description).
-    pub fn iris() -> Self {
-        let a = crate::physics::airframe::Airframe::IRIS;
-        Self {
-            follow_dist: 1.2,
-            lateral_offset: 0.0,
-            altitude: 1.5,
-            yaw_scan: std::f64::consts::FRAC_PI_8,
-            yaw_scan_period: 2.5,
-            field: FieldParams {
-                k_rep: 3.0,
-                k_vor: 1.5,
-                d_influence: 2.5,
-                d_full: 0.8,
-                d_on: 1.5,
-                d_off: 2.2,
-                d_soft: 0.2,
-                smoothing_factor: 0.02,
-                sample_period: 0.002,
-                f_max: 2.5,
-            },
-            cascade: Cascade {
-                kp_z: 9.0,
-                ki_z: 2.0,
-                kd_z: 5.4,
-                integral_limit: 2.0,
-                kp_xy: 2.25,
-                kd_xy: 2.7,
-                max_tilt: 0.35,
-                error_max: 2.0,
-                kp_att: 150.0,
-                kd_att: 20.0,
-                kp_yaw: 9.0,
-                kd_yaw: 6.0,
-                yaw_accel_max: 4.0,
-                mass: a.mass,
-                gravity: 9.80665,
-                inertia: Vector3::new(a.inertia[0], a.inertia[1], a.inertia[2]),
-                k_f: a.k_f,
-                w_min: a.w_min,
-                w_max: a.w_max,
-            },
-            safety: SafetyParams {
-                radius: 0.35 + 0.05,
-                sampling_margin: super::safety::sampling_margin(0.35 + 0.05, 2.0 * 0.05),
-                rate: 4.0,
-                accel_limit: 9.80665 * 0.35,
-                delay: 0.1,
-            },
-            arm_length: a.arm_length,
-            k_m: a.k_m,
-            rotors: RotorLayout::PLUS,
-        }
-    }
 }
 
 #[cfg(test)]
@@ -606,7 +522,7 @@ mod tests {
     fn smoothing_step_response_is_the_seeds_filter() {
         // Euler at the sample period on dF/dt = (F_raw - F) / (T / a) is F_k = (1-a) F_k-1 + a F_raw,
         // so the step response after k samples is F_raw (1 - (1 - a)^k)
-        let p = Params::iris();
+        let p = Params::defaults();
         let x = hovering_with_a_hit([-0.2, 0.0, 1.5], 1.0);
         let mode = with_mode(true, 1.0);
         let h = Heuristics::ALL;
@@ -634,7 +550,7 @@ mod tests {
 
     #[test]
     fn the_field_is_gated_by_the_mode_and_bounded_by_f_max() {
-        let p = Params::iris();
+        let p = Params::defaults();
         let x = hovering_with_a_hit([-0.9, 0.0, 1.5], 0.3);
         let off = evaluate(
             &p,
@@ -671,9 +587,9 @@ mod tests {
 
     #[test]
     fn rho_is_chosen_on_engagement_and_held() {
-        let p = Params::iris();
+        let p = Params::defaults();
         let o = seed(Heuristics::ALL);
-        let dp = DiscreteParams::DEFAULT;
+        let dp = DiscreteParams::defaults();
         // obstacle east of the vehicle, setpoint (-1.2, 0) ... vehicle at (-3, 0.5): setpoint to
         // the east-south-east, obstacle due east: the setpoint lies to the right -> rho = -1
         let mut x = hovering_with_a_hit([-1.8, 0.5, 1.5], 1.2);
@@ -695,12 +611,12 @@ mod tests {
 
     #[test]
     fn the_hit_is_remembered_and_the_trail_laid_behind_the_person() {
-        let p = Params::iris();
+        let p = Params::defaults();
         let x = hovering_with_a_hit([-0.2, 0.0, 1.5], 1.0);
         let d = discrete_update(
             &p,
             &Options::SAFE,
-            &DiscreteParams::DEFAULT,
+            &DiscreteParams::defaults(),
             &x,
             0.0,
             [0.0; 2],

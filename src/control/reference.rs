@@ -3,22 +3,23 @@
 //! seed's heuristics (blending, smoothing, saturation; the hysteresis is the discrete mode).
 
 use super::avoidance::{blend_weight, point_forces, saturate};
-use crate::model::Real;
+use crate::model::{Real, Variable};
 
-/// The avoidance field's parameters (seed 000's symbols).
-#[derive(Clone, Copy, Debug)]
-pub struct FieldParams<T> {
-    pub k_rep: T,
-    pub k_vor: T,
-    pub d_influence: T,
-    pub d_full: T,
-    pub d_on: f64,
-    pub d_off: f64,
-    pub d_soft: T,
-    /// The seed's smoothing factor a at the sample period (time constant = period / a).
-    pub smoothing_factor: T,
-    pub sample_period: T,
-    pub f_max: T,
+crate::parameter_set! {
+    /// The avoidance field's parameters (seed 000's symbols) and the controller's sample
+    /// period, at which the seed's smoothing factor applies.
+    pub struct FieldParams {
+        k_rep = Variable::parameter("k_rep", 3.0, "m", "Repulsive gain k_rep: reference shift at full strength (seed 000: 0.7 in CoppeliaSim units)").min(0.0).max(1000.0),
+        k_vor = Variable::parameter("k_vor", 1.5, "m", "Vortex gain k_vor: tangential reference shift at full strength (seed 000: 0.7)").min(0.0).max(1000.0),
+        d_influence = Variable::parameter("d_influence", 2.5, "m", "Influence radius d0 of the field, from the vehicle center").min(0.001).max(1000.0),
+        d_full = Variable::parameter("d_full", 0.8, "m", "Distance at which sigma(d) reaches 1 (full strength)").min(0.0).max(1000.0),
+        d_on = Variable::parameter("d_on", 1.5, "m", "Avoidance turns on when d_min falls below d_on (seed 000: 0.3 in its units)").min(0.0).max(1000.0),
+        d_off = Variable::parameter("d_off", 2.2, "m", "Avoidance turns off when d_min exceeds d_off; must exceed d_on (seed 000: 1.0)").min(0.0).max(1000.0),
+        d_soft = Variable::parameter("d_soft", 0.2, "m", "Blending buffer d_soft").min(0.0).max(1000.0),
+        smoothing_factor = Variable::parameter("smoothing_factor", 0.02, "1", "Force smoothing a in F_k = (1 - a) F_k-1 + a F_raw at the sample period (time constant period / a = 0.1 s; the seed's 0.4 at its 50 ms step is 0.125 s)").min(1e-06).max(1.0),
+        sample_period = Variable::parameter("sample_period", 0.002, "s", "Controller sample period. Co-Simulation: the discrete update (memory, trail, blocked, hysteresis) and one Euler step of the continuous states happen at the instants k * sample_period only, whatever the communication step; between samples the states hold, and every output is recomputed from the current inputs and the held states when it is read (read outputs after doStep, after setting the inputs). Model Exchange: a time event at every k * sample_period").min(1e-05).max(1.0),
+        f_max = Variable::parameter("f_max", 2.5, "m", "Saturation F_max of the avoidance reference shift").min(0.0).max(1000.0),
+    }
 }
 
 /// The heuristics of seed 000, each switchable (all off = the seed's unstable second scenario).
@@ -101,7 +102,7 @@ pub fn avoidance_field<T: Real>(
         }
     }
     let weight = if h.blending {
-        blend_weight(d_min, T::from(p.d_on), T::from(p.d_off), p.d_soft)
+        blend_weight(d_min, T::from(p.d_on.re()), T::from(p.d_off.re()), p.d_soft)
     } else {
         T::one()
     };

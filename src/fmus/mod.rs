@@ -6,6 +6,7 @@ pub mod follow_controller;
 mod follow_state;
 pub mod person_following;
 pub mod person_target;
+pub mod ports;
 pub mod proximity_sensors;
 pub mod quadrotor;
 pub mod wiring;

@@ -7,6 +7,7 @@ use std::sync::Arc;
 
 use nalgebra::Vector3;
 
+use super::ports::{self, RangeSlots, RaySlots, Role};
 use crate::math::attitude::{attitude_input, zero_attitude_warning};
 use crate::model::{Context, DefaultExperiment, Model, ModelError, Real, Store, Variable};
 use crate::scene::{Obstacle, World, generate};
@@ -23,53 +24,9 @@ variable_table! {
         dropout_probability = Variable::parameter("dropout_probability", 0.0, "1", "Probability that a ray reports no return").min(0.0).max(1.0),
         noise_seed = Variable::integer("noise_seed", 0, "Seed of the counter-based noise and dropout (a hash of seed, ray and sample index)"),
         update_period = Variable::parameter("update_period", 0.0, "s", "Co-Simulation: sample-and-hold period of the readings (0 = every evaluation); must be 0 in Model Exchange").min(0.0).max(1e3),
-        x = Variable::input("x", 0.0, "m", "Vehicle position, world ENU x (connect to Quadrotor.x)"),
-        y = Variable::input("y", 0.0, "m", "Vehicle position, world ENU y (connect to Quadrotor.y)"),
-        z = Variable::input("z", 1.5, "m", "Vehicle position, world ENU z (connect to Quadrotor.z)"),
-        qw = Variable::input("qw", 1.0, "1", "Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component w (connect to Quadrotor.qw)"),
-        qx = Variable::input("qx", 0.0, "1", "Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component x (connect to Quadrotor.qx)"),
-        qy = Variable::input("qy", 0.0, "1", "Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component y (connect to Quadrotor.qy)"),
-        qz = Variable::input("qz", 0.0, "1", "Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component z (connect to Quadrotor.qz)"),
-        range_N = Variable::output("range_N", "m", "Range of the north (+y) ray from the vehicle center; max_range when there is no return"),
-        range_NE = Variable::output("range_NE", "m", "Range of the north-east ray from the vehicle center; max_range when there is no return"),
-        range_E = Variable::output("range_E", "m", "Range of the east (+x) ray from the vehicle center; max_range when there is no return"),
-        range_SE = Variable::output("range_SE", "m", "Range of the south-east ray from the vehicle center; max_range when there is no return"),
-        range_S = Variable::output("range_S", "m", "Range of the south (-y) ray from the vehicle center; max_range when there is no return"),
-        range_SW = Variable::output("range_SW", "m", "Range of the south-west ray from the vehicle center; max_range when there is no return"),
-        range_W = Variable::output("range_W", "m", "Range of the west (-x) ray from the vehicle center; max_range when there is no return"),
-        range_NW = Variable::output("range_NW", "m", "Range of the north-west ray from the vehicle center; max_range when there is no return"),
-        hit_N = Variable::flag_output("hit_N", "True when the north (+y) ray detects an obstacle within max_range"),
-        hit_NE = Variable::flag_output("hit_NE", "True when the north-east ray detects an obstacle within max_range"),
-        hit_E = Variable::flag_output("hit_E", "True when the east (+x) ray detects an obstacle within max_range"),
-        hit_SE = Variable::flag_output("hit_SE", "True when the south-east ray detects an obstacle within max_range"),
-        hit_S = Variable::flag_output("hit_S", "True when the south (-y) ray detects an obstacle within max_range"),
-        hit_SW = Variable::flag_output("hit_SW", "True when the south-west ray detects an obstacle within max_range"),
-        hit_W = Variable::flag_output("hit_W", "True when the west (-x) ray detects an obstacle within max_range"),
-        hit_NW = Variable::flag_output("hit_NW", "True when the north-west ray detects an obstacle within max_range"),
-        hit_N_x = Variable::output("hit_N_x", "m", "Detected point of the north (+y) ray, world x (the ray end at max_range when there is no return)"),
-        hit_N_y = Variable::output("hit_N_y", "m", "Detected point of the north (+y) ray, world y (the ray end at max_range when there is no return)"),
-        hit_N_z = Variable::output("hit_N_z", "m", "Detected point of the north (+y) ray, world z (the ray end at max_range when there is no return)"),
-        hit_NE_x = Variable::output("hit_NE_x", "m", "Detected point of the north-east ray, world x (the ray end at max_range when there is no return)"),
-        hit_NE_y = Variable::output("hit_NE_y", "m", "Detected point of the north-east ray, world y (the ray end at max_range when there is no return)"),
-        hit_NE_z = Variable::output("hit_NE_z", "m", "Detected point of the north-east ray, world z (the ray end at max_range when there is no return)"),
-        hit_E_x = Variable::output("hit_E_x", "m", "Detected point of the east (+x) ray, world x (the ray end at max_range when there is no return)"),
-        hit_E_y = Variable::output("hit_E_y", "m", "Detected point of the east (+x) ray, world y (the ray end at max_range when there is no return)"),
-        hit_E_z = Variable::output("hit_E_z", "m", "Detected point of the east (+x) ray, world z (the ray end at max_range when there is no return)"),
-        hit_SE_x = Variable::output("hit_SE_x", "m", "Detected point of the south-east ray, world x (the ray end at max_range when there is no return)"),
-        hit_SE_y = Variable::output("hit_SE_y", "m", "Detected point of the south-east ray, world y (the ray end at max_range when there is no return)"),
-        hit_SE_z = Variable::output("hit_SE_z", "m", "Detected point of the south-east ray, world z (the ray end at max_range when there is no return)"),
-        hit_S_x = Variable::output("hit_S_x", "m", "Detected point of the south (-y) ray, world x (the ray end at max_range when there is no return)"),
-        hit_S_y = Variable::output("hit_S_y", "m", "Detected point of the south (-y) ray, world y (the ray end at max_range when there is no return)"),
-        hit_S_z = Variable::output("hit_S_z", "m", "Detected point of the south (-y) ray, world z (the ray end at max_range when there is no return)"),
-        hit_SW_x = Variable::output("hit_SW_x", "m", "Detected point of the south-west ray, world x (the ray end at max_range when there is no return)"),
-        hit_SW_y = Variable::output("hit_SW_y", "m", "Detected point of the south-west ray, world y (the ray end at max_range when there is no return)"),
-        hit_SW_z = Variable::output("hit_SW_z", "m", "Detected point of the south-west ray, world z (the ray end at max_range when there is no return)"),
-        hit_W_x = Variable::output("hit_W_x", "m", "Detected point of the west (-x) ray, world x (the ray end at max_range when there is no return)"),
-        hit_W_y = Variable::output("hit_W_y", "m", "Detected point of the west (-x) ray, world y (the ray end at max_range when there is no return)"),
-        hit_W_z = Variable::output("hit_W_z", "m", "Detected point of the west (-x) ray, world z (the ray end at max_range when there is no return)"),
-        hit_NW_x = Variable::output("hit_NW_x", "m", "Detected point of the north-west ray, world x (the ray end at max_range when there is no return)"),
-        hit_NW_y = Variable::output("hit_NW_y", "m", "Detected point of the north-west ray, world y (the ray end at max_range when there is no return)"),
-        hit_NW_z = Variable::output("hit_NW_z", "m", "Detected point of the north-west ray, world z (the ray end at max_range when there is no return)"),
+        pose[ports::POSE] = ports::pose(Role::From("Quadrotor")),
+        ranges[ports::RAY_RANGES] = ports::ray_ranges(),
+        returns[ports::RAY_RETURNS] = ports::ray_returns(Role::Source),
         d_min = Variable::output("d_min", "m", "Smallest range over the eight rays (seed 000's d_min); max_range when no ray detects anything"),
         nearest_x = Variable::output("nearest_x", "m", "The detected point nearest to the vehicle, world x (the vehicle position when nothing is detected)"),
         nearest_y = Variable::output("nearest_y", "m", "The detected point nearest to the vehicle, world y"),
@@ -86,37 +43,10 @@ variable_table! {
     }
 }
 
-const RANGES: [V; 8] = [
-    V::range_N,
-    V::range_NE,
-    V::range_E,
-    V::range_SE,
-    V::range_S,
-    V::range_SW,
-    V::range_W,
-    V::range_NW,
-];
-const HITS: [V; 8] = [
-    V::hit_N,
-    V::hit_NE,
-    V::hit_E,
-    V::hit_SE,
-    V::hit_S,
-    V::hit_SW,
-    V::hit_W,
-    V::hit_NW,
-];
-const POINTS: [[V; 3]; 8] = [
-    [V::hit_N_x, V::hit_N_y, V::hit_N_z],
-    [V::hit_NE_x, V::hit_NE_y, V::hit_NE_z],
-    [V::hit_E_x, V::hit_E_y, V::hit_E_z],
-    [V::hit_SE_x, V::hit_SE_y, V::hit_SE_z],
-    [V::hit_S_x, V::hit_S_y, V::hit_S_z],
-    [V::hit_SW_x, V::hit_SW_y, V::hit_SW_z],
-    [V::hit_W_x, V::hit_W_y, V::hit_W_z],
-    [V::hit_NW_x, V::hit_NW_y, V::hit_NW_z],
-];
-const POSE: [V; 7] = [V::x, V::y, V::z, V::qw, V::qx, V::qy, V::qz];
+const RANGES: RangeSlots = RangeSlots(V::ranges.i());
+const RETURNS: RaySlots = RaySlots(V::returns.i());
+/// The pose block: position (x, y, z), then the quaternion (w, x, y, z).
+const POSE: [usize; 7] = [0, 1, 2, 3, 4, 5, 6];
 const HELD: [V; 7] = [
     V::held_x,
     V::held_y,
@@ -150,7 +80,7 @@ impl ProximitySensors {
     /// the time's bits) or, with an update period, the pose held since the last sample instant.
     fn sample(store: &mut Store) -> ([f64; 7], u64) {
         let period = store.reals[V::update_period.i()];
-        let current = POSE.map(|v| store.reals[v.i()]);
+        let current = POSE.map(|k| store.reals[V::pose.i() + k]);
         if period <= 0.0 {
             return (current, store.time().to_bits());
         }
@@ -167,10 +97,10 @@ impl ProximitySensors {
     fn write(store: &mut Store, readings: &[Reading; 8], position: &Vector3<f64>, clearance: f64, max_range: f64) {
         let mut nearest = (max_range, *position);
         for (k, reading) in readings.iter().enumerate() {
-            store.reals[RANGES[k].i()] = reading.range;
-            store.booleans[HITS[k].i()] = reading.hit;
-            for (slot, value) in POINTS[k].iter().zip(reading.point.iter()) {
-                store.reals[slot.i()] = *value;
+            store.reals[RANGES.range(k)] = reading.range;
+            store.booleans[RETURNS.flag(k)] = reading.hit;
+            for (slot, value) in RETURNS.point(k).iter().zip(reading.point.iter()) {
+                store.reals[*slot] = *value;
             }
             if reading.hit && reading.range < nearest.0 {
                 nearest = (reading.range, reading.point);
@@ -264,7 +194,7 @@ impl Model for ProximitySensors {
     fn equations<T: Real>(&self, _store: &Store, _reals: &mut [T]) {}
 
     fn input_warning(&self, store: &Store) -> Option<String> {
-        let q = [V::qw, V::qx, V::qy, V::qz].map(|v| store.reals[v.i()]);
+        let q = [3, 4, 5, 6].map(|k| store.reals[V::pose.i() + k]);
         zero_attitude_warning(q[0], q[1], q[2], q[3])
     }
 
@@ -285,8 +215,10 @@ impl Model for ProximitySensors {
     fn dependency_aliases() -> Vec<(usize, usize)> {
         // a hit flag is a function of its range; d_min and the nearest point of all ranges
         let nearest = [V::d_min, V::nearest_x, V::nearest_y, V::nearest_z];
-        let flags = HITS.iter().zip(RANGES).map(|(hit, range)| (hit.i(), range.i()));
-        let minima = nearest.iter().flat_map(|n| RANGES.iter().map(move |r| (n.i(), r.i())));
+        let flags = (0..8).map(|k| (RETURNS.flag(k), RANGES.range(k)));
+        let minima = nearest
+            .iter()
+            .flat_map(|n| (0..8).map(move |k| (n.i(), RANGES.range(k))));
         flags.chain(minima).collect()
     }
 
@@ -325,17 +257,17 @@ impl Model for ProximitySensors {
             s.set_time(time);
             s.reals[V::range_noise_std.i()] = noise;
             s.reals[V::dropout_probability.i()] = dropout;
-            for v in [V::x, V::y] {
-                s.reals[v.i()] = rng.uniform(-0.3, 0.3);
+            for k in [0, 1] {
+                s.reals[V::pose.i() + k] = rng.uniform(-0.3, 0.3);
             }
-            s.reals[V::z.i()] = rng.uniform(1.2, 1.8);
+            s.reals[V::pose.i() + 2] = rng.uniform(1.2, 1.8);
             let q = crate::math::attitude::quaternion_from_euler(
                 rng.uniform(-0.3, 0.3),
                 rng.uniform(-0.3, 0.3),
                 rng.uniform(-3.0, 3.0),
             );
-            for (v, value) in [V::qw, V::qx, V::qy, V::qz].iter().zip([q.w, q.i, q.j, q.k]) {
-                s.reals[v.i()] = value;
+            for (k, value) in [3, 4, 5, 6].into_iter().zip([q.w, q.i, q.j, q.k]) {
+                s.reals[V::pose.i() + k] = value;
             }
             s
         })

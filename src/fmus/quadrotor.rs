@@ -5,16 +5,17 @@
 
 use nalgebra::{Quaternion, Vector3};
 
+use super::ports::{self, Role, VehicleSlots};
 use crate::math::attitude::euler_zyx;
 use crate::model::{Context, DefaultExperiment, Model, ModelError, Real, Store, Variable};
-use crate::physics::airframe::Airframe;
+use crate::physics::airframe::{Airframe, STANDARD_GRAVITY};
 use crate::physics::ground::{contact_indicator, hold_on_ground, touchdown, touches_down};
 use crate::physics::layout::RotorLayout;
 use crate::physics::quadrotor::{QuadrotorInputs, QuadrotorParams, QuadrotorState, quadrotor_response};
 use crate::variable_table;
 
 const AF: Airframe = Airframe::IRIS;
-const G: f64 = 9.80665;
+const G: f64 = STANDARD_GRAVITY;
 
 /// Hover rotor speed of the default airframe, the default command and rotor speed start.
 fn hover() -> f64 {
@@ -45,53 +46,15 @@ variable_table! {
         ceiling_k1 = Variable::parameter("ceiling_k1", 6.924, "1", "Ceiling-effect constant k1 (seed 001, Sanchez-Cuevas 2017)").min(1e-3).max(1e3),
         ceiling_k2 = Variable::parameter("ceiling_k2", 3.782, "m", "Ceiling-effect constant k2 (seed 001, Sanchez-Cuevas 2017)").min(1e-3).max(1e3),
         k_norm = Variable::parameter("k_norm", 1.0, "1/s", "Gain of the quaternion norm stabilization k_norm (1 - |q|^2) q").min(0.0).max(1e3),
-        rotor_speed_cmd_1 = Variable::input("rotor_speed_cmd_1", hover(), "rad/s", "Speed command of rotor 1 ('+': front, body (+l, 0, 0); 'x': front-right, body (+c, -c, 0), c = l/sqrt(2); spins clockwise seen from above, the other way when rotor_1_clockwise = false)"),
-        rotor_speed_cmd_2 = Variable::input("rotor_speed_cmd_2", hover(), "rad/s", "Speed command of rotor 2 ('+': left, body (0, +l, 0); 'x': front-left, body (+c, +c, 0), c = l/sqrt(2); spins counter-clockwise seen from above, the other way when rotor_1_clockwise = false)"),
-        rotor_speed_cmd_3 = Variable::input("rotor_speed_cmd_3", hover(), "rad/s", "Speed command of rotor 3 ('+': back, body (-l, 0, 0); 'x': back-left, body (-c, +c, 0), c = l/sqrt(2); spins clockwise seen from above, the other way when rotor_1_clockwise = false)"),
-        rotor_speed_cmd_4 = Variable::input("rotor_speed_cmd_4", hover(), "rad/s", "Speed command of rotor 4 ('+': right, body (0, -l, 0); 'x': back-right, body (-c, -c, 0), c = l/sqrt(2); spins counter-clockwise seen from above, the other way when rotor_1_clockwise = false)"),
-        force_ext_x = Variable::input("force_ext_x", 0.0, "N", "External force on the vehicle, world x (east)"),
-        force_ext_y = Variable::input("force_ext_y", 0.0, "N", "External force on the vehicle, world y (north)"),
-        force_ext_z = Variable::input("force_ext_z", 0.0, "N", "External force on the vehicle, world z (up)"),
-        torque_ext_x = Variable::input("torque_ext_x", 0.0, "N.m", "External torque, body x (forward)"),
-        torque_ext_y = Variable::input("torque_ext_y", 0.0, "N.m", "External torque, body y (left)"),
-        torque_ext_z = Variable::input("torque_ext_z", 0.0, "N.m", "External torque, body z (up)"),
+        rotor_commands[ports::ROTORS] = ports::rotor_commands(Role::From("FollowController"), hover()),
+        wrench[ports::WRENCH] = ports::external_wrench(),
         wind_x = Variable::input("wind_x", 0.0, "m/s", "Wind velocity, world x"),
         wind_y = Variable::input("wind_y", 0.0, "m/s", "Wind velocity, world y"),
         wind_z = Variable::input("wind_z", 0.0, "m/s", "Wind velocity, world z"),
-        x = Variable::state_output("x", 0.0, "m", "Position, world x (east)"),
-        y = Variable::state_output("y", 0.0, "m", "Position, world y (north)"),
-        z = Variable::state_output("z", 1.5, "m", "Position, world z (up)"),
-        vx = Variable::state_output("vx", 0.0, "m/s", "Velocity, world x"),
-        vy = Variable::state_output("vy", 0.0, "m/s", "Velocity, world y"),
-        vz = Variable::state_output("vz", 0.0, "m/s", "Velocity, world z"),
-        qw = Variable::state_output("qw", 1.0, "1", "Attitude quaternion, scalar part (body FLU to world ENU)"),
-        qx = Variable::state_output("qx", 0.0, "1", "Attitude quaternion, x part"),
-        qy = Variable::state_output("qy", 0.0, "1", "Attitude quaternion, y part"),
-        qz = Variable::state_output("qz", 0.0, "1", "Attitude quaternion, z part"),
-        p = Variable::state_output("p", 0.0, "rad/s", "Body rate about body x (roll rate)").display("deg/s"),
-        q = Variable::state_output("q", 0.0, "rad/s", "Body rate about body y (pitch rate)").display("deg/s"),
-        r = Variable::state_output("r", 0.0, "rad/s", "Body rate about body z (yaw rate)").display("deg/s"),
-        rotor_speed_1 = Variable::state_output("rotor_speed_1", hover(), "rad/s", "Speed of rotor 1 ('+': front, body (+l, 0, 0); 'x': front-right, body (+c, -c, 0), c = l/sqrt(2); spins clockwise seen from above, the other way when rotor_1_clockwise = false)").nominal(1000.0),
-        rotor_speed_2 = Variable::state_output("rotor_speed_2", hover(), "rad/s", "Speed of rotor 2 ('+': left, body (0, +l, 0); 'x': front-left, body (+c, +c, 0), c = l/sqrt(2); spins counter-clockwise seen from above, the other way when rotor_1_clockwise = false)").nominal(1000.0),
-        rotor_speed_3 = Variable::state_output("rotor_speed_3", hover(), "rad/s", "Speed of rotor 3 ('+': back, body (-l, 0, 0); 'x': back-left, body (-c, +c, 0), c = l/sqrt(2); spins clockwise seen from above, the other way when rotor_1_clockwise = false)").nominal(1000.0),
-        rotor_speed_4 = Variable::state_output("rotor_speed_4", hover(), "rad/s", "Speed of rotor 4 ('+': right, body (0, -l, 0); 'x': back-right, body (-c, -c, 0), c = l/sqrt(2); spins counter-clockwise seen from above, the other way when rotor_1_clockwise = false)").nominal(1000.0),
-        der_x = Variable::derivative("der(x)", V::x.i(), "m/s", "Time derivative of x"),
-        der_y = Variable::derivative("der(y)", V::y.i(), "m/s", "Time derivative of y"),
-        der_z = Variable::derivative("der(z)", V::z.i(), "m/s", "Time derivative of z"),
-        der_vx = Variable::derivative("der(vx)", V::vx.i(), "m/s2", "Time derivative of vx"),
-        der_vy = Variable::derivative("der(vy)", V::vy.i(), "m/s2", "Time derivative of vy"),
-        der_vz = Variable::derivative("der(vz)", V::vz.i(), "m/s2", "Time derivative of vz"),
-        der_qw = Variable::derivative("der(qw)", V::qw.i(), "1/s", "Time derivative of qw"),
-        der_qx = Variable::derivative("der(qx)", V::qx.i(), "1/s", "Time derivative of qx"),
-        der_qy = Variable::derivative("der(qy)", V::qy.i(), "1/s", "Time derivative of qy"),
-        der_qz = Variable::derivative("der(qz)", V::qz.i(), "1/s", "Time derivative of qz"),
-        der_p = Variable::derivative("der(p)", V::p.i(), "rad/s2", "Time derivative of p"),
-        der_q = Variable::derivative("der(q)", V::q.i(), "rad/s2", "Time derivative of q"),
-        der_r = Variable::derivative("der(r)", V::r.i(), "rad/s2", "Time derivative of r"),
-        der_rotor_speed_1 = Variable::derivative("der(rotor_speed_1)", V::rotor_speed_1.i(), "rad/s2", "Time derivative of rotor_speed_1"),
-        der_rotor_speed_2 = Variable::derivative("der(rotor_speed_2)", V::rotor_speed_2.i(), "rad/s2", "Time derivative of rotor_speed_2"),
-        der_rotor_speed_3 = Variable::derivative("der(rotor_speed_3)", V::rotor_speed_3.i(), "rad/s2", "Time derivative of rotor_speed_3"),
-        der_rotor_speed_4 = Variable::derivative("der(rotor_speed_4)", V::rotor_speed_4.i(), "rad/s2", "Time derivative of rotor_speed_4"),
+        vehicle[ports::VEHICLE_STATE] = ports::vehicle_state(Role::Source),
+        rotor_speeds[ports::ROTORS] = ports::rotor_speeds(hover()),
+        vehicle_derivatives[ports::VEHICLE_STATE] = ports::vehicle_state_derivatives(V::vehicle.i()),
+        rotor_speed_derivatives[ports::ROTORS] = ports::rotor_speed_derivatives(V::rotor_speeds.i()),
         roll = Variable::output("roll", "rad", "Roll angle phi (ZYX Euler)").display("deg"),
         pitch = Variable::output("pitch", "rad", "Pitch angle theta (ZYX Euler)").display("deg"),
         yaw = Variable::output("yaw", "rad", "Yaw angle psi (ZYX Euler), in (-pi, pi]").display("deg"),
@@ -111,14 +74,15 @@ variable_table! {
 #[derive(Clone, Debug, Default)]
 pub struct Quadrotor;
 
-fn vec3<T: Real>(v: &[T], ex: V, ey: V, ez: V) -> Vector3<T> {
-    Vector3::new(v[ex.i()], v[ey.i()], v[ez.i()])
+const STATE: VehicleSlots = VehicleSlots(V::vehicle.i());
+const DERIVATIVE: VehicleSlots = VehicleSlots(V::vehicle_derivatives.i());
+
+fn vec3<T: Real>(v: &[T], at: usize) -> Vector3<T> {
+    Vector3::new(v[at], v[at + 1], v[at + 2])
 }
 
-fn write3<T: Real>(v: &mut [T], slots: [V; 3], value: &Vector3<T>) {
-    for (slot, component) in slots.iter().zip(value.iter()) {
-        v[slot.i()] = *component;
-    }
+fn write3<T: Real>(v: &mut [T], at: usize, value: &Vector3<T>) {
+    v[at..at + 3].copy_from_slice(value.as_slice());
 }
 
 impl Quadrotor {
@@ -131,37 +95,26 @@ impl Quadrotor {
         let contact = store.booleans[V::ground_contact.i()];
         let on_ground = contact && store.booleans[V::on_ground.i()];
         v[V::contact_indicator.i()] = if contact {
-            contact_indicator(on_ground, v[V::z.i()], d.velocity.z)
+            contact_indicator(on_ground, STATE.position(v).z, d.velocity.z)
         } else {
             T::one()
         };
         if on_ground {
             hold_on_ground(&mut d);
         }
-        write3(v, [V::der_x, V::der_y, V::der_z], &d.position);
-        write3(v, [V::der_vx, V::der_vy, V::der_vz], &d.velocity);
-        write3(v, [V::ax, V::ay, V::az], &d.velocity);
-        v[V::der_qw.i()] = d.attitude.w;
-        write3(v, [V::der_qx, V::der_qy, V::der_qz], &d.attitude.imag());
-        write3(v, [V::der_p, V::der_q, V::der_r], &d.body_rates);
-        for (slot, w_dot) in [
-            V::der_rotor_speed_1,
-            V::der_rotor_speed_2,
-            V::der_rotor_speed_3,
-            V::der_rotor_speed_4,
-        ]
-        .iter()
-        .zip(d.rotor_speeds)
-        {
-            v[slot.i()] = w_dot;
-        }
+        DERIVATIVE.set_position(v, &d.position);
+        DERIVATIVE.set_velocity(v, &d.velocity);
+        write3(v, V::ax.i(), &d.velocity);
+        DERIVATIVE.set_quaternion(v, [d.attitude.w, d.attitude.i, d.attitude.j, d.attitude.k]);
+        DERIVATIVE.set_rates(v, &d.body_rates);
+        v[V::rotor_speed_derivatives.i()..][..ports::ROTORS].copy_from_slice(&d.rotor_speeds);
         v[V::thrust.i()] = response.thrust;
     }
 
     fn params<T: Real>(store: &Store, v: &[T]) -> QuadrotorParams<T> {
         QuadrotorParams {
             mass: v[V::mass.i()],
-            inertia: vec3(v, V::Ixx, V::Iyy, V::Izz),
+            inertia: vec3(v, V::Ixx.i()),
             arm_length: v[V::arm_length.i()],
             rotors: RotorLayout::from_parameters(
                 &store.strings[V::layout.i()],
@@ -172,7 +125,7 @@ impl Quadrotor {
             tau_motor: v[V::tau_motor.i()],
             w_min: v[V::w_min.i()],
             w_max: v[V::w_max.i()],
-            drag: vec3(v, V::drag_x, V::drag_y, V::drag_z),
+            drag: vec3(v, V::drag_x.i()),
             gravity: v[V::g.i()],
             ground_effect: store.booleans[V::ground_effect.i()],
             ceiling_effect: store.booleans[V::ceiling_effect.i()],
@@ -187,37 +140,31 @@ impl Quadrotor {
 
     fn state<T: Real>(v: &[T]) -> QuadrotorState<T> {
         QuadrotorState {
-            position: vec3(v, V::x, V::y, V::z),
-            velocity: vec3(v, V::vx, V::vy, V::vz),
-            attitude: Quaternion::new(v[V::qw.i()], v[V::qx.i()], v[V::qy.i()], v[V::qz.i()]),
-            body_rates: vec3(v, V::p, V::q, V::r),
-            rotor_speeds: [V::rotor_speed_1, V::rotor_speed_2, V::rotor_speed_3, V::rotor_speed_4].map(|s| v[s.i()]),
+            position: STATE.position(v),
+            velocity: STATE.velocity(v),
+            attitude: {
+                let [w, x, y, z] = STATE.quaternion(v);
+                Quaternion::new(w, x, y, z)
+            },
+            body_rates: STATE.rates(v),
+            rotor_speeds: std::array::from_fn(|k| v[V::rotor_speeds.i() + k]),
         }
     }
 
     fn write_state(v: &mut [f64], x: &QuadrotorState<f64>) {
-        write3(v, [V::x, V::y, V::z], &x.position);
-        write3(v, [V::vx, V::vy, V::vz], &x.velocity);
-        v[V::qw.i()] = x.attitude.w;
-        write3(v, [V::qx, V::qy, V::qz], &x.attitude.imag());
-        write3(v, [V::p, V::q, V::r], &x.body_rates);
-        for (i, w) in x.rotor_speeds.iter().enumerate() {
-            v[V::rotor_speed_1.i() + i] = *w;
-        }
+        STATE.set_position(v, &x.position);
+        STATE.set_velocity(v, &x.velocity);
+        STATE.set_quaternion(v, [x.attitude.w, x.attitude.i, x.attitude.j, x.attitude.k]);
+        STATE.set_rates(v, &x.body_rates);
+        v[V::rotor_speeds.i()..][..ports::ROTORS].copy_from_slice(&x.rotor_speeds);
     }
 
     fn inputs<T: Real>(v: &[T]) -> QuadrotorInputs<T> {
         QuadrotorInputs {
-            rotor_speed_cmd: [
-                V::rotor_speed_cmd_1,
-                V::rotor_speed_cmd_2,
-                V::rotor_speed_cmd_3,
-                V::rotor_speed_cmd_4,
-            ]
-            .map(|s| v[s.i()]),
-            force_ext: vec3(v, V::force_ext_x, V::force_ext_y, V::force_ext_z),
-            torque_ext: vec3(v, V::torque_ext_x, V::torque_ext_y, V::torque_ext_z),
-            wind: vec3(v, V::wind_x, V::wind_y, V::wind_z),
+            rotor_speed_cmd: std::array::from_fn(|k| v[V::rotor_commands.i() + k]),
+            force_ext: vec3(v, V::wrench.i()),
+            torque_ext: vec3(v, V::wrench.i() + 3),
+            wind: vec3(v, V::wind_x.i()),
         }
     }
 }
@@ -257,7 +204,7 @@ impl Model for Quadrotor {
     }
 
     fn initialize(&mut self, store: &mut Store, _context: &Context) -> Result<(), ModelError> {
-        let slots = [V::qw, V::qx, V::qy, V::qz].map(V::i);
+        let slots = STATE.quaternion_slots();
         let norm = slots
             .iter()
             .map(|&i| store.reals[i] * store.reals[i])
@@ -266,7 +213,7 @@ impl Model for Quadrotor {
         if norm.is_nan() || norm <= 1e-6 {
             return Err(ModelError::invalid(
                 "qw",
-                store.reals[V::qw.i()],
+                store.reals[slots[0]],
                 format!("the attitude quaternion has norm {norm}; it must be non-zero"),
             ));
         }
@@ -280,7 +227,7 @@ impl Model for Quadrotor {
 
     fn equations<T: Real>(&self, store: &Store, v: &mut [T]) {
         Self::right_hand_side(store, v);
-        write3(v, [V::roll, V::pitch, V::yaw], &euler_zyx(&Self::state(v).attitude));
+        write3(v, V::roll.i(), &euler_zyx(&Self::state(v).attitude));
     }
 
     fn derivatives(&self, store: &Store, v: &mut [f64]) {
@@ -299,7 +246,8 @@ impl Model for Quadrotor {
             return;
         }
         let on_ground = store.booleans[V::on_ground.i()];
-        if !on_ground && !touches_down(store.reals[V::z.i()], store.reals[V::vz.i()]) {
+        let (position, velocity) = (STATE.position(&store.reals), STATE.velocity(&store.reals));
+        if !on_ground && !touches_down(position.z, velocity.z) {
             return;
         }
         if !on_ground {
@@ -315,20 +263,13 @@ impl Model for Quadrotor {
 
     fn check_discrete_states(&self, store: &Store) -> Result<(), ModelError> {
         let r = &store.reals;
+        let (z, velocity, rates) = (STATE.position(r).z, STATE.velocity(r), STATE.rates(r));
         if store.booleans[V::on_ground.i()]
-            && [V::z, V::vx, V::vy, V::vz, V::p, V::q, V::r]
-                .iter()
-                .any(|slot| r[slot.i()] != 0.0)
+            && (z != 0.0 || velocity.iter().chain(rates.iter()).any(|&value| value != 0.0))
         {
             return Err(ModelError::Failed(format!(
-                "on_ground is set, but the vehicle is at z = {} m moving at ({}, {}, {}) m/s, rates ({}, {}, {}) rad/s: a vehicle on the ground is at z = 0 and at rest",
-                r[V::z.i()],
-                r[V::vx.i()],
-                r[V::vy.i()],
-                r[V::vz.i()],
-                r[V::p.i()],
-                r[V::q.i()],
-                r[V::r.i()]
+                "on_ground is set, but the vehicle is at z = {z} m moving at ({}, {}, {}) m/s, rates ({}, {}, {}) rad/s: a vehicle on the ground is at z = 0 and at rest",
+                velocity.x, velocity.y, velocity.z, rates.x, rates.y, rates.z
             )));
         }
         Ok(())
@@ -343,34 +284,23 @@ impl Model for Quadrotor {
                 s.booleans[V::ground_effect.i()] = true;
                 s.booleans[V::ceiling_effect.i()] = true;
                 let r = &mut s.reals;
-                for slot in [
-                    V::x,
-                    V::y,
-                    V::vx,
-                    V::vy,
-                    V::vz,
-                    V::p,
-                    V::q,
-                    V::r,
-                    V::wind_x,
-                    V::wind_y,
-                    V::wind_z,
-                    V::force_ext_x,
-                    V::force_ext_y,
-                    V::force_ext_z,
-                    V::torque_ext_x,
-                    V::torque_ext_y,
-                    V::torque_ext_z,
-                ] {
-                    r[slot.i()] = rng.uniform(-2.0, 2.0);
+                let state = V::vehicle.i();
+                let wind = V::wind_x.i();
+                for slot in [0, 1, 3, 4, 5, 10, 11, 12]
+                    .map(|k| state + k)
+                    .into_iter()
+                    .chain([wind, wind + 1, wind + 2])
+                    .chain((0..ports::WRENCH).map(|k| V::wrench.i() + k))
+                {
+                    r[slot] = rng.uniform(-2.0, 2.0);
                 }
-                r[V::z.i()] = rng.uniform(0.3, 2.0);
-                for slot in [V::qw, V::qx, V::qy, V::qz] {
-                    r[slot.i()] = rng.uniform(-1.0, 1.0);
+                r[state + VehicleSlots::Z] = rng.uniform(0.3, 2.0);
+                for slot in STATE.quaternion_slots() {
+                    r[slot] = rng.uniform(-1.0, 1.0);
                 }
-                for i in 0..4 {
-                    r[V::rotor_speed_1.i() + i] = rng.uniform(200.0, 1000.0);
-                    r[V::rotor_speed_cmd_1.i() + i] = rng.uniform(200.0, 1000.0);
+                for i in 0..ports::ROTORS {
+                    r[V::rotor_speeds.i() + i] = rng.uniform(200.0, 1000.0);
+                    r[V::rotor_commands.i() + i] = rng.uniform(200.0, 1000.0);
                 }
                 if k == 3 {
                     // on the ground: the contact indicator is the free vertical acceleration

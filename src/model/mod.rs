@@ -8,6 +8,7 @@
 pub mod admissible;
 pub mod composite;
 mod dynamic;
+pub mod parameter_set;
 pub mod stepper;
 mod store;
 mod structure;

@@ -320,6 +320,14 @@ impl Variable {
         self
     }
 
+    /// The start value of a real variable.
+    pub fn real_start(&self) -> Option<f64> {
+        match self.kind {
+            Kind::Real { start, .. } => start,
+            _ => None,
+        }
+    }
+
     /// True for a real variable.
     pub fn is_real(&self) -> bool {
         matches!(self.kind, Kind::Real { .. })

@@ -1,5 +1,8 @@
 //! Airframe parameter sets, each value with its unit and source.
 
+/// Standard gravity [m/s^2] (the plant's and the controller's default g).
+pub const STANDARD_GRAVITY: f64 = 9.80665;
+
 /// The physical parameters of a "+"-layout quadrotor (rotor 1 front, 2 left, 3 back, 4 right).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Airframe {

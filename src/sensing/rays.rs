@@ -6,16 +6,17 @@ use super::noise::{gaussian, uniform};
 use crate::math::attitude::{euler_zyx, rotation_matrix};
 use crate::scene::World;
 
-/// Compass names and angles from +x, counter-clockwise (N = +y, E = +x), in the sensor frame.
-pub const DIRECTIONS: [(&str, f64); 8] = [
-    ("N", 90.0),
-    ("NE", 45.0),
-    ("E", 0.0),
-    ("SE", -45.0),
-    ("S", -90.0),
-    ("SW", -135.0),
-    ("W", 180.0),
-    ("NW", 135.0),
+/// Compass names, their words, and angles from +x, counter-clockwise (N = +y, E = +x), in the
+/// sensor frame: the one list every ray variable and ray loop is built from.
+pub const DIRECTIONS: [(&str, &str, f64); 8] = [
+    ("N", "north (+y)", 90.0),
+    ("NE", "north-east", 45.0),
+    ("E", "east (+x)", 0.0),
+    ("SE", "south-east", -45.0),
+    ("S", "south (-y)", -90.0),
+    ("SW", "south-west", -135.0),
+    ("W", "west (-x)", 180.0),
+    ("NW", "north-west", 135.0),
 ];
 
 /// Which frame the compass of the rays is fixed in.
@@ -68,7 +69,7 @@ pub struct Reading {
 
 /// The world-frame unit direction of every ray for the attitude `q` (body to world).
 pub fn ray_directions(frame: SensorFrame, q: &Quaternion<f64>) -> [Vector3<f64>; 8] {
-    DIRECTIONS.map(|(_, degrees)| {
+    DIRECTIONS.map(|(_, _, degrees)| {
         let angle = degrees.to_radians();
         let compass = Vector3::new(angle.cos(), angle.sin(), 0.0);
         match frame {
