@@ -4,7 +4,7 @@
 
 use nalgebra::{Quaternion, Vector3};
 use quadfmu::control::follow::{
-    Discrete, DiscreteParams, Heuristics, Inputs, Options, Params, discrete_update, evaluate,
+    Discrete, DiscreteParams, Heuristics, Inputs, Options, Params, evaluate, next_discrete_state,
 };
 use quadfmu::physics::airframe::Airframe;
 use quadfmu::physics::layout::{Layout, RotorLayout};
@@ -158,7 +158,7 @@ fn fly(
         };
         let now = k as f64 * p.field.sample_period;
         let inputs = Inputs { time: now, ..inputs };
-        let next = discrete_update(
+        let next = next_discrete_state(
             &p,
             &options,
             &DiscreteParams::DEFAULT,

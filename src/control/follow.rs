@@ -6,7 +6,7 @@
 //! ([`crate::physics::mixer`]).
 //!
 //! Continuous states: the altitude integral and the smoothed avoidance force. Discrete state
-//! ([`Discrete`]), changed only at samples (CS) or events (ME) by [`discrete_update`]: the
+//! ([`Discrete`]), changed only at samples (CS) or events (ME) by [`next_discrete_state`]: the
 //! avoidance mode (hysteresis) and the vortex direction rho, the obstacle memory
 //! ([`super::memory`]), the trail and the blocked state ([`super::blocked`]).
 
@@ -427,7 +427,7 @@ pub fn evaluate<T: Real>(
     }
 }
 
-/// The discrete update at a sample (CS) or an event (ME), at time `now`:
+/// The next discrete state, at a sample (CS) or an event (ME) at time `now`:
 /// - hysteresis on d_min, and rho chosen when avoidance engages and held while it stays on
 ///   (see [`vortex_direction`]);
 /// - the detected points merged into the memory;
@@ -435,7 +435,7 @@ pub fn evaluate<T: Real>(
 ///   person when they are not on it);
 /// - with the safety filter on, the blocked logic over the trail ahead.
 #[allow(clippy::too_many_arguments)]
-pub fn discrete_update(
+pub fn next_discrete_state(
     p: &Params<f64>,
     o: &Options,
     dp: &DiscreteParams,
@@ -678,16 +678,16 @@ mod tests {
         // the east-south-east, obstacle due east: the setpoint lies to the right -> rho = -1
         let mut x = hovering_with_a_hit([-1.8, 0.5, 1.5], 1.2);
         x.position = Vector3::new(-3.0, 0.5, 1.5);
-        let engaged = discrete_update(&p, &o, &dp, &x, 0.0, [0.0; 2], &with_mode(false, 1.0), 0.0);
+        let engaged = next_discrete_state(&p, &o, &dp, &x, 0.0, [0.0; 2], &with_mode(false, 1.0), 0.0);
         assert!(engaged.mode.active && engaged.mode.rho == -1.0);
         // still inside d_off with the geometry mirrored: rho is held
         x.position.y = -0.5;
         x.d_min = 2.0;
-        let held = discrete_update(&p, &o, &dp, &x, 0.0, [0.0; 2], &engaged, 0.002);
+        let held = next_discrete_state(&p, &o, &dp, &x, 0.0, [0.0; 2], &engaged, 0.002);
         assert!(held.mode.active && held.mode.rho == -1.0);
         x.d_min = 2.3;
         assert!(
-            !discrete_update(&p, &o, &dp, &x, 0.0, [0.0; 2], &held, 0.004)
+            !next_discrete_state(&p, &o, &dp, &x, 0.0, [0.0; 2], &held, 0.004)
                 .mode
                 .active
         );
@@ -697,7 +697,7 @@ mod tests {
     fn the_hit_is_remembered_and_the_trail_laid_behind_the_person() {
         let p = Params::iris();
         let x = hovering_with_a_hit([-0.2, 0.0, 1.5], 1.0);
-        let d = discrete_update(
+        let d = next_discrete_state(
             &p,
             &Options::SAFE,
             &DiscreteParams::DEFAULT,

@@ -400,7 +400,7 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, eventInfo: *mut
     unsafe {
         with_instance(c, "fmi2NewDiscreteStates", Some(Op::UpdateDiscreteStates), |inst| {
             let info = out(eventInfo, "fmi2EventInfo")?;
-            let (status, states_changed) = inst.event_update();
+            let (status, states_changed) = inst.update_discrete_states();
             let next = inst.next_event_time();
             info.new_discrete_states_needed = FMI2_FALSE;
             info.terminate_simulation = FMI2_FALSE;

@@ -743,7 +743,7 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
                 for slot in &mut slots {
                     **slot = 0;
                 }
-                let (status, states_changed) = inst.event_update();
+                let (status, states_changed) = inst.update_discrete_states();
                 if let Some(values_changed) = slots.get_mut(3) {
                     **values_changed = u8::from(states_changed);
                 }

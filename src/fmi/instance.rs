@@ -258,12 +258,12 @@ impl Instance {
     /// ME event mode: the discrete-state update (hysteresis and the like); Warning when the
     /// model read some input in a substituted way (see [`Instance::input_status`]).
     /// The second value is true when the update changed a continuous state (a touchdown).
-    pub fn event_update(&mut self) -> (Status, bool) {
+    pub fn update_discrete_states(&mut self) -> (Status, bool) {
         self.update();
         self.state_backup.clear();
         self.state_backup
             .extend(self.info.states.iter().map(|&(state, _)| self.store.reals[state]));
-        self.model.event_update(&mut self.store);
+        self.model.update_discrete_states(&mut self.store);
         let states_changed = self
             .info
             .states

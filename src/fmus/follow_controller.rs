@@ -17,8 +17,8 @@ use nalgebra::Vector3;
 use super::follow_state;
 use crate::control::cascade::Cascade;
 use crate::control::follow::{
-    Discrete, DiscreteParams, FieldParams, Heuristics, Inputs, Mode, Options, Params, SetpointMode, discrete_update,
-    evaluate,
+    Discrete, DiscreteParams, FieldParams, Heuristics, Inputs, Mode, Options, Params, SetpointMode, evaluate,
+    next_discrete_state,
 };
 use crate::control::memory::MemoryParams;
 use crate::control::safety::{SafetyParams, sampling_margin};
@@ -504,10 +504,10 @@ impl Model for FollowController {
         v[V::switching_function.i()] = if h.avoidance { x.d_min - threshold } else { T::one() };
     }
 
-    fn event_update(&self, store: &mut Store) {
+    fn update_discrete_states(&self, store: &mut Store) {
         let r = &store.reals;
         let (p, o, x) = (params(store, r), options(store), inputs(store, r));
-        let next = discrete_update(
+        let next = next_discrete_state(
             &p,
             &o,
             &discrete_params(store),

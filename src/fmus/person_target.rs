@@ -184,7 +184,7 @@ impl Model for PersonTarget {
 
     fn equations<T: Real>(&self, _store: &Store, _reals: &mut [T]) {}
 
-    fn update_discrete(&self, store: &mut Store) {
+    fn discrete_outputs(&self, store: &mut Store) {
         let Some(plan) = self.plan.as_ref() else {
             return;
         };

@@ -268,7 +268,7 @@ impl Model for ProximitySensors {
         zero_attitude_warning(q[0], q[1], q[2], q[3])
     }
 
-    fn update_discrete(&self, store: &mut Store) {
+    fn discrete_outputs(&self, store: &mut Store) {
         let (Some(world), Some(config)) = (self.world.as_ref(), config(store)) else {
             return;
         };

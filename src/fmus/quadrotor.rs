@@ -274,7 +274,7 @@ impl Model for Quadrotor {
             store.reals[i] /= norm;
         }
         // a vehicle that starts on (or under) the ground rests there from the start
-        self.event_update(store);
+        self.update_discrete_states(store);
         Ok(())
     }
 
@@ -294,7 +294,7 @@ impl Model for Quadrotor {
     /// The ground contact's discrete update: a touchdown rests the vehicle on the ground
     /// (see [`crate::physics::ground`]) unless it would lift off at once; a vehicle on the
     /// ground lifts off when its free vertical acceleration is positive.
-    fn event_update(&self, store: &mut Store) {
+    fn update_discrete_states(&self, store: &mut Store) {
         if !store.booleans[V::ground_contact.i()] {
             return;
         }

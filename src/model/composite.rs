@@ -310,7 +310,7 @@ impl Loop {
         the_loop.evaluate_all();
         the_loop.exchange();
         for unit in &mut the_loop.units {
-            unit.model.event_update(&mut unit.store);
+            unit.model.update_discrete_states(&mut unit.store);
         }
         the_loop.evaluate_all();
         the_loop.exchange();

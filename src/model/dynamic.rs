@@ -27,12 +27,12 @@ pub trait DynModel: Send + Sync {
     fn initialize(&mut self, store: &mut Store, context: &Context) -> Result<(), ModelError>;
     /// See [`Model::reload`].
     fn reload(&mut self, store: &Store, context: &Context) -> Result<(), ModelError>;
-    /// See [`Model::update_discrete`].
-    fn update_discrete(&self, store: &mut Store);
+    /// See [`Model::discrete_outputs`].
+    fn discrete_outputs(&self, store: &mut Store);
     /// See [`Model::next_event_time`].
     fn next_event_time(&self, store: &Store) -> Option<f64>;
-    /// See [`Model::event_update`].
-    fn event_update(&self, store: &mut Store);
+    /// See [`Model::update_discrete_states`].
+    fn update_discrete_states(&self, store: &mut Store);
     /// See [`Model::co_simulation_step`].
     fn co_simulation_step(&self, store: &Store) -> Option<f64>;
     /// See [`Model::input_warning`].
@@ -70,14 +70,14 @@ impl<M: Model> DynModel for M {
     fn reload(&mut self, store: &Store, context: &Context) -> Result<(), ModelError> {
         Model::reload(self, store, context)
     }
-    fn update_discrete(&self, store: &mut Store) {
-        Model::update_discrete(self, store);
+    fn discrete_outputs(&self, store: &mut Store) {
+        Model::discrete_outputs(self, store);
     }
     fn next_event_time(&self, store: &Store) -> Option<f64> {
         Model::next_event_time(self, store)
     }
-    fn event_update(&self, store: &mut Store) {
-        Model::event_update(self, store);
+    fn update_discrete_states(&self, store: &mut Store) {
+        Model::update_discrete_states(self, store);
     }
     fn input_warning(&self, store: &Store) -> Option<String> {
         Model::input_warning(self, store)
@@ -210,7 +210,7 @@ impl ModelInfo {
         let mut reals = std::mem::take(&mut store.reals);
         model.equations_f64(store, &mut reals);
         store.reals = reals;
-        model.update_discrete(store);
+        model.discrete_outputs(store);
     }
 
     /// The model's own probe points (its crafted operating points).

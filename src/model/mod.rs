@@ -71,7 +71,7 @@ pub trait Model: Clone + Send + Sync + 'static {
     const IDENTIFIER: &'static str;
     /// True when `equations` carry every dependency, so dual numbers give exact directional
     /// derivatives (declared in the XML). False for models whose outputs come from
-    /// [`Model::update_discrete`]: no derivatives are declared and the structure is probed by
+    /// [`Model::discrete_outputs`]: no derivatives are declared and the structure is probed by
     /// perturbation.
     const DIFFERENTIABLE: bool = true;
     /// False for a Co-Simulation-only FMU (no ModelExchange element, ME instantiation refused).
@@ -129,15 +129,15 @@ pub trait Model: Clone + Send + Sync + 'static {
     /// The part of the model that is not a differentiable equation: Boolean and integer
     /// outputs, sample-and-hold, ray casts. Called after [`Model::equations`] every time the
     /// outputs are computed; it must be a function of the store (reading twice changes nothing).
-    fn update_discrete(&self, _store: &mut Store) {}
+    fn discrete_outputs(&self, _store: &mut Store) {}
 
     /// The discrete-state update: at every sample in Co-Simulation (see
     /// [`Model::co_simulation_step`]), at every event in Model Exchange, and once when
     /// initialization ends. The default has no discrete state.
-    fn event_update(&self, _store: &mut Store) {}
+    fn update_discrete_states(&self, _store: &mut Store) {}
 
     /// Table indices of the variables that are ME event indicators (written by the equations;
-    /// a sign change is a state event that calls [`Model::event_update`]).
+    /// a sign change is a state event that calls [`Model::update_discrete_states`]).
     fn event_indicators() -> Vec<usize> {
         Vec::new()
     }
@@ -150,7 +150,7 @@ pub trait Model: Clone + Send + Sync + 'static {
     }
 
     /// A sampled model's Co-Simulation step: `Some(period)` makes doStep advance in steps of
-    /// that period, holding the inputs, calling [`Model::event_update`] at each sample and
+    /// that period, holding the inputs, calling [`Model::update_discrete_states`] at each sample and
     /// integrating the continuous states by forward Euler over the period. `None` (default):
     /// RK4 with `internal_step`.
     fn co_simulation_step(&self, _store: &Store) -> Option<f64> {

@@ -114,7 +114,7 @@ impl Rk4 {
             let step = if i + 1 == n { last } else { regular };
             self.step(model, store, states, step);
             if events {
-                model.event_update(store);
+                model.update_discrete_states(store);
             }
         }
     }
@@ -139,7 +139,7 @@ pub fn sampled_euler(model: &dyn DynModel, store: &mut Store, states: &[(usize, 
     let count = (((end - slack) / period).ceil() - first).clamp(0.0, MAX_SAMPLES) as u64;
     for i in 0..count {
         store.set_time((first + i as f64) * period);
-        model.event_update(store);
+        model.update_discrete_states(store);
         let mut reals = std::mem::take(&mut store.reals);
         model.equations_f64(store, &mut reals);
         for &(state, derivative) in states {
