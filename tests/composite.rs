@@ -7,6 +7,7 @@ use std::path::PathBuf;
 use quadfmu::fmus::by_identifier;
 use quadfmu::fmus::person_following::build_loop;
 use quadfmu::model::composite::{Loop, Tap};
+use quadfmu::model::stepper::{Rk4, cs_step};
 use quadfmu::model::{Context, Store};
 
 fn root() -> PathBuf {
@@ -53,14 +54,14 @@ fn two_drones_follow_one_person_and_the_first_flies_exactly_as_person_following(
     let mut fmu = info.new_model();
     let mut fmu_store = store.clone();
     fmu.initialize(&mut fmu_store, &ctx).unwrap();
+    let mut rk4 = Rk4::new(info.states.len(), fmu_store.reals.len());
     let (h, steps) = (0.01, 1200);
     let (mut closest, mut worst_follow) = (f64::MAX, 0.0_f64);
     for k in 0..steps {
         let t = k as f64 * h;
-        two.advance(t, h, |_, _, _| {});
-        one.advance(t, h, |_, _, _| {});
-        fmu_store.set_time(t);
-        fmu.advance(&mut fmu_store, h).unwrap().unwrap();
+        two.advance(t, h, |_, _, _| {}).unwrap();
+        one.advance(t, h, |_, _, _| {}).unwrap();
+        cs_step(fmu.as_mut(), info, &mut fmu_store, &mut rk4, t, h).unwrap();
         let d1 = position(&two, "drone1");
         let single = position(&one, "Quadrotor");
         let x = ["x", "y", "z"].map(|n| {

@@ -10,8 +10,10 @@ use num_dual::Dual64;
 use super::logger::{Category, Logger};
 use super::sequence::{Mode, Op, is_allowed};
 use super::types::{Interface, Status, Version};
-use crate::model::stepper::{Rk4, sampled_euler};
-use crate::model::{Causality, Context, DynModel, Initial, Kind, ModelInfo, Store, Value, Variability, Variable};
+use crate::model::stepper::{Rk4, cs_step};
+use crate::model::{
+    Causality, CoSim, Context, DynModel, Initial, Kind, ModelError, ModelInfo, Store, Value, Variability, Variable,
+};
 
 /// The largest sample index a sampled step may reach: below 2^52 consecutive instants
 /// k * period stay distinct doubles.
@@ -617,10 +619,9 @@ impl Instance {
             .collect()
     }
 
-    /// CS: one communication step from `current` over `h`, with fixed RK4 substeps of the
-    /// `internal_step` parameter (a shorter last substep when h is not a multiple). The step
-    /// is computed on a copy and committed only if every value stays finite. Warning when the
-    /// model read some input in a substituted way (see [`Instance::input_status`]).
+    /// CS: one communication step from `current` over `h`, by the model's stepping rule
+    /// ([`cs_step`], as a composite's units step). A rejected step changes nothing. Warning
+    /// when the model read some input in a substituted way (see [`Instance::input_status`]).
     pub fn do_step(&mut self, current: f64, h: f64) -> Outcome<Status> {
         let now = self.store.time();
         if !(current.is_finite() && h.is_finite()) {
@@ -649,8 +650,8 @@ impl Instance {
                 current + h
             ));
         }
-        let sample_period = self.model.co_simulation_step(&self.store);
-        if let Some(period) = sample_period
+        let co_simulation = self.model.co_simulation(&self.store);
+        if let CoSim::Sampled(period) = co_simulation
             && (current + h).abs() / period > SAMPLE_INDEX_LIMIT
         {
             return Err(format!(
@@ -658,7 +659,10 @@ impl Instance {
                 current + h
             ));
         }
-        let dt = sample_period.unwrap_or(self.store.reals[1]);
+        let dt = match co_simulation {
+            CoSim::Sampled(period) => period,
+            CoSim::Integrate | CoSim::Composite(_) => self.store.reals[1],
+        };
         let ratio = h / dt;
         if ratio > MAX_SUBSTEPS {
             return Err(format!(
@@ -666,62 +670,19 @@ impl Instance {
             ));
         }
         let status = self.input_status();
-        if !self.info.composite && sample_period.is_none() {
-            return self.integrate_in_place(current, h, dt).map(|()| status);
+        match co_simulation {
+            CoSim::Integrate => self.step_in_place(current, h),
+            CoSim::Sampled(_) => self.step_on_copy(current, h),
+            CoSim::Composite(_) => self.step_composite(current, h),
         }
-        let work = &mut self.scratch;
-        work.clone_from(&self.store);
-        work.set_time(current);
-        // A composite advances its own state (sub-models and their stores), so it steps a
-        // working copy of itself, kept between steps so the copy reuses its allocations.
-        let mut composite = None;
-        if self.info.composite {
-            let mut copy = match self.scratch_model.take() {
-                Some(mut copy) => {
-                    if !copy.copy_from(self.model.as_ref()) {
-                        copy = self.model.clone_box();
-                    }
-                    copy
-                }
-                None => self.model.clone_box(),
-            };
-            let advanced = copy.advance(work, h).unwrap_or(Ok(()));
-            if let Err(e) = advanced {
-                self.scratch_model = Some(copy);
-                return Err(format!(
-                    "the step from t = {current} over {h} s failed: {e}; the instance keeps its state at t = {now}"
-                ));
-            }
-            composite = Some(copy);
-        } else if let Some(period) = sample_period {
-            // the samples of [the instance's own time, current + h): consecutive steps then
-            // cover the time without gap or overlap, whatever the importer's rounding
-            work.set_time(now);
-            sampled_euler(self.model.as_ref(), work, &self.info.states, current + h, period);
-        }
-        work.set_time(current + h);
-        // The outputs at the new time are computed when they are read (most importers set
-        // new inputs first, which would make them stale); a composite's are its own record.
-        if let Some(model) = composite.as_deref() {
-            self.info.evaluate(model, work);
-        }
-        if let Some(index) = work.reals.iter().position(|x| !x.is_finite()) {
-            self.scratch_model = composite;
-            return Err(self.non_finite_step(current, h, index, now));
-        }
-        self.dirty = composite.is_none();
-        if let Some(stepped) = composite {
-            self.scratch_model = Some(std::mem::replace(&mut self.model, stepped));
-        }
-        std::mem::swap(&mut self.store, &mut self.scratch);
-        Ok(status)
+        .map(|()| status)
     }
 
     /// A continuous model's Co-Simulation step: RK4 on the store itself. An integration
     /// changes only the states, the time and (with state events, through the event update
     /// after each substep) the Boolean discrete states, so those are kept aside and put back
     /// when the result is not finite (the step is rejected and changes nothing).
-    fn integrate_in_place(&mut self, current: f64, h: f64, dt: f64) -> Outcome {
+    fn step_in_place(&mut self, current: f64, h: f64) -> Outcome {
         let now = self.store.time();
         let states = &self.info.states;
         self.state_backup.clear();
@@ -731,12 +692,17 @@ impl Instance {
         if events {
             self.flag_backup.clone_from(&self.store.booleans);
         }
-        self.store.set_time(current);
-        self.rk4
-            .integrate(self.model.as_ref(), &mut self.store, states, (h, dt), events);
-        self.store.set_time(current + h);
+        let stepped = cs_step(
+            self.model.as_mut(),
+            self.info,
+            &mut self.store,
+            &mut self.rk4,
+            current,
+            h,
+        );
         self.dirty = true;
-        if let Some(&(index, _)) = states.iter().find(|&&(state, _)| !self.store.reals[state].is_finite()) {
+        let non_finite = states.iter().find(|&&(state, _)| !self.store.reals[state].is_finite());
+        if stepped.is_err() || non_finite.is_some() {
             for (&(state, _), &x) in states.iter().zip(&self.state_backup) {
                 self.store.reals[state] = x;
             }
@@ -744,9 +710,68 @@ impl Instance {
                 self.store.booleans.clone_from(&self.flag_backup);
             }
             self.store.set_time(now);
+        }
+        stepped.map_err(|e| self.failed_step(current, h, &e, now))?;
+        match non_finite {
+            Some(&(index, _)) => Err(self.non_finite_step(current, h, index, now)),
+            None => Ok(()),
+        }
+    }
+
+    /// A sampled model's Co-Simulation step, computed on a copy of the store (its discrete
+    /// update may change any value) and committed only if every value stays finite. The
+    /// outputs at the new time are computed when they are read (most importers set new
+    /// inputs first, which would make them stale).
+    fn step_on_copy(&mut self, current: f64, h: f64) -> Outcome {
+        let now = self.store.time();
+        let work = &mut self.scratch;
+        work.clone_from(&self.store);
+        cs_step(self.model.as_mut(), self.info, work, &mut self.rk4, current, h)
+            .map_err(|e| self.failed_step(current, h, &e, now))?;
+        if let Some(index) = self.scratch.reals.iter().position(|x| !x.is_finite()) {
             return Err(self.non_finite_step(current, h, index, now));
         }
+        self.dirty = true;
+        std::mem::swap(&mut self.store, &mut self.scratch);
         Ok(())
+    }
+
+    /// A composite's Co-Simulation step: it advances its own state (sub-models and their
+    /// stores), so it steps a working copy of itself and of the store, kept between steps so
+    /// the copies reuse their allocations, and commits both only if the step succeeded and
+    /// every value stayed finite. Its outputs are its own record of the step.
+    fn step_composite(&mut self, current: f64, h: f64) -> Outcome {
+        let now = self.store.time();
+        let mut copy = match self.scratch_model.take() {
+            Some(mut copy) => {
+                if !copy.copy_from(self.model.as_ref()) {
+                    copy = self.model.clone_box();
+                }
+                copy
+            }
+            None => self.model.clone_box(),
+        };
+        let work = &mut self.scratch;
+        work.clone_from(&self.store);
+        let stepped = cs_step(copy.as_mut(), self.info, work, &mut self.rk4, current, h);
+        if let Err(e) = stepped {
+            self.scratch_model = Some(copy);
+            return Err(self.failed_step(current, h, &e, now));
+        }
+        self.info.evaluate(copy.as_ref(), work);
+        if let Some(index) = work.reals.iter().position(|x| !x.is_finite()) {
+            self.scratch_model = Some(copy);
+            return Err(self.non_finite_step(current, h, index, now));
+        }
+        self.dirty = false;
+        self.scratch_model = Some(std::mem::replace(&mut self.model, copy));
+        std::mem::swap(&mut self.store, &mut self.scratch);
+        Ok(())
+    }
+
+    /// The rejection of a step the model reported as failed.
+    fn failed_step(&self, current: f64, h: f64, error: &ModelError, now: f64) -> Rejection {
+        format!("the step from t = {current} over {h} s failed: {error}; the instance keeps its state at t = {now}")
     }
 
     /// The rejection of a step that made variable `index` non-finite.
@@ -863,5 +888,47 @@ impl Instance {
         self.last_step_time = last_step_time;
         self.dirty = true;
         self.enter(mode);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+    use super::*;
+    use crate::fmi::logger::Callback;
+    use crate::model::Model;
+    use crate::model::testing::{Counter, Impostor};
+
+    fn stepping<M: Model>() -> Instance {
+        let info: &'static ModelInfo = Box::leak(Box::new(ModelInfo::of::<M>()));
+        let logger = Logger::new(
+            Callback::Fmi3 {
+                log_message: None,
+                environment: std::ptr::null_mut(),
+            },
+            "test",
+            false,
+        );
+        let mut instance = Instance::new(info, Version::Fmi3, Interface::CoSimulation, "test", logger, None);
+        instance.setup_experiment(0.0, None, None).unwrap();
+        instance.exit_initialization().unwrap();
+        instance
+    }
+
+    #[test]
+    fn a_composite_instance_steps_by_the_composites_step() {
+        let mut instance = stepping::<Counter>();
+        assert_eq!(instance.do_step(0.0, 0.1), Ok(Status::OK));
+        assert_eq!(instance.do_step(0.1, 0.1), Ok(Status::OK));
+        assert_eq!(instance.store.reals[2], 2.0);
+    }
+
+    #[test]
+    fn a_composite_instance_without_its_own_step_is_refused_at_the_first_step() {
+        let mut instance = stepping::<Impostor>();
+        let refused = instance.do_step(0.0, 0.1).unwrap_err();
+        assert!(refused.contains("the step of Counter"), "{refused}");
+        assert_eq!((instance.store.time(), instance.store.reals[2]), (0.0, 0.0));
     }
 }

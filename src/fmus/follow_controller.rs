@@ -24,7 +24,7 @@ use crate::control::memory::MemoryParams;
 use crate::control::safety::{SafetyParams, sampling_margin};
 use crate::control::trail::TRAIL_CAPACITY;
 use crate::math::attitude::{attitude_input, zero_attitude_warning};
-use crate::model::{Context, DefaultExperiment, Model, ModelError, Real, Store, Variable};
+use crate::model::{CoSim, Context, DefaultExperiment, Model, ModelError, Real, Store, Variable};
 use crate::physics::layout::RotorLayout;
 use crate::variable_table;
 
@@ -580,8 +580,8 @@ impl Model for FollowController {
         ]
     }
 
-    fn co_simulation_step(&self, store: &Store) -> Option<f64> {
-        Some(store.reals[V::sample_period.i()])
+    fn co_simulation(&self, store: &Store) -> CoSim {
+        CoSim::Sampled(store.reals[V::sample_period.i()])
     }
 
     fn probe_points(defaults: &Store) -> Vec<Store> {

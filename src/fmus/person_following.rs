@@ -6,7 +6,10 @@
 use std::sync::Arc;
 
 use crate::model::composite::{Loop, Tap, Wiring};
-use crate::model::{Causality, Context, DefaultExperiment, Model, ModelError, Real, Store, Value, Variable};
+use crate::model::{
+    Causality, CoSim, Composite, CompositeStep, Context, DefaultExperiment, Model, ModelError, Real, Store, Value,
+    Variable,
+};
 use crate::scene::Scene;
 use crate::variable_table;
 
@@ -187,7 +190,6 @@ impl Model for PersonFollowing {
     const DIFFERENTIABLE: bool = false;
     const MODEL_EXCHANGE: bool = false;
     const SERIALIZABLE: bool = false;
-    const COMPOSITE: bool = true;
 
     fn variables() -> Vec<Variable> {
         variable_table()
@@ -224,19 +226,8 @@ impl Model for PersonFollowing {
 
     fn equations<T: Real>(&self, _store: &Store, _reals: &mut [T]) {}
 
-    fn advance(&mut self, store: &mut Store, h: f64) -> Option<Result<(), ModelError>> {
-        let Some((the_loop, taps)) = self.loop_.as_mut() else {
-            return Some(Err(ModelError::Failed("PersonFollowing is not initialized".to_owned())));
-        };
-        let start = store.time();
-        the_loop.advance(start, h, |the_loop, dt, time| {
-            let was_active = store.booleans[V::avoidance_active.i()];
-            record(the_loop, taps, store, dt, time);
-            if store.booleans[V::avoidance_active.i()] != was_active {
-                store.reals[V::avoidance_switches.i()] += 1.0;
-            }
-        });
-        Some(Ok(()))
+    fn co_simulation(&self, _store: &Store) -> CoSim {
+        CoSim::Composite(CompositeStep::of::<Self>())
     }
 
     fn parameters_reach_all_outputs() -> bool {
@@ -245,6 +236,22 @@ impl Model for PersonFollowing {
 
     fn probe_points(defaults: &Store) -> Vec<Store> {
         vec![defaults.clone()]
+    }
+}
+
+impl Composite for PersonFollowing {
+    fn step(&mut self, store: &mut Store, h: f64) -> Result<(), ModelError> {
+        let Some((the_loop, taps)) = self.loop_.as_mut() else {
+            return Err(ModelError::Failed("PersonFollowing is not initialized".to_owned()));
+        };
+        let start = store.time();
+        the_loop.advance(start, h, |the_loop, dt, time| {
+            let was_active = store.booleans[V::avoidance_active.i()];
+            record(the_loop, taps, store, dt, time);
+            if store.booleans[V::avoidance_active.i()] != was_active {
+                store.reals[V::avoidance_switches.i()] += 1.0;
+            }
+        })
     }
 }
 

@@ -163,11 +163,11 @@ fn write(store: &mut Store, index: usize, value: Value) {
     }
 }
 
-/// One sub-model with its values, stepped as its own FMU would be. The model object is
-/// shared: after initialization a model only reads itself (its equations take `&self`).
+/// One sub-model with its values, stepped as its own FMU would be. Its copies copy the model
+/// object in place (the models hold their large parts, scenes and plans, behind `Arc`s).
 pub struct Unit {
     info: &'static ModelInfo,
-    model: Arc<dyn DynModel>,
+    model: Box<dyn DynModel>,
     store: Store,
     rk4: Rk4,
     /// See [`Wiring::read_before_exchanged`]: false skips a dead evaluation per step (for the
@@ -179,7 +179,7 @@ impl Clone for Unit {
     fn clone(&self) -> Self {
         Self {
             info: self.info,
-            model: Arc::clone(&self.model),
+            model: self.model.clone_box(),
             store: self.store.clone(),
             rk4: self.rk4.clone(),
             evaluate_after_step: self.evaluate_after_step,
@@ -188,7 +188,9 @@ impl Clone for Unit {
 
     fn clone_from(&mut self, source: &Self) {
         self.info = source.info;
-        self.model = Arc::clone(&source.model);
+        if !self.model.copy_from(source.model.as_ref()) {
+            self.model = source.model.clone_box();
+        }
         self.store.clone_from(&source.store);
         self.rk4.clone_from(&source.rk4);
         self.evaluate_after_step = source.evaluate_after_step;
@@ -299,7 +301,7 @@ impl Loop {
             let rk4 = Rk4::new(info.states.len(), store.reals.len());
             units.push(Unit {
                 info,
-                model: Arc::from(model),
+                model,
                 store,
                 rk4,
                 evaluate_after_step: wiring.read_before_exchanged(u),
@@ -355,33 +357,40 @@ impl Loop {
         }
     }
 
-    /// Every unit steps from `time` over `h` as its FMU's doStep does. The outputs the
-    /// exchange does not read before recomputing them are left to the exchange (the results
-    /// are the same: an evaluation is a function of the store).
-    fn step(&mut self, time: f64, h: f64) {
-        for unit in &mut self.units {
-            let (model, info, store) = (unit.model.as_ref(), unit.info, &mut unit.store);
-            cs_step(model, info, store, &mut unit.rk4, time, h);
+    /// Every unit steps from `time` over `h` as its FMU's doStep does (from its own store's
+    /// time, set to `time`). The outputs the exchange does not read before recomputing them
+    /// are left to the exchange (the results are the same: an evaluation is a function of the
+    /// store).
+    fn step(&mut self, time: f64, h: f64) -> Result<(), ModelError> {
+        for (u, unit) in self.units.iter_mut().enumerate() {
+            let (model, info, store) = (unit.model.as_mut(), unit.info, &mut unit.store);
+            store.set_time(time);
+            cs_step(model, info, store, &mut unit.rk4, time, h)
+                .map_err(|e| ModelError::Failed(format!("{}: {e}", self.wiring.names[u])))?;
             if unit.evaluate_after_step {
                 info.evaluate(model, store);
             }
         }
+        Ok(())
     }
 
     /// Advances the loop from `start` over `h` in sub-steps of the wiring's step (the last one
     /// shorter when `h` is not a multiple), each a step of every unit and then the exchange;
-    /// `after` sees the exchanged loop with the sub-step's length and end time.
-    pub fn advance(&mut self, start: f64, h: f64, mut after: impl FnMut(&Self, f64, f64)) {
+    /// `after` sees the exchanged loop with the sub-step's length and end time. A unit's
+    /// failed step (a composite unit's) ends the advance with its error; the loop is then
+    /// partly stepped and the caller discards it.
+    pub fn advance(&mut self, start: f64, h: f64, mut after: impl FnMut(&Self, f64, f64)) -> Result<(), ModelError> {
         let (n, regular, last) = Rk4::substeps(h, self.wiring.step);
         let mut time = start;
         for k in 0..n {
             let dt = if k + 1 == n { last } else { regular };
             // the loop is exchanged already: at initialization and at the end of every sub-step
-            self.step(time, dt);
+            self.step(time, dt)?;
             time = if k + 1 == n { start + h } else { time + dt };
             self.exchange();
             after(self, dt, time);
         }
+        Ok(())
     }
 }
 

@@ -9,7 +9,7 @@ use num_dual::Dual64;
 use super::structure::Structure;
 use super::token::interface_token;
 use super::variables::{Causality, DefaultExperiment, Variable};
-use super::{Context, Model, ModelError, Store};
+use super::{CoSim, Context, Model, ModelError, Store};
 
 /// The object-safe face of a [`Model`].
 pub trait DynModel: Send + Sync {
@@ -33,12 +33,10 @@ pub trait DynModel: Send + Sync {
     fn next_event_time(&self, store: &Store) -> Option<f64>;
     /// See [`Model::update_discrete_states`].
     fn update_discrete_states(&self, store: &mut Store);
-    /// See [`Model::co_simulation_step`].
-    fn co_simulation_step(&self, store: &Store) -> Option<f64>;
+    /// See [`Model::co_simulation`].
+    fn co_simulation(&self, store: &Store) -> CoSim;
     /// See [`Model::input_warning`].
     fn input_warning(&self, store: &Store) -> Option<String>;
-    /// See [`Model::advance`].
-    fn advance(&mut self, store: &mut Store, h: f64) -> Option<Result<(), ModelError>>;
     /// A boxed copy (FMU state snapshots).
     fn clone_box(&self) -> Box<dyn DynModel>;
     /// Makes this model a copy of `source` in place, reusing its allocations; false (and
@@ -46,6 +44,8 @@ pub trait DynModel: Send + Sync {
     fn copy_from(&mut self, source: &dyn DynModel) -> bool;
     /// The concrete model, for [`DynModel::copy_from`].
     fn as_any(&self) -> &dyn Any;
+    /// The concrete model, for a composite's step ([`super::CompositeStep`]).
+    fn as_any_mut(&mut self) -> &mut dyn Any;
 }
 
 impl<M: Model> DynModel for M {
@@ -82,11 +82,8 @@ impl<M: Model> DynModel for M {
     fn input_warning(&self, store: &Store) -> Option<String> {
         Model::input_warning(self, store)
     }
-    fn co_simulation_step(&self, store: &Store) -> Option<f64> {
-        Model::co_simulation_step(self, store)
-    }
-    fn advance(&mut self, store: &mut Store, h: f64) -> Option<Result<(), ModelError>> {
-        Model::advance(self, store, h)
+    fn co_simulation(&self, store: &Store) -> CoSim {
+        Model::co_simulation(self, store)
     }
     fn clone_box(&self) -> Box<dyn DynModel> {
         Box::new(self.clone())
@@ -101,6 +98,9 @@ impl<M: Model> DynModel for M {
         }
     }
     fn as_any(&self) -> &dyn Any {
+        self
+    }
+    fn as_any_mut(&mut self) -> &mut dyn Any {
         self
     }
 }
@@ -122,8 +122,6 @@ pub struct ModelInfo {
     pub model_exchange: bool,
     /// See [`Model::SERIALIZABLE`].
     pub serializable: bool,
-    /// See [`Model::COMPOSITE`].
-    pub composite: bool,
     new_model: fn() -> Box<dyn DynModel>,
     probe_model: fn() -> Box<dyn DynModel>,
     probe_points: fn(&Store) -> Vec<Store>,
@@ -177,7 +175,6 @@ impl ModelInfo {
             differentiable: M::DIFFERENTIABLE,
             model_exchange: M::MODEL_EXCHANGE,
             serializable: M::SERIALIZABLE,
-            composite: M::COMPOSITE,
             new_model: boxed_new::<M>,
             probe_model: boxed_probe::<M>,
             probe_points: M::probe_points,

@@ -11,6 +11,8 @@ mod dynamic;
 pub mod stepper;
 mod store;
 mod structure;
+#[cfg(test)]
+pub(crate) mod testing;
 mod token;
 mod variables;
 
@@ -64,6 +66,79 @@ impl ModelError {
     }
 }
 
+/// How one Co-Simulation step (doStep, or a composite's sub-step) advances a model. The one
+/// place that acts on it is [`stepper::cs_step`].
+#[derive(Clone, Copy, Debug)]
+pub enum CoSim {
+    /// RK4 over the continuous states at the store's `internal_step`, the inputs held; with
+    /// event indicators, the discrete-state update after every substep.
+    Integrate,
+    /// A sampled model with this period: at every sample instant the discrete-state update,
+    /// then one forward-Euler step of the continuous states over the period (see
+    /// [`stepper::sampled_euler`]).
+    Sampled(f64),
+    /// A composite that steps its own sub-models: its [`Composite::step`], reached through
+    /// the handle, which only a model implementing [`Composite`] can make.
+    Composite(CompositeStep),
+}
+
+/// A model that advances itself in Co-Simulation (it runs sub-models of its own). Its
+/// [`Model::co_simulation`] answers `CoSim::Composite(CompositeStep::of::<Self>())`; a model
+/// that does not implement this trait cannot make that answer:
+///
+/// ```compile_fail
+/// use quadfmu::model::{CoSim, CompositeStep};
+/// struct NotAComposite;
+/// let _ = CoSim::Composite(CompositeStep::of::<NotAComposite>());
+/// ```
+pub trait Composite: Model {
+    /// One Co-Simulation step from the store's time over `h`: the sub-models step and the
+    /// store's outputs are this model's record of them.
+    fn step(&mut self, store: &mut Store, h: f64) -> Result<(), ModelError>;
+}
+
+/// The step of a [`Composite`] model `M`, as a value [`CoSim::Composite`] carries (so the
+/// type-erased layers can call it without knowing `M`).
+#[derive(Clone, Copy)]
+pub struct CompositeStep {
+    identifier: &'static str,
+    step: StepFn,
+}
+
+/// A composite's step on its type-erased self.
+type StepFn = fn(&mut dyn std::any::Any, &mut Store, f64) -> Result<(), ModelError>;
+
+impl CompositeStep {
+    /// The step of `M`.
+    pub fn of<M: Composite>() -> Self {
+        fn step<M: Composite>(model: &mut dyn std::any::Any, store: &mut Store, h: f64) -> Result<(), ModelError> {
+            match model.downcast_mut::<M>() {
+                Some(model) => model.step(store, h),
+                None => Err(ModelError::Failed(format!(
+                    "the model answered CoSim::Composite with the step of {}, which it is not",
+                    M::IDENTIFIER
+                ))),
+            }
+        }
+        Self {
+            identifier: M::IDENTIFIER,
+            step: step::<M>,
+        }
+    }
+
+    /// Steps `model` from the store's time over `h`. It must be the `M` of
+    /// [`CompositeStep::of`]: another model is an error, not a step.
+    pub fn run(self, model: &mut dyn std::any::Any, store: &mut Store, h: f64) -> Result<(), ModelError> {
+        (self.step)(model, store, h)
+    }
+}
+
+impl std::fmt::Debug for CompositeStep {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "CompositeStep({})", self.identifier)
+    }
+}
+
 /// One FMU's behaviour. The variable table lives beside it in the same file (see
 /// `crate::fmus`); the FMI layer owns the values (a [`Store`]) and calls these functions.
 pub trait Model: Clone + Send + Sync + 'static {
@@ -79,8 +154,6 @@ pub trait Model: Clone + Send + Sync + 'static {
     /// False when the FMU state cannot be serialized (internal state outside the store);
     /// in-memory get/set still works.
     const SERIALIZABLE: bool = true;
-    /// True for a composite model that steps itself in Co-Simulation ([`Model::advance`]).
-    const COMPOSITE: bool = false;
     /// One sentence for the modelDescription.
     const DESCRIPTION: &'static str;
 
@@ -132,7 +205,7 @@ pub trait Model: Clone + Send + Sync + 'static {
     fn discrete_outputs(&self, _store: &mut Store) {}
 
     /// The discrete-state update: at every sample in Co-Simulation (see
-    /// [`Model::co_simulation_step`]), at every event in Model Exchange, and once when
+    /// [`CoSim::Sampled`]), at every event in Model Exchange, and once when
     /// initialization ends. The default has no discrete state.
     fn update_discrete_states(&self, _store: &mut Store) {}
 
@@ -149,18 +222,10 @@ pub trait Model: Clone + Send + Sync + 'static {
         None
     }
 
-    /// A sampled model's Co-Simulation step: `Some(period)` makes doStep advance in steps of
-    /// that period, holding the inputs, calling [`Model::update_discrete_states`] at each sample and
-    /// integrating the continuous states by forward Euler over the period. `None` (default):
-    /// RK4 with `internal_step`.
-    fn co_simulation_step(&self, _store: &Store) -> Option<f64> {
-        None
-    }
-
-    /// A composite model's Co-Simulation step over `h` (it runs its own sub-models).
-    /// `None` (default): the generic solvers step the model.
-    fn advance(&mut self, _store: &mut Store, _h: f64) -> Option<Result<(), ModelError>> {
-        None
+    /// How a Co-Simulation step advances this model (see [`CoSim`]). The default integrates
+    /// the continuous states by RK4 at `internal_step`.
+    fn co_simulation(&self, _store: &Store) -> CoSim {
+        CoSim::Integrate
     }
 
     /// The next time event after the store's time (Model Exchange asks for it in event mode),

@@ -1,7 +1,7 @@
 //! The Co-Simulation solver: classic fixed-step RK4 over any model's continuous states,
 //! inputs held constant over the communication step (zero-order hold).
 
-use super::{DynModel, ModelInfo, Store};
+use super::{CoSim, DynModel, ModelError, ModelInfo, Store};
 
 /// Reusable RK4 buffers (no allocation per step). They are a workspace, not state: every
 /// step overwrites them before reading them, so a copy only needs buffers of the same sizes.
@@ -150,26 +150,70 @@ pub fn sampled_euler(model: &dyn DynModel, store: &mut Store, states: &[(usize, 
     store.set_time(end);
 }
 
-/// One Co-Simulation step of a model from `start` over `h`, as its FMU's doStep advances
-/// the states: a sampled model by [`sampled_euler`] at its period, any other by RK4 at the
-/// store's internal step (`reals[1]`). The time ends at `start + h`; the outputs are left to
-/// the caller (they are a function of the store). A composite's units step by this.
-pub fn cs_step(model: &dyn DynModel, info: &ModelInfo, store: &mut Store, rk4: &mut Rk4, start: f64, h: f64) {
-    store.set_time(start);
-    match model.co_simulation_step(store) {
-        Some(period) => sampled_euler(model, store, &info.states, start + h, period),
-        None => {
+/// One Co-Simulation step of a model from `current` over `h`, as its FMU's doStep advances
+/// it and as a composite's units step: the one place the stepping rule ([`CoSim`]) is
+/// applied. An integrated model takes RK4 substeps of the store's internal step
+/// (`reals[1]`) from `current`; a sampled model runs [`sampled_euler`] over the samples of
+/// [the store's own time, `current + h`) (the caller's time and the store's agree within the
+/// importer's rounding, and consecutive steps then cover the time without gap or overlap); a
+/// composite runs its [`Composite`](super::Composite) step from `current`. The time ends at
+/// `current + h`; the outputs are left to the caller (they are a function of the store). A
+/// composite's step may fail; then the store and the model are partly stepped and the caller
+/// discards them.
+pub fn cs_step(
+    model: &mut dyn DynModel,
+    info: &ModelInfo,
+    store: &mut Store,
+    rk4: &mut Rk4,
+    current: f64,
+    h: f64,
+) -> Result<(), ModelError> {
+    match model.co_simulation(store) {
+        CoSim::Integrate => {
+            store.set_time(current);
             let dt = store.reals[1];
             let events = !info.event_indicators.is_empty();
             rk4.integrate(model, store, &info.states, (h, dt), events);
         }
+        CoSim::Sampled(period) => sampled_euler(model, store, &info.states, current + h, period),
+        CoSim::Composite(step) => {
+            store.set_time(current);
+            step.run(model.as_any_mut(), store, h)?;
+        }
     }
-    store.set_time(start + h);
+    store.set_time(current + h);
+    Ok(())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn step_once(info: &ModelInfo) -> (Result<(), ModelError>, Store) {
+        let mut model = info.new_model();
+        let mut store = info.defaults();
+        let mut rk4 = Rk4::new(0, store.reals.len());
+        let result = cs_step(model.as_mut(), info, &mut store, &mut rk4, 0.0, 0.1);
+        (result, store)
+    }
+
+    #[test]
+    fn a_composite_steps_by_its_own_step() {
+        let (result, store) = step_once(&ModelInfo::of::<super::super::testing::Counter>());
+        assert_eq!(result, Ok(()));
+        assert_eq!(store.reals[2], 1.0);
+        assert_eq!(store.time(), 0.1);
+    }
+
+    #[test]
+    fn a_composite_with_another_models_step_fails_instead_of_doing_nothing() {
+        let (result, store) = step_once(&ModelInfo::of::<super::super::testing::Impostor>());
+        assert!(
+            matches!(&result, Err(ModelError::Failed(m)) if m.contains("the step of Counter")),
+            "{result:?}"
+        );
+        assert_eq!(store.reals[2], 0.0);
+    }
 
     #[test]
     fn substeps_split_exactly() {
