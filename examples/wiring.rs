@@ -57,7 +57,7 @@ fn run(args: &[String]) -> Result<String, String> {
     let n = (seconds / step).round() as usize;
     for k in 0..n {
         the_loop
-            .advance(k as f64 * step, step, |_, _, _| {})
+            .advance(k as f64 * step, step, &mut ())
             .map_err(|e| e.to_string())?;
         if (k + 1) % 5 == 0 {
             row(&mut out, (k + 1) as f64 * step, &the_loop);

@@ -59,8 +59,8 @@ fn two_drones_follow_one_person_and_the_first_flies_exactly_as_person_following(
     let (mut closest, mut worst_follow) = (f64::MAX, 0.0_f64);
     for k in 0..steps {
         let t = k as f64 * h;
-        two.advance(t, h, |_, _, _| {}).unwrap();
-        one.advance(t, h, |_, _, _| {}).unwrap();
+        two.advance(t, h, &mut ()).unwrap();
+        one.advance(t, h, &mut ()).unwrap();
         cs_step(fmu.as_mut(), info, &mut fmu_store, &mut rk4, t, h).unwrap();
         let d1 = position(&two, "drone1");
         let single = position(&one, "Quadrotor");

@@ -5,7 +5,7 @@
 
 use std::sync::Arc;
 
-use crate::model::composite::{Loop, Tap, Wiring};
+use crate::model::composite::{Loop, Observer, Tap, Wiring};
 use crate::model::{
     Causality, CoSim, Composite, CompositeStep, Context, DefaultExperiment, Model, ModelError, Real, Store, Value,
     Variable,
@@ -245,13 +245,23 @@ impl Composite for PersonFollowing {
             return Err(ModelError::Failed("PersonFollowing is not initialized".to_owned()));
         };
         let start = store.time();
-        the_loop.advance(start, h, |the_loop, dt, time| {
-            let was_active = store.booleans[V::avoidance_active.i()];
-            record(the_loop, taps, store, dt, time);
-            if store.booleans[V::avoidance_active.i()] != was_active {
-                store.reals[V::avoidance_switches.i()] += 1.0;
-            }
-        })
+        the_loop.advance(start, h, &mut Metrics { taps, store })
+    }
+}
+
+/// The metrics, accumulated into the PersonFollowing store after every exchange.
+struct Metrics<'a> {
+    taps: &'a Taps,
+    store: &'a mut Store,
+}
+
+impl Observer for Metrics<'_> {
+    fn exchanged(&mut self, l: &Loop, dt: f64, time: f64) {
+        let was_active = self.store.booleans[V::avoidance_active.i()];
+        record(l, self.taps, self.store, dt, time);
+        if self.store.booleans[V::avoidance_active.i()] != was_active {
+            self.store.reals[V::avoidance_switches.i()] += 1.0;
+        }
     }
 }
 

@@ -375,11 +375,10 @@ impl Loop {
     }
 
     /// Advances the loop from `start` over `h` in sub-steps of the wiring's step (the last one
-    /// shorter when `h` is not a multiple), each a step of every unit and then the exchange;
-    /// `after` sees the exchanged loop with the sub-step's length and end time. A unit's
-    /// failed step (a composite unit's) ends the advance with its error; the loop is then
-    /// partly stepped and the caller discards it.
-    pub fn advance(&mut self, start: f64, h: f64, mut after: impl FnMut(&Self, f64, f64)) -> Result<(), ModelError> {
+    /// shorter when `h` is not a multiple), each a step of every unit and then the exchange,
+    /// after which `observer` sees the loop. A unit's failed step (a composite unit's) ends
+    /// the advance with its error; the loop is then partly stepped and the caller discards it.
+    pub fn advance(&mut self, start: f64, h: f64, observer: &mut impl Observer) -> Result<(), ModelError> {
         let (n, regular, last) = Rk4::substeps(h, self.wiring.step);
         let mut time = start;
         for k in 0..n {
@@ -388,10 +387,22 @@ impl Loop {
             self.step(time, dt)?;
             time = if k + 1 == n { start + h } else { time + dt };
             self.exchange();
-            after(self, dt, time);
+            observer.exchanged(self, dt, time);
         }
         Ok(())
     }
+}
+
+/// What watches a loop as it advances (a composite's metrics): the engine calls it after the
+/// exchange that ends every sub-step.
+pub trait Observer {
+    /// `l` has just been exchanged at `time`, the end of a sub-step of length `dt`.
+    fn exchanged(&mut self, l: &Loop, dt: f64, time: f64);
+}
+
+/// Nobody watching.
+impl Observer for () {
+    fn exchanged(&mut self, _l: &Loop, _dt: f64, _time: f64) {}
 }
 
 /// A sub-model variable, resolved once by unit instance name and variable name: (unit, slot).
