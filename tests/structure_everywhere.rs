@@ -39,8 +39,14 @@ fn no_jacobian_entry_is_undeclared_at_random_admissible_points() {
             })
             .collect();
         let bases = info.probe_bases();
-        let mut points = admissible_points(info, model.as_ref(), &bases, 1000, 0xc0ffee);
-        points.extend(admissible_points(info, model.as_ref(), &bases, 1000, 0xbeef));
+        let mut points = admissible_points(&info.probe_spec(), model.as_ref(), &bases, 1000, 0xc0ffee);
+        points.extend(admissible_points(
+            &info.probe_spec(),
+            model.as_ref(),
+            &bases,
+            1000,
+            0xbeef,
+        ));
         assert!(
             points.len() >= 1800,
             "{}: {} admissible points",
@@ -88,7 +94,7 @@ fn no_output_moves_with_an_undeclared_input_of_a_model_without_derivatives() {
         let model = info.probe_model();
         let structure = info.structure();
         let table = &info.variables;
-        let mut points = admissible_points(info, model.as_ref(), &info.probe_bases(), 1000, 0xfeed);
+        let mut points = admissible_points(&info.probe_spec(), model.as_ref(), &info.probe_bases(), 1000, 0xfeed);
         assert!(
             points.len() >= 900,
             "{}: {} admissible points",

@@ -5,8 +5,9 @@
 //! its union over such points, and the tests check the declared structure against the
 //! Jacobian at other ones.
 
-use super::dynamic::{DynModel, ModelInfo};
+use super::erased::DynModel;
 use super::store::Store;
+use super::structure::ProbeSpec;
 use super::variables::{Causality, Initial, Kind};
 use crate::math::rng::SplitMix64;
 
@@ -38,7 +39,7 @@ fn in_range(rng: &mut SplitMix64, start: f64, min: Option<f64>, max: Option<f64>
 /// A random point around `base`: parameters (with probability 1/2 each) anywhere in their
 /// ranges, flags flipped with probability 1/2, states and inputs moved by up to half their
 /// size (at least 0.5).
-pub fn random_point(info: &ModelInfo, base: &Store, rng: &mut SplitMix64) -> Store {
+pub fn random_point(info: &ProbeSpec, base: &Store, rng: &mut SplitMix64) -> Store {
     let mut point = base.clone();
     let is_state: Vec<bool> = (0..info.variables.len())
         .map(|i| info.states.iter().any(|&(s, _)| s == i))
@@ -67,19 +68,19 @@ pub fn random_point(info: &ModelInfo, base: &Store, rng: &mut SplitMix64) -> Sto
 }
 
 /// True when the model accepts the point's parameters and evaluates it to finite values.
-pub fn admissible(info: &ModelInfo, model: &dyn DynModel, point: &Store) -> bool {
+pub fn admissible(model: &dyn DynModel, point: &Store) -> bool {
     if model.check_parameters(point).is_err() {
         return false;
     }
     let mut evaluated = point.clone();
-    info.evaluate(model, &mut evaluated);
+    model.evaluate(&mut evaluated);
     evaluated.reals.iter().all(|x| x.is_finite())
 }
 
 /// `count` admissible random points around the bases (tried in turn), from `seed`; at most
 /// 20 tries per point.
 pub fn admissible_points(
-    info: &ModelInfo,
+    info: &ProbeSpec,
     model: &dyn DynModel,
     bases: &[Store],
     count: usize,
@@ -92,7 +93,7 @@ pub fn admissible_points(
             break;
         }
         let point = random_point(info, &bases[k % bases.len()], &mut rng);
-        if admissible(info, model, &point) {
+        if admissible(model, &point) {
             points.push(point);
         }
     }

@@ -7,7 +7,8 @@
 
 pub mod admissible;
 pub mod composite;
-mod dynamic;
+mod erased;
+mod info;
 pub mod stepper;
 mod store;
 mod structure;
@@ -16,9 +17,10 @@ pub(crate) mod testing;
 mod token;
 mod variables;
 
-pub use dynamic::{DynModel, ModelInfo};
+pub use erased::DynModel;
+pub use info::ModelInfo;
 pub use store::{Store, Value};
-pub use structure::{Dependencies, Structure};
+pub use structure::{Dependencies, ProbeSpec, Structure};
 pub use token::{checksum, interface_token};
 pub use variables::{
     Causality, DefaultExperiment, Initial, Kind, Variability, Variable, internal_step_variable, time_variable,

@@ -11,9 +11,31 @@
 
 use num_dual::Dual64;
 
-use super::dynamic::{DynModel, ModelInfo};
+use super::erased::DynModel;
 use super::store::Store;
 use super::variables::{Causality, Initial, Kind, Variable};
+
+/// What the probe needs to know of a model besides its equations (`ModelInfo::probe_spec`
+/// gives a model's).
+#[derive(Clone, Copy, Debug)]
+pub struct ProbeSpec<'a> {
+    /// The variable table.
+    pub variables: &'a [Variable],
+    /// (state index, derivative index) pairs.
+    pub states: &'a [(usize, usize)],
+    /// See [`super::Model::event_indicators`].
+    pub event_indicators: &'a [usize],
+    /// See [`super::Model::DIFFERENTIABLE`].
+    pub differentiable: bool,
+    /// See [`super::Model::dependency_aliases`].
+    pub dependency_aliases: &'a [(usize, usize)],
+    /// See [`super::Model::symmetric_knowns`].
+    pub symmetric_knowns: &'a [Vec<usize>],
+    /// See [`super::Model::symmetric_unknowns`].
+    pub symmetric_unknowns: &'a [Vec<usize>],
+    /// See [`super::Model::parameters_reach_all_outputs`].
+    pub parameters_reach_all_outputs: bool,
+}
 
 /// One unknown and the table indices of the knowns it depends on (ascending).
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -46,12 +68,12 @@ fn is_initial_unknown(v: &Variable) -> bool {
 
 impl Structure {
     /// Probes the structure of `model` at `points`.
-    pub fn probe(info: &ModelInfo, model: &dyn DynModel, points: &[Store]) -> Self {
-        let table = &info.variables;
+    pub fn probe(info: &ProbeSpec, model: &dyn DynModel, points: &[Store]) -> Self {
+        let table = info.variables;
         let n = table.len();
         let state_of_index: Vec<bool> = {
             let mut is_state = vec![false; n];
-            for &(state, _) in &info.states {
+            for &(state, _) in info.states {
                 is_state[state] = true;
             }
             is_state
@@ -60,7 +82,7 @@ impl Structure {
         let mut depends = vec![vec![false; n]; n];
         let evaluated = |store: &Store| {
             let mut store = store.clone();
-            info.evaluate(model, &mut store);
+            model.evaluate(&mut store);
             store
         };
         for point in points {
@@ -132,13 +154,13 @@ impl Structure {
                 }
             }
         }
-        for &(alias, source) in &info.dependency_aliases {
+        for &(alias, source) in info.dependency_aliases {
             let inherited = depends[source].clone();
             for (mark, from) in depends[alias].iter_mut().zip(inherited) {
                 *mark |= from;
             }
         }
-        for group in &info.symmetric_knowns {
+        for group in info.symmetric_knowns {
             for row in depends.iter_mut() {
                 if group.iter().any(|&k| row[k]) {
                     for &k in group {
@@ -147,7 +169,7 @@ impl Structure {
                 }
             }
         }
-        for group in &info.symmetric_unknowns {
+        for group in info.symmetric_unknowns {
             let union: Vec<bool> = (0..n).map(|k| group.iter().any(|&u| depends[u][k])).collect();
             for &u in group {
                 depends[u].clone_from(&union);
