@@ -2,11 +2,88 @@
 //! `fmi3.rs` is a one-line call into here with its own name (for the log) and C types.
 
 use std::ffi::{c_char, c_void};
+use std::path::PathBuf;
 
 use super::handle::Handle;
+use super::instance::Instance;
+use super::logger::{Category, Logger};
 use super::sequence::{Mode, Op};
 use super::shim::{guarded, out, slice, slice_mut, texts, with_instance};
-use super::types::Status;
+use super::types::{Interface, Status, Version};
+use crate::fmus::by_token;
+
+/// What an instantiate function was given, read from its C arguments.
+pub struct Instantiation<'a> {
+    /// The function's name, for the log.
+    pub function: &'a str,
+    pub version: Version,
+    /// The instance name (None when NULL or not UTF-8).
+    pub name: Option<String>,
+    /// The token's argument name (`fmuGUID`, `instantiationToken`) and its value.
+    pub token: (&'a str, Option<String>),
+    /// The interface asked for, or why the request names none.
+    pub interface: Result<Interface, String>,
+    /// A problem with the other arguments, refused before anything else.
+    pub problem: Option<String>,
+    /// A warning about the other arguments, logged once the instance exists.
+    pub notice: Option<String>,
+}
+
+/// The body the instantiate functions share: the checks in order (the other arguments, the
+/// name, the token, the interface), then the instance, its resources (`resources` may warn
+/// through the logger) and its handle; NULL and a logged error on any failure.
+pub fn instantiate(
+    call: Instantiation,
+    logger: Logger,
+    resources: impl FnOnce(&Logger) -> Option<PathBuf>,
+) -> *mut c_void {
+    let function = call.function;
+    let fail = |message: String| {
+        logger.log(Status::Error, Category::StatusError, &format!("{function}: {message}"));
+        std::ptr::null_mut()
+    };
+    if let Some(problem) = call.problem {
+        return fail(problem);
+    }
+    let Some(name) = call.name else {
+        return fail("instanceName is NULL or not UTF-8".to_owned());
+    };
+    let (token_name, token) = call.token;
+    let Some(token) = token else {
+        return fail(format!("{token_name} is NULL or not UTF-8"));
+    };
+    let Some(info) = by_token(&token) else {
+        return fail(format!(
+            "{token_name} {token} matches no model in this library: the modelDescription.xml and the binary are from different builds"
+        ));
+    };
+    let interface = match call.interface {
+        Err(message) => return fail(message),
+        Ok(Interface::ModelExchange) if !info.model_exchange => {
+            return fail(format!(
+                "{} is a Co-Simulation FMU: it does not declare Model Exchange",
+                info.identifier
+            ));
+        }
+        Ok(interface) => interface,
+    };
+    let resources = resources(&logger);
+    let instance = Instance::new(info, call.version, interface, &name, logger, resources);
+    instance.log(
+        Status::OK,
+        Category::Events,
+        &format!("instantiated {} ({interface:?})", info.identifier),
+    );
+    instance.report_resources();
+    if let Some(notice) = call.notice {
+        instance.log(
+            Status::Warning,
+            Category::StatusWarning,
+            &format!("{function}: {notice}"),
+        );
+    }
+    Handle::into_raw(instance)
+}
 
 /// fmiXFreeInstance: NULL and dead handles are ignored.
 ///

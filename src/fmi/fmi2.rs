@@ -4,7 +4,7 @@
 use std::ffi::{c_char, c_int};
 
 use super::common::{self, Derivative, StateVector};
-use super::instance::{Instance, TypeTag};
+use super::instance::TypeTag;
 use super::logger::{Callback, Category, Logger};
 use super::resources::from_fmi2_uri;
 use super::sequence::{Mode, Op};
@@ -12,7 +12,6 @@ use super::shim::{
     self, get_strings, get_values, guarded, out, set_strings, set_values, slice, states, text, with_instance,
 };
 use super::types::*;
-use crate::fmus::by_token;
 use crate::model::Value;
 
 const FMI2_FALSE: fmi2Boolean = 0;
@@ -52,61 +51,36 @@ pub unsafe extern "C" fn fmi2Instantiate(
             name.as_deref().unwrap_or("?"),
             loggingOn != FMI2_FALSE,
         );
-        let fail = |message: String| {
-            logger.log(
-                Status::Error,
-                Category::StatusError,
-                &format!("fmi2Instantiate: {message}"),
-            );
-            std::ptr::null_mut()
-        };
-        let Some(name) = name else {
-            return fail("instanceName is NULL or not UTF-8".to_owned());
-        };
-        // SAFETY: as above.
-        let token = match unsafe { text(fmuGUID, "fmuGUID") } {
-            Ok(Some(token)) => token,
-            _ => return fail("fmuGUID is NULL or not UTF-8".to_owned()),
-        };
-        let Some(info) = by_token(&token) else {
-            return fail(format!(
-                "fmuGUID {token} matches no model in this library: the modelDescription.xml and the binary are from different builds"
-            ));
-        };
         let interface = match fmuType {
-            0 if !info.model_exchange => {
-                return fail(format!(
-                    "{} is a Co-Simulation FMU: it does not declare Model Exchange",
-                    info.identifier
-                ));
-            }
-            0 => Interface::ModelExchange,
-            1 => Interface::CoSimulation,
-            other => {
-                return fail(format!(
-                    "fmuType = {other}: must be 0 (fmi2ModelExchange) or 1 (fmi2CoSimulation)"
-                ));
-            }
+            0 => Ok(Interface::ModelExchange),
+            1 => Ok(Interface::CoSimulation),
+            other => Err(format!(
+                "fmuType = {other}: must be 0 (fmi2ModelExchange) or 1 (fmi2CoSimulation)"
+            )),
         };
-        // SAFETY: as above.
-        let resources = match unsafe { text(fmuResourceLocation, "fmuResourceLocation") } {
-            Ok(Some(uri)) => {
-                let path = from_fmi2_uri(&uri);
-                if path.is_none() {
-                    logger.log(Status::Warning, Category::StatusWarning, &format!("fmi2Instantiate: fmuResourceLocation \"{uri}\" is not a local file URI; resources are unavailable"));
+        let call = common::Instantiation {
+            function: "fmi2Instantiate",
+            version: Version::Fmi2,
+            name,
+            // SAFETY: as above.
+            token: ("fmuGUID", unsafe { text(fmuGUID, "fmuGUID") }.ok().flatten()),
+            interface,
+            problem: None,
+            notice: None,
+        };
+        common::instantiate(call, logger, |logger| {
+            // SAFETY: as above.
+            match unsafe { text(fmuResourceLocation, "fmuResourceLocation") } {
+                Ok(Some(uri)) => {
+                    let path = from_fmi2_uri(&uri);
+                    if path.is_none() {
+                        logger.log(Status::Warning, Category::StatusWarning, &format!("fmi2Instantiate: fmuResourceLocation \"{uri}\" is not a local file URI; resources are unavailable"));
+                    }
+                    path
                 }
-                path
+                _ => None,
             }
-            _ => None,
-        };
-        let instance = Instance::new(info, Version::Fmi2, interface, &name, logger, resources);
-        instance.log(
-            Status::OK,
-            Category::Events,
-            &format!("instantiated {} ({interface:?})", info.identifier),
-        );
-        instance.report_resources();
-        super::handle::Handle::into_raw(instance) as fmi2Component
+        }) as fmi2Component
     })
 }
 

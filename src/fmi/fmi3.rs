@@ -5,7 +5,7 @@
 use std::ffi::c_char;
 
 use super::common::{self, Derivative, StateVector};
-use super::instance::{Instance, TypeTag};
+use super::instance::TypeTag;
 use super::logger::{Callback, Category, Logger};
 use super::resources::from_fmi3_path;
 use super::sequence::{Mode, Op};
@@ -13,7 +13,6 @@ use super::shim::{
     self, get_strings, get_values, guarded, out, set_strings, set_values, slice, slice_mut, states, text, with_instance,
 };
 use super::types::*;
-use crate::fmus::by_token;
 use crate::model::Value;
 
 #[unsafe(no_mangle)]
@@ -44,52 +43,26 @@ unsafe fn instantiate(
             name.as_deref().unwrap_or("?"),
             loggingOn,
         );
-        let fail = |message: String| {
-            logger.log(Status::Error, Category::StatusError, &format!("{function}: {message}"));
-            std::ptr::null_mut()
+        let call = common::Instantiation {
+            function,
+            version: Version::Fmi3,
+            name,
+            // SAFETY: as above.
+            token: (
+                "instantiationToken",
+                unsafe { text(instantiationToken, "instantiationToken") }.ok().flatten(),
+            ),
+            interface: Ok(interface),
+            problem: extra_check,
+            notice,
         };
-        if let Some(problem) = extra_check {
-            return fail(problem);
-        }
-        let Some(name) = name else {
-            return fail("instanceName is NULL or not UTF-8".to_owned());
-        };
-        // SAFETY: as above.
-        let token = match unsafe { text(instantiationToken, "instantiationToken") } {
-            Ok(Some(token)) => token,
-            _ => return fail("instantiationToken is NULL or not UTF-8".to_owned()),
-        };
-        let Some(info) = by_token(&token) else {
-            return fail(format!(
-                "instantiationToken {token} matches no model in this library: the modelDescription.xml and the binary are from different builds"
-            ));
-        };
-        if interface == Interface::ModelExchange && !info.model_exchange {
-            return fail(format!(
-                "{} is a Co-Simulation FMU: it does not declare Model Exchange",
-                info.identifier
-            ));
-        }
-        // SAFETY: as above.
-        let resources = match unsafe { text(resourcePath, "resourcePath") } {
-            Ok(Some(path)) => from_fmi3_path(&path),
-            _ => None,
-        };
-        let instance = Instance::new(info, Version::Fmi3, interface, &name, logger, resources);
-        instance.log(
-            Status::OK,
-            Category::Events,
-            &format!("instantiated {} ({interface:?})", info.identifier),
-        );
-        instance.report_resources();
-        if let Some(notice) = notice {
-            instance.log(
-                Status::Warning,
-                Category::StatusWarning,
-                &format!("{function}: {notice}"),
-            );
-        }
-        super::handle::Handle::into_raw(instance) as fmi3Instance
+        common::instantiate(call, logger, |_| {
+            // SAFETY: as above.
+            match unsafe { text(resourcePath, "resourcePath") } {
+                Ok(Some(path)) => from_fmi3_path(&path),
+                _ => None,
+            }
+        }) as fmi3Instance
     })
 }
 
@@ -459,34 +432,12 @@ pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
             "fmi3GetNumberOfVariableDependencies",
             Some(Op::VariableDependencies),
             |inst| {
-                let n = dependencies(inst, vr)?.len();
+                let n = inst.dependencies(vr)?.len();
                 *out(nDependencies, "nDependencies")? = n;
                 Ok(Status::OK)
             },
         )
     }
-}
-
-/// The knowns of unknown `vr` in the current mode's problem.
-fn dependencies(inst: &Instance, vr: fmi3ValueReference) -> Result<Vec<usize>, String> {
-    let index = inst.indices(&[vr], TypeTag::Float64).or_else(|_| {
-        if (vr as usize) < inst.info.variables.len() {
-            Ok(vec![vr as usize])
-        } else {
-            Err(format!("unknown value reference {vr}"))
-        }
-    })?[0];
-    let initialization = matches!(inst.mode, Mode::Instantiated | Mode::InitializationMode);
-    inst.info
-        .structure()
-        .dependencies_of(index, initialization)
-        .map(|d| d.knowns.clone())
-        .ok_or_else(|| {
-            format!(
-                "{} (value reference {vr}) is not an unknown in {:?}, so it has no dependencies to report",
-                inst.info.variables[index].name, inst.mode
-            )
-        })
 }
 
 #[unsafe(no_mangle)]
@@ -505,7 +456,7 @@ pub unsafe extern "C" fn fmi3GetVariableDependencies(
             "fmi3GetVariableDependencies",
             Some(Op::VariableDependencies),
             |inst| {
-                let knowns = dependencies(inst, dependent)?;
+                let knowns = inst.dependencies(dependent)?;
                 if knowns.len() != nDependencies {
                     return Err(format!(
                         "nDependencies = {nDependencies}, but {} has {} (ask fmi3GetNumberOfVariableDependencies)",

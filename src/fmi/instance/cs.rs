@@ -1,0 +1,224 @@
+//! The Co-Simulation step: the checks of doStep's arguments, then the model's stepping rule
+//! ([`cs_step`]) on the store itself (integrated models) or on copies that are committed
+//! only when the step succeeds (sampled models, composites).
+
+use super::{Instance, Outcome, Rejection, time_tolerance};
+use crate::fmi::types::Status;
+use crate::model::stepper::cs_step;
+use crate::model::{CoSim, ModelError};
+
+/// The largest sample index a sampled step may reach: below 2^52 consecutive instants
+/// k * period stay distinct doubles.
+const SAMPLE_INDEX_LIMIT: f64 = 4e15;
+
+/// Largest number of internal steps one doStep may take (a bound, so a huge step is an
+/// error rather than a hang).
+pub const MAX_SUBSTEPS: f64 = 1e7;
+
+impl Instance {
+    /// CS: one communication step from `current` over `h`, by the model's stepping rule
+    /// ([`cs_step`], as a composite's units step). A rejected step changes nothing. Warning
+    /// when the model read some input in a substituted way (see [`Instance::input_status`]).
+    pub fn do_step(&mut self, current: f64, h: f64) -> Outcome<Status> {
+        let now = self.store.time();
+        if !(current.is_finite() && h.is_finite()) {
+            return Err(format!(
+                "doStep(currentCommunicationPoint = {current}, communicationStepSize = {h}): not finite"
+            ));
+        }
+        if h <= 0.0 {
+            return Err(format!("communicationStepSize = {h}: must be positive"));
+        }
+        if current < now - time_tolerance(now) {
+            return Err(format!(
+                "currentCommunicationPoint = {current} goes backwards: the FMU is at time {now}"
+            ));
+        }
+        if current > now + time_tolerance(now) {
+            return Err(format!(
+                "currentCommunicationPoint = {current} skips ahead: the FMU is at time {now}"
+            ));
+        }
+        if let Some(stop) = self.stop_time
+            && current + h > stop + time_tolerance(stop)
+        {
+            return Err(format!(
+                "a step to {} passes the stop time {stop} set at initialization",
+                current + h
+            ));
+        }
+        let co_simulation = self.model.co_simulation(&self.store);
+        if let CoSim::Sampled(period) = co_simulation
+            && (current + h).abs() / period > SAMPLE_INDEX_LIMIT
+        {
+            return Err(format!(
+                "a step to t = {} s is beyond the sample grid of period {period} s (at most {SAMPLE_INDEX_LIMIT:e} periods from t = 0, where the sample instants stay distinct)",
+                current + h
+            ));
+        }
+        let dt = match co_simulation {
+            CoSim::Sampled(period) => period,
+            CoSim::Integrate | CoSim::Composite(_) => self.store.reals[1],
+        };
+        let ratio = h / dt;
+        if ratio > MAX_SUBSTEPS {
+            return Err(format!(
+                "communicationStepSize = {h} s needs {ratio:.3e} internal steps of {dt} s; the limit is {MAX_SUBSTEPS:e} per doStep"
+            ));
+        }
+        let status = self.input_status();
+        match co_simulation {
+            CoSim::Integrate => self.step_in_place(current, h),
+            CoSim::Sampled(_) => self.step_on_copy(current, h),
+            CoSim::Composite(_) => self.step_composite(current, h),
+        }
+        .map(|()| status)
+    }
+
+    /// A continuous model's Co-Simulation step: RK4 on the store itself. An integration
+    /// changes only the states, the time and (with state events, through the event update
+    /// after each substep) the Boolean discrete states, so those are kept aside and put back
+    /// when the result is not finite (the step is rejected and changes nothing).
+    fn step_in_place(&mut self, current: f64, h: f64) -> Outcome {
+        let now = self.store.time();
+        let states = &self.info.states;
+        self.state_backup.clear();
+        self.state_backup
+            .extend(states.iter().map(|&(state, _)| self.store.reals[state]));
+        let events = !self.info.event_indicators.is_empty();
+        if events {
+            self.flag_backup.clone_from(&self.store.booleans);
+        }
+        let stepped = cs_step(
+            self.model.as_mut(),
+            self.info,
+            &mut self.store,
+            &mut self.rk4,
+            current,
+            h,
+        );
+        self.dirty = true;
+        let non_finite = states.iter().find(|&&(state, _)| !self.store.reals[state].is_finite());
+        if stepped.is_err() || non_finite.is_some() {
+            for (&(state, _), &x) in states.iter().zip(&self.state_backup) {
+                self.store.reals[state] = x;
+            }
+            if events {
+                self.store.booleans.clone_from(&self.flag_backup);
+            }
+            self.store.set_time(now);
+        }
+        stepped.map_err(|e| self.failed_step(current, h, &e, now))?;
+        match non_finite {
+            Some(&(index, _)) => Err(self.non_finite_step(current, h, index, now)),
+            None => Ok(()),
+        }
+    }
+
+    /// A sampled model's Co-Simulation step, computed on a copy of the store (its discrete
+    /// update may change any value) and committed only if every value stays finite. The
+    /// outputs at the new time are computed when they are read (most importers set new
+    /// inputs first, which would make them stale).
+    fn step_on_copy(&mut self, current: f64, h: f64) -> Outcome {
+        let now = self.store.time();
+        let work = &mut self.scratch;
+        work.clone_from(&self.store);
+        cs_step(self.model.as_mut(), self.info, work, &mut self.rk4, current, h)
+            .map_err(|e| self.failed_step(current, h, &e, now))?;
+        if let Some(index) = self.scratch.reals.iter().position(|x| !x.is_finite()) {
+            return Err(self.non_finite_step(current, h, index, now));
+        }
+        self.dirty = true;
+        std::mem::swap(&mut self.store, &mut self.scratch);
+        Ok(())
+    }
+
+    /// A composite's Co-Simulation step: it advances its own state (sub-models and their
+    /// stores), so it steps a working copy of itself and of the store, kept between steps so
+    /// the copies reuse their allocations, and commits both only if the step succeeded and
+    /// every value stayed finite. Its outputs are its own record of the step.
+    fn step_composite(&mut self, current: f64, h: f64) -> Outcome {
+        let now = self.store.time();
+        let mut copy = match self.scratch_model.take() {
+            Some(mut copy) => {
+                if !copy.copy_from(self.model.as_ref()) {
+                    copy = self.model.clone_box();
+                }
+                copy
+            }
+            None => self.model.clone_box(),
+        };
+        let work = &mut self.scratch;
+        work.clone_from(&self.store);
+        let stepped = cs_step(copy.as_mut(), self.info, work, &mut self.rk4, current, h);
+        if let Err(e) = stepped {
+            self.scratch_model = Some(copy);
+            return Err(self.failed_step(current, h, &e, now));
+        }
+        self.info.evaluate(copy.as_ref(), work);
+        if let Some(index) = work.reals.iter().position(|x| !x.is_finite()) {
+            self.scratch_model = Some(copy);
+            return Err(self.non_finite_step(current, h, index, now));
+        }
+        self.dirty = false;
+        self.scratch_model = Some(std::mem::replace(&mut self.model, copy));
+        std::mem::swap(&mut self.store, &mut self.scratch);
+        Ok(())
+    }
+
+    /// The rejection of a step the model reported as failed.
+    fn failed_step(&self, current: f64, h: f64, error: &ModelError, now: f64) -> Rejection {
+        format!("the step from t = {current} over {h} s failed: {error}; the instance keeps its state at t = {now}")
+    }
+
+    /// The rejection of a step that made variable `index` non-finite.
+    pub(super) fn non_finite_step(&self, current: f64, h: f64, index: usize, now: f64) -> Rejection {
+        format!(
+            "the step from t = {current} over {h} s made {} non-finite; the instance keeps its state at t = {now}",
+            self.variable_name(index)
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+    use super::*;
+    use crate::fmi::logger::{Callback, Logger};
+    use crate::fmi::types::{Interface, Version};
+    use crate::model::testing::{Counter, Impostor};
+    use crate::model::{Model, ModelInfo};
+
+    fn stepping<M: Model>() -> Instance {
+        let info: &'static ModelInfo = Box::leak(Box::new(ModelInfo::of::<M>()));
+        let logger = Logger::new(
+            Callback::Fmi3 {
+                log_message: None,
+                environment: std::ptr::null_mut(),
+            },
+            "test",
+            false,
+        );
+        let mut instance = Instance::new(info, Version::Fmi3, Interface::CoSimulation, "test", logger, None);
+        instance.setup_experiment(0.0, None, None).unwrap();
+        instance.exit_initialization().unwrap();
+        instance
+    }
+
+    #[test]
+    fn a_composite_instance_steps_by_the_composites_step() {
+        let mut instance = stepping::<Counter>();
+        assert_eq!(instance.do_step(0.0, 0.1), Ok(Status::OK));
+        assert_eq!(instance.do_step(0.1, 0.1), Ok(Status::OK));
+        assert_eq!(instance.store.reals[2], 2.0);
+    }
+
+    #[test]
+    fn a_composite_instance_without_its_own_step_is_refused_at_the_first_step() {
+        let mut instance = stepping::<Impostor>();
+        let refused = instance.do_step(0.0, 0.1).unwrap_err();
+        assert!(refused.contains("the step of Counter"), "{refused}");
+        assert_eq!((instance.store.time(), instance.store.reals[2]), (0.0, 0.0));
+    }
+}

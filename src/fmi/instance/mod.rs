@@ -1,0 +1,193 @@
+//! One FMU instance, version-neutral: values, mode, logging, and every operation the shims
+//! forward. Operations validate everything before changing anything, so a rejected call
+//! (Error) leaves the instance exactly as it was. The operations are grouped by job: value
+//! access ([`values`]), the lifecycle ([`lifecycle`]), Model Exchange ([`me`]), the
+//! Co-Simulation step ([`cs`]) and the derivatives ([`derivatives`]).
+
+mod cs;
+mod derivatives;
+mod lifecycle;
+mod me;
+mod values;
+
+use std::ffi::CString;
+use std::path::PathBuf;
+
+use super::logger::{Category, Logger};
+use super::sequence::{Mode, Op, is_allowed};
+use super::types::{Interface, Status, Version};
+use crate::model::stepper::Rk4;
+use crate::model::{Context, DynModel, ModelInfo, Store};
+pub use values::TypeTag;
+use values::ValueCheck;
+
+/// A rejected call: the message is logged under logStatusError and the call returns Error.
+pub type Rejection = String;
+
+/// The outcome of an operation.
+pub type Outcome<T = ()> = Result<T, Rejection>;
+
+/// The tolerance for comparing the importer's time with ours.
+pub fn time_tolerance(t: f64) -> f64 {
+    1e-9 * t.abs().max(1.0)
+}
+
+/// Everything an instance holds.
+pub struct Instance {
+    pub version: Version,
+    pub interface: Interface,
+    pub name: String,
+    pub info: &'static ModelInfo,
+    pub model: Box<dyn DynModel>,
+    pub store: Store,
+    pub mode: Mode,
+    pub logger: Logger,
+    pub resources: Option<PathBuf>,
+    pub stop_time: Option<f64>,
+    /// The time of the last accepted integrator step (ME); time may not go back before it.
+    pub last_step_time: f64,
+    dirty: bool,
+    strings_out: Vec<CString>,
+    rk4: Rk4,
+    /// The copy a sampled or composite Co-Simulation step is computed on before it is
+    /// committed (kept, so a step allocates nothing; continuous models step in place).
+    scratch: Store,
+    /// The states before an in-place step (see `integrate_in_place`).
+    state_backup: Vec<f64>,
+    /// The Boolean values before an in-place step of a model with state events (its event
+    /// update may set discrete flags such as the plant's `on_ground`).
+    flag_backup: Vec<bool>,
+    /// [`ValueCheck`] of every variable.
+    checks: Vec<ValueCheck>,
+    /// [`Instance::may_set`] of every variable in the mode it was computed for.
+    settable: (Option<Mode>, Vec<bool>),
+    /// A composite model's working copy (see `do_step`), kept between steps.
+    scratch_model: Option<Box<dyn DynModel>>,
+    /// The addresses of the FMU states this instance handed out and has not freed.
+    pub fmu_states: std::collections::HashSet<usize>,
+}
+
+impl Instance {
+    /// A new instance in Instantiated mode with every start value.
+    pub fn new(
+        info: &'static ModelInfo,
+        version: Version,
+        interface: Interface,
+        name: &str,
+        logger: Logger,
+        resources: Option<PathBuf>,
+    ) -> Self {
+        let store = info.defaults();
+        let store_copy = store.clone();
+        let rk4 = Rk4::new(info.states.len(), store.reals.len());
+        Self {
+            version,
+            interface,
+            name: name.to_owned(),
+            info,
+            model: info.new_model(),
+            store,
+            mode: Mode::Instantiated,
+            logger,
+            resources,
+            stop_time: None,
+            last_step_time: 0.0,
+            dirty: true,
+            strings_out: Vec::new(),
+            rk4,
+            scratch: store_copy,
+            state_backup: Vec::with_capacity(info.states.len()),
+            flag_backup: Vec::new(),
+            checks: info.variables.iter().map(ValueCheck::of).collect(),
+            settable: (None, Vec::new()),
+            scratch_model: None,
+            fmu_states: std::collections::HashSet::new(),
+        }
+    }
+
+    /// Logs where the resources are (logEvents), or warns when the folder is missing.
+    pub fn report_resources(&self) {
+        match &self.resources {
+            Some(path) if path.is_dir() => self.log(
+                Status::OK,
+                Category::Events,
+                &format!("resources at {}", path.display()),
+            ),
+            Some(path) => self.log(
+                Status::OK,
+                Category::Events,
+                &format!(
+                    "the resource folder {} does not exist (only scenes given by name need it)",
+                    path.display()
+                ),
+            ),
+            None => self.log(Status::OK, Category::Events, "no resource location given"),
+        }
+    }
+
+    /// Logs under `category`.
+    pub fn log(&self, status: Status, category: Category, message: &str) {
+        self.logger.log(status, category, message);
+    }
+
+    /// Rejects `op` outside the modes the standard allows (the caller prefixes the function name).
+    pub fn check_sequence(&self, op: Op) -> Outcome {
+        if is_allowed(op, self.version, self.interface, self.mode) {
+            Ok(())
+        } else {
+            Err(format!(
+                "illegal call sequence: not allowed in {:?} ({:?}); the instance is unchanged",
+                self.mode, self.interface
+            ))
+        }
+    }
+
+    /// Moves to `mode`, logging the transition.
+    pub fn enter(&mut self, mode: Mode) {
+        if mode != self.mode {
+            self.log(Status::OK, Category::Events, &format!("{:?} -> {mode:?}", self.mode));
+            self.mode = mode;
+        }
+    }
+
+    /// Puts the instance where the standard sends it after an internal failure.
+    pub fn fail(&mut self) {
+        self.mode = match self.version {
+            Version::Fmi2 => Mode::Error,
+            Version::Fmi3 => Mode::Terminated,
+        };
+    }
+
+    fn variable_name(&self, index: usize) -> &'static str {
+        self.info.variables[index].name
+    }
+
+    /// Recomputes every calculated variable from the current knowns, if anything changed.
+    pub fn update(&mut self) {
+        if !self.dirty {
+            return;
+        }
+        self.info.evaluate(self.model.as_ref(), &mut self.store);
+        self.dirty = false;
+    }
+
+    /// OK, or Warning with the model's logged message when it reads the current inputs in a
+    /// substituted way (a zero quaternion read as level, for example).
+    pub fn input_status(&self) -> Status {
+        match self.model.input_warning(&self.store) {
+            Some(message) => {
+                self.log(Status::Warning, Category::StatusWarning, &message);
+                Status::Warning
+            }
+            None => Status::OK,
+        }
+    }
+
+    /// What the model needs to know about the importer's side.
+    pub fn context(&self) -> Context {
+        Context {
+            resources: self.resources.clone(),
+            co_simulation: self.interface == Interface::CoSimulation,
+        }
+    }
+}
