@@ -172,7 +172,7 @@ impl Instance {
     }
 
     /// The rejection of a step that made variable `index` non-finite.
-    pub(super) fn non_finite_step(&self, current: f64, h: f64, index: usize, now: f64) -> Rejection {
+    fn non_finite_step(&self, current: f64, h: f64, index: usize, now: f64) -> Rejection {
         format!(
             "the step from t = {current} over {h} s made {} non-finite; the instance keeps its state at t = {now}",
             self.variable_name(index)

@@ -28,7 +28,7 @@ pub type Rejection = String;
 pub type Outcome<T = ()> = Result<T, Rejection>;
 
 /// The tolerance for comparing the importer's time with ours.
-pub fn time_tolerance(t: f64) -> f64 {
+fn time_tolerance(t: f64) -> f64 {
     1e-9 * t.abs().max(1.0)
 }
 
@@ -52,7 +52,7 @@ pub struct Instance {
     /// The copy a sampled or composite Co-Simulation step is computed on before it is
     /// committed (kept, so a step allocates nothing; continuous models step in place).
     scratch: Store,
-    /// The states before an in-place step (see `integrate_in_place`).
+    /// The states before an in-place step (see `cs.rs`).
     state_backup: Vec<f64>,
     /// The Boolean values before an in-place step of a model with state events (its event
     /// update may set discrete flags such as the plant's `on_ground`).

@@ -66,7 +66,7 @@ impl ValueCheck {
 
 impl Instance {
     /// The table index of `vr`, typed as `tag`.
-    pub(super) fn lookup(&self, vr: u32, tag: TypeTag) -> Outcome<usize> {
+    fn lookup(&self, vr: u32, tag: TypeTag) -> Outcome<usize> {
         let index = vr as usize;
         if self.checks.get(index).is_some_and(|c| c.type_code == tag.code()) {
             return Ok(index);
