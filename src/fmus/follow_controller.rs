@@ -17,11 +17,11 @@ use super::ports::{self, PersonSlots, RaySlots, Role, VehicleSlots};
 use crate::control::airframe_model::AirframeModel;
 use crate::control::cascade::{Cascade, CascadeGains};
 use crate::control::follow::{
-    Discrete, FieldParams, Heuristics, Inputs, Mode, Options, Params, SetpointMode, discrete_update, evaluate,
+    Discrete, FieldParams, Heuristics, Inputs, Mode, Options, Params, SetpointMode, evaluate, next_discrete_state,
 };
 use crate::control::follow_params::{DiscreteParams, Guidance, SafetySettings, YawScan, trail_spacing};
 use crate::math::attitude::{attitude_input, zero_attitude_warning};
-use crate::model::{Context, DefaultExperiment, Model, ModelError, Real, Store, Variable};
+use crate::model::{CoSim, Context, DefaultExperiment, Model, ModelError, Real, Store, Variable};
 use crate::physics::layout::RotorLayout;
 use crate::variable_table;
 
@@ -335,10 +335,10 @@ impl Model for FollowController {
         v[V::switching_function.i()] = if h.avoidance { x.d_min - threshold } else { T::one() };
     }
 
-    fn event_update(&self, store: &mut Store) {
+    fn update_discrete_states(&self, store: &mut Store) {
         let r = &store.reals;
         let (p, o, x) = (params(store, r), options(store), inputs(store, r));
-        let next = discrete_update(
+        let next = next_discrete_state(
             &p,
             &o,
             &discrete_params(store),
@@ -403,8 +403,8 @@ impl Model for FollowController {
         vec![(0..ports::ROTORS).map(|k| V::rotor_commands.i() + k).collect()]
     }
 
-    fn co_simulation_step(&self, store: &Store) -> Option<f64> {
-        Some(FieldParams::read(&store.reals, V::field.i()).sample_period)
+    fn co_simulation(&self, store: &Store) -> CoSim {
+        CoSim::Sampled(FieldParams::read(&store.reals, V::field.i()).sample_period)
     }
 
     fn probe_points(defaults: &Store) -> Vec<Store> {
