@@ -1,4 +1,4 @@
-//! The hover-and-waypoints maneuver of the rotorpy comparison (`python -m quadfmu.peers`,
+//! The hover-and-waypoints maneuver of the rotorpy comparison (`python -m quadfmu.cli.peers`,
 //! BENCHMARKS.md), flown by our FMUs through their FMI 3 C functions, with no Python in the
 //! loop: the Quadrotor (RK4), the FollowController tracking the reference as its "person"
 //! (follow distance 0, yaw 0) and, with a scene, the ProximitySensors feeding its avoidance.
@@ -23,7 +23,7 @@ use quadfmu::fmus::by_identifier;
 use quadfmu::fmus::wiring::{WIRING_JSON, resolve};
 
 /// Hover at the first waypoint for `hover` s, then the waypoints in order at `speed` m/s,
-/// then hold the last one: (position, velocity) at `t`. `python/quadfmu/peers.py` flies the
+/// then hold the last one: (position, velocity) at `t`. `python/quadfmu/bench/peers.py` flies the
 /// same reference in rotorpy.
 fn reference(waypoints: &[[f64; 2]], hover: f64, speed: f64, t: f64) -> ([f64; 2], [f64; 2]) {
     let mut start = hover;

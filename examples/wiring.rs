@@ -3,7 +3,7 @@
 //! Quadrotor unit every 5 steps as CSV, each value as the hex bits of its f64 (so a reader can
 //! compare bit for bit): `cargo run --release --example wiring -- wiring/two_drones.json
 //! [scene] [seconds]`. Each step is one wiring step from t = k * step, as the Python master
-//! (`quadfmu.cosim`) steps; `py-tests/test_wiring.py` compares the two.
+//! (`quadfmu.sim.cosim`) steps; `py-tests/test_wiring.py` compares the two.
 
 use std::process::ExitCode;
 

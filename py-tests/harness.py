@@ -46,7 +46,7 @@ def fmu_path(version: str, model: str = "Quadrotor") -> pathlib.Path:
 @functools.cache
 def manifest():
     """The entries of dist/manifest.json (fmu-build writes one per model of the Rust registry)."""
-    from quadfmu.manifest import load
+    from quadfmu.sim.manifest import load
 
     return tuple(load(MANIFEST))
 

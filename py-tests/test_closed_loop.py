@@ -4,8 +4,8 @@ open-field following accuracy, repeatability, FMI 2 and FMI 3 agreement."""
 import numpy as np
 import pytest
 
-from quadfmu.cosim import CoSimulation
-from quadfmu.metrics import metrics
+from quadfmu.sim.cosim import CoSimulation
+from quadfmu.report.metrics import metrics
 
 
 def run(scene, version="fmi3", stop=12.0, controller=None):
@@ -114,7 +114,7 @@ def test_person_following_is_co_simulation_only_and_refuses_to_serialize():
 
 
 def test_follow_bench_command_writes_its_csv_and_table(tmp_path):
-    from quadfmu import bench
+    from quadfmu.cli import bench
 
     assert bench.main(["--seeds", "1", "--families", "open,narrow-door", "--stop", "40", "--out", str(tmp_path)]) == 0
     table = (tmp_path / "bench.md").read_text()
@@ -130,8 +130,8 @@ def test_ssp_package_is_built_from_the_wiring_and_reads_in_fmpy(tmp_path):
     import zipfile
 
     from fmpy.ssp.ssd import read_ssd
-    from quadfmu import ssp
-    from quadfmu.wiring import load
+    from quadfmu.sim import ssp
+    from quadfmu.sim.wiring import load
 
     path = ssp.build(tmp_path / "PersonFollowing.ssp")
     ssd = read_ssd(str(path))  # validates SystemStructure.ssd against the SSP 1.0 schema
@@ -144,7 +144,7 @@ def test_ssp_package_is_built_from_the_wiring_and_reads_in_fmpy(tmp_path):
 
 
 def test_ssp_package_runs_in_fmpys_own_ssp_master_within_5_cm():
-    from quadfmu import agreement
+    from quadfmu.bench import agreement
 
     reference = agreement.four_fmus("fmi3", 30.0)
     gap = agreement.gap(reference, agreement.ssp(30.0))
@@ -157,7 +157,8 @@ def test_ssp_package_runs_in_fmpys_own_ssp_master_within_5_cm():
 def test_container_fmu_validates_applies_its_parameters_and_agrees_within_5_cm():
     from fmpy import simulate_fmu
     from fmpy.validation import validate_fmu
-    from quadfmu import agreement, container
+    from quadfmu.bench import agreement
+    from quadfmu.sim import container
 
     path = container.build()
     assert validate_fmu(str(path)) == []
@@ -168,7 +169,7 @@ def test_container_fmu_validates_applies_its_parameters_and_agrees_within_5_cm()
 
 
 def test_follow_bench_on_a_dask_local_cluster_gives_the_serial_rows():
-    from quadfmu import bench
+    from quadfmu.bench import follow_bench as bench
 
     tasks = bench.tasks_for(["open", "slalom"], 1, 6.0)
     serial = bench.run_tasks(tasks)

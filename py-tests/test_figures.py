@@ -6,11 +6,11 @@ import numpy as np
 import pytest
 from matplotlib.colors import to_rgba
 
-from quadfmu import figures
-from quadfmu.animation import animate
-from quadfmu.cosim import CoSimulation
-from quadfmu.metrics import clearance_surface
-from quadfmu.scenario import Scenario
+from quadfmu.report import figures
+from quadfmu.report.animation import animate
+from quadfmu.sim.cosim import CoSimulation
+from quadfmu.report.metrics import clearance_surface
+from quadfmu.sim.scenario import Scenario
 
 SEED_METHOD = {"safety_filter": False, "setpoint_mode": "behind", "avoidance_enabled": True, "yaw_scan": 0.0}
 

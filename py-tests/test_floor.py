@@ -1,4 +1,4 @@
-"""The fmpy floor benchmark's trivial FMUs (`quadfmu.floor`): they stand in for ours with the
+"""The fmpy floor benchmark's trivial FMUs (`quadfmu.bench.floor`): they stand in for ours with the
 same model description, keep what is set, and run through the same master loop."""
 
 import pathlib
@@ -7,9 +7,9 @@ import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi3 import FMU3Slave
 
-from quadfmu import floor
-from quadfmu.cosim import CoSimulation
-from quadfmu.wiring import load
+from quadfmu.bench import floor
+from quadfmu.sim.cosim import CoSimulation
+from quadfmu.sim.wiring import load
 
 
 def test_a_trivial_twin_echoes_values_and_steps(tmp_path: pathlib.Path):

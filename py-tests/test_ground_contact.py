@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 from fmpy import simulate_fmu
 
-from quadfmu import demo, fmu_path
+from quadfmu import fmu_path
+from quadfmu.cli import demo
 
 
 def park_then_lift(version: str, interface: str):

@@ -8,9 +8,9 @@ import pytest
 from fmpy import simulate_fmu
 
 from quadfmu import fmu_path
-from quadfmu.cosim import CoSimulation
-from quadfmu.scenario import Scenario
-from quadfmu.wiring import WiringError
+from quadfmu.sim.cosim import CoSimulation
+from quadfmu.sim.scenario import Scenario
+from quadfmu.sim.wiring import WiringError
 
 
 def follow_error(layout: str, clockwise: bool):

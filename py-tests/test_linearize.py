@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 from harness import fmu_path
-from quadfmu import freqcheck, loops, trim
-from quadfmu.linearize import interface, linearize
+from quadfmu.analysis import freqcheck, loops, trim
+from quadfmu.analysis.linearize import interface, linearize
 
 warnings.filterwarnings("ignore", category=UserWarning)
 
@@ -90,7 +90,7 @@ def test_linear_loops_match_the_nonlinear_fmus_up_to_crossover(hover_model):
 
 
 def test_the_wall_following_point_closes_through_the_active_constraint_and_meets_the_margin_bar(tmp_path):
-    from quadfmu.linearize import MEInstance
+    from quadfmu.analysis.linearize import MEInstance
 
     point = trim.trim(trim.wall_following(0.42, 1.0, tmp_path))
     controller = MEInstance(fmu_path("fmi3", "FollowController"), point.controller, "wall-following")

@@ -1,9 +1,9 @@
-"""The rotorpy comparison (`quadfmu.peers`): the same airframe in both simulators, and both
-flying the same maneuver. Speed is measured by `python -m quadfmu.peers`, not here."""
+"""The rotorpy comparison (`quadfmu.bench.peers`): the same airframe in both simulators, and both
+flying the same maneuver. Speed is measured by `python -m quadfmu.cli.peers`, not here."""
 
 import numpy as np
 
-from quadfmu import peers
+from quadfmu.bench import peers
 
 
 def test_rotorpy_and_our_plant_are_the_same_airframe():

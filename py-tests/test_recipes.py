@@ -1,6 +1,6 @@
 """The README's recipes, run from the README itself: each fenced block after a
 `<!-- recipe: NAME -->` marker. Python blocks run in one namespace per test from the repository's
-root; `.venv/bin/python -m quadfmu.MODULE ARGS` lines run MODULE's main with ARGS, their output
+root; `.venv/bin/python -m quadfmu.cli.run ARGS` lines run its main with ARGS, their output
 redirected into a temporary folder (and the animation skipped, for time)."""
 
 import re
@@ -9,7 +9,8 @@ import shlex
 import numpy as np
 import pytest
 
-from quadfmu import ROOT, run
+from quadfmu import ROOT
+from quadfmu.cli import run
 
 README = (ROOT / "README.md").read_text()
 
@@ -25,7 +26,7 @@ def run_lines(name: str, out) -> list:
     folders = []
     for k, line in enumerate(l for l in recipe(name).splitlines() if l.strip()):
         words = shlex.split(line.split("#")[0])
-        assert words[:3] == [".venv/bin/python", "-m", "quadfmu.run"], line
+        assert words[:3] == [".venv/bin/python", "-m", "quadfmu.cli.run"], line
         args = words[3:]
         folder = out / f"{k}"
         if "--out" in args:
@@ -77,7 +78,7 @@ def test_linearize_the_quadrotor_at_hover(monkeypatch):
     k = int(np.argmin(np.abs(values + 2.0)))
     assert np.argmax(np.abs(vectors[:, k])) == hover.state_labels.index("qw")
     assert np.allclose(np.delete(vectors[:, k], 6), 0.0, atol=1e-12)
-    from quadfmu.linearize import linearize
+    from quadfmu.analysis.linearize import linearize
 
     doubled = linearize(str(ROOT / "dist/fmi3/Quadrotor.fmu"), {"z": 1.5, "k_norm": 3.0})
     assert np.min(np.abs(doubled.poles() + 6.0)) < 1e-9

@@ -1,4 +1,4 @@
-"""quadfmu.run and the other command lines as a user meets them: the scenario on the command line
+"""quadfmu.cli.run and the other command lines as a user meets them: the scenario on the command line
 (--set, --start) reaches the FMUs, the metrics and the start pose; errors are one line; --help
 is whole; an output folder is never overwritten silently; logs get one line per 10 %."""
 
@@ -8,8 +8,9 @@ import io
 import numpy as np
 import pytest
 
-from quadfmu import cli, metrics, run
-from quadfmu.progress import Progress
+from quadfmu.cli import options, run
+from quadfmu.report import metrics
+from quadfmu.sim.progress import Progress
 
 
 def metrics_file(path) -> dict[str, str]:
@@ -50,7 +51,7 @@ def test_a_run_at_2_m_and_3_m_starts_at_its_setpoint_and_reports_its_own_errors(
 def test_a_bad_option_is_one_line_on_stderr_and_exit_code_2(argv, words, capsys, tmp_path):
     assert run.main([*argv, "--out", str(tmp_path / "never")]) == 2
     err = capsys.readouterr().err
-    assert err.count("\n") == 1 and err.startswith("quadfmu.run: error: "), err
+    assert err.count("\n") == 1 and err.startswith("quadfmu.cli.run: error: "), err
     assert all(w in err for w in words), err
     assert not (tmp_path / "never").exists()  # checked before anything is written
 
@@ -60,24 +61,25 @@ def test_a_truncated_scene_file_is_named_in_one_line(tmp_path, capsys):
     path.write_text('{"name": "cut", "bounds": {"min": [0, 0')
     assert run.main(["--scene", str(path)]) == 2
     err = capsys.readouterr().err
-    assert err.startswith(f"quadfmu.run: error: {path}:1: ") and "truncated" in err and err.count("\n") == 1, err
+    assert err.startswith(f"quadfmu.cli.run: error: {path}:1: ") and "truncated" in err and err.count("\n") == 1, err
 
 
 def test_an_output_folder_with_files_is_refused_without_force(tmp_path, capsys, monkeypatch):
     (tmp_path / "old.txt").write_text("keep")
     assert run.main(["--out", str(tmp_path)]) == 2
     assert "add --force" in capsys.readouterr().err and (tmp_path / "old.txt").read_text() == "keep"
-    monkeypatch.setattr(cli, "ROOT", tmp_path)
-    folder = cli.output_folder(None, "open", force=False)
+    monkeypatch.setattr(options, "ROOT", tmp_path)
+    folder = options.output_folder(None, "open", force=False)
     assert folder.parent == tmp_path / "results" and folder.name.startswith("open-") and folder.is_dir()
 
 
-MODULES = ["run", "bench", "ssp", "container", "loops", "demo", "agreement", "docs", "peers", "floor"]
+MODULES = ["run", "bench", "ssp", "container", "loops", "demo", "agreement", "docs", "peers", "floor", "trim",
+           "freqcheck", "scene_plot"]
 
 
 @pytest.mark.parametrize("name", MODULES)
 def test_help_is_whole_and_every_option_explains_itself(name, capsys):
-    module = importlib.import_module(f"quadfmu.{name}")
+    module = importlib.import_module(f"quadfmu.cli.{name}")
     with pytest.raises(SystemExit) as done:
         module.main(["--help"])
     assert done.value.code == 0
@@ -94,8 +96,8 @@ def test_help_is_whole_and_every_option_explains_itself(name, capsys):
 
 def test_help_shows_defaults_and_units():
     text = io.StringIO()
-    p = cli.parser(run.__doc__, "python -m quadfmu.run")
-    cli.add_scenario_options(p)
+    p = options.parser(run.__doc__, "python -m quadfmu.cli.run")
+    options.add_scenario_options(p)
     p.add_argument("--stop", type=float, default=36.0, help="simulated time [s]")
     p.print_help(text)
     help_text = " ".join(text.getvalue().split())

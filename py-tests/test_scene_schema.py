@@ -1,4 +1,4 @@
-"""docs/scene.schema.json and quadfmu.scene_check against the scene files: every bundled scene
+"""docs/scene.schema.json and quadfmu.sim.scene_check against the scene files: every bundled scene
 and the annotated example of docs/scene-format.md pass; broken examples fail with the file, the
 line and the field, and the Rust parser (ProximitySensors at initialization) refuses them too."""
 
@@ -9,8 +9,9 @@ import re
 import jsonschema
 import pytest
 
-from quadfmu import ROOT, scene_check
-from quadfmu.scenes import bundled, scene_file
+from quadfmu import ROOT
+from quadfmu.sim import scene_check
+from quadfmu.sim.scenes import bundled, scene_file
 
 BUNDLED = bundled()
 

@@ -86,7 +86,7 @@ def glibc_versions(library):
     return found
 
 
-# fmpy's container runtime, inside the container FMU that `python -m quadfmu.container` writes to
+# fmpy's container runtime, inside the container FMU that `python -m quadfmu.cli.container` writes to
 # dist/fmi3: fmpy's build, not ours (fmpy 0.3.32's needs GLIBC_2.34); its nested FMUs are ours
 FMPY_RUNTIME = ("PersonFollowingContainer.fmu", "binaries/x86_64-linux/container_fmu.so")
 

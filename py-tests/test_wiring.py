@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 
 from quadfmu import ROOT
-from quadfmu.cosim import CoSimulation
-from quadfmu.wiring import WiringError, load, parse, start_values
+from quadfmu.sim.cosim import CoSimulation
+from quadfmu.sim.wiring import WiringError, load, parse, start_values
 
 TWO_DRONES = ROOT / "wiring" / "two_drones.json"
 SMALL = {"description": "d", "step": 0.002, "vehicles": 2,

@@ -8,7 +8,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ "${1:-}" = "--quick" ]; then
-  .venv/bin/python -m quadfmu.docs --check
+  .venv/bin/python -m quadfmu.cli.docs --check
   exec .venv/bin/python -m pytest -q py-tests
 fi
 scripts/setup.sh
@@ -18,5 +18,5 @@ cargo clippy --workspace --all-targets -- -D warnings
 cargo run --release -p fmu-build
 cargo test --workspace --release
 scripts/memcheck.sh 100
-.venv/bin/python -m quadfmu.docs --check
+.venv/bin/python -m quadfmu.cli.docs --check
 .venv/bin/python -m pytest -q py-tests

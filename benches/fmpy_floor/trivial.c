@@ -1,4 +1,4 @@
-/* A trivial FMI 3 Co-Simulation FMU for the fmpy floor benchmark (python -m quadfmu.floor).
+/* A trivial FMI 3 Co-Simulation FMU for the fmpy floor benchmark (python -m quadfmu.cli.floor).
  * It keeps whatever is set and returns it; its doStep computes nothing. The benchmark packs it
  * in place of one of our FMUs' binaries (same modelDescription.xml, same value references), so
  * the same fmpy master loop over it measures what fmpy and the master cost with no model at

@@ -1,0 +1,2 @@
+"""Every command line, one module each (`python -m quadfmu.cli.<command>`), and the options
+they share."""
