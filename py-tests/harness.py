@@ -29,6 +29,7 @@ from fmpy.fmi2 import (
 )
 from fmpy.fmi3 import FMU3Model, FMU3Slave, fmi3LogMessageCallback
 from fmpy.logging import addLoggerProxy
+from quadfmu import fmu_path
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 DIST = ROOT / "dist"
@@ -37,10 +38,6 @@ MANIFEST = DIST / "manifest.json"
 FMI_SIM = pathlib.Path(os.environ.get("QUADFMU_FMI_SIM", ROOT / ".tools" / "bin" / "fmi-sim"))
 
 _extracted: dict[pathlib.Path, str] = {}
-
-
-def fmu_path(version: str, model: str = "Quadrotor") -> pathlib.Path:
-    return DIST / version / f"{model}.fmu"
 
 
 @functools.cache
@@ -56,7 +53,7 @@ def importable(version: str, model: str, directory: pathlib.Path) -> pathlib.Pat
     and `nominal` attributes of Float64 variables (valid in FMI 3.0), so an FMI 3 FMU is run from
     a copy whose modelDescription.xml has those three attributes removed; the binaries and the
     instantiationToken are untouched."""
-    path = fmu_path(version, model)
+    path = fmu_path(model, version)
     if version == "fmi2":
         return path
     copy = directory / f"{model}.fmu"
@@ -129,7 +126,7 @@ class Fmu:
         self.instance_name = name or f"{model}-{interface}-{_counter}"
         self.version = version
         self.interface = interface
-        self.path = fmu_path(version, model)
+        self.path = fmu_path(model, version)
         self.md = read_model_description(str(self.path))
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.types = {v.name: v.type for v in self.md.modelVariables}

@@ -151,11 +151,12 @@ def test_reset_returns_to_start_values(version):
 
 def test_scheduled_execution_is_refused_with_a_logged_reason():
     from fmpy.fmi3 import FMU3ScheduledExecution
-    from harness import fmu_path, read_model_description, unzipped
+    from quadfmu import fmu_path
+    from harness import read_model_description, unzipped
 
-    md = read_model_description(str(fmu_path("fmi3")))
+    md = read_model_description(str(fmu_path("Quadrotor", "fmi3")))
     messages = []
-    fmu = FMU3ScheduledExecution(guid=md.guid, unzipDirectory=unzipped(fmu_path("fmi3")),
+    fmu = FMU3ScheduledExecution(guid=md.guid, unzipDirectory=unzipped(fmu_path("Quadrotor", "fmi3")),
                                  modelIdentifier="Quadrotor", instanceName="se")
     with pytest.raises(Exception, match="Failed to instantiate"):
         fmu.instantiate(loggingOn=True, logMessage=lambda env, status, cat, msg: messages.append(msg.decode()))

@@ -60,18 +60,18 @@ def test_seed_000s_method_stays_reachable_and_its_field_engages():
 
 def person_following(version="fmi3", stop=12.0, **start):
     from fmpy import simulate_fmu
-    from harness import fmu_path
+    from quadfmu import fmu_path
 
-    return simulate_fmu(str(fmu_path(version, "PersonFollowing")), stop_time=stop, step_size=0.01, output_interval=0.01,
+    return simulate_fmu(str(fmu_path("PersonFollowing", version)), stop_time=stop, step_size=0.01, output_interval=0.01,
                         start_values=start, output=["x", "y", "z", "follow_error", "min_clearance", "avoidance_switches", "collision"])
 
 
 @pytest.mark.parametrize("version", ["fmi2", "fmi3"])
 def test_person_following_validates_and_matches_the_four_fmu_co_simulation(version):
     from fmpy.validation import validate_fmu
-    from harness import fmu_path
+    from quadfmu import fmu_path
 
-    assert validate_fmu(str(fmu_path(version, "PersonFollowing"))) == []
+    assert validate_fmu(str(fmu_path("PersonFollowing", version))) == []
     pf = person_following(version, stop=12.0, scene="forest-dense")
     four = run("forest-dense", version, stop=12.0)
     t4 = np.round(four["time"], 9)
@@ -83,19 +83,20 @@ def test_person_following_validates_and_matches_the_four_fmu_co_simulation(versi
 
 
 def test_person_following_is_co_simulation_only_and_refuses_to_serialize():
-    from harness import Fmu, expect_error, fmu_path, read_model_description
+    from quadfmu import fmu_path
+    from harness import Fmu, expect_error, read_model_description
     from fmpy.fmi3 import FMU3Model
     from harness import unzipped
 
     import xml.etree.ElementTree as ET
     import zipfile
 
-    md = read_model_description(str(fmu_path("fmi3", "PersonFollowing")))
-    with zipfile.ZipFile(fmu_path("fmi3", "PersonFollowing")) as z:  # fmpy misreads FMI 3's capital-S flags
+    md = read_model_description(str(fmu_path("PersonFollowing", "fmi3")))
+    with zipfile.ZipFile(fmu_path("PersonFollowing", "fmi3")) as z:  # fmpy misreads FMI 3's capital-S flags
         cs = ET.fromstring(z.read("modelDescription.xml")).find("CoSimulation")
     assert md.modelExchange is None and cs.get("canSerializeFMUState") == "false" and cs.get("canGetAndSetFMUState") == "true"
     messages = []
-    model = FMU3Model(guid=md.guid, unzipDirectory=unzipped(fmu_path("fmi3", "PersonFollowing")),
+    model = FMU3Model(guid=md.guid, unzipDirectory=unzipped(fmu_path("PersonFollowing", "fmi3")),
                       modelIdentifier="PersonFollowing", instanceName="me")
     with pytest.raises(Exception, match="Failed to instantiate"):
         model.instantiate(loggingOn=True, logMessage=lambda env, status, cat, msg: messages.append(msg.decode()))

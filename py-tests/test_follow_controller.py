@@ -8,7 +8,8 @@ import pytest
 from fmpy import simulate_fmu
 
 from conftest import INTERFACES, VERSIONS
-from harness import Fmu, expect_error, fmu_path
+from quadfmu import fmu_path
+from harness import Fmu, expect_error
 
 W0 = math.sqrt(1.5 * 9.80665 / (4 * 5.84e-6))
 DIRS = ["N", "NE", "E", "SE", "S", "SW", "W", "NW"]
@@ -33,7 +34,7 @@ def recorded_inputs():
 
 
 def run(version, interface, **start):
-    return simulate_fmu(str(fmu_path(version, "FollowController")), fmi_type=interface, stop_time=4.0,
+    return simulate_fmu(str(fmu_path("FollowController", version)), fmi_type=interface, stop_time=4.0,
                         input=recorded_inputs(), start_values={**SEED, **start}, step_size=0.002, output_interval=0.01,
                         output=["rotor_speed_cmd_1", "rotor_speed_cmd_2", "rotor_speed_cmd_3", "rotor_speed_cmd_4",
                                 "thrust_cmd", "pitch_des", "error_x", "altitude_integral", "blend_weight", "avoidance_active",

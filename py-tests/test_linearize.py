@@ -6,7 +6,7 @@ import warnings
 import numpy as np
 import pytest
 
-from harness import fmu_path
+from quadfmu import fmu_path
 from quadfmu.analysis import freqcheck, loops, trim
 from quadfmu.analysis.linearize import interface, linearize
 
@@ -39,8 +39,8 @@ def test_directional_derivatives_match_central_differences(points, version, mode
     truncation ~h^2 f'''/6 ~ 1e-12 and round-off ~1e-16 |f| / h, so ~1e-7 of the row's scale)."""
     for point in points.values():
         op = point.plant if model == "Quadrotor" else point.controller
-        exact = linearize(fmu_path(version, model), op, method="directional")
-        fd = linearize(fmu_path(version, model), op, method="central")
+        exact = linearize(fmu_path(model, version), op, method="directional")
+        fd = linearize(fmu_path(model, version), op, method="central")
         assert exact.method == "directional" and fd.method == "central"
         for a, b in ((exact.A, fd.A), (exact.B, fd.B), (exact.C, fd.C), (exact.D, fd.D)):
             scale = np.maximum(np.max(np.abs(np.hstack([exact.A, exact.B]) if a.shape[0] == exact.A.shape[0]
@@ -51,10 +51,10 @@ def test_directional_derivatives_match_central_differences(points, version, mode
 
 
 def test_linearize_reads_fmi3_capabilities_from_the_xml_and_falls_back_to_central_differences(tmp_path):
-    assert interface(fmu_path("fmi3", "Quadrotor")).provides_directional_derivatives
-    assert not interface(fmu_path("fmi3", "ProximitySensors")).provides_directional_derivatives
+    assert interface(fmu_path("Quadrotor", "fmi3")).provides_directional_derivatives
+    assert not interface(fmu_path("ProximitySensors", "fmi3")).provides_directional_derivatives
     scene = trim.wall_scene(0.8, tmp_path)  # a wall whose face is at y = 0.8
-    sensors = linearize(fmu_path("fmi3", "ProximitySensors"), {"scene": str(scene), "x": 0.0, "y": 0.0, "z": 1.5},
+    sensors = linearize(fmu_path("ProximitySensors", "fmi3"), {"scene": str(scene), "x": 0.0, "y": 0.0, "z": 1.5},
                         inputs=["x", "y", "z"], outputs=["clearance"])
     assert sensors.method == "central" and sensors.nstates == 0
     # the clearance is 0.8 - y beside the wall: d/dy = -1, d/dx = d/dz = 0
@@ -93,7 +93,7 @@ def test_the_wall_following_point_closes_through_the_active_constraint_and_meets
     from quadfmu.analysis.linearize import MEInstance
 
     point = trim.trim(trim.wall_following(0.42, 1.0, tmp_path))
-    controller = MEInstance(fmu_path("fmi3", "FollowController"), point.controller, "wall-following")
+    controller = MEInstance(fmu_path("FollowController", "fmi3"), point.controller, "wall-following")
     correction, barrier = controller.get(["filter_correction", "barrier"])
     controller.close()
     # the filter is active there (the setpoint lies inside the body radius + margin of the wall)

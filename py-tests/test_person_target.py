@@ -8,14 +8,15 @@ import pytest
 from fmpy import simulate_fmu
 
 from conftest import INTERFACES, VERSIONS
-from harness import Fmu, expect_error, fmu_path
+from quadfmu import fmu_path
+from harness import Fmu, expect_error
 
 SCENES = ["open", "forest-sparse", "forest-dense", "corridor", "city"]
 OUT = ["x", "y", "vx", "vy", "speed", "yaw", "yaw_rate", "arrived", "arrival_time", "path_length"]
 
 
 def run(version, interface, stop=45.0, **start):
-    return simulate_fmu(str(fmu_path(version, "PersonTarget")), fmi_type=interface, stop_time=stop,
+    return simulate_fmu(str(fmu_path("PersonTarget", version)), fmi_type=interface, stop_time=stop,
                         start_values=start, output=OUT, output_interval=0.01, step_size=0.01)
 
 

@@ -11,13 +11,14 @@ The airframe's numbers are read from the Quadrotor FMU's modelDescription (its d
 import numpy as np
 from fmpy import read_model_description
 
-from harness import Fmu, fmu_path
+from quadfmu import fmu_path
+from harness import Fmu
 
 H = 0.002
 
 
 def airframe() -> dict:
-    md = read_model_description(str(fmu_path("fmi3", "Quadrotor")))
+    md = read_model_description(str(fmu_path("Quadrotor", "fmi3")))
     return {v.name: float(v.start) for v in md.modelVariables if v.causality == "parameter" and v.type == "Float64"}
 
 

@@ -10,7 +10,8 @@ import pytest
 from fmpy import simulate_fmu
 
 from conftest import INTERFACES, VERSIONS
-from harness import Fmu, expect_error, fmu_path
+from quadfmu import fmu_path
+from harness import Fmu, expect_error
 
 DIRS = ["N", "NE", "E", "SE", "S", "SW", "W", "NW"]
 CASES = [f"{v}-{i}" for v in VERSIONS for i in INTERFACES]
@@ -219,7 +220,7 @@ def test_scripted_sweep_past_obstacles(version, interface, tmp_path):
     t = np.linspace(0.0, 8.0, 801)
     signal = np.zeros(len(t), dtype=[("time", float), ("x", float)] + [(n, float) for n in ("y", "z", "qw", "qx", "qy", "qz")])
     signal["time"], signal["x"], signal["z"], signal["qw"] = t, -4.0 + t, 1.5, 1.0
-    result = simulate_fmu(str(fmu_path(version, "ProximitySensors")), fmi_type=interface, stop_time=8.0,
+    result = simulate_fmu(str(fmu_path("ProximitySensors", version)), fmi_type=interface, stop_time=8.0,
                           start_values={"scene": scene, "frame": "world", "max_range": 3.0}, input=signal,
                           output=["x", "range_N", "hit_N", "clearance"], output_interval=0.01, step_size=0.01)
     x = result["x"]

@@ -89,18 +89,18 @@ def test_a_broken_scene_is_one_located_error(case, tmp_path):
                                   "huge coordinate", "tiny radius"])
 def test_the_rust_parser_refuses_the_broken_examples_too(case, tmp_path):
     from fmpy import simulate_fmu
-    from harness import fmu_path
+    from quadfmu import fmu_path
 
     change = BROKEN[case][0]
     path = tmp_path / "broken.json"
     path.write_text(json.dumps(_with(change), indent=2))
     with pytest.raises(Exception):
-        simulate_fmu(str(fmu_path("fmi3", "ProximitySensors")), stop_time=0.01, output_interval=0.01,
+        simulate_fmu(str(fmu_path("ProximitySensors", "fmi3")), stop_time=0.01, output_interval=0.01,
                      start_values={"scene": str(path)})
     good = tmp_path / "good.json"
     good.write_text(json.dumps(_with(lambda s: None), indent=2))
     scene_check.load(good)
-    simulate_fmu(str(fmu_path("fmi3", "ProximitySensors")), stop_time=0.01, output_interval=0.01,
+    simulate_fmu(str(fmu_path("ProximitySensors", "fmi3")), stop_time=0.01, output_interval=0.01,
                  start_values={"scene": str(good)})
 
 

@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 from fmpy import simulate_fmu
 
-from harness import FMI_SIM, fmi_sim, fmu_path, importable
+from quadfmu import fmu_path
+from harness import FMI_SIM, fmi_sim, importable
 
 
 def test_fmi_sim_is_installed():
@@ -18,7 +19,7 @@ def test_fmi_sim_is_installed():
 def test_fmi_sim_and_fmpy_agree_on_a_co_simulation_run(version, tmp_path):
     rows = fmi_sim(importable(version, "Quadrotor", tmp_path), "co-simulation", tmp_path / "out.csv",
                    "--step", "0.01", "--init-values", "rotor_speed_cmd_1=800")
-    fmpy = simulate_fmu(str(fmu_path(version, "Quadrotor")), fmi_type="CoSimulation", stop_time=float(rows[-1]["time"]),
+    fmpy = simulate_fmu(str(fmu_path("Quadrotor", version)), fmi_type="CoSimulation", stop_time=float(rows[-1]["time"]),
                         step_size=0.01, output_interval=0.01, start_values={"rotor_speed_cmd_1": 800.0},
                         output=["z", "roll", "rotor_speed_1"])
     times = np.array([float(r["time"]) for r in rows])

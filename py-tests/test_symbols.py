@@ -11,7 +11,8 @@ import zipfile
 import pytest
 
 from conftest import VERSIONS
-from harness import DIST, ROOT, fmu_path
+from quadfmu import fmu_path
+from harness import DIST, ROOT
 
 GLIBC_BASELINE = (2, 17)
 
@@ -57,7 +58,7 @@ FMI3_FUNCTIONS = [
 
 def exported(version, tmp_path):
     platform = "linux64" if version == "fmi2" else "x86_64-linux"
-    with zipfile.ZipFile(fmu_path(version)) as z:
+    with zipfile.ZipFile(fmu_path("Quadrotor", version)) as z:
         library = tmp_path / "Quadrotor.so"
         library.write_bytes(z.read(f"binaries/{platform}/Quadrotor.so"))
     out = subprocess.run(["nm", "-D", "--defined-only", str(library)], check=True, capture_output=True, text=True).stdout

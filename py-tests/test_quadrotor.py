@@ -9,7 +9,7 @@ import pytest
 from fmpy import simulate_fmu
 
 from conftest import INTERFACES, VERSIONS
-from harness import fmu_path
+from quadfmu import fmu_path
 
 G = 9.80665
 
@@ -26,7 +26,7 @@ def simulate(version, interface, stop, start_values, **kw):
     options = dict(relative_tolerance=1e-8) if interface == "ModelExchange" else dict(step_size=1e-3)
     options.update(kw)
     return simulate_fmu(
-        str(fmu_path(version)), fmi_type=interface, stop_time=stop, start_values=start_values,
+        str(fmu_path("Quadrotor", version)), fmi_type=interface, stop_time=stop, start_values=start_values,
         output=["x", "y", "z", "vz", "roll", "pitch", "yaw", "qw", "qx", "qy", "qz"], **options)
 
 
