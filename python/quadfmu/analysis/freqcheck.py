@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from quadfmu.analysis.loops import CHANNELS, LoopModel, wrench_break
-from quadfmu.analysis.trim import CONTROLLER_STATES, PERSON, PLANT_OUTPUTS, ROTOR_COMMANDS, WRENCH
+from quadfmu.analysis.trim import CONTROLLER, CONTROLLER_STATES, PLANT, PERSON, PLANT_OUTPUTS, ROTOR_COMMANDS, WRENCH
 from quadfmu.sim.cosim import Unit
 
 AMPLITUDE = {"thrust": 0.2, "roll": 0.005, "pitch": 0.005, "yaw": 0.005}  # N, N m
@@ -41,7 +41,8 @@ def measure(model: LoopModel, channel: str, omega: float, version: str = "fmi3",
     op = model.point
     period = model.period
     with tempfile.TemporaryDirectory(prefix="quadfmu-freq-") as work:
-        plant, controller = Unit("Quadrotor", version, f"{work}/plant"), Unit("FollowController", version, f"{work}/controller")
+        plant = Unit(PLANT.name, version, f"{work}/plant", model=PLANT.model)
+        controller = Unit(CONTROLLER.name, version, f"{work}/controller", model=CONTROLLER.model)
         plant.set_start({k: v for k, v in op.plant.items() if k in plant.var})
         controller.set_start({k: v for k, v in op.controller.items()
                               if k in controller.var and controller.var[k].causality in ("parameter", "input")})

@@ -15,7 +15,7 @@ import numpy as np
 
 from quadfmu import fmu_path
 from quadfmu.analysis.linearize import linearize
-from quadfmu.analysis.trim import POSE, PLANT_OUTPUTS, ROTOR_COMMANDS, WRENCH, OperatingPoint, following, hover, turn
+from quadfmu.analysis.trim import CONTROLLER, PLANT, POSE, PLANT_OUTPUTS, SENSORS, ROTOR_COMMANDS, WRENCH, OperatingPoint, following, hover, turn
 from quadfmu.sim.wiring import load
 
 CHANNELS = ["thrust", "roll", "pitch", "yaw"]
@@ -86,11 +86,11 @@ def measurement_break(signal: str) -> tuple[str, str]:
 
 def loop_model(point: OperatingPoint, version: str = "fmi3") -> LoopModel:
     period = float(point.controller.get("sample_period", 0.002))
-    plant = linearize(fmu_path("Quadrotor", version), point.plant, inputs=ROTOR_COMMANDS, outputs=PLANT_OUTPUTS)
-    sensor_inputs = [c.input for c in load().into("FollowController") if c.source == "ProximitySensors"]
+    plant = linearize(fmu_path(PLANT.model, version), point.plant, inputs=ROTOR_COMMANDS, outputs=PLANT_OUTPUTS)
+    sensor_inputs = [c.input for c in load().into(CONTROLLER.name) if c.source == SENSORS.name]
     real_sensor_inputs = [n for n in sensor_inputs if not isinstance(point.controller.get(n), bool) and n in point.controller]
     controller_inputs = PLANT_OUTPUTS + PERSON_POSITION + (real_sensor_inputs if point.sensors else [])
-    controller = linearize(fmu_path("FollowController", version), point.controller, inputs=controller_inputs,
+    controller = linearize(fmu_path(CONTROLLER.model, version), point.controller, inputs=controller_inputs,
                            outputs=ROTOR_COMMANDS + WRENCH)
     n = len(ROTOR_COMMANDS)
     jac = np.hstack([controller.C, controller.D])
@@ -98,16 +98,16 @@ def loop_model(point: OperatingPoint, version: str = "fmi3") -> LoopModel:
     mixer = rotor_rows @ np.linalg.pinv(wrench_rows)
     mixer_residual = float(np.linalg.norm(rotor_rows - mixer @ wrench_rows) / np.linalg.norm(rotor_rows))
     plant_w = control.ss(plant.A, plant.B @ mixer, plant.C, plant.D @ mixer, inputs=[f"u_{c}" for c in CHANNELS],
-                         outputs=PLANT_OUTPUTS, states=plant.state_labels, name="Quadrotor")
+                         outputs=PLANT_OUTPUTS, states=plant.state_labels, name=PLANT.name)
     controller_w = control.ss(controller.A, controller.B, controller.C[n:], controller.D[n:],
                               inputs=[f"{s}_meas" for s in PLANT_OUTPUTS] + controller_inputs[len(PLANT_OUTPUTS):],
-                              outputs=[f"c_{c}" for c in CHANNELS], states=controller.state_labels, name="FollowController")
+                              outputs=[f"c_{c}" for c in CHANNELS], states=controller.state_labels, name=CONTROLLER.name)
     sensors = None
     if point.sensors:
-        by_input = {c.input: c.output for c in load().into("FollowController") if c.source == "ProximitySensors"}
-        lin = linearize(fmu_path("ProximitySensors", version), {"scene": point.motion.scene, **point.sensors}, inputs=POSE,
+        by_input = {c.input: c.output for c in load().into(CONTROLLER.name) if c.source == SENSORS.name}
+        lin = linearize(fmu_path(SENSORS.model, version), {"scene": point.motion.scene, **point.sensors}, inputs=POSE,
                         outputs=[by_input[n] for n in real_sensor_inputs])
-        sensors = control.ss([], [], [], lin.D, dt=period, inputs=POSE, outputs=real_sensor_inputs, name="ProximitySensors")
+        sensors = control.ss([], [], [], lin.D, dt=period, inputs=POSE, outputs=real_sensor_inputs, name=SENSORS.name)
         sensors.method = lin.method
     plant_d = control.c2d(plant_w, period, method="zoh")
     controller_d = control.c2d(controller_w, period, method="euler")

@@ -18,6 +18,7 @@ from quadfmu import fmu_path
 from quadfmu.analysis.linearize import MEInstance
 from quadfmu.sim.model_description import states
 from quadfmu.sim.parameters import parameters
+from quadfmu.sim.roles import loop as loop_of
 from quadfmu.sim.wiring import load
 
 
@@ -32,12 +33,15 @@ def wired(source: str, target: str) -> list[str]:
     return [c.input for c in links]
 
 
-PLANT_OUTPUTS = wired("Quadrotor", "FollowController")  # what the controller measures
-ROTOR_COMMANDS = wired("FollowController", "Quadrotor")
+#: The units playing plant, controller and sensors in the default wiring (quadfmu.sim.roles)
+PARTS = loop_of()
+PLANT, CONTROLLER, SENSORS = PARTS.plant, PARTS.controller, PARTS.sensors
+PLANT_OUTPUTS = wired(PLANT.name, CONTROLLER.name)  # what the controller measures
+ROTOR_COMMANDS = wired(CONTROLLER.name, PLANT.name)
 ROTOR_SPEEDS = [f"rotor_speed_{i}" for i in range(1, 5)]
 WRENCH = ["thrust_cmd", "torque_x", "torque_y", "torque_z"]
-CONTROLLER_STATES = states("FollowController")  # in the order of its state vector
-POSE = wired("Quadrotor", "ProximitySensors")  # what the sensors read
+CONTROLLER_STATES = states(CONTROLLER.model)  # in the order of its state vector
+POSE = wired(PLANT.name, SENSORS.name)  # what the sensors read
 #: The controller's settings in every trim and linear model: the yaw scan is a reference signal
 #: (a sinusoid added to the heading), not part of the loops, so the loops are analysed without it.
 ANALYSIS = {"yaw_scan": 0.0}
@@ -128,14 +132,14 @@ class Loop:
 
     def __init__(self, motion: Motion, version: str = "fmi3"):
         self.motion = motion
-        self.plant = MEInstance(fmu_path("Quadrotor", version), {}, "trim-plant")
-        self.controller = MEInstance(fmu_path("FollowController", version), {**ANALYSIS, **motion.controller},
+        self.plant = MEInstance(fmu_path(PLANT.model, version), {}, "trim-plant")
+        self.controller = MEInstance(fmu_path(CONTROLLER.model, version), {**ANALYSIS, **motion.controller},
                                      "trim-controller")
         self.sensors = None
-        links = load().into("FollowController")
-        self.sensor_links = [c for c in links if c.source == "ProximitySensors"]
+        links = load().into(CONTROLLER.name)
+        self.sensor_links = [c for c in links if c.source == SENSORS.name]
         if motion.scene is not None:
-            self.sensors = MEInstance(fmu_path("ProximitySensors", version), {"scene": str(motion.scene)}, "trim-sensors")
+            self.sensors = MEInstance(fmu_path(SENSORS.model, version), {"scene": str(motion.scene)}, "trim-sensors")
 
     def sensor_readings(self, pose: dict) -> tuple[dict, dict]:
         """Sensor outputs for the controller at a pose: (Reals, Booleans) by controller input."""
@@ -207,7 +211,7 @@ def _evaluate(loop: Loop, z) -> tuple[np.ndarray, dict]:
 
 def trim(motion: Motion, version: str = "fmi3", guess: OperatingPoint | None = None) -> OperatingPoint:
     """The operating point of `motion`: Newton (MINPACK hybrd) on the FMUs' derivatives."""
-    setting = {**{n: p.start for n, p in parameters("FollowController").items()}, **motion.controller}
+    setting = {**{n: p.start for n, p in parameters(CONTROLLER.model).items()}, **motion.controller}
     d, altitude = setting["follow_dist"], setting["altitude"]
     setpoint_guess = [motion.person[0] - d * math.cos(motion.person_yaw), motion.person[1] - d * math.sin(motion.person_yaw), altitude]
     yaw = motion.person_yaw
@@ -221,14 +225,15 @@ def trim(motion: Motion, version: str = "fmi3", guess: OperatingPoint | None = N
             _, values = _evaluate(loop, z0)
             _, flags = loop.sensor_readings(values["sensors"])
             loop.controller.close()
-            loop.controller = MEInstance(fmu_path("FollowController", version), {**ANALYSIS, **motion.controller, **flags,
+            loop.controller = MEInstance(fmu_path(CONTROLLER.model, version), {**ANALYSIS, **motion.controller, **flags,
                                          **{k: v for k, v in values["controller"].items() if k not in CONTROLLER_STATES}},
                                          "trim-controller")
-            # start the smoothed force at the field there: the hybrid Newton stalls from zero
-            _evaluate(loop, z0)
-            f_rep_x, f_rep_y, f_vor_x, f_vor_y, weight = loop.controller.get(["f_rep_x", "f_rep_y", "f_vor_x", "f_vor_y", "blend_weight"])
-            z0[7 + CONTROLLER_STATES.index("force_x")] = weight * (f_rep_x + f_vor_x)
-            z0[7 + CONTROLLER_STATES.index("force_y")] = weight * (f_rep_y + f_vor_y)
+            if {"force_x", "force_y"} <= set(CONTROLLER_STATES):
+                # start the smoothed force at the field there: the hybrid Newton stalls from zero
+                _evaluate(loop, z0)
+                f_rep_x, f_rep_y, f_vor_x, f_vor_y, weight = loop.controller.get(["f_rep_x", "f_rep_y", "f_vor_x", "f_vor_y", "blend_weight"])
+                z0[7 + CONTROLLER_STATES.index("force_x")] = weight * (f_rep_x + f_vor_x)
+                z0[7 + CONTROLLER_STATES.index("force_y")] = weight * (f_rep_y + f_vor_y)
         solution = root(lambda z: _evaluate(loop, z)[0], z0, method="hybr", tol=1e-13)
         residual, values = _evaluate(loop, solution.x)
         values["controller"].update(loop.sensor_readings(values["sensors"])[1])

@@ -28,7 +28,7 @@ import sys
 from quadfmu import ROOT
 from quadfmu.analysis.loops import (CHANNELS, POSITION_LOOPS, analyse, bode_figure, closed_loop_is_stable, default_points,
                                     measurement_break, nyquist_figure, separation, step_figure, table, wrench_break)
-from quadfmu.analysis.trim import trim
+from quadfmu.analysis.trim import CONTROLLER, trim
 from quadfmu.cli import options
 from quadfmu.sim.parameters import parameters, parse_settings
 
@@ -38,9 +38,10 @@ def main(argv: list[str] | None = None) -> int:
     p = options.parser(__doc__, "python -m quadfmu.cli.loops")
     p.add_argument("--out", default=str(ROOT / "results"), help="folder for margins.md and the figures (added to it)")
     p.add_argument("--version", default="fmi3", choices=["fmi2", "fmi3"], help="the FMI version of the FMUs")
-    options.add_set_option(p, "FollowController, at every operating point", "--set kp_att=120")
+    options.add_set_option(p, f"{CONTROLLER.model}, at every operating point", "--set kp_att=120")
     args = p.parse_args(argv)
-    settings = parse_settings(args.set, {"FollowController": parameters("FollowController")}).get("FollowController", {})
+    model = CONTROLLER.model
+    settings = parse_settings(args.set, {model: parameters(model)}).get(model, {})
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     results, separations, models = {}, {}, {}

@@ -27,15 +27,15 @@ from quadfmu.report.animation import animate
 from quadfmu.report.figures import figures
 from quadfmu.report.metrics import clearance_surface, metrics, table
 from quadfmu.sim.cosim import CoSimulation
+from quadfmu.sim.roles import Loop, loop, prefixes
 
-RENAMED = {"ProximitySensors.clearance": "clearance_center"}
 
-
-def write_csv(path, r: np.ndarray, scenario) -> None:
+def write_csv(path, r: np.ndarray, scenario, part: Loop | None = None) -> None:
     """The recorded columns, the clearance named by its reference: clearance_center (from the
     drone's centre, the sensor FMU's output) and clearance_surface (less drone_radius)."""
-    names = [RENAMED.get(n, n) for n in r.dtype.names] + ["clearance_surface"]
-    columns = [r[n] for n in r.dtype.names] + [clearance_surface(r, scenario)]
+    renamed = {prefixes(part)[3] + "clearance": "clearance_center"}
+    names = [renamed.get(n, n) for n in r.dtype.names] + ["clearance_surface"]
+    columns = [r[n] for n in r.dtype.names] + [clearance_surface(r, scenario, part)]
     np.savetxt(path, np.column_stack(columns), delimiter=",", header=",".join(names), comments="")
 
 
@@ -61,14 +61,15 @@ def main(argv: list[str] | None = None) -> int:
     r = sim.run(args.stop)
     sim.close()
     wall = time.monotonic() - started
-    values = metrics(r, scenario)
+    part = loop(sim.wiring)
+    values = metrics(r, scenario, loop=part)
     print(table(values))
     print(f"  wall time {wall:.1f} s for {args.stop:g} s simulated")
-    write_csv(out / "run.csv", r, scenario)
+    write_csv(out / "run.csv", r, scenario, part)
     (out / "metrics.txt").write_text(f"scenario {scenario.label()}\n" + table(values) + "\n")
-    written = [out / "run.csv", out / "metrics.txt", *figures(r, scene, out, scenario)]
+    written = [out / "run.csv", out / "metrics.txt", *figures(r, scene, out, scenario, part)]
     if not args.no_animation:
-        written.append(animate(r, scene, out, scenario))
+        written.append(animate(r, scene, out, scenario, loop=part))
     print("wrote", ", ".join(p.name for p in written), "in", out)
     return 0
 

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import sys
 
-from quadfmu.analysis.trim import ROTOR_SPEEDS, following, hover, trim, turn
+from quadfmu.analysis.trim import CONTROLLER_STATES, ROTOR_SPEEDS, following, hover, trim, turn
 from quadfmu.cli import options
 
 
@@ -27,7 +27,8 @@ def main(argv: list[str] | None = None) -> int:
         op = trim(motion)
         p = op.plant
         print(f"{motion.name:24s} residual {op.residual:.1e}  position ({p['x']:.4f}, {p['y']:.4f}, {p['z']:.4f}) m  "
-              f"rotors {', '.join(f'{p[n]:.2f}' for n in ROTOR_SPEEDS)} rad/s  altitude_integral {op.controller['altitude_integral']:.4f}")
+              f"rotors {', '.join(f'{p[n]:.2f}' for n in ROTOR_SPEEDS)} rad/s  "
+              + "  ".join(f"{n} {op.controller[n]:.4f}" for n in CONTROLLER_STATES))
     return 0
 
 

@@ -13,9 +13,11 @@ import numpy as np
 from quadfmu.report.metrics import clearance_surface
 from quadfmu.report.scene_plot import draw_scene
 from quadfmu.report.top_view import data_limits
+from quadfmu.sim.roles import Loop, prefixes
 
 
-def animate(r: np.ndarray, scene: dict, out: pathlib.Path, scenario, frame_dt: float = 0.2, speedup: float = 2.0) -> pathlib.Path:
+def animate(r: np.ndarray, scene: dict, out: pathlib.Path, scenario, frame_dt: float = 0.2, speedup: float = 2.0,
+            loop: Loop | None = None) -> pathlib.Path:
     """Writes top_view.mp4 (or top_view.gif) into `out`: a frame every `frame_dt` s of
     simulated time, played `speedup` times faster than real time."""
     import matplotlib
@@ -27,10 +29,11 @@ def animate(r: np.ndarray, scene: dict, out: pathlib.Path, scenario, frame_dt: f
 
     t = r["time"]
     frames = np.searchsorted(t, np.arange(t[0], t[-1] + 1e-9, frame_dt))
-    surface = clearance_surface(r, scenario)
+    p, c, h, _ = prefixes(loop)
+    surface = clearance_surface(r, scenario, loop)
     fig, ax = plt.subplots(figsize=(6.4, 6.4))
     draw_scene(ax, scene)
-    (x0, x1), (y0, y1) = data_limits(r, scene)
+    (x0, x1), (y0, y1) = data_limits(r, scene, loop=loop)
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)
     ax.plot(*scene["person"]["goal"], "*", color="k", ms=12)
@@ -39,7 +42,7 @@ def animate(r: np.ndarray, scene: dict, out: pathlib.Path, scenario, frame_dt: f
     drone_trail, = ax.plot([], [], color="tab:blue", lw=1.0)
     person, = ax.plot([], [], "o", color="tab:green", ms=7, label="person")
     setpoint, = ax.plot([], [], "+", color="k", ms=9, label="setpoint")
-    body = ax.add_patch(Circle((r["Quadrotor.x"][0], r["Quadrotor.y"][0]), scenario.drone_radius, color="tab:blue",
+    body = ax.add_patch(Circle((r[p + "x"][0], r[p + "y"][0]), scenario.drone_radius, color="tab:blue",
                                alpha=0.6, label=f"drone (radius {scenario.drone_radius:g} m)"))
     clock = ax.text(0.98, 0.02, "", transform=ax.transAxes, ha="right", fontsize=9)
     ax.legend(loc="upper left", fontsize=7)
@@ -47,12 +50,12 @@ def animate(r: np.ndarray, scene: dict, out: pathlib.Path, scenario, frame_dt: f
 
     def draw(i):
         k = frames[i]
-        person_trail.set_data(r["PersonTarget.x"][:k + 1], r["PersonTarget.y"][:k + 1])
-        drone_trail.set_data(r["Quadrotor.x"][:k + 1], r["Quadrotor.y"][:k + 1])
-        person.set_data([r["PersonTarget.x"][k]], [r["PersonTarget.y"][k]])
-        setpoint.set_data([r["FollowController.setpoint_x"][k]], [r["FollowController.setpoint_y"][k]])
-        body.center = (r["Quadrotor.x"][k], r["Quadrotor.y"][k])
-        body.set_color("red" if surface[k] < 0 else "tab:purple" if r["FollowController.blocked"][k] > 0.5 else "tab:blue")
+        person_trail.set_data(r[h + "x"][:k + 1], r[h + "y"][:k + 1])
+        drone_trail.set_data(r[p + "x"][:k + 1], r[p + "y"][:k + 1])
+        person.set_data([r[h + "x"][k]], [r[h + "y"][k]])
+        setpoint.set_data([r[c + "setpoint_x"][k]], [r[c + "setpoint_y"][k]])
+        body.center = (r[p + "x"][k], r[p + "y"][k])
+        body.set_color("red" if surface[k] < 0 else "tab:purple" if r[c + "blocked"][k] > 0.5 else "tab:blue")
         clock.set_text(f"t = {t[k]:5.1f} s   clearance {surface[k]:+.2f} m")
         return person_trail, drone_trail, person, setpoint, body, clock
 

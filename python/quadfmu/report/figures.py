@@ -12,6 +12,7 @@ import numpy as np
 
 from quadfmu.report.metrics import clearance_surface, planar_distance
 from quadfmu.report.top_view import draw_run, stretches
+from quadfmu.sim.roles import Loop, prefixes
 
 
 def _pyplot():
@@ -28,15 +29,15 @@ def _shade(ax, t, mask, color) -> None:
         ax.axvspan(t[a], t[min(b, len(t) - 1)], color=color, alpha=0.2, lw=0)
 
 
-def top_view(r, scene, scenario):
+def top_view(r, scene, scenario, loop):
     fig, ax = _pyplot().subplots(figsize=(8, 8))
-    draw_run(ax, r, scene, scenario)
+    draw_run(ax, r, scene, scenario, loop)
     return fig
 
 
-def follow_distance(r, scene, scenario):
+def follow_distance(r, scene, scenario, loop):
     fig, ax = _pyplot().subplots(figsize=(9, 3.8))
-    ax.plot(r["time"], planar_distance(r), label="planar distance drone-person")
+    ax.plot(r["time"], planar_distance(r, loop), label="planar distance drone-person")
     ax.axhline(scenario.follow_dist, color="k", lw=0.8, ls="--", label=f"reference follow_dist {scenario.follow_dist:g} m")
     ax.set_xlabel("time [s]")
     ax.set_ylabel("distance [m]")
@@ -44,10 +45,11 @@ def follow_distance(r, scene, scenario):
     return fig
 
 
-def altitude(r, scene, scenario):
+def altitude(r, scene, scenario, loop):
+    p, c, _, _ = prefixes(loop)
     fig, ax = _pyplot().subplots(figsize=(9, 3.8))
-    ax.plot(r["time"], r["Quadrotor.z"], label="drone z")
-    ax.plot(r["time"], r["FollowController.setpoint_z"], color="tab:gray", lw=0.8, label="controller setpoint z")
+    ax.plot(r["time"], r[p + "z"], label="drone z")
+    ax.plot(r["time"], r[c + "setpoint_z"], color="tab:gray", lw=0.8, label="controller setpoint z")
     ax.axhline(scene["bounds"]["min"][2] + scenario.altitude, color="k", lw=0.8, ls="--",
                label=f"reference: floor + altitude {scenario.altitude:g} m")
     ax.set_xlabel("time [s]")
@@ -56,20 +58,22 @@ def altitude(r, scene, scenario):
     return fig
 
 
-def attitude_thrust(r, scene, scenario):
+def attitude_thrust(r, scene, scenario, loop):
+    p = prefixes(loop)[0]
     fig, axes = _pyplot().subplots(2, 1, figsize=(9, 6), sharex=True)
     for name in ("roll", "pitch", "yaw"):
-        axes[0].plot(r["time"], np.degrees(r[f"Quadrotor.{name}"]), label=name)
+        axes[0].plot(r["time"], np.degrees(r[f"{p}{name}"]), label=name)
     axes[0].set_ylabel("attitude [deg]")
     axes[0].legend()
-    axes[1].plot(r["time"], r["Quadrotor.thrust"], label="thrust")
+    axes[1].plot(r["time"], r[p + "thrust"], label="thrust")
     axes[1].set_ylabel("thrust [N]")
     axes[1].set_xlabel("time [s]")
     return fig
 
 
-def avoidance(r, scene, scenario):
-    t, c = r["time"], "FollowController."
+def avoidance(r, scene, scenario, loop):
+    c = prefixes(loop)[1]
+    t = r["time"]
     fig, axes = _pyplot().subplots(2, 1, figsize=(9, 6), sharex=True)
     axes[0].plot(t, np.hypot(r[c + "f_rep_x"], r[c + "f_rep_y"]), label="|F_rep|")
     axes[0].plot(t, np.hypot(r[c + "f_vor_x"], r[c + "f_vor_y"]), label="|F_vor|")
@@ -83,9 +87,9 @@ def avoidance(r, scene, scenario):
     return fig
 
 
-def clearance(r, scene, scenario):
+def clearance(r, scene, scenario, loop):
     t = r["time"]
-    surface = clearance_surface(r, scenario)
+    surface = clearance_surface(r, scenario, loop)
     fig, ax = _pyplot().subplots(figsize=(9, 3.8))
     ax.plot(t, surface, label=f"clearance_surface (centre's clearance less drone_radius {scenario.drone_radius:g} m)")
     ax.axhline(scenario.clearance_threshold, color="tab:orange", ls="--",
@@ -100,17 +104,18 @@ def clearance(r, scene, scenario):
     return fig
 
 
-def safety(r, scene, scenario):
+def safety(r, scene, scenario, loop):
+    c = prefixes(loop)[1]
     t = r["time"]
     fig, axes = _pyplot().subplots(2, 1, figsize=(9, 6), sharex=True)
-    axes[0].plot(t, r["FollowController.barrier"], label="barrier h (remembered points, body radius + margin)")
+    axes[0].plot(t, r[c + "barrier"], label="barrier h (remembered points, body radius + margin)")
     axes[0].axhline(0.0, color="k", lw=0.8)
     axes[0].set_ylabel("h [m]")
-    axes[1].plot(t, r["FollowController.filter_correction"], color="tab:purple", label="filter correction")
+    axes[1].plot(t, r[c + "filter_correction"], color="tab:purple", label="filter correction")
     axes[1].set_ylabel("correction [m/s²]")
     axes[1].set_xlabel("time [s]")
     for ax in axes:
-        _shade(ax, t, r["FollowController.blocked"] > 0.5, "tab:purple")
+        _shade(ax, t, r[c + "blocked"] > 0.5, "tab:purple")
         ax.legend(loc="upper right")
     return fig
 
@@ -127,12 +132,12 @@ FIGURES = {
 }
 
 
-def figures(r: np.ndarray, scene: dict, out: pathlib.Path, scenario) -> list[pathlib.Path]:
+def figures(r: np.ndarray, scene: dict, out: pathlib.Path, scenario, loop: Loop | None = None) -> list[pathlib.Path]:
     """Writes every figure of FIGURES into `out`."""
     plt = _pyplot()
     written = []
     for name, (build, title) in FIGURES.items():
-        fig = build(r, scene, scenario)
+        fig = build(r, scene, scenario, loop)
         fig.suptitle("\n".join([*textwrap.wrap(scenario.label(), 100), title]), fontsize=10)
         fig.tight_layout()
         fig.savefig(out / name, dpi=110)

@@ -24,19 +24,17 @@ from fmpy.fmi3 import FMU3Slave
 
 from quadfmu import fmu_path
 from quadfmu.sim.progress import Progress
+from quadfmu.sim.roles import loops
 from quadfmu.sim.scenario import Scenario
 from quadfmu.sim.values import set_values
 from quadfmu.sim.wiring import WIRING_FILE, Wiring, check, check_rotor_layouts, load, start_values
 
-RECORD = {  # by model: every instance of it is recorded as "<instance>.<variable>"
-    "Quadrotor": ["x", "y", "z", "vx", "vy", "roll", "pitch", "yaw", "thrust",
-                  "rotor_speed_1", "rotor_speed_2", "rotor_speed_3", "rotor_speed_4"],
-    "PersonTarget": ["x", "y", "yaw", "speed", "arrived"],
-    "ProximitySensors": ["clearance", "d_min"],
-    "FollowController": ["setpoint_x", "setpoint_y", "roll_des", "pitch_des", "thrust_cmd", "f_rep_x", "f_rep_y",
-                         "f_vor_x", "f_vor_y", "force_applied_x", "force_applied_y", "blend_weight", "avoidance_active",
-                         "rotor_speed_cmd_1", "rotor_speed_cmd_2", "rotor_speed_cmd_3", "rotor_speed_cmd_4",
-                         "barrier", "filter_correction", "accel_cmd_x", "accel_cmd_y", "blocked", "setpoint_z"],
+RECORD = {  # by part of the loop (quadfmu.sim.roles): every unit playing it is recorded as "<instance>.<variable>"
+    "plant": ["x", "y", "z", "vx", "vy", "roll", "pitch", "yaw", "thrust",
+              "rotor_speed_1", "rotor_speed_2", "rotor_speed_3", "rotor_speed_4"],
+    "person": ["x", "y", "yaw", "speed", "arrived"],
+    "sensors": ["clearance", "d_min"],
+    "controller": None,  # every output its modelDescription lists, in that order
 }
 
 
@@ -66,6 +64,10 @@ class Unit:
 
     def set_reals(self, vrs, values):
         (self.fmu.setReal if self.version == "fmi2" else self.fmu.setFloat64)(vrs, values)
+
+    def outputs(self) -> list[str]:
+        """Every output the modelDescription lists, in its order."""
+        return [v.name for v in self.md.modelVariables if v.causality == "output"]
 
     def set_start(self, values: dict):
         set_values(self.fmu, self.var, self.version == "fmi3", values)
@@ -136,8 +138,15 @@ class CoSimulation:
         return row
 
     def _recorded(self) -> list[tuple[str, list[str]]]:
-        """(instance, variables) in RECORD's model order, each model's instances in unit order."""
-        return [(u.name, names) for model, names in RECORD.items() for u in self.wiring.units if u.model == model]
+        """(instance, variables) in RECORD's part order, each part's instances in unit order."""
+        found = loops(self.wiring)
+        recorded = []
+        for part, names in RECORD.items():
+            playing = {getattr(loop, part).name for loop in found if getattr(loop, part) is not None}
+            for u in self.wiring.units:
+                if u.name in playing:
+                    recorded.append((u.name, names or self.units[u.name].outputs()))
+        return recorded
 
     def columns(self) -> list[str]:
         return ["time"] + [f"{unit}.{n}" for unit, names in self._recorded() for n in names]
