@@ -29,13 +29,13 @@ def _shade(ax, t, mask, color) -> None:
         ax.axvspan(t[a], t[min(b, len(t) - 1)], color=color, alpha=0.2, lw=0)
 
 
-def top_view(r, scene, scenario, loop):
+def top_view(r, scene, scenario, loop=None):
     fig, ax = _pyplot().subplots(figsize=(8, 8))
     draw_run(ax, r, scene, scenario, loop)
     return fig
 
 
-def follow_distance(r, scene, scenario, loop):
+def follow_distance(r, scene, scenario, loop=None):
     fig, ax = _pyplot().subplots(figsize=(9, 3.8))
     ax.plot(r["time"], planar_distance(r, loop), label="planar distance drone-person")
     ax.axhline(scenario.follow_dist, color="k", lw=0.8, ls="--", label=f"reference follow_dist {scenario.follow_dist:g} m")
@@ -45,7 +45,7 @@ def follow_distance(r, scene, scenario, loop):
     return fig
 
 
-def altitude(r, scene, scenario, loop):
+def altitude(r, scene, scenario, loop=None):
     p, c, _, _ = prefixes(loop)
     fig, ax = _pyplot().subplots(figsize=(9, 3.8))
     ax.plot(r["time"], r[p + "z"], label="drone z")
@@ -58,7 +58,7 @@ def altitude(r, scene, scenario, loop):
     return fig
 
 
-def attitude_thrust(r, scene, scenario, loop):
+def attitude_thrust(r, scene, scenario, loop=None):
     p = prefixes(loop)[0]
     fig, axes = _pyplot().subplots(2, 1, figsize=(9, 6), sharex=True)
     for name in ("roll", "pitch", "yaw"):
@@ -71,7 +71,7 @@ def attitude_thrust(r, scene, scenario, loop):
     return fig
 
 
-def avoidance(r, scene, scenario, loop):
+def avoidance(r, scene, scenario, loop=None):
     c = prefixes(loop)[1]
     t = r["time"]
     fig, axes = _pyplot().subplots(2, 1, figsize=(9, 6), sharex=True)
@@ -87,7 +87,7 @@ def avoidance(r, scene, scenario, loop):
     return fig
 
 
-def clearance(r, scene, scenario, loop):
+def clearance(r, scene, scenario, loop=None):
     t = r["time"]
     surface = clearance_surface(r, scenario, loop)
     fig, ax = _pyplot().subplots(figsize=(9, 3.8))
@@ -104,7 +104,7 @@ def clearance(r, scene, scenario, loop):
     return fig
 
 
-def safety(r, scene, scenario, loop):
+def safety(r, scene, scenario, loop=None):
     c = prefixes(loop)[1]
     t = r["time"]
     fig, axes = _pyplot().subplots(2, 1, figsize=(9, 6), sharex=True)
