@@ -4,8 +4,8 @@ open-field following accuracy, repeatability, FMI 2 and FMI 3 agreement."""
 import numpy as np
 import pytest
 
-from quadfmu.cosim import CoSimulation
-from quadfmu.metrics import metrics
+from quadfmu.sim.cosim import CoSimulation
+from quadfmu.report.metrics import metrics
 
 
 def run(scene, version="fmi3", stop=12.0, controller=None):
@@ -60,18 +60,18 @@ def test_seed_000s_method_stays_reachable_and_its_field_engages():
 
 def person_following(version="fmi3", stop=12.0, **start):
     from fmpy import simulate_fmu
-    from harness import fmu_path
+    from quadfmu import fmu_path
 
-    return simulate_fmu(str(fmu_path(version, "PersonFollowing")), stop_time=stop, step_size=0.01, output_interval=0.01,
+    return simulate_fmu(str(fmu_path("PersonFollowing", version)), stop_time=stop, step_size=0.01, output_interval=0.01,
                         start_values=start, output=["x", "y", "z", "follow_error", "min_clearance", "avoidance_switches", "collision"])
 
 
 @pytest.mark.parametrize("version", ["fmi2", "fmi3"])
 def test_person_following_validates_and_matches_the_four_fmu_co_simulation(version):
     from fmpy.validation import validate_fmu
-    from harness import fmu_path
+    from quadfmu import fmu_path
 
-    assert validate_fmu(str(fmu_path(version, "PersonFollowing"))) == []
+    assert validate_fmu(str(fmu_path("PersonFollowing", version))) == []
     pf = person_following(version, stop=12.0, scene="forest-dense")
     four = run("forest-dense", version, stop=12.0)
     t4 = np.round(four["time"], 9)
@@ -83,19 +83,20 @@ def test_person_following_validates_and_matches_the_four_fmu_co_simulation(versi
 
 
 def test_person_following_is_co_simulation_only_and_refuses_to_serialize():
-    from harness import Fmu, expect_error, fmu_path, read_model_description
+    from quadfmu import fmu_path
+    from harness import Fmu, expect_error, read_model_description
     from fmpy.fmi3 import FMU3Model
     from harness import unzipped
 
     import xml.etree.ElementTree as ET
     import zipfile
 
-    md = read_model_description(str(fmu_path("fmi3", "PersonFollowing")))
-    with zipfile.ZipFile(fmu_path("fmi3", "PersonFollowing")) as z:  # fmpy misreads FMI 3's capital-S flags
+    md = read_model_description(str(fmu_path("PersonFollowing", "fmi3")))
+    with zipfile.ZipFile(fmu_path("PersonFollowing", "fmi3")) as z:  # fmpy misreads FMI 3's capital-S flags
         cs = ET.fromstring(z.read("modelDescription.xml")).find("CoSimulation")
     assert md.modelExchange is None and cs.get("canSerializeFMUState") == "false" and cs.get("canGetAndSetFMUState") == "true"
     messages = []
-    model = FMU3Model(guid=md.guid, unzipDirectory=unzipped(fmu_path("fmi3", "PersonFollowing")),
+    model = FMU3Model(guid=md.guid, unzipDirectory=unzipped(fmu_path("PersonFollowing", "fmi3")),
                       modelIdentifier="PersonFollowing", instanceName="me")
     with pytest.raises(Exception, match="Failed to instantiate"):
         model.instantiate(loggingOn=True, logMessage=lambda env, status, cat, msg: messages.append(msg.decode()))
@@ -114,7 +115,7 @@ def test_person_following_is_co_simulation_only_and_refuses_to_serialize():
 
 
 def test_follow_bench_command_writes_its_csv_and_table(tmp_path):
-    from quadfmu import bench
+    from quadfmu.cli import bench
 
     assert bench.main(["--seeds", "1", "--families", "open,narrow-door", "--stop", "40", "--out", str(tmp_path)]) == 0
     table = (tmp_path / "bench.md").read_text()
@@ -130,8 +131,8 @@ def test_ssp_package_is_built_from_the_wiring_and_reads_in_fmpy(tmp_path):
     import zipfile
 
     from fmpy.ssp.ssd import read_ssd
-    from quadfmu import ssp
-    from quadfmu.wiring import load
+    from quadfmu.sim import ssp
+    from quadfmu.sim.wiring import load
 
     path = ssp.build(tmp_path / "PersonFollowing.ssp")
     ssd = read_ssd(str(path))  # validates SystemStructure.ssd against the SSP 1.0 schema
@@ -144,7 +145,7 @@ def test_ssp_package_is_built_from_the_wiring_and_reads_in_fmpy(tmp_path):
 
 
 def test_ssp_package_runs_in_fmpys_own_ssp_master_within_5_cm():
-    from quadfmu import agreement
+    from quadfmu.bench import agreement
 
     reference = agreement.four_fmus("fmi3", 30.0)
     gap = agreement.gap(reference, agreement.ssp(30.0))
@@ -157,7 +158,8 @@ def test_ssp_package_runs_in_fmpys_own_ssp_master_within_5_cm():
 def test_container_fmu_validates_applies_its_parameters_and_agrees_within_5_cm():
     from fmpy import simulate_fmu
     from fmpy.validation import validate_fmu
-    from quadfmu import agreement, container
+    from quadfmu.bench import agreement
+    from quadfmu.sim import container
 
     path = container.build()
     assert validate_fmu(str(path)) == []
@@ -168,7 +170,7 @@ def test_container_fmu_validates_applies_its_parameters_and_agrees_within_5_cm()
 
 
 def test_follow_bench_on_a_dask_local_cluster_gives_the_serial_rows():
-    from quadfmu import bench
+    from quadfmu.bench import follow_bench as bench
 
     tasks = bench.tasks_for(["open", "slalom"], 1, 6.0)
     serial = bench.run_tasks(tasks)

@@ -11,7 +11,8 @@ import zipfile
 import pytest
 
 from conftest import VERSIONS
-from harness import DIST, ROOT, fmu_path
+from quadfmu import fmu_path
+from harness import DIST, ROOT
 
 GLIBC_BASELINE = (2, 17)
 
@@ -57,7 +58,7 @@ FMI3_FUNCTIONS = [
 
 def exported(version, tmp_path):
     platform = "linux64" if version == "fmi2" else "x86_64-linux"
-    with zipfile.ZipFile(fmu_path(version)) as z:
+    with zipfile.ZipFile(fmu_path("Quadrotor", version)) as z:
         library = tmp_path / "Quadrotor.so"
         library.write_bytes(z.read(f"binaries/{platform}/Quadrotor.so"))
     out = subprocess.run(["nm", "-D", "--defined-only", str(library)], check=True, capture_output=True, text=True).stdout
@@ -86,7 +87,7 @@ def glibc_versions(library):
     return found
 
 
-# fmpy's container runtime, inside the container FMU that `python -m quadfmu.container` writes to
+# fmpy's container runtime, inside the container FMU that `python -m quadfmu.cli.container` writes to
 # dist/fmi3: fmpy's build, not ours (fmpy 0.3.32's needs GLIBC_2.34); its nested FMUs are ours
 FMPY_RUNTIME = ("PersonFollowingContainer.fmu", "binaries/x86_64-linux/container_fmu.so")
 
