@@ -174,11 +174,12 @@ fn counts_the_functions_report_equal_the_xml() {
 #[test]
 fn rotor_docs_and_descriptions_follow_the_layout_table() {
     use quadfmu::physics::layout::RotorLayout;
+    use quadfmu::physics::vehicle::{RotorCraft, Vehicle};
     let page = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/conventions.md")).unwrap();
+    let table = <RotorCraft<f64> as Vehicle<f64>>::actuator_table();
     assert!(
-        page.contains(&RotorLayout::markdown_table()),
-        "docs/conventions.md's rotor table differs from:\n{}",
-        RotorLayout::markdown_table()
+        page.contains(&table),
+        "docs/conventions.md's rotor table differs from:\n{table}"
     );
     for (model, prefixes) in [
         ("Quadrotor", &["rotor_speed_cmd_", "rotor_speed_"][..]),

@@ -33,12 +33,7 @@ pub struct Reference<T> {
     pub yaw_rate: T,
 }
 
-/// Collective thrust [N] and body torques [N m].
-#[derive(Clone, Copy, Debug)]
-pub struct Wrench<T> {
-    pub thrust: T,
-    pub torque: Vector3<T>,
-}
+pub use crate::physics::vehicle::Wrench;
 
 /// What a law reports beside its wrench.
 #[derive(Clone, Copy, Debug)]

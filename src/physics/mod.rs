@@ -10,3 +10,4 @@ pub mod mixer;
 pub mod quadrotor;
 pub mod rigid_body;
 pub mod rotors;
+pub mod vehicle;

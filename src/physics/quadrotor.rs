@@ -6,7 +6,8 @@ use nalgebra::{Quaternion, Vector3};
 use super::aerodynamics::{body_drag_force, ceiling_effect_factor, ground_effect_factor};
 use super::layout::RotorLayout;
 use super::rigid_body::{angular_acceleration, linear_acceleration};
-use super::rotors::{motor_speed_derivative, rotor_thrust};
+use super::rotors::motor_speed_derivative;
+use super::vehicle::{RotorCraft, Vehicle, Wrench};
 use crate::math::attitude::{quaternion_derivative, rotation_matrix};
 use crate::model::Real;
 
@@ -84,9 +85,16 @@ pub fn quadrotor_response<T: Real>(
 ) -> QuadrotorResponse<T> {
     let rotation = rotation_matrix(&x.attitude);
     let factor = thrust_factor(p, x.position.z);
-    let thrusts = x.rotor_speeds.map(|w| rotor_thrust(w, p.k_f, factor));
-    let thrust = thrusts[0] + thrusts[1] + thrusts[2] + thrusts[3];
-    let torque = p.rotors.torques(&thrusts, &x.rotor_speeds, p.arm_length, p.k_m) + u.torque_ext;
+    let craft = RotorCraft {
+        rotors: p.rotors,
+        arm_length: p.arm_length,
+        k_f: p.k_f,
+        k_m: p.k_m,
+        speed_limits: (p.w_min, p.w_max),
+        thrust_factor: factor,
+    };
+    let Wrench { thrust, torque } = craft.forward(&x.rotor_speeds);
+    let torque = torque + u.torque_ext;
     let force = body_drag_force(&rotation, &x.velocity, &u.wind, &p.drag) + u.force_ext;
     let mut rotor_speeds = x.rotor_speeds;
     for (i, w_dot) in rotor_speeds.iter_mut().enumerate() {
