@@ -133,11 +133,8 @@ pub fn pose(role: Role) -> [Variable; POSE] {
 pub struct VehicleSlots(pub usize);
 
 impl VehicleSlots {
-    pub const X: usize = 0;
+    /// The offset of z in the block.
     pub const Z: usize = 2;
-    pub const VX: usize = 3;
-    pub const QW: usize = 6;
-    pub const P: usize = 10;
 
     /// The position, world ENU [m].
     pub fn position<T: Real>(self, v: &[T]) -> Vector3<T> {
@@ -183,11 +180,6 @@ impl VehicleSlots {
     pub fn quaternion_slots(self) -> [usize; 4] {
         [6, 7, 8, 9].map(|k| self.0 + k)
     }
-
-    /// Every index of the block.
-    pub fn all(self) -> std::ops::Range<usize> {
-        self.0..self.0 + VEHICLE_STATE
-    }
 }
 
 /// The person, as the controller reads it from PersonTarget (`person_x` = `PersonTarget.x`).
@@ -221,6 +213,7 @@ pub fn person(model: &'static str) -> [Variable; PERSON] {
 pub struct PersonSlots(pub usize);
 
 impl PersonSlots {
+    /// The offsets of vx, the heading and its rate in the block.
     pub const VX: usize = 3;
     pub const YAW: usize = 5;
     pub const YAW_RATE: usize = 6;
