@@ -1,6 +1,7 @@
 //! The benchmarks of BENCHMARKS.md: `cargo bench --bench fmu` (criterion; one core).
 //!
-//! - `plant_rk4_step`: one 1 ms RK4 step of the Quadrotor, three ways: the model alone (the
+//! - `plant_rk4_step`: one 1 ms RK4 step of the Quadrotor: the floor (`floor/plant.rs`, the same
+//!   equations written by hand on f64 arrays; `tests/floor.rs` holds them equal), then three ways: the model alone (the
 //!   `Rk4` stepper on its store), the FMI layer called from Rust (`Instance::do_step`), and the
 //!   C ABI `fmi3DoStep` of the built `libquadfmu.so`, loaded with dlopen like an importer (the
 //!   host build `target/release/libquadfmu.so` that `cargo bench` builds, not the glibc 2.17
@@ -19,6 +20,9 @@
 use std::ffi::{CString, c_void};
 use std::hint::black_box;
 use std::path::PathBuf;
+
+#[path = "floor/plant.rs"]
+mod plant;
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use nalgebra::{Quaternion, Vector3};
@@ -126,6 +130,32 @@ fn bench_abi(group: &mut criterion::BenchmarkGroup<criterion::measurement::WallT
 fn plant_rk4_step(c: &mut Criterion) {
     let mut group = c.benchmark_group("plant_rk4_step");
     let info = by_identifier("Quadrotor").unwrap();
+    // the floor: the same step written by hand
+    let a = quadfmu::physics::airframe::Airframe::IRIS;
+    let floor = plant::FloorPlant {
+        mass: a.mass,
+        inertia: a.inertia,
+        arm_length: a.arm_length,
+        k_f: a.k_f,
+        k_m: a.k_m,
+        tau_motor: a.tau_motor,
+        w_min: a.w_min,
+        w_max: a.w_max,
+        drag: a.drag,
+        gravity: quadfmu::physics::airframe::STANDARD_GRAVITY,
+        k_norm: 1.0,
+    };
+    let hover = a.hover_speed(quadfmu::physics::airframe::STANDARD_GRAVITY);
+    let mut state: plant::State = [0.0; 17];
+    state[2] = 1.5;
+    state[6] = 1.0;
+    state[13..].fill(hover);
+    group.bench_function("floor (hand-written f64 RK4)", |b| {
+        b.iter(|| {
+            plant::rk4_step(&floor, &mut state, black_box(&[hover; 4]), 0.001);
+            black_box(state[2])
+        })
+    });
     // the model alone
     let mut model = info.new_model();
     let mut store = info.defaults();

@@ -161,19 +161,19 @@
       <Real unit="1/s" min="0.0" max="1000.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="rotor_speed_cmd_1" valueReference="24" description="Speed command of rotor 1 (&apos;+&apos;: front, body (+l, 0, 0); &apos;x&apos;: front-right, body (+c, -c, 0), c = l/sqrt(2); spins clockwise seen from above, the other way when rotor_1_clockwise = false)" causality="input" variability="continuous">
+    <ScalarVariable name="rotor_speed_cmd_1" valueReference="24" description="Speed command of rotor 1 (&apos;+&apos;: front, body (+l, 0, 0); &apos;x&apos;: front-right, body (+c, -c, 0), c = l/sqrt(2); spins clockwise seen from above, the other way when rotor_1_clockwise = false) (FollowController.rotor_speed_cmd_1)" causality="input" variability="continuous">
       <Real unit="rad/s" start="793.5413246354027"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="rotor_speed_cmd_2" valueReference="25" description="Speed command of rotor 2 (&apos;+&apos;: left, body (0, +l, 0); &apos;x&apos;: front-left, body (+c, +c, 0), c = l/sqrt(2); spins counter-clockwise seen from above, the other way when rotor_1_clockwise = false)" causality="input" variability="continuous">
+    <ScalarVariable name="rotor_speed_cmd_2" valueReference="25" description="Speed command of rotor 2 (&apos;+&apos;: left, body (0, +l, 0); &apos;x&apos;: front-left, body (+c, +c, 0), c = l/sqrt(2); spins counter-clockwise seen from above, the other way when rotor_1_clockwise = false) (FollowController.rotor_speed_cmd_2)" causality="input" variability="continuous">
       <Real unit="rad/s" start="793.5413246354027"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="rotor_speed_cmd_3" valueReference="26" description="Speed command of rotor 3 (&apos;+&apos;: back, body (-l, 0, 0); &apos;x&apos;: back-left, body (-c, +c, 0), c = l/sqrt(2); spins clockwise seen from above, the other way when rotor_1_clockwise = false)" causality="input" variability="continuous">
+    <ScalarVariable name="rotor_speed_cmd_3" valueReference="26" description="Speed command of rotor 3 (&apos;+&apos;: back, body (-l, 0, 0); &apos;x&apos;: back-left, body (-c, +c, 0), c = l/sqrt(2); spins clockwise seen from above, the other way when rotor_1_clockwise = false) (FollowController.rotor_speed_cmd_3)" causality="input" variability="continuous">
       <Real unit="rad/s" start="793.5413246354027"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="rotor_speed_cmd_4" valueReference="27" description="Speed command of rotor 4 (&apos;+&apos;: right, body (0, -l, 0); &apos;x&apos;: back-right, body (-c, -c, 0), c = l/sqrt(2); spins counter-clockwise seen from above, the other way when rotor_1_clockwise = false)" causality="input" variability="continuous">
+    <ScalarVariable name="rotor_speed_cmd_4" valueReference="27" description="Speed command of rotor 4 (&apos;+&apos;: right, body (0, -l, 0); &apos;x&apos;: back-right, body (-c, -c, 0), c = l/sqrt(2); spins counter-clockwise seen from above, the other way when rotor_1_clockwise = false) (FollowController.rotor_speed_cmd_4)" causality="input" variability="continuous">
       <Real unit="rad/s" start="793.5413246354027"/>
     </ScalarVariable>
     <!-- index 29 -->

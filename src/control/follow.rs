@@ -3,7 +3,7 @@
 //! [`super::setpoint`]; seed 000's avoidance field, [`super::reference`]), the tracking law
 //! (seed 000's cascade, [`super::cascade`], split at the commanded acceleration), the safety
 //! filter on that acceleration ([`super::safety`]) and the allocation
-//! ([`crate::physics::mixer`]).
+//! ([`crate::physics::vehicle::Vehicle::allocate`], seed 000's priority mixer).
 //!
 //! Continuous states: the altitude integral and the smoothed avoidance force. Discrete state
 //! ([`Discrete`]), changed only at samples (CS) or events (ME) by [`next_discrete_state`]: the

@@ -50,7 +50,7 @@ variable_table! {
         der_altitude_integral = Variable::derivative("der(altitude_integral)", V::altitude_integral.i(), "m", "Altitude error (anti-windup applied)"),
         der_force_x = Variable::derivative("der(force_x)", V::force_x.i(), "m/s", "Rate of the smoothed force, x"),
         der_force_y = Variable::derivative("der(force_y)", V::force_y.i(), "m/s", "Rate of the smoothed force, y"),
-        rotor_commands[ports::ROTORS] = ports::rotor_commands(Role::Source, 0.0),
+        rotor_commands[ports::ROTORS] = ports::rotor_command_outputs(),
         setpoint_x = Variable::output("setpoint_x", "m", "Virtual setpoint x"),
         setpoint_y = Variable::output("setpoint_y", "m", "Virtual setpoint y"),
         setpoint_z = Variable::output("setpoint_z", "m", "Virtual setpoint z"),

@@ -5,6 +5,7 @@
 
 use std::sync::Arc;
 
+use crate::control::follow_params::{Guidance, SafetySettings, YawScan};
 use crate::model::composite::{Loop, Observer, Tap, Wiring};
 use crate::model::{
     Causality, CoSim, Composite, CompositeStep, Context, DefaultExperiment, Model, ModelError, Real, Store, Value,
@@ -26,20 +27,20 @@ variable_table! {
         range_noise_std = Variable::parameter("range_noise_std", 0.0, "m", "ProximitySensors: standard deviation of the range noise").min(0.0).max(10.0),
         dropout_probability = Variable::parameter("dropout_probability", 0.0, "1", "ProximitySensors: probability that a ray reports no return").min(0.0).max(1.0),
         noise_seed = Variable::integer("noise_seed", 0, "ProximitySensors: seed of the noise and dropout"),
-        yaw_scan = Variable::parameter("yaw_scan", std::f64::consts::FRAC_PI_8, "rad", "FollowController: amplitude of the yaw scan").min(0.0).max(1.6).display("deg"),
-        yaw_scan_period = Variable::parameter("yaw_scan_period", 2.5, "s", "FollowController: period of the yaw scan").min(0.01).max(1000.0),
-        safety_margin = Variable::parameter("safety_margin", 0.05, "m", "FollowController: margin of the safety filter beyond the body radius").min(0.0).max(10.0),
-        memory_merge = Variable::parameter("memory_merge", 0.05, "m", "FollowController: merge radius of the obstacle memory").min(0.001).max(10.0),
-        cbf_delay = Variable::parameter("cbf_delay", 0.1, "s", "FollowController: prediction horizon of the safety filter").min(0.0).max(1.0),
-        cbf_rate = Variable::parameter("cbf_rate", 4.0, "1/s", "FollowController: pole lambda of the safety filter's barrier dynamics").min(0.01).max(100.0),
+        yaw_scan = Variable::parameter("yaw_scan", YawScan::defaults().yaw_scan, "rad", "FollowController: amplitude of the yaw scan").min(0.0).max(1.6).display("deg"),
+        yaw_scan_period = Variable::parameter("yaw_scan_period", YawScan::defaults().yaw_scan_period, "s", "FollowController: period of the yaw scan").min(0.01).max(1000.0),
+        safety_margin = Variable::parameter("safety_margin", SafetySettings::defaults().safety_margin, "m", "FollowController: margin of the safety filter beyond the body radius").min(0.0).max(10.0),
+        memory_merge = Variable::parameter("memory_merge", SafetySettings::defaults().memory_merge, "m", "FollowController: merge radius of the obstacle memory").min(0.001).max(10.0),
+        cbf_delay = Variable::parameter("cbf_delay", SafetySettings::defaults().cbf_delay, "s", "FollowController: prediction horizon of the safety filter").min(0.0).max(1.0),
+        cbf_rate = Variable::parameter("cbf_rate", SafetySettings::defaults().cbf_rate, "1/s", "FollowController: pole lambda of the safety filter's barrier dynamics").min(0.01).max(100.0),
         avoidance_enabled = Variable::flag("avoidance_enabled", false, "FollowController: apply seed 000's repulsive + vortex field"),
         blending = Variable::flag("blending", true, "FollowController heuristic: blending"),
         hysteresis = Variable::flag("hysteresis", true, "FollowController heuristic: hysteresis"),
         smoothing = Variable::flag("smoothing", true, "FollowController heuristic: smoothing"),
         saturation = Variable::flag("saturation", true, "FollowController heuristic: saturation"),
-        follow_dist = Variable::parameter("follow_dist", 1.2, "m", "Follow distance (FollowController and the follow-error metric)").min(0.0).max(100.0),
-        altitude = Variable::parameter("altitude", 1.5, "m", "Desired altitude above the person's ground").min(0.0).max(100.0),
-        drone_radius = Variable::parameter("drone_radius", 0.35, "m", "Drone radius for the clearance metric").min(0.0).max(10.0),
+        follow_dist = Variable::parameter("follow_dist", Guidance::defaults().follow_dist, "m", "Follow distance (FollowController and the follow-error metric)").min(0.0).max(100.0),
+        altitude = Variable::parameter("altitude", Guidance::defaults().altitude, "m", "Desired altitude above the person's ground").min(0.0).max(100.0),
+        drone_radius = Variable::parameter("drone_radius", SafetySettings::defaults().body_radius, "m", "Drone radius for the clearance metric").min(0.0).max(10.0),
         clearance_threshold = Variable::parameter("clearance_threshold", 0.3, "m", "Clearance below which time is counted").min(0.0).max(100.0),
         x = Variable::output("x", "m", "Drone position, world x"),
         y = Variable::output("y", "m", "Drone position, world y"),

@@ -1,8 +1,9 @@
 //! The ports FMUs share: row builders for the vehicle state, the person, the rays (from the
 //! one direction list, [`DIRECTIONS`]), the rotor commands and the external wrench, each with
-//! typed slots to read it. A table places a port as a block (`name[LEN] = ports::..`, see
-//! [`crate::variable_table`]); the names, units and start values are written here once, so
-//! the producer's and the consumer's rows cannot drift apart.
+//! typed slots to read the vehicle state, the person and the rays. A table places a port as a
+//! block (`name[LEN] = ports::..`, see [`crate::variable_table`]); the names, units and start
+//! values are written here once, so where both ends use a builder (the vehicle state, the rays,
+//! the rotor commands) the producer's and the consumer's rows cannot drift apart.
 
 use nalgebra::Vector3;
 
@@ -15,7 +16,8 @@ use crate::sensing::DIRECTIONS;
 pub enum Role {
     /// The FMU computes them (its states, or calculated outputs).
     Source,
-    /// The FMU reads them as inputs, from the named model's outputs of the same name.
+    /// The FMU reads them as inputs, from the named model's outputs of the same name (the
+    /// descriptions say which).
     From(&'static str),
 }
 
@@ -332,24 +334,34 @@ fn rotor(i: usize) -> String {
     RotorLayout::rotor_sentence(i)
 }
 
-/// The four rotor speed commands: the controller's outputs (`Source`; the plant's layout and
-/// spins must match the controller's) or the plant's inputs, starting at `start` (hover).
-pub fn rotor_commands(role: Role, start: f64) -> [Variable; ROTORS] {
-    [1, 2, 3, 4].map(|i| match role {
-        Role::Source => Variable::output(
+/// The four rotor speed commands as the controller computes them (the plant's layout and
+/// spins must match the controller's).
+pub fn rotor_command_outputs() -> [Variable; ROTORS] {
+    [1, 2, 3, 4].map(|i| {
+        Variable::output(
             format!("rotor_speed_cmd_{i}"),
             "rad/s",
             format!(
                 "Speed command of rotor {i} ({}; the plant's layout and spins must match this controller's)",
                 rotor(i)
             ),
-        ),
-        Role::From(_) => Variable::input(
+        )
+    })
+}
+
+/// The four rotor speed commands as the plant reads them from `model`, starting at `start`
+/// (hover).
+pub fn rotor_command_inputs(model: &'static str, start: f64) -> [Variable; ROTORS] {
+    [1, 2, 3, 4].map(|i| {
+        Variable::input(
             format!("rotor_speed_cmd_{i}"),
             start,
             "rad/s",
-            format!("Speed command of rotor {i} ({})", rotor(i)),
-        ),
+            format!(
+                "Speed command of rotor {i} ({}) ({model}.rotor_speed_cmd_{i})",
+                rotor(i)
+            ),
+        )
     })
 }
 

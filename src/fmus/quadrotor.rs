@@ -46,7 +46,7 @@ variable_table! {
         ceiling_k1 = Variable::parameter("ceiling_k1", 6.924, "1", "Ceiling-effect constant k1 (seed 001, Sanchez-Cuevas 2017)").min(1e-3).max(1e3),
         ceiling_k2 = Variable::parameter("ceiling_k2", 3.782, "m", "Ceiling-effect constant k2 (seed 001, Sanchez-Cuevas 2017)").min(1e-3).max(1e3),
         k_norm = Variable::parameter("k_norm", 1.0, "1/s", "Gain of the quaternion norm stabilization k_norm (1 - |q|^2) q").min(0.0).max(1e3),
-        rotor_commands[ports::ROTORS] = ports::rotor_commands(Role::From("FollowController"), hover()),
+        rotor_commands[ports::ROTORS] = ports::rotor_command_inputs("FollowController", hover()),
         wrench[ports::WRENCH] = ports::external_wrench(),
         wind_x = Variable::input("wind_x", 0.0, "m/s", "Wind velocity, world x"),
         wind_y = Variable::input("wind_y", 0.0, "m/s", "Wind velocity, world y"),

@@ -1,6 +1,6 @@
 //! The rotor layout, one table for the plant's forward geometry ([`RotorLayout::torques`]),
 //! the mixer's allocation ([`RotorLayout::attitude_thrusts`]) and the variable descriptions
-//! ([`RotorLayout::describe`]).
+//! ([`RotorLayout::rotor_sentence`], which `crate::fmus::ports` puts in every rotor row).
 //!
 //! Rotors are numbered counter-clockwise seen from above, at arm length l from the center:
 //! - "+" (seed 000, "Actuation"): 1 front (+l, 0), 2 left (0, +l), 3 back (-l, 0), 4 right (0, -l);
@@ -182,7 +182,7 @@ impl RotorLayout {
     }
 
     /// The sentence every rotor variable's description carries: both layouts' positions
-    /// and the default spin (the FMU tables write it out; their tests compare).
+    /// and the default spin (the shared rotor rows of `crate::fmus::ports` are built from it).
     pub fn rotor_sentence(i: usize) -> String {
         let (plus, x) = (
             Self::PLUS,

@@ -110,8 +110,8 @@ mod tests {
             let allocation = craft.allocate(&wanted);
             assert!(!allocation.saturated);
             let got = craft.forward(&allocation.commands);
-            assert!((got.thrust - wanted.thrust).abs() < 1e-9);
-            assert!((got.torque - wanted.torque).norm() < 1e-9, "{rotors:?}: {got:?}");
+            assert!((got.thrust - wanted.thrust).abs() < 1e-12);
+            assert!((got.torque - wanted.torque).norm() < 1e-12, "{rotors:?}: {got:?}");
         }
     }
 }
