@@ -132,19 +132,7 @@ fn plant_rk4_step(c: &mut Criterion) {
     let info = by_identifier("Quadrotor").unwrap();
     // the floor: the same step written by hand
     let a = quadfmu::physics::airframe::Airframe::IRIS;
-    let floor = plant::FloorPlant {
-        mass: a.mass,
-        inertia: a.inertia,
-        arm_length: a.arm_length,
-        k_f: a.k_f,
-        k_m: a.k_m,
-        tau_motor: a.tau_motor,
-        w_min: a.w_min,
-        w_max: a.w_max,
-        drag: a.drag,
-        gravity: quadfmu::physics::airframe::STANDARD_GRAVITY,
-        k_norm: 1.0,
-    };
+    let floor = plant::FloorPlant::iris();
     let hover = a.hover_speed(quadfmu::physics::airframe::STANDARD_GRAVITY);
     let mut state: plant::State = [0.0; 17];
     state[2] = 1.5;

@@ -10,7 +10,6 @@ use quadfmu::fmus::by_identifier;
 use quadfmu::math::rng::SplitMix64;
 use quadfmu::model::Context;
 use quadfmu::model::stepper::Rk4;
-use quadfmu::physics::airframe::{Airframe, STANDARD_GRAVITY};
 
 const STATES: [&str; 17] = [
     "x",
@@ -34,20 +33,7 @@ const STATES: [&str; 17] = [
 
 #[test]
 fn the_floor_is_the_models_rk4_step() {
-    let a = Airframe::IRIS;
-    let floor = plant::FloorPlant {
-        mass: a.mass,
-        inertia: a.inertia,
-        arm_length: a.arm_length,
-        k_f: a.k_f,
-        k_m: a.k_m,
-        tau_motor: a.tau_motor,
-        w_min: a.w_min,
-        w_max: a.w_max,
-        drag: a.drag,
-        gravity: STANDARD_GRAVITY,
-        k_norm: 1.0,
-    };
+    let floor = plant::FloorPlant::iris();
     let info = by_identifier("Quadrotor").unwrap();
     let index = |name: &str| info.variables.iter().position(|v| v.name == name).unwrap();
     let states = STATES.map(index);

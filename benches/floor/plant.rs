@@ -21,6 +21,26 @@ pub struct FloorPlant {
     pub k_norm: f64,
 }
 
+impl FloorPlant {
+    /// The Quadrotor FMU's default airframe (the Iris, standard gravity, k_norm = 1).
+    pub fn iris() -> Self {
+        let a = quadfmu::physics::airframe::Airframe::IRIS;
+        Self {
+            mass: a.mass,
+            inertia: a.inertia,
+            arm_length: a.arm_length,
+            k_f: a.k_f,
+            k_m: a.k_m,
+            tau_motor: a.tau_motor,
+            w_min: a.w_min,
+            w_max: a.w_max,
+            drag: a.drag,
+            gravity: quadfmu::physics::airframe::STANDARD_GRAVITY,
+            k_norm: 1.0,
+        }
+    }
+}
+
 /// The state: position, velocity (world), quaternion (w, x, y, z), body rates, rotor speeds.
 pub type State = [f64; 17];
 

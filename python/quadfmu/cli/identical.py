@@ -1,5 +1,6 @@
 """Compare two builds' closed loops byte for byte: PersonFollowing (FMI 3, CS) on one scene of
-every follow-bench family, every output at every 2 ms step.
+every follow-bench family in three settings (default, seed 000's method, "x" layout), every
+output at every 2 ms step.
 
     python -m quadfmu.cli.identical OLD_DIST NEW_DIST [--seed 0] [--stop 20]
 
@@ -26,9 +27,9 @@ def main(argv: list[str] | None = None) -> int:
     fmus = [folder / "fmi3" / f"{MODEL}.fmu" for folder in (args.old, args.new)]
     report = compare(*fmus, args.seed, args.stop)
     for family, first in report.items():
-        print(f"  {family:14s} {'identical' if first is None else f'DIFFERS from byte {first}'}")
+        print(f"  {family:26s} {'identical' if first is None else f'DIFFERS from byte {first}'}")
     same = sum(first is None for first in report.values())
-    print(f"{same} of {len(report)} families bit-identical over {args.stop:g} s")
+    print(f"{same} of {len(report)} runs (family, setting) bit-identical over {args.stop:g} s")
     return 0 if same == len(report) else 1
 
 
