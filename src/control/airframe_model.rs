@@ -6,6 +6,8 @@ use nalgebra::Vector3;
 
 use crate::model::{Real, Variable};
 use crate::physics::airframe::{Airframe, STANDARD_GRAVITY};
+use crate::physics::layout::RotorLayout;
+use crate::physics::vehicle::RotorCraft;
 
 const IRIS: Airframe = Airframe::IRIS;
 
@@ -26,6 +28,18 @@ crate::parameter_set! {
 }
 
 impl<T: Real> AirframeModel<T> {
+    /// The four rotors as this model sees them, in the layout given (the allocation's vehicle).
+    pub fn rotor_craft(&self, rotors: RotorLayout) -> RotorCraft<T> {
+        RotorCraft {
+            rotors,
+            arm_length: self.arm_length,
+            k_f: self.k_f,
+            k_m: self.k_m,
+            speed_limits: (self.w_min, self.w_max),
+            thrust_factor: T::one(),
+        }
+    }
+
     /// The diagonal inertia (Ixx, Iyy, Izz) [kg m^2].
     pub fn inertia(&self) -> Vector3<T> {
         Vector3::new(self.Ixx, self.Iyy, self.Izz)

@@ -23,7 +23,7 @@ use super::setpoint::virtual_setpoint;
 use super::tracking::{Reference, TrackingLaw, VehicleState};
 use super::trail::{TRAIL_CAPACITY, Trail, extend, point_behind, straight};
 use crate::model::Real;
-use crate::physics::vehicle::{RotorCraft, Vehicle};
+use crate::physics::vehicle::Vehicle;
 
 /// Where the setpoint comes from.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -357,16 +357,7 @@ pub fn evaluate<T: Real>(
     );
     let tracked = law.wrench(&state, &reference, filtered.acceleration, integral);
     let wrench = tracked.wrench;
-    let a = &p.cascade.airframe;
-    let craft = RotorCraft {
-        rotors: p.rotors,
-        arm_length: a.arm_length,
-        k_f: a.k_f,
-        k_m: a.k_m,
-        speed_limits: (a.w_min, a.w_max),
-        thrust_factor: T::one(),
-    };
-    let mixed = craft.allocate(&wrench);
+    let mixed = p.cascade.airframe.rotor_craft(p.rotors).allocate(&wrench);
     Output {
         rotor_speeds: mixed.commands,
         setpoint,

@@ -184,6 +184,25 @@ impl VehicleSlots {
     }
 }
 
+/// Slots of a pose block: position (x, y, z), then the quaternion (w, x, y, z).
+#[derive(Clone, Copy, Debug)]
+pub struct PoseSlots(pub usize);
+
+impl PoseSlots {
+    /// The offset of z in the block.
+    pub const Z: usize = 2;
+
+    /// The seven values, position then quaternion.
+    pub fn values(self, v: &[f64]) -> [f64; POSE] {
+        std::array::from_fn(|k| v[self.0 + k])
+    }
+
+    /// The indices of the quaternion's components (w, x, y, z).
+    pub fn quaternion_slots(self) -> [usize; 4] {
+        [3, 4, 5, 6].map(|k| self.0 + k)
+    }
+}
+
 /// The person, as the controller reads it from PersonTarget (`person_x` = `PersonTarget.x`).
 pub fn person(model: &'static str) -> [Variable; PERSON] {
     [
@@ -220,18 +239,22 @@ impl PersonSlots {
     pub const YAW: usize = 5;
     pub const YAW_RATE: usize = 6;
 
+    /// The position (x, y) and the ground level z under the person [m].
     pub fn position<T: Real>(self, v: &[T]) -> Vector3<T> {
         Vector3::new(v[self.0], v[self.0 + 1], v[self.0 + 2])
     }
 
+    /// The planar velocity [m/s].
     pub fn velocity<T: Real>(self, v: &[T]) -> [T; 2] {
         [v[self.0 + 3], v[self.0 + 4]]
     }
 
+    /// The heading, counter-clockwise from east, unwrapped [rad].
     pub fn yaw<T: Real>(self, v: &[T]) -> T {
         v[self.0 + Self::YAW]
     }
 
+    /// The heading rate [rad/s].
     pub fn yaw_rate<T: Real>(self, v: &[T]) -> T {
         v[self.0 + Self::YAW_RATE]
     }
@@ -324,6 +347,7 @@ impl RaySlots {
 pub struct RangeSlots(pub usize);
 
 impl RangeSlots {
+    /// The index of ray `k`'s range.
     pub fn range(self, k: usize) -> usize {
         self.0 + k
     }
@@ -388,6 +412,22 @@ pub fn rotor_speed_derivatives(state: usize) -> [Variable; ROTORS] {
             format!("Time derivative of rotor_speed_{i}"),
         )
     })
+}
+
+/// Slots of an external wrench block: the force (world), then the torque (body).
+#[derive(Clone, Copy, Debug)]
+pub struct WrenchSlots(pub usize);
+
+impl WrenchSlots {
+    /// The force, world ENU [N].
+    pub fn force<T: Real>(self, v: &[T]) -> Vector3<T> {
+        Vector3::new(v[self.0], v[self.0 + 1], v[self.0 + 2])
+    }
+
+    /// The torque, body FLU [N m].
+    pub fn torque<T: Real>(self, v: &[T]) -> Vector3<T> {
+        Vector3::new(v[self.0 + 3], v[self.0 + 4], v[self.0 + 5])
+    }
 }
 
 /// The external wrench on the vehicle: a force in world ENU and a torque in body FLU.

@@ -7,7 +7,7 @@ use std::sync::Arc;
 
 use nalgebra::Vector3;
 
-use super::ports::{self, RangeSlots, RaySlots, Role};
+use super::ports::{self, PoseSlots, RangeSlots, RaySlots, Role};
 use crate::math::attitude::{attitude_input, zero_attitude_warning};
 use crate::model::{Context, DefaultExperiment, Model, ModelError, Real, Store, Variable};
 use crate::scene::{Obstacle, World, generate};
@@ -45,8 +45,7 @@ variable_table! {
 
 const RANGES: RangeSlots = RangeSlots(V::ranges.i());
 const RETURNS: RaySlots = RaySlots(V::returns.i());
-/// The pose block: position (x, y, z), then the quaternion (w, x, y, z).
-const POSE: [usize; 7] = [0, 1, 2, 3, 4, 5, 6];
+const POSE: PoseSlots = PoseSlots(V::pose.i());
 const HELD: [V; 7] = [
     V::held_x,
     V::held_y,
@@ -80,7 +79,7 @@ impl ProximitySensors {
     /// the time's bits) or, with an update period, the pose held since the last sample instant.
     fn sample(store: &mut Store) -> ([f64; 7], u64) {
         let period = store.reals[V::update_period.i()];
-        let current = POSE.map(|k| store.reals[V::pose.i() + k]);
+        let current = POSE.values(&store.reals);
         if period <= 0.0 {
             return (current, store.time().to_bits());
         }
@@ -194,7 +193,7 @@ impl Model for ProximitySensors {
     fn equations<T: Real>(&self, _store: &Store, _reals: &mut [T]) {}
 
     fn input_warning(&self, store: &Store) -> Option<String> {
-        let q = [3, 4, 5, 6].map(|k| store.reals[V::pose.i() + k]);
+        let q = POSE.quaternion_slots().map(|i| store.reals[i]);
         zero_attitude_warning(q[0], q[1], q[2], q[3])
     }
 
@@ -260,14 +259,14 @@ impl Model for ProximitySensors {
             for k in [0, 1] {
                 s.reals[V::pose.i() + k] = rng.uniform(-0.3, 0.3);
             }
-            s.reals[V::pose.i() + 2] = rng.uniform(1.2, 1.8);
+            s.reals[V::pose.i() + PoseSlots::Z] = rng.uniform(1.2, 1.8);
             let q = crate::math::attitude::quaternion_from_euler(
                 rng.uniform(-0.3, 0.3),
                 rng.uniform(-0.3, 0.3),
                 rng.uniform(-3.0, 3.0),
             );
-            for (k, value) in [3, 4, 5, 6].into_iter().zip([q.w, q.i, q.j, q.k]) {
-                s.reals[V::pose.i() + k] = value;
+            for (i, value) in POSE.quaternion_slots().into_iter().zip([q.w, q.i, q.j, q.k]) {
+                s.reals[i] = value;
             }
             s
         })

@@ -5,7 +5,7 @@
 
 use nalgebra::{Quaternion, Vector3};
 
-use super::ports::{self, Role, VehicleSlots};
+use super::ports::{self, Role, VehicleSlots, WrenchSlots};
 use crate::math::attitude::euler_zyx;
 use crate::model::{Context, DefaultExperiment, Model, ModelError, Real, Store, Variable};
 use crate::physics::airframe::{Airframe, STANDARD_GRAVITY};
@@ -76,6 +76,7 @@ pub struct Quadrotor;
 
 const STATE: VehicleSlots = VehicleSlots(V::vehicle.i());
 const DERIVATIVE: VehicleSlots = VehicleSlots(V::vehicle_derivatives.i());
+const WRENCH: WrenchSlots = WrenchSlots(V::wrench.i());
 
 fn vec3<T: Real>(v: &[T], at: usize) -> Vector3<T> {
     Vector3::new(v[at], v[at + 1], v[at + 2])
@@ -162,8 +163,8 @@ impl Quadrotor {
     fn inputs<T: Real>(v: &[T]) -> QuadrotorInputs<T> {
         QuadrotorInputs {
             rotor_speed_cmd: std::array::from_fn(|k| v[V::rotor_commands.i() + k]),
-            force_ext: vec3(v, V::wrench.i()),
-            torque_ext: vec3(v, V::wrench.i() + 3),
+            force_ext: WRENCH.force(v),
+            torque_ext: WRENCH.torque(v),
             wind: vec3(v, V::wind_x.i()),
         }
     }

@@ -65,6 +65,20 @@ pub struct QuadrotorResponse<T> {
     pub thrust: T,
 }
 
+impl<T: Real> QuadrotorParams<T> {
+    /// The plant's four rotors, their thrust scaled by `thrust_factor` (ground and ceiling effect).
+    pub fn rotor_craft(&self, thrust_factor: T) -> RotorCraft<T> {
+        RotorCraft {
+            rotors: self.rotors,
+            arm_length: self.arm_length,
+            k_f: self.k_f,
+            k_m: self.k_m,
+            speed_limits: (self.w_min, self.w_max),
+            thrust_factor,
+        }
+    }
+}
+
 /// The aerodynamic thrust factor at height `z` (1 when both effects are off).
 fn thrust_factor<T: Real>(p: &QuadrotorParams<T>, z: T) -> T {
     let mut factor = T::one();
@@ -85,15 +99,7 @@ pub fn quadrotor_response<T: Real>(
 ) -> QuadrotorResponse<T> {
     let rotation = rotation_matrix(&x.attitude);
     let factor = thrust_factor(p, x.position.z);
-    let craft = RotorCraft {
-        rotors: p.rotors,
-        arm_length: p.arm_length,
-        k_f: p.k_f,
-        k_m: p.k_m,
-        speed_limits: (p.w_min, p.w_max),
-        thrust_factor: factor,
-    };
-    let Wrench { thrust, torque } = craft.forward(&x.rotor_speeds);
+    let Wrench { thrust, torque } = p.rotor_craft(factor).forward(&x.rotor_speeds);
     let torque = torque + u.torque_ext;
     let force = body_drag_force(&rotation, &x.velocity, &u.wind, &p.drag) + u.force_ext;
     let mut rotor_speeds = x.rotor_speeds;
