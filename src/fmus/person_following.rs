@@ -93,7 +93,14 @@ impl Clone for PersonFollowing {
     }
 
     fn clone_from(&mut self, source: &Self) {
-        self.loop_.clone_from(&source.loop_);
+        // field by field: a tuple's own clone_from would clone the loop anew (allocating)
+        match (&mut self.loop_, &source.loop_) {
+            (Some((the_loop, taps)), Some((from_loop, from_taps))) => {
+                the_loop.clone_from(from_loop);
+                *taps = *from_taps;
+            }
+            (to, from) => *to = from.clone(),
+        }
     }
 }
 
