@@ -17,4 +17,4 @@ pub use format::{
     Bounds, DroneStart, MAX_COORDINATE, MAX_OBSTACLES, MAX_SCENE_BYTES, MIN_SIZE, Obstacle, PersonWalk, Scene,
 };
 pub use walkable::walkable;
-pub use world::{RayHit, World};
+pub use world::{RayHit, RayQuery, World};

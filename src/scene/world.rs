@@ -118,19 +118,15 @@ impl World {
         }
     }
 
-    /// The obstacles whose bounding boxes come within `radius` of `center`, by one hierarchy
-    /// query: every ray a sensor casts from there then tests only these (the eight rays share
-    /// the descent, O(log n) once, instead of each descending the hierarchy).
+    /// The obstacles whose bounding boxes come within `radius` of `center`: the rays a sensor
+    /// casts from there then test only these, all in one walk of the hierarchy
+    /// ([`Nearby::cast_rays`]), instead of each ray descending it.
     pub fn near(&self, center: &Vector3<f64>, radius: f64) -> Nearby<'_> {
-        let leaves = match self.compound.as_ref() {
-            Some(compound) => {
-                let reach = Vector3::repeat(radius);
-                let aabb = Aabb::new(to_parry(&(center - reach)), to_parry(&(center + reach)));
-                compound.bvh().intersect_aabb(&aabb).collect()
-            }
-            None => Vec::new(),
-        };
-        Nearby { world: self, leaves }
+        let reach = Vector3::repeat(radius);
+        Nearby {
+            world: self,
+            query: Aabb::new(to_parry(&(center - reach)), to_parry(&(center + reach))),
+        }
     }
 
     /// Exact distance from `point` to the nearest obstacle surface; negative inside an obstacle
@@ -150,11 +146,20 @@ impl World {
     }
 }
 
-/// The obstacles near a point ([`World::near`]).
+/// The obstacles near a point ([`World::near`]): those whose bounding boxes meet `query`.
 #[derive(Debug)]
 pub struct Nearby<'a> {
     world: &'a World,
-    leaves: Vec<u32>,
+    query: Aabb,
+}
+
+/// One ray of a [`Nearby::cast_rays`] query: from `origin` along the unit vector `direction`,
+/// at most `max_distance`.
+#[derive(Clone, Copy, Debug)]
+pub struct RayQuery {
+    pub origin: Vector3<f64>,
+    pub direction: Vector3<f64>,
+    pub max_distance: f64,
 }
 
 impl Nearby<'_> {
@@ -162,30 +167,61 @@ impl Nearby<'_> {
     /// within the radius given to [`World::near`]: the same first hit, from the nearby
     /// obstacles only (any surface the ray reaches is inside that radius).
     pub fn cast_ray(&self, origin: &Vector3<f64>, direction: &Vector3<f64>, max_distance: f64) -> Option<RayHit> {
-        let compound = self.world.compound.as_ref()?;
-        let ray = Ray::new(to_parry(origin), to_parry(direction));
-        let mut first: Option<(f64, Vector3<f64>)> = None;
-        let bounds = compound.aabbs();
-        for &leaf in &self.leaves {
-            let best = first.map_or(max_distance, |(distance, _)| distance);
-            // the bounding box first: most nearby obstacles are beside the ray
-            let reaches = bounds
-                .get(leaf as usize)
-                .is_some_and(|aabb| aabb.intersects_local_ray(&ray, best));
-            if !reaches {
-                continue;
-            }
-            if let Some(hit) = self.world.exact_hit(compound, leaf, &ray, best)
-                && first.is_none_or(|(distance, _)| hit.0 < distance)
-            {
-                first = Some(hit);
+        let [hit] = self.cast_rays(&[RayQuery {
+            origin: *origin,
+            direction: *direction,
+            max_distance,
+        }]);
+        hit
+    }
+
+    /// [`Nearby::cast_ray`] of every ray in `rays`, in one walk of the hierarchy: each nearby
+    /// obstacle is tested against every ray in turn (so each ray meets the obstacles in the
+    /// walk's order, as it would alone), and nothing is collected on the way.
+    pub fn cast_rays<const N: usize>(&self, rays: &[RayQuery; N]) -> [Option<RayHit>; N] {
+        let Some(compound) = self.world.compound.as_ref() else {
+            return [None; N];
+        };
+        let parry_rays = rays.map(|r| Ray::new(to_parry(&r.origin), to_parry(&r.direction)));
+        let mut first: [Option<(f64, Vector3<f64>)>; N] = [None; N];
+        for leaf in compound.bvh().intersect_aabb(&self.query) {
+            for ((ray, query), first) in parry_rays.iter().zip(rays).zip(&mut first) {
+                self.closer_hit(compound, leaf, ray, query.max_distance, first);
             }
         }
-        first.map(|(distance, normal)| RayHit {
-            distance,
-            point: origin + direction * distance,
-            normal,
+        std::array::from_fn(|k| {
+            first[k].map(|(distance, normal)| RayHit {
+                distance,
+                point: rays[k].origin + rays[k].direction * distance,
+                normal,
+            })
         })
+    }
+
+    /// Replaces `first` (distance, normal) by the hit of `ray` on obstacle `leaf` when that one
+    /// is closer (or `first` is none yet and it lies within `max_distance`).
+    fn closer_hit(
+        &self,
+        compound: &Compound,
+        leaf: u32,
+        ray: &Ray,
+        max_distance: f64,
+        first: &mut Option<(f64, Vector3<f64>)>,
+    ) {
+        let best = first.map_or(max_distance, |(distance, _)| distance);
+        // the bounding box first: most nearby obstacles are beside the ray
+        let reaches = compound
+            .aabbs()
+            .get(leaf as usize)
+            .is_some_and(|aabb| aabb.intersects_local_ray(ray, best));
+        if !reaches {
+            return;
+        }
+        if let Some(hit) = self.world.exact_hit(compound, leaf, ray, best)
+            && first.is_none_or(|(distance, _)| hit.0 < distance)
+        {
+            *first = Some(hit);
+        }
     }
 }
 

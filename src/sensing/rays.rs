@@ -4,7 +4,7 @@ use nalgebra::{Quaternion, Vector3};
 
 use super::noise::{gaussian, uniform};
 use crate::math::attitude::{euler_zyx, rotation_matrix};
-use crate::scene::World;
+use crate::scene::{RayQuery, World};
 
 /// Compass names, their words, and angles from +x, counter-clockwise (N = +y, E = +x), in the
 /// sensor frame: the one list every ray variable and ray loop is built from.
@@ -100,23 +100,22 @@ pub fn read_sensors(
     sample: u64,
 ) -> [Reading; 8] {
     let directions = ray_directions(config.frame, q);
-    let mut readings = [Reading {
-        range: config.max_range,
-        hit: false,
-        point: *position,
-    }; 8];
-    // every ray ends within max_range of the center: one hierarchy query serves all eight
-    let nearby = world.near(position, config.max_range);
-    for (ray, (reading, direction)) in readings.iter_mut().zip(directions).enumerate() {
-        let start = position + direction * config.body_radius;
-        let reach = config.max_range - config.body_radius;
-        let hit = if reach > 0.0 {
-            nearby.cast_ray(&start, &direction, reach)
-        } else {
-            None
-        };
+    // every ray ends within max_range of the center: one walk of the hierarchy serves all eight
+    let reach = config.max_range - config.body_radius;
+    let rays = directions.map(|direction| RayQuery {
+        origin: position + direction * config.body_radius,
+        direction,
+        max_distance: reach,
+    });
+    let hits = if reach > 0.0 {
+        world.near(position, config.max_range).cast_rays(&rays)
+    } else {
+        [None; 8]
+    };
+    std::array::from_fn(|ray| {
+        let (direction, hit) = (directions[ray], hits[ray]);
         let dropped = config.dropout > 0.0 && uniform(config.seed, ray as u64, sample, 2) < config.dropout;
-        *reading = match hit {
+        match hit {
             Some(hit) if !dropped => {
                 let noise = if config.noise_std > 0.0 {
                     config.noise_std * gaussian(config.seed, ray as u64, sample)
@@ -135,7 +134,6 @@ pub fn read_sensors(
                 hit: false,
                 point: position + direction * config.max_range,
             },
-        };
-    }
-    readings
+        }
+    })
 }
