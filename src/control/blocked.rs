@@ -8,8 +8,10 @@
 //! ahead crosses the segment between two remembered points closer than 2 epsilon (body radius
 //! plus margin, on both sides): the person walked between them, the drone cannot.
 
-use super::memory::Remembered;
-use super::trail::Trail;
+use std::ops::Deref;
+
+use super::memory::{MEMORY_CAPACITY, Remembered};
+use super::trail::{TRAIL_CAPACITY, Trail};
 
 /// A crumb this close to the drone [m] counts as where the drone is on the trail.
 pub const REACH: f64 = 1.0;
@@ -34,21 +36,55 @@ pub struct BlockedState {
     pub blocked_time: f64,
 }
 
+/// The most points the trail ahead holds: the drone, every crumb and the setpoint.
+pub const AHEAD_CAPACITY: usize = TRAIL_CAPACITY + 2;
+
+/// Up to `N` planar points held inline, so a sample allocates nothing; collecting more keeps
+/// the first `N` (every use below is bounded by a capacity: the trail's, the memory's).
+#[derive(Clone, Copy, Debug)]
+pub struct Points<const N: usize> {
+    points: [[f64; 2]; N],
+    len: usize,
+}
+
+impl<const N: usize> FromIterator<[f64; 2]> for Points<N> {
+    fn from_iter<I: IntoIterator<Item = [f64; 2]>>(iter: I) -> Self {
+        let mut points = [[0.0; 2]; N];
+        let mut len = 0;
+        for (slot, point) in points.iter_mut().zip(iter) {
+            *slot = point;
+            len += 1;
+        }
+        Self { points, len }
+    }
+}
+
+impl<const N: usize> Deref for Points<N> {
+    type Target = [[f64; 2]];
+
+    fn deref(&self) -> &[[f64; 2]] {
+        &self.points[..self.len]
+    }
+}
+
 /// The trail ahead of `drone`, in walking order: the drone, the crumb it joins the trail at,
 /// the crumbs after it, and the `setpoint`; empty when no crumb not newer than the setpoint is
 /// within [`REACH`].
-pub fn trail_ahead(trail: &Trail, setpoint_newer: usize, setpoint: [f64; 2], drone: [f64; 2]) -> Vec<[f64; 2]> {
+pub fn trail_ahead(
+    trail: &Trail,
+    setpoint_newer: usize,
+    setpoint: [f64; 2],
+    drone: [f64; 2],
+) -> Points<AHEAD_CAPACITY> {
     let start = (setpoint_newer..trail.len()).find(|&k| {
         let c = trail.crumb(k);
         (c[0] - drone[0]).powi(2) + (c[1] - drone[1]).powi(2) <= REACH * REACH
     });
     let Some(start) = start else {
-        return Vec::new();
+        return std::iter::empty().collect();
     };
-    let mut ahead = vec![drone];
-    ahead.extend((setpoint_newer..=start).rev().map(|k| trail.crumb(k)));
-    ahead.push(setpoint);
-    ahead
+    let crumbs = (setpoint_newer..=start).rev().map(|k| trail.crumb(k));
+    std::iter::once(drone).chain(crumbs).chain([setpoint]).collect()
 }
 
 fn cross(o: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
@@ -73,9 +109,10 @@ fn squared_distance_to_segment(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
     (ap[0] - t * ab[0]).powi(2) + (ap[1] - t * ab[1]).powi(2)
 }
 
-/// True when `path` crosses a segment between two `points` closer than `width`.
+/// True when `path` crosses a segment between two `points` closer than `width`. The points
+/// are the obstacle memory's: only the first [`MEMORY_CAPACITY`] near the path are paired.
 pub fn narrow_gap(path: &[[f64; 2]], points: &[Remembered], width: f64) -> bool {
-    let near: Vec<[f64; 2]> = points
+    let near: Points<MEMORY_CAPACITY> = points
         .iter()
         .map(|m| [m.x, m.y])
         .filter(|&p| {
