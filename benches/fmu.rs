@@ -148,12 +148,12 @@ fn plant_rk4_step(c: &mut Criterion) {
     let mut model = info.new_model();
     let mut store = info.defaults();
     model.initialize(&mut store, &Context::default()).unwrap();
-    let mut rk4 = Rk4::new(info.states.len(), store.reals.len());
+    let mut rk4 = Rk4::new(&info.states);
     group.bench_function("model alone (Rk4 on the store)", |b| {
         b.iter(|| {
             // the states only (and the ground-contact check, as doStep does): the FMI layer
             // too leaves the outputs to the next read
-            rk4.integrate(model.as_ref(), &mut store, &info.states, (0.001, 0.001), true);
+            rk4.integrate(model.as_ref(), &mut store, (0.001, 0.001), true);
             black_box(store.reals[2])
         })
     });

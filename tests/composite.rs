@@ -54,7 +54,7 @@ fn two_drones_follow_one_person_and_the_first_flies_exactly_as_person_following(
     let mut fmu = info.new_model();
     let mut fmu_store = store.clone();
     fmu.initialize(&mut fmu_store, &ctx).unwrap();
-    let mut rk4 = Rk4::new(info.states.len(), fmu_store.reals.len());
+    let mut rk4 = Rk4::new(&info.states);
     let (h, steps) = (0.01, 1200);
     let (mut closest, mut worst_follow) = (f64::MAX, 0.0_f64);
     for k in 0..steps {

@@ -72,8 +72,8 @@ fn the_floor_is_the_models_rk4_step() {
         for (slot, value) in commands.iter().zip(command) {
             store.reals[*slot] = value;
         }
-        let mut rk4 = Rk4::new(info.states.len(), store.reals.len());
-        rk4.integrate(model.as_ref(), &mut store, &info.states, (0.001, 0.001), true);
+        let mut rk4 = Rk4::new(&info.states);
+        rk4.integrate(model.as_ref(), &mut store, (0.001, 0.001), true);
         plant::rk4_step(&floor, &mut s, &command, 0.001);
         for (k, (slot, expected)) in states.iter().zip(s).enumerate() {
             let got = store.reals[*slot];

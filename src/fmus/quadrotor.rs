@@ -87,29 +87,34 @@ fn write3<T: Real>(v: &mut [T], at: usize, value: &Vector3<T>) {
 }
 
 impl Quadrotor {
-    /// The derivatives, the acceleration and the thrust: the plant's right-hand side
-    /// (everything but the Euler-angle outputs).
-    fn right_hand_side<T: Real>(store: &Store, v: &mut [T]) {
+    /// The plant's right-hand side at `v`: the state derivatives and, with `OUTPUTS`, the
+    /// acceleration, the thrust and the contact indicator (everything but the Euler angles;
+    /// an integrator stage needs the derivatives only).
+    fn right_hand_side<T: Real, const OUTPUTS: bool>(store: &Store, v: &mut [T; V::COUNT]) {
         let params = Self::params(store, v);
         let response = quadrotor_response(&params, &Self::state(v), &Self::inputs(v));
         let mut d = response.derivative;
         let contact = store.booleans[V::ground_contact.i()];
         let on_ground = contact && store.booleans[V::on_ground.i()];
-        v[V::contact_indicator.i()] = if contact {
-            contact_indicator(on_ground, STATE.position(v).z, d.velocity.z)
-        } else {
-            T::one()
-        };
+        if OUTPUTS {
+            v[V::contact_indicator.i()] = if contact {
+                contact_indicator(on_ground, STATE.position(v).z, d.velocity.z)
+            } else {
+                T::one()
+            };
+            v[V::thrust.i()] = response.thrust;
+        }
         if on_ground {
             hold_on_ground(&mut d);
         }
         DERIVATIVE.set_position(v, &d.position);
         DERIVATIVE.set_velocity(v, &d.velocity);
-        write3(v, V::ax.i(), &d.velocity);
+        if OUTPUTS {
+            write3(v, V::ax.i(), &d.velocity);
+        }
         DERIVATIVE.set_quaternion(v, [d.attitude.w, d.attitude.i, d.attitude.j, d.attitude.k]);
         DERIVATIVE.set_rates(v, &d.body_rates);
         v[V::rotor_speed_derivatives.i()..][..ports::ROTORS].copy_from_slice(&d.rotor_speeds);
-        v[V::thrust.i()] = response.thrust;
     }
 
     fn params<T: Real>(store: &Store, v: &[T]) -> QuadrotorParams<T> {
@@ -227,12 +232,18 @@ impl Model for Quadrotor {
     }
 
     fn equations<T: Real>(&self, store: &Store, v: &mut [T]) {
-        Self::right_hand_side(store, v);
-        write3(v, V::roll.i(), &euler_zyx(&Self::state(v).attitude));
+        // the store has one slot per row: as a fixed-size array the slots need no bounds checks
+        if let Some(v) = v.first_chunk_mut::<{ V::COUNT }>() {
+            Self::right_hand_side::<T, true>(store, v);
+            let angles = euler_zyx(&Self::state(v).attitude);
+            write3(v, V::roll.i(), &angles);
+        }
     }
 
     fn derivatives(&self, store: &Store, v: &mut [f64]) {
-        Self::right_hand_side(store, v);
+        if let Some(v) = v.first_chunk_mut::<{ V::COUNT }>() {
+            Self::right_hand_side::<f64, false>(store, v);
+        }
     }
 
     fn event_indicators() -> Vec<usize> {

@@ -298,7 +298,7 @@ impl Loop {
             model
                 .initialize(&mut store, &sub_context)
                 .map_err(|e| ModelError::Failed(format!("{name}: {e}")))?;
-            let rk4 = Rk4::new(info.states.len(), store.reals.len());
+            let rk4 = Rk4::new(&info.states);
             units.push(Unit {
                 info,
                 model,

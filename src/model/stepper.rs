@@ -3,37 +3,74 @@
 
 use super::{CoSim, DynModel, ModelError, ModelInfo, Store};
 
-/// Reusable RK4 buffers (no allocation per step). They are a workspace, not state: every
-/// step overwrites them before reading them, so a copy only needs buffers of the same sizes.
+/// The RK4 integrator of one model's continuous states, with reusable buffers (no
+/// allocation per step). The buffers are a workspace, not state: every step overwrites them
+/// before reading them, so a copy only needs the same states and buffer sizes.
 #[derive(Debug)]
 pub struct Rk4 {
+    /// (state index, derivative index) pairs, as in [`ModelInfo::states`].
+    states: Vec<(usize, usize)>,
+    /// (first state, first derivative) when the states and their derivatives each fill
+    /// consecutive slots in the same order (the plant's do): the stages then run on slices.
+    runs: Option<(usize, usize)>,
     x0: Vec<f64>,
-    k: [Vec<f64>; 4],
-    reals: Vec<f64>,
+    /// The first three stages' derivatives (the last one is read where it was written).
+    k: [Vec<f64>; 3],
 }
 
 impl Clone for Rk4 {
     fn clone(&self) -> Self {
-        Self::new(self.x0.len(), self.reals.len())
+        Self::new(&self.states)
     }
 
-    /// Resizes this workspace to `source`'s sizes (a no-op between copies of one model).
+    /// Takes `source`'s states, reusing this workspace's allocations (between copies of one
+    /// model nothing changes).
     fn clone_from(&mut self, source: &Self) {
-        self.x0.resize(source.x0.len(), 0.0);
+        self.states.clone_from(&source.states);
+        self.runs = source.runs;
+        let n = source.states.len();
+        self.x0.resize(n, 0.0);
         for k in &mut self.k {
-            k.resize(source.x0.len(), 0.0);
+            k.resize(n, 0.0);
         }
-        self.reals.resize(source.reals.len(), 0.0);
+    }
+}
+
+/// The first slots of `pairs`' states and derivatives when each is a run of consecutive slots
+/// (and the two runs do not overlap).
+fn runs(pairs: &[(usize, usize)]) -> Option<(usize, usize)> {
+    let &(state, derivative) = pairs.first()?;
+    let n = pairs.len();
+    let consecutive = pairs
+        .iter()
+        .enumerate()
+        .all(|(i, &(s, d))| s == state + i && d == derivative + i);
+    let apart = state + n <= derivative || derivative + n <= state;
+    (consecutive && apart).then_some((state, derivative))
+}
+
+/// The states (mutable) and their derivatives in `reals`, two non-overlapping runs of `n`
+/// slots starting at `(state, derivative)`.
+#[inline]
+fn run_slices(reals: &mut [f64], (state, derivative): (usize, usize), n: usize) -> (&mut [f64], &[f64]) {
+    if state < derivative {
+        let (head, tail) = reals.split_at_mut(derivative);
+        (&mut head[state..][..n], &tail[..n])
+    } else {
+        let (head, tail) = reals.split_at_mut(state);
+        (&mut tail[..n], &head[derivative..][..n])
     }
 }
 
 impl Rk4 {
-    /// Buffers for `n_states` states and `n_vars` variables.
-    pub fn new(n_states: usize, n_vars: usize) -> Self {
+    /// An integrator of the continuous states `states` ((state, derivative) index pairs).
+    pub fn new(states: &[(usize, usize)]) -> Self {
+        let n = states.len();
         Self {
-            x0: vec![0.0; n_states],
-            k: std::array::from_fn(|_| vec![0.0; n_states]),
-            reals: vec![0.0; n_vars],
+            states: states.to_vec(),
+            runs: runs(states),
+            x0: vec![0.0; n],
+            k: std::array::from_fn(|_| vec![0.0; n]),
         }
     }
 
@@ -53,66 +90,99 @@ impl Rk4 {
         }
     }
 
-    /// Evaluates the derivatives of the states in `self.reals` into `k[stage]`.
-    fn stage(&mut self, model: &dyn DynModel, store: &Store, states: &[(usize, usize)], stage: usize) {
-        model.derivatives_f64(store, &mut self.reals);
-        for (slot, &(_, der)) in self.k[stage].iter_mut().zip(states) {
-            *slot = self.reals[der];
+    /// Copies the states of `reals` into `x0`.
+    fn save_states(&mut self, reals: &[f64]) {
+        match self.runs {
+            Some((state, _)) => {
+                let n = self.x0.len();
+                self.x0.copy_from_slice(&reals[state..][..n]);
+            }
+            None => {
+                for (x, &(s, _)) in self.x0.iter_mut().zip(&self.states) {
+                    *x = reals[s];
+                }
+            }
         }
     }
 
-    fn set_states(&mut self, states: &[(usize, usize)], stage: Option<(usize, f64)>) {
-        for (i, &(s, _)) in states.iter().enumerate() {
-            self.reals[s] = match stage {
-                Some((k, a)) => self.x0[i] + a * self.k[k][i],
-                None => self.x0[i],
-            };
+    /// After stage `j`'s derivatives were evaluated into `reals`: k[j] takes them and the
+    /// states move to x0 + a k[j], the next stage's point.
+    fn next_stage(&mut self, reals: &mut [f64], j: usize, a: f64) {
+        let Self { states, runs, x0, k } = self;
+        let k = &mut k[j];
+        match *runs {
+            Some(runs) => {
+                let (x, dx) = run_slices(reals, runs, x0.len());
+                for (((x, &dx), k), &x0) in x.iter_mut().zip(dx).zip(k.iter_mut()).zip(x0.iter()) {
+                    *k = dx;
+                    *x = x0 + a * dx;
+                }
+            }
+            None => {
+                for (i, &(s, d)) in states.iter().enumerate() {
+                    k[i] = reals[d];
+                    reals[s] = x0[i] + a * k[i];
+                }
+            }
         }
     }
 
-    /// One RK4 step of length `h` on `store` (states and time advance in place).
-    pub fn step(&mut self, model: &dyn DynModel, store: &mut Store, states: &[(usize, usize)], h: f64) {
+    /// After the last stage's derivatives (k3) were evaluated into `reals`: the states take
+    /// the RK4 combination x0 + h/6 (k0 + 2 k1 + 2 k2 + k3).
+    fn finish(&self, reals: &mut [f64], h: f64) {
+        let [k0, k1, k2] = &self.k;
+        match self.runs {
+            Some(runs) => {
+                let (x, k3) = run_slices(reals, runs, self.x0.len());
+                let ks = k0.iter().zip(k1).zip(k2).zip(k3);
+                for ((x, &x0), (((&k0, &k1), &k2), &k3)) in x.iter_mut().zip(&self.x0).zip(ks) {
+                    *x = x0 + h / 6.0 * (k0 + 2.0 * k1 + 2.0 * k2 + k3);
+                }
+            }
+            None => {
+                for (i, &(s, d)) in self.states.iter().enumerate() {
+                    reals[s] = self.x0[i] + h / 6.0 * (k0[i] + 2.0 * k1[i] + 2.0 * k2[i] + reals[d]);
+                }
+            }
+        }
+    }
+
+    /// One RK4 step of length `h` on `store` (states and time advance in place). The stages
+    /// are evaluated in the store itself, so its derivatives and calculated outputs are left
+    /// as the last stage wrote them: the callers recompute the outputs before anyone reads
+    /// them (they are a function of the store).
+    pub fn step(&mut self, model: &dyn DynModel, store: &mut Store, h: f64) {
         let t = store.time();
-        if states.is_empty() {
+        if self.states.is_empty() {
             // nothing to integrate (the equations have no side effects)
             store.set_time(t + h);
             return;
         }
-        self.reals.copy_from_slice(&store.reals);
-        for (i, &(s, _)) in states.iter().enumerate() {
-            self.x0[i] = store.reals[s];
-        }
-        self.stage(model, store, states, 0);
-        self.reals[0] = t + 0.5 * h;
-        self.set_states(states, Some((0, 0.5 * h)));
-        self.stage(model, store, states, 1);
-        self.set_states(states, Some((1, 0.5 * h)));
-        self.stage(model, store, states, 2);
-        self.reals[0] = t + h;
-        self.set_states(states, Some((2, h)));
-        self.stage(model, store, states, 3);
-        for (i, &(s, _)) in states.iter().enumerate() {
-            let k = &self.k;
-            store.reals[s] = self.x0[i] + h / 6.0 * (k[0][i] + 2.0 * k[1][i] + 2.0 * k[2][i] + k[3][i]);
-        }
+        // the equations read the reals from their argument only, so the store lends them
+        let mut reals = std::mem::take(&mut store.reals);
+        self.save_states(&reals);
+        model.derivatives_f64(store, &mut reals);
+        reals[0] = t + 0.5 * h;
+        self.next_stage(&mut reals, 0, 0.5 * h);
+        model.derivatives_f64(store, &mut reals);
+        self.next_stage(&mut reals, 1, 0.5 * h);
+        model.derivatives_f64(store, &mut reals);
+        reals[0] = t + h;
+        self.next_stage(&mut reals, 2, h);
+        model.derivatives_f64(store, &mut reals);
+        self.finish(&mut reals, h);
+        store.reals = reals;
         store.set_time(t + h);
     }
 
     /// Integrates over `h` with internal step `dt`. With `events` (a model with state events,
     /// such as the plant's ground contact), the discrete update runs after every substep:
     /// an event is handled at the end of the substep in which it happened.
-    pub fn integrate(
-        &mut self,
-        model: &dyn DynModel,
-        store: &mut Store,
-        states: &[(usize, usize)],
-        (h, dt): (f64, f64),
-        events: bool,
-    ) {
+    pub fn integrate(&mut self, model: &dyn DynModel, store: &mut Store, (h, dt): (f64, f64), events: bool) {
         let (n, regular, last) = Self::substeps(h, dt);
         for i in 0..n {
             let step = if i + 1 == n { last } else { regular };
-            self.step(model, store, states, step);
+            self.step(model, store, step);
             if events {
                 model.update_discrete_states(store);
             }
@@ -173,7 +243,7 @@ pub fn cs_step(
             store.set_time(current);
             let dt = store.reals[1];
             let events = !info.event_indicators.is_empty();
-            rk4.integrate(model, store, &info.states, (h, dt), events);
+            rk4.integrate(model, store, (h, dt), events);
         }
         CoSim::Sampled(period) => sampled_euler(model, store, &info.states, current + h, period),
         CoSim::Composite(step) => {
@@ -192,7 +262,7 @@ mod tests {
     fn step_once(info: &ModelInfo) -> (Result<(), ModelError>, Store) {
         let mut model = info.new_model();
         let mut store = info.defaults();
-        let mut rk4 = Rk4::new(0, store.reals.len());
+        let mut rk4 = Rk4::new(&[]);
         let result = cs_step(model.as_mut(), info, &mut store, &mut rk4, 0.0, 0.1);
         (result, store)
     }

@@ -79,7 +79,7 @@ impl Instance {
     ) -> Self {
         let store = info.defaults();
         let store_copy = store.clone();
-        let rk4 = Rk4::new(info.states.len(), store.reals.len());
+        let rk4 = Rk4::new(&info.states);
         Self {
             version,
             interface,
