@@ -176,6 +176,55 @@ pub fn is_allowed(op: Op, version: Version, interface: Interface, mode: Mode) ->
     allowed_modes(op, version, interface).contains(&mode)
 }
 
+impl Op {
+    /// Every operation, in declaration order (the index of [`SequenceTable`]).
+    pub const ALL: [Op; 22] = [
+        Op::SetDebugLogging,
+        Op::SetupExperiment,
+        Op::EnterInitializationMode,
+        Op::ExitInitializationMode,
+        Op::EnterEventMode,
+        Op::Terminate,
+        Op::Reset,
+        Op::Get,
+        Op::Set,
+        Op::FmuState,
+        Op::DirectionalDerivative,
+        Op::UpdateDiscreteStates,
+        Op::EnterContinuousTimeMode,
+        Op::CompletedIntegratorStep,
+        Op::SetTime,
+        Op::SetContinuousStates,
+        Op::GetContinuousStateValues,
+        Op::GetNominals,
+        Op::CountStates,
+        Op::DoStep,
+        Op::GetStatus,
+        Op::VariableDependencies,
+    ];
+}
+
+/// [`allowed_modes`] for one version and interface type, as one bit per mode for each
+/// operation: an instance's call-sequence check is one table lookup.
+#[derive(Clone, Copy, Debug)]
+pub struct SequenceTable([u8; Op::ALL.len()]);
+
+impl SequenceTable {
+    /// The table of `version` and `interface`.
+    pub fn new(version: Version, interface: Interface) -> Self {
+        Self(Op::ALL.map(|op| {
+            allowed_modes(op, version, interface)
+                .iter()
+                .fold(0, |modes, &mode| modes | 1 << mode.code())
+        }))
+    }
+
+    /// True when the standard allows `op` in `mode`.
+    pub fn allows(&self, op: Op, mode: Mode) -> bool {
+        self.0[op as usize] & 1 << mode.code() != 0
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -189,6 +238,23 @@ mod tests {
         assert!(!is_allowed(Op::DoStep, Version::Fmi3, cs, InitializationMode));
         assert!(!is_allowed(Op::Get, Version::Fmi2, cs, Instantiated));
         assert!(is_allowed(Op::Get, Version::Fmi3, cs, Instantiated));
+    }
+
+    #[test]
+    fn the_table_is_the_list_of_modes() {
+        for (k, op) in Op::ALL.into_iter().enumerate() {
+            assert_eq!(op as usize, k, "Op::ALL is in declaration order");
+        }
+        for version in [Version::Fmi2, Version::Fmi3] {
+            for interface in [Interface::ModelExchange, Interface::CoSimulation] {
+                let table = SequenceTable::new(version, interface);
+                for op in Op::ALL {
+                    for &mode in ALL {
+                        assert_eq!(table.allows(op, mode), is_allowed(op, version, interface, mode));
+                    }
+                }
+            }
+        }
     }
 
     #[test]

@@ -16,6 +16,13 @@ pub struct Rk4 {
     x0: Vec<f64>,
     /// The first three stages' derivatives (the last one is read where it was written).
     k: [Vec<f64>; 3],
+    /// The states at the start of the last [`Rk4::integrate`] when it took several substeps
+    /// (with one, `x0` holds them already).
+    start: Vec<f64>,
+    /// The last `integrate` took several substeps (its start is in `start`, not `x0`).
+    substepped: bool,
+    /// Every state was finite at the end of the last step.
+    finite: bool,
 }
 
 impl Clone for Rk4 {
@@ -33,6 +40,9 @@ impl Clone for Rk4 {
         for k in &mut self.k {
             k.resize(n, 0.0);
         }
+        self.start.resize(n, 0.0);
+        self.substepped = false;
+        self.finite = true;
     }
 }
 
@@ -71,6 +81,9 @@ impl Rk4 {
             runs: runs(states),
             x0: vec![0.0; n],
             k: std::array::from_fn(|_| vec![0.0; n]),
+            start: vec![0.0; n],
+            substepped: false,
+            finite: true,
         }
     }
 
@@ -108,7 +121,9 @@ impl Rk4 {
     /// After stage `j`'s derivatives were evaluated into `reals`: k[j] takes them and the
     /// states move to x0 + a k[j], the next stage's point.
     fn next_stage(&mut self, reals: &mut [f64], j: usize, a: f64) {
-        let Self { states, runs, x0, k } = self;
+        let Self {
+            states, runs, x0, k, ..
+        } = self;
         let k = &mut k[j];
         match *runs {
             Some(runs) => {
@@ -128,23 +143,28 @@ impl Rk4 {
     }
 
     /// After the last stage's derivatives (k3) were evaluated into `reals`: the states take
-    /// the RK4 combination x0 + h/6 (k0 + 2 k1 + 2 k2 + k3).
-    fn finish(&self, reals: &mut [f64], h: f64) {
+    /// the RK4 combination x0 + h/6 (k0 + 2 k1 + 2 k2 + k3). True when all are finite (checked
+    /// as they are written).
+    fn finish(&self, reals: &mut [f64], h: f64) -> bool {
         let [k0, k1, k2] = &self.k;
+        let mut finite = true;
         match self.runs {
             Some(runs) => {
                 let (x, k3) = run_slices(reals, runs, self.x0.len());
                 let ks = k0.iter().zip(k1).zip(k2).zip(k3);
                 for ((x, &x0), (((&k0, &k1), &k2), &k3)) in x.iter_mut().zip(&self.x0).zip(ks) {
                     *x = x0 + h / 6.0 * (k0 + 2.0 * k1 + 2.0 * k2 + k3);
+                    finite &= x.is_finite();
                 }
             }
             None => {
                 for (i, &(s, d)) in self.states.iter().enumerate() {
                     reals[s] = self.x0[i] + h / 6.0 * (k0[i] + 2.0 * k1[i] + 2.0 * k2[i] + reals[d]);
+                    finite &= reals[s].is_finite();
                 }
             }
         }
+        finite
     }
 
     /// One RK4 step of length `h` on `store` (states and time advance in place). The stages
@@ -155,6 +175,7 @@ impl Rk4 {
         let t = store.time();
         if self.states.is_empty() {
             // nothing to integrate (the equations have no side effects)
+            self.finite = true;
             store.set_time(t + h);
             return;
         }
@@ -170,7 +191,7 @@ impl Rk4 {
         reals[0] = t + h;
         self.next_stage(&mut reals, 2, h);
         model.derivatives_f64(store, &mut reals);
-        self.finish(&mut reals, h);
+        self.finite = self.finish(&mut reals, h);
         store.reals = reals;
         store.set_time(t + h);
     }
@@ -178,14 +199,40 @@ impl Rk4 {
     /// Integrates over `h` with internal step `dt`. With `events` (a model with state events,
     /// such as the plant's ground contact), the discrete update runs after every substep:
     /// an event is handled at the end of the substep in which it happened.
+    /// The states are kept aside at the start (see [`Rk4::restore_start`]), in the first
+    /// substep's workspace when there is only one.
     pub fn integrate(&mut self, model: &dyn DynModel, store: &mut Store, (h, dt): (f64, f64), events: bool) {
-        let (n, regular, last) = Self::substeps(h, dt);
+        let (n, regular, last) = if h == dt { (1, h, h) } else { Self::substeps(h, dt) };
+        self.substepped = n > 1;
+        if self.substepped {
+            let Self { states, start, .. } = self;
+            for (x, &(s, _)) in start.iter_mut().zip(states.iter()) {
+                *x = store.reals[s];
+            }
+        }
         for i in 0..n {
             let step = if i + 1 == n { last } else { regular };
             self.step(model, store, step);
             if events {
                 model.update_discrete_states(store);
             }
+        }
+    }
+}
+
+impl Rk4 {
+    /// True when every state was finite at the end of the last step (checked as the last
+    /// stage wrote them).
+    pub fn states_finite(&self) -> bool {
+        self.finite
+    }
+
+    /// Puts the states the last [`Rk4::integrate`] started from back into `reals` (a rejected
+    /// step changes nothing).
+    pub fn restore_start(&self, reals: &mut [f64]) {
+        let start = if self.substepped { &self.start } else { &self.x0 };
+        for (&x, &(s, _)) in start.iter().zip(&self.states) {
+            reals[s] = x;
         }
     }
 }

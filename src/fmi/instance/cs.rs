@@ -60,10 +60,11 @@ impl Instance {
             CoSim::Sampled(period) => period,
             CoSim::Integrate | CoSim::Composite(_) => self.store.reals[1],
         };
-        let ratio = h / dt;
-        if ratio > MAX_SUBSTEPS {
+        // h / dt > MAX_SUBSTEPS, without a division on the common path
+        if h > MAX_SUBSTEPS * dt {
             return Err(format!(
-                "communicationStepSize = {h} s needs {ratio:.3e} internal steps of {dt} s; the limit is {MAX_SUBSTEPS:e} per doStep"
+                "communicationStepSize = {h} s needs {:.3e} internal steps of {dt} s; the limit is {MAX_SUBSTEPS:e} per doStep",
+                h / dt
             ));
         }
         let status = self.input_status();
@@ -77,17 +78,16 @@ impl Instance {
 
     /// A continuous model's Co-Simulation step: RK4 on the store itself. An integration
     /// changes only the states, the time and (with state events, through the event update
-    /// after each substep) the Boolean discrete states, so those are kept aside and put back
-    /// when the result is not finite (the step is rejected and changes nothing).
+    /// after each substep) the discrete Boolean variables, so a rejected step (a result that is
+    /// not finite) puts those back: the states from the integrator's own copy of its start,
+    /// the flags from a copy of the few the event update may set.
     fn step_in_place(&mut self, current: f64, h: f64) -> Outcome {
         let now = self.store.time();
-        let states = &self.info.states;
-        self.state_backup.clear();
-        self.state_backup
-            .extend(states.iter().map(|&(state, _)| self.store.reals[state]));
         let events = !self.info.event_indicators.is_empty();
         if events {
-            self.flag_backup.clone_from(&self.store.booleans);
+            self.flag_backup.clear();
+            self.flag_backup
+                .extend(self.discrete_flags.iter().map(|&i| self.store.booleans[i]));
         }
         let stepped = cs_step(
             self.model.as_mut(),
@@ -98,13 +98,21 @@ impl Instance {
             h,
         );
         self.dirty = true;
-        let non_finite = states.iter().find(|&&(state, _)| !self.store.reals[state].is_finite());
+        // the integrator checked the states as it wrote them; only a failure looks for which
+        let non_finite = if self.rk4.states_finite() {
+            None
+        } else {
+            self.info
+                .states
+                .iter()
+                .find(|&&(state, _)| !self.store.reals[state].is_finite())
+        };
         if stepped.is_err() || non_finite.is_some() {
-            for (&(state, _), &x) in states.iter().zip(&self.state_backup) {
-                self.store.reals[state] = x;
-            }
+            self.rk4.restore_start(&mut self.store.reals);
             if events {
-                self.store.booleans.clone_from(&self.flag_backup);
+                for (&i, &flag) in self.discrete_flags.iter().zip(&self.flag_backup) {
+                    self.store.booleans[i] = flag;
+                }
             }
             self.store.set_time(now);
         }
@@ -191,7 +199,11 @@ mod tests {
     use crate::model::{Model, ModelInfo};
 
     fn stepping<M: Model>() -> Instance {
-        let info: &'static ModelInfo = Box::leak(Box::new(ModelInfo::of::<M>()));
+        initialized(Box::leak(Box::new(ModelInfo::of::<M>())))
+    }
+
+    /// A Co-Simulation instance of `info`, initialized, with logging off.
+    fn initialized(info: &'static ModelInfo) -> Instance {
         let logger = Logger::new(
             Callback::Fmi3 {
                 log_message: None,
@@ -204,6 +216,40 @@ mod tests {
         instance.setup_experiment(0.0, None, None).unwrap();
         instance.exit_initialization().unwrap();
         instance
+    }
+
+    /// A plant whose force overflows to infinity in its first stage: every step is rejected
+    /// and leaves the states, the time and the ground-contact flag as they were, with one
+    /// substep (the integrator's own start copy) and with several.
+    #[test]
+    fn a_step_that_overflows_is_rejected_and_changes_nothing() {
+        let info = crate::fmus::by_identifier("Quadrotor").unwrap();
+        let index = |name: &str| info.variables.iter().position(|v| v.name == name).unwrap();
+        let mut instance = initialized(info);
+        assert_eq!(instance.do_step(0.0, 0.001), Ok(Status::OK));
+        let before = instance.store.clone();
+        // drag against a wind of 1.7e308 m/s plus an external force of 1.7e308 N: +inf
+        instance.store.reals[index("wind_x")] = 1.7e308;
+        instance.store.reals[index("force_ext_x")] = 1.7e308;
+        let inputs = instance.store.reals.clone();
+        for h in [0.001, 0.003] {
+            let refused = instance.do_step(0.001, h).unwrap_err();
+            assert!(refused.contains("non-finite"), "{refused}");
+            assert_eq!(instance.store.time(), 0.001);
+            for &(state, _) in &info.states {
+                assert_eq!(
+                    instance.store.reals[state], before.reals[state],
+                    "{}",
+                    info.variables[state].name
+                );
+            }
+            assert_eq!(instance.store.booleans, before.booleans);
+            for (i, (&now, &set)) in instance.store.reals.iter().zip(&inputs).enumerate() {
+                if info.variables[i].causality == crate::model::Causality::Input {
+                    assert_eq!(now, set);
+                }
+            }
+        }
     }
 
     #[test]

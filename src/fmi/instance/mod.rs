@@ -14,10 +14,10 @@ use std::ffi::CString;
 use std::path::PathBuf;
 
 use super::logger::{Category, Logger};
-use super::sequence::{Mode, Op, is_allowed};
+use super::sequence::{Mode, Op, SequenceTable};
 use super::types::{Interface, Status, Version};
 use crate::model::stepper::Rk4;
-use crate::model::{Context, DynModel, ModelInfo, Store};
+use crate::model::{Causality, Context, DynModel, Kind, ModelInfo, Store, Variable};
 pub use values::TypeTag;
 use values::ValueCheck;
 
@@ -30,6 +30,18 @@ pub type Outcome<T = ()> = Result<T, Rejection>;
 /// The tolerance for comparing the importer's time with ours.
 fn time_tolerance(t: f64) -> f64 {
     1e-9 * t.abs().max(1.0)
+}
+
+/// The Boolean variables a model's own update may change: neither parameters nor inputs.
+fn discrete_flags(variables: &[Variable]) -> Vec<usize> {
+    variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| {
+            matches!(v.kind, Kind::Boolean { .. }) && !matches!(v.causality, Causality::Parameter | Causality::Input)
+        })
+        .map(|(i, _)| i)
+        .collect()
 }
 
 /// Everything an instance holds.
@@ -46,16 +58,20 @@ pub struct Instance {
     pub stop_time: Option<f64>,
     /// The time of the last accepted integrator step (ME); time may not go back before it.
     pub last_step_time: f64,
+    /// The call-sequence table of this version and interface type.
+    sequence: SequenceTable,
     dirty: bool,
     strings_out: Vec<CString>,
     rk4: Rk4,
     /// The copy a sampled or composite Co-Simulation step is computed on before it is
     /// committed (kept, so a step allocates nothing; continuous models step in place).
     scratch: Store,
-    /// The states before an in-place step (see `cs.rs`).
+    /// The states before an ME event update (to tell whether it changed one).
     state_backup: Vec<f64>,
-    /// The Boolean values before an in-place step of a model with state events (its event
-    /// update may set discrete flags such as the plant's `on_ground`).
+    /// The Boolean variables an event update may set (neither parameters nor inputs: the
+    /// plant's `on_ground`), and their values before an in-place step of a model with state
+    /// events.
+    discrete_flags: Vec<usize>,
     flag_backup: Vec<bool>,
     /// [`ValueCheck`] of every variable.
     checks: Vec<ValueCheck>,
@@ -92,12 +108,14 @@ impl Instance {
             resources,
             stop_time: None,
             last_step_time: 0.0,
+            sequence: SequenceTable::new(version, interface),
             dirty: true,
             strings_out: Vec::new(),
             rk4,
             scratch: store_copy,
             state_backup: Vec::with_capacity(info.states.len()),
-            flag_backup: Vec::new(),
+            discrete_flags: discrete_flags(&info.variables),
+            flag_backup: Vec::with_capacity(info.variables.len()),
             checks: info.variables.iter().map(ValueCheck::of).collect(),
             settable: (None, Vec::new()),
             scratch_model: None,
@@ -132,7 +150,7 @@ impl Instance {
 
     /// Rejects `op` outside the modes the standard allows (the caller prefixes the function name).
     pub fn check_sequence(&self, op: Op) -> Outcome {
-        if is_allowed(op, self.version, self.interface, self.mode) {
+        if self.sequence.allows(op, self.mode) {
             Ok(())
         } else {
             Err(format!(
