@@ -158,14 +158,15 @@ fn fly(
         };
         let now = k as f64 * p.field.sample_period;
         let inputs = Inputs { time: now, ..inputs };
-        let next = next_discrete_state(
+        let mut next = discrete.clone();
+        next_discrete_state(
             &p,
             &options,
             &DiscreteParams::defaults(),
             &inputs,
             integral,
             smoothed,
-            &discrete,
+            &mut next,
             now,
         );
         trace.switches += usize::from(next.mode.active != discrete.mode.active);

@@ -6,7 +6,7 @@
 //! ([`crate::physics::vehicle::Vehicle::allocate`], seed 000's priority mixer).
 //!
 //! Continuous states: the altitude integral and the smoothed avoidance force. Discrete state
-//! ([`Discrete`]), changed only at samples (CS) or events (ME) by [`next_discrete_state`]: the
+//! ([`Discrete`]), changed only at samples (CS) or events (ME) in place by [`next_discrete_state`]: the
 //! avoidance mode (hysteresis) and the vortex direction rho, the obstacle memory
 //! ([`super::memory`]), the trail and the blocked state ([`super::blocked`]).
 
@@ -15,7 +15,7 @@ use nalgebra::{Quaternion, Vector3};
 use super::avoidance::{avoidance_state, vortex_direction};
 use super::blocked::{self, BlockedState, Progress, narrow_gap, trail_ahead};
 pub use super::follow_params::{DiscreteParams, Params};
-use super::memory::{MEMORY_CAPACITY, Remembered, remember};
+use super::memory::{MEMORY_CAPACITY, MemoryView, Remembered, remember};
 use super::reference::avoidance_field;
 pub use super::reference::{FieldParams, Heuristics};
 use super::safety::filter;
@@ -102,6 +102,14 @@ pub struct Discrete {
 }
 
 impl Discrete {
+    /// The blocked state before the first update (and with the safety filter off).
+    pub const UNBLOCKED: BlockedState = BlockedState {
+        blocked: false,
+        hold: [0.0; 2],
+        stall_time: 0.0,
+        blocked_time: 0.0,
+    };
+
     /// The state before the first update: avoidance off, nothing remembered, no trail (the
     /// first update lays it straight behind the person).
     pub fn new(now: f64) -> Self {
@@ -119,12 +127,7 @@ impl Discrete {
             trail: [[0.0; 2]; TRAIL_CAPACITY],
             trail_head: 0,
             trail_count: 0,
-            blocked: BlockedState {
-                blocked: false,
-                hold: [0.0; 2],
-                stall_time: 0.0,
-                blocked_time: 0.0,
-            },
+            blocked: Self::UNBLOCKED,
             updated: now,
         }
     }
@@ -164,7 +167,7 @@ impl Discrete {
     /// The trail as a view.
     pub fn trail(&self) -> Trail<'_> {
         Trail {
-            slots: &self.trail,
+            slots: self.trail.as_flattened(),
             head: self.trail_head,
             count: self.trail_count,
         }
@@ -173,6 +176,38 @@ impl Discrete {
     /// The live remembered points.
     pub fn remembered(&self) -> &[Remembered] {
         &self.memory[..self.memory_count.min(MEMORY_CAPACITY)]
+    }
+}
+
+/// What an evaluation reads of the discrete state, borrowed (from a [`Discrete`], or from where
+/// an FMU keeps it, without copying the memory and the trail).
+#[derive(Clone, Copy, Debug)]
+pub struct Known<'a> {
+    pub mode: Mode,
+    pub blocked: BlockedState,
+    pub trail: Trail<'a>,
+    pub memory: MemoryView<'a>,
+}
+
+/// A discrete state an evaluation can read.
+pub trait AsKnown {
+    fn known(&self) -> Known<'_>;
+}
+
+impl AsKnown for Discrete {
+    fn known(&self) -> Known<'_> {
+        Known {
+            mode: self.mode,
+            blocked: self.blocked,
+            trail: self.trail(),
+            memory: MemoryView::Remembered(self.remembered()),
+        }
+    }
+}
+
+impl AsKnown for Known<'_> {
+    fn known(&self) -> Known<'_> {
+        *self
     }
 }
 
@@ -227,8 +262,13 @@ fn on_trail(trail: &Trail, person: [f64; 2], spacing: f64) -> bool {
 }
 
 /// The setpoint (planar), its velocity and the number of crumbs newer than it.
-fn setpoint<T: Real>(p: &Params<T>, o: &Options, x: &Inputs<T>, d: &Discrete, spacing: f64) -> ([T; 2], [T; 2], usize) {
-    let trail = d.trail();
+fn setpoint<T: Real>(
+    p: &Params<T>,
+    o: &Options,
+    x: &Inputs<T>,
+    trail: Trail<'_>,
+    spacing: f64,
+) -> ([T; 2], [T; 2], usize) {
     let person = [x.person.x, x.person.y];
     let walked = on_trail(&trail, [person[0].re(), person[1].re()], spacing);
     if o.setpoint == SetpointMode::Behind || !walked {
@@ -300,10 +340,11 @@ pub fn evaluate<T: Real>(
     x: &Inputs<T>,
     integral: T,
     smoothed: [T; 2],
-    d: &Discrete,
+    d: &impl AsKnown,
     spacing: f64,
 ) -> Output<T> {
-    let ([spx, spy], setpoint_v, setpoint_newer) = setpoint(p, o, x, d, spacing);
+    let d = d.known();
+    let ([spx, spy], setpoint_v, setpoint_newer) = setpoint(p, o, x, d.trail, spacing);
     let setpoint = Vector3::new(spx, spy, x.person.z + p.guidance.altitude);
     let vehicle = [x.position.x, x.position.y];
     let field = avoidance_field(
@@ -338,7 +379,7 @@ pub fn evaluate<T: Real>(
     // the barrier is built from the memory alone: the discrete update merges the rays' hits
     // into it at every sample before the outputs are computed, so it holds every point the
     // rays see, and a ray's noise does not make the barrier jump between samples
-    let remembered = d.remembered();
+    let remembered = d.memory;
     let floor = if remembered.is_empty() {
         x.d_min - p.safety.radius
     } else {
@@ -350,7 +391,7 @@ pub fn evaluate<T: Real>(
         [x.velocity.x, x.velocity.y],
         tilt_acceleration(&x.attitude, p.cascade.airframe.g),
         super::cascade::heading(&x.attitude),
-        remembered.iter().map(|m| [T::from(m.x), T::from(m.y)]),
+        remembered.points().map(|[x, y]| [T::from(x), T::from(y)]),
         floor,
         &p.safety,
         o.safety_filter,
@@ -386,7 +427,17 @@ pub fn evaluate<T: Real>(
     }
 }
 
-/// The next discrete state, at a sample (CS) or an event (ME) at time `now`:
+/// The planar points the rays detect.
+fn detected(x: &Inputs<f64>) -> impl Iterator<Item = [f64; 2]> + '_ {
+    x.hits
+        .iter()
+        .zip(&x.hit)
+        .filter(|(_, hit)| **hit)
+        .map(|(point, _)| [point[0], point[1]])
+}
+
+/// Makes `d` the next discrete state, in place (no copy of the memory and the trail), at a
+/// sample (CS) or an event (ME) at time `now`:
 /// - hysteresis on d_min, and rho chosen when avoidance engages and held while it stays on
 ///   (see [`vortex_direction`]);
 /// - the detected points merged into the memory;
@@ -401,44 +452,34 @@ pub fn next_discrete_state(
     x: &Inputs<f64>,
     integral: f64,
     smoothed: [f64; 2],
-    d: &Discrete,
+    d: &mut Discrete,
     now: f64,
-) -> Discrete {
+) {
     let h = &o.heuristics;
-    let mut next = d.clone();
     let vehicle = [x.position.x, x.position.y];
-    let active = h.avoidance && avoidance_state(d.mode.active, x.d_min, p.field.d_on, p.field.d_off, h.hysteresis);
-    if active && !d.mode.active {
-        let nearest = x
-            .hits
-            .iter()
-            .zip(&x.hit)
-            .filter(|(_, hit)| **hit)
-            .map(|(point, _)| [point[0], point[1]])
-            .min_by(|a, b| {
-                (a[0] - vehicle[0])
-                    .hypot(a[1] - vehicle[1])
-                    .total_cmp(&(b[0] - vehicle[0]).hypot(b[1] - vehicle[1]))
-            });
+    let was_active = d.mode.active;
+    let active = h.avoidance && avoidance_state(was_active, x.d_min, p.field.d_on, p.field.d_off, h.hysteresis);
+    if active && !was_active {
+        let nearest = detected(x).min_by(|a, b| {
+            (a[0] - vehicle[0])
+                .hypot(a[1] - vehicle[1])
+                .total_cmp(&(b[0] - vehicle[0]).hypot(b[1] - vehicle[1]))
+        });
         if let Some(nearest) = nearest {
-            let (sp, _, _) = setpoint(p, o, x, d, dp.trail_spacing);
-            next.mode.rho = vortex_direction(vehicle, nearest, sp);
+            // the setpoint of the state before this update (only the mode has changed yet,
+            // and the setpoint does not read it)
+            let (sp, _, _) = setpoint(p, o, x, d.trail(), dp.trail_spacing);
+            d.mode.rho = vortex_direction(vehicle, nearest, sp);
         }
     }
-    next.mode.active = active;
-    let detected = x
-        .hits
-        .iter()
-        .zip(&x.hit)
-        .filter(|(_, hit)| **hit)
-        .map(|(point, _)| [point[0], point[1]]);
-    next.memory_count = remember(&mut next.memory, d.memory_count, detected, vehicle, now, &dp.memory);
+    d.mode.active = active;
+    d.memory_count = remember(&mut d.memory, d.memory_count, detected(x), vehicle, now, &dp.memory);
     let person = [x.person.x, x.person.y];
-    (next.trail_head, next.trail_count) = if on_trail(&d.trail(), person, dp.trail_spacing) {
-        extend(&mut next.trail, d.trail_head, d.trail_count, person, dp.trail_spacing)
+    (d.trail_head, d.trail_count) = if on_trail(&d.trail(), person, dp.trail_spacing) {
+        extend(&mut d.trail, d.trail_head, d.trail_count, person, dp.trail_spacing)
     } else {
         straight(
-            &mut next.trail,
+            &mut d.trail,
             person,
             x.person_yaw,
             p.guidance.follow_dist,
@@ -446,15 +487,17 @@ pub fn next_discrete_state(
         )
     };
     let dt = (now - d.updated).max(0.0);
-    next.updated = now;
+    d.updated = now;
     if o.safety_filter {
-        let out = evaluate(p, o, x, integral, smoothed, &next, dp.trail_spacing);
+        // the blocked logic sees the new memory, trail and mode with the blocked state before
+        // this update
+        let out = evaluate(p, o, x, integral, smoothed, d, dp.trail_spacing);
         let sp = [out.setpoint.x, out.setpoint.y];
-        let ahead = trail_ahead(&next.trail(), out.setpoint_newer, sp, vehicle);
+        let ahead = trail_ahead(&d.trail(), out.setpoint_newer, sp, vehicle);
         // the drone's own way onto the trail counts too (the crumb it starts from may lie past a
         // gap the drone is in front of)
         let width = 2.0 * (p.safety.radius + p.safety.sampling_margin);
-        let gap_ahead = narrow_gap(&ahead, next.remembered(), width) || (d.blocked.blocked && ahead.is_empty());
+        let gap_ahead = narrow_gap(&ahead, d.remembered(), width) || (d.blocked.blocked && ahead.is_empty());
         let progress = Progress {
             drone: vehicle,
             speed: x.velocity.x.hypot(x.velocity.y),
@@ -463,11 +506,10 @@ pub fn next_discrete_state(
             gap_ahead,
             dt,
         };
-        next.blocked = blocked::step(&d.blocked, &progress, dp.stall_time);
+        d.blocked = blocked::step(&d.blocked, &progress, dp.stall_time);
     } else {
-        next.blocked = Discrete::new(now).blocked;
+        d.blocked = Discrete::UNBLOCKED;
     }
-    next
 }
 
 #[cfg(test)]
@@ -585,33 +627,33 @@ mod tests {
         // the east-south-east, obstacle due east: the setpoint lies to the right -> rho = -1
         let mut x = hovering_with_a_hit([-1.8, 0.5, 1.5], 1.2);
         x.position = Vector3::new(-3.0, 0.5, 1.5);
-        let engaged = next_discrete_state(&p, &o, &dp, &x, 0.0, [0.0; 2], &with_mode(false, 1.0), 0.0);
+        let mut engaged = with_mode(false, 1.0);
+        next_discrete_state(&p, &o, &dp, &x, 0.0, [0.0; 2], &mut engaged, 0.0);
         assert!(engaged.mode.active && engaged.mode.rho == -1.0);
         // still inside d_off with the geometry mirrored: rho is held
         x.position.y = -0.5;
         x.d_min = 2.0;
-        let held = next_discrete_state(&p, &o, &dp, &x, 0.0, [0.0; 2], &engaged, 0.002);
+        let mut held = engaged;
+        next_discrete_state(&p, &o, &dp, &x, 0.0, [0.0; 2], &mut held, 0.002);
         assert!(held.mode.active && held.mode.rho == -1.0);
         x.d_min = 2.3;
-        assert!(
-            !next_discrete_state(&p, &o, &dp, &x, 0.0, [0.0; 2], &held, 0.004)
-                .mode
-                .active
-        );
+        next_discrete_state(&p, &o, &dp, &x, 0.0, [0.0; 2], &mut held, 0.004);
+        assert!(!held.mode.active);
     }
 
     #[test]
     fn the_hit_is_remembered_and_the_trail_laid_behind_the_person() {
         let p = Params::defaults();
         let x = hovering_with_a_hit([-0.2, 0.0, 1.5], 1.0);
-        let d = next_discrete_state(
+        let mut d = Discrete::new(0.0);
+        next_discrete_state(
             &p,
             &Options::SAFE,
             &DiscreteParams::defaults(),
             &x,
             0.0,
             [0.0; 2],
-            &Discrete::new(0.0),
+            &mut d,
             0.0,
         );
         assert_eq!(

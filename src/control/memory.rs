@@ -22,6 +22,50 @@ pub struct Remembered {
     pub seen: f64,
 }
 
+/// The live remembered points as the evaluation reads them: from a [`Remembered`] array, or
+/// borrowed from `x, y, seen` triples kept elsewhere (an FMU's store), three values a point.
+#[derive(Clone, Copy, Debug)]
+pub enum MemoryView<'a> {
+    Remembered(&'a [Remembered]),
+    Triples(&'a [f64]),
+}
+
+impl<'a> MemoryView<'a> {
+    /// True when nothing is remembered.
+    pub fn is_empty(&self) -> bool {
+        match self {
+            Self::Remembered(m) => m.is_empty(),
+            Self::Triples(m) => m.len() < 3,
+        }
+    }
+
+    /// The points' planar positions, in memory order.
+    pub fn points(self) -> PlanarPoints<'a> {
+        PlanarPoints { view: self, next: 0 }
+    }
+}
+
+/// The iterator of [`MemoryView::points`].
+#[derive(Clone, Debug)]
+pub struct PlanarPoints<'a> {
+    view: MemoryView<'a>,
+    next: usize,
+}
+
+impl Iterator for PlanarPoints<'_> {
+    type Item = [f64; 2];
+
+    fn next(&mut self) -> Option<[f64; 2]> {
+        let k = self.next;
+        let point = match self.view {
+            MemoryView::Remembered(m) => m.get(k).map(|m| [m.x, m.y]),
+            MemoryView::Triples(m) => m.get(3 * k..3 * k + 3).map(|m| [m[0], m[1]]),
+        };
+        self.next += 1;
+        point
+    }
+}
+
 /// The memory's settings.
 #[derive(Clone, Copy, Debug)]
 pub struct MemoryParams {

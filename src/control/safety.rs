@@ -58,6 +58,54 @@ pub fn sampling_margin(radius: f64, spacing: f64) -> f64 {
     radius - (radius * radius - half * half).sqrt()
 }
 
+/// How many half-planes [`Planes`] holds inline: the tilt box and 16 points' two conditions.
+const INLINE: usize = 4 + 32;
+
+/// The half-planes of one evaluation, up to [`MAX_CONSTRAINTS`] (more are not taken). The
+/// first [`INLINE`] are held in a small array and the full-size one is only filled when more
+/// bind, so a call does not zero the worst case's 6.6 kB (nor allocate).
+struct Planes<T> {
+    inline: [HalfPlane<T>; INLINE],
+    all: Option<[HalfPlane<T>; MAX_CONSTRAINTS]>,
+    len: usize,
+}
+
+impl<T: Real> Planes<T> {
+    fn new(zero: T) -> Self {
+        Self {
+            inline: [HalfPlane {
+                normal: [zero; 2],
+                bound: zero,
+            }; INLINE],
+            all: None,
+            len: 0,
+        }
+    }
+
+    fn push(&mut self, plane: HalfPlane<T>) {
+        if self.len < INLINE {
+            self.inline[self.len] = plane;
+        } else if self.len < MAX_CONSTRAINTS {
+            let all = self.all.get_or_insert_with(|| {
+                let mut all = [plane; MAX_CONSTRAINTS];
+                all[..INLINE].copy_from_slice(&self.inline);
+                all
+            });
+            all[self.len] = plane;
+        } else {
+            return;
+        }
+        self.len += 1;
+    }
+
+    fn as_slice(&self) -> &[HalfPlane<T>] {
+        match &self.all {
+            Some(all) => &all[..self.len],
+            None => &self.inline[..self.len],
+        }
+    }
+}
+
 fn speed<T: Real>(v: [T; 2]) -> T {
     let squared = v[0] * v[0] + v[1] * v[1];
     if squared > T::zero() { squared.sqrt() } else { T::zero() }
@@ -95,14 +143,10 @@ pub fn filter<T: Real>(
     let (s, c) = (yaw.sin(), yaw.cos());
     let limit = p.accel_limit;
     let zero = T::zero();
-    let mut planes = [HalfPlane {
-        normal: [zero; 2],
-        bound: zero,
-    }; MAX_CONSTRAINTS];
-    for (k, normal) in [[c, s], [-c, -s], [-s, c], [s, -c]].into_iter().enumerate() {
-        planes[k] = HalfPlane { normal, bound: -limit };
+    let mut planes = Planes::new(zero);
+    for normal in [[c, s], [-c, -s], [-s, c], [s, -c]] {
+        planes.push(HalfPlane { normal, bound: -limit });
     }
-    let mut n = 4;
     let mut barrier = barrier_floor;
     // a half-plane whose bound is below -sqrt(2) limit holds everywhere in the box
     let never_binds = -limit * T::from(std::f64::consts::SQRT_2);
@@ -146,9 +190,8 @@ pub fn filter<T: Real>(
             let h_dot = normal[0] * v[0] + normal[1] * v[1];
             let speed2 = v[0] * v[0] + v[1] * v[1];
             let bound = -(speed2 - h_dot * h_dot) / d - T::from(2.0) * lambda * h_dot - lambda * lambda * h;
-            if bound > never_binds && n < MAX_CONSTRAINTS {
-                planes[n] = HalfPlane { normal, bound };
-                n += 1;
+            if bound > never_binds {
+                planes.push(HalfPlane { normal, bound });
             }
         }
     }
@@ -173,9 +216,10 @@ pub fn filter<T: Real>(
     } else {
         [c * forward - s * left, s * forward + c * left]
     };
-    let (acceleration, feasible) = match project(nominal, &planes[..n]) {
+    let planes = planes.as_slice();
+    let (acceleration, feasible) = match project(nominal, planes) {
         Some(a) => (a, true),
-        None => match project(nominal, &planes[4..n]) {
+        None => match project(nominal, &planes[4..]) {
             Some(a) => (a, false),
             None => (
                 [

@@ -15,7 +15,8 @@ pub const TRAIL_CAPACITY: usize = 128;
 /// The trail's crumbs, newest first: `crumb(k)` for k < `count`.
 #[derive(Clone, Copy, Debug)]
 pub struct Trail<'a> {
-    pub slots: &'a [[f64; 2]; TRAIL_CAPACITY],
+    /// The ring's [`TRAIL_CAPACITY`] slots, x and y interleaved (slot i at 2 i, 2 i + 1).
+    pub slots: &'a [f64],
     /// Slot of the newest crumb.
     pub head: usize,
     pub count: usize,
@@ -24,7 +25,8 @@ pub struct Trail<'a> {
 impl Trail<'_> {
     /// The k-th newest crumb.
     pub fn crumb(&self, k: usize) -> [f64; 2] {
-        self.slots[(self.head + TRAIL_CAPACITY - k % TRAIL_CAPACITY) % TRAIL_CAPACITY]
+        let i = 2 * ((self.head + TRAIL_CAPACITY - k % TRAIL_CAPACITY) % TRAIL_CAPACITY);
+        [self.slots[i], self.slots[i + 1]]
     }
 
     /// The live crumb count (a restored count beyond the capacity reads as full).
@@ -146,7 +148,7 @@ mod tests {
             (head, count) = extend(&mut slots, head, count, [0.0, k as f64 * 0.1], 0.1);
         }
         let trail = Trail {
-            slots: &slots,
+            slots: slots.as_flattened(),
             head,
             count,
         };
@@ -169,7 +171,7 @@ mod tests {
             (head, count) = extend(&mut slots, head, count, [k as f64 * 0.1, 0.0], 0.1 - 1e-9);
         }
         let trail = Trail {
-            slots: &slots,
+            slots: slots.as_flattened(),
             head,
             count,
         };

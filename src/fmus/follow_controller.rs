@@ -12,12 +12,16 @@
 //! A non-finite input is refused when it is set (Error, logged, nothing changes): the
 //! controller keeps the last good input, so its command stays the last good command.
 
+use std::any::Any;
+
 use super::follow_state;
 use super::ports::{self, PersonSlots, RaySlots, Role, VehicleSlots};
 use crate::control::airframe_model::AirframeModel;
+use crate::control::blocked::BlockedState;
 use crate::control::cascade::{Cascade, CascadeGains};
 use crate::control::follow::{
-    Discrete, FieldParams, Heuristics, Inputs, Mode, Options, Params, SetpointMode, evaluate, next_discrete_state,
+    AsKnown, Discrete, FieldParams, Heuristics, Inputs, Known, Mode, Options, Params, SetpointMode, evaluate,
+    next_discrete_state,
 };
 use crate::control::follow_params::{DiscreteParams, Guidance, SafetySettings, YawScan, trail_spacing};
 use crate::math::attitude::{attitude_input, zero_attitude_warning};
@@ -145,20 +149,62 @@ fn discrete_params(store: &Store) -> DiscreteParams {
 fn discrete<T: Real>(store: &Store, reals: &[T]) -> Discrete {
     let count = |slot: V| usize::try_from(store.integers[slot.i()]).unwrap_or(0);
     let r = |slot: V| reals[slot.i()].re();
-    let mut d = Discrete::new(r(V::update_time));
-    d.mode = Mode {
-        active: store.booleans[V::avoidance_active.i()],
-        rho: r(V::rho),
-    };
-    d.memory_count = count(V::memory_count);
-    d.trail_head = count(V::trail_head);
-    d.trail_count = count(V::trail_count);
-    d.blocked.blocked = store.booleans[V::blocked.i()];
-    d.blocked.hold = [r(V::hold_x), r(V::hold_y)];
-    d.blocked.stall_time = r(V::stall_timer);
-    d.blocked.blocked_time = r(V::blocked_timer);
-    follow_state::read(reals, V::COUNT, &mut d);
-    d
+    let (memory_count, trail_count) = (count(V::memory_count), count(V::trail_count));
+    Discrete {
+        mode: Mode {
+            active: store.booleans[V::avoidance_active.i()],
+            rho: r(V::rho),
+        },
+        memory: follow_state::memory(reals, V::COUNT, memory_count),
+        memory_count,
+        trail: follow_state::trail(reals, V::COUNT, trail_count),
+        trail_head: count(V::trail_head),
+        trail_count,
+        blocked: BlockedState {
+            blocked: store.booleans[V::blocked.i()],
+            hold: [r(V::hold_x), r(V::hold_y)],
+            stall_time: r(V::stall_timer),
+            blocked_time: r(V::blocked_timer),
+        },
+        updated: r(V::update_time),
+    }
+}
+
+/// Evaluates `f` on the discrete state as the equations read it: borrowed from the generated
+/// rows of `reals` when they are the f64 slots (no copy of the memory and the trail), otherwise
+/// (dual numbers) from a [`Discrete`] read from them.
+fn with_known<T: Real, R>(store: &Store, reals: &[T], f: impl FnOnce(&Known<'_>) -> R) -> R {
+    let count = |slot: V| usize::try_from(store.integers[slot.i()]).unwrap_or(0);
+    let r = |slot: V| reals[slot.i()].re();
+    let rows = reals
+        .get(V::COUNT..V::COUNT + follow_state::ROWS)
+        .and_then(|rows| <&[T; follow_state::ROWS]>::try_from(rows).ok())
+        .and_then(|rows| (rows as &dyn Any).downcast_ref::<[f64; follow_state::ROWS]>());
+    let view = rows.map(|rows| {
+        follow_state::view(
+            rows,
+            count(V::memory_count),
+            count(V::trail_head),
+            count(V::trail_count),
+        )
+    });
+    match view {
+        Some((memory, trail)) => f(&Known {
+            mode: Mode {
+                active: store.booleans[V::avoidance_active.i()],
+                rho: r(V::rho),
+            },
+            blocked: BlockedState {
+                blocked: store.booleans[V::blocked.i()],
+                hold: [r(V::hold_x), r(V::hold_y)],
+                stall_time: r(V::stall_timer),
+                blocked_time: r(V::blocked_timer),
+            },
+            trail,
+            memory,
+        }),
+        None => f(&discrete(store, reals).known()),
+    }
 }
 
 fn store_discrete(store: &mut Store, d: &Discrete) {
@@ -278,20 +324,13 @@ impl Model for FollowController {
         let p = params(store, v);
         let o = options(store);
         let x = inputs(store, v);
-        let d = discrete(store, v);
         let settings = SafetySettings::read(v, V::settings.i());
         let spacing = trail_spacing(settings.trail_spacing.re(), p.guidance.follow_dist.re());
-        let out = evaluate(
-            &p,
-            &o,
-            &x,
-            v[V::altitude_integral.i()],
-            [v[V::force_x.i()], v[V::force_y.i()]],
-            &d,
-            spacing,
-        );
+        let (integral, smoothed) = (v[V::altitude_integral.i()], [v[V::force_x.i()], v[V::force_y.i()]]);
+        let (out, m) = with_known(store, v, |d| {
+            (evaluate(&p, &o, &x, integral, smoothed, d, spacing), d.mode)
+        });
         let h = o.heuristics;
-        let m = d.mode;
         v[V::rotor_commands.i()..][..ports::ROTORS].copy_from_slice(&out.rotor_speeds);
         let write = |v: &mut [T], pairs: &[(V, T)]| pairs.iter().for_each(|(slot, value)| v[slot.i()] = *value);
         write(
@@ -338,17 +377,18 @@ impl Model for FollowController {
     fn update_discrete_states(&self, store: &mut Store) {
         let r = &store.reals;
         let (p, o, x) = (params(store, r), options(store), inputs(store, r));
-        let next = next_discrete_state(
+        let mut d = discrete(store, r);
+        next_discrete_state(
             &p,
             &o,
             &discrete_params(store),
             &x,
             r[V::altitude_integral.i()],
             [r[V::force_x.i()], r[V::force_y.i()]],
-            &discrete(store, r),
+            &mut d,
             store.time(),
         );
-        store_discrete(store, &next);
+        store_discrete(store, &d);
     }
 
     fn next_event_time(&self, store: &Store) -> Option<f64> {

@@ -5,8 +5,8 @@
 //! `&'static str`; a test checks them against the capacities.
 
 use crate::control::follow::Discrete;
-use crate::control::memory::{MEMORY_CAPACITY, Remembered};
-use crate::control::trail::TRAIL_CAPACITY;
+use crate::control::memory::{MEMORY_CAPACITY, MemoryView, Remembered};
+use crate::control::trail::{TRAIL_CAPACITY, Trail};
 use crate::model::{Real, Variable};
 
 const MEMORY_X: [&str; MEMORY_CAPACITY] = [
@@ -698,22 +698,59 @@ pub fn rows() -> Vec<Variable> {
     rows
 }
 
-/// Reads the memory's live points and the trail from the generated rows starting at `base`
-/// (counts and the trail's head already set in `d`).
-pub fn read<T: Real>(reals: &[T], base: usize, d: &mut Discrete) {
-    let count = d.memory_count.min(MEMORY_CAPACITY);
-    for (k, point) in d.memory.iter_mut().enumerate().take(count) {
+/// The memory read from the generated rows starting at `base`: its first `count` points
+/// (at most the capacity), zeros beyond them.
+pub fn memory<T: Real>(reals: &[T], base: usize, count: usize) -> [Remembered; MEMORY_CAPACITY] {
+    std::array::from_fn(|k| {
         let slot = base + 3 * k;
-        *point = Remembered {
-            x: reals[slot].re(),
-            y: reals[slot + 1].re(),
-            seen: reals[slot + 2].re(),
-        };
-    }
+        if k < count {
+            Remembered {
+                x: reals[slot].re(),
+                y: reals[slot + 1].re(),
+                seen: reals[slot + 2].re(),
+            }
+        } else {
+            Remembered {
+                x: 0.0,
+                y: 0.0,
+                seen: 0.0,
+            }
+        }
+    })
+}
+
+/// The trail's slots read from the generated rows after the memory's (`base` as for
+/// [`memory`]): its first `count` crumbs, zeros beyond them.
+pub fn trail<T: Real>(reals: &[T], base: usize, count: usize) -> [[f64; 2]; TRAIL_CAPACITY] {
     let trail = base + 3 * MEMORY_CAPACITY;
-    for (k, crumb) in d.trail.iter_mut().enumerate().take(d.trail_count.min(TRAIL_CAPACITY)) {
-        *crumb = [reals[trail + 2 * k].re(), reals[trail + 2 * k + 1].re()];
-    }
+    std::array::from_fn(|k| {
+        if k < count {
+            [reals[trail + 2 * k].re(), reals[trail + 2 * k + 1].re()]
+        } else {
+            [0.0; 2]
+        }
+    })
+}
+
+/// The live memory points and the trail borrowed from the generated rows (`rows`, all of them
+/// in f64): the first `memory_count` points (at most the capacity), the ring of crumbs with its
+/// head and count.
+pub fn view(
+    rows: &[f64; ROWS],
+    memory_count: usize,
+    trail_head: usize,
+    trail_count: usize,
+) -> (MemoryView<'_>, Trail<'_>) {
+    let (memory, slots) = rows.split_at(3 * MEMORY_CAPACITY);
+    let memory = MemoryView::Triples(&memory[..3 * memory_count.min(MEMORY_CAPACITY)]);
+    (
+        memory,
+        Trail {
+            slots,
+            head: trail_head,
+            count: trail_count,
+        },
+    )
 }
 
 /// Writes the memory's live points and the trail's laid crumbs into the generated rows
