@@ -159,6 +159,9 @@ pub struct Report {
     pub lengths: Vec<Flight>,
     /// 60 s (the quick run: its second length) with doStep(h = 2 ms), as `closed_loop_step`.
     pub small_steps: Flight,
+    /// 600 s (quick: its third length) with loop_walk off: the person arrives (about 30 s in
+    /// forest-sparse) and stands, the drone holding by it.
+    pub arrived: Flight,
     pub counts: Vec<CountRow>,
     pub markdown: String,
 }
@@ -218,8 +221,9 @@ fn rss_kib() -> Option<i64> {
 }
 
 /// Flies PersonFollowing in `scene` (a bundled name or a path) for `stop` seconds in doStep
-/// calls of `h`, with loop_walk on; the minimum wall time over `repetitions`.
-pub fn fly(scene: &str, stop: f64, h: f64, repetitions: usize) -> Flight {
+/// calls of `h`, with `loop_walk` (the measured runs: on); the minimum wall time over
+/// `repetitions`.
+pub fn fly(scene: &str, stop: f64, h: f64, repetitions: usize, loop_walk: bool) -> Flight {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let info = by_identifier("PersonFollowing").unwrap();
     let calls = (stop / h).round() as usize;
@@ -258,7 +262,7 @@ pub fn fly(scene: &str, stop: f64, h: f64, repetitions: usize) -> Flight {
         inst.set(
             &[vr("loop_walk")],
             TypeTag::Boolean,
-            &[Value::Boolean(true)],
+            &[Value::Boolean(loop_walk)],
             Clone::clone,
         )
         .unwrap();
@@ -388,7 +392,7 @@ fn count_rows(options: &Options) -> Vec<CountRow> {
             let world = World::new(Scene::from_file(&path).unwrap());
             let parse_and_bvh = started.elapsed().as_secs_f64();
             drop(black_box(world));
-            let flight = fly(path.to_str().unwrap(), stop, COMMUNICATION_STEP, repetitions);
+            let flight = fly(path.to_str().unwrap(), stop, COMMUNICATION_STEP, repetitions, true);
             CountRow {
                 pillars: count,
                 side,
@@ -464,7 +468,9 @@ The floor, in the same process: the hand-written f64 RK4 step of the plant (`ben
         .unwrap();
     }
     let f = &r.small_steps;
-    writeln!(s, "\nThe same {} s with doStep(h = 2 ms), one exchange per call as `closed_loop_step` in benches/fmu.rs: {:.2} µs per exchange, {:.1}x the floor.\n", f.simulated, f.us_per_exchange(), f.floor_ratio(r.floor_ns)).unwrap();
+    writeln!(s, "\n- The same {} s with doStep(h = 2 ms), one exchange per call as `closed_loop_step` in benches/fmu.rs: {:.2} µs per exchange, {:.1}x the floor.", f.simulated, f.us_per_exchange(), f.floor_ratio(r.floor_ns)).unwrap();
+    let f = &r.arrived;
+    writeln!(s, "- The same {} s with loop_walk off: the person arrives (about 30 s in) and stands, the drone holding by it, as in most of `closed_loop_step`'s samples: {:.2} µs per exchange, {:.1}x the floor.\n", f.simulated, f.us_per_exchange(), f.floor_ratio(r.floor_ns)).unwrap();
     writeln!(
         s,
         "## Against the obstacle count (forests at {DENSITY} /m², each flown {} s)\n",
@@ -512,10 +518,12 @@ pub fn run(options: &Options) -> Report {
     let lengths: Vec<Flight> = options
         .lengths()
         .into_iter()
-        .map(|(stop, repetitions)| fly("forest-sparse", stop, COMMUNICATION_STEP, repetitions))
+        .map(|(stop, repetitions)| fly("forest-sparse", stop, COMMUNICATION_STEP, repetitions, true))
         .collect();
     let (small_stop, small_reps) = options.lengths()[1];
-    let small_steps = fly("forest-sparse", small_stop, EXCHANGE, small_reps);
+    let small_steps = fly("forest-sparse", small_stop, EXCHANGE, small_reps, true);
+    let (arrived_stop, arrived_reps) = options.lengths()[2];
+    let arrived = fly("forest-sparse", arrived_stop, COMMUNICATION_STEP, arrived_reps, false);
     let counts = count_rows(options);
     let mut report = Report {
         quick: options.quick,
@@ -523,6 +531,7 @@ pub fn run(options: &Options) -> Report {
         floor_plan,
         lengths,
         small_steps,
+        arrived,
         counts,
         markdown: String::new(),
     };

@@ -41,6 +41,7 @@ fn quick_scaling_run_fills_both_tables() {
         check_flight(&format!("{} s", f.simulated), f, report.floor_ns);
     }
     check_flight("2 ms steps", &report.small_steps, report.floor_ns);
+    check_flight("loop_walk off", &report.arrived, report.floor_ns);
     let counts: Vec<usize> = report.counts.iter().map(|c| c.pillars).collect();
     assert_eq!(counts, scaling::COUNTS);
     for c in &report.counts {
