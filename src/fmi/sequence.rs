@@ -204,6 +204,9 @@ impl Op {
     ];
 }
 
+// one bit per mode in a u8
+const _: () = assert!(ALL.len() <= 8);
+
 /// [`allowed_modes`] for one version and interface type, as one bit per mode for each
 /// operation: an instance's call-sequence check is one table lookup.
 #[derive(Clone, Copy, Debug)]
@@ -219,9 +222,12 @@ impl SequenceTable {
         }))
     }
 
-    /// True when the standard allows `op` in `mode`.
+    /// True when the standard allows `op` in `mode` (false for an operation missing from
+    /// [`Op::ALL`]: a new operation is listed there too).
     pub fn allows(&self, op: Op, mode: Mode) -> bool {
-        self.0[op as usize] & 1 << mode.code() != 0
+        self.0
+            .get(op as usize)
+            .is_some_and(|modes| modes & 1 << mode.code() != 0)
     }
 }
 

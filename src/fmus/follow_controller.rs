@@ -157,7 +157,7 @@ fn discrete<T: Real>(store: &Store, reals: &[T]) -> Discrete {
         },
         memory: follow_state::memory(reals, V::COUNT, memory_count),
         memory_count,
-        trail: follow_state::trail(reals, V::COUNT, trail_count),
+        trail: follow_state::trail(reals, V::COUNT),
         trail_head: count(V::trail_head),
         trail_count,
         blocked: BlockedState {

@@ -720,16 +720,11 @@ pub fn memory<T: Real>(reals: &[T], base: usize, count: usize) -> [Remembered; M
 }
 
 /// The trail's slots read from the generated rows after the memory's (`base` as for
-/// [`memory`]): its first `count` crumbs, zeros beyond them.
-pub fn trail<T: Real>(reals: &[T], base: usize, count: usize) -> [[f64; 2]; TRAIL_CAPACITY] {
+/// [`memory`]): every slot, as [`view`] borrows them (the ring's head and count say which
+/// crumbs are live).
+pub fn trail<T: Real>(reals: &[T], base: usize) -> [[f64; 2]; TRAIL_CAPACITY] {
     let trail = base + 3 * MEMORY_CAPACITY;
-    std::array::from_fn(|k| {
-        if k < count {
-            [reals[trail + 2 * k].re(), reals[trail + 2 * k + 1].re()]
-        } else {
-            [0.0; 2]
-        }
-    })
+    std::array::from_fn(|k| [reals[trail + 2 * k].re(), reals[trail + 2 * k + 1].re()])
 }
 
 /// The live memory points and the trail borrowed from the generated rows (`rows`, all of them
@@ -754,7 +749,8 @@ pub fn view(
 }
 
 /// Writes the memory's live points and the trail's laid crumbs into the generated rows
-/// starting at `base` (the slots beyond the counts keep what they hold; they are never read).
+/// starting at `base` (the slots beyond the counts keep what they hold; the ring's head and
+/// count keep them out of every use).
 pub fn write(reals: &mut [f64], base: usize, d: &Discrete) {
     for (k, point) in d.memory.iter().enumerate().take(d.memory_count.min(MEMORY_CAPACITY)) {
         let slot = base + 3 * k;

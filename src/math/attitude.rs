@@ -9,6 +9,7 @@ use crate::model::Real;
 
 /// The rotation matrix of the quaternion `q`, normalized first (so a slightly drifted
 /// quaternion still gives an orthonormal matrix).
+#[inline]
 pub fn rotation_matrix<T: Real>(q: &Quaternion<T>) -> Matrix3<T> {
     let n = q.norm();
     let (w, x, y, z) = (q.w / n, q.i / n, q.j / n, q.k / n);
@@ -90,6 +91,7 @@ pub fn quaternion_from_euler<T: Real>(roll: T, pitch: T, yaw: T) -> Quaternion<T
 ///
 /// The second term is zero on the unit sphere and pulls a drifted quaternion back to it
 /// (Baumgarte-style), so the norm stays 1 under any integrator without renormalization events.
+#[inline]
 pub fn quaternion_derivative<T: Real>(q: &Quaternion<T>, omega_body: &Vector3<T>, k_norm: T) -> Quaternion<T> {
     let half = T::from(0.5);
     let rate = Quaternion::new(T::zero(), omega_body.x, omega_body.y, omega_body.z);

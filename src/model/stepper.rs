@@ -4,8 +4,10 @@
 use super::{CoSim, DynModel, ModelError, ModelInfo, Store};
 
 /// The RK4 integrator of one model's continuous states, with reusable buffers (no
-/// allocation per step). The buffers are a workspace, not state: every step overwrites them
-/// before reading them, so a copy only needs the same states and buffer sizes.
+/// allocation per step). Besides the workspace it remembers one thing about its last
+/// [`Rk4::integrate`]: where that started ([`Rk4::restore_start`]) and whether it ended finite
+/// ([`Rk4::states_finite`]), read by the caller right after it. A copy starts with no such
+/// memory (only the same states and buffer sizes).
 #[derive(Debug)]
 pub struct Rk4 {
     /// (state index, derivative index) pairs, as in [`ModelInfo::states`].
@@ -14,8 +16,8 @@ pub struct Rk4 {
     /// consecutive slots in the same order (the plant's do): the stages then run on slices.
     runs: Option<(usize, usize)>,
     x0: Vec<f64>,
-    /// The first three stages' derivatives (the last one is read where it was written).
-    k: [Vec<f64>; 3],
+    /// The stages' derivatives (on the runs path the last one is read where it was written).
+    k: [Vec<f64>; 4],
     /// The states at the start of the last [`Rk4::integrate`] when it took several substeps
     /// (with one, `x0` holds them already).
     start: Vec<f64>,
@@ -134,8 +136,11 @@ impl Rk4 {
                 }
             }
             None => {
-                for (i, &(s, d)) in states.iter().enumerate() {
-                    k[i] = reals[d];
+                // all derivatives first: a derivative may be another state (der(x) = v)
+                for (k, &(_, d)) in k.iter_mut().zip(states.iter()) {
+                    *k = reals[d];
+                }
+                for (i, &(s, _)) in states.iter().enumerate() {
                     reals[s] = x0[i] + a * k[i];
                 }
             }
@@ -145,21 +150,24 @@ impl Rk4 {
     /// After the last stage's derivatives (k3) were evaluated into `reals`: the states take
     /// the RK4 combination x0 + h/6 (k0 + 2 k1 + 2 k2 + k3). True when all are finite (checked
     /// as they are written).
-    fn finish(&self, reals: &mut [f64], h: f64) -> bool {
-        let [k0, k1, k2] = &self.k;
+    fn finish(&mut self, reals: &mut [f64], h: f64) -> bool {
+        let [k0, k1, k2, k3] = &mut self.k;
         let mut finite = true;
         match self.runs {
             Some(runs) => {
                 let (x, k3) = run_slices(reals, runs, self.x0.len());
-                let ks = k0.iter().zip(k1).zip(k2).zip(k3);
+                let ks = k0.iter().zip(k1.iter()).zip(k2.iter()).zip(k3);
                 for ((x, &x0), (((&k0, &k1), &k2), &k3)) in x.iter_mut().zip(&self.x0).zip(ks) {
                     *x = x0 + h / 6.0 * (k0 + 2.0 * k1 + 2.0 * k2 + k3);
                     finite &= x.is_finite();
                 }
             }
             None => {
-                for (i, &(s, d)) in self.states.iter().enumerate() {
-                    reals[s] = self.x0[i] + h / 6.0 * (k0[i] + 2.0 * k1[i] + 2.0 * k2[i] + reals[d]);
+                for (k, &(_, d)) in k3.iter_mut().zip(&self.states) {
+                    *k = reals[d];
+                }
+                for (i, &(s, _)) in self.states.iter().enumerate() {
+                    reals[s] = self.x0[i] + h / 6.0 * (k0[i] + 2.0 * k1[i] + 2.0 * k2[i] + k3[i]);
                     finite &= reals[s].is_finite();
                 }
             }
@@ -222,13 +230,15 @@ impl Rk4 {
 
 impl Rk4 {
     /// True when every state was finite at the end of the last step (checked as the last
-    /// stage wrote them).
+    /// stage wrote them, before that substep's event update, which only moves a state to a
+    /// finite value such as a touchdown's).
     pub fn states_finite(&self) -> bool {
         self.finite
     }
 
     /// Puts the states the last [`Rk4::integrate`] started from back into `reals` (a rejected
-    /// step changes nothing).
+    /// step changes nothing). Only meaningful right after that `integrate`, on the store it
+    /// integrated.
     pub fn restore_start(&self, reals: &mut [f64]) {
         let start = if self.substepped { &self.start } else { &self.x0 };
         for (&x, &(s, _)) in start.iter().zip(&self.states) {
@@ -330,6 +340,32 @@ mod tests {
             "{result:?}"
         );
         assert_eq!(store.reals[2], 0.0);
+    }
+
+    /// The general path (a derivative that is another state) gives classic RK4 on x'' = -x,
+    /// written out by hand.
+    #[test]
+    fn a_state_that_is_another_states_derivative_integrates_as_rk4() {
+        let info = ModelInfo::of::<super::super::testing::Oscillator>();
+        assert_eq!(info.states, vec![(2, 3), (3, 4)]);
+        let model = info.new_model();
+        let mut store = info.defaults();
+        let mut rk4 = Rk4::new(&info.states);
+        assert_eq!(rk4.runs, None);
+        let h = 0.1;
+        let f = |[x, v]: [f64; 2]| [v, -x];
+        let mut expected = [1.0, 0.0];
+        for _ in 0..10 {
+            let at = |s: [f64; 2], k: [f64; 2], a: f64| [s[0] + a * k[0], s[1] + a * k[1]];
+            let k0 = f(expected);
+            let k1 = f(at(expected, k0, 0.5 * h));
+            let k2 = f(at(expected, k1, 0.5 * h));
+            let k3 = f(at(expected, k2, h));
+            expected = std::array::from_fn(|i| expected[i] + h / 6.0 * (k0[i] + 2.0 * k1[i] + 2.0 * k2[i] + k3[i]));
+            rk4.integrate(model.as_ref(), &mut store, (h, h), false);
+            assert_eq!([store.reals[2], store.reals[3]], expected);
+        }
+        assert!((store.reals[2] - 1.0_f64.cos()).abs() < 1e-6);
     }
 
     #[test]

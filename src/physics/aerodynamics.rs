@@ -6,6 +6,7 @@ use crate::model::Real;
 
 /// Linear drag against the air-relative velocity, diagonal in the body frame:
 /// F = -R D R^T (v - v_wind), D = diag(drag) [N s/m].
+#[inline]
 pub fn body_drag_force<T: Real>(
     rotation: &Matrix3<T>,
     velocity: &Vector3<T>,
@@ -22,6 +23,7 @@ pub fn body_drag_force<T: Real>(
 /// rho the rotor radius, d the rotor spacing, z the height above the ground. The height is
 /// floored at rho (where the single-rotor term is already 1/16) so the factor stays finite
 /// and positive when the vehicle sits on the ground.
+#[inline]
 pub fn ground_effect_factor<T: Real>(height: T, rotor_radius: T, rotor_spacing: T) -> T {
     let z = height.max(rotor_radius);
     let rho2 = rotor_radius * rotor_radius;
@@ -37,6 +39,7 @@ pub fn ground_effect_factor<T: Real>(height: T, rotor_radius: T, rotor_spacing: 
 /// Ceiling effect (seed 001, after Sanchez-Cuevas, Heredia, Ollero 2017, k1 = 6.924,
 /// k2 = 3.782): T_ICE / T_OCE = 1 / (1 - (1/k1) (rho / (z + k2))^2), z the distance from the
 /// rotor plane to the ceiling (floored at 0).
+#[inline]
 pub fn ceiling_effect_factor<T: Real>(distance: T, rotor_radius: T, k1: T, k2: T) -> T {
     let z = distance.max(T::zero());
     T::one() / (T::one() - (rotor_radius / (z + k2)).powi(2) / k1)

@@ -98,6 +98,7 @@ impl RotorLayout {
     /// (0, 0, sum s_i k_m w_i^2), with s_i of [`Self::yaw_signs`]. "+": tau_x = l (T2 - T4),
     /// tau_y = l (T3 - T1); "x": tau_x = c ((T2 + T3) - (T1 + T4)), tau_y = c ((T3 + T4) -
     /// (T1 + T2)), c = l / sqrt(2).
+    #[inline]
     pub fn torques<T: Real>(self, thrusts: &[T; 4], speeds: &[T; 4], arm_length: T, k_m: T) -> Vector3<T> {
         let [t1, t2, t3, t4] = *thrusts;
         let [w1, w2, w3, w4] = *speeds;

@@ -67,6 +67,7 @@ pub struct QuadrotorResponse<T> {
 
 impl<T: Real> QuadrotorParams<T> {
     /// The plant's four rotors, their thrust scaled by `thrust_factor` (ground and ceiling effect).
+    #[inline]
     pub fn rotor_craft(&self, thrust_factor: T) -> RotorCraft<T> {
         RotorCraft {
             rotors: self.rotors,
@@ -80,6 +81,7 @@ impl<T: Real> QuadrotorParams<T> {
 }
 
 /// The aerodynamic thrust factor at height `z` (1 when both effects are off).
+#[inline]
 fn thrust_factor<T: Real>(p: &QuadrotorParams<T>, z: T) -> T {
     let mut factor = T::one();
     if p.ground_effect {

@@ -6,6 +6,7 @@ use crate::model::Real;
 
 /// Translational dynamics in the world frame: m p_ddot = T R e3 + F + m g, g = (0, 0, -g).
 /// `force` is the sum of every other world-frame force (drag, external).
+#[inline]
 pub fn linear_acceleration<T: Real>(
     mass: T,
     gravity: T,
@@ -18,6 +19,7 @@ pub fn linear_acceleration<T: Real>(
 }
 
 /// Euler's rotation equation with a diagonal inertia J: J w_dot = tau - w x (J w).
+#[inline]
 pub fn angular_acceleration<T: Real>(inertia: &Vector3<T>, body_rates: &Vector3<T>, torque: &Vector3<T>) -> Vector3<T> {
     let momentum = inertia.component_mul(body_rates);
     (torque - body_rates.cross(&momentum)).component_div(inertia)

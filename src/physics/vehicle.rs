@@ -58,6 +58,7 @@ impl<T: Real> Vehicle<T> for RotorCraft<T> {
     type Actuators = [T; 4];
 
     /// T = sum T_i, tau = sum r_i x (0, 0, T_i) + sum s_i k_m w_i^2 z (seed 000, "Actuation").
+    #[inline]
     fn forward(&self, speeds: &[T; 4]) -> Wrench<T> {
         let thrusts = speeds.map(|w| rotor_thrust(w, self.k_f, self.thrust_factor));
         Wrench {

@@ -77,10 +77,12 @@ impl Instance {
     }
 
     /// A continuous model's Co-Simulation step: RK4 on the store itself. An integration
-    /// changes only the states, the time and (with state events, through the event update
-    /// after each substep) the discrete Boolean variables, so a rejected step (a result that is
-    /// not finite) puts those back: the states from the integrator's own copy of its start,
-    /// the flags from a copy of the few the event update may set.
+    /// changes the states, the time, the calculated values its stages wrote and (with state
+    /// events, through the event update after each substep) the discrete Boolean variables,
+    /// so a rejected step (a result that is not finite) puts the states back from the
+    /// integrator's own copy of its start and the flags from a copy of the few the event
+    /// update may set, then recomputes the calculated values. (An integrated model's event
+    /// update may change only its states and Boolean discrete variables, as the plant's does.)
     fn step_in_place(&mut self, current: f64, h: f64) -> Outcome {
         let now = self.store.time();
         let events = !self.info.event_indicators.is_empty();
@@ -115,6 +117,9 @@ impl Instance {
                 }
             }
             self.store.set_time(now);
+            // the stages wrote into the store's derivatives and outputs: recompute them at the
+            // restored start, so what a later read or FMU-state capture sees is the start's
+            self.update();
         }
         stepped.map_err(|e| self.failed_step(current, h, &e, now))?;
         match non_finite {
@@ -204,6 +209,11 @@ mod tests {
 
     /// A Co-Simulation instance of `info`, initialized, with logging off.
     fn initialized(info: &'static ModelInfo) -> Instance {
+        stepping_with(info, |_| {})
+    }
+
+    /// The same, with `set` applied to the start values before the initialization ends.
+    fn stepping_with(info: &'static ModelInfo, set: impl FnOnce(&mut crate::model::Store)) -> Instance {
         let logger = Logger::new(
             Callback::Fmi3 {
                 log_message: None,
@@ -213,6 +223,7 @@ mod tests {
             false,
         );
         let mut instance = Instance::new(info, Version::Fmi3, Interface::CoSimulation, "test", logger, None);
+        set(&mut instance.store);
         instance.setup_experiment(0.0, None, None).unwrap();
         instance.exit_initialization().unwrap();
         instance
@@ -250,6 +261,42 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// A plant resting on the ground with its rotors stopped and commanded to full speed, at
+    /// an internal step of 0.1 s (unstable for the motor lag and a drag of 1000 N s/m): it
+    /// lifts off in the first substep, and a long step then overflows. The rejected step puts
+    /// back the states, the on-ground flag, and every calculated value as evaluated at the start.
+    #[test]
+    fn a_rejected_step_puts_back_the_flags_and_the_calculated_values() {
+        let info = crate::fmus::by_identifier("Quadrotor").unwrap();
+        let index = |name: &str| info.variables.iter().position(|v| v.name == name).unwrap();
+        let grounded = || {
+            let mut instance = stepping_with(info, |store| {
+                store.reals[1] = 0.1;
+                store.reals[index("drag_x")] = 1e3;
+                store.reals[index("z")] = 0.0;
+                for k in 1..=4 {
+                    store.reals[index(&format!("rotor_speed_{k}"))] = 0.0;
+                    store.reals[index(&format!("rotor_speed_cmd_{k}"))] = 1100.0;
+                }
+            });
+            instance.store.reals[index("wind_x")] = 10.0;
+            instance
+        };
+        let on_ground = index("on_ground");
+        let mut short = grounded();
+        assert!(short.store.booleans[on_ground], "it starts on the ground");
+        assert_eq!(short.do_step(0.0, 0.1), Ok(Status::OK));
+        assert!(!short.store.booleans[on_ground], "one substep lifts it off");
+        let mut long = grounded();
+        let mut expected = long.store.clone();
+        info.evaluate(long.model.as_ref(), &mut expected);
+        let refused = long.do_step(0.0, 10.0).unwrap_err();
+        assert!(refused.contains("non-finite"), "{refused}");
+        assert!(long.store.booleans[on_ground]);
+        assert!(long.store.reals.iter().all(|x| x.is_finite()));
+        assert_eq!(long.store.reals, expected.reals);
     }
 
     #[test]
