@@ -5,18 +5,11 @@
 //! norm stabilization, the same equations as `physics::quadrotor_response`.
 //! `tests/floor.rs` holds it equal to the model at random states.
 
-/// The airframe constants the floor uses.
+/// The airframe constants the floor uses: the airframe preset itself, gravity and the
+/// quaternion norm gain.
 #[derive(Clone, Copy, Debug)]
 pub struct FloorPlant {
-    pub mass: f64,
-    pub inertia: [f64; 3],
-    pub arm_length: f64,
-    pub k_f: f64,
-    pub k_m: f64,
-    pub tau_motor: f64,
-    pub w_min: f64,
-    pub w_max: f64,
-    pub drag: [f64; 3],
+    pub airframe: quadfmu::physics::airframe::Airframe,
     pub gravity: f64,
     pub k_norm: f64,
 }
@@ -24,17 +17,8 @@ pub struct FloorPlant {
 impl FloorPlant {
     /// The Quadrotor FMU's default airframe (the Iris, standard gravity, k_norm = 1).
     pub fn iris() -> Self {
-        let a = quadfmu::physics::airframe::Airframe::IRIS;
         Self {
-            mass: a.mass,
-            inertia: a.inertia,
-            arm_length: a.arm_length,
-            k_f: a.k_f,
-            k_m: a.k_m,
-            tau_motor: a.tau_motor,
-            w_min: a.w_min,
-            w_max: a.w_max,
-            drag: a.drag,
+            airframe: quadfmu::physics::airframe::Airframe::IRIS,
             gravity: quadfmu::physics::airframe::STANDARD_GRAVITY,
             k_norm: 1.0,
         }
@@ -46,6 +30,7 @@ pub type State = [f64; 17];
 
 /// The right-hand side.
 pub fn derivative(p: &FloorPlant, s: &State, command: &[f64; 4]) -> State {
+    let af = &p.airframe;
     let [_, _, _, vx, vy, vz, qw, qx, qy, qz, wx, wy, wz, w1, w2, w3, w4] = *s;
     // rotation body -> world from the normalized quaternion
     let n = (qw * qw + qx * qx + qy * qy + qz * qz).sqrt();
@@ -67,27 +52,27 @@ pub fn derivative(p: &FloorPlant, s: &State, command: &[f64; 4]) -> State {
             1.0 - 2.0 * (b * b + c * c),
         ],
     ];
-    let thrusts = [w1, w2, w3, w4].map(|w| p.k_f * w * w);
+    let thrusts = [w1, w2, w3, w4].map(|w| af.k_f * w * w);
     let thrust = thrusts[0] + thrusts[1] + thrusts[2] + thrusts[3];
     let torque = [
-        p.arm_length * (thrusts[1] - thrusts[3]),
-        p.arm_length * (thrusts[2] - thrusts[0]),
-        p.k_m * (w1 * w1 - w2 * w2 + w3 * w3 - w4 * w4),
+        af.arm_length * (thrusts[1] - thrusts[3]),
+        af.arm_length * (thrusts[2] - thrusts[0]),
+        af.k_m * (w1 * w1 - w2 * w2 + w3 * w3 - w4 * w4),
     ];
     // linear drag in the body frame: F = -R (drag .* (R^T v))
     let v = [vx, vy, vz];
     let body: [f64; 3] = std::array::from_fn(|j| r[0][j] * v[0] + r[1][j] * v[1] + r[2][j] * v[2]);
-    let drag_body: [f64; 3] = std::array::from_fn(|j| body[j] * p.drag[j]);
+    let drag_body: [f64; 3] = std::array::from_fn(|j| body[j] * af.drag[j]);
     let force: [f64; 3] =
         std::array::from_fn(|i| -(r[i][0] * drag_body[0] + r[i][1] * drag_body[1] + r[i][2] * drag_body[2]));
-    let accel: [f64; 3] = std::array::from_fn(|i| (r[i][2] * thrust + force[i]) / p.mass);
+    let accel: [f64; 3] = std::array::from_fn(|i| (r[i][2] * thrust + force[i]) / af.mass);
     // Euler: J w_dot = tau - w x J w
-    let j = p.inertia;
+    let j = af.inertia;
     let h = [j[0] * wx, j[1] * wy, j[2] * wz];
     let gyro = [wy * h[2] - wz * h[1], wz * h[0] - wx * h[2], wx * h[1] - wy * h[0]];
     // q_dot = q (0, w) / 2 + k_norm (1 - |q|^2) q
     let k = p.k_norm * (1.0 - (qw * qw + qx * qx + qy * qy + qz * qz));
-    let lag = |w: f64, cmd: f64| (cmd.max(p.w_min).min(p.w_max) - w) / p.tau_motor;
+    let lag = |w: f64, cmd: f64| (cmd.max(af.w_min).min(af.w_max) - w) / af.tau_motor;
     [
         vx,
         vy,

@@ -9,7 +9,7 @@ use super::erased::DynModel;
 use super::store::Store;
 use super::structure::{ProbeSpec, Structure};
 use super::token::interface_token;
-use super::variables::{Causality, DefaultExperiment, Variable};
+use super::variables::{Causality, DefaultExperiment, Kind, Variable};
 
 /// Everything static about one model: its table, token, states and structure.
 pub struct ModelInfo {
@@ -41,6 +41,9 @@ pub struct ModelInfo {
     pub parameters_reach_all_outputs: bool,
     /// See [`Model::event_indicators`].
     pub event_indicators: Vec<usize>,
+    /// The Boolean variables a model's own update may change (neither parameters nor inputs:
+    /// the plant's `on_ground`), kept aside by a Co-Simulation step that may be rejected.
+    pub discrete_flags: Vec<usize>,
     structure: OnceLock<Structure>,
 }
 
@@ -63,6 +66,15 @@ impl ModelInfo {
             .iter()
             .enumerate()
             .filter_map(|(i, v)| v.derivative_of().map(|state| (state, i)))
+            .collect();
+        let discrete_flags = variables
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| {
+                matches!(v.kind, Kind::Boolean { .. })
+                    && !matches!(v.causality, Causality::Parameter | Causality::Input)
+            })
+            .map(|(i, _)| i)
             .collect();
         let inputs = variables
             .iter()
@@ -89,6 +101,7 @@ impl ModelInfo {
             symmetric_unknowns: M::symmetric_unknowns(),
             parameters_reach_all_outputs: M::parameters_reach_all_outputs(),
             event_indicators: M::event_indicators(),
+            discrete_flags,
             structure: OnceLock::new(),
         }
     }

@@ -89,7 +89,7 @@ impl Instance {
         if events {
             self.flag_backup.clear();
             self.flag_backup
-                .extend(self.discrete_flags.iter().map(|&i| self.store.booleans[i]));
+                .extend(self.info.discrete_flags.iter().map(|&i| self.store.booleans[i]));
         }
         let stepped = cs_step(
             self.model.as_mut(),
@@ -112,7 +112,7 @@ impl Instance {
         if stepped.is_err() || non_finite.is_some() {
             self.rk4.restore_start(&mut self.store.reals);
             if events {
-                for (&i, &flag) in self.discrete_flags.iter().zip(&self.flag_backup) {
+                for (&i, &flag) in self.info.discrete_flags.iter().zip(&self.flag_backup) {
                     self.store.booleans[i] = flag;
                 }
             }

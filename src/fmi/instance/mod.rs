@@ -17,7 +17,7 @@ use super::logger::{Category, Logger};
 use super::sequence::{Mode, Op, SequenceTable};
 use super::types::{Interface, Status, Version};
 use crate::model::stepper::Rk4;
-use crate::model::{Causality, Context, DynModel, Kind, ModelInfo, Store, Variable};
+use crate::model::{Context, DynModel, ModelInfo, Store};
 pub use values::TypeTag;
 use values::ValueCheck;
 
@@ -30,18 +30,6 @@ pub type Outcome<T = ()> = Result<T, Rejection>;
 /// The tolerance for comparing the importer's time with ours.
 fn time_tolerance(t: f64) -> f64 {
     1e-9 * t.abs().max(1.0)
-}
-
-/// The Boolean variables a model's own update may change: neither parameters nor inputs.
-fn discrete_flags(variables: &[Variable]) -> Vec<usize> {
-    variables
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| {
-            matches!(v.kind, Kind::Boolean { .. }) && !matches!(v.causality, Causality::Parameter | Causality::Input)
-        })
-        .map(|(i, _)| i)
-        .collect()
 }
 
 /// Everything an instance holds.
@@ -68,10 +56,8 @@ pub struct Instance {
     scratch: Store,
     /// The states before an ME event update (to tell whether it changed one).
     state_backup: Vec<f64>,
-    /// The Boolean variables an event update may set (neither parameters nor inputs: the
-    /// plant's `on_ground`), and their values before an in-place step of a model with state
-    /// events.
-    discrete_flags: Vec<usize>,
+    /// The values of [`ModelInfo::discrete_flags`] before an in-place step of a model with
+    /// state events.
     flag_backup: Vec<bool>,
     /// [`ValueCheck`] of every variable.
     checks: Vec<ValueCheck>,
@@ -114,7 +100,6 @@ impl Instance {
             rk4,
             scratch: store_copy,
             state_backup: Vec::with_capacity(info.states.len()),
-            discrete_flags: discrete_flags(&info.variables),
             flag_backup: Vec::with_capacity(info.variables.len()),
             checks: info.variables.iter().map(ValueCheck::of).collect(),
             settable: (None, Vec::new()),
