@@ -20,7 +20,7 @@ from ctypes import byref, c_bool, c_double, c_size_t, c_ubyte, c_void_p, create_
 
 import pytest
 
-from corpus import ERROR, OK, Case, call, do_step, get_real, reals, run, set_real, set_string, vrs
+from corpus import ERROR, OK, WARNING, Case, call, do_step, get_real, reals, run, set_real, set_string, vrs
 from harness import Fmu, manifest
 
 
@@ -256,6 +256,33 @@ def _cases() -> list[Case]:
         add(Case(f"{model} {version}: a resealed CS blob in mode {words}", model, version, "CoSimulation", "initialized",
                  lambda f, c=code: deserialize(f, resealed(blob := state_blob(f.md.modelName, f.version), mode_offset(blob),
                                                             bytes([c]))), ERROR, (words, "never in")))
+    # the tracking family (every *Tracker of the manifest): its own parameters and inputs
+    trackers = [e.identifier for e in manifest() if e.identifier.endswith("Tracker")]
+    assert trackers
+    for k, model in enumerate(trackers):
+        version = ("fmi3", "fmi2")[k % 2]
+
+        def w_max_below_w_min(f):
+            assert set_real(f, "w_max", 0.0) == OK
+            return exit_initialization(f)
+
+        def repair_w_max(f):
+            assert set_real(f, "w_max", 1100.0) == OK
+            f.fmu.exitInitializationMode()
+
+        add(Case(f"{model} {version}: w_max not above w_min", model, version, "CoSimulation", "instantiated",
+                 w_max_below_w_min, ERROR, ("w_max", "must exceed"), repair=repair_w_max))
+        add(Case(f"{model} {version}: a layout that is not + or x", model, version, "ModelExchange", "instantiated",
+                 lambda f: (set_string(f, "layout", "h"), exit_initialization(f))[1], ERROR, ("layout",),
+                 repair=lambda f: (set_string(f, "layout", "x"), f.fmu.exitInitializationMode())))
+
+        def zero_attitude(f):
+            for name in ("qw", "qx", "qy", "qz"):
+                assert set_real(f, name, 0.0) == OK
+            return do_step(f, 0.0, 0.01)
+
+        add(Case(f"{model} {version}: a zero attitude quaternion is read as level", model, version, "CoSimulation",
+                 "initialized", zero_attitude, WARNING, ("not a rotation", "level")))
     return cases
 
 

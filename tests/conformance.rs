@@ -194,13 +194,7 @@ fn in_state(model: &'static str, co_simulation: bool, state: State) -> Fmu3 {
 #[test]
 fn every_function_is_refused_exactly_where_the_state_machine_forbids_it() {
     let mut checked = 0;
-    for model in [
-        "Quadrotor",
-        "ProximitySensors",
-        "PersonTarget",
-        "FollowController",
-        "PersonFollowing",
-    ] {
+    for model in common::models() {
         let info = by_identifier(model).unwrap();
         for co_simulation in [false, true] {
             if !co_simulation && !info.model_exchange {

@@ -363,7 +363,7 @@ proptest! {
 
     #[test]
     fn random_call_sequences_never_panic_or_return_garbage(
-        model in 0..5usize,
+        model in 0..60usize,
         co_simulation in any::<bool>(),
         calls in proptest::collection::vec(call(), 1..40),
     ) {
@@ -375,7 +375,7 @@ proptest! {
 
     #[test]
     fn sequences_that_initialize_first_reach_deep_states(
-        model in 0..5usize,
+        model in 0..60usize,
         calls in proptest::collection::vec(call(), 1..40),
     ) {
         let mut all = vec![Call::Enter(0.0, None), Call::Exit];

@@ -245,7 +245,11 @@ fn every_edited_and_resealed_field_is_refused_or_replays() {
 /// restores to exactly the state that setting those values gives.
 #[test]
 fn an_admissible_edit_before_initialization_replays_through_the_setters() {
-    for model in ["Quadrotor", "FollowController", "ProximitySensors"] {
+    let trackers = common::models().into_iter().filter(|m| m.ends_with("Tracker"));
+    for model in ["Quadrotor", "FollowController", "ProximitySensors"]
+        .into_iter()
+        .chain(trackers)
+    {
         let fmu = Fmu3::of(model, true);
         let good = serialize(&fmu);
         let at = layout(&good);

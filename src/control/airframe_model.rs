@@ -4,7 +4,7 @@
 
 use nalgebra::Vector3;
 
-use crate::model::{Real, Variable};
+use crate::model::{ModelError, Real, Variable};
 use crate::physics::airframe::{Airframe, STANDARD_GRAVITY};
 use crate::physics::layout::RotorLayout;
 use crate::physics::vehicle::RotorCraft;
@@ -43,5 +43,20 @@ impl<T: Real> AirframeModel<T> {
     /// The diagonal inertia (Ixx, Iyy, Izz) [kg m^2].
     pub fn inertia(&self) -> Vector3<T> {
         Vector3::new(self.Ixx, self.Iyy, self.Izz)
+    }
+}
+
+impl AirframeModel<f64> {
+    /// Refuses an empty rotor speed range (w_max must exceed w_min), the relation between
+    /// these parameters that their own bounds cannot express.
+    pub fn check(&self) -> Result<(), ModelError> {
+        if self.w_max <= self.w_min {
+            return Err(ModelError::invalid(
+                "w_max",
+                self.w_max,
+                format!("must exceed w_min = {:?}", self.w_min),
+            ));
+        }
+        Ok(())
     }
 }

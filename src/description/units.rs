@@ -80,6 +80,14 @@ pub fn unit_definitions() -> &'static [UnitDefinition] {
             display: &[],
         },
         UnitDefinition {
+            name: "m/s3",
+            kg: 0,
+            m: 1,
+            s: -3,
+            rad: 0,
+            display: &[],
+        },
+        UnitDefinition {
             name: "kg",
             kg: 1,
             m: 0,

@@ -305,14 +305,7 @@ impl Model for FollowController {
                 format!("must exceed d_full = {:?}", field.d_full),
             ));
         }
-        if airframe.w_max <= airframe.w_min {
-            return Err(ModelError::invalid(
-                "w_max",
-                airframe.w_max,
-                format!("must exceed w_min = {:?}", airframe.w_min),
-            ));
-        }
-        Ok(())
+        airframe.check()
     }
 
     fn initialize(&mut self, store: &mut Store, _context: &Context) -> Result<(), ModelError> {

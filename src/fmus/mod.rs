@@ -2,6 +2,7 @@
 //! the single shared library serves every FMU and picks the model by instantiation token.
 #![forbid(unsafe_code)]
 
+pub mod cascade_tracker;
 pub mod follow_controller;
 mod follow_state;
 pub mod person_following;
@@ -9,6 +10,8 @@ pub mod person_target;
 pub mod ports;
 pub mod proximity_sensors;
 pub mod quadrotor;
+pub mod tracker;
+pub mod tracking_ports;
 pub mod wiring;
 
 use std::sync::OnceLock;
@@ -28,6 +31,7 @@ pub fn registry() -> &'static [ModelInfo] {
             ModelInfo::of::<person_target::PersonTarget>(),
             ModelInfo::of::<follow_controller::FollowController>(),
             ModelInfo::of::<person_following::PersonFollowing>(),
+            ModelInfo::of::<cascade_tracker::CascadeTracker>(),
         ]
     })
 }

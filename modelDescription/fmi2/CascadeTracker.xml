@@ -1,0 +1,395 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="CascadeTracker" guid="{b811aea2-8416-0cff-8ba9-596e6769c832}" description="Tracking law (seed 000&apos;s cascade: heading-frame position PD, altitude PID with anti-windup, attitude and yaw PDs, priority mixer) on the tracking family&apos;s interface: reference and vehicle state in, rotor speed commands out" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="CascadeTracker" completedIntegratorStepNotNeeded="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="CascadeTracker" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <UnitDefinitions>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="N.s2/rad2">
+      <BaseUnit kg="1" m="1" rad="-2"/>
+    </Unit>
+    <Unit name="N.m.s2/rad2">
+      <BaseUnit kg="1" m="2" rad="-2"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s3">
+      <BaseUnit m="1" s="-3"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="1/s2">
+      <BaseUnit s="-2"/>
+    </Unit>
+    <Unit name="1/s3">
+      <BaseUnit s="-3"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="m.s">
+      <BaseUnit m="1" s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Mode changes, initialization and event handling"/>
+    <Category name="logStatusWarning" description="Calls that return Warning"/>
+    <Category name="logStatusError" description="Calls that return Error or Fatal, with the reason"/>
+    <Category name="logAll" description="Every call, with its arguments"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="10.0" tolerance="1e-8" stepSize="0.002"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="internal_step" valueReference="1" description="Co-Simulation: fixed step of the internal RK4 solver (ignored in Model Exchange, and by sampled models, which step at their sample period)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-6" max="0.1" start="0.001"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="mass" valueReference="2" description="Vehicle mass (Quadrotor default)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.001" max="1000.0" start="1.5"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="g" valueReference="3" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" max="100.0" start="9.80665"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="Ixx" valueReference="4" description="Inertia about body x (Quadrotor default)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1000.0" start="0.029125"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="Iyy" valueReference="5" description="Inertia about body y (Quadrotor default)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1000.0" start="0.029125"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="Izz" valueReference="6" description="Inertia about body z (Quadrotor default)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1000.0" start="0.055225"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="arm_length" valueReference="7" description="Arm length l of the mixer (Quadrotor default)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10.0" start="0.255"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="k_f" valueReference="8" description="Rotor thrust coefficient (Quadrotor default)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s2/rad2" min="1e-12" max="1.0" start="5.84e-6"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="k_m" valueReference="9" description="Rotor drag-torque coefficient (Quadrotor default)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s2/rad2" min="0.0" max="1.0" start="3.5039999999999996e-7"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="w_min" valueReference="10" description="Minimum rotor speed command (Quadrotor default)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" max="100000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="w_max" valueReference="11" description="Maximum rotor speed command (Quadrotor default)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" max="100000.0" start="1100.0"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="sample_period" valueReference="12" description="Co-Simulation: the law samples its inputs and steps its states (forward Euler) every sample_period; the outputs always follow the current inputs. Model Exchange: continuous" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-5" max="1.0" start="0.002"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="layout" valueReference="13" description="Rotor layout of the mixer: &apos;+&apos; (rotor 1 on the nose, seed 000) or &apos;x&apos; (rotor 1 front-right, 45 deg off the nose); rotors count counter-clockwise seen from above; must be the plant&apos;s" causality="parameter" variability="fixed" initial="exact">
+      <String start="+"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="rotor_1_clockwise" valueReference="14" description="Mixer: rotors 1 and 3 spin clockwise seen from above, 2 and 4 counter-clockwise; false: the other way round; must be the plant&apos;s" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="ref_x" valueReference="15" description="Reference position, world ENU x (east); from the reference source (mission or guidance), finite" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="ref_y" valueReference="16" description="Reference position, world ENU y (north); from the reference source (mission or guidance), finite" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="ref_z" valueReference="17" description="Reference position, world ENU z (up); from the reference source (mission or guidance), finite" causality="input" variability="continuous">
+      <Real unit="m" start="1.5"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="ref_vx" valueReference="18" description="Reference velocity, world ENU x; from the reference source (mission or guidance), finite" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="ref_vy" valueReference="19" description="Reference velocity, world ENU y; from the reference source (mission or guidance), finite" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="ref_vz" valueReference="20" description="Reference velocity, world ENU z; from the reference source (mission or guidance), finite" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="ref_ax" valueReference="21" description="Reference acceleration (feed-forward), world ENU x; from the reference source (mission or guidance), finite" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="ref_ay" valueReference="22" description="Reference acceleration (feed-forward), world ENU y; from the reference source (mission or guidance), finite" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="ref_az" valueReference="23" description="Reference acceleration (feed-forward), world ENU z; from the reference source (mission or guidance), finite" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="ref_jx" valueReference="24" description="Reference jerk, world ENU x (optional: leave 0 when the source has none); from the reference source (mission or guidance), finite" causality="input" variability="continuous">
+      <Real unit="m/s3" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="ref_jy" valueReference="25" description="Reference jerk, world ENU y (optional: leave 0 when the source has none); from the reference source (mission or guidance), finite" causality="input" variability="continuous">
+      <Real unit="m/s3" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="ref_jz" valueReference="26" description="Reference jerk, world ENU z (optional: leave 0 when the source has none); from the reference source (mission or guidance), finite" causality="input" variability="continuous">
+      <Real unit="m/s3" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="ref_yaw" valueReference="27" description="Reference heading: the ZYX yaw, counter-clockwise from world x (east) seen from above; from the reference source (mission or guidance), finite" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="ref_yaw_rate" valueReference="28" description="Rate of ref_yaw; from the reference source (mission or guidance), finite" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="x" valueReference="29" description="Vehicle position, world ENU x (east) (Quadrotor.x)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="y" valueReference="30" description="Vehicle position, world ENU y (north) (Quadrotor.y)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="z" valueReference="31" description="Vehicle position, world ENU z (up) (Quadrotor.z)" causality="input" variability="continuous">
+      <Real unit="m" start="1.5"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="vx" valueReference="32" description="Vehicle velocity, world ENU x (Quadrotor.vx)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="vy" valueReference="33" description="Vehicle velocity, world ENU y (Quadrotor.vy)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="vz" valueReference="34" description="Vehicle velocity, world ENU z (Quadrotor.vz)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="qw" valueReference="35" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component w (Quadrotor.qw)" causality="input" variability="continuous">
+      <Real unit="1" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="qx" valueReference="36" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component x (Quadrotor.qx)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="qy" valueReference="37" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component y (Quadrotor.qy)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="qz" valueReference="38" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component z (Quadrotor.qz)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="p" valueReference="39" description="Angular rate about body FLU x (forward, roll rate), in the body frame (Quadrotor.p)" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="q" valueReference="40" description="Angular rate about body FLU y (left, pitch rate), in the body frame (Quadrotor.q)" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="r" valueReference="41" description="Angular rate about body FLU z (up, yaw rate), in the body frame (Quadrotor.r)" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="rotor_speed_cmd_1" valueReference="42" description="Speed command of rotor 1 (&apos;+&apos;: front, body (+l, 0, 0); &apos;x&apos;: front-right, body (+c, -c, 0), c = l/sqrt(2); spins clockwise seen from above, the other way when rotor_1_clockwise = false; the plant&apos;s layout and spins must match this controller&apos;s)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="rotor_speed_cmd_2" valueReference="43" description="Speed command of rotor 2 (&apos;+&apos;: left, body (0, +l, 0); &apos;x&apos;: front-left, body (+c, +c, 0), c = l/sqrt(2); spins counter-clockwise seen from above, the other way when rotor_1_clockwise = false; the plant&apos;s layout and spins must match this controller&apos;s)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="rotor_speed_cmd_3" valueReference="44" description="Speed command of rotor 3 (&apos;+&apos;: back, body (-l, 0, 0); &apos;x&apos;: back-left, body (-c, +c, 0), c = l/sqrt(2); spins clockwise seen from above, the other way when rotor_1_clockwise = false; the plant&apos;s layout and spins must match this controller&apos;s)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="rotor_speed_cmd_4" valueReference="45" description="Speed command of rotor 4 (&apos;+&apos;: right, body (0, -l, 0); &apos;x&apos;: back-right, body (-c, -c, 0), c = l/sqrt(2); spins counter-clockwise seen from above, the other way when rotor_1_clockwise = false; the plant&apos;s layout and spins must match this controller&apos;s)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="thrust_cmd" valueReference="46" description="Collective thrust command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="torque_x" valueReference="47" description="Roll torque command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="torque_y" valueReference="48" description="Pitch torque command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="torque_z" valueReference="49" description="Yaw torque command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="roll_des" valueReference="50" description="Desired roll (ZYX) of the law&apos;s attitude command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="pitch_des" valueReference="51" description="Desired pitch (ZYX) of the law&apos;s attitude command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="yaw_des" valueReference="52" description="Desired yaw (ZYX) of the law&apos;s attitude command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="error_x" valueReference="53" description="Position error ref_x - x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="error_y" valueReference="54" description="Position error ref_y - y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="error_z" valueReference="55" description="Position error ref_z - z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="kp_z" valueReference="56" description="Altitude P gain [m/s^2 per m]: with kd_z a 3 rad/s, 0.9-damped vertical loop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0.0" max="10000.0" start="9.0"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="ki_z" valueReference="57" description="Altitude I gain [m/s^2 per m s]: removes the hover thrust error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s3" min="0.0" max="10000.0" start="2.0"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="kd_z" valueReference="58" description="Altitude D gain [m/s^2 per m/s] on the vertical velocity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="10000.0" start="5.4"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="integral_limit" valueReference="59" description="Anti-windup: bound of the altitude integral" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m.s" min="0.0" max="10000.0" start="2.0"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="kp_xy" valueReference="60" description="Horizontal P gain: a 1.5 rad/s outer loop, well below the attitude loop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0.0" max="10000.0" start="2.25"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="kd_xy" valueReference="61" description="Horizontal D gain on the velocity error (0.9 damping)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="10000.0" start="2.7"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="max_tilt" valueReference="62" description="Tilt limit of the desired roll and pitch (20 deg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="0.0" max="1.2" start="0.35"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="error_max" valueReference="63" description="Bound of the horizontal position error before the avoidance force is added (lets the field outweigh a distant setpoint)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="1000.0" start="2.0"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="kp_att" valueReference="64" description="Roll/pitch P gain [rad/s^2 per rad]: a 12 rad/s inner loop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0.0" max="1000000.0" start="150.0"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="kd_att" valueReference="65" description="Roll/pitch D gain on the body rate (0.8 damping)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="100000.0" start="20.0"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="kp_yaw" valueReference="66" description="Yaw P gain on the wrapped heading error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0.0" max="1000000.0" start="9.0"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="kd_yaw" valueReference="67" description="Yaw D gain on the yaw rate error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="100000.0" start="6.0"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="yaw_accel_max" valueReference="68" description="Bound of the yaw acceleration the heading PD asks for [rad/s^2]: 4 rad/s^2 is 0.22 N.m on the Iris, a quarter of its yaw authority at hover, so a sharp turn of the heading does not run rotors at their limit" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0.0" max="1000000.0" start="4.0"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="altitude_integral" valueReference="69" description="State: integral of the altitude error" causality="local" variability="continuous" initial="exact">
+      <Real unit="m.s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="der(altitude_integral)" valueReference="70" description="Altitude error (anti-windup applied)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m" derivative="70"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="43" dependencies="16 17 18 19 20 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 70"/>
+      <Unknown index="44" dependencies="16 17 18 19 20 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 70"/>
+      <Unknown index="45" dependencies="16 17 18 19 20 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 70"/>
+      <Unknown index="46" dependencies="16 17 18 19 20 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 70"/>
+      <Unknown index="47" dependencies="18 32 35 36 37 38 39 70"/>
+      <Unknown index="48" dependencies="16 17 19 20 30 31 33 34 36 37 38 39 40"/>
+      <Unknown index="49" dependencies="16 17 19 20 30 31 33 34 36 37 38 39 41"/>
+      <Unknown index="50" dependencies="28 29 36 37 38 39 42"/>
+      <Unknown index="51" dependencies="16 17 19 20 30 31 33 34 36 37 38 39"/>
+      <Unknown index="52" dependencies="16 17 19 20 30 31 33 34 36 37 38 39"/>
+      <Unknown index="53" dependencies="28"/>
+      <Unknown index="54" dependencies="16 30"/>
+      <Unknown index="55" dependencies="17 31"/>
+      <Unknown index="56" dependencies="18 32"/>
+    </Outputs>
+    <Derivatives>
+      <Unknown index="71" dependencies="18 32"/>
+    </Derivatives>
+    <InitialUnknowns>
+      <Unknown index="43" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 59 61 62 63 64 65 66 67 68 69 70"/>
+      <Unknown index="44" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 59 61 62 63 64 65 66 67 68 69 70"/>
+      <Unknown index="45" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 59 61 62 63 64 65 66 67 68 69 70"/>
+      <Unknown index="46" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 59 61 62 63 64 65 66 67 68 69 70"/>
+      <Unknown index="47" dependencies="3 4 9 11 12 14 18 32 35 36 37 38 39 57 58 59 70"/>
+      <Unknown index="48" dependencies="4 5 14 16 17 19 20 30 31 33 34 36 37 38 39 40 61 62 63 64 65 66"/>
+      <Unknown index="49" dependencies="4 6 14 16 17 19 20 30 31 33 34 36 37 38 39 41 61 62 63 64 65 66"/>
+      <Unknown index="50" dependencies="7 14 28 29 36 37 38 39 42 67 68 69"/>
+      <Unknown index="51" dependencies="4 14 16 17 19 20 30 31 33 34 36 37 38 39 61 62 63 64"/>
+      <Unknown index="52" dependencies="4 14 16 17 19 20 30 31 33 34 36 37 38 39 61 62 63 64"/>
+      <Unknown index="53" dependencies="14 28"/>
+      <Unknown index="54" dependencies="14 16 30"/>
+      <Unknown index="55" dependencies="14 17 31"/>
+      <Unknown index="56" dependencies="14 18 32"/>
+      <Unknown index="71" dependencies="14 18 32"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,178 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="CascadeTracker" instantiationToken="{b811aea2-8416-0cff-8ba9-596e6769c832}" description="Tracking law (seed 000&apos;s cascade: heading-frame position PD, altitude PID with anti-windup, attitude and yaw PDs, priority mixer) on the tracking family&apos;s interface: reference and vehicle state in, rotor speed commands out" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
+  <ModelExchange modelIdentifier="CascadeTracker" needsCompletedIntegratorStep="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>
+  <CoSimulation modelIdentifier="CascadeTracker" canHandleVariableCommunicationStepSize="true" hasEventMode="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>
+  <UnitDefinitions>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="N.s2/rad2">
+      <BaseUnit kg="1" m="1" rad="-2"/>
+    </Unit>
+    <Unit name="N.m.s2/rad2">
+      <BaseUnit kg="1" m="2" rad="-2"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s3">
+      <BaseUnit m="1" s="-3"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="1/s2">
+      <BaseUnit s="-2"/>
+    </Unit>
+    <Unit name="1/s3">
+      <BaseUnit s="-3"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="m.s">
+      <BaseUnit m="1" s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Mode changes, initialization and event handling"/>
+    <Category name="logStatusWarning" description="Calls that return Warning"/>
+    <Category name="logStatusError" description="Calls that return Error or Fatal, with the reason"/>
+    <Category name="logAll" description="Every call, with its arguments"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="10.0" tolerance="1e-8" stepSize="0.002"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="internal_step" valueReference="1" description="Co-Simulation: fixed step of the internal RK4 solver (ignored in Model Exchange, and by sampled models, which step at their sample period)" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-6" max="0.1" start="0.001"/>
+    <Float64 name="mass" valueReference="2" description="Vehicle mass (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0.001" max="1000.0" start="1.5"/>
+    <Float64 name="g" valueReference="3" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact" unit="m/s2" min="0.0" max="100.0" start="9.80665"/>
+    <Float64 name="Ixx" valueReference="4" description="Inertia about body x (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="1e-9" max="1000.0" start="0.029125"/>
+    <Float64 name="Iyy" valueReference="5" description="Inertia about body y (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="1e-9" max="1000.0" start="0.029125"/>
+    <Float64 name="Izz" valueReference="6" description="Inertia about body z (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="1e-9" max="1000.0" start="0.055225"/>
+    <Float64 name="arm_length" valueReference="7" description="Arm length l of the mixer (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10.0" start="0.255"/>
+    <Float64 name="k_f" valueReference="8" description="Rotor thrust coefficient (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="N.s2/rad2" min="1e-12" max="1.0" start="5.84e-6"/>
+    <Float64 name="k_m" valueReference="9" description="Rotor drag-torque coefficient (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="N.m.s2/rad2" min="0.0" max="1.0" start="3.5039999999999996e-7"/>
+    <Float64 name="w_min" valueReference="10" description="Minimum rotor speed command (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="rad/s" min="0.0" max="100000.0" start="0.0"/>
+    <Float64 name="w_max" valueReference="11" description="Maximum rotor speed command (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="rad/s" min="0.0" max="100000.0" start="1100.0"/>
+    <Float64 name="sample_period" valueReference="12" description="Co-Simulation: the law samples its inputs and steps its states (forward Euler) every sample_period; the outputs always follow the current inputs. Model Exchange: continuous" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-5" max="1.0" start="0.002"/>
+    <String name="layout" valueReference="13" description="Rotor layout of the mixer: &apos;+&apos; (rotor 1 on the nose, seed 000) or &apos;x&apos; (rotor 1 front-right, 45 deg off the nose); rotors count counter-clockwise seen from above; must be the plant&apos;s" causality="parameter" variability="fixed" initial="exact">
+      <Start value="+"/>
+    </String>
+    <Boolean name="rotor_1_clockwise" valueReference="14" description="Mixer: rotors 1 and 3 spin clockwise seen from above, 2 and 4 counter-clockwise; false: the other way round; must be the plant&apos;s" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Float64 name="ref_x" valueReference="15" description="Reference position, world ENU x (east); from the reference source (mission or guidance), finite" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="ref_y" valueReference="16" description="Reference position, world ENU y (north); from the reference source (mission or guidance), finite" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="ref_z" valueReference="17" description="Reference position, world ENU z (up); from the reference source (mission or guidance), finite" causality="input" variability="continuous" unit="m" start="1.5"/>
+    <Float64 name="ref_vx" valueReference="18" description="Reference velocity, world ENU x; from the reference source (mission or guidance), finite" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="ref_vy" valueReference="19" description="Reference velocity, world ENU y; from the reference source (mission or guidance), finite" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="ref_vz" valueReference="20" description="Reference velocity, world ENU z; from the reference source (mission or guidance), finite" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="ref_ax" valueReference="21" description="Reference acceleration (feed-forward), world ENU x; from the reference source (mission or guidance), finite" causality="input" variability="continuous" unit="m/s2" start="0.0"/>
+    <Float64 name="ref_ay" valueReference="22" description="Reference acceleration (feed-forward), world ENU y; from the reference source (mission or guidance), finite" causality="input" variability="continuous" unit="m/s2" start="0.0"/>
+    <Float64 name="ref_az" valueReference="23" description="Reference acceleration (feed-forward), world ENU z; from the reference source (mission or guidance), finite" causality="input" variability="continuous" unit="m/s2" start="0.0"/>
+    <Float64 name="ref_jx" valueReference="24" description="Reference jerk, world ENU x (optional: leave 0 when the source has none); from the reference source (mission or guidance), finite" causality="input" variability="continuous" unit="m/s3" start="0.0"/>
+    <Float64 name="ref_jy" valueReference="25" description="Reference jerk, world ENU y (optional: leave 0 when the source has none); from the reference source (mission or guidance), finite" causality="input" variability="continuous" unit="m/s3" start="0.0"/>
+    <Float64 name="ref_jz" valueReference="26" description="Reference jerk, world ENU z (optional: leave 0 when the source has none); from the reference source (mission or guidance), finite" causality="input" variability="continuous" unit="m/s3" start="0.0"/>
+    <Float64 name="ref_yaw" valueReference="27" description="Reference heading: the ZYX yaw, counter-clockwise from world x (east) seen from above; from the reference source (mission or guidance), finite" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="ref_yaw_rate" valueReference="28" description="Rate of ref_yaw; from the reference source (mission or guidance), finite" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    <Float64 name="x" valueReference="29" description="Vehicle position, world ENU x (east) (Quadrotor.x)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="y" valueReference="30" description="Vehicle position, world ENU y (north) (Quadrotor.y)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="z" valueReference="31" description="Vehicle position, world ENU z (up) (Quadrotor.z)" causality="input" variability="continuous" unit="m" start="1.5"/>
+    <Float64 name="vx" valueReference="32" description="Vehicle velocity, world ENU x (Quadrotor.vx)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="vy" valueReference="33" description="Vehicle velocity, world ENU y (Quadrotor.vy)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="vz" valueReference="34" description="Vehicle velocity, world ENU z (Quadrotor.vz)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="qw" valueReference="35" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component w (Quadrotor.qw)" causality="input" variability="continuous" unit="1" start="1.0"/>
+    <Float64 name="qx" valueReference="36" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component x (Quadrotor.qx)" causality="input" variability="continuous" unit="1" start="0.0"/>
+    <Float64 name="qy" valueReference="37" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component y (Quadrotor.qy)" causality="input" variability="continuous" unit="1" start="0.0"/>
+    <Float64 name="qz" valueReference="38" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component z (Quadrotor.qz)" causality="input" variability="continuous" unit="1" start="0.0"/>
+    <Float64 name="p" valueReference="39" description="Angular rate about body FLU x (forward, roll rate), in the body frame (Quadrotor.p)" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    <Float64 name="q" valueReference="40" description="Angular rate about body FLU y (left, pitch rate), in the body frame (Quadrotor.q)" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    <Float64 name="r" valueReference="41" description="Angular rate about body FLU z (up, yaw rate), in the body frame (Quadrotor.r)" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    <Float64 name="rotor_speed_cmd_1" valueReference="42" description="Speed command of rotor 1 (&apos;+&apos;: front, body (+l, 0, 0); &apos;x&apos;: front-right, body (+c, -c, 0), c = l/sqrt(2); spins clockwise seen from above, the other way when rotor_1_clockwise = false; the plant&apos;s layout and spins must match this controller&apos;s)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="rotor_speed_cmd_2" valueReference="43" description="Speed command of rotor 2 (&apos;+&apos;: left, body (0, +l, 0); &apos;x&apos;: front-left, body (+c, +c, 0), c = l/sqrt(2); spins counter-clockwise seen from above, the other way when rotor_1_clockwise = false; the plant&apos;s layout and spins must match this controller&apos;s)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="rotor_speed_cmd_3" valueReference="44" description="Speed command of rotor 3 (&apos;+&apos;: back, body (-l, 0, 0); &apos;x&apos;: back-left, body (-c, +c, 0), c = l/sqrt(2); spins clockwise seen from above, the other way when rotor_1_clockwise = false; the plant&apos;s layout and spins must match this controller&apos;s)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="rotor_speed_cmd_4" valueReference="45" description="Speed command of rotor 4 (&apos;+&apos;: right, body (0, -l, 0); &apos;x&apos;: back-right, body (-c, -c, 0), c = l/sqrt(2); spins counter-clockwise seen from above, the other way when rotor_1_clockwise = false; the plant&apos;s layout and spins must match this controller&apos;s)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="thrust_cmd" valueReference="46" description="Collective thrust command" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="torque_x" valueReference="47" description="Roll torque command" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="torque_y" valueReference="48" description="Pitch torque command" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="torque_z" valueReference="49" description="Yaw torque command" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="roll_des" valueReference="50" description="Desired roll (ZYX) of the law&apos;s attitude command" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="pitch_des" valueReference="51" description="Desired pitch (ZYX) of the law&apos;s attitude command" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="yaw_des" valueReference="52" description="Desired yaw (ZYX) of the law&apos;s attitude command" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="error_x" valueReference="53" description="Position error ref_x - x" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="error_y" valueReference="54" description="Position error ref_y - y" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="error_z" valueReference="55" description="Position error ref_z - z" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="kp_z" valueReference="56" description="Altitude P gain [m/s^2 per m]: with kd_z a 3 rad/s, 0.9-damped vertical loop" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="10000.0" start="9.0"/>
+    <Float64 name="ki_z" valueReference="57" description="Altitude I gain [m/s^2 per m s]: removes the hover thrust error" causality="parameter" variability="fixed" initial="exact" unit="1/s3" min="0.0" max="10000.0" start="2.0"/>
+    <Float64 name="kd_z" valueReference="58" description="Altitude D gain [m/s^2 per m/s] on the vertical velocity" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="5.4"/>
+    <Float64 name="integral_limit" valueReference="59" description="Anti-windup: bound of the altitude integral" causality="parameter" variability="fixed" initial="exact" unit="m.s" min="0.0" max="10000.0" start="2.0"/>
+    <Float64 name="kp_xy" valueReference="60" description="Horizontal P gain: a 1.5 rad/s outer loop, well below the attitude loop" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="10000.0" start="2.25"/>
+    <Float64 name="kd_xy" valueReference="61" description="Horizontal D gain on the velocity error (0.9 damping)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="2.7"/>
+    <Float64 name="max_tilt" valueReference="62" description="Tilt limit of the desired roll and pitch (20 deg)" causality="parameter" variability="fixed" initial="exact" unit="rad" min="0.0" max="1.2" start="0.35"/>
+    <Float64 name="error_max" valueReference="63" description="Bound of the horizontal position error before the avoidance force is added (lets the field outweigh a distant setpoint)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="1000.0" start="2.0"/>
+    <Float64 name="kp_att" valueReference="64" description="Roll/pitch P gain [rad/s^2 per rad]: a 12 rad/s inner loop" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="150.0"/>
+    <Float64 name="kd_att" valueReference="65" description="Roll/pitch D gain on the body rate (0.8 damping)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="100000.0" start="20.0"/>
+    <Float64 name="kp_yaw" valueReference="66" description="Yaw P gain on the wrapped heading error" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="9.0"/>
+    <Float64 name="kd_yaw" valueReference="67" description="Yaw D gain on the yaw rate error" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="100000.0" start="6.0"/>
+    <Float64 name="yaw_accel_max" valueReference="68" description="Bound of the yaw acceleration the heading PD asks for [rad/s^2]: 4 rad/s^2 is 0.22 N.m on the Iris, a quarter of its yaw authority at hover, so a sharp turn of the heading does not run rotors at their limit" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="4.0"/>
+    <Float64 name="altitude_integral" valueReference="69" description="State: integral of the altitude error" causality="local" variability="continuous" initial="exact" unit="m.s" start="0.0"/>
+    <Float64 name="der(altitude_integral)" valueReference="70" description="Altitude error (anti-windup applied)" causality="local" variability="continuous" initial="calculated" unit="m" derivative="69"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="42" dependencies="15 16 17 18 19 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 69"/>
+    <Output valueReference="43" dependencies="15 16 17 18 19 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 69"/>
+    <Output valueReference="44" dependencies="15 16 17 18 19 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 69"/>
+    <Output valueReference="45" dependencies="15 16 17 18 19 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 69"/>
+    <Output valueReference="46" dependencies="17 31 34 35 36 37 38 69"/>
+    <Output valueReference="47" dependencies="15 16 18 19 29 30 32 33 35 36 37 38 39"/>
+    <Output valueReference="48" dependencies="15 16 18 19 29 30 32 33 35 36 37 38 40"/>
+    <Output valueReference="49" dependencies="27 28 35 36 37 38 41"/>
+    <Output valueReference="50" dependencies="15 16 18 19 29 30 32 33 35 36 37 38"/>
+    <Output valueReference="51" dependencies="15 16 18 19 29 30 32 33 35 36 37 38"/>
+    <Output valueReference="52" dependencies="27"/>
+    <Output valueReference="53" dependencies="15 29"/>
+    <Output valueReference="54" dependencies="16 30"/>
+    <Output valueReference="55" dependencies="17 31"/>
+    <ContinuousStateDerivative valueReference="70" dependencies="17 31"/>
+    <InitialUnknown valueReference="42" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 58 60 61 62 63 64 65 66 67 68 69"/>
+    <InitialUnknown valueReference="43" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 58 60 61 62 63 64 65 66 67 68 69"/>
+    <InitialUnknown valueReference="44" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 58 60 61 62 63 64 65 66 67 68 69"/>
+    <InitialUnknown valueReference="45" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 58 60 61 62 63 64 65 66 67 68 69"/>
+    <InitialUnknown valueReference="46" dependencies="2 3 8 10 11 13 17 31 34 35 36 37 38 56 57 58 69"/>
+    <InitialUnknown valueReference="47" dependencies="3 4 13 15 16 18 19 29 30 32 33 35 36 37 38 39 60 61 62 63 64 65"/>
+    <InitialUnknown valueReference="48" dependencies="3 5 13 15 16 18 19 29 30 32 33 35 36 37 38 40 60 61 62 63 64 65"/>
+    <InitialUnknown valueReference="49" dependencies="6 13 27 28 35 36 37 38 41 66 67 68"/>
+    <InitialUnknown valueReference="50" dependencies="3 13 15 16 18 19 29 30 32 33 35 36 37 38 60 61 62 63"/>
+    <InitialUnknown valueReference="51" dependencies="3 13 15 16 18 19 29 30 32 33 35 36 37 38 60 61 62 63"/>
+    <InitialUnknown valueReference="52" dependencies="13 27"/>
+    <InitialUnknown valueReference="53" dependencies="13 15 29"/>
+    <InitialUnknown valueReference="54" dependencies="13 16 30"/>
+    <InitialUnknown valueReference="55" dependencies="13 17 31"/>
+    <InitialUnknown valueReference="70" dependencies="13 17 31"/>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,107 @@
+//! Every member of the tracking family flies the Quadrotor plant through the FMI 3 C functions
+//! (Co-Simulation, 2 ms exchange, the plant's state into the law, the law's commands into the
+//! plant): a step of the reference settles, and the outputs follow the inputs between samples.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+mod common;
+
+use common::{Fmu3, models};
+use quadfmu::fmi::types::Status;
+
+const STATE: [&str; 13] = ["x", "y", "z", "vx", "vy", "vz", "qw", "qx", "qy", "qz", "p", "q", "r"];
+const H: f64 = 0.002;
+
+fn trackers() -> Vec<&'static str> {
+    models().into_iter().filter(|m| m.ends_with("Tracker")).collect()
+}
+
+/// What a flight saw.
+struct Flight {
+    /// |reference - position| at the end [m].
+    final_error: f64,
+    /// The heading error at the end [rad].
+    final_yaw_error: f64,
+    /// The largest roll or pitch on the way [rad].
+    peak_tilt: f64,
+}
+
+/// `tracker` closed around the plant for `seconds` from hover at (0, 0, 1.5) with the
+/// reference `goal` (x, y, z, yaw) held.
+fn fly(tracker: &'static str, goal: [f64; 4], seconds: f64) -> Flight {
+    let (plant, law) = (Fmu3::of("Quadrotor", true), Fmu3::of(tracker, true));
+    for (name, value) in ["ref_x", "ref_y", "ref_z", "ref_yaw"].iter().zip(goal) {
+        assert_eq!(law.set(name, value), Status::OK);
+    }
+    plant.initialize();
+    law.initialize();
+    let mut peak_tilt: f64 = 0.0;
+    let steps = (seconds / H).round() as usize;
+    for k in 0..steps {
+        let t = k as f64 * H;
+        for name in STATE {
+            assert_eq!(law.set(name, plant.get(name)), Status::OK);
+        }
+        for i in 1..=4 {
+            let name = format!("rotor_speed_cmd_{i}");
+            assert_eq!(plant.set(&name, law.get(&name)), Status::OK);
+        }
+        assert_eq!(law.step(t, H), Status::OK, "{tracker} at {t}: {:?}", law.errors());
+        assert_eq!(plant.step(t, H), Status::OK, "{tracker} at {t}: {:?}", plant.errors());
+        peak_tilt = peak_tilt.max(plant.get("roll").abs()).max(plant.get("pitch").abs());
+    }
+    let position = [plant.get("x"), plant.get("y"), plant.get("z")];
+    let error = (0..3).map(|i| (goal[i] - position[i]).powi(2)).sum::<f64>().sqrt();
+    let yaw_error =
+        (goal[3] - plant.get("yaw") + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI;
+    Flight {
+        final_error: error,
+        final_yaw_error: yaw_error.abs(),
+        peak_tilt,
+    }
+}
+
+#[test]
+fn every_member_settles_a_step_of_the_reference() {
+    let members = trackers();
+    assert!(!members.is_empty());
+    for tracker in members {
+        // 1.4 m sideways, 1 m up and a 0.5 rad turn: well inside every law's tilt limit
+        let flight = fly(tracker, [1.0, -1.0, 2.5, 0.5], 20.0);
+        println!(
+            "{tracker}: final error {:.2e} m, yaw error {:.2e} rad, peak tilt {:.1} deg",
+            flight.final_error,
+            flight.final_yaw_error,
+            flight.peak_tilt.to_degrees()
+        );
+        // settled within 2 mm and 0.01 rad after 20 s: the slowest mode of the family is the
+        // cascade's altitude integral (s^3 + kd s^2 + kp s + ki: a real pole at -0.26 1/s), left
+        // at e^-5.2 = 0.6 % of the 1 m step (about 10 mm at 12 s, measured)
+        assert!(flight.final_error < 0.002, "{tracker}: {} m", flight.final_error);
+        assert!(
+            flight.final_yaw_error < 0.01,
+            "{tracker}: {} rad",
+            flight.final_yaw_error
+        );
+        // the issue's bar: roll and pitch stay within 35 degrees
+        assert!(
+            flight.peak_tilt < 35f64.to_radians(),
+            "{tracker}: {} rad",
+            flight.peak_tilt
+        );
+    }
+}
+
+#[test]
+fn the_outputs_follow_an_input_between_samples() {
+    for tracker in trackers() {
+        let law = Fmu3::of(tracker, true);
+        law.initialize();
+        assert_eq!(law.step(0.0, 0.001), Status::OK);
+        let before = law.get("thrust_cmd");
+        // half-way to the next sample, the reference moves up: the thrust command follows
+        assert_eq!(law.set("ref_z", 1.6), Status::OK);
+        let after = law.get("thrust_cmd");
+        assert!(after > before, "{tracker}: {before} -> {after}");
+        assert!((law.get("error_z") - 0.1).abs() < 1e-12, "{tracker}");
+    }
+}
