@@ -48,7 +48,7 @@ impl<T: Real> TrackingLaw<T> for Cascade<T> {
         let raw_error = [r.position.x - x.position.x, r.position.y - x.position.y];
         let bounded = saturate(raw_error, self.gains.error_max);
         let error_xy = [bounded[0] + r.shift[0], bounded[1] + r.shift[1]];
-        let error_v = [r.velocity[0] - x.velocity.x, r.velocity[1] - x.velocity.y];
+        let error_v = [r.velocity.x - x.velocity.x, r.velocity.y - x.velocity.y];
         horizontal_acceleration(error_xy, error_v, self.gains.kp_xy, self.gains.kd_xy)
     }
 

@@ -361,16 +361,20 @@ pub fn evaluate<T: Real>(
     let (scan, scan_rate) = yaw_scan(p, x.time);
     let mut reference = Reference {
         position: setpoint,
-        velocity: setpoint_v,
+        velocity: Vector3::new(setpoint_v[0], setpoint_v[1], T::zero()),
+        acceleration: Vector3::zeros(),
+        jerk: Vector3::zeros(),
         shift: field.applied,
         yaw: x.person_yaw + scan,
         yaw_rate: x.person_yaw_rate + scan_rate,
+        yaw_acceleration: T::zero(),
+        compensation: None,
     };
     if o.safety_filter && d.blocked.blocked {
         // hold where the drone stopped
         reference.position.x = T::from(d.blocked.hold[0]);
         reference.position.y = T::from(d.blocked.hold[1]);
-        reference.velocity = [T::zero(); 2];
+        reference.velocity = Vector3::zeros();
         reference.shift = [T::zero(); 2];
     }
     let state = x.vehicle();

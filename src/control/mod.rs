@@ -1,4 +1,6 @@
-//! The avoidance-augmented cascaded controller of seed 000, one law per function, plain Rust.
+//! The avoidance-augmented cascaded controller of seed 000, one law per function, plain Rust,
+//! and seed 001's tracking laws (geometric, hierarchical, passivity-based) and external-wrench
+//! estimator.
 //! Generic over [`crate::model::Real`] where the law is smooth, so its Jacobian is exact.
 #![forbid(unsafe_code)]
 
@@ -7,12 +9,22 @@ pub mod attitude;
 pub mod avoidance;
 pub mod blocked;
 pub mod cascade;
+pub mod exact;
 pub mod follow;
 pub mod follow_params;
+pub mod geometric;
+pub mod hierarchical;
+#[cfg(test)]
+mod law_testing;
 pub mod memory;
+pub mod passivity;
 pub mod position;
 pub mod reference;
+pub mod rpy_law;
+pub mod rpy_model;
 pub mod safety;
 pub mod setpoint;
 pub mod tracking;
 pub mod trail;
+pub mod translational;
+pub mod wrench_estimator;

@@ -21,16 +21,53 @@ pub struct VehicleState<T> {
     pub rates: Vector3<T>,
 }
 
-/// What to track: a position and its horizontal velocity, a heading and its rate, and a
-/// horizontal shift of the position error (seed 000's reference modulation by the avoidance
-/// field, added after the error bound).
+/// What to track: a position and its derivatives up to the jerk (world ENU; zero where
+/// unknown), a heading and its rate and acceleration, a horizontal shift of the position error
+/// (seed 000's reference modulation by the avoidance field, added after the error bound), and
+/// the estimated external wrench a law cancels (seed 001's f_e hat, tau_e hat, from
+/// [`super::wrench_estimator`]).
+///
+/// Seed 000's cascade reads the position, the x and y of the velocity, the shift, the yaw and
+/// its rate, and nothing else; seed 001's laws ([`super::geometric`],
+/// [`super::hierarchical`], [`super::passivity`]) read every field.
 #[derive(Clone, Copy, Debug)]
 pub struct Reference<T> {
     pub position: Vector3<T>,
-    pub velocity: [T; 2],
+    pub velocity: Vector3<T>,
+    pub acceleration: Vector3<T>,
+    pub jerk: Vector3<T>,
     pub shift: [T; 2],
     pub yaw: T,
     pub yaw_rate: T,
+    pub yaw_acceleration: T,
+    /// The external wrench to cancel; `None` is no compensation, and gives the same result as
+    /// an estimate of zero.
+    pub compensation: Option<ExternalWrench<T>>,
+}
+
+/// An external wrench on the vehicle: a world-frame force [N] and a body-frame torque [N m]
+/// (the frames of the Quadrotor plant's `force_ext` and `torque_ext` inputs).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ExternalWrench<T> {
+    pub force: Vector3<T>,
+    pub torque: Vector3<T>,
+}
+
+impl<T: Real> ExternalWrench<T> {
+    /// No wrench.
+    pub fn zero() -> Self {
+        Self {
+            force: Vector3::zeros(),
+            torque: Vector3::zeros(),
+        }
+    }
+}
+
+impl<T: Real> Reference<T> {
+    /// The wrench to cancel: the compensation, or zero.
+    pub fn compensation_or_zero(&self) -> ExternalWrench<T> {
+        self.compensation.unwrap_or_else(ExternalWrench::zero)
+    }
 }
 
 pub use crate::physics::vehicle::Wrench;
@@ -44,7 +81,8 @@ pub struct Tracked<T> {
     pub yaw_des: T,
     /// The thrust before the rotor range limited it.
     pub thrust_unclamped: T,
-    /// d(altitude integral)/dt (the law's continuous state; zero for a law without one).
+    /// d(altitude integral)/dt (the cascade's continuous state; zero for a law without one,
+    /// as seed 001's three laws are).
     pub integral_rate: T,
 }
 
