@@ -23,18 +23,28 @@ struct Flight {
     final_yaw_error: f64,
     /// The largest roll or pitch on the way [rad].
     peak_tilt: f64,
+    /// The last time the estimated force x or torque z was off the true one by more than 5 %
+    /// (0 if never) [s].
+    estimate_settled: f64,
 }
 
+/// A constant external wrench on the plant: world force x [N], body torque z [N m].
+const WRENCH: (f64, f64) = (2.0, 0.1);
+
 /// `tracker` closed around the plant for `seconds` from hover at (0, 0, 1.5) with the
-/// reference `goal` (x, y, z, yaw) held.
-fn fly(tracker: &'static str, goal: [f64; 4], seconds: f64) -> Flight {
+/// reference `goal` (x, y, z, yaw) held, the plant under `wrench` (world force x, body torque
+/// z) and the law's estimator on or off.
+fn fly(tracker: &'static str, goal: [f64; 4], seconds: f64, wrench: (f64, f64), estimator: bool) -> Flight {
     let (plant, law) = (Fmu3::of("Quadrotor", true), Fmu3::of(tracker, true));
     for (name, value) in ["ref_x", "ref_y", "ref_z", "ref_yaw"].iter().zip(goal) {
         assert_eq!(law.set(name, value), Status::OK);
     }
+    assert_eq!(law.set_flag("wrench_estimator", estimator), Status::OK);
+    assert_eq!(plant.set("force_ext_x", wrench.0), Status::OK);
+    assert_eq!(plant.set("torque_ext_z", wrench.1), Status::OK);
     plant.initialize();
     law.initialize();
-    let mut peak_tilt: f64 = 0.0;
+    let (mut peak_tilt, mut estimate_settled) = (0.0f64, 0.0);
     let steps = (seconds / H).round() as usize;
     for k in 0..steps {
         let t = k as f64 * H;
@@ -44,6 +54,10 @@ fn fly(tracker: &'static str, goal: [f64; 4], seconds: f64) -> Flight {
         for i in 1..=4 {
             let name = format!("rotor_speed_cmd_{i}");
             assert_eq!(plant.set(&name, law.get(&name)), Status::OK);
+        }
+        let off = |estimate: f64, truth: f64| (estimate - truth).abs() > 0.05 * truth.abs();
+        if estimator && (off(law.get("est_force_x"), wrench.0) || off(law.get("est_torque_z"), wrench.1)) {
+            estimate_settled = t;
         }
         assert_eq!(law.step(t, H), Status::OK, "{tracker} at {t}: {:?}", law.errors());
         assert_eq!(plant.step(t, H), Status::OK, "{tracker} at {t}: {:?}", plant.errors());
@@ -57,6 +71,7 @@ fn fly(tracker: &'static str, goal: [f64; 4], seconds: f64) -> Flight {
         final_error: error,
         final_yaw_error: yaw_error.abs(),
         peak_tilt,
+        estimate_settled,
     }
 }
 
@@ -66,7 +81,7 @@ fn every_member_settles_a_step_of_the_reference() {
     assert!(!members.is_empty());
     for tracker in members {
         // 1.4 m sideways, 1 m up and a 0.5 rad turn: well inside every law's tilt limit
-        let flight = fly(tracker, [1.0, -1.0, 2.5, 0.5], 20.0);
+        let flight = fly(tracker, [1.0, -1.0, 2.5, 0.5], 20.0, (0.0, 0.0), false);
         println!(
             "{tracker}: final error {:.2e} m, yaw error {:.2e} rad, peak tilt {:.1} deg",
             flight.final_error,
@@ -103,5 +118,31 @@ fn the_outputs_follow_an_input_between_samples() {
         let after = law.get("thrust_cmd");
         assert!(after > before, "{tracker}: {before} -> {after}");
         assert!((law.get("error_z") - 0.1).abs() < 1e-12, "{tracker}");
+    }
+}
+
+#[test]
+fn the_estimator_finds_a_constant_wrench_and_removes_the_offset_it_causes() {
+    for tracker in trackers() {
+        let hover = [0.0, 0.0, 1.5, 0.0];
+        let without = fly(tracker, hover, 20.0, WRENCH, false);
+        let with = fly(tracker, hover, 20.0, WRENCH, true);
+        println!(
+            "{tracker}: offset {:.2e} m without the estimator, {:.2e} m with it; estimate within 5 % from {:.3} s; peak tilt {:.1} deg",
+            without.final_error,
+            with.final_error,
+            with.estimate_settled,
+            with.peak_tilt.to_degrees()
+        );
+        // the bars: the estimate within 5 % of the true wrench in 1 s, and >= 90 % of
+        // the steady-state offset removed (a law with an integral removes its own part of it)
+        assert!(with.estimate_settled <= 1.0, "{tracker}: {} s", with.estimate_settled);
+        assert!(
+            with.final_error <= 0.1 * without.final_error,
+            "{tracker}: {} m against {} m",
+            with.final_error,
+            without.final_error
+        );
+        assert!(with.peak_tilt < 35f64.to_radians() && without.peak_tilt < 35f64.to_radians());
     }
 }

@@ -52,17 +52,28 @@ impl<T: Real> TrackingLaw<T> for Cascade<T> {
         horizontal_acceleration(error_xy, error_v, self.gains.kp_xy, self.gains.kd_xy)
     }
 
+    /// With a compensation (seed 001's estimated wrench), the tilt realizes the acceleration
+    /// less f_e_hat / m, the altitude loop's gravity is g - f_e_hat_z / m and tau_e_hat is
+    /// taken off the torque; without one the law is seed 000's, bit for bit.
     fn wrench(&self, x: &VehicleState<T>, r: &Reference<T>, acceleration: [T; 2], integral: T) -> Tracked<T> {
+        let mass = self.airframe.mass;
+        let (acceleration, gravity) = match &r.compensation {
+            Some(w) => (
+                [acceleration[0] - w.force.x / mass, acceleration[1] - w.force.y / mass],
+                self.airframe.g - w.force.z / mass,
+            ),
+            None => (acceleration, self.airframe.g),
+        };
         let euler = euler_zyx(&x.attitude);
-        let (roll_des, pitch_des) = tilt_for_acceleration(acceleration, euler.z, self.airframe.g, self.gains.max_tilt);
+        let (roll_des, pitch_des) = tilt_for_acceleration(acceleration, euler.z, gravity, self.gains.max_tilt);
         let error_z = r.position.z - x.position.z;
         let t_rotor_max = self.airframe.k_f * self.airframe.w_max * self.airframe.w_max;
         let t_rotor_min = self.airframe.k_f * self.airframe.w_min * self.airframe.w_min;
         let limits = (T::from(4.0) * t_rotor_min, T::from(4.0) * t_rotor_max);
         let cos_tilt = euler.x.cos() * euler.y.cos();
         let unclamped = collective_thrust(
-            self.airframe.mass,
-            self.airframe.g,
+            mass,
+            gravity,
             error_z,
             integral,
             -x.velocity.z,
@@ -88,6 +99,10 @@ impl<T: Real> TrackingLaw<T> for Cascade<T> {
             (self.gains.kp_yaw, self.gains.kd_yaw),
             self.gains.yaw_accel_max,
         );
+        let torque = match &r.compensation {
+            Some(w) => torque - w.torque,
+            None => torque,
+        };
         Tracked {
             wrench: Wrench { thrust, torque },
             roll_des,

@@ -5,6 +5,9 @@
 pub mod cascade_tracker;
 pub mod follow_controller;
 mod follow_state;
+pub mod geometric_tracker;
+pub mod hierarchical_tracker;
+pub mod passivity_tracker;
 pub mod person_following;
 pub mod person_target;
 pub mod ports;
@@ -32,6 +35,9 @@ pub fn registry() -> &'static [ModelInfo] {
             ModelInfo::of::<follow_controller::FollowController>(),
             ModelInfo::of::<person_following::PersonFollowing>(),
             ModelInfo::of::<cascade_tracker::CascadeTracker>(),
+            ModelInfo::of::<geometric_tracker::GeometricTracker>(),
+            ModelInfo::of::<hierarchical_tracker::HierarchicalTracker>(),
+            ModelInfo::of::<passivity_tracker::PassivityTracker>(),
         ]
     })
 }

@@ -14,10 +14,13 @@
 
 use std::fmt::Debug;
 
+use nalgebra::Vector6;
+
 use super::ports::{self, Role, VehicleSlots};
 use super::tracking_ports::{self, ReferenceSlots};
 use crate::control::airframe_model::AirframeModel;
-use crate::control::tracking::{Reference, TrackingLaw, VehicleState};
+use crate::control::tracking::{ExternalWrench, Reference, TrackingLaw, VehicleState};
+use crate::control::wrench_estimator::{EstimatorGains, EstimatorStates, ORDER, WrenchEstimator};
 use crate::math::attitude::{attitude_input, quaternion_from_euler, zero_attitude_warning};
 use crate::math::rng::SplitMix64;
 use crate::model::{CoSim, Context, DefaultExperiment, Model, ModelError, Real, Store, Variable};
@@ -40,6 +43,11 @@ variable_table! {
         error_x = Variable::output("error_x", "m", "Position error ref_x - x"),
         error_y = Variable::output("error_y", "m", "Position error ref_y - y"),
         error_z = Variable::output("error_z", "m", "Position error ref_z - z"),
+        wrench_estimator = Variable::flag("wrench_estimator", false, "Seed 001's momentum-based external-wrench estimator (order r = 2): on, the law cancels the estimated force and torque; off, its states hold and the estimates read 0"),
+        estimator_gains[EstimatorGains::ROWS] = EstimatorGains::rows(),
+        estimator[tracking_ports::ESTIMATOR_STATES] = tracking_ports::estimator_states(),
+        der_estimator[tracking_ports::ESTIMATOR_STATES] = tracking_ports::estimator_state_derivatives(V::estimator.i()),
+        estimate[tracking_ports::ESTIMATED_WRENCH] = tracking_ports::estimated_wrench_outputs(),
     }
 }
 
@@ -109,14 +117,30 @@ fn vehicle_state<T: Real>(v: &[T]) -> VehicleState<T> {
 }
 
 fn reference<T: Real>(v: &[T]) -> Reference<T> {
-    let velocity = REFERENCE.velocity(v);
     let (yaw, yaw_rate) = REFERENCE.yaw(v);
     Reference {
         position: REFERENCE.position(v),
-        velocity: [velocity.x, velocity.y],
+        velocity: REFERENCE.velocity(v),
+        acceleration: REFERENCE.acceleration(v),
+        jerk: REFERENCE.jerk(v),
         shift: [T::zero(); 2],
         yaw,
         yaw_rate,
+        yaw_acceleration: T::zero(),
+        compensation: None,
+    }
+}
+
+fn estimator_states<T: Real>(v: &[T]) -> EstimatorStates<T> {
+    EstimatorStates {
+        stages: std::array::from_fn(|j| Vector6::from_fn(|k, _| v[V::estimator.i() + 6 * j + k])),
+    }
+}
+
+fn estimator<T: Real>(v: &[T], airframe: AirframeModel<T>) -> WrenchEstimator<T> {
+    WrenchEstimator {
+        gains: EstimatorGains::read(v, V::estimator_gains.i()),
+        airframe,
     }
 }
 
@@ -146,13 +170,28 @@ impl<L: TrackerLaw> Model for Tracker<L> {
         AirframeModel::read(&store.reals, V::airframe.i()).check()
     }
 
-    fn initialize(&mut self, _store: &mut Store, _context: &Context) -> Result<(), ModelError> {
+    fn initialize(&mut self, store: &mut Store, _context: &Context) -> Result<(), ModelError> {
+        // the momentum integral starts at the initial vehicle state's momentum: the estimate
+        // starts at 0 whatever the vehicle does at the start (0 at rest, the rows' start)
+        let r = &store.reals;
+        let start = estimator(r, AirframeModel::read(r, V::airframe.i())).initial_states(&vehicle_state(r));
+        store.reals[V::estimator.i()..][..6].copy_from_slice(start.stages[0].as_slice());
         Ok(())
     }
 
     fn equations<T: Real>(&self, store: &Store, v: &mut [T]) {
         let airframe = AirframeModel::read(v, V::airframe.i());
-        let (x, r) = (vehicle_state(v), reference(v));
+        let (x, mut r) = (vehicle_state(v), reference(v));
+        let (estimator, states) = (estimator(v, airframe), estimator_states(v));
+        let estimating = store.booleans[V::wrench_estimator.i()];
+        let estimate = if estimating {
+            WrenchEstimator::estimate(&states, &x)
+        } else {
+            ExternalWrench::zero()
+        };
+        if estimating {
+            r.compensation = Some(estimate);
+        }
         let (state, derivative) = Self::INTEGRAL_SLOTS;
         let integral = if L::INTEGRAL { v[state] } else { T::zero() };
         let tracked = {
@@ -161,8 +200,24 @@ impl<L: TrackerLaw> Model for Tracker<L> {
             law.wrench(&x, &r, acceleration, integral)
         };
         let wrench = tracked.wrench;
-        let mixed = airframe.rotor_craft(rotor_layout(store)).allocate(&wrench);
+        let rotors = airframe.rotor_craft(rotor_layout(store));
+        let mixed = rotors.allocate(&wrench);
         v[V::rotor_commands.i()..][..ports::ROTORS].copy_from_slice(&mixed.commands);
+        // the estimator models the wrench the commanded rotor speeds give (the mixer's limits
+        // applied; the motor lag is left to the estimate)
+        let rates = if estimating {
+            estimator
+                .derivatives(&states, &x, &rotors.forward(&mixed.commands))
+                .stages
+        } else {
+            [Vector6::zeros(); ORDER]
+        };
+        for (j, stage) in rates.iter().enumerate() {
+            v[V::der_estimator.i() + 6 * j..][..6].copy_from_slice(stage.as_slice());
+        }
+        let estimated = [estimate.force, estimate.torque];
+        v[V::estimate.i()..][..3].copy_from_slice(estimated[0].as_slice());
+        v[V::estimate.i() + 3..][..3].copy_from_slice(estimated[1].as_slice());
         let error = r.position - x.position;
         let outputs = [
             (V::wrench.i(), wrench.thrust),
@@ -220,8 +275,51 @@ impl<L: TrackerLaw> Model for Tracker<L> {
                 if L::INTEGRAL {
                     s.reals[Self::INTEGRAL_SLOTS.0] = rng.uniform(-0.2, 0.2);
                 }
+                // the estimator on at two of the four points, its states away from 0
+                s.booleans[V::wrench_estimator.i()] = k >= 2;
+                for i in V::estimator.i()..V::estimator.i() + tracking_ports::ESTIMATOR_STATES {
+                    s.reals[i] = rng.uniform(-0.5, 0.5);
+                }
                 s
             })
             .collect()
     }
+}
+
+/// Declares a member of the family: `$fmu`, the FMU of law `$law { gains: $gains, airframe }`.
+#[macro_export]
+macro_rules! tracker_member {
+    ($(#[$doc:meta])* $fmu:ident = $law:ident<$gains:ident> {
+        identifier: $identifier:expr,
+        description: $description:expr,
+        integral: $integral:expr $(,)?
+    }) => {
+        $(#[$doc])*
+        #[derive(Clone, Debug, Default)]
+        pub struct Member;
+
+        impl $crate::fmus::tracker::TrackerLaw for Member {
+            const IDENTIFIER: &'static str = $identifier;
+            const DESCRIPTION: &'static str = $description;
+            const GAINS: usize = $gains::<f64>::ROWS;
+            const INTEGRAL: bool = $integral;
+
+            fn gain_rows() -> Vec<$crate::model::Variable> {
+                $gains::<f64>::rows().to_vec()
+            }
+
+            fn law<T: $crate::model::Real>(
+                gains: &[T],
+                airframe: $crate::control::airframe_model::AirframeModel<T>,
+            ) -> impl $crate::control::tracking::TrackingLaw<T> {
+                $law {
+                    gains: $gains::read(gains, 0),
+                    airframe,
+                }
+            }
+        }
+
+        /// The FMU.
+        pub type $fmu = $crate::fmus::tracker::Tracker<Member>;
+    };
 }

@@ -6,6 +6,7 @@
 
 use nalgebra::Vector3;
 
+use crate::control::wrench_estimator::ORDER;
 use crate::model::{Real, Variable};
 
 /// Rows of the tracking reference port.
@@ -147,6 +148,101 @@ pub fn wrench_command_outputs() -> [Variable; WRENCH_COMMAND] {
         Variable::output("torque_y", "N.m", "Pitch torque command"),
         Variable::output("torque_z", "N.m", "Yaw torque command"),
     ]
+}
+
+/// Rows of the wrench estimator's states (and of their derivatives): six per stage.
+pub const ESTIMATOR_STATES: usize = 6 * ORDER;
+/// Rows of the estimated wrench outputs.
+pub const ESTIMATED_WRENCH: usize = 6;
+
+/// The components of one estimator stage: the world force, then the generalized torque in
+/// the ZYX Euler coordinates (roll, pitch, yaw).
+const COMPONENTS: [&str; 6] = ["x", "y", "z", "roll", "pitch", "yaw"];
+
+/// Stage `j`'s name (0: the momentum integral, j > 0: gamma_(j+1)) and its units (force, torque).
+fn stage(j: usize) -> (String, [&'static str; 2]) {
+    if j == 0 {
+        ("est_momentum".to_owned(), ["N.s", "N.m.s"])
+    } else {
+        (format!("est_gamma{}", j + 1), ["N", "N.m"])
+    }
+}
+
+/// The wrench estimator's continuous states (seed 001's momentum-based estimator,
+/// [`crate::control::wrench_estimator`]): the momentum integral, then gamma_2 .. gamma_r.
+pub fn estimator_states() -> [Variable; ESTIMATOR_STATES] {
+    std::array::from_fn(|k| {
+        let (name, units) = stage(k / 6);
+        let component = COMPONENTS[k % 6];
+        let what = if k / 6 == 0 {
+            "the integral of the estimate plus the modelled momentum rate (starts at the momentum of the initial vehicle state, so the estimate starts at 0)"
+        } else {
+            "a stage of the estimate (the last stage is the estimate, in the generalized coordinates)"
+        };
+        Variable::local_state(
+            format!("{name}_{component}"),
+            0.0,
+            units[usize::from(k % 6 >= 3)],
+            format!("Wrench estimator state, {component} component: {what}"),
+        )
+    })
+}
+
+/// The derivatives of the estimator states whose block starts at `state`.
+pub fn estimator_state_derivatives(state: usize) -> [Variable; ESTIMATOR_STATES] {
+    std::array::from_fn(|k| {
+        let (name, _) = stage(k / 6);
+        let component = COMPONENTS[k % 6];
+        let unit = match (k / 6 == 0, k % 6 >= 3) {
+            (true, false) => "N",
+            (true, true) => "N.m",
+            (false, false) => "N/s",
+            (false, true) => "N.m/s",
+        };
+        Variable::derivative(
+            format!("der({name}_{component})"),
+            state + k,
+            unit,
+            format!("Time derivative of {name}_{component}"),
+        )
+    })
+}
+
+/// The estimated external wrench, in the frames of the Quadrotor's force_ext and torque_ext.
+pub fn estimated_wrench_outputs() -> [Variable; ESTIMATED_WRENCH] {
+    [
+        (
+            "est_force_x",
+            "N",
+            "Estimated external force, world x (0 with wrench_estimator off)",
+        ),
+        (
+            "est_force_y",
+            "N",
+            "Estimated external force, world y (0 with wrench_estimator off)",
+        ),
+        (
+            "est_force_z",
+            "N",
+            "Estimated external force, world z (0 with wrench_estimator off)",
+        ),
+        (
+            "est_torque_x",
+            "N.m",
+            "Estimated external torque, body x (0 with wrench_estimator off)",
+        ),
+        (
+            "est_torque_y",
+            "N.m",
+            "Estimated external torque, body y (0 with wrench_estimator off)",
+        ),
+        (
+            "est_torque_z",
+            "N.m",
+            "Estimated external torque, body z (0 with wrench_estimator off)",
+        ),
+    ]
+    .map(|(name, unit, what)| Variable::output(name, unit, what))
 }
 
 #[cfg(test)]

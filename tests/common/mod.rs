@@ -119,6 +119,11 @@ impl Fmu3 {
         }
     }
 
+    pub fn set_flag(&self, name: &str, value: bool) -> Status {
+        let byte = u8::from(value);
+        unsafe { fmi3SetBoolean(self.handle, &vr_of(self.model, name), 1, &byte, 1) }
+    }
+
     pub fn get(&self, name: &str) -> f64 {
         let mut value = f64::NAN;
         assert_eq!(
