@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{Fmu3, models};
+use common::{Fmu3, Value, models};
 use quadfmu::fmi::types::Status;
 
 const STATE: [&str; 13] = ["x", "y", "z", "vx", "vy", "vz", "qw", "qx", "qy", "qz", "p", "q", "r"];
@@ -144,5 +144,37 @@ fn the_estimator_finds_a_constant_wrench_and_removes_the_offset_it_causes() {
             without.final_error
         );
         assert!(with.peak_tilt < 35f64.to_radians() && without.peak_tilt < 35f64.to_radians());
+    }
+}
+
+/// The follow error RMS [m] after a 3 s transient of PersonFollowing over 36 s in `scene` with
+/// `tracker` flying the drone ("" for FollowController's own cascade), and whether it collided.
+fn follow(tracker: &'static str, scene: &'static str) -> (f64, bool) {
+    let fmu = Fmu3::of("PersonFollowing", true);
+    assert_eq!(fmu.set_value("scene", &Value::Text(scene)), Status::OK);
+    assert_eq!(fmu.set_value("tracker", &Value::Text(tracker)), Status::OK);
+    fmu.initialize();
+    let (mut sum, mut n) = (0.0, 0usize);
+    let steps = (36.0 / H).round() as usize;
+    for k in 0..steps {
+        assert_eq!(fmu.step(k as f64 * H, H), Status::OK, "{tracker}: {:?}", fmu.errors());
+        if (k + 1) as f64 * H >= 3.0 {
+            sum += fmu.get("follow_error").powi(2);
+            n += 1;
+        }
+    }
+    ((sum / n as f64).sqrt(), fmu.get_flag("collision"))
+}
+
+#[test]
+fn every_member_follows_the_person_in_place_of_the_cascade() {
+    let (own, _) = follow("", "open");
+    println!("FollowController's own cascade: follow error RMS {own:.4} m");
+    for tracker in trackers() {
+        let (rms, collided) = follow(tracker, "open");
+        println!("{tracker}: follow error RMS {rms:.4} m");
+        // the issue's bar: each law flies the open scene within the open-field bar
+        assert!(rms <= 0.10, "{tracker}: {rms} m");
+        assert!(!collided, "{tracker}");
     }
 }

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FollowController" guid="{460eb53a-5576-a7cf-a6f8-6a212014e304}" description="Safe person following: setpoint on the person&apos;s trail, a safety filter (exponential CBF on remembered range points) on the commanded acceleration, a blocked state; seed 000&apos;s cascade (altitude PID, position PD, attitude PD, yaw PD, priority mixer); seed 000&apos;s repulsive + vortex field and rigid setpoint selectable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="1">
+<fmiModelDescription fmiVersion="2.0" modelName="FollowController" guid="{7ad35d2a-8747-6cad-b17f-006d617e128e}" description="Safe person following: setpoint on the person&apos;s trail, a safety filter (exponential CBF on remembered range points) on the commanded acceleration, a blocked state; seed 000&apos;s cascade (altitude PID, position PD, attitude PD, yaw PD, priority mixer); seed 000&apos;s repulsive + vortex field and rigid setpoint selectable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="1">
   <ModelExchange modelIdentifier="FollowController" completedIntegratorStepNotNeeded="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="FollowController" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -56,6 +56,9 @@
     </Unit>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="m/s3">
+      <BaseUnit m="1" s="-3"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -635,2619 +638,2675 @@
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 143 -->
-    <ScalarVariable name="blocked" valueReference="142" description="The trail ahead leads through a gap narrower than 2 (body_radius + safety_margin), or the filter held the drone without progress for stall_time: the drone holds its position; changed at samples (CS) and time events (ME)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="ref_x" valueReference="142" description="Reference position, world ENU x (east). Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 144 -->
-    <ScalarVariable name="memory_count" valueReference="143" description="Obstacle memory: the number of live points (memory_1 .. memory_count)" causality="local" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="ref_y" valueReference="143" description="Reference position, world ENU y (north). Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 145 -->
-    <ScalarVariable name="trail_head" valueReference="144" description="Trail: the ring slot of the newest crumb (0-based: trail_{head+1})" causality="local" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="ref_z" valueReference="144" description="Reference position, world ENU z (up). Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 146 -->
-    <ScalarVariable name="trail_count" valueReference="145" description="Trail: the number of crumbs laid" causality="local" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="ref_vx" valueReference="145" description="Reference velocity, world ENU x. Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 147 -->
-    <ScalarVariable name="hold_x" valueReference="146" description="Blocked: where the drone holds, world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="ref_vy" valueReference="146" description="Reference velocity, world ENU y. Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 148 -->
-    <ScalarVariable name="hold_y" valueReference="147" description="Blocked: where the drone holds, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="ref_vz" valueReference="147" description="Reference velocity, world ENU z. Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 149 -->
-    <ScalarVariable name="stall_timer" valueReference="148" description="Blocked: how long the stall condition has held" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="ref_ax" valueReference="148" description="Reference acceleration (feed-forward), world ENU x. Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 150 -->
-    <ScalarVariable name="blocked_timer" valueReference="149" description="Blocked: how long the drone has been blocked" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="ref_ay" valueReference="149" description="Reference acceleration (feed-forward), world ENU y. Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 151 -->
-    <ScalarVariable name="update_time" valueReference="150" description="Time of the last discrete update" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="ref_az" valueReference="150" description="Reference acceleration (feed-forward), world ENU z. Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 152 -->
-    <ScalarVariable name="avoidance_active" valueReference="151" description="Avoidance mode (hysteresis state), changed at samples (CS) and events (ME)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="ref_jx" valueReference="151" description="Reference jerk, world ENU x (optional: leave 0 when the source has none). Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s3"/>
     </ScalarVariable>
     <!-- index 153 -->
-    <ScalarVariable name="rho" valueReference="152" description="Vortex direction: +1 counter-clockwise, -1 clockwise, chosen when avoidance engages" causality="local" variability="discrete" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="ref_jy" valueReference="152" description="Reference jerk, world ENU y (optional: leave 0 when the source has none). Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s3"/>
     </ScalarVariable>
     <!-- index 154 -->
-    <ScalarVariable name="switching_function" valueReference="153" description="Event indicator of the hysteresis: d_min - d_off while active, d_min - d_on otherwise" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="ref_jz" valueReference="153" description="Reference jerk, world ENU z (optional: leave 0 when the source has none). Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s3"/>
     </ScalarVariable>
     <!-- index 155 -->
-    <ScalarVariable name="layout" valueReference="154" description="Rotor layout of the mixer: &apos;+&apos; (rotor 1 on the nose, seed 000) or &apos;x&apos; (rotor 1 front-right, 45 deg off the nose); rotors count counter-clockwise seen from above; must be the plant&apos;s" causality="parameter" variability="fixed" initial="exact">
-      <String start="+"/>
+    <ScalarVariable name="ref_yaw" valueReference="154" description="Reference heading: the ZYX yaw, counter-clockwise from world x (east) seen from above. Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 156 -->
-    <ScalarVariable name="rotor_1_clockwise" valueReference="155" description="Mixer: rotors 1 and 3 spin clockwise seen from above, 2 and 4 counter-clockwise; false: the other way round; must be the plant&apos;s" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="ref_yaw_rate" valueReference="155" description="Rate of ref_yaw. Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 157 -->
-    <ScalarVariable name="memory_1_x" valueReference="156" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="blocked" valueReference="156" description="The trail ahead leads through a gap narrower than 2 (body_radius + safety_margin), or the filter held the drone without progress for stall_time: the drone holds its position; changed at samples (CS) and time events (ME)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 158 -->
-    <ScalarVariable name="memory_1_y" valueReference="157" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_count" valueReference="157" description="Obstacle memory: the number of live points (memory_1 .. memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 159 -->
-    <ScalarVariable name="memory_1_seen" valueReference="158" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="trail_head" valueReference="158" description="Trail: the ring slot of the newest crumb (0-based: trail_{head+1})" causality="local" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 160 -->
-    <ScalarVariable name="memory_2_x" valueReference="159" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="trail_count" valueReference="159" description="Trail: the number of crumbs laid" causality="local" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 161 -->
-    <ScalarVariable name="memory_2_y" valueReference="160" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="hold_x" valueReference="160" description="Blocked: where the drone holds, world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 162 -->
-    <ScalarVariable name="memory_2_seen" valueReference="161" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="hold_y" valueReference="161" description="Blocked: where the drone holds, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 163 -->
-    <ScalarVariable name="memory_3_x" valueReference="162" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="stall_timer" valueReference="162" description="Blocked: how long the stall condition has held" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 164 -->
-    <ScalarVariable name="memory_3_y" valueReference="163" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="blocked_timer" valueReference="163" description="Blocked: how long the drone has been blocked" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 165 -->
-    <ScalarVariable name="memory_3_seen" valueReference="164" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="update_time" valueReference="164" description="Time of the last discrete update" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 166 -->
-    <ScalarVariable name="memory_4_x" valueReference="165" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="avoidance_active" valueReference="165" description="Avoidance mode (hysteresis state), changed at samples (CS) and events (ME)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 167 -->
-    <ScalarVariable name="memory_4_y" valueReference="166" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="rho" valueReference="166" description="Vortex direction: +1 counter-clockwise, -1 clockwise, chosen when avoidance engages" causality="local" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 168 -->
-    <ScalarVariable name="memory_4_seen" valueReference="167" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="switching_function" valueReference="167" description="Event indicator of the hysteresis: d_min - d_off while active, d_min - d_on otherwise" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 169 -->
-    <ScalarVariable name="memory_5_x" valueReference="168" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="layout" valueReference="168" description="Rotor layout of the mixer: &apos;+&apos; (rotor 1 on the nose, seed 000) or &apos;x&apos; (rotor 1 front-right, 45 deg off the nose); rotors count counter-clockwise seen from above; must be the plant&apos;s" causality="parameter" variability="fixed" initial="exact">
+      <String start="+"/>
     </ScalarVariable>
     <!-- index 170 -->
-    <ScalarVariable name="memory_5_y" valueReference="169" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="rotor_1_clockwise" valueReference="169" description="Mixer: rotors 1 and 3 spin clockwise seen from above, 2 and 4 counter-clockwise; false: the other way round; must be the plant&apos;s" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 171 -->
-    <ScalarVariable name="memory_5_seen" valueReference="170" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="memory_1_x" valueReference="170" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 172 -->
-    <ScalarVariable name="memory_6_x" valueReference="171" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_1_y" valueReference="171" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 173 -->
-    <ScalarVariable name="memory_6_y" valueReference="172" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 174 -->
-    <ScalarVariable name="memory_6_seen" valueReference="173" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_1_seen" valueReference="172" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 174 -->
+    <ScalarVariable name="memory_2_x" valueReference="173" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 175 -->
-    <ScalarVariable name="memory_7_x" valueReference="174" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_2_y" valueReference="174" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 176 -->
-    <ScalarVariable name="memory_7_y" valueReference="175" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 177 -->
-    <ScalarVariable name="memory_7_seen" valueReference="176" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_2_seen" valueReference="175" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 177 -->
+    <ScalarVariable name="memory_3_x" valueReference="176" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 178 -->
-    <ScalarVariable name="memory_8_x" valueReference="177" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_3_y" valueReference="177" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 179 -->
-    <ScalarVariable name="memory_8_y" valueReference="178" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 180 -->
-    <ScalarVariable name="memory_8_seen" valueReference="179" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_3_seen" valueReference="178" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 180 -->
+    <ScalarVariable name="memory_4_x" valueReference="179" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 181 -->
-    <ScalarVariable name="memory_9_x" valueReference="180" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_4_y" valueReference="180" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 182 -->
-    <ScalarVariable name="memory_9_y" valueReference="181" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 183 -->
-    <ScalarVariable name="memory_9_seen" valueReference="182" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_4_seen" valueReference="181" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 183 -->
+    <ScalarVariable name="memory_5_x" valueReference="182" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 184 -->
-    <ScalarVariable name="memory_10_x" valueReference="183" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_5_y" valueReference="183" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 185 -->
-    <ScalarVariable name="memory_10_y" valueReference="184" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 186 -->
-    <ScalarVariable name="memory_10_seen" valueReference="185" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_5_seen" valueReference="184" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 186 -->
+    <ScalarVariable name="memory_6_x" valueReference="185" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 187 -->
-    <ScalarVariable name="memory_11_x" valueReference="186" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_6_y" valueReference="186" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 188 -->
-    <ScalarVariable name="memory_11_y" valueReference="187" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 189 -->
-    <ScalarVariable name="memory_11_seen" valueReference="188" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_6_seen" valueReference="187" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 189 -->
+    <ScalarVariable name="memory_7_x" valueReference="188" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 190 -->
-    <ScalarVariable name="memory_12_x" valueReference="189" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_7_y" valueReference="189" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 191 -->
-    <ScalarVariable name="memory_12_y" valueReference="190" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 192 -->
-    <ScalarVariable name="memory_12_seen" valueReference="191" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_7_seen" valueReference="190" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 192 -->
+    <ScalarVariable name="memory_8_x" valueReference="191" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 193 -->
-    <ScalarVariable name="memory_13_x" valueReference="192" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_8_y" valueReference="192" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 194 -->
-    <ScalarVariable name="memory_13_y" valueReference="193" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 195 -->
-    <ScalarVariable name="memory_13_seen" valueReference="194" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_8_seen" valueReference="193" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 195 -->
+    <ScalarVariable name="memory_9_x" valueReference="194" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 196 -->
-    <ScalarVariable name="memory_14_x" valueReference="195" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_9_y" valueReference="195" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 197 -->
-    <ScalarVariable name="memory_14_y" valueReference="196" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 198 -->
-    <ScalarVariable name="memory_14_seen" valueReference="197" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_9_seen" valueReference="196" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 198 -->
+    <ScalarVariable name="memory_10_x" valueReference="197" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 199 -->
-    <ScalarVariable name="memory_15_x" valueReference="198" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_10_y" valueReference="198" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 200 -->
-    <ScalarVariable name="memory_15_y" valueReference="199" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 201 -->
-    <ScalarVariable name="memory_15_seen" valueReference="200" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_10_seen" valueReference="199" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 201 -->
+    <ScalarVariable name="memory_11_x" valueReference="200" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 202 -->
-    <ScalarVariable name="memory_16_x" valueReference="201" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_11_y" valueReference="201" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 203 -->
-    <ScalarVariable name="memory_16_y" valueReference="202" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 204 -->
-    <ScalarVariable name="memory_16_seen" valueReference="203" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_11_seen" valueReference="202" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 204 -->
+    <ScalarVariable name="memory_12_x" valueReference="203" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 205 -->
-    <ScalarVariable name="memory_17_x" valueReference="204" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_12_y" valueReference="204" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 206 -->
-    <ScalarVariable name="memory_17_y" valueReference="205" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 207 -->
-    <ScalarVariable name="memory_17_seen" valueReference="206" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_12_seen" valueReference="205" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 207 -->
+    <ScalarVariable name="memory_13_x" valueReference="206" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 208 -->
-    <ScalarVariable name="memory_18_x" valueReference="207" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_13_y" valueReference="207" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 209 -->
-    <ScalarVariable name="memory_18_y" valueReference="208" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 210 -->
-    <ScalarVariable name="memory_18_seen" valueReference="209" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_13_seen" valueReference="208" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 210 -->
+    <ScalarVariable name="memory_14_x" valueReference="209" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 211 -->
-    <ScalarVariable name="memory_19_x" valueReference="210" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_14_y" valueReference="210" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 212 -->
-    <ScalarVariable name="memory_19_y" valueReference="211" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 213 -->
-    <ScalarVariable name="memory_19_seen" valueReference="212" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_14_seen" valueReference="211" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 213 -->
+    <ScalarVariable name="memory_15_x" valueReference="212" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 214 -->
-    <ScalarVariable name="memory_20_x" valueReference="213" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_15_y" valueReference="213" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 215 -->
-    <ScalarVariable name="memory_20_y" valueReference="214" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 216 -->
-    <ScalarVariable name="memory_20_seen" valueReference="215" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_15_seen" valueReference="214" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 216 -->
+    <ScalarVariable name="memory_16_x" valueReference="215" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 217 -->
-    <ScalarVariable name="memory_21_x" valueReference="216" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_16_y" valueReference="216" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 218 -->
-    <ScalarVariable name="memory_21_y" valueReference="217" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 219 -->
-    <ScalarVariable name="memory_21_seen" valueReference="218" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_16_seen" valueReference="217" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 219 -->
+    <ScalarVariable name="memory_17_x" valueReference="218" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 220 -->
-    <ScalarVariable name="memory_22_x" valueReference="219" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_17_y" valueReference="219" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 221 -->
-    <ScalarVariable name="memory_22_y" valueReference="220" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 222 -->
-    <ScalarVariable name="memory_22_seen" valueReference="221" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_17_seen" valueReference="220" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 222 -->
+    <ScalarVariable name="memory_18_x" valueReference="221" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 223 -->
-    <ScalarVariable name="memory_23_x" valueReference="222" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_18_y" valueReference="222" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 224 -->
-    <ScalarVariable name="memory_23_y" valueReference="223" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 225 -->
-    <ScalarVariable name="memory_23_seen" valueReference="224" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_18_seen" valueReference="223" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 225 -->
+    <ScalarVariable name="memory_19_x" valueReference="224" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 226 -->
-    <ScalarVariable name="memory_24_x" valueReference="225" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_19_y" valueReference="225" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 227 -->
-    <ScalarVariable name="memory_24_y" valueReference="226" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 228 -->
-    <ScalarVariable name="memory_24_seen" valueReference="227" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_19_seen" valueReference="226" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 228 -->
+    <ScalarVariable name="memory_20_x" valueReference="227" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 229 -->
-    <ScalarVariable name="memory_25_x" valueReference="228" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_20_y" valueReference="228" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 230 -->
-    <ScalarVariable name="memory_25_y" valueReference="229" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 231 -->
-    <ScalarVariable name="memory_25_seen" valueReference="230" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_20_seen" valueReference="229" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 231 -->
+    <ScalarVariable name="memory_21_x" valueReference="230" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 232 -->
-    <ScalarVariable name="memory_26_x" valueReference="231" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_21_y" valueReference="231" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 233 -->
-    <ScalarVariable name="memory_26_y" valueReference="232" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 234 -->
-    <ScalarVariable name="memory_26_seen" valueReference="233" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_21_seen" valueReference="232" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 234 -->
+    <ScalarVariable name="memory_22_x" valueReference="233" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 235 -->
-    <ScalarVariable name="memory_27_x" valueReference="234" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_22_y" valueReference="234" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 236 -->
-    <ScalarVariable name="memory_27_y" valueReference="235" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 237 -->
-    <ScalarVariable name="memory_27_seen" valueReference="236" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_22_seen" valueReference="235" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 237 -->
+    <ScalarVariable name="memory_23_x" valueReference="236" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 238 -->
-    <ScalarVariable name="memory_28_x" valueReference="237" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_23_y" valueReference="237" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 239 -->
-    <ScalarVariable name="memory_28_y" valueReference="238" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 240 -->
-    <ScalarVariable name="memory_28_seen" valueReference="239" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_23_seen" valueReference="238" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 240 -->
+    <ScalarVariable name="memory_24_x" valueReference="239" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 241 -->
-    <ScalarVariable name="memory_29_x" valueReference="240" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_24_y" valueReference="240" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 242 -->
-    <ScalarVariable name="memory_29_y" valueReference="241" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 243 -->
-    <ScalarVariable name="memory_29_seen" valueReference="242" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_24_seen" valueReference="241" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 243 -->
+    <ScalarVariable name="memory_25_x" valueReference="242" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 244 -->
-    <ScalarVariable name="memory_30_x" valueReference="243" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_25_y" valueReference="243" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 245 -->
-    <ScalarVariable name="memory_30_y" valueReference="244" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 246 -->
-    <ScalarVariable name="memory_30_seen" valueReference="245" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_25_seen" valueReference="244" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 246 -->
+    <ScalarVariable name="memory_26_x" valueReference="245" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 247 -->
-    <ScalarVariable name="memory_31_x" valueReference="246" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_26_y" valueReference="246" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 248 -->
-    <ScalarVariable name="memory_31_y" valueReference="247" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 249 -->
-    <ScalarVariable name="memory_31_seen" valueReference="248" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_26_seen" valueReference="247" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 249 -->
+    <ScalarVariable name="memory_27_x" valueReference="248" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 250 -->
-    <ScalarVariable name="memory_32_x" valueReference="249" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_27_y" valueReference="249" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 251 -->
-    <ScalarVariable name="memory_32_y" valueReference="250" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 252 -->
-    <ScalarVariable name="memory_32_seen" valueReference="251" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_27_seen" valueReference="250" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 252 -->
+    <ScalarVariable name="memory_28_x" valueReference="251" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 253 -->
-    <ScalarVariable name="memory_33_x" valueReference="252" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_28_y" valueReference="252" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 254 -->
-    <ScalarVariable name="memory_33_y" valueReference="253" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 255 -->
-    <ScalarVariable name="memory_33_seen" valueReference="254" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_28_seen" valueReference="253" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 255 -->
+    <ScalarVariable name="memory_29_x" valueReference="254" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 256 -->
-    <ScalarVariable name="memory_34_x" valueReference="255" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_29_y" valueReference="255" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 257 -->
-    <ScalarVariable name="memory_34_y" valueReference="256" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 258 -->
-    <ScalarVariable name="memory_34_seen" valueReference="257" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_29_seen" valueReference="256" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 258 -->
+    <ScalarVariable name="memory_30_x" valueReference="257" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 259 -->
-    <ScalarVariable name="memory_35_x" valueReference="258" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_30_y" valueReference="258" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 260 -->
-    <ScalarVariable name="memory_35_y" valueReference="259" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 261 -->
-    <ScalarVariable name="memory_35_seen" valueReference="260" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_30_seen" valueReference="259" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 261 -->
+    <ScalarVariable name="memory_31_x" valueReference="260" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 262 -->
-    <ScalarVariable name="memory_36_x" valueReference="261" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_31_y" valueReference="261" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 263 -->
-    <ScalarVariable name="memory_36_y" valueReference="262" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 264 -->
-    <ScalarVariable name="memory_36_seen" valueReference="263" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_31_seen" valueReference="262" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 264 -->
+    <ScalarVariable name="memory_32_x" valueReference="263" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 265 -->
-    <ScalarVariable name="memory_37_x" valueReference="264" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_32_y" valueReference="264" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 266 -->
-    <ScalarVariable name="memory_37_y" valueReference="265" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 267 -->
-    <ScalarVariable name="memory_37_seen" valueReference="266" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_32_seen" valueReference="265" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 267 -->
+    <ScalarVariable name="memory_33_x" valueReference="266" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 268 -->
-    <ScalarVariable name="memory_38_x" valueReference="267" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_33_y" valueReference="267" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 269 -->
-    <ScalarVariable name="memory_38_y" valueReference="268" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 270 -->
-    <ScalarVariable name="memory_38_seen" valueReference="269" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_33_seen" valueReference="268" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 270 -->
+    <ScalarVariable name="memory_34_x" valueReference="269" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 271 -->
-    <ScalarVariable name="memory_39_x" valueReference="270" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_34_y" valueReference="270" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 272 -->
-    <ScalarVariable name="memory_39_y" valueReference="271" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 273 -->
-    <ScalarVariable name="memory_39_seen" valueReference="272" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_34_seen" valueReference="271" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 273 -->
+    <ScalarVariable name="memory_35_x" valueReference="272" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 274 -->
-    <ScalarVariable name="memory_40_x" valueReference="273" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_35_y" valueReference="273" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 275 -->
-    <ScalarVariable name="memory_40_y" valueReference="274" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 276 -->
-    <ScalarVariable name="memory_40_seen" valueReference="275" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_35_seen" valueReference="274" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 276 -->
+    <ScalarVariable name="memory_36_x" valueReference="275" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 277 -->
-    <ScalarVariable name="memory_41_x" valueReference="276" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_36_y" valueReference="276" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 278 -->
-    <ScalarVariable name="memory_41_y" valueReference="277" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 279 -->
-    <ScalarVariable name="memory_41_seen" valueReference="278" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_36_seen" valueReference="277" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 279 -->
+    <ScalarVariable name="memory_37_x" valueReference="278" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 280 -->
-    <ScalarVariable name="memory_42_x" valueReference="279" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_37_y" valueReference="279" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 281 -->
-    <ScalarVariable name="memory_42_y" valueReference="280" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 282 -->
-    <ScalarVariable name="memory_42_seen" valueReference="281" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_37_seen" valueReference="280" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 282 -->
+    <ScalarVariable name="memory_38_x" valueReference="281" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 283 -->
-    <ScalarVariable name="memory_43_x" valueReference="282" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_38_y" valueReference="282" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 284 -->
-    <ScalarVariable name="memory_43_y" valueReference="283" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 285 -->
-    <ScalarVariable name="memory_43_seen" valueReference="284" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_38_seen" valueReference="283" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 285 -->
+    <ScalarVariable name="memory_39_x" valueReference="284" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 286 -->
-    <ScalarVariable name="memory_44_x" valueReference="285" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_39_y" valueReference="285" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 287 -->
-    <ScalarVariable name="memory_44_y" valueReference="286" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 288 -->
-    <ScalarVariable name="memory_44_seen" valueReference="287" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_39_seen" valueReference="286" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 288 -->
+    <ScalarVariable name="memory_40_x" valueReference="287" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 289 -->
-    <ScalarVariable name="memory_45_x" valueReference="288" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_40_y" valueReference="288" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 290 -->
-    <ScalarVariable name="memory_45_y" valueReference="289" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 291 -->
-    <ScalarVariable name="memory_45_seen" valueReference="290" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_40_seen" valueReference="289" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 291 -->
+    <ScalarVariable name="memory_41_x" valueReference="290" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 292 -->
-    <ScalarVariable name="memory_46_x" valueReference="291" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_41_y" valueReference="291" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 293 -->
-    <ScalarVariable name="memory_46_y" valueReference="292" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 294 -->
-    <ScalarVariable name="memory_46_seen" valueReference="293" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_41_seen" valueReference="292" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 294 -->
+    <ScalarVariable name="memory_42_x" valueReference="293" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 295 -->
-    <ScalarVariable name="memory_47_x" valueReference="294" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_42_y" valueReference="294" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 296 -->
-    <ScalarVariable name="memory_47_y" valueReference="295" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 297 -->
-    <ScalarVariable name="memory_47_seen" valueReference="296" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_42_seen" valueReference="295" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 297 -->
+    <ScalarVariable name="memory_43_x" valueReference="296" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 298 -->
-    <ScalarVariable name="memory_48_x" valueReference="297" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_43_y" valueReference="297" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 299 -->
-    <ScalarVariable name="memory_48_y" valueReference="298" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 300 -->
-    <ScalarVariable name="memory_48_seen" valueReference="299" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_43_seen" valueReference="298" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 300 -->
+    <ScalarVariable name="memory_44_x" valueReference="299" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 301 -->
-    <ScalarVariable name="memory_49_x" valueReference="300" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_44_y" valueReference="300" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 302 -->
-    <ScalarVariable name="memory_49_y" valueReference="301" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 303 -->
-    <ScalarVariable name="memory_49_seen" valueReference="302" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_44_seen" valueReference="301" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 303 -->
+    <ScalarVariable name="memory_45_x" valueReference="302" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 304 -->
-    <ScalarVariable name="memory_50_x" valueReference="303" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_45_y" valueReference="303" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 305 -->
-    <ScalarVariable name="memory_50_y" valueReference="304" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 306 -->
-    <ScalarVariable name="memory_50_seen" valueReference="305" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_45_seen" valueReference="304" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 306 -->
+    <ScalarVariable name="memory_46_x" valueReference="305" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 307 -->
-    <ScalarVariable name="memory_51_x" valueReference="306" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_46_y" valueReference="306" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 308 -->
-    <ScalarVariable name="memory_51_y" valueReference="307" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 309 -->
-    <ScalarVariable name="memory_51_seen" valueReference="308" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_46_seen" valueReference="307" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 309 -->
+    <ScalarVariable name="memory_47_x" valueReference="308" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 310 -->
-    <ScalarVariable name="memory_52_x" valueReference="309" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_47_y" valueReference="309" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 311 -->
-    <ScalarVariable name="memory_52_y" valueReference="310" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 312 -->
-    <ScalarVariable name="memory_52_seen" valueReference="311" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_47_seen" valueReference="310" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 312 -->
+    <ScalarVariable name="memory_48_x" valueReference="311" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 313 -->
-    <ScalarVariable name="memory_53_x" valueReference="312" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_48_y" valueReference="312" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 314 -->
-    <ScalarVariable name="memory_53_y" valueReference="313" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 315 -->
-    <ScalarVariable name="memory_53_seen" valueReference="314" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_48_seen" valueReference="313" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 315 -->
+    <ScalarVariable name="memory_49_x" valueReference="314" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 316 -->
-    <ScalarVariable name="memory_54_x" valueReference="315" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_49_y" valueReference="315" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 317 -->
-    <ScalarVariable name="memory_54_y" valueReference="316" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 318 -->
-    <ScalarVariable name="memory_54_seen" valueReference="317" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_49_seen" valueReference="316" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 318 -->
+    <ScalarVariable name="memory_50_x" valueReference="317" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 319 -->
-    <ScalarVariable name="memory_55_x" valueReference="318" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_50_y" valueReference="318" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 320 -->
-    <ScalarVariable name="memory_55_y" valueReference="319" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 321 -->
-    <ScalarVariable name="memory_55_seen" valueReference="320" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_50_seen" valueReference="319" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 321 -->
+    <ScalarVariable name="memory_51_x" valueReference="320" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 322 -->
-    <ScalarVariable name="memory_56_x" valueReference="321" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_51_y" valueReference="321" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 323 -->
-    <ScalarVariable name="memory_56_y" valueReference="322" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 324 -->
-    <ScalarVariable name="memory_56_seen" valueReference="323" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_51_seen" valueReference="322" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 324 -->
+    <ScalarVariable name="memory_52_x" valueReference="323" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 325 -->
-    <ScalarVariable name="memory_57_x" valueReference="324" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_52_y" valueReference="324" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 326 -->
-    <ScalarVariable name="memory_57_y" valueReference="325" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 327 -->
-    <ScalarVariable name="memory_57_seen" valueReference="326" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_52_seen" valueReference="325" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 327 -->
+    <ScalarVariable name="memory_53_x" valueReference="326" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 328 -->
-    <ScalarVariable name="memory_58_x" valueReference="327" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_53_y" valueReference="327" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 329 -->
-    <ScalarVariable name="memory_58_y" valueReference="328" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 330 -->
-    <ScalarVariable name="memory_58_seen" valueReference="329" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_53_seen" valueReference="328" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 330 -->
+    <ScalarVariable name="memory_54_x" valueReference="329" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 331 -->
-    <ScalarVariable name="memory_59_x" valueReference="330" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_54_y" valueReference="330" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 332 -->
-    <ScalarVariable name="memory_59_y" valueReference="331" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 333 -->
-    <ScalarVariable name="memory_59_seen" valueReference="332" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_54_seen" valueReference="331" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 333 -->
+    <ScalarVariable name="memory_55_x" valueReference="332" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 334 -->
-    <ScalarVariable name="memory_60_x" valueReference="333" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_55_y" valueReference="333" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 335 -->
-    <ScalarVariable name="memory_60_y" valueReference="334" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 336 -->
-    <ScalarVariable name="memory_60_seen" valueReference="335" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_55_seen" valueReference="334" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 336 -->
+    <ScalarVariable name="memory_56_x" valueReference="335" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 337 -->
-    <ScalarVariable name="memory_61_x" valueReference="336" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_56_y" valueReference="336" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 338 -->
-    <ScalarVariable name="memory_61_y" valueReference="337" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 339 -->
-    <ScalarVariable name="memory_61_seen" valueReference="338" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_56_seen" valueReference="337" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 339 -->
+    <ScalarVariable name="memory_57_x" valueReference="338" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 340 -->
-    <ScalarVariable name="memory_62_x" valueReference="339" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_57_y" valueReference="339" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 341 -->
-    <ScalarVariable name="memory_62_y" valueReference="340" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 342 -->
-    <ScalarVariable name="memory_62_seen" valueReference="341" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_57_seen" valueReference="340" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 342 -->
+    <ScalarVariable name="memory_58_x" valueReference="341" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 343 -->
-    <ScalarVariable name="memory_63_x" valueReference="342" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_58_y" valueReference="342" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 344 -->
-    <ScalarVariable name="memory_63_y" valueReference="343" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 345 -->
-    <ScalarVariable name="memory_63_seen" valueReference="344" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_58_seen" valueReference="343" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 345 -->
+    <ScalarVariable name="memory_59_x" valueReference="344" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 346 -->
-    <ScalarVariable name="memory_64_x" valueReference="345" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_59_y" valueReference="345" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 347 -->
-    <ScalarVariable name="memory_64_y" valueReference="346" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 348 -->
-    <ScalarVariable name="memory_64_seen" valueReference="347" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_59_seen" valueReference="346" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 348 -->
+    <ScalarVariable name="memory_60_x" valueReference="347" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 349 -->
-    <ScalarVariable name="memory_65_x" valueReference="348" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_60_y" valueReference="348" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 350 -->
-    <ScalarVariable name="memory_65_y" valueReference="349" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 351 -->
-    <ScalarVariable name="memory_65_seen" valueReference="350" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_60_seen" valueReference="349" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 351 -->
+    <ScalarVariable name="memory_61_x" valueReference="350" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 352 -->
-    <ScalarVariable name="memory_66_x" valueReference="351" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_61_y" valueReference="351" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 353 -->
-    <ScalarVariable name="memory_66_y" valueReference="352" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 354 -->
-    <ScalarVariable name="memory_66_seen" valueReference="353" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_61_seen" valueReference="352" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 354 -->
+    <ScalarVariable name="memory_62_x" valueReference="353" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 355 -->
-    <ScalarVariable name="memory_67_x" valueReference="354" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_62_y" valueReference="354" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 356 -->
-    <ScalarVariable name="memory_67_y" valueReference="355" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 357 -->
-    <ScalarVariable name="memory_67_seen" valueReference="356" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_62_seen" valueReference="355" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 357 -->
+    <ScalarVariable name="memory_63_x" valueReference="356" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 358 -->
-    <ScalarVariable name="memory_68_x" valueReference="357" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_63_y" valueReference="357" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 359 -->
-    <ScalarVariable name="memory_68_y" valueReference="358" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 360 -->
-    <ScalarVariable name="memory_68_seen" valueReference="359" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_63_seen" valueReference="358" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 360 -->
+    <ScalarVariable name="memory_64_x" valueReference="359" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 361 -->
-    <ScalarVariable name="memory_69_x" valueReference="360" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_64_y" valueReference="360" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 362 -->
-    <ScalarVariable name="memory_69_y" valueReference="361" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 363 -->
-    <ScalarVariable name="memory_69_seen" valueReference="362" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_64_seen" valueReference="361" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 363 -->
+    <ScalarVariable name="memory_65_x" valueReference="362" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 364 -->
-    <ScalarVariable name="memory_70_x" valueReference="363" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_65_y" valueReference="363" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 365 -->
-    <ScalarVariable name="memory_70_y" valueReference="364" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 366 -->
-    <ScalarVariable name="memory_70_seen" valueReference="365" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_65_seen" valueReference="364" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 366 -->
+    <ScalarVariable name="memory_66_x" valueReference="365" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 367 -->
-    <ScalarVariable name="memory_71_x" valueReference="366" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_66_y" valueReference="366" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 368 -->
-    <ScalarVariable name="memory_71_y" valueReference="367" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 369 -->
-    <ScalarVariable name="memory_71_seen" valueReference="368" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_66_seen" valueReference="367" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 369 -->
+    <ScalarVariable name="memory_67_x" valueReference="368" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 370 -->
-    <ScalarVariable name="memory_72_x" valueReference="369" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_67_y" valueReference="369" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 371 -->
-    <ScalarVariable name="memory_72_y" valueReference="370" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 372 -->
-    <ScalarVariable name="memory_72_seen" valueReference="371" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_67_seen" valueReference="370" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 372 -->
+    <ScalarVariable name="memory_68_x" valueReference="371" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 373 -->
-    <ScalarVariable name="memory_73_x" valueReference="372" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_68_y" valueReference="372" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 374 -->
-    <ScalarVariable name="memory_73_y" valueReference="373" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 375 -->
-    <ScalarVariable name="memory_73_seen" valueReference="374" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_68_seen" valueReference="373" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 375 -->
+    <ScalarVariable name="memory_69_x" valueReference="374" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 376 -->
-    <ScalarVariable name="memory_74_x" valueReference="375" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_69_y" valueReference="375" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 377 -->
-    <ScalarVariable name="memory_74_y" valueReference="376" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 378 -->
-    <ScalarVariable name="memory_74_seen" valueReference="377" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_69_seen" valueReference="376" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 378 -->
+    <ScalarVariable name="memory_70_x" valueReference="377" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 379 -->
-    <ScalarVariable name="memory_75_x" valueReference="378" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_70_y" valueReference="378" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 380 -->
-    <ScalarVariable name="memory_75_y" valueReference="379" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 381 -->
-    <ScalarVariable name="memory_75_seen" valueReference="380" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_70_seen" valueReference="379" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 381 -->
+    <ScalarVariable name="memory_71_x" valueReference="380" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 382 -->
-    <ScalarVariable name="memory_76_x" valueReference="381" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_71_y" valueReference="381" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 383 -->
-    <ScalarVariable name="memory_76_y" valueReference="382" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 384 -->
-    <ScalarVariable name="memory_76_seen" valueReference="383" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_71_seen" valueReference="382" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 384 -->
+    <ScalarVariable name="memory_72_x" valueReference="383" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 385 -->
-    <ScalarVariable name="memory_77_x" valueReference="384" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_72_y" valueReference="384" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 386 -->
-    <ScalarVariable name="memory_77_y" valueReference="385" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 387 -->
-    <ScalarVariable name="memory_77_seen" valueReference="386" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_72_seen" valueReference="385" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 387 -->
+    <ScalarVariable name="memory_73_x" valueReference="386" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 388 -->
-    <ScalarVariable name="memory_78_x" valueReference="387" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_73_y" valueReference="387" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 389 -->
-    <ScalarVariable name="memory_78_y" valueReference="388" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 390 -->
-    <ScalarVariable name="memory_78_seen" valueReference="389" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_73_seen" valueReference="388" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 390 -->
+    <ScalarVariable name="memory_74_x" valueReference="389" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 391 -->
-    <ScalarVariable name="memory_79_x" valueReference="390" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_74_y" valueReference="390" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 392 -->
-    <ScalarVariable name="memory_79_y" valueReference="391" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 393 -->
-    <ScalarVariable name="memory_79_seen" valueReference="392" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_74_seen" valueReference="391" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 393 -->
+    <ScalarVariable name="memory_75_x" valueReference="392" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 394 -->
-    <ScalarVariable name="memory_80_x" valueReference="393" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_75_y" valueReference="393" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 395 -->
-    <ScalarVariable name="memory_80_y" valueReference="394" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 396 -->
-    <ScalarVariable name="memory_80_seen" valueReference="395" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_75_seen" valueReference="394" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 396 -->
+    <ScalarVariable name="memory_76_x" valueReference="395" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 397 -->
-    <ScalarVariable name="memory_81_x" valueReference="396" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_76_y" valueReference="396" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 398 -->
-    <ScalarVariable name="memory_81_y" valueReference="397" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 399 -->
-    <ScalarVariable name="memory_81_seen" valueReference="398" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_76_seen" valueReference="397" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 399 -->
+    <ScalarVariable name="memory_77_x" valueReference="398" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 400 -->
-    <ScalarVariable name="memory_82_x" valueReference="399" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_77_y" valueReference="399" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 401 -->
-    <ScalarVariable name="memory_82_y" valueReference="400" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 402 -->
-    <ScalarVariable name="memory_82_seen" valueReference="401" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_77_seen" valueReference="400" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 402 -->
+    <ScalarVariable name="memory_78_x" valueReference="401" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 403 -->
-    <ScalarVariable name="memory_83_x" valueReference="402" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_78_y" valueReference="402" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 404 -->
-    <ScalarVariable name="memory_83_y" valueReference="403" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 405 -->
-    <ScalarVariable name="memory_83_seen" valueReference="404" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_78_seen" valueReference="403" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 405 -->
+    <ScalarVariable name="memory_79_x" valueReference="404" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 406 -->
-    <ScalarVariable name="memory_84_x" valueReference="405" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_79_y" valueReference="405" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 407 -->
-    <ScalarVariable name="memory_84_y" valueReference="406" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 408 -->
-    <ScalarVariable name="memory_84_seen" valueReference="407" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_79_seen" valueReference="406" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 408 -->
+    <ScalarVariable name="memory_80_x" valueReference="407" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 409 -->
-    <ScalarVariable name="memory_85_x" valueReference="408" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_80_y" valueReference="408" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 410 -->
-    <ScalarVariable name="memory_85_y" valueReference="409" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 411 -->
-    <ScalarVariable name="memory_85_seen" valueReference="410" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_80_seen" valueReference="409" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 411 -->
+    <ScalarVariable name="memory_81_x" valueReference="410" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 412 -->
-    <ScalarVariable name="memory_86_x" valueReference="411" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_81_y" valueReference="411" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 413 -->
-    <ScalarVariable name="memory_86_y" valueReference="412" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 414 -->
-    <ScalarVariable name="memory_86_seen" valueReference="413" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_81_seen" valueReference="412" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 414 -->
+    <ScalarVariable name="memory_82_x" valueReference="413" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 415 -->
-    <ScalarVariable name="memory_87_x" valueReference="414" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_82_y" valueReference="414" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 416 -->
-    <ScalarVariable name="memory_87_y" valueReference="415" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 417 -->
-    <ScalarVariable name="memory_87_seen" valueReference="416" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_82_seen" valueReference="415" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 417 -->
+    <ScalarVariable name="memory_83_x" valueReference="416" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 418 -->
-    <ScalarVariable name="memory_88_x" valueReference="417" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_83_y" valueReference="417" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 419 -->
-    <ScalarVariable name="memory_88_y" valueReference="418" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 420 -->
-    <ScalarVariable name="memory_88_seen" valueReference="419" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_83_seen" valueReference="418" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 420 -->
+    <ScalarVariable name="memory_84_x" valueReference="419" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 421 -->
-    <ScalarVariable name="memory_89_x" valueReference="420" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_84_y" valueReference="420" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 422 -->
-    <ScalarVariable name="memory_89_y" valueReference="421" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 423 -->
-    <ScalarVariable name="memory_89_seen" valueReference="422" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_84_seen" valueReference="421" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 423 -->
+    <ScalarVariable name="memory_85_x" valueReference="422" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 424 -->
-    <ScalarVariable name="memory_90_x" valueReference="423" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_85_y" valueReference="423" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 425 -->
-    <ScalarVariable name="memory_90_y" valueReference="424" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 426 -->
-    <ScalarVariable name="memory_90_seen" valueReference="425" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_85_seen" valueReference="424" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 426 -->
+    <ScalarVariable name="memory_86_x" valueReference="425" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 427 -->
-    <ScalarVariable name="memory_91_x" valueReference="426" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_86_y" valueReference="426" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 428 -->
-    <ScalarVariable name="memory_91_y" valueReference="427" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 429 -->
-    <ScalarVariable name="memory_91_seen" valueReference="428" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_86_seen" valueReference="427" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 429 -->
+    <ScalarVariable name="memory_87_x" valueReference="428" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 430 -->
-    <ScalarVariable name="memory_92_x" valueReference="429" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_87_y" valueReference="429" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 431 -->
-    <ScalarVariable name="memory_92_y" valueReference="430" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 432 -->
-    <ScalarVariable name="memory_92_seen" valueReference="431" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_87_seen" valueReference="430" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 432 -->
+    <ScalarVariable name="memory_88_x" valueReference="431" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 433 -->
-    <ScalarVariable name="memory_93_x" valueReference="432" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_88_y" valueReference="432" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 434 -->
-    <ScalarVariable name="memory_93_y" valueReference="433" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 435 -->
-    <ScalarVariable name="memory_93_seen" valueReference="434" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_88_seen" valueReference="433" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 435 -->
+    <ScalarVariable name="memory_89_x" valueReference="434" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 436 -->
-    <ScalarVariable name="memory_94_x" valueReference="435" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_89_y" valueReference="435" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 437 -->
-    <ScalarVariable name="memory_94_y" valueReference="436" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 438 -->
-    <ScalarVariable name="memory_94_seen" valueReference="437" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_89_seen" valueReference="436" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 438 -->
+    <ScalarVariable name="memory_90_x" valueReference="437" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 439 -->
-    <ScalarVariable name="memory_95_x" valueReference="438" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_90_y" valueReference="438" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 440 -->
-    <ScalarVariable name="memory_95_y" valueReference="439" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 441 -->
-    <ScalarVariable name="memory_95_seen" valueReference="440" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_90_seen" valueReference="439" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 441 -->
+    <ScalarVariable name="memory_91_x" valueReference="440" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 442 -->
-    <ScalarVariable name="memory_96_x" valueReference="441" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_91_y" valueReference="441" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 443 -->
-    <ScalarVariable name="memory_96_y" valueReference="442" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 444 -->
-    <ScalarVariable name="memory_96_seen" valueReference="443" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_91_seen" valueReference="442" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 444 -->
+    <ScalarVariable name="memory_92_x" valueReference="443" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 445 -->
-    <ScalarVariable name="memory_97_x" valueReference="444" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_92_y" valueReference="444" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 446 -->
-    <ScalarVariable name="memory_97_y" valueReference="445" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 447 -->
-    <ScalarVariable name="memory_97_seen" valueReference="446" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_92_seen" valueReference="445" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 447 -->
+    <ScalarVariable name="memory_93_x" valueReference="446" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 448 -->
-    <ScalarVariable name="memory_98_x" valueReference="447" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_93_y" valueReference="447" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 449 -->
-    <ScalarVariable name="memory_98_y" valueReference="448" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 450 -->
-    <ScalarVariable name="memory_98_seen" valueReference="449" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_93_seen" valueReference="448" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 450 -->
+    <ScalarVariable name="memory_94_x" valueReference="449" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 451 -->
-    <ScalarVariable name="memory_99_x" valueReference="450" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_94_y" valueReference="450" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 452 -->
-    <ScalarVariable name="memory_99_y" valueReference="451" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 453 -->
-    <ScalarVariable name="memory_99_seen" valueReference="452" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_94_seen" valueReference="451" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 453 -->
+    <ScalarVariable name="memory_95_x" valueReference="452" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 454 -->
-    <ScalarVariable name="memory_100_x" valueReference="453" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_95_y" valueReference="453" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 455 -->
-    <ScalarVariable name="memory_100_y" valueReference="454" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 456 -->
-    <ScalarVariable name="memory_100_seen" valueReference="455" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_95_seen" valueReference="454" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 456 -->
+    <ScalarVariable name="memory_96_x" valueReference="455" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 457 -->
-    <ScalarVariable name="memory_101_x" valueReference="456" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_96_y" valueReference="456" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 458 -->
-    <ScalarVariable name="memory_101_y" valueReference="457" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 459 -->
-    <ScalarVariable name="memory_101_seen" valueReference="458" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_96_seen" valueReference="457" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 459 -->
+    <ScalarVariable name="memory_97_x" valueReference="458" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 460 -->
-    <ScalarVariable name="memory_102_x" valueReference="459" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_97_y" valueReference="459" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 461 -->
-    <ScalarVariable name="memory_102_y" valueReference="460" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 462 -->
-    <ScalarVariable name="memory_102_seen" valueReference="461" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_97_seen" valueReference="460" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 462 -->
+    <ScalarVariable name="memory_98_x" valueReference="461" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 463 -->
-    <ScalarVariable name="memory_103_x" valueReference="462" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_98_y" valueReference="462" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 464 -->
-    <ScalarVariable name="memory_103_y" valueReference="463" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 465 -->
-    <ScalarVariable name="memory_103_seen" valueReference="464" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_98_seen" valueReference="463" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 465 -->
+    <ScalarVariable name="memory_99_x" valueReference="464" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 466 -->
-    <ScalarVariable name="memory_104_x" valueReference="465" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_99_y" valueReference="465" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 467 -->
-    <ScalarVariable name="memory_104_y" valueReference="466" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 468 -->
-    <ScalarVariable name="memory_104_seen" valueReference="467" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_99_seen" valueReference="466" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 468 -->
+    <ScalarVariable name="memory_100_x" valueReference="467" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 469 -->
-    <ScalarVariable name="memory_105_x" valueReference="468" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_100_y" valueReference="468" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 470 -->
-    <ScalarVariable name="memory_105_y" valueReference="469" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 471 -->
-    <ScalarVariable name="memory_105_seen" valueReference="470" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_100_seen" valueReference="469" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 471 -->
+    <ScalarVariable name="memory_101_x" valueReference="470" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 472 -->
-    <ScalarVariable name="memory_106_x" valueReference="471" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_101_y" valueReference="471" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 473 -->
-    <ScalarVariable name="memory_106_y" valueReference="472" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 474 -->
-    <ScalarVariable name="memory_106_seen" valueReference="473" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_101_seen" valueReference="472" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 474 -->
+    <ScalarVariable name="memory_102_x" valueReference="473" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 475 -->
-    <ScalarVariable name="memory_107_x" valueReference="474" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_102_y" valueReference="474" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 476 -->
-    <ScalarVariable name="memory_107_y" valueReference="475" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 477 -->
-    <ScalarVariable name="memory_107_seen" valueReference="476" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_102_seen" valueReference="475" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 477 -->
+    <ScalarVariable name="memory_103_x" valueReference="476" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 478 -->
-    <ScalarVariable name="memory_108_x" valueReference="477" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_103_y" valueReference="477" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 479 -->
-    <ScalarVariable name="memory_108_y" valueReference="478" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 480 -->
-    <ScalarVariable name="memory_108_seen" valueReference="479" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_103_seen" valueReference="478" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 480 -->
+    <ScalarVariable name="memory_104_x" valueReference="479" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 481 -->
-    <ScalarVariable name="memory_109_x" valueReference="480" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_104_y" valueReference="480" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 482 -->
-    <ScalarVariable name="memory_109_y" valueReference="481" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 483 -->
-    <ScalarVariable name="memory_109_seen" valueReference="482" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_104_seen" valueReference="481" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 483 -->
+    <ScalarVariable name="memory_105_x" valueReference="482" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 484 -->
-    <ScalarVariable name="memory_110_x" valueReference="483" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_105_y" valueReference="483" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 485 -->
-    <ScalarVariable name="memory_110_y" valueReference="484" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 486 -->
-    <ScalarVariable name="memory_110_seen" valueReference="485" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_105_seen" valueReference="484" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 486 -->
+    <ScalarVariable name="memory_106_x" valueReference="485" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 487 -->
-    <ScalarVariable name="memory_111_x" valueReference="486" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_106_y" valueReference="486" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 488 -->
-    <ScalarVariable name="memory_111_y" valueReference="487" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 489 -->
-    <ScalarVariable name="memory_111_seen" valueReference="488" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_106_seen" valueReference="487" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 489 -->
+    <ScalarVariable name="memory_107_x" valueReference="488" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 490 -->
-    <ScalarVariable name="memory_112_x" valueReference="489" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_107_y" valueReference="489" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 491 -->
-    <ScalarVariable name="memory_112_y" valueReference="490" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 492 -->
-    <ScalarVariable name="memory_112_seen" valueReference="491" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_107_seen" valueReference="490" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 492 -->
+    <ScalarVariable name="memory_108_x" valueReference="491" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 493 -->
-    <ScalarVariable name="memory_113_x" valueReference="492" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_108_y" valueReference="492" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 494 -->
-    <ScalarVariable name="memory_113_y" valueReference="493" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 495 -->
-    <ScalarVariable name="memory_113_seen" valueReference="494" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_108_seen" valueReference="493" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 495 -->
+    <ScalarVariable name="memory_109_x" valueReference="494" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 496 -->
-    <ScalarVariable name="memory_114_x" valueReference="495" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_109_y" valueReference="495" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 497 -->
-    <ScalarVariable name="memory_114_y" valueReference="496" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 498 -->
-    <ScalarVariable name="memory_114_seen" valueReference="497" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_109_seen" valueReference="496" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 498 -->
+    <ScalarVariable name="memory_110_x" valueReference="497" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 499 -->
-    <ScalarVariable name="memory_115_x" valueReference="498" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_110_y" valueReference="498" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 500 -->
-    <ScalarVariable name="memory_115_y" valueReference="499" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 501 -->
-    <ScalarVariable name="memory_115_seen" valueReference="500" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_110_seen" valueReference="499" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 501 -->
+    <ScalarVariable name="memory_111_x" valueReference="500" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 502 -->
-    <ScalarVariable name="memory_116_x" valueReference="501" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_111_y" valueReference="501" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 503 -->
-    <ScalarVariable name="memory_116_y" valueReference="502" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 504 -->
-    <ScalarVariable name="memory_116_seen" valueReference="503" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_111_seen" valueReference="502" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 504 -->
+    <ScalarVariable name="memory_112_x" valueReference="503" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 505 -->
-    <ScalarVariable name="memory_117_x" valueReference="504" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_112_y" valueReference="504" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 506 -->
-    <ScalarVariable name="memory_117_y" valueReference="505" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 507 -->
-    <ScalarVariable name="memory_117_seen" valueReference="506" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_112_seen" valueReference="505" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 507 -->
+    <ScalarVariable name="memory_113_x" valueReference="506" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 508 -->
-    <ScalarVariable name="memory_118_x" valueReference="507" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_113_y" valueReference="507" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 509 -->
-    <ScalarVariable name="memory_118_y" valueReference="508" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 510 -->
-    <ScalarVariable name="memory_118_seen" valueReference="509" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_113_seen" valueReference="508" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 510 -->
+    <ScalarVariable name="memory_114_x" valueReference="509" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 511 -->
-    <ScalarVariable name="memory_119_x" valueReference="510" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_114_y" valueReference="510" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 512 -->
-    <ScalarVariable name="memory_119_y" valueReference="511" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 513 -->
-    <ScalarVariable name="memory_119_seen" valueReference="512" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_114_seen" valueReference="511" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 513 -->
+    <ScalarVariable name="memory_115_x" valueReference="512" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 514 -->
-    <ScalarVariable name="memory_120_x" valueReference="513" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_115_y" valueReference="513" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 515 -->
-    <ScalarVariable name="memory_120_y" valueReference="514" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 516 -->
-    <ScalarVariable name="memory_120_seen" valueReference="515" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_115_seen" valueReference="514" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 516 -->
+    <ScalarVariable name="memory_116_x" valueReference="515" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 517 -->
-    <ScalarVariable name="memory_121_x" valueReference="516" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_116_y" valueReference="516" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 518 -->
-    <ScalarVariable name="memory_121_y" valueReference="517" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 519 -->
-    <ScalarVariable name="memory_121_seen" valueReference="518" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_116_seen" valueReference="517" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 519 -->
+    <ScalarVariable name="memory_117_x" valueReference="518" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 520 -->
-    <ScalarVariable name="memory_122_x" valueReference="519" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_117_y" valueReference="519" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 521 -->
-    <ScalarVariable name="memory_122_y" valueReference="520" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 522 -->
-    <ScalarVariable name="memory_122_seen" valueReference="521" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_117_seen" valueReference="520" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 522 -->
+    <ScalarVariable name="memory_118_x" valueReference="521" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 523 -->
-    <ScalarVariable name="memory_123_x" valueReference="522" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_118_y" valueReference="522" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 524 -->
-    <ScalarVariable name="memory_123_y" valueReference="523" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 525 -->
-    <ScalarVariable name="memory_123_seen" valueReference="524" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_118_seen" valueReference="523" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 525 -->
+    <ScalarVariable name="memory_119_x" valueReference="524" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 526 -->
-    <ScalarVariable name="memory_124_x" valueReference="525" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_119_y" valueReference="525" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 527 -->
-    <ScalarVariable name="memory_124_y" valueReference="526" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 528 -->
-    <ScalarVariable name="memory_124_seen" valueReference="527" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_119_seen" valueReference="526" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 528 -->
+    <ScalarVariable name="memory_120_x" valueReference="527" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 529 -->
-    <ScalarVariable name="memory_125_x" valueReference="528" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_120_y" valueReference="528" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 530 -->
-    <ScalarVariable name="memory_125_y" valueReference="529" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 531 -->
-    <ScalarVariable name="memory_125_seen" valueReference="530" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_120_seen" valueReference="529" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 531 -->
+    <ScalarVariable name="memory_121_x" valueReference="530" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 532 -->
-    <ScalarVariable name="memory_126_x" valueReference="531" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_121_y" valueReference="531" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 533 -->
-    <ScalarVariable name="memory_126_y" valueReference="532" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 534 -->
-    <ScalarVariable name="memory_126_seen" valueReference="533" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_121_seen" valueReference="532" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 534 -->
+    <ScalarVariable name="memory_122_x" valueReference="533" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 535 -->
-    <ScalarVariable name="memory_127_x" valueReference="534" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_122_y" valueReference="534" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 536 -->
-    <ScalarVariable name="memory_127_y" valueReference="535" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 537 -->
-    <ScalarVariable name="memory_127_seen" valueReference="536" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_122_seen" valueReference="535" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 537 -->
+    <ScalarVariable name="memory_123_x" valueReference="536" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 538 -->
-    <ScalarVariable name="memory_128_x" valueReference="537" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_123_y" valueReference="537" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 539 -->
-    <ScalarVariable name="memory_128_y" valueReference="538" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 540 -->
-    <ScalarVariable name="memory_128_seen" valueReference="539" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_123_seen" valueReference="538" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 540 -->
+    <ScalarVariable name="memory_124_x" valueReference="539" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 541 -->
-    <ScalarVariable name="trail_1_x" valueReference="540" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_124_y" valueReference="540" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 542 -->
-    <ScalarVariable name="trail_1_y" valueReference="541" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_124_seen" valueReference="541" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 543 -->
-    <ScalarVariable name="trail_2_x" valueReference="542" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_125_x" valueReference="542" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 544 -->
-    <ScalarVariable name="trail_2_y" valueReference="543" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_125_y" valueReference="543" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 545 -->
-    <ScalarVariable name="trail_3_x" valueReference="544" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_125_seen" valueReference="544" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 546 -->
-    <ScalarVariable name="trail_3_y" valueReference="545" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_126_x" valueReference="545" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 547 -->
-    <ScalarVariable name="trail_4_x" valueReference="546" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_126_y" valueReference="546" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 548 -->
-    <ScalarVariable name="trail_4_y" valueReference="547" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_126_seen" valueReference="547" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 549 -->
-    <ScalarVariable name="trail_5_x" valueReference="548" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_127_x" valueReference="548" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 550 -->
-    <ScalarVariable name="trail_5_y" valueReference="549" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_127_y" valueReference="549" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 551 -->
-    <ScalarVariable name="trail_6_x" valueReference="550" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_127_seen" valueReference="550" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 552 -->
-    <ScalarVariable name="trail_6_y" valueReference="551" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_128_x" valueReference="551" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 553 -->
-    <ScalarVariable name="trail_7_x" valueReference="552" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_128_y" valueReference="552" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 554 -->
-    <ScalarVariable name="trail_7_y" valueReference="553" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_128_seen" valueReference="553" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 555 -->
-    <ScalarVariable name="trail_8_x" valueReference="554" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_1_x" valueReference="554" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 556 -->
-    <ScalarVariable name="trail_8_y" valueReference="555" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_1_y" valueReference="555" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 557 -->
-    <ScalarVariable name="trail_9_x" valueReference="556" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_2_x" valueReference="556" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 558 -->
-    <ScalarVariable name="trail_9_y" valueReference="557" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_2_y" valueReference="557" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 559 -->
-    <ScalarVariable name="trail_10_x" valueReference="558" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_3_x" valueReference="558" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 560 -->
-    <ScalarVariable name="trail_10_y" valueReference="559" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_3_y" valueReference="559" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 561 -->
-    <ScalarVariable name="trail_11_x" valueReference="560" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_4_x" valueReference="560" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 562 -->
-    <ScalarVariable name="trail_11_y" valueReference="561" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_4_y" valueReference="561" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 563 -->
-    <ScalarVariable name="trail_12_x" valueReference="562" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_5_x" valueReference="562" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 564 -->
-    <ScalarVariable name="trail_12_y" valueReference="563" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_5_y" valueReference="563" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 565 -->
-    <ScalarVariable name="trail_13_x" valueReference="564" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_6_x" valueReference="564" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 566 -->
-    <ScalarVariable name="trail_13_y" valueReference="565" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_6_y" valueReference="565" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 567 -->
-    <ScalarVariable name="trail_14_x" valueReference="566" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_7_x" valueReference="566" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 568 -->
-    <ScalarVariable name="trail_14_y" valueReference="567" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_7_y" valueReference="567" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 569 -->
-    <ScalarVariable name="trail_15_x" valueReference="568" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_8_x" valueReference="568" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 570 -->
-    <ScalarVariable name="trail_15_y" valueReference="569" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_8_y" valueReference="569" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 571 -->
-    <ScalarVariable name="trail_16_x" valueReference="570" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_9_x" valueReference="570" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 572 -->
-    <ScalarVariable name="trail_16_y" valueReference="571" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_9_y" valueReference="571" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 573 -->
-    <ScalarVariable name="trail_17_x" valueReference="572" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_10_x" valueReference="572" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 574 -->
-    <ScalarVariable name="trail_17_y" valueReference="573" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_10_y" valueReference="573" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 575 -->
-    <ScalarVariable name="trail_18_x" valueReference="574" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_11_x" valueReference="574" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 576 -->
-    <ScalarVariable name="trail_18_y" valueReference="575" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_11_y" valueReference="575" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 577 -->
-    <ScalarVariable name="trail_19_x" valueReference="576" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_12_x" valueReference="576" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 578 -->
-    <ScalarVariable name="trail_19_y" valueReference="577" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_12_y" valueReference="577" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 579 -->
-    <ScalarVariable name="trail_20_x" valueReference="578" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_13_x" valueReference="578" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 580 -->
-    <ScalarVariable name="trail_20_y" valueReference="579" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_13_y" valueReference="579" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 581 -->
-    <ScalarVariable name="trail_21_x" valueReference="580" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_14_x" valueReference="580" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 582 -->
-    <ScalarVariable name="trail_21_y" valueReference="581" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_14_y" valueReference="581" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 583 -->
-    <ScalarVariable name="trail_22_x" valueReference="582" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_15_x" valueReference="582" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 584 -->
-    <ScalarVariable name="trail_22_y" valueReference="583" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_15_y" valueReference="583" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 585 -->
-    <ScalarVariable name="trail_23_x" valueReference="584" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_16_x" valueReference="584" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 586 -->
-    <ScalarVariable name="trail_23_y" valueReference="585" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_16_y" valueReference="585" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 587 -->
-    <ScalarVariable name="trail_24_x" valueReference="586" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_17_x" valueReference="586" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 588 -->
-    <ScalarVariable name="trail_24_y" valueReference="587" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_17_y" valueReference="587" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 589 -->
-    <ScalarVariable name="trail_25_x" valueReference="588" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_18_x" valueReference="588" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 590 -->
-    <ScalarVariable name="trail_25_y" valueReference="589" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_18_y" valueReference="589" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 591 -->
-    <ScalarVariable name="trail_26_x" valueReference="590" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_19_x" valueReference="590" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 592 -->
-    <ScalarVariable name="trail_26_y" valueReference="591" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_19_y" valueReference="591" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 593 -->
-    <ScalarVariable name="trail_27_x" valueReference="592" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_20_x" valueReference="592" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 594 -->
-    <ScalarVariable name="trail_27_y" valueReference="593" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_20_y" valueReference="593" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 595 -->
-    <ScalarVariable name="trail_28_x" valueReference="594" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_21_x" valueReference="594" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 596 -->
-    <ScalarVariable name="trail_28_y" valueReference="595" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_21_y" valueReference="595" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 597 -->
-    <ScalarVariable name="trail_29_x" valueReference="596" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_22_x" valueReference="596" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 598 -->
-    <ScalarVariable name="trail_29_y" valueReference="597" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_22_y" valueReference="597" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 599 -->
-    <ScalarVariable name="trail_30_x" valueReference="598" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_23_x" valueReference="598" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 600 -->
-    <ScalarVariable name="trail_30_y" valueReference="599" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_23_y" valueReference="599" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 601 -->
-    <ScalarVariable name="trail_31_x" valueReference="600" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_24_x" valueReference="600" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 602 -->
-    <ScalarVariable name="trail_31_y" valueReference="601" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_24_y" valueReference="601" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 603 -->
-    <ScalarVariable name="trail_32_x" valueReference="602" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_25_x" valueReference="602" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 604 -->
-    <ScalarVariable name="trail_32_y" valueReference="603" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_25_y" valueReference="603" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 605 -->
-    <ScalarVariable name="trail_33_x" valueReference="604" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_26_x" valueReference="604" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 606 -->
-    <ScalarVariable name="trail_33_y" valueReference="605" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_26_y" valueReference="605" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 607 -->
-    <ScalarVariable name="trail_34_x" valueReference="606" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_27_x" valueReference="606" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 608 -->
-    <ScalarVariable name="trail_34_y" valueReference="607" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_27_y" valueReference="607" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 609 -->
-    <ScalarVariable name="trail_35_x" valueReference="608" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_28_x" valueReference="608" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 610 -->
-    <ScalarVariable name="trail_35_y" valueReference="609" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_28_y" valueReference="609" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 611 -->
-    <ScalarVariable name="trail_36_x" valueReference="610" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_29_x" valueReference="610" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 612 -->
-    <ScalarVariable name="trail_36_y" valueReference="611" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_29_y" valueReference="611" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 613 -->
-    <ScalarVariable name="trail_37_x" valueReference="612" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_30_x" valueReference="612" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 614 -->
-    <ScalarVariable name="trail_37_y" valueReference="613" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_30_y" valueReference="613" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 615 -->
-    <ScalarVariable name="trail_38_x" valueReference="614" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_31_x" valueReference="614" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 616 -->
-    <ScalarVariable name="trail_38_y" valueReference="615" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_31_y" valueReference="615" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 617 -->
-    <ScalarVariable name="trail_39_x" valueReference="616" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_32_x" valueReference="616" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 618 -->
-    <ScalarVariable name="trail_39_y" valueReference="617" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_32_y" valueReference="617" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 619 -->
-    <ScalarVariable name="trail_40_x" valueReference="618" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_33_x" valueReference="618" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 620 -->
-    <ScalarVariable name="trail_40_y" valueReference="619" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_33_y" valueReference="619" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 621 -->
-    <ScalarVariable name="trail_41_x" valueReference="620" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_34_x" valueReference="620" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 622 -->
-    <ScalarVariable name="trail_41_y" valueReference="621" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_34_y" valueReference="621" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 623 -->
-    <ScalarVariable name="trail_42_x" valueReference="622" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_35_x" valueReference="622" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 624 -->
-    <ScalarVariable name="trail_42_y" valueReference="623" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_35_y" valueReference="623" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 625 -->
-    <ScalarVariable name="trail_43_x" valueReference="624" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_36_x" valueReference="624" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 626 -->
-    <ScalarVariable name="trail_43_y" valueReference="625" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_36_y" valueReference="625" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 627 -->
-    <ScalarVariable name="trail_44_x" valueReference="626" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_37_x" valueReference="626" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 628 -->
-    <ScalarVariable name="trail_44_y" valueReference="627" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_37_y" valueReference="627" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 629 -->
-    <ScalarVariable name="trail_45_x" valueReference="628" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_38_x" valueReference="628" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 630 -->
-    <ScalarVariable name="trail_45_y" valueReference="629" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_38_y" valueReference="629" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 631 -->
-    <ScalarVariable name="trail_46_x" valueReference="630" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_39_x" valueReference="630" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 632 -->
-    <ScalarVariable name="trail_46_y" valueReference="631" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_39_y" valueReference="631" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 633 -->
-    <ScalarVariable name="trail_47_x" valueReference="632" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_40_x" valueReference="632" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 634 -->
-    <ScalarVariable name="trail_47_y" valueReference="633" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_40_y" valueReference="633" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 635 -->
-    <ScalarVariable name="trail_48_x" valueReference="634" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_41_x" valueReference="634" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 636 -->
-    <ScalarVariable name="trail_48_y" valueReference="635" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_41_y" valueReference="635" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 637 -->
-    <ScalarVariable name="trail_49_x" valueReference="636" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_42_x" valueReference="636" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 638 -->
-    <ScalarVariable name="trail_49_y" valueReference="637" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_42_y" valueReference="637" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 639 -->
-    <ScalarVariable name="trail_50_x" valueReference="638" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_43_x" valueReference="638" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 640 -->
-    <ScalarVariable name="trail_50_y" valueReference="639" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_43_y" valueReference="639" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 641 -->
-    <ScalarVariable name="trail_51_x" valueReference="640" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_44_x" valueReference="640" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 642 -->
-    <ScalarVariable name="trail_51_y" valueReference="641" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_44_y" valueReference="641" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 643 -->
-    <ScalarVariable name="trail_52_x" valueReference="642" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_45_x" valueReference="642" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 644 -->
-    <ScalarVariable name="trail_52_y" valueReference="643" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_45_y" valueReference="643" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 645 -->
-    <ScalarVariable name="trail_53_x" valueReference="644" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_46_x" valueReference="644" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 646 -->
-    <ScalarVariable name="trail_53_y" valueReference="645" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_46_y" valueReference="645" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 647 -->
-    <ScalarVariable name="trail_54_x" valueReference="646" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_47_x" valueReference="646" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 648 -->
-    <ScalarVariable name="trail_54_y" valueReference="647" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_47_y" valueReference="647" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 649 -->
-    <ScalarVariable name="trail_55_x" valueReference="648" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_48_x" valueReference="648" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 650 -->
-    <ScalarVariable name="trail_55_y" valueReference="649" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_48_y" valueReference="649" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 651 -->
-    <ScalarVariable name="trail_56_x" valueReference="650" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_49_x" valueReference="650" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 652 -->
-    <ScalarVariable name="trail_56_y" valueReference="651" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_49_y" valueReference="651" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 653 -->
-    <ScalarVariable name="trail_57_x" valueReference="652" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_50_x" valueReference="652" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 654 -->
-    <ScalarVariable name="trail_57_y" valueReference="653" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_50_y" valueReference="653" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 655 -->
-    <ScalarVariable name="trail_58_x" valueReference="654" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_51_x" valueReference="654" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 656 -->
-    <ScalarVariable name="trail_58_y" valueReference="655" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_51_y" valueReference="655" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 657 -->
-    <ScalarVariable name="trail_59_x" valueReference="656" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_52_x" valueReference="656" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 658 -->
-    <ScalarVariable name="trail_59_y" valueReference="657" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_52_y" valueReference="657" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 659 -->
-    <ScalarVariable name="trail_60_x" valueReference="658" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_53_x" valueReference="658" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 660 -->
-    <ScalarVariable name="trail_60_y" valueReference="659" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_53_y" valueReference="659" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 661 -->
-    <ScalarVariable name="trail_61_x" valueReference="660" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_54_x" valueReference="660" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 662 -->
-    <ScalarVariable name="trail_61_y" valueReference="661" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_54_y" valueReference="661" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 663 -->
-    <ScalarVariable name="trail_62_x" valueReference="662" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_55_x" valueReference="662" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 664 -->
-    <ScalarVariable name="trail_62_y" valueReference="663" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_55_y" valueReference="663" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 665 -->
-    <ScalarVariable name="trail_63_x" valueReference="664" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_56_x" valueReference="664" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 666 -->
-    <ScalarVariable name="trail_63_y" valueReference="665" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_56_y" valueReference="665" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 667 -->
-    <ScalarVariable name="trail_64_x" valueReference="666" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_57_x" valueReference="666" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 668 -->
-    <ScalarVariable name="trail_64_y" valueReference="667" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_57_y" valueReference="667" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 669 -->
-    <ScalarVariable name="trail_65_x" valueReference="668" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_58_x" valueReference="668" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 670 -->
-    <ScalarVariable name="trail_65_y" valueReference="669" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_58_y" valueReference="669" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 671 -->
-    <ScalarVariable name="trail_66_x" valueReference="670" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_59_x" valueReference="670" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 672 -->
-    <ScalarVariable name="trail_66_y" valueReference="671" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_59_y" valueReference="671" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 673 -->
-    <ScalarVariable name="trail_67_x" valueReference="672" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_60_x" valueReference="672" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 674 -->
-    <ScalarVariable name="trail_67_y" valueReference="673" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_60_y" valueReference="673" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 675 -->
-    <ScalarVariable name="trail_68_x" valueReference="674" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_61_x" valueReference="674" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 676 -->
-    <ScalarVariable name="trail_68_y" valueReference="675" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_61_y" valueReference="675" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 677 -->
-    <ScalarVariable name="trail_69_x" valueReference="676" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_62_x" valueReference="676" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 678 -->
-    <ScalarVariable name="trail_69_y" valueReference="677" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_62_y" valueReference="677" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 679 -->
-    <ScalarVariable name="trail_70_x" valueReference="678" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_63_x" valueReference="678" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 680 -->
-    <ScalarVariable name="trail_70_y" valueReference="679" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_63_y" valueReference="679" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 681 -->
-    <ScalarVariable name="trail_71_x" valueReference="680" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_64_x" valueReference="680" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 682 -->
-    <ScalarVariable name="trail_71_y" valueReference="681" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_64_y" valueReference="681" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 683 -->
-    <ScalarVariable name="trail_72_x" valueReference="682" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_65_x" valueReference="682" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 684 -->
-    <ScalarVariable name="trail_72_y" valueReference="683" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_65_y" valueReference="683" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 685 -->
-    <ScalarVariable name="trail_73_x" valueReference="684" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_66_x" valueReference="684" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 686 -->
-    <ScalarVariable name="trail_73_y" valueReference="685" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_66_y" valueReference="685" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 687 -->
-    <ScalarVariable name="trail_74_x" valueReference="686" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_67_x" valueReference="686" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 688 -->
-    <ScalarVariable name="trail_74_y" valueReference="687" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_67_y" valueReference="687" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 689 -->
-    <ScalarVariable name="trail_75_x" valueReference="688" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_68_x" valueReference="688" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 690 -->
-    <ScalarVariable name="trail_75_y" valueReference="689" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_68_y" valueReference="689" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 691 -->
-    <ScalarVariable name="trail_76_x" valueReference="690" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_69_x" valueReference="690" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 692 -->
-    <ScalarVariable name="trail_76_y" valueReference="691" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_69_y" valueReference="691" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 693 -->
-    <ScalarVariable name="trail_77_x" valueReference="692" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_70_x" valueReference="692" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 694 -->
-    <ScalarVariable name="trail_77_y" valueReference="693" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_70_y" valueReference="693" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 695 -->
-    <ScalarVariable name="trail_78_x" valueReference="694" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_71_x" valueReference="694" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 696 -->
-    <ScalarVariable name="trail_78_y" valueReference="695" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_71_y" valueReference="695" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 697 -->
-    <ScalarVariable name="trail_79_x" valueReference="696" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_72_x" valueReference="696" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 698 -->
-    <ScalarVariable name="trail_79_y" valueReference="697" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_72_y" valueReference="697" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 699 -->
-    <ScalarVariable name="trail_80_x" valueReference="698" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_73_x" valueReference="698" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 700 -->
-    <ScalarVariable name="trail_80_y" valueReference="699" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_73_y" valueReference="699" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 701 -->
-    <ScalarVariable name="trail_81_x" valueReference="700" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_74_x" valueReference="700" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 702 -->
-    <ScalarVariable name="trail_81_y" valueReference="701" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_74_y" valueReference="701" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 703 -->
-    <ScalarVariable name="trail_82_x" valueReference="702" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_75_x" valueReference="702" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 704 -->
-    <ScalarVariable name="trail_82_y" valueReference="703" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_75_y" valueReference="703" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 705 -->
-    <ScalarVariable name="trail_83_x" valueReference="704" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_76_x" valueReference="704" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 706 -->
-    <ScalarVariable name="trail_83_y" valueReference="705" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_76_y" valueReference="705" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 707 -->
-    <ScalarVariable name="trail_84_x" valueReference="706" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_77_x" valueReference="706" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 708 -->
-    <ScalarVariable name="trail_84_y" valueReference="707" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_77_y" valueReference="707" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 709 -->
-    <ScalarVariable name="trail_85_x" valueReference="708" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_78_x" valueReference="708" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 710 -->
-    <ScalarVariable name="trail_85_y" valueReference="709" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_78_y" valueReference="709" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 711 -->
-    <ScalarVariable name="trail_86_x" valueReference="710" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_79_x" valueReference="710" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 712 -->
-    <ScalarVariable name="trail_86_y" valueReference="711" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_79_y" valueReference="711" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 713 -->
-    <ScalarVariable name="trail_87_x" valueReference="712" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_80_x" valueReference="712" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 714 -->
-    <ScalarVariable name="trail_87_y" valueReference="713" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_80_y" valueReference="713" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 715 -->
-    <ScalarVariable name="trail_88_x" valueReference="714" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_81_x" valueReference="714" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 716 -->
-    <ScalarVariable name="trail_88_y" valueReference="715" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_81_y" valueReference="715" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 717 -->
-    <ScalarVariable name="trail_89_x" valueReference="716" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_82_x" valueReference="716" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 718 -->
-    <ScalarVariable name="trail_89_y" valueReference="717" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_82_y" valueReference="717" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 719 -->
-    <ScalarVariable name="trail_90_x" valueReference="718" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_83_x" valueReference="718" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 720 -->
-    <ScalarVariable name="trail_90_y" valueReference="719" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_83_y" valueReference="719" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 721 -->
-    <ScalarVariable name="trail_91_x" valueReference="720" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_84_x" valueReference="720" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 722 -->
-    <ScalarVariable name="trail_91_y" valueReference="721" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_84_y" valueReference="721" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 723 -->
-    <ScalarVariable name="trail_92_x" valueReference="722" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_85_x" valueReference="722" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 724 -->
-    <ScalarVariable name="trail_92_y" valueReference="723" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_85_y" valueReference="723" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 725 -->
-    <ScalarVariable name="trail_93_x" valueReference="724" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_86_x" valueReference="724" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 726 -->
-    <ScalarVariable name="trail_93_y" valueReference="725" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_86_y" valueReference="725" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 727 -->
-    <ScalarVariable name="trail_94_x" valueReference="726" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_87_x" valueReference="726" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 728 -->
-    <ScalarVariable name="trail_94_y" valueReference="727" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_87_y" valueReference="727" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 729 -->
-    <ScalarVariable name="trail_95_x" valueReference="728" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_88_x" valueReference="728" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 730 -->
-    <ScalarVariable name="trail_95_y" valueReference="729" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_88_y" valueReference="729" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 731 -->
-    <ScalarVariable name="trail_96_x" valueReference="730" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_89_x" valueReference="730" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 732 -->
-    <ScalarVariable name="trail_96_y" valueReference="731" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_89_y" valueReference="731" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 733 -->
-    <ScalarVariable name="trail_97_x" valueReference="732" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_90_x" valueReference="732" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 734 -->
-    <ScalarVariable name="trail_97_y" valueReference="733" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_90_y" valueReference="733" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 735 -->
-    <ScalarVariable name="trail_98_x" valueReference="734" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_91_x" valueReference="734" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 736 -->
-    <ScalarVariable name="trail_98_y" valueReference="735" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_91_y" valueReference="735" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 737 -->
-    <ScalarVariable name="trail_99_x" valueReference="736" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_92_x" valueReference="736" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 738 -->
-    <ScalarVariable name="trail_99_y" valueReference="737" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_92_y" valueReference="737" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 739 -->
-    <ScalarVariable name="trail_100_x" valueReference="738" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_93_x" valueReference="738" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 740 -->
-    <ScalarVariable name="trail_100_y" valueReference="739" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_93_y" valueReference="739" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 741 -->
-    <ScalarVariable name="trail_101_x" valueReference="740" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_94_x" valueReference="740" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 742 -->
-    <ScalarVariable name="trail_101_y" valueReference="741" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_94_y" valueReference="741" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 743 -->
-    <ScalarVariable name="trail_102_x" valueReference="742" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_95_x" valueReference="742" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 744 -->
-    <ScalarVariable name="trail_102_y" valueReference="743" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_95_y" valueReference="743" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 745 -->
-    <ScalarVariable name="trail_103_x" valueReference="744" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_96_x" valueReference="744" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 746 -->
-    <ScalarVariable name="trail_103_y" valueReference="745" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_96_y" valueReference="745" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 747 -->
-    <ScalarVariable name="trail_104_x" valueReference="746" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_97_x" valueReference="746" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 748 -->
-    <ScalarVariable name="trail_104_y" valueReference="747" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_97_y" valueReference="747" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 749 -->
-    <ScalarVariable name="trail_105_x" valueReference="748" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_98_x" valueReference="748" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 750 -->
-    <ScalarVariable name="trail_105_y" valueReference="749" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_98_y" valueReference="749" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 751 -->
-    <ScalarVariable name="trail_106_x" valueReference="750" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_99_x" valueReference="750" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 752 -->
-    <ScalarVariable name="trail_106_y" valueReference="751" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_99_y" valueReference="751" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 753 -->
-    <ScalarVariable name="trail_107_x" valueReference="752" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_100_x" valueReference="752" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 754 -->
-    <ScalarVariable name="trail_107_y" valueReference="753" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_100_y" valueReference="753" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 755 -->
-    <ScalarVariable name="trail_108_x" valueReference="754" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_101_x" valueReference="754" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 756 -->
-    <ScalarVariable name="trail_108_y" valueReference="755" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_101_y" valueReference="755" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 757 -->
-    <ScalarVariable name="trail_109_x" valueReference="756" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_102_x" valueReference="756" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 758 -->
-    <ScalarVariable name="trail_109_y" valueReference="757" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_102_y" valueReference="757" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 759 -->
-    <ScalarVariable name="trail_110_x" valueReference="758" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_103_x" valueReference="758" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 760 -->
-    <ScalarVariable name="trail_110_y" valueReference="759" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_103_y" valueReference="759" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 761 -->
-    <ScalarVariable name="trail_111_x" valueReference="760" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_104_x" valueReference="760" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 762 -->
-    <ScalarVariable name="trail_111_y" valueReference="761" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_104_y" valueReference="761" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 763 -->
-    <ScalarVariable name="trail_112_x" valueReference="762" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_105_x" valueReference="762" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 764 -->
-    <ScalarVariable name="trail_112_y" valueReference="763" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_105_y" valueReference="763" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 765 -->
-    <ScalarVariable name="trail_113_x" valueReference="764" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_106_x" valueReference="764" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 766 -->
-    <ScalarVariable name="trail_113_y" valueReference="765" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_106_y" valueReference="765" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 767 -->
-    <ScalarVariable name="trail_114_x" valueReference="766" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_107_x" valueReference="766" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 768 -->
-    <ScalarVariable name="trail_114_y" valueReference="767" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_107_y" valueReference="767" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 769 -->
-    <ScalarVariable name="trail_115_x" valueReference="768" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_108_x" valueReference="768" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 770 -->
-    <ScalarVariable name="trail_115_y" valueReference="769" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_108_y" valueReference="769" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 771 -->
-    <ScalarVariable name="trail_116_x" valueReference="770" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_109_x" valueReference="770" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 772 -->
-    <ScalarVariable name="trail_116_y" valueReference="771" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_109_y" valueReference="771" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 773 -->
-    <ScalarVariable name="trail_117_x" valueReference="772" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_110_x" valueReference="772" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 774 -->
-    <ScalarVariable name="trail_117_y" valueReference="773" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_110_y" valueReference="773" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 775 -->
-    <ScalarVariable name="trail_118_x" valueReference="774" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_111_x" valueReference="774" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 776 -->
-    <ScalarVariable name="trail_118_y" valueReference="775" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_111_y" valueReference="775" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 777 -->
-    <ScalarVariable name="trail_119_x" valueReference="776" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_112_x" valueReference="776" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 778 -->
-    <ScalarVariable name="trail_119_y" valueReference="777" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_112_y" valueReference="777" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 779 -->
-    <ScalarVariable name="trail_120_x" valueReference="778" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_113_x" valueReference="778" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 780 -->
-    <ScalarVariable name="trail_120_y" valueReference="779" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_113_y" valueReference="779" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 781 -->
-    <ScalarVariable name="trail_121_x" valueReference="780" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_114_x" valueReference="780" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 782 -->
-    <ScalarVariable name="trail_121_y" valueReference="781" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_114_y" valueReference="781" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 783 -->
-    <ScalarVariable name="trail_122_x" valueReference="782" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_115_x" valueReference="782" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 784 -->
-    <ScalarVariable name="trail_122_y" valueReference="783" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_115_y" valueReference="783" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 785 -->
-    <ScalarVariable name="trail_123_x" valueReference="784" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_116_x" valueReference="784" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 786 -->
-    <ScalarVariable name="trail_123_y" valueReference="785" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_116_y" valueReference="785" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 787 -->
-    <ScalarVariable name="trail_124_x" valueReference="786" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_117_x" valueReference="786" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 788 -->
-    <ScalarVariable name="trail_124_y" valueReference="787" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_117_y" valueReference="787" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 789 -->
-    <ScalarVariable name="trail_125_x" valueReference="788" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_118_x" valueReference="788" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 790 -->
-    <ScalarVariable name="trail_125_y" valueReference="789" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_118_y" valueReference="789" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 791 -->
-    <ScalarVariable name="trail_126_x" valueReference="790" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_119_x" valueReference="790" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 792 -->
-    <ScalarVariable name="trail_126_y" valueReference="791" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_119_y" valueReference="791" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 793 -->
-    <ScalarVariable name="trail_127_x" valueReference="792" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_120_x" valueReference="792" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 794 -->
-    <ScalarVariable name="trail_127_y" valueReference="793" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_120_y" valueReference="793" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 795 -->
-    <ScalarVariable name="trail_128_x" valueReference="794" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_121_x" valueReference="794" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 796 -->
-    <ScalarVariable name="trail_128_y" valueReference="795" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_121_y" valueReference="795" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 797 -->
+    <ScalarVariable name="trail_122_x" valueReference="796" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 798 -->
+    <ScalarVariable name="trail_122_y" valueReference="797" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 799 -->
+    <ScalarVariable name="trail_123_x" valueReference="798" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 800 -->
+    <ScalarVariable name="trail_123_y" valueReference="799" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 801 -->
+    <ScalarVariable name="trail_124_x" valueReference="800" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 802 -->
+    <ScalarVariable name="trail_124_y" valueReference="801" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 803 -->
+    <ScalarVariable name="trail_125_x" valueReference="802" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 804 -->
+    <ScalarVariable name="trail_125_y" valueReference="803" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 805 -->
+    <ScalarVariable name="trail_126_x" valueReference="804" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 806 -->
+    <ScalarVariable name="trail_126_y" valueReference="805" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 807 -->
+    <ScalarVariable name="trail_127_x" valueReference="806" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 808 -->
+    <ScalarVariable name="trail_127_y" valueReference="807" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 809 -->
+    <ScalarVariable name="trail_128_x" valueReference="808" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 810 -->
+    <ScalarVariable name="trail_128_y" valueReference="809" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
   </ModelVariables>
@@ -3281,8 +3340,22 @@
       <Unknown index="140" dependencies="62 63 64 65 76 77 78 79 80 81 82 83"/>
       <Unknown index="141" dependencies="56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111"/>
       <Unknown index="142" dependencies="56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111"/>
-      <Unknown index="143" dependencies=""/>
+      <Unknown index="143" dependencies="56"/>
+      <Unknown index="144" dependencies="57"/>
+      <Unknown index="145" dependencies="71"/>
+      <Unknown index="146" dependencies="59"/>
+      <Unknown index="147" dependencies="60"/>
+      <Unknown index="148" dependencies=""/>
+      <Unknown index="149" dependencies="56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111"/>
+      <Unknown index="150" dependencies="56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111"/>
+      <Unknown index="151" dependencies=""/>
       <Unknown index="152" dependencies=""/>
+      <Unknown index="153" dependencies=""/>
+      <Unknown index="154" dependencies=""/>
+      <Unknown index="155" dependencies="74"/>
+      <Unknown index="156" dependencies="75"/>
+      <Unknown index="157" dependencies=""/>
+      <Unknown index="166" dependencies=""/>
     </Outputs>
     <Derivatives>
       <Unknown index="112" dependencies="58 71"/>
@@ -3290,39 +3363,53 @@
       <Unknown index="114" dependencies="56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 111"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="112" dependencies="5 40 58 71 155"/>
-      <Unknown index="113" dependencies="19 20 21 22 25 26 27 40 51 52 56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 155"/>
-      <Unknown index="114" dependencies="19 20 21 22 25 26 27 40 51 52 56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 111 155"/>
-      <Unknown index="115" dependencies="3 4 5 6 7 8 10 11 12 13 14 15 16 17 18 19 20 21 22 25 28 29 30 31 32 33 34 35 36 37 38 39 40 49 50 51 52 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 109 110 111 155 156"/>
-      <Unknown index="116" dependencies="3 4 5 6 7 8 10 11 12 13 14 15 16 17 18 19 20 21 22 25 28 29 30 31 32 33 34 35 36 37 38 39 40 49 50 51 52 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 109 110 111 155 156"/>
-      <Unknown index="117" dependencies="3 4 5 6 7 8 10 11 12 13 14 15 16 17 18 19 20 21 22 25 28 29 30 31 32 33 34 35 36 37 38 39 40 49 50 51 52 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 109 110 111 155 156"/>
-      <Unknown index="118" dependencies="3 4 5 6 7 8 10 11 12 13 14 15 16 17 18 19 20 21 22 25 28 29 30 31 32 33 34 35 36 37 38 39 40 49 50 51 52 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 109 110 111 155 156"/>
-      <Unknown index="119" dependencies="3 4 40 69 74 155"/>
-      <Unknown index="120" dependencies="3 4 40 70 74 155"/>
-      <Unknown index="121" dependencies="5 40 71 155"/>
-      <Unknown index="122" dependencies="3 4 10 11 12 13 19 20 21 22 25 28 30 39 40 51 52 54 55 56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111 155"/>
-      <Unknown index="123" dependencies="3 4 10 11 12 13 19 20 21 22 25 28 30 39 40 51 52 54 55 56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111 155"/>
-      <Unknown index="124" dependencies="40 74 155"/>
-      <Unknown index="125" dependencies="5 6 7 8 29 30 35 37 38 40 58 61 62 63 64 65 71 109 155"/>
-      <Unknown index="126" dependencies="3 4 10 11 12 13 14 15 19 20 21 22 25 28 30 31 39 40 51 52 54 55 56 57 59 60 62 63 64 65 66 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111 155"/>
-      <Unknown index="127" dependencies="3 4 10 11 12 13 14 15 19 20 21 22 25 28 30 32 39 40 51 52 54 55 56 57 59 60 62 63 64 65 67 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111 155"/>
-      <Unknown index="128" dependencies="16 17 18 33 40 49 50 62 63 64 65 68 74 75 155"/>
-      <Unknown index="129" dependencies="19 21 22 40 51 56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 155"/>
-      <Unknown index="130" dependencies="19 21 22 40 51 56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 155"/>
-      <Unknown index="131" dependencies="20 21 22 40 51 56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 155"/>
-      <Unknown index="132" dependencies="20 21 22 40 51 56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 155"/>
-      <Unknown index="133" dependencies="19 20 21 22 25 28 40 51 52 54 55 56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111 155"/>
-      <Unknown index="134" dependencies="19 20 21 22 25 28 40 51 52 54 55 56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111 155"/>
-      <Unknown index="135" dependencies="25 40 52 108 155"/>
-      <Unknown index="136" dependencies="3 4 40 56 69 74 155"/>
-      <Unknown index="137" dependencies="3 4 40 57 70 74 155"/>
-      <Unknown index="138" dependencies="5 40 58 71 155"/>
-      <Unknown index="139" dependencies="40 41 42 108 155"/>
-      <Unknown index="140" dependencies="12 30 39 40 51 54 55 62 63 64 65 76 77 78 79 80 81 82 83 155"/>
-      <Unknown index="141" dependencies="3 4 10 11 12 13 19 20 21 22 25 28 30 39 40 51 52 54 55 56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111 155"/>
-      <Unknown index="142" dependencies="3 4 10 11 12 13 19 20 21 22 25 28 30 39 40 51 52 54 55 56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111 155"/>
-      <Unknown index="143" dependencies="40 155"/>
-      <Unknown index="152" dependencies="40 155"/>
+      <Unknown index="112" dependencies="5 40 58 71 169"/>
+      <Unknown index="113" dependencies="19 20 21 22 25 26 27 40 51 52 56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 169"/>
+      <Unknown index="114" dependencies="19 20 21 22 25 26 27 40 51 52 56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 111 169"/>
+      <Unknown index="115" dependencies="3 4 5 6 7 8 10 11 12 13 14 15 16 17 18 19 20 21 22 25 28 29 30 31 32 33 34 35 36 37 38 39 40 49 50 51 52 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 109 110 111 169 170"/>
+      <Unknown index="116" dependencies="3 4 5 6 7 8 10 11 12 13 14 15 16 17 18 19 20 21 22 25 28 29 30 31 32 33 34 35 36 37 38 39 40 49 50 51 52 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 109 110 111 169 170"/>
+      <Unknown index="117" dependencies="3 4 5 6 7 8 10 11 12 13 14 15 16 17 18 19 20 21 22 25 28 29 30 31 32 33 34 35 36 37 38 39 40 49 50 51 52 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 109 110 111 169 170"/>
+      <Unknown index="118" dependencies="3 4 5 6 7 8 10 11 12 13 14 15 16 17 18 19 20 21 22 25 28 29 30 31 32 33 34 35 36 37 38 39 40 49 50 51 52 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 109 110 111 169 170"/>
+      <Unknown index="119" dependencies="3 4 40 69 74 169"/>
+      <Unknown index="120" dependencies="3 4 40 70 74 169"/>
+      <Unknown index="121" dependencies="5 40 71 169"/>
+      <Unknown index="122" dependencies="3 4 10 11 12 13 19 20 21 22 25 28 30 39 40 51 52 54 55 56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111 169"/>
+      <Unknown index="123" dependencies="3 4 10 11 12 13 19 20 21 22 25 28 30 39 40 51 52 54 55 56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111 169"/>
+      <Unknown index="124" dependencies="40 74 169"/>
+      <Unknown index="125" dependencies="5 6 7 8 29 30 35 37 38 40 58 61 62 63 64 65 71 109 169"/>
+      <Unknown index="126" dependencies="3 4 10 11 12 13 14 15 19 20 21 22 25 28 30 31 39 40 51 52 54 55 56 57 59 60 62 63 64 65 66 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111 169"/>
+      <Unknown index="127" dependencies="3 4 10 11 12 13 14 15 19 20 21 22 25 28 30 32 39 40 51 52 54 55 56 57 59 60 62 63 64 65 67 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111 169"/>
+      <Unknown index="128" dependencies="16 17 18 33 40 49 50 62 63 64 65 68 74 75 169"/>
+      <Unknown index="129" dependencies="19 21 22 40 51 56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 169"/>
+      <Unknown index="130" dependencies="19 21 22 40 51 56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 169"/>
+      <Unknown index="131" dependencies="20 21 22 40 51 56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 169"/>
+      <Unknown index="132" dependencies="20 21 22 40 51 56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 169"/>
+      <Unknown index="133" dependencies="19 20 21 22 25 28 40 51 52 54 55 56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111 169"/>
+      <Unknown index="134" dependencies="19 20 21 22 25 28 40 51 52 54 55 56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111 169"/>
+      <Unknown index="135" dependencies="25 40 52 108 169"/>
+      <Unknown index="136" dependencies="3 4 40 56 69 74 169"/>
+      <Unknown index="137" dependencies="3 4 40 57 70 74 169"/>
+      <Unknown index="138" dependencies="5 40 58 71 169"/>
+      <Unknown index="139" dependencies="40 41 42 108 169"/>
+      <Unknown index="140" dependencies="12 30 39 40 51 54 55 62 63 64 65 76 77 78 79 80 81 82 83 169"/>
+      <Unknown index="141" dependencies="3 4 10 11 12 13 19 20 21 22 25 28 30 39 40 51 52 54 55 56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111 169"/>
+      <Unknown index="142" dependencies="3 4 10 11 12 13 19 20 21 22 25 28 30 39 40 51 52 54 55 56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111 169"/>
+      <Unknown index="143" dependencies="40 56 169"/>
+      <Unknown index="144" dependencies="40 57 169"/>
+      <Unknown index="145" dependencies="5 40 71 169"/>
+      <Unknown index="146" dependencies="40 59 169"/>
+      <Unknown index="147" dependencies="40 60 169"/>
+      <Unknown index="148" dependencies="40 169"/>
+      <Unknown index="149" dependencies="3 4 10 11 12 13 19 20 21 22 25 28 30 39 40 51 52 54 55 56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111 169"/>
+      <Unknown index="150" dependencies="3 4 10 11 12 13 19 20 21 22 25 28 30 39 40 51 52 54 55 56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111 169"/>
+      <Unknown index="151" dependencies="40 169"/>
+      <Unknown index="152" dependencies="40 169"/>
+      <Unknown index="153" dependencies="40 169"/>
+      <Unknown index="154" dependencies="40 169"/>
+      <Unknown index="155" dependencies="40 74 169"/>
+      <Unknown index="156" dependencies="40 49 50 75 169"/>
+      <Unknown index="157" dependencies="40 169"/>
+      <Unknown index="166" dependencies="40 169"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

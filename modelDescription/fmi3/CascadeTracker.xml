@@ -188,16 +188,16 @@
     <Float64 name="der(altitude_integral)" valueReference="102" description="Altitude error (anti-windup applied)" causality="local" variability="continuous" initial="calculated" unit="m" derivative="101"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="42" dependencies="15 16 17 18 19 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 101"/>
-    <Output valueReference="43" dependencies="15 16 17 18 19 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 101"/>
-    <Output valueReference="44" dependencies="15 16 17 18 19 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 101"/>
-    <Output valueReference="45" dependencies="15 16 17 18 19 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 101"/>
+    <Output valueReference="42" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 101"/>
+    <Output valueReference="43" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 101"/>
+    <Output valueReference="44" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 101"/>
+    <Output valueReference="45" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 101"/>
     <Output valueReference="46" dependencies="17 31 34 35 36 37 38 66 101"/>
-    <Output valueReference="47" dependencies="15 16 18 19 29 30 32 33 35 36 37 38 39 64 65 66 67"/>
-    <Output valueReference="48" dependencies="15 16 18 19 29 30 32 33 35 36 37 38 40 64 65 66 67 68 69"/>
+    <Output valueReference="47" dependencies="15 16 18 19 21 22 29 30 32 33 35 36 37 38 39 64 65 66 67"/>
+    <Output valueReference="48" dependencies="15 16 18 19 21 22 29 30 32 33 35 36 37 38 40 64 65 66 67 68 69"/>
     <Output valueReference="49" dependencies="27 28 35 36 37 38 41 67 68 69"/>
-    <Output valueReference="50" dependencies="15 16 18 19 29 30 32 33 35 36 37 38 64 65 66"/>
-    <Output valueReference="51" dependencies="15 16 18 19 29 30 32 33 35 36 37 38 64 65 66"/>
+    <Output valueReference="50" dependencies="15 16 18 19 21 22 29 30 32 33 35 36 37 38 64 65 66"/>
+    <Output valueReference="51" dependencies="15 16 18 19 21 22 29 30 32 33 35 36 37 38 64 65 66"/>
     <Output valueReference="52" dependencies="27"/>
     <Output valueReference="53" dependencies="15 29"/>
     <Output valueReference="54" dependencies="16 30"/>
@@ -208,45 +208,45 @@
     <Output valueReference="85" dependencies="67"/>
     <Output valueReference="86" dependencies="35 36 37 38 67 68 69"/>
     <Output valueReference="87" dependencies="35 36 37 38 67 68 69"/>
-    <ContinuousStateDerivative valueReference="70" dependencies="15 16 17 18 19 27 29 30 31 32 33 34 35 36 37 38 39 40 64 65 66 67 68 69 101"/>
-    <ContinuousStateDerivative valueReference="71" dependencies="15 16 17 18 19 27 29 30 31 32 33 34 35 36 37 38 39 40 64 65 66 67 68 69 101"/>
-    <ContinuousStateDerivative valueReference="72" dependencies="15 16 17 18 19 27 29 30 31 32 33 34 35 36 37 38 39 40 64 65 66 67 68 69 101"/>
-    <ContinuousStateDerivative valueReference="73" dependencies="15 16 17 18 19 27 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 101"/>
-    <ContinuousStateDerivative valueReference="74" dependencies="15 16 17 18 19 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 101"/>
-    <ContinuousStateDerivative valueReference="75" dependencies="15 16 17 18 19 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 101"/>
-    <ContinuousStateDerivative valueReference="76" dependencies="32 58 64"/>
-    <ContinuousStateDerivative valueReference="77" dependencies="33 59 65"/>
-    <ContinuousStateDerivative valueReference="78" dependencies="34 60 66"/>
-    <ContinuousStateDerivative valueReference="79" dependencies="35 36 37 38 39 40 41 61 67"/>
-    <ContinuousStateDerivative valueReference="80" dependencies="35 36 37 38 40 41 62 68"/>
-    <ContinuousStateDerivative valueReference="81" dependencies="35 36 37 38 39 40 41 63 69"/>
+    <ContinuousStateDerivative valueReference="70" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 101"/>
+    <ContinuousStateDerivative valueReference="71" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 101"/>
+    <ContinuousStateDerivative valueReference="72" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 101"/>
+    <ContinuousStateDerivative valueReference="73" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 101"/>
+    <ContinuousStateDerivative valueReference="74" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 101"/>
+    <ContinuousStateDerivative valueReference="75" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 101"/>
+    <ContinuousStateDerivative valueReference="76" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 58 64 65 66 67 68 69 101"/>
+    <ContinuousStateDerivative valueReference="77" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 59 64 65 66 67 68 69 101"/>
+    <ContinuousStateDerivative valueReference="78" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 60 64 65 66 67 68 69 101"/>
+    <ContinuousStateDerivative valueReference="79" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 61 64 65 66 67 68 69 101"/>
+    <ContinuousStateDerivative valueReference="80" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 62 64 65 66 67 68 69 101"/>
+    <ContinuousStateDerivative valueReference="81" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 63 64 65 66 67 68 69 101"/>
     <ContinuousStateDerivative valueReference="102" dependencies="17 31"/>
-    <InitialUnknown valueReference="42" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
-    <InitialUnknown valueReference="43" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
-    <InitialUnknown valueReference="44" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
-    <InitialUnknown valueReference="45" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
+    <InitialUnknown valueReference="42" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
+    <InitialUnknown valueReference="43" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
+    <InitialUnknown valueReference="44" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
+    <InitialUnknown valueReference="45" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
     <InitialUnknown valueReference="46" dependencies="2 3 8 10 11 13 17 31 34 35 36 37 38 56 66 88 89 90 101"/>
-    <InitialUnknown valueReference="47" dependencies="2 3 4 13 15 16 18 19 29 30 32 33 35 36 37 38 39 56 64 65 66 67 92 93 94 95 96 97"/>
-    <InitialUnknown valueReference="48" dependencies="2 3 5 13 15 16 18 19 29 30 32 33 35 36 37 38 40 56 64 65 66 67 68 69 92 93 94 95 96 97"/>
+    <InitialUnknown valueReference="47" dependencies="2 3 4 13 15 16 18 19 21 22 29 30 32 33 35 36 37 38 39 56 64 65 66 67 92 93 94 95 96 97"/>
+    <InitialUnknown valueReference="48" dependencies="2 3 5 13 15 16 18 19 21 22 29 30 32 33 35 36 37 38 40 56 64 65 66 67 68 69 92 93 94 95 96 97"/>
     <InitialUnknown valueReference="49" dependencies="6 13 27 28 35 36 37 38 41 56 67 68 69 98 99 100"/>
-    <InitialUnknown valueReference="50" dependencies="2 3 13 15 16 18 19 29 30 32 33 35 36 37 38 56 64 65 66 92 93 94 95"/>
-    <InitialUnknown valueReference="51" dependencies="2 3 13 15 16 18 19 29 30 32 33 35 36 37 38 56 64 65 66 92 93 94 95"/>
+    <InitialUnknown valueReference="50" dependencies="2 3 13 15 16 18 19 21 22 29 30 32 33 35 36 37 38 56 64 65 66 92 93 94 95"/>
+    <InitialUnknown valueReference="51" dependencies="2 3 13 15 16 18 19 21 22 29 30 32 33 35 36 37 38 56 64 65 66 92 93 94 95"/>
     <InitialUnknown valueReference="52" dependencies="13 27"/>
     <InitialUnknown valueReference="53" dependencies="13 15 29"/>
     <InitialUnknown valueReference="54" dependencies="13 16 30"/>
     <InitialUnknown valueReference="55" dependencies="13 17 31"/>
-    <InitialUnknown valueReference="70" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 27 29 30 31 32 33 34 35 36 37 38 39 40 56 64 65 66 67 68 69 88 89 90 92 93 94 96 97 100 101"/>
-    <InitialUnknown valueReference="71" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 27 29 30 31 32 33 34 35 36 37 38 39 40 56 64 65 66 67 68 69 88 89 90 92 93 94 96 97 100 101"/>
-    <InitialUnknown valueReference="72" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 27 29 30 31 32 33 34 35 36 37 38 39 40 56 64 65 66 67 68 69 88 89 90 92 93 94 96 97 100 101"/>
-    <InitialUnknown valueReference="73" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 27 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 92 93 94 96 97 100 101"/>
-    <InitialUnknown valueReference="74" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 92 93 94 96 97 98 99 100 101"/>
-    <InitialUnknown valueReference="75" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 92 93 94 96 97 98 99 100 101"/>
-    <InitialUnknown valueReference="76" dependencies="2 13 32 56 57 58 64"/>
-    <InitialUnknown valueReference="77" dependencies="2 13 33 56 57 59 65"/>
-    <InitialUnknown valueReference="78" dependencies="2 13 34 56 57 60 66"/>
-    <InitialUnknown valueReference="79" dependencies="4 13 35 36 37 38 39 40 41 56 57 61 67"/>
-    <InitialUnknown valueReference="80" dependencies="5 6 13 35 36 37 38 40 41 56 57 62 68"/>
-    <InitialUnknown valueReference="81" dependencies="4 5 6 13 35 36 37 38 39 40 41 56 57 63 69"/>
+    <InitialUnknown valueReference="70" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
+    <InitialUnknown valueReference="71" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
+    <InitialUnknown valueReference="72" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
+    <InitialUnknown valueReference="73" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
+    <InitialUnknown valueReference="74" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
+    <InitialUnknown valueReference="75" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
+    <InitialUnknown valueReference="76" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 58 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
+    <InitialUnknown valueReference="77" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 59 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
+    <InitialUnknown valueReference="78" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 60 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
+    <InitialUnknown valueReference="79" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 61 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
+    <InitialUnknown valueReference="80" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 62 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
+    <InitialUnknown valueReference="81" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 63 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
     <InitialUnknown valueReference="82" dependencies="13 56 64"/>
     <InitialUnknown valueReference="83" dependencies="13 56 65"/>
     <InitialUnknown valueReference="84" dependencies="13 56 66"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FollowController" instantiationToken="{460eb53a-5576-a7cf-a6f8-6a212014e304}" description="Safe person following: setpoint on the person&apos;s trail, a safety filter (exponential CBF on remembered range points) on the commanded acceleration, a blocked state; seed 000&apos;s cascade (altitude PID, position PD, attitude PD, yaw PD, priority mixer); seed 000&apos;s repulsive + vortex field and rigid setpoint selectable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="FollowController" instantiationToken="{7ad35d2a-8747-6cad-b17f-006d617e128e}" description="Safe person following: setpoint on the person&apos;s trail, a safety filter (exponential CBF on remembered range points) on the commanded acceleration, a blocked state; seed 000&apos;s cascade (altitude PID, position PD, attitude PD, yaw PD, priority mixer); seed 000&apos;s repulsive + vortex field and rigid setpoint selectable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="FollowController" needsCompletedIntegratorStep="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>
   <CoSimulation modelIdentifier="FollowController" canHandleVariableCommunicationStepSize="true" hasEventMode="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>
   <UnitDefinitions>
@@ -56,6 +56,9 @@
     </Unit>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="m/s3">
+      <BaseUnit m="1" s="-3"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -210,662 +213,676 @@
     <Float64 name="filter_correction" valueReference="139" description="Change the safety filter made to the commanded horizontal acceleration (0 with the filter off or inactive)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
     <Float64 name="accel_cmd_x" valueReference="140" description="Commanded horizontal acceleration after the safety filter, world x" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
     <Float64 name="accel_cmd_y" valueReference="141" description="Commanded horizontal acceleration after the safety filter, world y" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Boolean name="blocked" valueReference="142" description="The trail ahead leads through a gap narrower than 2 (body_radius + safety_margin), or the filter held the drone without progress for stall_time: the drone holds its position; changed at samples (CS) and time events (ME)" causality="output" variability="discrete" initial="calculated"/>
-    <Int32 name="memory_count" valueReference="143" description="Obstacle memory: the number of live points (memory_1 .. memory_count)" causality="local" variability="discrete" initial="calculated"/>
-    <Int32 name="trail_head" valueReference="144" description="Trail: the ring slot of the newest crumb (0-based: trail_{head+1})" causality="local" variability="discrete" initial="calculated"/>
-    <Int32 name="trail_count" valueReference="145" description="Trail: the number of crumbs laid" causality="local" variability="discrete" initial="calculated"/>
-    <Float64 name="hold_x" valueReference="146" description="Blocked: where the drone holds, world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="hold_y" valueReference="147" description="Blocked: where the drone holds, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="stall_timer" valueReference="148" description="Blocked: how long the stall condition has held" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="blocked_timer" valueReference="149" description="Blocked: how long the drone has been blocked" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="update_time" valueReference="150" description="Time of the last discrete update" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Boolean name="avoidance_active" valueReference="151" description="Avoidance mode (hysteresis state), changed at samples (CS) and events (ME)" causality="output" variability="discrete" initial="calculated"/>
-    <Float64 name="rho" valueReference="152" description="Vortex direction: +1 counter-clockwise, -1 clockwise, chosen when avoidance engages" causality="local" variability="discrete" initial="calculated" unit="1"/>
-    <Float64 name="switching_function" valueReference="153" description="Event indicator of the hysteresis: d_min - d_off while active, d_min - d_on otherwise" causality="local" variability="continuous" initial="calculated" unit="m"/>
-    <String name="layout" valueReference="154" description="Rotor layout of the mixer: &apos;+&apos; (rotor 1 on the nose, seed 000) or &apos;x&apos; (rotor 1 front-right, 45 deg off the nose); rotors count counter-clockwise seen from above; must be the plant&apos;s" causality="parameter" variability="fixed" initial="exact">
+    <Float64 name="ref_x" valueReference="142" description="Reference position, world ENU x (east). Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="ref_y" valueReference="143" description="Reference position, world ENU y (north). Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="ref_z" valueReference="144" description="Reference position, world ENU z (up). Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="ref_vx" valueReference="145" description="Reference velocity, world ENU x. Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="ref_vy" valueReference="146" description="Reference velocity, world ENU y. Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="ref_vz" valueReference="147" description="Reference velocity, world ENU z. Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="ref_ax" valueReference="148" description="Reference acceleration (feed-forward), world ENU x. Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="ref_ay" valueReference="149" description="Reference acceleration (feed-forward), world ENU y. Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="ref_az" valueReference="150" description="Reference acceleration (feed-forward), world ENU z. Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="ref_jx" valueReference="151" description="Reference jerk, world ENU x (optional: leave 0 when the source has none). Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated" unit="m/s3"/>
+    <Float64 name="ref_jy" valueReference="152" description="Reference jerk, world ENU y (optional: leave 0 when the source has none). Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated" unit="m/s3"/>
+    <Float64 name="ref_jz" valueReference="153" description="Reference jerk, world ENU z (optional: leave 0 when the source has none). Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated" unit="m/s3"/>
+    <Float64 name="ref_yaw" valueReference="154" description="Reference heading: the ZYX yaw, counter-clockwise from world x (east) seen from above. Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="ref_yaw_rate" valueReference="155" description="Rate of ref_yaw. Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Boolean name="blocked" valueReference="156" description="The trail ahead leads through a gap narrower than 2 (body_radius + safety_margin), or the filter held the drone without progress for stall_time: the drone holds its position; changed at samples (CS) and time events (ME)" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="memory_count" valueReference="157" description="Obstacle memory: the number of live points (memory_1 .. memory_count)" causality="local" variability="discrete" initial="calculated"/>
+    <Int32 name="trail_head" valueReference="158" description="Trail: the ring slot of the newest crumb (0-based: trail_{head+1})" causality="local" variability="discrete" initial="calculated"/>
+    <Int32 name="trail_count" valueReference="159" description="Trail: the number of crumbs laid" causality="local" variability="discrete" initial="calculated"/>
+    <Float64 name="hold_x" valueReference="160" description="Blocked: where the drone holds, world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="hold_y" valueReference="161" description="Blocked: where the drone holds, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="stall_timer" valueReference="162" description="Blocked: how long the stall condition has held" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="blocked_timer" valueReference="163" description="Blocked: how long the drone has been blocked" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="update_time" valueReference="164" description="Time of the last discrete update" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Boolean name="avoidance_active" valueReference="165" description="Avoidance mode (hysteresis state), changed at samples (CS) and events (ME)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="rho" valueReference="166" description="Vortex direction: +1 counter-clockwise, -1 clockwise, chosen when avoidance engages" causality="local" variability="discrete" initial="calculated" unit="1"/>
+    <Float64 name="switching_function" valueReference="167" description="Event indicator of the hysteresis: d_min - d_off while active, d_min - d_on otherwise" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <String name="layout" valueReference="168" description="Rotor layout of the mixer: &apos;+&apos; (rotor 1 on the nose, seed 000) or &apos;x&apos; (rotor 1 front-right, 45 deg off the nose); rotors count counter-clockwise seen from above; must be the plant&apos;s" causality="parameter" variability="fixed" initial="exact">
       <Start value="+"/>
     </String>
-    <Boolean name="rotor_1_clockwise" valueReference="155" description="Mixer: rotors 1 and 3 spin clockwise seen from above, 2 and 4 counter-clockwise; false: the other way round; must be the plant&apos;s" causality="parameter" variability="fixed" initial="exact" start="true"/>
-    <Float64 name="memory_1_x" valueReference="156" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_1_y" valueReference="157" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_1_seen" valueReference="158" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_2_x" valueReference="159" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_2_y" valueReference="160" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_2_seen" valueReference="161" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_3_x" valueReference="162" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_3_y" valueReference="163" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_3_seen" valueReference="164" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_4_x" valueReference="165" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_4_y" valueReference="166" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_4_seen" valueReference="167" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_5_x" valueReference="168" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_5_y" valueReference="169" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_5_seen" valueReference="170" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_6_x" valueReference="171" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_6_y" valueReference="172" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_6_seen" valueReference="173" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_7_x" valueReference="174" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_7_y" valueReference="175" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_7_seen" valueReference="176" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_8_x" valueReference="177" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_8_y" valueReference="178" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_8_seen" valueReference="179" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_9_x" valueReference="180" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_9_y" valueReference="181" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_9_seen" valueReference="182" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_10_x" valueReference="183" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_10_y" valueReference="184" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_10_seen" valueReference="185" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_11_x" valueReference="186" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_11_y" valueReference="187" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_11_seen" valueReference="188" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_12_x" valueReference="189" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_12_y" valueReference="190" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_12_seen" valueReference="191" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_13_x" valueReference="192" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_13_y" valueReference="193" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_13_seen" valueReference="194" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_14_x" valueReference="195" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_14_y" valueReference="196" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_14_seen" valueReference="197" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_15_x" valueReference="198" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_15_y" valueReference="199" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_15_seen" valueReference="200" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_16_x" valueReference="201" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_16_y" valueReference="202" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_16_seen" valueReference="203" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_17_x" valueReference="204" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_17_y" valueReference="205" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_17_seen" valueReference="206" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_18_x" valueReference="207" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_18_y" valueReference="208" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_18_seen" valueReference="209" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_19_x" valueReference="210" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_19_y" valueReference="211" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_19_seen" valueReference="212" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_20_x" valueReference="213" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_20_y" valueReference="214" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_20_seen" valueReference="215" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_21_x" valueReference="216" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_21_y" valueReference="217" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_21_seen" valueReference="218" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_22_x" valueReference="219" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_22_y" valueReference="220" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_22_seen" valueReference="221" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_23_x" valueReference="222" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_23_y" valueReference="223" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_23_seen" valueReference="224" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_24_x" valueReference="225" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_24_y" valueReference="226" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_24_seen" valueReference="227" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_25_x" valueReference="228" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_25_y" valueReference="229" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_25_seen" valueReference="230" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_26_x" valueReference="231" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_26_y" valueReference="232" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_26_seen" valueReference="233" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_27_x" valueReference="234" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_27_y" valueReference="235" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_27_seen" valueReference="236" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_28_x" valueReference="237" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_28_y" valueReference="238" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_28_seen" valueReference="239" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_29_x" valueReference="240" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_29_y" valueReference="241" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_29_seen" valueReference="242" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_30_x" valueReference="243" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_30_y" valueReference="244" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_30_seen" valueReference="245" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_31_x" valueReference="246" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_31_y" valueReference="247" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_31_seen" valueReference="248" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_32_x" valueReference="249" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_32_y" valueReference="250" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_32_seen" valueReference="251" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_33_x" valueReference="252" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_33_y" valueReference="253" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_33_seen" valueReference="254" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_34_x" valueReference="255" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_34_y" valueReference="256" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_34_seen" valueReference="257" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_35_x" valueReference="258" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_35_y" valueReference="259" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_35_seen" valueReference="260" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_36_x" valueReference="261" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_36_y" valueReference="262" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_36_seen" valueReference="263" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_37_x" valueReference="264" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_37_y" valueReference="265" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_37_seen" valueReference="266" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_38_x" valueReference="267" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_38_y" valueReference="268" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_38_seen" valueReference="269" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_39_x" valueReference="270" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_39_y" valueReference="271" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_39_seen" valueReference="272" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_40_x" valueReference="273" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_40_y" valueReference="274" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_40_seen" valueReference="275" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_41_x" valueReference="276" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_41_y" valueReference="277" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_41_seen" valueReference="278" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_42_x" valueReference="279" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_42_y" valueReference="280" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_42_seen" valueReference="281" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_43_x" valueReference="282" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_43_y" valueReference="283" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_43_seen" valueReference="284" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_44_x" valueReference="285" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_44_y" valueReference="286" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_44_seen" valueReference="287" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_45_x" valueReference="288" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_45_y" valueReference="289" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_45_seen" valueReference="290" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_46_x" valueReference="291" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_46_y" valueReference="292" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_46_seen" valueReference="293" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_47_x" valueReference="294" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_47_y" valueReference="295" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_47_seen" valueReference="296" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_48_x" valueReference="297" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_48_y" valueReference="298" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_48_seen" valueReference="299" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_49_x" valueReference="300" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_49_y" valueReference="301" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_49_seen" valueReference="302" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_50_x" valueReference="303" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_50_y" valueReference="304" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_50_seen" valueReference="305" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_51_x" valueReference="306" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_51_y" valueReference="307" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_51_seen" valueReference="308" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_52_x" valueReference="309" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_52_y" valueReference="310" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_52_seen" valueReference="311" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_53_x" valueReference="312" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_53_y" valueReference="313" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_53_seen" valueReference="314" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_54_x" valueReference="315" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_54_y" valueReference="316" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_54_seen" valueReference="317" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_55_x" valueReference="318" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_55_y" valueReference="319" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_55_seen" valueReference="320" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_56_x" valueReference="321" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_56_y" valueReference="322" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_56_seen" valueReference="323" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_57_x" valueReference="324" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_57_y" valueReference="325" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_57_seen" valueReference="326" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_58_x" valueReference="327" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_58_y" valueReference="328" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_58_seen" valueReference="329" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_59_x" valueReference="330" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_59_y" valueReference="331" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_59_seen" valueReference="332" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_60_x" valueReference="333" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_60_y" valueReference="334" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_60_seen" valueReference="335" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_61_x" valueReference="336" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_61_y" valueReference="337" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_61_seen" valueReference="338" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_62_x" valueReference="339" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_62_y" valueReference="340" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_62_seen" valueReference="341" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_63_x" valueReference="342" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_63_y" valueReference="343" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_63_seen" valueReference="344" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_64_x" valueReference="345" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_64_y" valueReference="346" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_64_seen" valueReference="347" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_65_x" valueReference="348" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_65_y" valueReference="349" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_65_seen" valueReference="350" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_66_x" valueReference="351" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_66_y" valueReference="352" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_66_seen" valueReference="353" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_67_x" valueReference="354" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_67_y" valueReference="355" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_67_seen" valueReference="356" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_68_x" valueReference="357" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_68_y" valueReference="358" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_68_seen" valueReference="359" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_69_x" valueReference="360" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_69_y" valueReference="361" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_69_seen" valueReference="362" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_70_x" valueReference="363" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_70_y" valueReference="364" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_70_seen" valueReference="365" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_71_x" valueReference="366" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_71_y" valueReference="367" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_71_seen" valueReference="368" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_72_x" valueReference="369" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_72_y" valueReference="370" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_72_seen" valueReference="371" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_73_x" valueReference="372" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_73_y" valueReference="373" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_73_seen" valueReference="374" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_74_x" valueReference="375" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_74_y" valueReference="376" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_74_seen" valueReference="377" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_75_x" valueReference="378" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_75_y" valueReference="379" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_75_seen" valueReference="380" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_76_x" valueReference="381" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_76_y" valueReference="382" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_76_seen" valueReference="383" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_77_x" valueReference="384" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_77_y" valueReference="385" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_77_seen" valueReference="386" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_78_x" valueReference="387" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_78_y" valueReference="388" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_78_seen" valueReference="389" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_79_x" valueReference="390" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_79_y" valueReference="391" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_79_seen" valueReference="392" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_80_x" valueReference="393" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_80_y" valueReference="394" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_80_seen" valueReference="395" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_81_x" valueReference="396" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_81_y" valueReference="397" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_81_seen" valueReference="398" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_82_x" valueReference="399" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_82_y" valueReference="400" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_82_seen" valueReference="401" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_83_x" valueReference="402" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_83_y" valueReference="403" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_83_seen" valueReference="404" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_84_x" valueReference="405" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_84_y" valueReference="406" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_84_seen" valueReference="407" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_85_x" valueReference="408" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_85_y" valueReference="409" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_85_seen" valueReference="410" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_86_x" valueReference="411" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_86_y" valueReference="412" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_86_seen" valueReference="413" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_87_x" valueReference="414" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_87_y" valueReference="415" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_87_seen" valueReference="416" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_88_x" valueReference="417" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_88_y" valueReference="418" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_88_seen" valueReference="419" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_89_x" valueReference="420" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_89_y" valueReference="421" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_89_seen" valueReference="422" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_90_x" valueReference="423" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_90_y" valueReference="424" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_90_seen" valueReference="425" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_91_x" valueReference="426" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_91_y" valueReference="427" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_91_seen" valueReference="428" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_92_x" valueReference="429" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_92_y" valueReference="430" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_92_seen" valueReference="431" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_93_x" valueReference="432" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_93_y" valueReference="433" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_93_seen" valueReference="434" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_94_x" valueReference="435" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_94_y" valueReference="436" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_94_seen" valueReference="437" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_95_x" valueReference="438" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_95_y" valueReference="439" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_95_seen" valueReference="440" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_96_x" valueReference="441" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_96_y" valueReference="442" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_96_seen" valueReference="443" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_97_x" valueReference="444" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_97_y" valueReference="445" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_97_seen" valueReference="446" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_98_x" valueReference="447" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_98_y" valueReference="448" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_98_seen" valueReference="449" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_99_x" valueReference="450" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_99_y" valueReference="451" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_99_seen" valueReference="452" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_100_x" valueReference="453" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_100_y" valueReference="454" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_100_seen" valueReference="455" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_101_x" valueReference="456" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_101_y" valueReference="457" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_101_seen" valueReference="458" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_102_x" valueReference="459" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_102_y" valueReference="460" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_102_seen" valueReference="461" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_103_x" valueReference="462" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_103_y" valueReference="463" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_103_seen" valueReference="464" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_104_x" valueReference="465" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_104_y" valueReference="466" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_104_seen" valueReference="467" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_105_x" valueReference="468" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_105_y" valueReference="469" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_105_seen" valueReference="470" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_106_x" valueReference="471" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_106_y" valueReference="472" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_106_seen" valueReference="473" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_107_x" valueReference="474" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_107_y" valueReference="475" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_107_seen" valueReference="476" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_108_x" valueReference="477" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_108_y" valueReference="478" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_108_seen" valueReference="479" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_109_x" valueReference="480" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_109_y" valueReference="481" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_109_seen" valueReference="482" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_110_x" valueReference="483" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_110_y" valueReference="484" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_110_seen" valueReference="485" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_111_x" valueReference="486" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_111_y" valueReference="487" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_111_seen" valueReference="488" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_112_x" valueReference="489" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_112_y" valueReference="490" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_112_seen" valueReference="491" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_113_x" valueReference="492" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_113_y" valueReference="493" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_113_seen" valueReference="494" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_114_x" valueReference="495" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_114_y" valueReference="496" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_114_seen" valueReference="497" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_115_x" valueReference="498" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_115_y" valueReference="499" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_115_seen" valueReference="500" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_116_x" valueReference="501" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_116_y" valueReference="502" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_116_seen" valueReference="503" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_117_x" valueReference="504" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_117_y" valueReference="505" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_117_seen" valueReference="506" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_118_x" valueReference="507" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_118_y" valueReference="508" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_118_seen" valueReference="509" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_119_x" valueReference="510" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_119_y" valueReference="511" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_119_seen" valueReference="512" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_120_x" valueReference="513" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_120_y" valueReference="514" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_120_seen" valueReference="515" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_121_x" valueReference="516" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_121_y" valueReference="517" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_121_seen" valueReference="518" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_122_x" valueReference="519" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_122_y" valueReference="520" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_122_seen" valueReference="521" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_123_x" valueReference="522" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_123_y" valueReference="523" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_123_seen" valueReference="524" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_124_x" valueReference="525" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_124_y" valueReference="526" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_124_seen" valueReference="527" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_125_x" valueReference="528" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_125_y" valueReference="529" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_125_seen" valueReference="530" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_126_x" valueReference="531" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_126_y" valueReference="532" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_126_seen" valueReference="533" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_127_x" valueReference="534" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_127_y" valueReference="535" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_127_seen" valueReference="536" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="memory_128_x" valueReference="537" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_128_y" valueReference="538" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="memory_128_seen" valueReference="539" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
-    <Float64 name="trail_1_x" valueReference="540" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_1_y" valueReference="541" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_2_x" valueReference="542" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_2_y" valueReference="543" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_3_x" valueReference="544" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_3_y" valueReference="545" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_4_x" valueReference="546" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_4_y" valueReference="547" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_5_x" valueReference="548" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_5_y" valueReference="549" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_6_x" valueReference="550" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_6_y" valueReference="551" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_7_x" valueReference="552" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_7_y" valueReference="553" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_8_x" valueReference="554" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_8_y" valueReference="555" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_9_x" valueReference="556" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_9_y" valueReference="557" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_10_x" valueReference="558" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_10_y" valueReference="559" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_11_x" valueReference="560" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_11_y" valueReference="561" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_12_x" valueReference="562" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_12_y" valueReference="563" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_13_x" valueReference="564" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_13_y" valueReference="565" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_14_x" valueReference="566" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_14_y" valueReference="567" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_15_x" valueReference="568" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_15_y" valueReference="569" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_16_x" valueReference="570" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_16_y" valueReference="571" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_17_x" valueReference="572" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_17_y" valueReference="573" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_18_x" valueReference="574" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_18_y" valueReference="575" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_19_x" valueReference="576" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_19_y" valueReference="577" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_20_x" valueReference="578" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_20_y" valueReference="579" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_21_x" valueReference="580" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_21_y" valueReference="581" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_22_x" valueReference="582" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_22_y" valueReference="583" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_23_x" valueReference="584" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_23_y" valueReference="585" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_24_x" valueReference="586" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_24_y" valueReference="587" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_25_x" valueReference="588" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_25_y" valueReference="589" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_26_x" valueReference="590" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_26_y" valueReference="591" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_27_x" valueReference="592" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_27_y" valueReference="593" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_28_x" valueReference="594" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_28_y" valueReference="595" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_29_x" valueReference="596" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_29_y" valueReference="597" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_30_x" valueReference="598" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_30_y" valueReference="599" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_31_x" valueReference="600" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_31_y" valueReference="601" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_32_x" valueReference="602" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_32_y" valueReference="603" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_33_x" valueReference="604" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_33_y" valueReference="605" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_34_x" valueReference="606" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_34_y" valueReference="607" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_35_x" valueReference="608" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_35_y" valueReference="609" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_36_x" valueReference="610" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_36_y" valueReference="611" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_37_x" valueReference="612" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_37_y" valueReference="613" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_38_x" valueReference="614" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_38_y" valueReference="615" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_39_x" valueReference="616" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_39_y" valueReference="617" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_40_x" valueReference="618" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_40_y" valueReference="619" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_41_x" valueReference="620" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_41_y" valueReference="621" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_42_x" valueReference="622" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_42_y" valueReference="623" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_43_x" valueReference="624" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_43_y" valueReference="625" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_44_x" valueReference="626" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_44_y" valueReference="627" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_45_x" valueReference="628" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_45_y" valueReference="629" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_46_x" valueReference="630" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_46_y" valueReference="631" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_47_x" valueReference="632" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_47_y" valueReference="633" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_48_x" valueReference="634" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_48_y" valueReference="635" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_49_x" valueReference="636" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_49_y" valueReference="637" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_50_x" valueReference="638" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_50_y" valueReference="639" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_51_x" valueReference="640" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_51_y" valueReference="641" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_52_x" valueReference="642" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_52_y" valueReference="643" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_53_x" valueReference="644" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_53_y" valueReference="645" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_54_x" valueReference="646" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_54_y" valueReference="647" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_55_x" valueReference="648" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_55_y" valueReference="649" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_56_x" valueReference="650" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_56_y" valueReference="651" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_57_x" valueReference="652" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_57_y" valueReference="653" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_58_x" valueReference="654" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_58_y" valueReference="655" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_59_x" valueReference="656" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_59_y" valueReference="657" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_60_x" valueReference="658" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_60_y" valueReference="659" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_61_x" valueReference="660" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_61_y" valueReference="661" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_62_x" valueReference="662" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_62_y" valueReference="663" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_63_x" valueReference="664" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_63_y" valueReference="665" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_64_x" valueReference="666" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_64_y" valueReference="667" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_65_x" valueReference="668" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_65_y" valueReference="669" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_66_x" valueReference="670" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_66_y" valueReference="671" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_67_x" valueReference="672" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_67_y" valueReference="673" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_68_x" valueReference="674" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_68_y" valueReference="675" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_69_x" valueReference="676" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_69_y" valueReference="677" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_70_x" valueReference="678" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_70_y" valueReference="679" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_71_x" valueReference="680" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_71_y" valueReference="681" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_72_x" valueReference="682" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_72_y" valueReference="683" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_73_x" valueReference="684" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_73_y" valueReference="685" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_74_x" valueReference="686" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_74_y" valueReference="687" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_75_x" valueReference="688" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_75_y" valueReference="689" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_76_x" valueReference="690" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_76_y" valueReference="691" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_77_x" valueReference="692" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_77_y" valueReference="693" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_78_x" valueReference="694" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_78_y" valueReference="695" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_79_x" valueReference="696" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_79_y" valueReference="697" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_80_x" valueReference="698" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_80_y" valueReference="699" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_81_x" valueReference="700" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_81_y" valueReference="701" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_82_x" valueReference="702" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_82_y" valueReference="703" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_83_x" valueReference="704" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_83_y" valueReference="705" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_84_x" valueReference="706" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_84_y" valueReference="707" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_85_x" valueReference="708" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_85_y" valueReference="709" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_86_x" valueReference="710" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_86_y" valueReference="711" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_87_x" valueReference="712" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_87_y" valueReference="713" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_88_x" valueReference="714" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_88_y" valueReference="715" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_89_x" valueReference="716" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_89_y" valueReference="717" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_90_x" valueReference="718" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_90_y" valueReference="719" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_91_x" valueReference="720" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_91_y" valueReference="721" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_92_x" valueReference="722" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_92_y" valueReference="723" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_93_x" valueReference="724" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_93_y" valueReference="725" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_94_x" valueReference="726" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_94_y" valueReference="727" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_95_x" valueReference="728" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_95_y" valueReference="729" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_96_x" valueReference="730" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_96_y" valueReference="731" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_97_x" valueReference="732" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_97_y" valueReference="733" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_98_x" valueReference="734" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_98_y" valueReference="735" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_99_x" valueReference="736" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_99_y" valueReference="737" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_100_x" valueReference="738" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_100_y" valueReference="739" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_101_x" valueReference="740" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_101_y" valueReference="741" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_102_x" valueReference="742" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_102_y" valueReference="743" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_103_x" valueReference="744" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_103_y" valueReference="745" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_104_x" valueReference="746" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_104_y" valueReference="747" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_105_x" valueReference="748" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_105_y" valueReference="749" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_106_x" valueReference="750" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_106_y" valueReference="751" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_107_x" valueReference="752" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_107_y" valueReference="753" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_108_x" valueReference="754" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_108_y" valueReference="755" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_109_x" valueReference="756" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_109_y" valueReference="757" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_110_x" valueReference="758" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_110_y" valueReference="759" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_111_x" valueReference="760" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_111_y" valueReference="761" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_112_x" valueReference="762" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_112_y" valueReference="763" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_113_x" valueReference="764" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_113_y" valueReference="765" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_114_x" valueReference="766" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_114_y" valueReference="767" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_115_x" valueReference="768" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_115_y" valueReference="769" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_116_x" valueReference="770" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_116_y" valueReference="771" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_117_x" valueReference="772" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_117_y" valueReference="773" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_118_x" valueReference="774" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_118_y" valueReference="775" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_119_x" valueReference="776" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_119_y" valueReference="777" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_120_x" valueReference="778" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_120_y" valueReference="779" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_121_x" valueReference="780" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_121_y" valueReference="781" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_122_x" valueReference="782" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_122_y" valueReference="783" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_123_x" valueReference="784" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_123_y" valueReference="785" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_124_x" valueReference="786" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_124_y" valueReference="787" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_125_x" valueReference="788" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_125_y" valueReference="789" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_126_x" valueReference="790" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_126_y" valueReference="791" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_127_x" valueReference="792" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_127_y" valueReference="793" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_128_x" valueReference="794" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
-    <Float64 name="trail_128_y" valueReference="795" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Boolean name="rotor_1_clockwise" valueReference="169" description="Mixer: rotors 1 and 3 spin clockwise seen from above, 2 and 4 counter-clockwise; false: the other way round; must be the plant&apos;s" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Float64 name="memory_1_x" valueReference="170" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_1_y" valueReference="171" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_1_seen" valueReference="172" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_2_x" valueReference="173" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_2_y" valueReference="174" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_2_seen" valueReference="175" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_3_x" valueReference="176" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_3_y" valueReference="177" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_3_seen" valueReference="178" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_4_x" valueReference="179" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_4_y" valueReference="180" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_4_seen" valueReference="181" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_5_x" valueReference="182" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_5_y" valueReference="183" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_5_seen" valueReference="184" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_6_x" valueReference="185" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_6_y" valueReference="186" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_6_seen" valueReference="187" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_7_x" valueReference="188" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_7_y" valueReference="189" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_7_seen" valueReference="190" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_8_x" valueReference="191" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_8_y" valueReference="192" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_8_seen" valueReference="193" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_9_x" valueReference="194" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_9_y" valueReference="195" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_9_seen" valueReference="196" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_10_x" valueReference="197" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_10_y" valueReference="198" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_10_seen" valueReference="199" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_11_x" valueReference="200" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_11_y" valueReference="201" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_11_seen" valueReference="202" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_12_x" valueReference="203" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_12_y" valueReference="204" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_12_seen" valueReference="205" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_13_x" valueReference="206" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_13_y" valueReference="207" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_13_seen" valueReference="208" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_14_x" valueReference="209" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_14_y" valueReference="210" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_14_seen" valueReference="211" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_15_x" valueReference="212" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_15_y" valueReference="213" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_15_seen" valueReference="214" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_16_x" valueReference="215" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_16_y" valueReference="216" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_16_seen" valueReference="217" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_17_x" valueReference="218" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_17_y" valueReference="219" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_17_seen" valueReference="220" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_18_x" valueReference="221" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_18_y" valueReference="222" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_18_seen" valueReference="223" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_19_x" valueReference="224" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_19_y" valueReference="225" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_19_seen" valueReference="226" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_20_x" valueReference="227" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_20_y" valueReference="228" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_20_seen" valueReference="229" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_21_x" valueReference="230" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_21_y" valueReference="231" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_21_seen" valueReference="232" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_22_x" valueReference="233" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_22_y" valueReference="234" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_22_seen" valueReference="235" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_23_x" valueReference="236" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_23_y" valueReference="237" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_23_seen" valueReference="238" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_24_x" valueReference="239" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_24_y" valueReference="240" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_24_seen" valueReference="241" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_25_x" valueReference="242" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_25_y" valueReference="243" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_25_seen" valueReference="244" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_26_x" valueReference="245" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_26_y" valueReference="246" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_26_seen" valueReference="247" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_27_x" valueReference="248" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_27_y" valueReference="249" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_27_seen" valueReference="250" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_28_x" valueReference="251" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_28_y" valueReference="252" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_28_seen" valueReference="253" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_29_x" valueReference="254" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_29_y" valueReference="255" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_29_seen" valueReference="256" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_30_x" valueReference="257" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_30_y" valueReference="258" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_30_seen" valueReference="259" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_31_x" valueReference="260" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_31_y" valueReference="261" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_31_seen" valueReference="262" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_32_x" valueReference="263" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_32_y" valueReference="264" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_32_seen" valueReference="265" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_33_x" valueReference="266" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_33_y" valueReference="267" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_33_seen" valueReference="268" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_34_x" valueReference="269" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_34_y" valueReference="270" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_34_seen" valueReference="271" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_35_x" valueReference="272" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_35_y" valueReference="273" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_35_seen" valueReference="274" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_36_x" valueReference="275" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_36_y" valueReference="276" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_36_seen" valueReference="277" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_37_x" valueReference="278" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_37_y" valueReference="279" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_37_seen" valueReference="280" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_38_x" valueReference="281" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_38_y" valueReference="282" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_38_seen" valueReference="283" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_39_x" valueReference="284" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_39_y" valueReference="285" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_39_seen" valueReference="286" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_40_x" valueReference="287" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_40_y" valueReference="288" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_40_seen" valueReference="289" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_41_x" valueReference="290" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_41_y" valueReference="291" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_41_seen" valueReference="292" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_42_x" valueReference="293" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_42_y" valueReference="294" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_42_seen" valueReference="295" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_43_x" valueReference="296" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_43_y" valueReference="297" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_43_seen" valueReference="298" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_44_x" valueReference="299" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_44_y" valueReference="300" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_44_seen" valueReference="301" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_45_x" valueReference="302" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_45_y" valueReference="303" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_45_seen" valueReference="304" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_46_x" valueReference="305" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_46_y" valueReference="306" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_46_seen" valueReference="307" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_47_x" valueReference="308" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_47_y" valueReference="309" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_47_seen" valueReference="310" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_48_x" valueReference="311" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_48_y" valueReference="312" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_48_seen" valueReference="313" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_49_x" valueReference="314" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_49_y" valueReference="315" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_49_seen" valueReference="316" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_50_x" valueReference="317" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_50_y" valueReference="318" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_50_seen" valueReference="319" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_51_x" valueReference="320" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_51_y" valueReference="321" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_51_seen" valueReference="322" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_52_x" valueReference="323" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_52_y" valueReference="324" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_52_seen" valueReference="325" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_53_x" valueReference="326" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_53_y" valueReference="327" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_53_seen" valueReference="328" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_54_x" valueReference="329" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_54_y" valueReference="330" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_54_seen" valueReference="331" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_55_x" valueReference="332" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_55_y" valueReference="333" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_55_seen" valueReference="334" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_56_x" valueReference="335" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_56_y" valueReference="336" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_56_seen" valueReference="337" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_57_x" valueReference="338" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_57_y" valueReference="339" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_57_seen" valueReference="340" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_58_x" valueReference="341" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_58_y" valueReference="342" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_58_seen" valueReference="343" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_59_x" valueReference="344" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_59_y" valueReference="345" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_59_seen" valueReference="346" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_60_x" valueReference="347" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_60_y" valueReference="348" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_60_seen" valueReference="349" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_61_x" valueReference="350" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_61_y" valueReference="351" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_61_seen" valueReference="352" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_62_x" valueReference="353" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_62_y" valueReference="354" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_62_seen" valueReference="355" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_63_x" valueReference="356" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_63_y" valueReference="357" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_63_seen" valueReference="358" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_64_x" valueReference="359" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_64_y" valueReference="360" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_64_seen" valueReference="361" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_65_x" valueReference="362" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_65_y" valueReference="363" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_65_seen" valueReference="364" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_66_x" valueReference="365" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_66_y" valueReference="366" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_66_seen" valueReference="367" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_67_x" valueReference="368" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_67_y" valueReference="369" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_67_seen" valueReference="370" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_68_x" valueReference="371" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_68_y" valueReference="372" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_68_seen" valueReference="373" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_69_x" valueReference="374" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_69_y" valueReference="375" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_69_seen" valueReference="376" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_70_x" valueReference="377" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_70_y" valueReference="378" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_70_seen" valueReference="379" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_71_x" valueReference="380" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_71_y" valueReference="381" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_71_seen" valueReference="382" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_72_x" valueReference="383" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_72_y" valueReference="384" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_72_seen" valueReference="385" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_73_x" valueReference="386" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_73_y" valueReference="387" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_73_seen" valueReference="388" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_74_x" valueReference="389" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_74_y" valueReference="390" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_74_seen" valueReference="391" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_75_x" valueReference="392" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_75_y" valueReference="393" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_75_seen" valueReference="394" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_76_x" valueReference="395" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_76_y" valueReference="396" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_76_seen" valueReference="397" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_77_x" valueReference="398" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_77_y" valueReference="399" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_77_seen" valueReference="400" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_78_x" valueReference="401" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_78_y" valueReference="402" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_78_seen" valueReference="403" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_79_x" valueReference="404" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_79_y" valueReference="405" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_79_seen" valueReference="406" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_80_x" valueReference="407" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_80_y" valueReference="408" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_80_seen" valueReference="409" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_81_x" valueReference="410" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_81_y" valueReference="411" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_81_seen" valueReference="412" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_82_x" valueReference="413" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_82_y" valueReference="414" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_82_seen" valueReference="415" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_83_x" valueReference="416" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_83_y" valueReference="417" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_83_seen" valueReference="418" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_84_x" valueReference="419" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_84_y" valueReference="420" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_84_seen" valueReference="421" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_85_x" valueReference="422" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_85_y" valueReference="423" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_85_seen" valueReference="424" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_86_x" valueReference="425" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_86_y" valueReference="426" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_86_seen" valueReference="427" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_87_x" valueReference="428" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_87_y" valueReference="429" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_87_seen" valueReference="430" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_88_x" valueReference="431" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_88_y" valueReference="432" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_88_seen" valueReference="433" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_89_x" valueReference="434" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_89_y" valueReference="435" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_89_seen" valueReference="436" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_90_x" valueReference="437" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_90_y" valueReference="438" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_90_seen" valueReference="439" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_91_x" valueReference="440" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_91_y" valueReference="441" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_91_seen" valueReference="442" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_92_x" valueReference="443" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_92_y" valueReference="444" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_92_seen" valueReference="445" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_93_x" valueReference="446" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_93_y" valueReference="447" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_93_seen" valueReference="448" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_94_x" valueReference="449" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_94_y" valueReference="450" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_94_seen" valueReference="451" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_95_x" valueReference="452" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_95_y" valueReference="453" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_95_seen" valueReference="454" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_96_x" valueReference="455" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_96_y" valueReference="456" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_96_seen" valueReference="457" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_97_x" valueReference="458" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_97_y" valueReference="459" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_97_seen" valueReference="460" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_98_x" valueReference="461" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_98_y" valueReference="462" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_98_seen" valueReference="463" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_99_x" valueReference="464" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_99_y" valueReference="465" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_99_seen" valueReference="466" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_100_x" valueReference="467" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_100_y" valueReference="468" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_100_seen" valueReference="469" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_101_x" valueReference="470" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_101_y" valueReference="471" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_101_seen" valueReference="472" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_102_x" valueReference="473" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_102_y" valueReference="474" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_102_seen" valueReference="475" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_103_x" valueReference="476" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_103_y" valueReference="477" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_103_seen" valueReference="478" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_104_x" valueReference="479" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_104_y" valueReference="480" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_104_seen" valueReference="481" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_105_x" valueReference="482" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_105_y" valueReference="483" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_105_seen" valueReference="484" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_106_x" valueReference="485" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_106_y" valueReference="486" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_106_seen" valueReference="487" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_107_x" valueReference="488" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_107_y" valueReference="489" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_107_seen" valueReference="490" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_108_x" valueReference="491" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_108_y" valueReference="492" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_108_seen" valueReference="493" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_109_x" valueReference="494" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_109_y" valueReference="495" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_109_seen" valueReference="496" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_110_x" valueReference="497" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_110_y" valueReference="498" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_110_seen" valueReference="499" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_111_x" valueReference="500" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_111_y" valueReference="501" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_111_seen" valueReference="502" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_112_x" valueReference="503" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_112_y" valueReference="504" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_112_seen" valueReference="505" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_113_x" valueReference="506" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_113_y" valueReference="507" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_113_seen" valueReference="508" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_114_x" valueReference="509" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_114_y" valueReference="510" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_114_seen" valueReference="511" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_115_x" valueReference="512" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_115_y" valueReference="513" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_115_seen" valueReference="514" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_116_x" valueReference="515" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_116_y" valueReference="516" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_116_seen" valueReference="517" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_117_x" valueReference="518" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_117_y" valueReference="519" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_117_seen" valueReference="520" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_118_x" valueReference="521" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_118_y" valueReference="522" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_118_seen" valueReference="523" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_119_x" valueReference="524" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_119_y" valueReference="525" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_119_seen" valueReference="526" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_120_x" valueReference="527" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_120_y" valueReference="528" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_120_seen" valueReference="529" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_121_x" valueReference="530" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_121_y" valueReference="531" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_121_seen" valueReference="532" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_122_x" valueReference="533" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_122_y" valueReference="534" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_122_seen" valueReference="535" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_123_x" valueReference="536" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_123_y" valueReference="537" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_123_seen" valueReference="538" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_124_x" valueReference="539" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_124_y" valueReference="540" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_124_seen" valueReference="541" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_125_x" valueReference="542" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_125_y" valueReference="543" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_125_seen" valueReference="544" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_126_x" valueReference="545" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_126_y" valueReference="546" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_126_seen" valueReference="547" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_127_x" valueReference="548" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_127_y" valueReference="549" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_127_seen" valueReference="550" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="memory_128_x" valueReference="551" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_128_y" valueReference="552" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="memory_128_seen" valueReference="553" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Float64 name="trail_1_x" valueReference="554" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_1_y" valueReference="555" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_2_x" valueReference="556" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_2_y" valueReference="557" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_3_x" valueReference="558" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_3_y" valueReference="559" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_4_x" valueReference="560" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_4_y" valueReference="561" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_5_x" valueReference="562" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_5_y" valueReference="563" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_6_x" valueReference="564" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_6_y" valueReference="565" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_7_x" valueReference="566" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_7_y" valueReference="567" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_8_x" valueReference="568" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_8_y" valueReference="569" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_9_x" valueReference="570" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_9_y" valueReference="571" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_10_x" valueReference="572" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_10_y" valueReference="573" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_11_x" valueReference="574" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_11_y" valueReference="575" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_12_x" valueReference="576" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_12_y" valueReference="577" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_13_x" valueReference="578" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_13_y" valueReference="579" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_14_x" valueReference="580" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_14_y" valueReference="581" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_15_x" valueReference="582" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_15_y" valueReference="583" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_16_x" valueReference="584" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_16_y" valueReference="585" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_17_x" valueReference="586" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_17_y" valueReference="587" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_18_x" valueReference="588" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_18_y" valueReference="589" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_19_x" valueReference="590" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_19_y" valueReference="591" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_20_x" valueReference="592" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_20_y" valueReference="593" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_21_x" valueReference="594" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_21_y" valueReference="595" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_22_x" valueReference="596" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_22_y" valueReference="597" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_23_x" valueReference="598" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_23_y" valueReference="599" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_24_x" valueReference="600" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_24_y" valueReference="601" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_25_x" valueReference="602" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_25_y" valueReference="603" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_26_x" valueReference="604" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_26_y" valueReference="605" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_27_x" valueReference="606" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_27_y" valueReference="607" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_28_x" valueReference="608" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_28_y" valueReference="609" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_29_x" valueReference="610" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_29_y" valueReference="611" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_30_x" valueReference="612" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_30_y" valueReference="613" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_31_x" valueReference="614" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_31_y" valueReference="615" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_32_x" valueReference="616" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_32_y" valueReference="617" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_33_x" valueReference="618" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_33_y" valueReference="619" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_34_x" valueReference="620" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_34_y" valueReference="621" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_35_x" valueReference="622" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_35_y" valueReference="623" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_36_x" valueReference="624" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_36_y" valueReference="625" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_37_x" valueReference="626" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_37_y" valueReference="627" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_38_x" valueReference="628" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_38_y" valueReference="629" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_39_x" valueReference="630" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_39_y" valueReference="631" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_40_x" valueReference="632" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_40_y" valueReference="633" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_41_x" valueReference="634" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_41_y" valueReference="635" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_42_x" valueReference="636" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_42_y" valueReference="637" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_43_x" valueReference="638" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_43_y" valueReference="639" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_44_x" valueReference="640" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_44_y" valueReference="641" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_45_x" valueReference="642" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_45_y" valueReference="643" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_46_x" valueReference="644" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_46_y" valueReference="645" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_47_x" valueReference="646" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_47_y" valueReference="647" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_48_x" valueReference="648" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_48_y" valueReference="649" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_49_x" valueReference="650" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_49_y" valueReference="651" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_50_x" valueReference="652" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_50_y" valueReference="653" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_51_x" valueReference="654" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_51_y" valueReference="655" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_52_x" valueReference="656" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_52_y" valueReference="657" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_53_x" valueReference="658" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_53_y" valueReference="659" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_54_x" valueReference="660" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_54_y" valueReference="661" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_55_x" valueReference="662" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_55_y" valueReference="663" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_56_x" valueReference="664" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_56_y" valueReference="665" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_57_x" valueReference="666" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_57_y" valueReference="667" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_58_x" valueReference="668" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_58_y" valueReference="669" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_59_x" valueReference="670" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_59_y" valueReference="671" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_60_x" valueReference="672" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_60_y" valueReference="673" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_61_x" valueReference="674" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_61_y" valueReference="675" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_62_x" valueReference="676" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_62_y" valueReference="677" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_63_x" valueReference="678" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_63_y" valueReference="679" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_64_x" valueReference="680" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_64_y" valueReference="681" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_65_x" valueReference="682" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_65_y" valueReference="683" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_66_x" valueReference="684" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_66_y" valueReference="685" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_67_x" valueReference="686" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_67_y" valueReference="687" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_68_x" valueReference="688" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_68_y" valueReference="689" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_69_x" valueReference="690" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_69_y" valueReference="691" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_70_x" valueReference="692" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_70_y" valueReference="693" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_71_x" valueReference="694" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_71_y" valueReference="695" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_72_x" valueReference="696" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_72_y" valueReference="697" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_73_x" valueReference="698" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_73_y" valueReference="699" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_74_x" valueReference="700" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_74_y" valueReference="701" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_75_x" valueReference="702" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_75_y" valueReference="703" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_76_x" valueReference="704" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_76_y" valueReference="705" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_77_x" valueReference="706" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_77_y" valueReference="707" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_78_x" valueReference="708" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_78_y" valueReference="709" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_79_x" valueReference="710" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_79_y" valueReference="711" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_80_x" valueReference="712" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_80_y" valueReference="713" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_81_x" valueReference="714" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_81_y" valueReference="715" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_82_x" valueReference="716" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_82_y" valueReference="717" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_83_x" valueReference="718" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_83_y" valueReference="719" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_84_x" valueReference="720" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_84_y" valueReference="721" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_85_x" valueReference="722" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_85_y" valueReference="723" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_86_x" valueReference="724" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_86_y" valueReference="725" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_87_x" valueReference="726" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_87_y" valueReference="727" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_88_x" valueReference="728" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_88_y" valueReference="729" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_89_x" valueReference="730" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_89_y" valueReference="731" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_90_x" valueReference="732" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_90_y" valueReference="733" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_91_x" valueReference="734" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_91_y" valueReference="735" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_92_x" valueReference="736" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_92_y" valueReference="737" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_93_x" valueReference="738" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_93_y" valueReference="739" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_94_x" valueReference="740" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_94_y" valueReference="741" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_95_x" valueReference="742" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_95_y" valueReference="743" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_96_x" valueReference="744" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_96_y" valueReference="745" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_97_x" valueReference="746" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_97_y" valueReference="747" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_98_x" valueReference="748" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_98_y" valueReference="749" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_99_x" valueReference="750" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_99_y" valueReference="751" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_100_x" valueReference="752" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_100_y" valueReference="753" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_101_x" valueReference="754" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_101_y" valueReference="755" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_102_x" valueReference="756" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_102_y" valueReference="757" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_103_x" valueReference="758" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_103_y" valueReference="759" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_104_x" valueReference="760" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_104_y" valueReference="761" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_105_x" valueReference="762" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_105_y" valueReference="763" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_106_x" valueReference="764" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_106_y" valueReference="765" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_107_x" valueReference="766" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_107_y" valueReference="767" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_108_x" valueReference="768" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_108_y" valueReference="769" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_109_x" valueReference="770" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_109_y" valueReference="771" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_110_x" valueReference="772" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_110_y" valueReference="773" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_111_x" valueReference="774" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_111_y" valueReference="775" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_112_x" valueReference="776" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_112_y" valueReference="777" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_113_x" valueReference="778" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_113_y" valueReference="779" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_114_x" valueReference="780" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_114_y" valueReference="781" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_115_x" valueReference="782" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_115_y" valueReference="783" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_116_x" valueReference="784" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_116_y" valueReference="785" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_117_x" valueReference="786" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_117_y" valueReference="787" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_118_x" valueReference="788" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_118_y" valueReference="789" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_119_x" valueReference="790" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_119_y" valueReference="791" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_120_x" valueReference="792" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_120_y" valueReference="793" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_121_x" valueReference="794" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_121_y" valueReference="795" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_122_x" valueReference="796" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_122_y" valueReference="797" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_123_x" valueReference="798" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_123_y" valueReference="799" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_124_x" valueReference="800" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_124_y" valueReference="801" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_125_x" valueReference="802" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_125_y" valueReference="803" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_126_x" valueReference="804" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_126_y" valueReference="805" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_127_x" valueReference="806" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_127_y" valueReference="807" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_128_x" valueReference="808" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="trail_128_y" valueReference="809" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated" unit="m"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="114" dependencies="55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 108 109 110"/>
@@ -896,44 +913,72 @@
     <Output valueReference="139" dependencies="61 62 63 64 75 76 77 78 79 80 81 82"/>
     <Output valueReference="140" dependencies="55 56 58 59 61 62 63 64 68 69 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110"/>
     <Output valueReference="141" dependencies="55 56 58 59 61 62 63 64 68 69 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110"/>
-    <Output valueReference="142" dependencies=""/>
+    <Output valueReference="142" dependencies="55"/>
+    <Output valueReference="143" dependencies="56"/>
+    <Output valueReference="144" dependencies="70"/>
+    <Output valueReference="145" dependencies="58"/>
+    <Output valueReference="146" dependencies="59"/>
+    <Output valueReference="147" dependencies=""/>
+    <Output valueReference="148" dependencies="55 56 58 59 61 62 63 64 68 69 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110"/>
+    <Output valueReference="149" dependencies="55 56 58 59 61 62 63 64 68 69 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110"/>
+    <Output valueReference="150" dependencies=""/>
     <Output valueReference="151" dependencies=""/>
+    <Output valueReference="152" dependencies=""/>
+    <Output valueReference="153" dependencies=""/>
+    <Output valueReference="154" dependencies="73"/>
+    <Output valueReference="155" dependencies="74"/>
+    <Output valueReference="156" dependencies=""/>
+    <Output valueReference="165" dependencies=""/>
     <ContinuousStateDerivative valueReference="111" dependencies="57 70"/>
     <ContinuousStateDerivative valueReference="112" dependencies="55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109"/>
     <ContinuousStateDerivative valueReference="113" dependencies="55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 110"/>
-    <InitialUnknown valueReference="111" dependencies="4 39 57 70 154"/>
-    <InitialUnknown valueReference="112" dependencies="18 19 20 21 24 25 26 39 50 51 55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 154"/>
-    <InitialUnknown valueReference="113" dependencies="18 19 20 21 24 25 26 39 50 51 55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 110 154"/>
-    <InitialUnknown valueReference="114" dependencies="2 3 4 5 6 7 9 10 11 12 13 14 15 16 17 18 19 20 21 24 27 28 29 30 31 32 33 34 35 36 37 38 39 48 49 50 51 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 108 109 110 154 155"/>
-    <InitialUnknown valueReference="115" dependencies="2 3 4 5 6 7 9 10 11 12 13 14 15 16 17 18 19 20 21 24 27 28 29 30 31 32 33 34 35 36 37 38 39 48 49 50 51 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 108 109 110 154 155"/>
-    <InitialUnknown valueReference="116" dependencies="2 3 4 5 6 7 9 10 11 12 13 14 15 16 17 18 19 20 21 24 27 28 29 30 31 32 33 34 35 36 37 38 39 48 49 50 51 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 108 109 110 154 155"/>
-    <InitialUnknown valueReference="117" dependencies="2 3 4 5 6 7 9 10 11 12 13 14 15 16 17 18 19 20 21 24 27 28 29 30 31 32 33 34 35 36 37 38 39 48 49 50 51 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 108 109 110 154 155"/>
-    <InitialUnknown valueReference="118" dependencies="2 3 39 68 73 154"/>
-    <InitialUnknown valueReference="119" dependencies="2 3 39 69 73 154"/>
-    <InitialUnknown valueReference="120" dependencies="4 39 70 154"/>
-    <InitialUnknown valueReference="121" dependencies="2 3 9 10 11 12 18 19 20 21 24 27 29 38 39 50 51 53 54 55 56 58 59 61 62 63 64 68 69 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110 154"/>
-    <InitialUnknown valueReference="122" dependencies="2 3 9 10 11 12 18 19 20 21 24 27 29 38 39 50 51 53 54 55 56 58 59 61 62 63 64 68 69 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110 154"/>
-    <InitialUnknown valueReference="123" dependencies="39 73 154"/>
-    <InitialUnknown valueReference="124" dependencies="4 5 6 7 28 29 34 36 37 39 57 60 61 62 63 64 70 108 154"/>
-    <InitialUnknown valueReference="125" dependencies="2 3 9 10 11 12 13 14 18 19 20 21 24 27 29 30 38 39 50 51 53 54 55 56 58 59 61 62 63 64 65 68 69 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110 154"/>
-    <InitialUnknown valueReference="126" dependencies="2 3 9 10 11 12 13 14 18 19 20 21 24 27 29 31 38 39 50 51 53 54 55 56 58 59 61 62 63 64 66 68 69 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110 154"/>
-    <InitialUnknown valueReference="127" dependencies="15 16 17 32 39 48 49 61 62 63 64 67 73 74 154"/>
-    <InitialUnknown valueReference="128" dependencies="18 20 21 39 50 55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 154"/>
-    <InitialUnknown valueReference="129" dependencies="18 20 21 39 50 55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 154"/>
-    <InitialUnknown valueReference="130" dependencies="19 20 21 39 50 55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 154"/>
-    <InitialUnknown valueReference="131" dependencies="19 20 21 39 50 55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 154"/>
-    <InitialUnknown valueReference="132" dependencies="18 19 20 21 24 27 39 50 51 53 54 55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110 154"/>
-    <InitialUnknown valueReference="133" dependencies="18 19 20 21 24 27 39 50 51 53 54 55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110 154"/>
-    <InitialUnknown valueReference="134" dependencies="24 39 51 107 154"/>
-    <InitialUnknown valueReference="135" dependencies="2 3 39 55 68 73 154"/>
-    <InitialUnknown valueReference="136" dependencies="2 3 39 56 69 73 154"/>
-    <InitialUnknown valueReference="137" dependencies="4 39 57 70 154"/>
-    <InitialUnknown valueReference="138" dependencies="39 40 41 107 154"/>
-    <InitialUnknown valueReference="139" dependencies="11 29 38 39 50 53 54 61 62 63 64 75 76 77 78 79 80 81 82 154"/>
-    <InitialUnknown valueReference="140" dependencies="2 3 9 10 11 12 18 19 20 21 24 27 29 38 39 50 51 53 54 55 56 58 59 61 62 63 64 68 69 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110 154"/>
-    <InitialUnknown valueReference="141" dependencies="2 3 9 10 11 12 18 19 20 21 24 27 29 38 39 50 51 53 54 55 56 58 59 61 62 63 64 68 69 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110 154"/>
-    <InitialUnknown valueReference="142" dependencies="39 154"/>
-    <InitialUnknown valueReference="151" dependencies="39 154"/>
-    <EventIndicator valueReference="153" dependencies="107"/>
+    <InitialUnknown valueReference="111" dependencies="4 39 57 70 168"/>
+    <InitialUnknown valueReference="112" dependencies="18 19 20 21 24 25 26 39 50 51 55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 168"/>
+    <InitialUnknown valueReference="113" dependencies="18 19 20 21 24 25 26 39 50 51 55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 110 168"/>
+    <InitialUnknown valueReference="114" dependencies="2 3 4 5 6 7 9 10 11 12 13 14 15 16 17 18 19 20 21 24 27 28 29 30 31 32 33 34 35 36 37 38 39 48 49 50 51 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 108 109 110 168 169"/>
+    <InitialUnknown valueReference="115" dependencies="2 3 4 5 6 7 9 10 11 12 13 14 15 16 17 18 19 20 21 24 27 28 29 30 31 32 33 34 35 36 37 38 39 48 49 50 51 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 108 109 110 168 169"/>
+    <InitialUnknown valueReference="116" dependencies="2 3 4 5 6 7 9 10 11 12 13 14 15 16 17 18 19 20 21 24 27 28 29 30 31 32 33 34 35 36 37 38 39 48 49 50 51 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 108 109 110 168 169"/>
+    <InitialUnknown valueReference="117" dependencies="2 3 4 5 6 7 9 10 11 12 13 14 15 16 17 18 19 20 21 24 27 28 29 30 31 32 33 34 35 36 37 38 39 48 49 50 51 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 108 109 110 168 169"/>
+    <InitialUnknown valueReference="118" dependencies="2 3 39 68 73 168"/>
+    <InitialUnknown valueReference="119" dependencies="2 3 39 69 73 168"/>
+    <InitialUnknown valueReference="120" dependencies="4 39 70 168"/>
+    <InitialUnknown valueReference="121" dependencies="2 3 9 10 11 12 18 19 20 21 24 27 29 38 39 50 51 53 54 55 56 58 59 61 62 63 64 68 69 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110 168"/>
+    <InitialUnknown valueReference="122" dependencies="2 3 9 10 11 12 18 19 20 21 24 27 29 38 39 50 51 53 54 55 56 58 59 61 62 63 64 68 69 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110 168"/>
+    <InitialUnknown valueReference="123" dependencies="39 73 168"/>
+    <InitialUnknown valueReference="124" dependencies="4 5 6 7 28 29 34 36 37 39 57 60 61 62 63 64 70 108 168"/>
+    <InitialUnknown valueReference="125" dependencies="2 3 9 10 11 12 13 14 18 19 20 21 24 27 29 30 38 39 50 51 53 54 55 56 58 59 61 62 63 64 65 68 69 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110 168"/>
+    <InitialUnknown valueReference="126" dependencies="2 3 9 10 11 12 13 14 18 19 20 21 24 27 29 31 38 39 50 51 53 54 55 56 58 59 61 62 63 64 66 68 69 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110 168"/>
+    <InitialUnknown valueReference="127" dependencies="15 16 17 32 39 48 49 61 62 63 64 67 73 74 168"/>
+    <InitialUnknown valueReference="128" dependencies="18 20 21 39 50 55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 168"/>
+    <InitialUnknown valueReference="129" dependencies="18 20 21 39 50 55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 168"/>
+    <InitialUnknown valueReference="130" dependencies="19 20 21 39 50 55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 168"/>
+    <InitialUnknown valueReference="131" dependencies="19 20 21 39 50 55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 168"/>
+    <InitialUnknown valueReference="132" dependencies="18 19 20 21 24 27 39 50 51 53 54 55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110 168"/>
+    <InitialUnknown valueReference="133" dependencies="18 19 20 21 24 27 39 50 51 53 54 55 56 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110 168"/>
+    <InitialUnknown valueReference="134" dependencies="24 39 51 107 168"/>
+    <InitialUnknown valueReference="135" dependencies="2 3 39 55 68 73 168"/>
+    <InitialUnknown valueReference="136" dependencies="2 3 39 56 69 73 168"/>
+    <InitialUnknown valueReference="137" dependencies="4 39 57 70 168"/>
+    <InitialUnknown valueReference="138" dependencies="39 40 41 107 168"/>
+    <InitialUnknown valueReference="139" dependencies="11 29 38 39 50 53 54 61 62 63 64 75 76 77 78 79 80 81 82 168"/>
+    <InitialUnknown valueReference="140" dependencies="2 3 9 10 11 12 18 19 20 21 24 27 29 38 39 50 51 53 54 55 56 58 59 61 62 63 64 68 69 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110 168"/>
+    <InitialUnknown valueReference="141" dependencies="2 3 9 10 11 12 18 19 20 21 24 27 29 38 39 50 51 53 54 55 56 58 59 61 62 63 64 68 69 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110 168"/>
+    <InitialUnknown valueReference="142" dependencies="39 55 168"/>
+    <InitialUnknown valueReference="143" dependencies="39 56 168"/>
+    <InitialUnknown valueReference="144" dependencies="4 39 70 168"/>
+    <InitialUnknown valueReference="145" dependencies="39 58 168"/>
+    <InitialUnknown valueReference="146" dependencies="39 59 168"/>
+    <InitialUnknown valueReference="147" dependencies="39 168"/>
+    <InitialUnknown valueReference="148" dependencies="2 3 9 10 11 12 18 19 20 21 24 27 29 38 39 50 51 53 54 55 56 58 59 61 62 63 64 68 69 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110 168"/>
+    <InitialUnknown valueReference="149" dependencies="2 3 9 10 11 12 18 19 20 21 24 27 29 38 39 50 51 53 54 55 56 58 59 61 62 63 64 68 69 71 72 73 74 75 76 77 78 79 80 81 82 83 84 86 87 89 90 92 93 95 96 98 99 101 102 104 105 107 109 110 168"/>
+    <InitialUnknown valueReference="150" dependencies="39 168"/>
+    <InitialUnknown valueReference="151" dependencies="39 168"/>
+    <InitialUnknown valueReference="152" dependencies="39 168"/>
+    <InitialUnknown valueReference="153" dependencies="39 168"/>
+    <InitialUnknown valueReference="154" dependencies="39 73 168"/>
+    <InitialUnknown valueReference="155" dependencies="39 48 49 74 168"/>
+    <InitialUnknown valueReference="156" dependencies="39 168"/>
+    <InitialUnknown valueReference="165" dependencies="39 168"/>
+    <EventIndicator valueReference="167" dependencies="107"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -43,13 +43,15 @@ pub fn heading<T: Real>(attitude: &nalgebra::Quaternion<T>) -> T {
 }
 
 impl<T: Real> TrackingLaw<T> for Cascade<T> {
-    /// a = kp_xy (sat(p_ref - p, error_max) + shift) + kd_xy (v_ref - v), horizontal.
+    /// a = kp_xy (sat(p_ref - p, error_max) + shift) + kd_xy (v_ref - v) + a_ref, horizontal
+    /// (seed 000's PD; the feed-forward a_ref is 0 in FollowController).
     fn acceleration(&self, x: &VehicleState<T>, r: &Reference<T>) -> [T; 2] {
         let raw_error = [r.position.x - x.position.x, r.position.y - x.position.y];
         let bounded = saturate(raw_error, self.gains.error_max);
         let error_xy = [bounded[0] + r.shift[0], bounded[1] + r.shift[1]];
         let error_v = [r.velocity.x - x.velocity.x, r.velocity.y - x.velocity.y];
-        horizontal_acceleration(error_xy, error_v, self.gains.kp_xy, self.gains.kd_xy)
+        let feedback = horizontal_acceleration(error_xy, error_v, self.gains.kp_xy, self.gains.kd_xy);
+        [feedback[0] + r.acceleration.x, feedback[1] + r.acceleration.y]
     }
 
     /// With a compensation (seed 001's estimated wrench), the tilt realizes the acceleration

@@ -219,6 +219,8 @@ pub struct Output<T> {
     pub roll_des: T,
     pub pitch_des: T,
     pub yaw_des: T,
+    /// The reference heading's rate [rad/s].
+    pub yaw_rate: T,
     pub thrust: T,
     pub torque: Vector3<T>,
     pub f_rep: [T; 2],
@@ -409,6 +411,7 @@ pub fn evaluate<T: Real>(
         roll_des: tracked.roll_des,
         pitch_des: tracked.pitch_des,
         yaw_des: tracked.yaw_des,
+        yaw_rate: reference.yaw_rate,
         thrust: wrench.thrust,
         torque: wrench.torque,
         f_rep: field.f_rep,

@@ -16,6 +16,7 @@ use std::any::Any;
 
 use super::follow_state;
 use super::ports::{self, PersonSlots, RaySlots, Role, VehicleSlots};
+use super::tracking_ports;
 use crate::control::airframe_model::AirframeModel;
 use crate::control::blocked::BlockedState;
 use crate::control::cascade::{Cascade, CascadeGains};
@@ -79,6 +80,7 @@ variable_table! {
         filter_correction = Variable::output("filter_correction", "m/s2", "Change the safety filter made to the commanded horizontal acceleration (0 with the filter off or inactive)"),
         accel_cmd_x = Variable::output("accel_cmd_x", "m/s2", "Commanded horizontal acceleration after the safety filter, world x"),
         accel_cmd_y = Variable::output("accel_cmd_y", "m/s2", "Commanded horizontal acceleration after the safety filter, world y"),
+        guided[tracking_ports::REFERENCE] = tracking_ports::reference_outputs(GUIDED),
         blocked = Variable::flag_output("blocked", "The trail ahead leads through a gap narrower than 2 (body_radius + safety_margin), or the filter held the drone without progress for stall_time: the drone holds its position; changed at samples (CS) and time events (ME)"),
         memory_count = Variable::discrete_counter("memory_count", "Obstacle memory: the number of live points (memory_1 .. memory_count)"),
         trail_head = Variable::discrete_counter("trail_head", "Trail: the ring slot of the newest crumb (0-based: trail_{head+1})"),
@@ -96,6 +98,10 @@ variable_table! {
     }
     then follow_state::rows()
 }
+
+/// What the guidance outputs say: the reference a tracking-family FMU flies in place of the
+/// cascade (docs/tracking-family.md, "FollowController as guidance").
+const GUIDED: &str = ". Guidance for a tracking-family FMU: horizontally the vehicle's own position and velocity with the safety-filtered acceleration as feed-forward (so the law's horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint's altitude; the heading and its rate as the cascade's";
 
 const VEHICLE: VehicleSlots = VehicleSlots(V::vehicle.i());
 const PERSON: PersonSlots = PersonSlots(V::person.i());
@@ -358,6 +364,24 @@ impl Model for FollowController {
                 (V::accel_cmd_y, out.acceleration[1]),
             ],
         );
+        let guided = V::guided.i();
+        let zero = T::zero();
+        v[guided..][..tracking_ports::REFERENCE].copy_from_slice(&[
+            x.position.x,
+            x.position.y,
+            out.setpoint.z,
+            x.velocity.x,
+            x.velocity.y,
+            zero,
+            out.acceleration[0],
+            out.acceleration[1],
+            zero,
+            zero,
+            zero,
+            zero,
+            out.yaw_des,
+            out.yaw_rate,
+        ]);
         // the hysteresis' event indicator: d_min - d_off while active, d_min - d_on otherwise
         let threshold = if m.active && h.hysteresis {
             p.field.d_off

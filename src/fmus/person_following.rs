@@ -14,8 +14,8 @@ use crate::model::{
 use crate::scene::Scene;
 use crate::variable_table;
 
-use super::wiring::{WIRING_JSON, resolve};
-use super::{by_identifier, load_scene};
+use super::wiring::{WIRING_JSON, resolve, tracked_wiring};
+use super::{by_identifier, load_scene, registry};
 
 variable_table! {
     pub enum V {
@@ -73,6 +73,7 @@ variable_table! {
         collision = Variable::flag_output("collision", "True once the clearance has been negative"),
         avoidance_active = Variable::flag_output("avoidance_active", "The controller's avoidance mode"),
         arrived = Variable::flag_output("arrived", "The person has reached the goal"),
+        tracker = Variable::text("tracker", "", "Empty: FollowController flies the drone with seed 000's cascade (wiring/person_following.json). The identifier of a tracking-family FMU (CascadeTracker, GeometricTracker, HierarchicalTracker, PassivityTracker): FollowController guides and that law flies the drone (wiring/person_following_tracked.json)"),
         layout = Variable::text("layout", "+", "Quadrotor and FollowController: the rotor layout, '+' (rotor 1 on the nose, seed 000) or 'x' (rotor 1 front-right); both units get it, so the mixer always matches the plant"),
         rotor_1_clockwise = Variable::flag("rotor_1_clockwise", true, "Quadrotor and FollowController: rotors 1 and 3 spin clockwise seen from above, 2 and 4 counter-clockwise (false: the other way round)"),
     }
@@ -136,8 +137,8 @@ impl Taps {
             person: Tap::resolve_all(w, PERSON, ["x", "y", "yaw"])?,
             arrived: Tap::resolve(w, PERSON, "arrived")?,
             clearance: Tap::resolve(w, SENSORS, "clearance")?,
-            rotor_commands: Tap::resolve_all(w, CONTROLLER, ROTOR_COMMANDS)?,
-            speed_limits: Tap::resolve_all(w, CONTROLLER, ["w_min", "w_max"])?,
+            rotor_commands: Tap::resolve_all(w, commander(w)?, ROTOR_COMMANDS)?,
+            speed_limits: Tap::resolve_all(w, commander(w)?, ["w_min", "w_max"])?,
             avoidance_active: Tap::resolve(w, CONTROLLER, "avoidance_active")?,
             setpoint: Tap::resolve_all(w, CONTROLLER, ["setpoint_x", "setpoint_y"])?,
             barrier: Tap::resolve(w, CONTROLLER, "barrier")?,
@@ -145,6 +146,24 @@ impl Taps {
             blocked: Tap::resolve(w, CONTROLLER, "blocked")?,
         })
     }
+}
+
+/// The unit whose rotor commands fly the drone: the source of its `rotor_speed_cmd_1`
+/// (FollowController, or the tracked loop's Tracker).
+fn commander(w: &Wiring) -> Result<&str, ModelError> {
+    let missing = || ModelError::Failed(format!("nothing drives {DRONE}.rotor_speed_cmd_1"));
+    let drone = w.unit(DRONE).ok_or_else(missing)?;
+    let input = w.units[drone]
+        .variables
+        .iter()
+        .position(|v| v.name == ROTOR_COMMANDS[0])
+        .ok_or_else(missing)?;
+    let link = w
+        .links_into(drone)
+        .iter()
+        .find(|l| l.input == input)
+        .ok_or_else(missing)?;
+    Ok(&w.names[link.source])
 }
 
 const ROTOR_COMMANDS: [&str; 4] = [
@@ -194,7 +213,7 @@ pub fn build_loop(wiring_json: &str, store: &Store, context: &Context) -> Result
 
 impl Model for PersonFollowing {
     const IDENTIFIER: &'static str = "PersonFollowing";
-    const DESCRIPTION: &'static str = "The person-following closed loop (Quadrotor, ProximitySensors, PersonTarget, FollowController) in one Co-Simulation FMU, with the metrics as outputs";
+    const DESCRIPTION: &'static str = "The person-following closed loop (Quadrotor, ProximitySensors, PersonTarget, FollowController, and a tracking-family law when tracker is set) in one Co-Simulation FMU, with the metrics as outputs";
     const DIFFERENTIABLE: bool = false;
     const MODEL_EXCHANGE: bool = false;
     const SERIALIZABLE: bool = false;
@@ -217,11 +236,31 @@ impl Model for PersonFollowing {
     }
 
     fn check_parameters(&self, store: &Store) -> Result<(), ModelError> {
-        super::check_layout(&store.strings[V::layout.i()])
+        super::check_layout(&store.strings[V::layout.i()])?;
+        let tracker = &store.strings[V::tracker.i()];
+        if tracker.is_empty() || (tracker.ends_with("Tracker") && by_identifier(tracker).is_some()) {
+            return Ok(());
+        }
+        let members: Vec<_> = registry()
+            .iter()
+            .map(|m| m.identifier)
+            .filter(|m| m.ends_with("Tracker"))
+            .collect();
+        Err(ModelError::InvalidValue {
+            name: "tracker",
+            value: format!("{tracker:?}"),
+            reason: format!("must be empty or a tracking-family FMU: {}", members.join(", ")),
+        })
     }
 
     fn initialize(&mut self, store: &mut Store, context: &Context) -> Result<(), ModelError> {
-        let the_loop = build_loop(WIRING_JSON, store, context)?;
+        let tracker = &store.strings[V::tracker.i()];
+        let wiring = if tracker.is_empty() {
+            WIRING_JSON.to_owned()
+        } else {
+            tracked_wiring(tracker)
+        };
+        let the_loop = build_loop(&wiring, store, context)?;
         let taps = Taps::resolve(the_loop.wiring())?;
         store.reals[V::min_clearance.i()] = f64::MAX;
         store.reals[V::min_barrier.i()] = f64::MAX;

@@ -253,14 +253,24 @@ impl<L: TrackerLaw> Model for Tracker<L> {
         vec![(0..ports::ROTORS).map(|k| V::rotor_commands.i() + k).collect()]
     }
 
+    fn dependency_aliases() -> Vec<(usize, usize)> {
+        // the estimator's rates are a function of the rotor commands (the wrench they give),
+        // the vehicle state and its own states: they depend on all the commands depend on
+        // (the mixer's saturation, which a probe rarely reaches, couples every torque in)
+        (0..tracking_ports::ESTIMATOR_STATES)
+            .flat_map(|k| (0..ports::ROTORS).map(move |r| (V::der_estimator.i() + k, V::rotor_commands.i() + r)))
+            .collect()
+    }
+
     fn probe_points(defaults: &Store) -> Vec<Store> {
         // tilted, turning, off the reference, in both layouts and spins, so every term of
-        // the law and the mixer shows
+        // the law and the mixer shows; the last four far below the reference, so the mixer
+        // saturates
         let mut rng = SplitMix64::new(0x5eed_0007);
-        (0..4)
+        (0..8)
             .map(|k| {
                 let mut s = defaults.clone();
-                super::vary_rotor_layout(&mut s, V::mixer.i(), V::mixer.i() + 1, k);
+                super::vary_rotor_layout(&mut s, V::mixer.i(), V::mixer.i() + 1, k % 4);
                 let q = quaternion_from_euler(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), rng.uniform(-1.0, 1.0));
                 for (i, value) in VEHICLE.quaternion_slots().into_iter().zip([q.w, q.i, q.j, q.k]) {
                     s.reals[i] = value;
@@ -275,8 +285,11 @@ impl<L: TrackerLaw> Model for Tracker<L> {
                 if L::INTEGRAL {
                     s.reals[Self::INTEGRAL_SLOTS.0] = rng.uniform(-0.2, 0.2);
                 }
-                // the estimator on at two of the four points, its states away from 0
-                s.booleans[V::wrench_estimator.i()] = k >= 2;
+                if k >= 4 {
+                    s.reals[V::reference.i() + 2] += 8.0;
+                }
+                // the estimator on at most points, its states away from 0
+                s.booleans[V::wrench_estimator.i()] = k % 4 >= 1;
                 for i in V::estimator.i()..V::estimator.i() + tracking_ports::ESTIMATOR_STATES {
                     s.reals[i] = rng.uniform(-0.5, 0.5);
                 }

@@ -83,6 +83,19 @@ pub fn reference_inputs() -> [Variable; REFERENCE] {
     })
 }
 
+/// The reference as its source's outputs; `note` (the source's own words on what it sends)
+/// is appended to every description.
+pub fn reference_outputs(note: &str) -> [Variable; REFERENCE] {
+    ROWS.map(|(name, unit, _, what)| {
+        let row = Variable::output(name, unit, format!("{what}{note}"));
+        if unit.starts_with("rad") {
+            row.display(if unit == "rad" { "deg" } else { "deg/s" })
+        } else {
+            row
+        }
+    })
+}
+
 /// Slots of a reference block starting at the index given.
 #[derive(Clone, Copy, Debug)]
 pub struct ReferenceSlots(pub usize);

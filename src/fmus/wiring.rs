@@ -17,6 +17,19 @@ use crate::model::{Causality, Kind, ModelInfo, Value};
 /// The PersonFollowing loop's wiring file, compiled in.
 pub const WIRING_JSON: &str = include_str!("../../wiring/person_following.json");
 
+/// The person-following loop with a tracking-family FMU flying the drone
+/// (`wiring/person_following_tracked.json`; its Tracker unit is a CascadeTracker).
+pub const TRACKED_WIRING_JSON: &str = include_str!("../../wiring/person_following_tracked.json");
+
+/// The tracked loop with `member` (a tracking-family FMU's identifier) as its Tracker unit.
+pub fn tracked_wiring(member: &str) -> String {
+    TRACKED_WIRING_JSON.replacen(
+        r#""name": "Tracker", "model": "CascadeTracker""#,
+        &format!(r#""name": "Tracker", "model": "{member}""#),
+        1,
+    )
+}
+
 /// The most vehicles a template may expand to (every expansion is bounded work).
 pub const MAX_VEHICLES: u32 = 64;
 

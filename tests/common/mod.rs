@@ -124,6 +124,15 @@ impl Fmu3 {
         unsafe { fmi3SetBoolean(self.handle, &vr_of(self.model, name), 1, &byte, 1) }
     }
 
+    pub fn get_flag(&self, name: &str) -> bool {
+        let mut value = 0u8;
+        assert_eq!(
+            unsafe { fmi3GetBoolean(self.handle, &vr_of(self.model, name), 1, &mut value, 1) },
+            Status::OK
+        );
+        value != 0
+    }
+
     pub fn get(&self, name: &str) -> f64 {
         let mut value = f64::NAN;
         assert_eq!(
