@@ -12,15 +12,16 @@ from dataclasses import dataclass
 
 import control
 import numpy as np
+import scipy.linalg
 
 from quadfmu import fmu_path
 from quadfmu.analysis.linearize import linearize
-from quadfmu.analysis.trim import CONTROLLER, PLANT, POSE, PLANT_OUTPUTS, SENSORS, ROTOR_COMMANDS, WRENCH, OperatingPoint, following, hover, turn
+from quadfmu.analysis.trim import (CONTROLLER, PERSON_POSITION, PLANT, POSE, PLANT_OUTPUTS, SENSORS, ROTOR_COMMANDS, WRENCH,
+                                   OperatingPoint, following, hover, turn)
 from quadfmu.sim.wiring import load
 
 CHANNELS = ["thrust", "roll", "pitch", "yaw"]
 POSITION_LOOPS = ["x", "y", "z"]
-PERSON_POSITION = ["person_x", "person_y", "person_z"]
 
 
 @dataclass
@@ -84,14 +85,32 @@ def measurement_break(signal: str) -> tuple[str, str]:
     return (signal, f"{signal}_meas")
 
 
+def held_states_removed(sys_: control.StateSpace, kept: list[str]) -> control.StateSpace:
+    """`sys_` with only the states `kept`. The others must be held (zero rows of A and B) and
+    read by nothing (zero columns of A and C, exactly): modes at s = 0 that no input reaches and
+    no output sees, so every transfer function is unchanged, and they are no closed-loop poles."""
+    labels = list(sys_.state_labels)
+    keep = [labels.index(s) for s in kept]
+    drop = [i for i in range(len(labels)) if i not in keep]
+    coupled = np.abs(sys_.A[drop]).max(initial=0.0) + np.abs(sys_.B[drop]).max(initial=0.0) \
+        + np.abs(sys_.A[:, drop]).max(initial=0.0) + np.abs(sys_.C[:, drop]).max(initial=0.0)
+    if coupled != 0.0:
+        raise ValueError(f"{sys_.name}: states {[labels[i] for i in drop]} are not held and unread (coupling {coupled:.1e})")
+    return control.ss(sys_.A[np.ix_(keep, keep)], sys_.B[keep], sys_.C[:, keep], sys_.D, states=kept,
+                      inputs=sys_.input_labels, outputs=sys_.output_labels, name=sys_.name)
+
+
 def loop_model(point: OperatingPoint, version: str = "fmi3") -> LoopModel:
+    spec = point.spec
     period = float(point.controller.get("sample_period", 0.002))
     plant = linearize(fmu_path(PLANT.model, version), point.plant, inputs=ROTOR_COMMANDS, outputs=PLANT_OUTPUTS)
     sensor_inputs = [c.input for c in load().into(CONTROLLER.name) if c.source == SENSORS.name]
     real_sensor_inputs = [n for n in sensor_inputs if not isinstance(point.controller.get(n), bool) and n in point.controller]
-    controller_inputs = PLANT_OUTPUTS + PERSON_POSITION + (real_sensor_inputs if point.sensors else [])
-    controller = linearize(fmu_path(CONTROLLER.model, version), point.controller, inputs=controller_inputs,
+    controller_inputs = PLANT_OUTPUTS + spec.reference_position + (real_sensor_inputs if point.sensors else [])
+    controller = linearize(fmu_path(spec.model, version), point.controller, inputs=controller_inputs,
                            outputs=ROTOR_COMMANDS + WRENCH)
+    if list(controller.state_labels) != spec.states:
+        controller = held_states_removed(controller, spec.states)
     n = len(ROTOR_COMMANDS)
     jac = np.hstack([controller.C, controller.D])
     rotor_rows, wrench_rows = jac[:n], jac[n:]
@@ -119,6 +138,35 @@ def frequency_grid(dt: float, points: int = 20000) -> np.ndarray:
     return np.logspace(-3, math.log10(0.999 * math.pi / dt), points)
 
 
+def frequency_response(L: control.StateSpace, omega: np.ndarray) -> np.ndarray:
+    """L(e^(j omega dt)) of a discrete-time SISO loop on the whole grid at once: A = Q T Q* (the
+    complex Schur form, backward stable), then (zI - T) y = Q* B by back substitution for every
+    z together, L = C Q y + D. python-control solves (zI - A) x = B point by point."""
+    z = np.exp(1j * omega * L.dt)
+    T, Q = scipy.linalg.schur(L.A, output="complex")
+    n = T.shape[0]
+    b = Q.conj().T @ L.B[:, 0]
+    y = np.zeros((n, len(z)), dtype=complex)
+    for i in range(n - 1, -1, -1):
+        y[i] = (b[i] + T[i, i + 1:] @ y[i + 1:]) / (z - T[i, i])
+    return (L.C @ Q)[0] @ y + L.D[0, 0]
+
+
+def disk_margins(l_jw: np.ndarray) -> tuple[float, float, float]:
+    """The balanced (skew 0) disk margin of a SISO loop from its frequency response, and its
+    gain and phase margins: python-control's `disk_margins` for one loop, vectorized. alpha =
+    1 / max |S - 1/2|; the disk's gains are (1 - alpha/2) / (1 + alpha/2) and the inverse."""
+    alpha = 1.0 / np.abs(1.0 / (1.0 + l_jw) - 0.5)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        gamma_min, gamma_max = (1 - 0.5 * alpha) / (1 + 0.5 * alpha), (1 + 0.5 * alpha) / (1 - 0.5 * alpha)
+        dgm = 20 * np.log10(np.minimum(1 / gamma_min, gamma_max))
+        dgm[np.isnan(dgm)] = math.inf
+        cosine = (1 + gamma_min * gamma_max) / (gamma_min + gamma_max)
+        dpm = np.where(np.isinf(gamma_max), 90.0, np.where(np.abs(cosine) >= 1.0, math.inf, np.degrees(np.arccos(np.clip(cosine, -1, 1)))))
+    gm = math.inf if np.isinf(dgm).all() else float(np.min(dgm))
+    return float(np.min(alpha)), gm, float(np.min(dpm))
+
+
 def _crossings(values: np.ndarray) -> np.ndarray:
     """Indices i where values changes sign between i and i + 1."""
     return np.nonzero(np.sign(values[:-1]) * np.sign(values[1:]) < 0)[0]
@@ -132,7 +180,7 @@ def margins(L: control.StateSpace, name: str) -> Margins:
     wall-following point the x loop crosses over at +70 deg: 110 deg from -180 either way);
     stability itself is checked on the closed loop's eigenvalues."""
     omega = frequency_grid(L.dt)
-    l_jw = L.frequency_response(omega).complex.ravel()
+    l_jw = frequency_response(L, omega)
     log_mag = np.log10(np.abs(l_jw))
     phase = np.degrees(np.unwrap(np.angle(l_jw)))
     from_minus_180 = (phase + 180.0 + 180.0) % 360.0 - 180.0  # the phase distance to -180, in (-180, 180]
@@ -151,16 +199,18 @@ def margins(L: control.StateSpace, name: str) -> Margins:
             gm_up = min(gm_up, gm)
         else:
             gm_down = max(gm_down, gm)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        dm, dgm, dpm = control.disk_margins(L, omega[::10])
+    dm, dgm, dpm = disk_margins(l_jw[::10])
     ms = float(np.max(np.abs(1.0 / (1.0 + l_jw))))
     return Margins(name, gm_up, gm_down, float(pm), float(dm), float(dgm), float(dpm), float(crossover), ms)
 
 
+def closed_loop_poles(model: LoopModel) -> np.ndarray:
+    """The discrete-time closed loop's poles (eigenvalues: every state of every block)."""
+    return np.linalg.eigvals(model.closed(model.point.spec.reference_position, PLANT_OUTPUTS).A)
+
+
 def closed_loop_is_stable(model: LoopModel) -> bool:
-    sys_ = model.closed(PERSON_POSITION, PLANT_OUTPUTS)
-    return bool(np.all(np.abs(np.linalg.eigvals(sys_.A)) < 1.0 - 1e-12))
+    return bool(np.all(np.abs(closed_loop_poles(model)) < 1.0 - 1e-12))
 
 
 def analyse(point: OperatingPoint, version: str = "fmi3") -> tuple[LoopModel, list[Margins]]:
@@ -176,13 +226,29 @@ def separation(rows: list[Margins]) -> dict[str, float]:
     return {"roll / y": by["roll"].crossover / by["y"].crossover, "pitch / x": by["pitch"].crossover / by["x"].crossover}
 
 
-def table(results: dict[str, list[Margins]], separations: dict[str, dict[str, float]]) -> str:
-    lines = ["| operating point | loop | GM [dB] | lower GM [dB] | PM [deg] | disk margin | disk GM [dB] | disk PM [deg] | crossover [rad/s] | Ms |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+#: The margin table's columns: heading, and the cell of a Margins row
+COLUMNS = {
+    "GM [dB]": lambda r: f"{r.gain_margin_db:.1f}",
+    "lower GM [dB]": lambda r: f"{r.lower_gain_margin_db:.1f}",
+    "PM [deg]": lambda r: f"{r.phase_margin_deg:.1f}",
+    "disk margin": lambda r: f"{r.disk_margin:.3f}",
+    "disk GM [dB]": lambda r: f"{r.disk_gain_margin_db:.1f}",
+    "disk PM [deg]": lambda r: f"{r.disk_phase_margin_deg:.1f}",
+    "crossover [rad/s]": lambda r: f"{r.crossover:.2f}",
+    "Ms": lambda r: f"{r.peak_sensitivity:.2f}",
+}
+
+
+def margin_table(results: dict[str, list[Margins]], columns: list[str] = list(COLUMNS), first: str = "operating point") -> list[str]:
+    """Markdown rows: one per loop of every point of `results`, with `columns` of COLUMNS."""
+    lines = [f"| {first} | loop | " + " | ".join(columns) + " |", "|---|---|" + "---|" * len(columns)]
     for point, rows in results.items():
-        for r in rows:
-            lines.append(f"| {point} | {r.loop} | {r.gain_margin_db:.1f} | {r.lower_gain_margin_db:.1f} | {r.phase_margin_deg:.1f} | {r.disk_margin:.3f} | "
-                         f"{r.disk_gain_margin_db:.1f} | {r.disk_phase_margin_deg:.1f} | {r.crossover:.2f} | {r.peak_sensitivity:.2f} |")
+        lines += [f"| {point} | {r.loop} | " + " | ".join(COLUMNS[c](r) for c in columns) + " |" for r in rows]
+    return lines
+
+
+def table(results: dict[str, list[Margins]], separations: dict[str, dict[str, float]]) -> str:
+    lines = margin_table(results)
     lines.append("")
     lines.append("| operating point | " + " | ".join(f"separation {k}" for k in next(iter(separations.values()))) + " |")
     lines.append("|---|" + "---|" * len(next(iter(separations.values()))))
