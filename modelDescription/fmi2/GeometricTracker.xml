@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="GeometricTracker" guid="{8b74a69d-eeeb-904c-3386-75b82745c24b}" description="Tracking law: seed 001&apos;s geometric control on SO(3) (Lee, Leok and McClamroch: thrust along the desired b3, attitude error on the rotation group) on the tracking family&apos;s interface, with seed 001&apos;s wrench estimator switchable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="GeometricTracker" guid="{7c83533e-c8dd-c3fc-0a44-8bb84c79292b}" description="Tracking law: seed 001&apos;s geometric control on SO(3) (Lee, Leok and McClamroch: thrust along the desired b3, attitude error on the rotation group) on the tracking family&apos;s interface, with seed 001&apos;s wrench estimator switchable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="GeometricTracker" completedIntegratorStepNotNeeded="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="GeometricTracker" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -452,12 +452,12 @@
       <Real unit="1/s2" min="0.0" max="1000000.0" start="32.21649484536082"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="geo_kOmega_xy" valueReference="94" description="Roll/pitch rate gain K_Omega / J: the seed&apos;s 10 N.m.s/rad on 1.2416 kg.m2 (0.71 damping)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" max="100000.0" start="8.054123711340205"/>
+    <ScalarVariable name="geo_kOmega_xy" valueReference="94" description="Roll/pitch rate gain K_Omega / J (1.06 damping). The seed&apos;s 10 N.m.s/rad on 1.2416 kg.m2 (8.05 1/s, 0.71 damping) leaves 42.8 deg of phase margin at the plant input with the wrench estimator on; 12 gives &gt;= 49 deg (docs/margins.md)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="100000.0" start="12.0"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="geo_kOmega_z" valueReference="95" description="Yaw rate gain K_Omega / J: the seed&apos;s 20 N.m.s/rad on 2.4832 kg.m2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" max="100000.0" start="8.054123711340205"/>
+    <ScalarVariable name="geo_kOmega_z" valueReference="95" description="Yaw rate gain K_Omega / J. The seed&apos;s 20 N.m.s/rad on 2.4832 kg.m2 (8.05 1/s) leaves 44.2 deg of phase margin in yaw with the wrench estimator on; 12 gives &gt;= 49 deg (docs/margins.md)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="100000.0" start="12.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

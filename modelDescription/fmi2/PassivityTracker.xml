@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PassivityTracker" guid="{249e1705-8e49-62ab-3707-fa87705e4bd6}" description="Tracking law: seed 001&apos;s passivity-based control (outer PD with feed-forward, an inner loop shaping the Euler-angle dynamics without cancelling them; the seed&apos;s gains) on the tracking family&apos;s interface, with seed 001&apos;s wrench estimator switchable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PassivityTracker" guid="{9b9f1505-f96c-823a-bbfb-49ffcce5bca7}" description="Tracking law: seed 001&apos;s passivity-based control (outer PD with feed-forward, an inner loop shaping the Euler-angle dynamics without cancelling them; the seed&apos;s gains) on the tracking family&apos;s interface, with seed 001&apos;s wrench estimator switchable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="PassivityTracker" completedIntegratorStepNotNeeded="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="PassivityTracker" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -432,24 +432,24 @@
       <Real unit="1/s2" min="0.0" max="10000.0" start="1.5"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="pbc_kd" valueReference="89" description="Velocity gain K_D (the seed&apos;s I)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" max="10000.0" start="1.0"/>
+    <ScalarVariable name="pbc_kd" valueReference="89" description="Velocity gain K_D (0.82 damping with pbc_kp). The seed&apos;s I (0.41 damping) leaves 41.9 deg of phase margin in the position loops with the wrench estimator on (docs/margins.md)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="10000.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 91 -->
     <ScalarVariable name="pbc_sigma" valueReference="90" description="Coupling sigma of eta_dot_r and v_eta (the seed&apos;s 25); K_0 = sigma D_0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" max="10000.0" start="25.0"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="pbc_nu" valueReference="91" description="Coupling nu of eta_ddot_r (the seed&apos;s 10)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" max="10000.0" start="10.0"/>
+    <ScalarVariable name="pbc_nu" valueReference="91" description="Coupling nu of eta_ddot_r: the angular loop&apos;s damping is nu + D_0 and its stiffness 2 sigma D_0. The seed&apos;s 10 with its D_0 is a 25 rad/s, 0.45-damped roll loop with 24 deg of phase margin at the plant input; 20 with pbc_D0_xy = 2.5 is 11 rad/s, 1.0-damped (&gt;= 48 deg, docs/margins.md)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="10000.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="pbc_D0_xy" valueReference="92" description="Roll/pitch damping D_0 / J: the seed&apos;s 15 N.m.s/rad on its 1.2416 kg.m2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" max="100000.0" start="12.081185567010309"/>
+    <ScalarVariable name="pbc_D0_xy" valueReference="92" description="Roll/pitch damping D_0 / J (K_0 / J = 62.5 1/s2 with pbc_sigma). The seed&apos;s 15 N.m.s/rad on its 1.2416 kg.m2 (12.1 1/s) gives 24 deg of phase margin at the plant input (docs/margins.md)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="100000.0" start="2.5"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="pbc_D0_z" valueReference="93" description="Yaw damping D_0 / J: the seed&apos;s 15 N.m.s/rad on its 2.4832 kg.m2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" max="100000.0" start="6.040592783505154"/>
+    <ScalarVariable name="pbc_D0_z" valueReference="93" description="Yaw damping D_0 / J (a 5 rad/s, 2-damped yaw loop with pbc_nu and pbc_sigma). The seed&apos;s 15 N.m.s/rad on its 2.4832 kg.m2 (6.04 1/s) gives 32 deg of phase margin in yaw (docs/margins.md)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="100000.0" start="0.5"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

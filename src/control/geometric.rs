@@ -32,8 +32,8 @@ crate::parameter_set! {
         geo_kv_z = Variable::parameter("geo_kv_z", 5.4, "1/s", "Vertical velocity gain K_v / m (0.9 damping with geo_kx_z; seed: 20 N.s/m on 1.2 kg)").min(0.0).max(10000.0),
         geo_kR_xy = Variable::parameter("geo_kR_xy", 40.0 / 1.2416, "1/s2", "Roll/pitch attitude gain K_R / J: the seed's K_R = 40 N.m/rad on its 1.2416 kg.m2 (a 5.7 rad/s loop)").min(0.0).max(1000000.0),
         geo_kR_z = Variable::parameter("geo_kR_z", 80.0 / 2.4832, "1/s2", "Yaw attitude gain K_R / J: the seed's 80 N.m/rad on its 2.4832 kg.m2").min(0.0).max(1000000.0),
-        geo_kOmega_xy = Variable::parameter("geo_kOmega_xy", 10.0 / 1.2416, "1/s", "Roll/pitch rate gain K_Omega / J: the seed's 10 N.m.s/rad on 1.2416 kg.m2 (0.71 damping)").min(0.0).max(100000.0),
-        geo_kOmega_z = Variable::parameter("geo_kOmega_z", 20.0 / 2.4832, "1/s", "Yaw rate gain K_Omega / J: the seed's 20 N.m.s/rad on 2.4832 kg.m2").min(0.0).max(100000.0),
+        geo_kOmega_xy = Variable::parameter("geo_kOmega_xy", 12.0, "1/s", "Roll/pitch rate gain K_Omega / J (1.06 damping). The seed's 10 N.m.s/rad on 1.2416 kg.m2 (8.05 1/s, 0.71 damping) leaves 42.8 deg of phase margin at the plant input with the wrench estimator on; 12 gives >= 49 deg (docs/margins.md)").min(0.0).max(100000.0),
+        geo_kOmega_z = Variable::parameter("geo_kOmega_z", 12.0, "1/s", "Yaw rate gain K_Omega / J. The seed's 20 N.m.s/rad on 2.4832 kg.m2 (8.05 1/s) leaves 44.2 deg of phase margin in yaw with the wrench estimator on; 12 gives >= 49 deg (docs/margins.md)").min(0.0).max(100000.0),
     }
 }
 

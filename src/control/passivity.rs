@@ -17,16 +17,16 @@ use super::rpy_law::{EulerTracking, OuterGains, RpyLaw, rpy_tracking_law};
 use crate::model::{Real, Variable};
 
 crate::parameter_set! {
-    /// The passivity-based law's gains: the seed's values; D_0 per unit inertia (D_0 = J pbc_D0)
+    /// The passivity-based law's gains: the seed's pbc_kp and pbc_sigma, pbc_kd, pbc_nu and D_0 retuned for GM >= 6 dB, PM >= 45 deg (docs/margins.md); D_0 per unit inertia (D_0 = J pbc_D0)
     /// because the seed's D_0 = 15 I N.m.s was set for its inertia diag(1.2416, 1.2416, 2.4832)
     /// kg.m2, 43 times the Iris's (on the Iris it would ask 260 N.m for a 20 deg yaw error).
     pub struct PassivityGains {
         pbc_kp = Variable::parameter("pbc_kp", 1.5, "1/s2", "Position gain K_p (the seed's 1.5 I)").min(0.0).max(10000.0),
-        pbc_kd = Variable::parameter("pbc_kd", 1.0, "1/s", "Velocity gain K_D (the seed's I)").min(0.0).max(10000.0),
+        pbc_kd = Variable::parameter("pbc_kd", 2.0, "1/s", "Velocity gain K_D (0.82 damping with pbc_kp). The seed's I (0.41 damping) leaves 41.9 deg of phase margin in the position loops with the wrench estimator on (docs/margins.md)").min(0.0).max(10000.0),
         pbc_sigma = Variable::parameter("pbc_sigma", 25.0, "1/s", "Coupling sigma of eta_dot_r and v_eta (the seed's 25); K_0 = sigma D_0").min(0.0).max(10000.0),
-        pbc_nu = Variable::parameter("pbc_nu", 10.0, "1/s", "Coupling nu of eta_ddot_r (the seed's 10)").min(0.0).max(10000.0),
-        pbc_D0_xy = Variable::parameter("pbc_D0_xy", 15.0 / 1.2416, "1/s", "Roll/pitch damping D_0 / J: the seed's 15 N.m.s/rad on its 1.2416 kg.m2").min(0.0).max(100000.0),
-        pbc_D0_z = Variable::parameter("pbc_D0_z", 15.0 / 2.4832, "1/s", "Yaw damping D_0 / J: the seed's 15 N.m.s/rad on its 2.4832 kg.m2").min(0.0).max(100000.0),
+        pbc_nu = Variable::parameter("pbc_nu", 20.0, "1/s", "Coupling nu of eta_ddot_r: the angular loop's damping is nu + D_0 and its stiffness 2 sigma D_0. The seed's 10 with its D_0 is a 25 rad/s, 0.45-damped roll loop with 24 deg of phase margin at the plant input; 20 with pbc_D0_xy = 2.5 is 11 rad/s, 1.0-damped (>= 48 deg, docs/margins.md)").min(0.0).max(10000.0),
+        pbc_D0_xy = Variable::parameter("pbc_D0_xy", 2.5, "1/s", "Roll/pitch damping D_0 / J (K_0 / J = 62.5 1/s2 with pbc_sigma). The seed's 15 N.m.s/rad on its 1.2416 kg.m2 (12.1 1/s) gives 24 deg of phase margin at the plant input (docs/margins.md)").min(0.0).max(100000.0),
+        pbc_D0_z = Variable::parameter("pbc_D0_z", 0.5, "1/s", "Yaw damping D_0 / J (a 5 rad/s, 2-damped yaw loop with pbc_nu and pbc_sigma). The seed's 15 N.m.s/rad on its 2.4832 kg.m2 (6.04 1/s) gives 32 deg of phase margin in yaw (docs/margins.md)").min(0.0).max(100000.0),
     }
 }
 

@@ -42,7 +42,7 @@ def main(argv: list[str] | None = None) -> int:
     print(text)
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    (out / "family-margins.md").write_text(text)
+    (out / "family-margins.md").write_text(text + "\n")
     print(f"wrote {out / 'family-margins.md'} in {time.monotonic() - start:.0f} s", file=sys.stderr)
     return 0
 
