@@ -15,6 +15,8 @@
 //!   alone (the floor) and the default with the full memory.
 //! - `closed_loop_step`: one 2 ms PersonFollowing exchange (person, sensors, controller, plant:
 //!   two 1 ms plant RK4 steps) in forest-sparse.
+//! - `tracker_step/<member>, estimator off|on`: one 2 ms step of each tracking-family member
+//!   (sampled, through `Instance::do_step`), at hover on its reference.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, unsafe_code)]
 
 use std::ffi::{CString, c_void};
@@ -26,7 +28,7 @@ mod plant;
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use nalgebra::{Quaternion, Vector3};
-use quadfmu::fmi::instance::Instance;
+use quadfmu::fmi::instance::{Instance, TypeTag};
 use quadfmu::fmi::logger::{Callback, Logger};
 use quadfmu::fmi::sequence::Mode;
 use quadfmu::fmi::types::{
@@ -34,7 +36,7 @@ use quadfmu::fmi::types::{
 };
 use quadfmu::fmus::by_identifier;
 use quadfmu::math::rng::SplitMix64;
-use quadfmu::model::Context;
+use quadfmu::model::{Context, Value};
 use quadfmu::model::stepper::Rk4;
 use quadfmu::scene::generate::open_field;
 use quadfmu::scene::{Bounds, Obstacle, World};
@@ -46,6 +48,11 @@ fn root() -> PathBuf {
 
 /// An initialized Co-Simulation instance of `model`, driven through the Rust FMI layer.
 fn instance(model: &str) -> Instance {
+    instance_with(model, &[])
+}
+
+/// The same, with the Boolean parameters `flags` set before initialization.
+fn instance_with(model: &str, flags: &[(&str, bool)]) -> Instance {
     let info = by_identifier(model).unwrap();
     let logger = Logger::new(
         Callback::Fmi3 {
@@ -63,6 +70,10 @@ fn instance(model: &str) -> Instance {
         logger,
         Some(root()),
     );
+    for (name, value) in flags {
+        let vr = info.variables.iter().position(|v| v.name == *name).unwrap() as u32;
+        inst.set(&[vr], TypeTag::Boolean, &[*value], |b| Value::Boolean(*b)).unwrap();
+    }
     inst.setup_experiment(0.0, None, None).unwrap();
     inst.enter(Mode::InitializationMode);
     inst.exit_initialization().unwrap();
@@ -361,8 +372,35 @@ fn controller_and_closed_loop(c: &mut Criterion) {
     });
 }
 
+/// Every tracking-family member's 2 ms sampled step (one evaluation of the law, the mixer and
+/// the estimator, one Euler step) through the Rust FMI layer, at hover on its reference, the
+/// estimator off and on; the bar is 1 us. The plant floor of the same run is the ratio's
+/// denominator (benches/floor/plant.rs).
+fn tracker_step(c: &mut Criterion) {
+    let mut group = c.benchmark_group("tracker_step");
+    let members = quadfmu::fmus::registry()
+        .iter()
+        .map(|m| m.identifier)
+        .filter(|m| m.ends_with("Tracker"));
+    for member in members {
+        for estimator in [false, true] {
+            let mut law = instance_with(member, &[("wrench_estimator", estimator)]);
+            let mut t = 0.0;
+            let label = format!("{member}, estimator {}", if estimator { "on" } else { "off" });
+            group.bench_function(label, |b| {
+                b.iter(|| {
+                    law.do_step(t, 0.002).unwrap();
+                    t += 0.002;
+                })
+            });
+        }
+    }
+    group.finish();
+}
+
 criterion_group!(
     benches,
+    tracker_step,
     plant_rk4_step,
     sensor_queries,
     safety_filter,

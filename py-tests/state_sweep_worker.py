@@ -24,6 +24,13 @@ SETUP = {
     "FollowController": ({}, lambda t: {"person_x": 1.2 + 0.3 * t, "person_y": 0.1 * t, "vx": 0.2}),
 }
 NO_SETUP = ({}, lambda t: {})
+# every tracking-family member: a reference that moves away and a vehicle that drifts, the
+# estimator on (its 12 states are part of the FMU state)
+TRACKER = ({"wrench_estimator": True}, lambda t: {"ref_x": 0.5 * t, "ref_yaw": 0.2 * t, "vx": 0.3, "z": 1.5 - 0.05 * t})
+
+
+def setup(model: str):
+    return SETUP.get(model, TRACKER if model.endswith("Tracker") else NO_SETUP)
 
 
 def outputs(fmu: Fmu) -> list[str]:
@@ -33,7 +40,7 @@ def outputs(fmu: Fmu) -> list[str]:
 def run(fmu: Fmu, model: str, first: int, last: int) -> list[list[float]]:
     names, rows = outputs(fmu), []
     for n in range(first, last):
-        inputs = SETUP.get(model, NO_SETUP)[1](n * H)
+        inputs = setup(model)[1](n * H)
         if inputs:
             fmu.set(**inputs)
         fmu.step(n * H, H)
@@ -46,7 +53,7 @@ def main(version: str, model: str, mode: str, directory: str) -> None:
     saves = sorted(random.Random(f"{version}-{model}").sample(range(1, STEPS), SAVES))
     if mode == "record":
         fmu = Fmu(version, "CoSimulation", model)
-        fmu.initialize(**SETUP.get(model, NO_SETUP)[0])
+        fmu.initialize(**setup(model)[0])
         rows, at = [], 0
         for k in saves:
             rows += run(fmu, model, at, k)
