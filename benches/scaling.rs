@@ -371,6 +371,7 @@ pub fn forest(count: usize, seed: u64) -> (Scene, f64) {
             speed: 1.0,
         },
         drone: DroneStart { start: drone, yaw: 0.0 },
+        route: Vec::new(),
     };
     scene.validate(&scene.name).unwrap();
     (scene, route)

@@ -16,8 +16,9 @@ from quadfmu.sim.scenes import bundled, scene_file
 BUNDLED = bundled()
 
 
-def test_the_bundled_scenes_are_the_five_documented_ones():
-    assert BUNDLED == ["city", "corridor", "forest-dense", "forest-sparse", "open"]
+def test_the_bundled_scenes_are_the_eight_documented_ones():
+    assert BUNDLED == ["city", "corridor", "forest-dense", "forest-sparse", "open",
+                       "seed001-city", "seed001-local-minimum", "seed001-three-obstacles"]
 
 
 @pytest.mark.parametrize("name", BUNDLED)

@@ -114,6 +114,7 @@ const RESOURCES: &[(&str, &str, &str)] = &[
     ("ProximitySensors", "scenes", "scenes"),
     ("PersonTarget", "scenes", "scenes"),
     ("PersonFollowing", "scenes", "scenes"),
+    ("ApfNavigator", "scenes", "scenes"),
 ];
 
 /// (path inside `resources/`, file on disk) for every resource file of `identifier`.

@@ -5,6 +5,8 @@
 #![forbid(unsafe_code)]
 
 pub mod airframe_model;
+pub mod apf;
+pub mod apf_reference;
 pub mod attitude;
 pub mod avoidance;
 pub mod blocked;

@@ -72,6 +72,22 @@ pub fn unit_definitions() -> &'static [UnitDefinition] {
             display: &[],
         },
         UnitDefinition {
+            name: "m2/s",
+            kg: 0,
+            m: 2,
+            s: -1,
+            rad: 0,
+            display: &[],
+        },
+        UnitDefinition {
+            name: "m4/s",
+            kg: 0,
+            m: 4,
+            s: -1,
+            rad: 0,
+            display: &[],
+        },
+        UnitDefinition {
             name: "m/s2",
             kg: 0,
             m: 1,

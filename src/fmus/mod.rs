@@ -2,6 +2,7 @@
 //! the single shared library serves every FMU and picks the model by instantiation token.
 #![forbid(unsafe_code)]
 
+pub mod apf_navigator;
 pub mod cascade_tracker;
 pub mod follow_controller;
 mod follow_state;
@@ -38,6 +39,7 @@ pub fn registry() -> &'static [ModelInfo] {
             ModelInfo::of::<geometric_tracker::GeometricTracker>(),
             ModelInfo::of::<hierarchical_tracker::HierarchicalTracker>(),
             ModelInfo::of::<passivity_tracker::PassivityTracker>(),
+            ModelInfo::of::<apf_navigator::ApfNavigator>(),
         ]
     })
 }
@@ -72,6 +74,29 @@ pub fn load_scene(name: &str, context: &Context) -> Result<World, ModelError> {
     crate::scene::Scene::from_file(&path)
         .map(World::new)
         .map_err(|e| ModelError::Failed(format!("scene = \"{name}\": {e}")))
+}
+
+/// Parses a list of points "a, b; c, d; ..." (empty entries skipped), each entry `counts`
+/// finite numbers (one of the counts given); a bad entry is an error naming `name[i]`, the entry
+/// and `expected`.
+pub fn parse_points(name: &str, text: &str, counts: &[usize], expected: &str) -> Result<Vec<Vec<f64>>, ModelError> {
+    text.split(';')
+        .map(str::trim)
+        .filter(|s| !s.is_empty())
+        .enumerate()
+        .map(|(i, entry)| {
+            let numbers: Option<Vec<f64>> = entry
+                .split(',')
+                .map(|v| v.trim().parse::<f64>().ok().filter(|x| x.is_finite()))
+                .collect();
+            match numbers {
+                Some(numbers) if counts.contains(&numbers.len()) => Ok(numbers),
+                _ => Err(ModelError::Failed(format!(
+                    "{name}[{i}] = \"{entry}\": expected {expected}"
+                ))),
+            }
+        })
+        .collect()
 }
 
 /// Refuses a `layout` parameter that names no rotor layout.

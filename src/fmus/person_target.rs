@@ -59,23 +59,8 @@ pub struct Plan {
 
 /// Parses "x1,y1; x2,y2" (empty: no waypoints).
 fn parse_waypoints(text: &str) -> Result<Vec<[f64; 2]>, ModelError> {
-    text.split(';')
-        .map(str::trim)
-        .filter(|s| !s.is_empty())
-        .enumerate()
-        .map(|(i, pair)| {
-            let numbers: Vec<Option<f64>> = pair
-                .split(',')
-                .map(|v| v.trim().parse::<f64>().ok().filter(|x| x.is_finite()))
-                .collect();
-            match numbers.as_slice() {
-                [Some(x), Some(y)] => Ok([*x, *y]),
-                _ => Err(ModelError::Failed(format!(
-                    "waypoints[{i}] = \"{pair}\": expected two finite numbers \"x, y\""
-                ))),
-            }
-        })
-        .collect()
+    let points = super::parse_points("waypoints", text, &[2], "two finite numbers \"x, y\"")?;
+    Ok(points.iter().map(|p| [p[0], p[1]]).collect())
 }
 
 /// Plans the walk the parameters in `store` describe, in `scene`.

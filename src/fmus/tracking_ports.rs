@@ -66,6 +66,15 @@ const ROWS: [(&str, &str, f64, &str); REFERENCE] = [
     ("ref_yaw_rate", "rad/s", 0.0, "Rate of ref_yaw"),
 ];
 
+/// An angle's row shows in degrees.
+fn with_display(row: Variable, unit: &str) -> Variable {
+    if unit.starts_with("rad") {
+        row.display(if unit == "rad" { "deg" } else { "deg/s" })
+    } else {
+        row
+    }
+}
+
 /// The reference as a tracking law's inputs (any reference source connects here).
 pub fn reference_inputs() -> [Variable; REFERENCE] {
     ROWS.map(|(name, unit, start, what)| {
@@ -75,11 +84,20 @@ pub fn reference_inputs() -> [Variable; REFERENCE] {
             unit,
             format!("{what}; from the reference source (mission or guidance), finite"),
         );
-        if unit.starts_with("rad") {
-            row.display(if unit == "rad" { "deg" } else { "deg/s" })
-        } else {
-            row
-        }
+        with_display(row, unit)
+    })
+}
+
+/// The reference as a reference source's outputs (a navigator's): the same names and units
+/// as [`reference_inputs`], so they connect one to one to any member of the family.
+pub fn reference_outputs() -> [Variable; REFERENCE] {
+    ROWS.map(|(name, unit, _, what)| {
+        let row = Variable::output(
+            name,
+            unit,
+            format!("{what}; to a tracking law's input of the same name"),
+        );
+        with_display(row, unit)
     })
 }
 
@@ -262,5 +280,12 @@ mod tests {
         let (yaw, rate) = slots.yaw(&v);
         assert_eq!(rows[yaw as usize].name, "ref_yaw");
         assert_eq!(rows[rate as usize].name, "ref_yaw_rate");
+    }
+
+    #[test]
+    fn the_outputs_are_the_inputs_names_and_units() {
+        for (input, output) in reference_inputs().iter().zip(reference_outputs()) {
+            assert_eq!((&input.name, input.unit()), (&output.name, output.unit()));
+        }
     }
 }

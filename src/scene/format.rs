@@ -19,6 +19,8 @@ pub const MAX_OBSTACLES: usize = 100_000;
 pub const MAX_COORDINATE: f64 = 1e6;
 /// The smallest obstacle size (radius, height, half extent) [m].
 pub const MIN_SIZE: f64 = 1e-6;
+/// The most waypoints a scene's route may hold.
+pub const MAX_ROUTE: usize = 10_000;
 
 /// The axis-aligned region the scene lives in [m].
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -76,6 +78,9 @@ pub struct Scene {
     pub obstacles: Vec<Obstacle>,
     pub person: PersonWalk,
     pub drone: DroneStart,
+    /// Optional: waypoints for a navigator (ApfNavigator), in order [m]; absent when empty.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub route: Vec<[f64; 3]>,
 }
 
 impl Obstacle {
@@ -325,6 +330,20 @@ impl Scene {
                 "drone.start",
                 format!("{:?} is outside the bounds", self.drone.start),
             ));
+        }
+        if self.route.len() > MAX_ROUTE {
+            let reason = format!("{} waypoints is more than the limit of {MAX_ROUTE}", self.route.len());
+            return Err(invalid(file, "route", reason));
+        }
+        for (i, point) in self.route.iter().enumerate() {
+            finite(file, &format!("route[{i}]"), point)?;
+            if !inside(*point) {
+                return Err(invalid(
+                    file,
+                    format!("route[{i}]"),
+                    format!("{point:?} is outside the bounds"),
+                ));
+            }
         }
         Ok(())
     }

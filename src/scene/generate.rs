@@ -32,6 +32,7 @@ fn base(name: &str) -> Scene {
             start: [-16.2, 0.0, 1.5],
             yaw: 0.0,
         },
+        route: Vec::new(),
     }
 }
 
@@ -263,7 +264,16 @@ pub fn slalom(count: usize, spacing: f64, offset: f64) -> Result<Scene, String> 
 }
 
 /// The scenes bundled in `scenes/` and in the FMUs' resources.
-pub const BUNDLED: [&str; 5] = ["open", "forest-sparse", "forest-dense", "corridor", "city"];
+pub const BUNDLED: [&str; 8] = [
+    "open",
+    "forest-sparse",
+    "forest-dense",
+    "corridor",
+    "city",
+    "seed001-city",
+    "seed001-three-obstacles",
+    "seed001-local-minimum",
+];
 
 /// The bundled scene `name`, generated.
 pub fn bundled(name: &str) -> Result<Scene, String> {
@@ -273,6 +283,9 @@ pub fn bundled(name: &str) -> Result<Scene, String> {
         "forest-dense" => forest(&ForestSpec::DENSE, name),
         "corridor" => corridor(3.0, 30.0, 3),
         "city" => city(5.0, 3.0, 4),
+        "seed001-city" => checked(super::seed001::city()),
+        "seed001-three-obstacles" => checked(super::seed001::three_obstacles()),
+        "seed001-local-minimum" => checked(super::seed001::local_minimum()),
         other => Err(format!(
             "no bundled scene \"{other}\" (bundled: {})",
             BUNDLED.join(", ")

@@ -8,13 +8,15 @@ mod error;
 mod footprint;
 mod format;
 pub mod generate;
+pub mod seed001;
 mod walkable;
 mod world;
 
 pub use error::SceneError;
 pub use footprint::{PERSON_HEIGHT, blocks_walker, footprint_distance, ground_clearance};
 pub use format::{
-    Bounds, DroneStart, MAX_COORDINATE, MAX_OBSTACLES, MAX_SCENE_BYTES, MIN_SIZE, Obstacle, PersonWalk, Scene,
+    Bounds, DroneStart, MAX_COORDINATE, MAX_OBSTACLES, MAX_ROUTE, MAX_SCENE_BYTES, MIN_SIZE, Obstacle, PersonWalk,
+    Scene,
 };
 pub use walkable::walkable;
-pub use world::{RayHit, RayQuery, World};
+pub use world::{RayHit, RayQuery, SurfacePoint, World};

@@ -22,6 +22,15 @@ pub struct RayHit {
     pub normal: Vector3<f64>,
 }
 
+/// One obstacle's nearest surface point to a query point ([`World::nearest_points`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SurfacePoint {
+    /// The nearest point of the obstacle's surface (world) [m].
+    pub point: Vector3<f64>,
+    /// Distance from the query point to it; negative when the query point is inside [m].
+    pub distance: f64,
+}
+
 /// A scene ready for queries. An empty scene answers "no hit" and infinite clearance.
 #[derive(Clone)]
 pub struct World {
@@ -127,6 +136,43 @@ impl World {
             world: self,
             query: Aabb::new(to_parry(&(center - reach)), to_parry(&(center + reach))),
         }
+    }
+
+    /// The nearest surface point of each obstacle whose surface lies within `radius` of
+    /// `center`, closest first, written into `out`; returns how many (at most `out.len()`: the
+    /// farther ones are left out). One walk of the hierarchy over the obstacles whose bounding
+    /// boxes come within `radius`, each projected exactly (parry).
+    pub fn nearest_points(&self, center: &Vector3<f64>, radius: f64, out: &mut [SurfacePoint]) -> usize {
+        let Some(compound) = self.compound.as_ref() else {
+            return 0;
+        };
+        let reach = Vector3::repeat(radius.max(0.0));
+        let query = Aabb::new(to_parry(&(center - reach)), to_parry(&(center + reach)));
+        let p = to_parry(center);
+        let mut count = 0;
+        for leaf in compound.bvh().intersect_aabb(&query) {
+            let Some((pose, shape)) = compound.shapes().get(leaf as usize) else {
+                continue;
+            };
+            let projection = shape.project_point(pose, p, false);
+            let gap = (projection.point - p).length();
+            let found = SurfacePoint {
+                point: from_parry(projection.point),
+                distance: if projection.is_inside { -gap } else { gap },
+            };
+            if found.distance > radius {
+                continue;
+            }
+            // insertion into the sorted prefix; a full array drops its farthest
+            let at = out[..count].partition_point(|q| q.distance <= found.distance);
+            if at >= out.len() {
+                continue;
+            }
+            count = (count + 1).min(out.len());
+            out.copy_within(at..count - 1, at + 1);
+            out[at] = found;
+        }
+        count
     }
 
     /// Exact distance from `point` to the nearest obstacle surface; negative inside an obstacle
@@ -236,6 +282,45 @@ mod tests {
     /// The nearby-candidates cast gives the hierarchy's hit (distance, point and normal; at a
     /// start inside overlapping obstacles the normal may be either's), for random rays among
     /// random cylinders, boxes and spheres.
+    /// The nearest points are each obstacle's exact nearest surface point, closest first, and
+    /// the closest of them is the clearance; a full array keeps the closest.
+    #[test]
+    fn nearest_points_are_the_closest_surface_points() {
+        let mut scene = open_field();
+        scene.obstacles = vec![
+            Obstacle::Cylinder {
+                center: [3.0, 0.0],
+                radius: 1.0,
+                height: 4.0,
+            },
+            Obstacle::Box {
+                center: [0.0, -2.5, 1.0],
+                half_extents: [1.0, 0.5, 1.0],
+                yaw: 0.0,
+            },
+            Obstacle::Sphere {
+                center: [-9.0, 0.0, 1.0],
+                radius: 0.5,
+            },
+        ];
+        let world = World::new(scene);
+        let at = Vector3::new(0.0, 0.0, 1.0);
+        let mut out = [SurfacePoint {
+            point: Vector3::zeros(),
+            distance: 0.0,
+        }; 4];
+        assert_eq!(world.nearest_points(&at, 3.0, &mut out), 2, "the sphere is 8.5 m away");
+        // the box's face at y = -2 (2 m), then the cylinder's side at x = 2 (2 m): exact
+        assert!((out[0].distance - 2.0).abs() < 1e-12 && (out[1].distance - 2.0).abs() < 1e-12);
+        let points = [out[0].point, out[1].point];
+        assert!(points.iter().any(|p| (p - Vector3::new(0.0, -2.0, 1.0)).norm() < 1e-12));
+        assert!(points.iter().any(|p| (p - Vector3::new(2.0, 0.0, 1.0)).norm() < 1e-12));
+        assert!((world.clearance(&at) - out[0].distance).abs() < 1e-12);
+        let inside = Vector3::new(3.0, 0.5, 1.0);
+        assert_eq!(world.nearest_points(&inside, 3.0, &mut out[..1]), 1);
+        assert!((out[0].distance + 0.5).abs() < 1e-12, "{:?}", out[0]);
+    }
+
     #[test]
     fn nearby_rays_hit_what_the_hierarchy_hits() {
         let mut rng = SplitMix64::new(99);

@@ -133,6 +133,26 @@ impl Fmu3 {
         value
     }
 
+    pub fn get_flag(&self, name: &str) -> bool {
+        let mut value = 0u8;
+        assert_eq!(
+            unsafe { fmi3GetBoolean(self.handle, &vr_of(self.model, name), 1, &mut value, 1) },
+            Status::OK
+        );
+        value != 0
+    }
+
+    /// Enters and leaves initialization mode; the status of leaving it.
+    pub fn try_initialize(&self) -> Status {
+        unsafe {
+            assert_eq!(
+                fmi3EnterInitializationMode(self.handle, false, 0.0, 0.0, false, 0.0),
+                Status::OK
+            );
+            fmi3ExitInitializationMode(self.handle)
+        }
+    }
+
     pub fn initialize(&self) {
         unsafe {
             assert_eq!(

@@ -149,6 +149,9 @@ def _range_errors(data: dict) -> list[tuple[tuple, str]]:
             errors.append((("person", key), f"{xy} is outside the bounds"))
     if not inside(data["drone"]["start"]):
         errors.append((("drone", "start"), f"{data['drone']['start']} is outside the bounds"))
+    for i, point in enumerate(data.get("route", [])):
+        if not inside(point):
+            errors.append((("route", i), f"{point} is outside the bounds"))
     return errors
 
 

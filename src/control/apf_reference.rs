@@ -1,0 +1,238 @@
+//! The navigator's reference point: seed 001's APF ([`super::apf`]) turned into a reference a
+//! tracking law can follow. The seed feeds the APF force to the desired position and velocity
+//! ("Position and Velocity Desired Values"); it does not say how, so we chose a reference point
+//! p moved as a double integrator, p'' = a, whose velocity follows the force:
+//! v_des = sat(F_tot(p), speed_limit), a = sat((v_des - v) / response_time, accel_limit),
+//! sampled every period (p and v exact for the held a). The APF is evaluated at the reference
+//! point, not at the vehicle: the reference is then a plan through the field, which the vehicle
+//! follows with the tracker's error, and the safety filter can act on its motion.
+//!
+//! The safety filter ([`super::safety::filter`], on): the horizontal a is projected so that
+//! every obstacle that spans the reference's altitude keeps h = clearance - (vehicle_radius +
+//! safety_margin) >= 0 (exponential CBF, double pole at -barrier_rate). An obstacle enters as
+//! its nearest surface point pushed [`FLAT`] behind its surface along the normal, with the
+//! radius grown by as much: the filter's point barrier is then the obstacle's tangent plane,
+//! whose curvature term (|v_t|^2 / (d + FLAT)) is below any convex obstacle's, so the condition
+//! is a sufficient one for the true clearance of a convex obstacle. What it guarantees: the
+//! reference point's lateral clearance stays >= vehicle_radius + safety_margin, up to the
+//! sampling (a held over one period) and while the half-planes have a common point (else the
+//! filter brakes). What it does not: the vehicle's clearance is the reference's less the
+//! tracker's error, so safety_margin must cover that error; obstacles above or below the
+//! reference (a roof, an overhang) are left to the APF's 3-D repulsion.
+
+use nalgebra::Vector3;
+
+use super::apf::{ApfGains, Escape, Forces, StallMonitor, StallRule, escape_side, forces, side_basis};
+use super::safety::{SafetyParams, filter};
+use crate::model::Variable;
+use crate::scene::{SurfacePoint, World};
+
+crate::parameter_set! {
+    /// How the reference point moves and when it has arrived or stalled.
+    pub struct ReferenceSettings {
+        speed_limit = Variable::parameter("speed_limit", 1.5, "m/s", "Speed limit of the reference point: v_des = sat(F_tot, speed_limit)").min(0.01).max(50.0),
+        accel_limit = Variable::parameter("accel_limit", 2.0, "m/s2", "Acceleration limit of the reference point (its norm; the safety filter's box per horizontal axis)").min(0.01).max(50.0),
+        response_time = Variable::parameter("response_time", 0.5, "s", "Time constant of the reference velocity following v_des: a = (v_des - v) / response_time").min(0.001).max(100.0),
+        waypoint_radius = Variable::parameter("waypoint_radius", 0.5, "m", "The reference moves on to the next waypoint within this distance of the current one").min(0.01).max(100.0),
+        arrival_radius = Variable::parameter("arrival_radius", 0.3, "m", "arrived: the reference and the vehicle both within this distance of the last waypoint").min(0.01).max(100.0),
+        stall_speed = Variable::parameter("stall_speed", 0.05, "m/s", "Local minimum: the reference slower than this with an obstacle within rho0 and the goal not reached ...").min(0.0).max(10.0),
+        stall_time = Variable::parameter("stall_time", 1.0, "s", "... for this long").min(0.0).max(1000.0),
+        vehicle_radius = Variable::parameter("vehicle_radius", 0.35, "m", "Safety filter: the vehicle's radius").min(0.0).max(100.0),
+        safety_margin = Variable::parameter("safety_margin", 0.25, "m", "Safety filter: margin beyond vehicle_radius, to cover the tracker's error").min(0.0).max(100.0),
+        barrier_rate = Variable::parameter("barrier_rate", 1.5, "1/s", "Safety filter: the double pole lambda of the barrier dynamics").min(0.01).max(100.0),
+    }
+}
+
+/// How far behind an obstacle's surface its filter point is placed [m] (see the module doc).
+pub const FLAT: f64 = 100.0;
+/// The most obstacles a sample looks at (the nearest ones; more are left out).
+pub const MAX_NEAR: usize = 32;
+
+/// Everything the navigator derives from its parameters at initialization.
+#[derive(Clone, Debug)]
+pub struct Navigation {
+    pub world: World,
+    /// The waypoints, in order; never empty.
+    pub route: Vec<Vector3<f64>>,
+    pub gains: ApfGains<f64>,
+    pub settings: ReferenceSettings<f64>,
+    pub escape: Escape,
+    pub safety_filter: bool,
+    /// The sample period [s].
+    pub period: f64,
+}
+
+/// The reference point's state between samples.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ReferenceState {
+    pub position: Vector3<f64>,
+    pub velocity: Vector3<f64>,
+    /// Held until the next sample.
+    pub acceleration: Vector3<f64>,
+    /// The waypoint sought (index into the route).
+    pub waypoint: usize,
+    pub monitor: StallMonitor,
+    pub arrived: bool,
+}
+
+/// What one evaluation at the reference point gives.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Command {
+    pub forces: Forces,
+    pub acceleration: Vector3<f64>,
+    /// What the safety filter changed in the horizontal acceleration [m/s^2].
+    pub correction: f64,
+    /// The reference point's clearance to the nearest obstacle in range [m].
+    pub clearance: f64,
+}
+
+fn saturate(v: Vector3<f64>, limit: f64) -> Vector3<f64> {
+    let norm = v.norm();
+    if norm > limit { v * (limit / norm) } else { v }
+}
+
+impl Navigation {
+    /// How far a sample looks for obstacles: rho0, and every point the filter can bind for
+    /// (see [`super::safety::filter`]'s reach) plus one period of motion.
+    fn range(&self) -> f64 {
+        let s = &self.settings;
+        let epsilon = s.vehicle_radius + s.safety_margin;
+        let (v, lambda) = (s.speed_limit, s.barrier_rate);
+        let filter_reach = epsilon
+            + (2.0 * lambda * v + v * v / (epsilon + FLAT) + std::f64::consts::SQRT_2 * s.accel_limit)
+                / (lambda * lambda)
+            + v * self.period;
+        self.gains.rho0.max(filter_reach)
+    }
+
+    /// The goal the state seeks.
+    pub fn goal(&self, state: &ReferenceState) -> Vector3<f64> {
+        self.route[state.waypoint.min(self.route.len() - 1)]
+    }
+
+    /// The forces and the filtered acceleration at the state.
+    pub fn command(&self, state: &ReferenceState) -> Command {
+        let mut near = [SurfacePoint {
+            point: Vector3::zeros(),
+            distance: 0.0,
+        }; MAX_NEAR];
+        let n = self.world.nearest_points(&state.position, self.range(), &mut near);
+        let near = &near[..n];
+        let goal = self.goal(state);
+        let f = forces(
+            &self.gains,
+            self.escape,
+            state.monitor.escaping,
+            &state.position,
+            &goal,
+            near,
+        );
+        let s = &self.settings;
+        let desired = saturate(f.total(), s.speed_limit);
+        let mut a = saturate((desired - state.velocity) / s.response_time, s.accel_limit);
+        let mut correction = 0.0;
+        if self.safety_filter {
+            let p = &state.position;
+            // obstacles beside the reference (their nearest point at its altitude), as points
+            // FLAT behind their surface
+            let points = near.iter().filter_map(|o| {
+                let offset = p - o.point;
+                let planar = offset.xy().norm();
+                let outward = if o.distance < 0.0 { -1.0 } else { 1.0 };
+                (planar > 1e-9 && offset.z.abs() <= 1e-9 * planar.max(1.0)).then(|| {
+                    let n = offset.xy() * (outward / planar);
+                    [o.point.x - n.x * FLAT, o.point.y - n.y * FLAT]
+                })
+            });
+            let params = SafetyParams {
+                radius: s.vehicle_radius + s.safety_margin + FLAT,
+                sampling_margin: 0.0,
+                rate: s.barrier_rate,
+                accel_limit: s.accel_limit,
+                delay: 0.0,
+            };
+            let filtered = filter(
+                [a.x, a.y],
+                [p.x, p.y],
+                [state.velocity.x, state.velocity.y],
+                [0.0; 2],
+                0.0,
+                points,
+                self.range(),
+                &params,
+                true,
+            );
+            a.x = filtered.acceleration[0];
+            a.y = filtered.acceleration[1];
+            correction = filtered.correction;
+        }
+        Command {
+            forces: f,
+            acceleration: a,
+            correction,
+            clearance: near.first().map_or(f64::INFINITY, |o| o.distance),
+        }
+    }
+
+    /// The state at the start: at the vehicle's position and velocity, seeking the first
+    /// waypoint, its acceleration the command there.
+    pub fn start(&self, position: Vector3<f64>, velocity: Vector3<f64>) -> ReferenceState {
+        let mut state = ReferenceState {
+            position,
+            velocity,
+            acceleration: Vector3::zeros(),
+            waypoint: 0,
+            monitor: StallMonitor::CLEAR,
+            arrived: false,
+        };
+        state.acceleration = self.command(&state).acceleration;
+        state
+    }
+
+    /// One sample: the held acceleration moves the point over the period, then the waypoint,
+    /// the stall monitor, the arrival (the vehicle at `vehicle`) and the next acceleration.
+    pub fn step(&self, state: &mut ReferenceState, vehicle: &Vector3<f64>) {
+        let h = self.period;
+        let a = state.acceleration;
+        state.position += state.velocity * h + a * (0.5 * h * h);
+        state.velocity += a * h;
+        let s = &self.settings;
+        let last = self.route.len() - 1;
+        if state.waypoint < last && (self.goal(state) - state.position).norm() < s.waypoint_radius {
+            state.waypoint += 1;
+            state.monitor = StallMonitor::CLEAR;
+        }
+        let goal = self.goal(state);
+        let at_goal = |p: &Vector3<f64>| state.waypoint >= last && (goal - p).norm() < s.arrival_radius;
+        let seeking = !at_goal(&state.position);
+        state.arrived = state.arrived || (!seeking && at_goal(vehicle));
+        let before = self.command(state);
+        let rule = StallRule {
+            speed: s.stall_speed,
+            time: s.stall_time,
+        };
+        let basis = || {
+            let mut near = [SurfacePoint {
+                point: Vector3::zeros(),
+                distance: 0.0,
+            }; MAX_NEAR];
+            let n = self.world.nearest_points(&state.position, self.gains.rho0, &mut near);
+            side_basis(self.escape, &state.position, &goal, &near[..n])
+        };
+        let mut monitor = state.monitor;
+        monitor.step(
+            &rule,
+            self.escape,
+            (&before.forces, state.velocity.norm(), seeking),
+            h,
+            || escape_side(&before.forces.total(), basis(), self.gains.k_att),
+        );
+        let changed = monitor.escaping != state.monitor.escaping;
+        state.monitor = monitor;
+        state.acceleration = if changed {
+            self.command(state).acceleration
+        } else {
+            before.acceleration
+        };
+    }
+}
