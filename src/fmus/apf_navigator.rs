@@ -15,7 +15,7 @@
 //! (`DIFFERENTIABLE = false`). Between samples the reference position and velocity are the
 //! exact motion under the held acceleration, so they are continuous in time; the jerk output
 //! is 0 (the acceleration steps at the samples). The vehicle inputs start the reference and
-//! decide `arrived`; the outputs do not depend on them directly.
+//! decide `arrived`; of the outputs only `lag` depends on them directly.
 
 use std::sync::Arc;
 
@@ -92,6 +92,7 @@ variable_table! {
         reference[REFERENCE] = tracking_ports::reference_outputs(),
         forces[9] = force_outputs(),
         clearance = Variable::output("clearance", "m", "The reference point's clearance to the nearest obstacle within the query range (the largest double when none is)"),
+        lag = Variable::output("lag", "m", "The vehicle's distance from the reference position (what the tracker has yet to close; the safety filter's margin must cover it)"),
         filter_correction = Variable::output("filter_correction", "m/s2", "What the safety filter changed in the reference point's horizontal acceleration"),
         arrived = Variable::flag_output("arrived", "The reference and the vehicle are both within arrival_radius of the last waypoint (latched)"),
         stalled = Variable::flag_output("stalled", "A local minimum is detected: plain APF while it holds, with an escape until the escape ends"),
@@ -299,6 +300,7 @@ impl Model for ApfNavigator {
         let position = state.position + state.velocity * s + a * (0.5 * s * s);
         let velocity = state.velocity + a * s;
         let f = &command.forces;
+        let lag = (position - VEHICLE.position(&store.reals)).norm();
         let r = &mut store.reals;
         let (reference, forces) = (V::reference.i(), V::forces.i());
         for (k, vector) in [position, velocity, a, Vector3::zeros()].iter().enumerate() {
@@ -311,6 +313,7 @@ impl Model for ApfNavigator {
         }
         r[V::clearance.i()] = command.clearance.min(f64::MAX);
         r[V::filter_correction.i()] = command.correction;
+        r[V::lag.i()] = lag;
     }
 
     fn next_event_time(&self, store: &Store) -> Option<f64> {
