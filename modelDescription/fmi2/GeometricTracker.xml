@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="GeometricTracker" guid="{8b74a69d-eeeb-904c-3386-75b82745c24b}" description="Tracking law: seed 001&apos;s geometric control on SO(3) (Lee, Leok and McClamroch: thrust along the desired b3, attitude error on the rotation group) on the tracking family&apos;s interface, with seed 001&apos;s wrench estimator switchable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="GeometricTracker" guid="{7c83533e-c8dd-c3fc-0a44-8bb84c79292b}" description="Tracking law: seed 001&apos;s geometric control on SO(3) (Lee, Leok and McClamroch: thrust along the desired b3, attitude error on the rotation group) on the tracking family&apos;s interface, with seed 001&apos;s wrench estimator switchable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="GeometricTracker" completedIntegratorStepNotNeeded="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="GeometricTracker" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -452,12 +452,12 @@
       <Real unit="1/s2" min="0.0" max="1000000.0" start="32.21649484536082"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="geo_kOmega_xy" valueReference="94" description="Roll/pitch rate gain K_Omega / J: the seed&apos;s 10 N.m.s/rad on 1.2416 kg.m2 (0.71 damping)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" max="100000.0" start="8.054123711340205"/>
+    <ScalarVariable name="geo_kOmega_xy" valueReference="94" description="Roll/pitch rate gain K_Omega / J (1.06 damping). The seed&apos;s 10 N.m.s/rad on 1.2416 kg.m2 (8.05 1/s, 0.71 damping) leaves 42.8 deg of phase margin at the plant input with the wrench estimator on; 12 gives &gt;= 49 deg (docs/margins.md)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="100000.0" start="12.0"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="geo_kOmega_z" valueReference="95" description="Yaw rate gain K_Omega / J: the seed&apos;s 20 N.m.s/rad on 2.4832 kg.m2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" max="100000.0" start="8.054123711340205"/>
+    <ScalarVariable name="geo_kOmega_z" valueReference="95" description="Yaw rate gain K_Omega / J. The seed&apos;s 20 N.m.s/rad on 2.4832 kg.m2 (8.05 1/s) leaves 44.2 deg of phase margin in yaw with the wrench estimator on; 12 gives &gt;= 49 deg (docs/margins.md)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="100000.0" start="12.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -490,12 +490,12 @@
       <Unknown index="74" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 65 66 67 68 69 70"/>
       <Unknown index="75" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 65 66 67 68 69 70"/>
       <Unknown index="76" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 65 66 67 68 69 70"/>
-      <Unknown index="77" dependencies="33 59 65"/>
-      <Unknown index="78" dependencies="34 60 66"/>
-      <Unknown index="79" dependencies="35 61 67"/>
-      <Unknown index="80" dependencies="36 37 38 39 40 41 42 62 68"/>
-      <Unknown index="81" dependencies="36 37 38 39 41 42 63 69"/>
-      <Unknown index="82" dependencies="36 37 38 39 40 41 42 64 70"/>
+      <Unknown index="77" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 59 65 66 67 68 69 70"/>
+      <Unknown index="78" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 60 65 66 67 68 69 70"/>
+      <Unknown index="79" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 61 65 66 67 68 69 70"/>
+      <Unknown index="80" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 62 65 66 67 68 69 70"/>
+      <Unknown index="81" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 63 65 66 67 68 69 70"/>
+      <Unknown index="82" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 64 65 66 67 68 69 70"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="43" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 65 66 67 68 69 70 89 90 91 92 93 94 95 96"/>
@@ -518,12 +518,12 @@
       <Unknown index="74" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 65 66 67 68 69 70 89 90 91 92 93 94 95 96"/>
       <Unknown index="75" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 65 66 67 68 69 70 89 90 91 92 93 94 95 96"/>
       <Unknown index="76" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 65 66 67 68 69 70 89 90 91 92 93 94 95 96"/>
-      <Unknown index="77" dependencies="3 14 33 57 58 59 65"/>
-      <Unknown index="78" dependencies="3 14 34 57 58 60 66"/>
-      <Unknown index="79" dependencies="3 14 35 57 58 61 67"/>
-      <Unknown index="80" dependencies="5 14 36 37 38 39 40 41 42 57 58 62 68"/>
-      <Unknown index="81" dependencies="6 7 14 36 37 38 39 41 42 57 58 63 69"/>
-      <Unknown index="82" dependencies="5 6 7 14 36 37 38 39 40 41 42 57 58 64 70"/>
+      <Unknown index="77" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 59 65 66 67 68 69 70 89 90 91 92 93 94 95 96"/>
+      <Unknown index="78" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 60 65 66 67 68 69 70 89 90 91 92 93 94 95 96"/>
+      <Unknown index="79" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 61 65 66 67 68 69 70 89 90 91 92 93 94 95 96"/>
+      <Unknown index="80" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 62 65 66 67 68 69 70 89 90 91 92 93 94 95 96"/>
+      <Unknown index="81" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 63 65 66 67 68 69 70 89 90 91 92 93 94 95 96"/>
+      <Unknown index="82" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 64 65 66 67 68 69 70 89 90 91 92 93 94 95 96"/>
       <Unknown index="83" dependencies="14 57 65"/>
       <Unknown index="84" dependencies="14 57 66"/>
       <Unknown index="85" dependencies="14 57 67"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="GeometricTracker" instantiationToken="{8b74a69d-eeeb-904c-3386-75b82745c24b}" description="Tracking law: seed 001&apos;s geometric control on SO(3) (Lee, Leok and McClamroch: thrust along the desired b3, attitude error on the rotation group) on the tracking family&apos;s interface, with seed 001&apos;s wrench estimator switchable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="GeometricTracker" instantiationToken="{7c83533e-c8dd-c3fc-0a44-8bb84c79292b}" description="Tracking law: seed 001&apos;s geometric control on SO(3) (Lee, Leok and McClamroch: thrust along the desired b3, attitude error on the rotation group) on the tracking family&apos;s interface, with seed 001&apos;s wrench estimator switchable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="GeometricTracker" needsCompletedIntegratorStep="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>
   <CoSimulation modelIdentifier="GeometricTracker" canHandleVariableCommunicationStepSize="true" hasEventMode="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>
   <UnitDefinitions>
@@ -171,8 +171,8 @@
     <Float64 name="geo_kv_z" valueReference="91" description="Vertical velocity gain K_v / m (0.9 damping with geo_kx_z; seed: 20 N.s/m on 1.2 kg)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="5.4"/>
     <Float64 name="geo_kR_xy" valueReference="92" description="Roll/pitch attitude gain K_R / J: the seed&apos;s K_R = 40 N.m/rad on its 1.2416 kg.m2 (a 5.7 rad/s loop)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="32.21649484536082"/>
     <Float64 name="geo_kR_z" valueReference="93" description="Yaw attitude gain K_R / J: the seed&apos;s 80 N.m/rad on its 2.4832 kg.m2" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="32.21649484536082"/>
-    <Float64 name="geo_kOmega_xy" valueReference="94" description="Roll/pitch rate gain K_Omega / J: the seed&apos;s 10 N.m.s/rad on 1.2416 kg.m2 (0.71 damping)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="100000.0" start="8.054123711340205"/>
-    <Float64 name="geo_kOmega_z" valueReference="95" description="Yaw rate gain K_Omega / J: the seed&apos;s 20 N.m.s/rad on 2.4832 kg.m2" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="100000.0" start="8.054123711340205"/>
+    <Float64 name="geo_kOmega_xy" valueReference="94" description="Roll/pitch rate gain K_Omega / J (1.06 damping). The seed&apos;s 10 N.m.s/rad on 1.2416 kg.m2 (8.05 1/s, 0.71 damping) leaves 42.8 deg of phase margin at the plant input with the wrench estimator on; 12 gives &gt;= 49 deg (docs/margins.md)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="100000.0" start="12.0"/>
+    <Float64 name="geo_kOmega_z" valueReference="95" description="Yaw rate gain K_Omega / J. The seed&apos;s 20 N.m.s/rad on 2.4832 kg.m2 (8.05 1/s) leaves 44.2 deg of phase margin in yaw with the wrench estimator on; 12 gives &gt;= 49 deg (docs/margins.md)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="100000.0" start="12.0"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="42" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69"/>
@@ -201,12 +201,12 @@
     <ContinuousStateDerivative valueReference="73" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69"/>
     <ContinuousStateDerivative valueReference="74" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69"/>
     <ContinuousStateDerivative valueReference="75" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69"/>
-    <ContinuousStateDerivative valueReference="76" dependencies="32 58 64"/>
-    <ContinuousStateDerivative valueReference="77" dependencies="33 59 65"/>
-    <ContinuousStateDerivative valueReference="78" dependencies="34 60 66"/>
-    <ContinuousStateDerivative valueReference="79" dependencies="35 36 37 38 39 40 41 61 67"/>
-    <ContinuousStateDerivative valueReference="80" dependencies="35 36 37 38 40 41 62 68"/>
-    <ContinuousStateDerivative valueReference="81" dependencies="35 36 37 38 39 40 41 63 69"/>
+    <ContinuousStateDerivative valueReference="76" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 58 64 65 66 67 68 69"/>
+    <ContinuousStateDerivative valueReference="77" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 59 64 65 66 67 68 69"/>
+    <ContinuousStateDerivative valueReference="78" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 60 64 65 66 67 68 69"/>
+    <ContinuousStateDerivative valueReference="79" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 61 64 65 66 67 68 69"/>
+    <ContinuousStateDerivative valueReference="80" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 62 64 65 66 67 68 69"/>
+    <ContinuousStateDerivative valueReference="81" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 63 64 65 66 67 68 69"/>
     <InitialUnknown valueReference="42" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 91 92 93 94 95"/>
     <InitialUnknown valueReference="43" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 91 92 93 94 95"/>
     <InitialUnknown valueReference="44" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 91 92 93 94 95"/>
@@ -227,12 +227,12 @@
     <InitialUnknown valueReference="73" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 91 92 93 94 95"/>
     <InitialUnknown valueReference="74" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 91 92 93 94 95"/>
     <InitialUnknown valueReference="75" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 91 92 93 94 95"/>
-    <InitialUnknown valueReference="76" dependencies="2 13 32 56 57 58 64"/>
-    <InitialUnknown valueReference="77" dependencies="2 13 33 56 57 59 65"/>
-    <InitialUnknown valueReference="78" dependencies="2 13 34 56 57 60 66"/>
-    <InitialUnknown valueReference="79" dependencies="4 13 35 36 37 38 39 40 41 56 57 61 67"/>
-    <InitialUnknown valueReference="80" dependencies="5 6 13 35 36 37 38 40 41 56 57 62 68"/>
-    <InitialUnknown valueReference="81" dependencies="4 5 6 13 35 36 37 38 39 40 41 56 57 63 69"/>
+    <InitialUnknown valueReference="76" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 58 64 65 66 67 68 69 88 89 90 91 92 93 94 95"/>
+    <InitialUnknown valueReference="77" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 59 64 65 66 67 68 69 88 89 90 91 92 93 94 95"/>
+    <InitialUnknown valueReference="78" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 60 64 65 66 67 68 69 88 89 90 91 92 93 94 95"/>
+    <InitialUnknown valueReference="79" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 61 64 65 66 67 68 69 88 89 90 91 92 93 94 95"/>
+    <InitialUnknown valueReference="80" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 62 64 65 66 67 68 69 88 89 90 91 92 93 94 95"/>
+    <InitialUnknown valueReference="81" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 63 64 65 66 67 68 69 88 89 90 91 92 93 94 95"/>
     <InitialUnknown valueReference="82" dependencies="13 56 64"/>
     <InitialUnknown valueReference="83" dependencies="13 56 65"/>
     <InitialUnknown valueReference="84" dependencies="13 56 66"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="PassivityTracker" instantiationToken="{249e1705-8e49-62ab-3707-fa87705e4bd6}" description="Tracking law: seed 001&apos;s passivity-based control (outer PD with feed-forward, an inner loop shaping the Euler-angle dynamics without cancelling them; the seed&apos;s gains) on the tracking family&apos;s interface, with seed 001&apos;s wrench estimator switchable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="PassivityTracker" instantiationToken="{9b9f1505-f96c-823a-bbfb-49ffcce5bca7}" description="Tracking law: seed 001&apos;s passivity-based control (outer PD with feed-forward, an inner loop shaping the Euler-angle dynamics without cancelling them; the seed&apos;s gains) on the tracking family&apos;s interface, with seed 001&apos;s wrench estimator switchable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="PassivityTracker" needsCompletedIntegratorStep="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>
   <CoSimulation modelIdentifier="PassivityTracker" canHandleVariableCommunicationStepSize="true" hasEventMode="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>
   <UnitDefinitions>
@@ -166,11 +166,11 @@
     <Float64 name="est_torque_y" valueReference="86" description="Estimated external torque, body y (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
     <Float64 name="est_torque_z" valueReference="87" description="Estimated external torque, body z (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
     <Float64 name="pbc_kp" valueReference="88" description="Position gain K_p (the seed&apos;s 1.5 I)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="10000.0" start="1.5"/>
-    <Float64 name="pbc_kd" valueReference="89" description="Velocity gain K_D (the seed&apos;s I)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="1.0"/>
+    <Float64 name="pbc_kd" valueReference="89" description="Velocity gain K_D (0.82 damping with pbc_kp). The seed&apos;s I (0.41 damping) leaves 41.9 deg of phase margin in the position loops with the wrench estimator on (docs/margins.md)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="2.0"/>
     <Float64 name="pbc_sigma" valueReference="90" description="Coupling sigma of eta_dot_r and v_eta (the seed&apos;s 25); K_0 = sigma D_0" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="25.0"/>
-    <Float64 name="pbc_nu" valueReference="91" description="Coupling nu of eta_ddot_r (the seed&apos;s 10)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="10.0"/>
-    <Float64 name="pbc_D0_xy" valueReference="92" description="Roll/pitch damping D_0 / J: the seed&apos;s 15 N.m.s/rad on its 1.2416 kg.m2" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="100000.0" start="12.081185567010309"/>
-    <Float64 name="pbc_D0_z" valueReference="93" description="Yaw damping D_0 / J: the seed&apos;s 15 N.m.s/rad on its 2.4832 kg.m2" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="100000.0" start="6.040592783505154"/>
+    <Float64 name="pbc_nu" valueReference="91" description="Coupling nu of eta_ddot_r: the angular loop&apos;s damping is nu + D_0 and its stiffness 2 sigma D_0. The seed&apos;s 10 with its D_0 is a 25 rad/s, 0.45-damped roll loop with 24 deg of phase margin at the plant input; 20 with pbc_D0_xy = 2.5 is 11 rad/s, 1.0-damped (&gt;= 48 deg, docs/margins.md)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="20.0"/>
+    <Float64 name="pbc_D0_xy" valueReference="92" description="Roll/pitch damping D_0 / J (K_0 / J = 62.5 1/s2 with pbc_sigma). The seed&apos;s 15 N.m.s/rad on its 1.2416 kg.m2 (12.1 1/s) gives 24 deg of phase margin at the plant input (docs/margins.md)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="100000.0" start="2.5"/>
+    <Float64 name="pbc_D0_z" valueReference="93" description="Yaw damping D_0 / J (a 5 rad/s, 2-damped yaw loop with pbc_nu and pbc_sigma). The seed&apos;s 15 N.m.s/rad on its 2.4832 kg.m2 (6.04 1/s) gives 32 deg of phase margin in yaw (docs/margins.md)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="100000.0" start="0.5"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="42" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69"/>
@@ -199,12 +199,12 @@
     <ContinuousStateDerivative valueReference="73" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69"/>
     <ContinuousStateDerivative valueReference="74" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69"/>
     <ContinuousStateDerivative valueReference="75" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69"/>
-    <ContinuousStateDerivative valueReference="76" dependencies="32 58 64"/>
-    <ContinuousStateDerivative valueReference="77" dependencies="33 59 65"/>
-    <ContinuousStateDerivative valueReference="78" dependencies="34 60 66"/>
-    <ContinuousStateDerivative valueReference="79" dependencies="35 36 37 38 39 40 41 61 67"/>
-    <ContinuousStateDerivative valueReference="80" dependencies="35 36 37 38 40 41 62 68"/>
-    <ContinuousStateDerivative valueReference="81" dependencies="35 36 37 38 39 40 41 63 69"/>
+    <ContinuousStateDerivative valueReference="76" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 58 64 65 66 67 68 69"/>
+    <ContinuousStateDerivative valueReference="77" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 59 64 65 66 67 68 69"/>
+    <ContinuousStateDerivative valueReference="78" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 60 64 65 66 67 68 69"/>
+    <ContinuousStateDerivative valueReference="79" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 61 64 65 66 67 68 69"/>
+    <ContinuousStateDerivative valueReference="80" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 62 64 65 66 67 68 69"/>
+    <ContinuousStateDerivative valueReference="81" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 63 64 65 66 67 68 69"/>
     <InitialUnknown valueReference="42" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 91 92 93"/>
     <InitialUnknown valueReference="43" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 91 92 93"/>
     <InitialUnknown valueReference="44" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 91 92 93"/>
@@ -225,12 +225,12 @@
     <InitialUnknown valueReference="73" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 91 92 93"/>
     <InitialUnknown valueReference="74" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 91 92 93"/>
     <InitialUnknown valueReference="75" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 91 92 93"/>
-    <InitialUnknown valueReference="76" dependencies="2 13 32 56 57 58 64"/>
-    <InitialUnknown valueReference="77" dependencies="2 13 33 56 57 59 65"/>
-    <InitialUnknown valueReference="78" dependencies="2 13 34 56 57 60 66"/>
-    <InitialUnknown valueReference="79" dependencies="4 13 35 36 37 38 39 40 41 56 57 61 67"/>
-    <InitialUnknown valueReference="80" dependencies="5 6 13 35 36 37 38 40 41 56 57 62 68"/>
-    <InitialUnknown valueReference="81" dependencies="4 5 6 13 35 36 37 38 39 40 41 56 57 63 69"/>
+    <InitialUnknown valueReference="76" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 58 64 65 66 67 68 69 88 89 90 91 92 93"/>
+    <InitialUnknown valueReference="77" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 59 64 65 66 67 68 69 88 89 90 91 92 93"/>
+    <InitialUnknown valueReference="78" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 60 64 65 66 67 68 69 88 89 90 91 92 93"/>
+    <InitialUnknown valueReference="79" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 61 64 65 66 67 68 69 88 89 90 91 92 93"/>
+    <InitialUnknown valueReference="80" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 62 64 65 66 67 68 69 88 89 90 91 92 93"/>
+    <InitialUnknown valueReference="81" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 63 64 65 66 67 68 69 88 89 90 91 92 93"/>
     <InitialUnknown valueReference="82" dependencies="13 56 64"/>
     <InitialUnknown valueReference="83" dependencies="13 56 65"/>
     <InitialUnknown valueReference="84" dependencies="13 56 66"/>
