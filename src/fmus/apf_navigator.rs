@@ -89,7 +89,7 @@ variable_table! {
         safety_filter = Variable::flag("safety_filter", true, "Filter the reference point's horizontal acceleration (exponential CBF, exact projection) so that it keeps vehicle_radius + safety_margin from every obstacle beside it"),
         sample_period = Variable::parameter("sample_period", 0.01, "s", "The reference point is stepped every sample_period (Co-Simulation samples, Model Exchange time events)").min(1e-4).max(1.0),
         vehicle[VEHICLE_INPUTS] = vehicle_inputs(),
-        reference[REFERENCE] = tracking_ports::reference_outputs(),
+        reference[REFERENCE] = tracking_ports::reference_outputs("; to a tracking law's input of the same name"),
         forces[9] = force_outputs(),
         clearance = Variable::output("clearance", "m", "The reference point's clearance to the nearest obstacle within the query range (the largest double when none is)"),
         lag = Variable::output("lag", "m", "The vehicle's distance from the reference position (what the tracker has yet to close; the safety filter's margin must cover it)"),

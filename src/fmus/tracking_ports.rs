@@ -88,30 +88,10 @@ pub fn reference_inputs() -> [Variable; REFERENCE] {
     })
 }
 
-/// The reference as a reference source's outputs (a navigator's): the same names and units
-/// as [`reference_inputs`], so they connect one to one to any member of the family.
-pub fn reference_outputs() -> [Variable; REFERENCE] {
-    ROWS.map(|(name, unit, _, what)| {
-        let row = Variable::output(
-            name,
-            unit,
-            format!("{what}; to a tracking law's input of the same name"),
-        );
-        with_display(row, unit)
-    })
-}
-
 /// The reference as its source's outputs; `note` (the source's own words on what it sends)
 /// is appended to every description.
 pub fn reference_outputs(note: &str) -> [Variable; REFERENCE] {
-    ROWS.map(|(name, unit, _, what)| {
-        let row = Variable::output(name, unit, format!("{what}{note}"));
-        if unit.starts_with("rad") {
-            row.display(if unit == "rad" { "deg" } else { "deg/s" })
-        } else {
-            row
-        }
-    })
+    ROWS.map(|(name, unit, _, what)| with_display(Variable::output(name, unit, format!("{what}{note}")), unit))
 }
 
 /// Slots of a reference block starting at the index given.
@@ -297,7 +277,7 @@ mod tests {
 
     #[test]
     fn the_outputs_are_the_inputs_names_and_units() {
-        for (input, output) in reference_inputs().iter().zip(reference_outputs()) {
+        for (input, output) in reference_inputs().iter().zip(reference_outputs("")) {
             assert_eq!((&input.name, input.unit()), (&output.name, output.unit()));
         }
     }

@@ -142,15 +142,6 @@ impl Fmu3 {
         value
     }
 
-    pub fn get_flag(&self, name: &str) -> bool {
-        let mut value = 0u8;
-        assert_eq!(
-            unsafe { fmi3GetBoolean(self.handle, &vr_of(self.model, name), 1, &mut value, 1) },
-            Status::OK
-        );
-        value != 0
-    }
-
     /// Enters and leaves initialization mode; the status of leaving it.
     pub fn try_initialize(&self) -> Status {
         unsafe {
