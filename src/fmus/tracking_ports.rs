@@ -66,6 +66,15 @@ const ROWS: [(&str, &str, f64, &str); REFERENCE] = [
     ("ref_yaw_rate", "rad/s", 0.0, "Rate of ref_yaw"),
 ];
 
+/// An angle's row shows in degrees.
+fn with_display(row: Variable, unit: &str) -> Variable {
+    if unit.starts_with("rad") {
+        row.display(if unit == "rad" { "deg" } else { "deg/s" })
+    } else {
+        row
+    }
+}
+
 /// The reference as a tracking law's inputs (any reference source connects here).
 pub fn reference_inputs() -> [Variable; REFERENCE] {
     ROWS.map(|(name, unit, start, what)| {
@@ -75,25 +84,14 @@ pub fn reference_inputs() -> [Variable; REFERENCE] {
             unit,
             format!("{what}; from the reference source (mission or guidance), finite"),
         );
-        if unit.starts_with("rad") {
-            row.display(if unit == "rad" { "deg" } else { "deg/s" })
-        } else {
-            row
-        }
+        with_display(row, unit)
     })
 }
 
 /// The reference as its source's outputs; `note` (the source's own words on what it sends)
 /// is appended to every description.
 pub fn reference_outputs(note: &str) -> [Variable; REFERENCE] {
-    ROWS.map(|(name, unit, _, what)| {
-        let row = Variable::output(name, unit, format!("{what}{note}"));
-        if unit.starts_with("rad") {
-            row.display(if unit == "rad" { "deg" } else { "deg/s" })
-        } else {
-            row
-        }
-    })
+    ROWS.map(|(name, unit, _, what)| with_display(Variable::output(name, unit, format!("{what}{note}")), unit))
 }
 
 /// Slots of a reference block starting at the index given.
@@ -275,5 +273,12 @@ mod tests {
         let (yaw, rate) = slots.yaw(&v);
         assert_eq!(rows[yaw as usize].name, "ref_yaw");
         assert_eq!(rows[rate as usize].name, "ref_yaw_rate");
+    }
+
+    #[test]
+    fn the_outputs_are_the_inputs_names_and_units() {
+        for (input, output) in reference_inputs().iter().zip(reference_outputs("")) {
+            assert_eq!((&input.name, input.unit()), (&output.name, output.unit()));
+        }
     }
 }

@@ -142,6 +142,17 @@ impl Fmu3 {
         value
     }
 
+    /// Enters and leaves initialization mode; the status of leaving it.
+    pub fn try_initialize(&self) -> Status {
+        unsafe {
+            assert_eq!(
+                fmi3EnterInitializationMode(self.handle, false, 0.0, 0.0, false, 0.0),
+                Status::OK
+            );
+            fmi3ExitInitializationMode(self.handle)
+        }
+    }
+
     pub fn initialize(&self) {
         unsafe {
             assert_eq!(
