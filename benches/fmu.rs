@@ -36,8 +36,8 @@ use quadfmu::fmi::types::{
 };
 use quadfmu::fmus::by_identifier;
 use quadfmu::math::rng::SplitMix64;
-use quadfmu::model::{Context, Value};
 use quadfmu::model::stepper::Rk4;
+use quadfmu::model::{Context, Value};
 use quadfmu::scene::generate::open_field;
 use quadfmu::scene::{Bounds, Obstacle, World};
 use quadfmu::sensing::{SensorConfig, SensorFrame, read_sensors};
@@ -72,7 +72,8 @@ fn instance_with(model: &str, flags: &[(&str, bool)]) -> Instance {
     );
     for (name, value) in flags {
         let vr = info.variables.iter().position(|v| v.name == *name).unwrap() as u32;
-        inst.set(&[vr], TypeTag::Boolean, &[*value], |b| Value::Boolean(*b)).unwrap();
+        inst.set(&[vr], TypeTag::Boolean, &[*value], |b| Value::Boolean(*b))
+            .unwrap();
     }
     inst.setup_experiment(0.0, None, None).unwrap();
     inst.enter(Mode::InitializationMode);

@@ -15,7 +15,7 @@ import fmpy
 
 from quadfmu import ROOT, fmu_path
 from quadfmu.sim.cosim import CoSimulation
-from quadfmu.sim.wiring import load
+from quadfmu.sim.wiring import WIRING_FILE, load
 
 SOURCE = ROOT / "benches" / "fmpy_floor" / "trivial.c"
 
@@ -42,12 +42,17 @@ def twin(model: str, library: pathlib.Path, directory: pathlib.Path) -> pathlib.
     return target
 
 
-def time_run(seconds: float, fmus: dict | None = None, repeats: int = 3) -> float:
+#: The loops measured: the default one (FollowController flies the drone) and the tracked one
+#: (FollowController guides, CascadeTracker flies: docs/tracking-family.md)
+LOOPS = {"person_following": WIRING_FILE, "person_following_tracked": ROOT / "wiring" / "person_following_tracked.json"}
+
+
+def time_run(seconds: float, fmus: dict | None = None, repeats: int = 3, wiring=WIRING_FILE) -> float:
     """The best wall time [s] of the master over `seconds` of the default scenario (recording
-    every 5 steps, as the main job does)."""
+    every 5 steps, as the main job does) on `wiring`'s loop."""
     best = float("inf")
     for _ in range(repeats):
-        sim = CoSimulation({"scene": "forest-sparse"}, fmus=fmus)
+        sim = CoSimulation({"scene": "forest-sparse"}, fmus=fmus, wiring=wiring)
         started = time.perf_counter()
         sim.run(seconds, progress=False)
         best = min(best, time.perf_counter() - started)
@@ -56,25 +61,35 @@ def time_run(seconds: float, fmus: dict | None = None, repeats: int = 3) -> floa
     return best
 
 
-def measure(seconds: float) -> dict:
+def measure(seconds: float, wiring=WIRING_FILE) -> dict:
+    loop = load(wiring)
     with tempfile.TemporaryDirectory() as tmp:
         directory = pathlib.Path(tmp)
         library = build_trivial(directory)
-        twins = {name: twin(name, library, directory) for name in load().order}
-        floor = time_run(seconds, twins)
-        ours = time_run(seconds, None)
-    exchanges = round(seconds / load().step)
-    return {"seconds": seconds, "exchanges": exchanges, "ours_s": ours, "floor_s": floor}
+        # a twin per unit (two units of one model share the model's twin)
+        twins = {unit.name: twin(unit.model, library, directory) for unit in loop.units}
+        floor = time_run(seconds, twins, wiring=wiring)
+        ours = time_run(seconds, None, wiring=wiring)
+    exchanges = round(seconds / loop.step)
+    models = ", ".join(unit.model for unit in loop.units)
+    return {"seconds": seconds, "exchanges": exchanges, "ours_s": ours, "floor_s": floor, "units": len(loop.units),
+            "models": models, "loop": pathlib.Path(wiring).stem}
 
 
 def markdown(r: dict) -> str:
     per = lambda wall: 1e6 * wall / r["exchanges"]  # noqa: E731
     added = r["ours_s"] - r["floor_s"]
+    n = r["units"]
     return (
-        f"Default scenario (forest-sparse), {r['seconds']:g} s simulated = {r['exchanges']} exchanges of 2 ms, "
-        "four FMI 3 FMUs through quadfmu.sim.cosim over fmpy (best of 3):\n\n"
+        f"`wiring/{r['loop']}.json` ({r['models']}), default scenario (forest-sparse), {r['seconds']:g} s simulated = "
+        f"{r['exchanges']} exchanges of 2 ms, {n} FMI 3 FMUs through quadfmu.sim.cosim over fmpy (best of 3):\n\n"
         "| loop | wall [s] | per exchange [µs] | real-time factor |\n|---|---|---|---|\n"
-        f"| our four FMUs | {r['ours_s']:.3f} | {per(r['ours_s']):.1f} | {r['seconds'] / r['ours_s']:.2f} |\n"
-        f"| four trivial FMUs (fmpy's floor) | {r['floor_s']:.3f} | {per(r['floor_s']):.1f} | {r['seconds'] / r['floor_s']:.2f} |\n"
+        f"| our {n} FMUs | {r['ours_s']:.3f} | {per(r['ours_s']):.1f} | {r['seconds'] / r['ours_s']:.2f} |\n"
+        f"| {n} trivial FMUs (fmpy's floor) | {r['floor_s']:.3f} | {per(r['floor_s']):.1f} | {r['seconds'] / r['floor_s']:.2f} |\n"
         f"| what our FMUs add | {added:.3f} | {per(added):.1f} | {100 * added / r['ours_s']:.1f} % of the run |\n"
     )
+
+
+def report(seconds: float) -> str:
+    """Both loops' tables."""
+    return "\n".join(markdown(measure(seconds, wiring)) for wiring in LOOPS.values())

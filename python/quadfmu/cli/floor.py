@@ -1,5 +1,6 @@
-"""What our four FMUs add on top of fmpy: the co-simulation master over fmpy (`quadfmu.sim.cosim`)
-on the default scenario, against the same loop over trivial FMUs.
+"""What our FMUs add on top of fmpy: the co-simulation master over fmpy (`quadfmu.sim.cosim`) on the
+default scenario, against the same loop over trivial FMUs; for the default loop and the tracked one
+(FollowController guiding a CascadeTracker).
 
     python -m quadfmu.cli.floor [--seconds 5] [--out results/floor.md]
 
@@ -14,12 +15,12 @@ from __future__ import annotations
 
 import sys
 
-from quadfmu.bench.floor import markdown, measure
+from quadfmu.bench.floor import report
 from quadfmu.cli import options
 
 
 def main(argv: list[str] | None = None) -> int:
-    return options.report_main(argv, __doc__, 5.0, "floor.md", lambda seconds: markdown(measure(seconds)))
+    return options.report_main(argv, __doc__, 5.0, "floor.md", report)
 
 
 if __name__ == "__main__":
