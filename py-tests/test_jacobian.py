@@ -137,3 +137,39 @@ def test_every_nonzero_jacobian_entry_is_declared_in_the_model_structure(version
     for i, j in np.argwhere(exact != 0.0):
         assert knowns[j] in declared[unknowns[i]], f"{unknowns[i]} depends on {knowns[j]} but the XML omits it"
     fmu.free()
+
+
+TRACKERS = [e.identifier for e in __import__("harness").manifest() if e.identifier.endswith("Tracker")]
+#: off the reference, tilted and turning, every input moved, away from every clamp of the laws
+#: (tilt, error bound, yaw acceleration, rotor limits), so central differences apply
+TRACKED = {
+    "x": 0.2, "y": -0.3, "z": 1.4, "vx": 0.3, "vy": -0.2, "vz": 0.1, "p": 0.1, "q": -0.05, "r": 0.08,
+    **euler_quaternion(0.08, -0.06, 0.3),
+    "ref_x": 0.4, "ref_y": -0.1, "ref_z": 1.6, "ref_vx": 0.2, "ref_vy": 0.1, "ref_vz": -0.05, "ref_ax": 0.1,
+    "ref_ay": -0.05, "ref_az": 0.05, "ref_jx": 0.02, "ref_jy": -0.01, "ref_jz": 0.01, "ref_yaw": 0.4,
+    "ref_yaw_rate": 0.05,
+}
+
+
+@pytest.mark.parametrize("version", VERSIONS)
+@pytest.mark.parametrize("member", TRACKERS)
+def test_every_tracker_has_exact_directional_derivatives(version, member):
+    """Every tracking-family member with its estimator on and its estimator states away from 0:
+    the same comparison and tolerances as the plant's."""
+    fmu = Fmu(version, "ModelExchange", member)
+    fmu.initialize(wrench_estimator=True, **TRACKED)
+    x = fmu.states()
+    rng = np.random.default_rng(3)
+    names = [d.variable.derivative.name for d in fmu.md.derivatives]
+    for i, name in enumerate(names):
+        if name.startswith("est_"):
+            x[i] += rng.uniform(-0.3, 0.3)
+    fmu.set_states(x)
+    exact, numeric, unknowns, knowns = jacobians(fmu)
+    row_scale = np.max(np.abs(exact), axis=1, keepdims=True)
+    tolerance = np.maximum(1e-6 * np.abs(exact), 1e-10 + 1e-9 * row_scale)
+    bad = np.argwhere(np.abs(exact - numeric) > tolerance)
+    assert not len(bad), [(unknowns[i], knowns[j], exact[i, j], numeric[i, j]) for i, j in bad[:10]]
+    # the estimator's rates depend on the commands, the vehicle state and its own states
+    assert np.count_nonzero(exact) > 200, np.count_nonzero(exact)
+    fmu.free()
