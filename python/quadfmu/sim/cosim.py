@@ -77,12 +77,15 @@ class CoSimulation:
     """The FMU instances of a wiring file (`wiring/person_following.json` unless told),
     stepped by a fixed-step master."""
 
-    def __init__(self, scenario, version: str = "fmi3", fmus: dict | None = None, wiring=WIRING_FILE):
+    def __init__(self, scenario, version: str = "fmi3", fmus: dict | None = None, wiring=WIRING_FILE,
+                 extra: dict[str, list[str]] | None = None):
         """`scenario`: a Scenario or its dict form; `fmus` may name other .fmu files for some
-        units (the fmpy floor benchmark); `wiring`: a wiring file or a loaded Wiring. Each unit
-        starts from its model's start values in the scenario and its own literal bindings and
-        offsets (`wiring.start_values`)."""
+        units (the fmpy floor benchmark); `wiring`: a wiring file or a loaded Wiring; `extra`:
+        more variables to record, unit -> names (after RECORD's). Each unit starts from its
+        model's start values in the scenario and its own literal bindings and offsets
+        (`wiring.start_values`)."""
         self.scenario = Scenario.of(scenario)
+        self.extra = dict(extra or {})
         self.wiring = wiring if isinstance(wiring, Wiring) else load(wiring)
         self.step = self.wiring.step
         self.directory = tempfile.mkdtemp(prefix="quadfmu-cosim-")
@@ -146,24 +149,37 @@ class CoSimulation:
             for u in self.wiring.units:
                 if u.name in playing:
                     recorded.append((u.name, names or self.units[u.name].outputs()))
-        return recorded
+        return recorded + list(self.extra.items())
 
     def columns(self) -> list[str]:
         return ["time"] + [f"{unit}.{n}" for unit, names in self._recorded() for n in names]
 
-    def run(self, stop: float, every: int = 5, progress: bool = True) -> np.ndarray:
-        """Runs to `stop`, recording every `every` steps; returns a structured array."""
+    def set_inputs(self, values: dict[str, dict[str, float]]) -> None:
+        """Sets Real inputs that no connection drives, unit -> {input: value}."""
+        for name, inputs in values.items():
+            unit = self.units[name]
+            unit.set_reals(unit.vrs(list(inputs)), list(inputs.values()))
+
+    def run(self, stop: float, every: int = 5, progress: bool = True, inputs=None, until=None) -> np.ndarray:
+        """Runs to `stop`, recording every `every` steps; returns a structured array.
+        `inputs(self)`, if given, returns unconnected inputs to set (`set_inputs`) after each
+        exchange, before the step (a time-varying disturbance); `until(self)`, checked at each
+        recorded row, ends the run early when true."""
         n = int(round(stop / self.step))
         rows = [self.record_row()]
         bar = Progress("co-simulation", n) if progress else None
         for k in range(n):
             self._exchange()
+            if inputs is not None:
+                self.set_inputs(inputs(self))
             for unit in self.units.values():
                 unit.fmu.doStep(currentCommunicationPoint=self.time, communicationStepSize=self.step)
             self.time = (k + 1) * self.step
             if (k + 1) % every == 0:
                 self._exchange()
                 rows.append(self.record_row())
+                if until is not None and until(self):
+                    break
             if bar is not None and (k % max(1, n // 50) == 0 or k + 1 == n):
                 bar.update(k + 1, f"t = {self.time:6.2f} s")
         return np.array([tuple(r) for r in rows], dtype=[(c, float) for c in self.columns()])
