@@ -125,8 +125,11 @@ def mode_offset(blob: bytes) -> int:
 
 
 def fix_scene(fmu: Fmu):
-    """The user's recovery after a bad scene: a bundled scene, then leave initialization."""
+    """The user's recovery after a bad scene: a bundled scene (and, for ApfNavigator, a waypoint:
+    the open field has no route), then leave initialization."""
     assert set_string(fmu, "scene", "open") == OK
+    if fmu.md.modelName == "ApfNavigator":
+        assert set_string(fmu, "waypoints", "5,0,1.5") == OK
     fmu.fmu.exitInitializationMode()
 
 

@@ -35,7 +35,20 @@ const WRENCH: (f64, f64) = (2.0, 0.1);
 /// reference `goal` (x, y, z, yaw) held, the plant under `wrench` (world force x, body torque
 /// z) and the law's estimator on or off.
 fn fly(tracker: &'static str, goal: [f64; 4], seconds: f64, wrench: (f64, f64), estimator: bool) -> Flight {
+    fly_from(1.5, tracker, goal, seconds, wrench, estimator)
+}
+
+/// The same from hover at (0, 0, `start_z`).
+fn fly_from(
+    start_z: f64,
+    tracker: &'static str,
+    goal: [f64; 4],
+    seconds: f64,
+    wrench: (f64, f64),
+    estimator: bool,
+) -> Flight {
     let (plant, law) = (Fmu3::of("Quadrotor", true), Fmu3::of(tracker, true));
+    assert_eq!(plant.set("z", start_z), Status::OK);
     for (name, value) in ["ref_x", "ref_y", "ref_z", "ref_yaw"].iter().zip(goal) {
         assert_eq!(law.set(name, value), Status::OK);
     }
@@ -89,8 +102,8 @@ fn every_member_settles_a_step_of_the_reference() {
             flight.peak_tilt.to_degrees()
         );
         // settled within 2 mm and 0.01 rad after 20 s: the slowest mode of the family is the
-        // cascade's altitude integral (s^3 + kd s^2 + kp s + ki: a real pole at -0.26 1/s), left
-        // at e^-5.2 = 0.6 % of the 1 m step (about 10 mm at 12 s, measured)
+        // cascade's altitude integral (s^3 + kd s^2 + kp s + ki: a real pole at -0.26 1/s), which
+        // decays as e^(-0.26 t): 1.2 mm measured at 20 s, 10 mm at 12 s
         assert!(flight.final_error < 0.002, "{tracker}: {} m", flight.final_error);
         assert!(
             flight.final_yaw_error < 0.01,
@@ -103,6 +116,27 @@ fn every_member_settles_a_step_of_the_reference() {
             "{tracker}: {} rad",
             flight.peak_tilt
         );
+    }
+}
+
+#[test]
+fn every_member_descends_a_step_larger_than_g_over_kp_upright() {
+    for tracker in trackers() {
+        // 3 m down: the seed's laws alone would ask for thrust pointing down (mu_z < -g beyond
+        // g / kp_z = 1.1 m) and fly inverted; the thrust guard keeps at least 0.2 g up
+        let flight = fly_from(5.0, tracker, [0.0, 0.0, 2.0, 0.0], 20.0, (0.0, 0.0), false);
+        println!(
+            "{tracker}: 3 m down, final error {:.2e} m, peak tilt {:.1} deg",
+            flight.final_error,
+            flight.peak_tilt.to_degrees()
+        );
+        assert!(
+            flight.peak_tilt < 35f64.to_radians(),
+            "{tracker}: {} rad",
+            flight.peak_tilt
+        );
+        // the same slowest mode as above, from a 3 m step: 3 x 1.2 mm at 20 s
+        assert!(flight.final_error < 0.005, "{tracker}: {} m", flight.final_error);
     }
 }
 

@@ -310,31 +310,31 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="est_c0" valueReference="57" description="Pole c0 of the estimator&apos;s G(s) = c0^r / (s + c0)^r (the seed&apos;s 10, with k0 = c0): a constant wrench is estimated to 5 % in 0.47 s" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="est_c0" valueReference="57" description="Pole c0 of the estimator&apos;s G(s) = c0^r / (s + c0)^r (the seed&apos;s 10, with k0 = c0): a constant wrench is estimated to 5 % in 4.74 / c0 s, 0.47 s at the default; est_c0 x sample_period must not exceed 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="1e-6" max="100000.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="est_momentum_x" valueReference="58" description="Wrench estimator state, x component: the integral of the estimate plus the modelled momentum rate (starts at the momentum of the initial vehicle state, so the estimate starts at 0)" causality="local" variability="continuous" initial="exact">
+    <ScalarVariable name="est_momentum_x" valueReference="58" description="Wrench estimator state, x component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact">
       <Real unit="N.s" start="0.0"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="est_momentum_y" valueReference="59" description="Wrench estimator state, y component: the integral of the estimate plus the modelled momentum rate (starts at the momentum of the initial vehicle state, so the estimate starts at 0)" causality="local" variability="continuous" initial="exact">
+    <ScalarVariable name="est_momentum_y" valueReference="59" description="Wrench estimator state, y component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact">
       <Real unit="N.s" start="0.0"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="est_momentum_z" valueReference="60" description="Wrench estimator state, z component: the integral of the estimate plus the modelled momentum rate (starts at the momentum of the initial vehicle state, so the estimate starts at 0)" causality="local" variability="continuous" initial="exact">
+    <ScalarVariable name="est_momentum_z" valueReference="60" description="Wrench estimator state, z component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact">
       <Real unit="N.s" start="0.0"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="est_momentum_roll" valueReference="61" description="Wrench estimator state, roll component: the integral of the estimate plus the modelled momentum rate (starts at the momentum of the initial vehicle state, so the estimate starts at 0)" causality="local" variability="continuous" initial="exact">
+    <ScalarVariable name="est_momentum_roll" valueReference="61" description="Wrench estimator state, roll component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact">
       <Real unit="N.m.s" start="0.0"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="est_momentum_pitch" valueReference="62" description="Wrench estimator state, pitch component: the integral of the estimate plus the modelled momentum rate (starts at the momentum of the initial vehicle state, so the estimate starts at 0)" causality="local" variability="continuous" initial="exact">
+    <ScalarVariable name="est_momentum_pitch" valueReference="62" description="Wrench estimator state, pitch component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact">
       <Real unit="N.m.s" start="0.0"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="est_momentum_yaw" valueReference="63" description="Wrench estimator state, yaw component: the integral of the estimate plus the modelled momentum rate (starts at the momentum of the initial vehicle state, so the estimate starts at 0)" causality="local" variability="continuous" initial="exact">
+    <ScalarVariable name="est_momentum_yaw" valueReference="63" description="Wrench estimator state, yaw component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact">
       <Real unit="N.m.s" start="0.0"/>
     </ScalarVariable>
     <!-- index 65 -->

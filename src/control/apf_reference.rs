@@ -8,7 +8,8 @@
 //! follows with the tracker's error, and the safety filter can act on its motion.
 //!
 //! The safety filter ([`super::safety::filter`], on): the horizontal a is projected so that
-//! every obstacle that spans the reference's altitude keeps h = clearance - (vehicle_radius +
+//! every obstacle whose nearest surface point lies at the reference's altitude (a wall or a
+//! cylinder spanning it; not a sphere or an edge above or below) keeps h = clearance - (vehicle_radius +
 //! safety_margin) >= 0 (exponential CBF, double pole at -barrier_rate). An obstacle enters as
 //! its nearest surface point pushed [`FLAT`] behind its surface along the normal, with the
 //! radius grown by as much: the filter's point barrier is then the obstacle's tangent plane,
@@ -21,6 +22,11 @@
 //! reference (a roof, an overhang) are left to the APF's 3-D repulsion.
 
 use nalgebra::Vector3;
+
+/// The farthest a sample looks for obstacles [m]: a bound on the work of a query. The filter's
+/// reach exceeds it only at extreme settings (barrier_rate near its minimum with a high speed
+/// limit); there, the filter does not see the points beyond it.
+pub const MAX_RANGE: f64 = 100.0;
 
 use super::apf::{ApfGains, Escape, Forces, StallMonitor, StallRule, escape_side, forces, side_basis};
 use super::safety::{SafetyParams, filter};
@@ -93,7 +99,7 @@ fn saturate(v: Vector3<f64>, limit: f64) -> Vector3<f64> {
 
 impl Navigation {
     /// How far a sample looks for obstacles: rho0, and every point the filter can bind for
-    /// (see [`super::safety::filter`]'s reach) plus one period of motion.
+    /// (see [`super::safety::filter`]'s reach) plus one period of motion, at most [`MAX_RANGE`].
     fn range(&self) -> f64 {
         let s = &self.settings;
         let epsilon = s.vehicle_radius + s.safety_margin;
@@ -102,7 +108,7 @@ impl Navigation {
             + (2.0 * lambda * v + v * v / (epsilon + FLAT) + std::f64::consts::SQRT_2 * s.accel_limit)
                 / (lambda * lambda)
             + v * self.period;
-        self.gains.rho0.max(filter_reach)
+        self.gains.rho0.max(filter_reach).min(MAX_RANGE)
     }
 
     /// The goal the state seeks.

@@ -27,8 +27,8 @@ pub struct VehicleState<T> {
 /// the estimated external wrench a law cancels (seed 001's f_e hat, tau_e hat, from
 /// [`super::wrench_estimator`]).
 ///
-/// Seed 000's cascade reads the position, the x and y of the velocity, the shift, the yaw and
-/// its rate, and nothing else; seed 001's laws ([`super::geometric`],
+/// Seed 000's cascade reads the position, the x and y of the velocity and of the acceleration
+/// (a feed-forward), the shift, the yaw and its rate, and the compensation; seed 001's laws ([`super::geometric`],
 /// [`super::hierarchical`], [`super::passivity`]) read every field.
 #[derive(Clone, Copy, Debug)]
 pub struct Reference<T> {

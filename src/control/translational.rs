@@ -30,10 +30,29 @@ pub fn with_horizontal<T: Real>(horizontal: [T; 2], mu: &Vector3<T>) -> Vector3<
     Vector3::new(horizontal[0], horizontal[1], mu.z)
 }
 
+/// The least upward thrust acceleration the laws ask for, as a fraction of g.
+pub const MIN_LIFT: f64 = 0.2;
+/// The most the laws tilt the thrust from the vertical [rad] (45 degrees).
+pub const MAX_TILT: f64 = std::f64::consts::FRAC_PI_4;
+
 /// The thrust acceleration the law asks for: u_T R_d e3 / m = mu_bar + g e3 with
-/// mu_bar = mu_d - f_e_hat / m [m/s^2].
+/// mu_bar = mu_d - f_e_hat / m [m/s^2], guarded where the seed's laws are not (a departure
+/// from the seed): its vertical part is at least MIN_LIFT g (a step down larger than g / k_p
+/// would otherwise ask for thrust pointing down, inverted flight, and a = 0 has no direction),
+/// and its tilt at most MAX_TILT (the horizontal part scaled down, the vertical kept). Inside
+/// the guards it is the seed's, bit for bit.
 pub fn thrust_acceleration<T: Real>(mu: &Vector3<T>, force_hat: &Vector3<T>, mass: T, gravity: T) -> Vector3<T> {
-    mu - scaled_down(force_hat, mass) + Vector3::new(T::zero(), T::zero(), gravity)
+    let a = mu - scaled_down(force_hat, mass) + Vector3::new(T::zero(), T::zero(), gravity);
+    let floor = (gravity * T::from(MIN_LIFT)).max(T::from(0.01));
+    let z = if a.z < floor { floor } else { a.z };
+    let limit = z * T::from(MAX_TILT.tan());
+    let horizontal2 = a.x * a.x + a.y * a.y;
+    if horizontal2 > limit * limit {
+        let scale = quotient(limit, horizontal2.sqrt());
+        Vector3::new(a.x * scale, a.y * scale, z)
+    } else {
+        Vector3::new(a.x, a.y, z)
+    }
 }
 
 /// The attitude reference of the hierarchical and passivity-based laws: the thrust and
@@ -68,7 +87,8 @@ pub fn tilt_reference<T: Real>(a: &Vector3<T>, mass: T, yaw: T, yaw_rate: T, jer
     let n = a.norm();
     let n_dot = quotient(a.dot(jerk), n);
     let tilt_sq = b.x * b.x + b.z * b.z;
-    let roll = quotient(-b.y, n).asin();
+    // |b.y| <= n in exact arithmetic; the clamp keeps a rounding excess out of asin's domain
+    let roll = quotient(-b.y, n).min(T::one()).max(-T::one()).asin();
     let pitch = b.x.atan2(b.z);
     let roll_rate = -quotient(b_dot.y * n - b.y * n_dot, n * tilt_sq.sqrt());
     let pitch_rate = quotient(b.z * b_dot.x - b.x * b_dot.z, tilt_sq);

@@ -31,7 +31,7 @@ use crate::model::{Real, Variable};
 crate::parameter_set! {
     /// The estimator's bandwidth.
     pub struct EstimatorGains {
-        est_c0 = Variable::parameter("est_c0", 10.0, "1/s", "Pole c0 of the estimator's G(s) = c0^r / (s + c0)^r (the seed's 10, with k0 = c0): a constant wrench is estimated to 5 % in 0.47 s").min(1e-06).max(100000.0),
+        est_c0 = Variable::parameter("est_c0", 10.0, "1/s", "Pole c0 of the estimator's G(s) = c0^r / (s + c0)^r (the seed's 10, with k0 = c0): a constant wrench is estimated to 5 % in 4.74 / c0 s, 0.47 s at the default; est_c0 x sample_period must not exceed 1").min(1e-06).max(100000.0),
     }
 }
 

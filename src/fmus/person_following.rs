@@ -258,7 +258,7 @@ impl Model for PersonFollowing {
         let wiring = if tracker.is_empty() {
             WIRING_JSON.to_owned()
         } else {
-            tracked_wiring(tracker)
+            tracked_wiring(tracker).map_err(ModelError::Failed)?
         };
         let the_loop = build_loop(&wiring, store, context)?;
         let taps = Taps::resolve(the_loop.wiring())?;

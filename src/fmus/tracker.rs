@@ -167,15 +167,26 @@ impl<L: TrackerLaw> Model for Tracker<L> {
 
     fn check_parameters(&self, store: &Store) -> Result<(), ModelError> {
         super::check_layout(&store.strings[V::mixer.i()])?;
-        AirframeModel::read(&store.reals, V::airframe.i()).check()
+        AirframeModel::read(&store.reals, V::airframe.i()).check()?;
+        // forward Euler at the sample period keeps the estimator's double pole at -c0 stable
+        // and without overshoot only while c0 T <= 1
+        let (c0, period) = (store.reals[V::estimator_gains.i()], store.reals[V::sample_period.i()]);
+        if store.booleans[V::wrench_estimator.i()] && c0 * period > 1.0 {
+            return Err(ModelError::invalid(
+                "est_c0",
+                c0,
+                format!(
+                    "est_c0 x sample_period = {} must not exceed 1 (the estimator steps by forward Euler at sample_period = {period} s)",
+                    c0 * period
+                ),
+            ));
+        }
+        Ok(())
     }
 
-    fn initialize(&mut self, store: &mut Store, _context: &Context) -> Result<(), ModelError> {
-        // the momentum integral starts at the initial vehicle state's momentum: the estimate
-        // starts at 0 whatever the vehicle does at the start (0 at rest, the rows' start)
-        let r = &store.reals;
-        let start = estimator(r, AirframeModel::read(r, V::airframe.i())).initial_states(&vehicle_state(r));
-        store.reals[V::estimator.i()..][..6].copy_from_slice(start.stages[0].as_slice());
+    fn initialize(&mut self, _store: &mut Store, _context: &Context) -> Result<(), ModelError> {
+        // the estimator's states start where they are set (0: the momentum of a vehicle at rest;
+        // WrenchEstimator::initial_states gives the momentum of a moving start)
         Ok(())
     }
 

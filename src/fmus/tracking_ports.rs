@@ -186,7 +186,7 @@ pub fn estimator_states() -> [Variable; ESTIMATOR_STATES] {
         let (name, units) = stage(k / 6);
         let component = COMPONENTS[k % 6];
         let what = if k / 6 == 0 {
-            "the integral of the estimate plus the modelled momentum rate (starts at the momentum of the initial vehicle state, so the estimate starts at 0)"
+            "the integral of the estimate plus the modelled momentum rate; its start is the vehicle's initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)"
         } else {
             "a stage of the estimate (the last stage is the estimate, in the generalized coordinates)"
         };

@@ -21,13 +21,16 @@ pub const WIRING_JSON: &str = include_str!("../../wiring/person_following.json")
 /// (`wiring/person_following_tracked.json`; its Tracker unit is a CascadeTracker).
 pub const TRACKED_WIRING_JSON: &str = include_str!("../../wiring/person_following_tracked.json");
 
-/// The tracked loop with `member` (a tracking-family FMU's identifier) as its Tracker unit.
-pub fn tracked_wiring(member: &str) -> String {
-    TRACKED_WIRING_JSON.replacen(
-        r#""name": "Tracker", "model": "CascadeTracker""#,
-        &format!(r#""name": "Tracker", "model": "{member}""#),
-        1,
-    )
+/// The tracked loop with `member` (a tracking-family FMU's identifier) as its Tracker unit;
+/// an error if the file no longer names its Tracker unit as this expects.
+pub fn tracked_wiring(member: &str) -> Result<String, String> {
+    const UNIT: &str = r#""name": "Tracker", "model": "CascadeTracker""#;
+    if TRACKED_WIRING_JSON.matches(UNIT).count() != 1 {
+        return Err(format!(
+            "wiring/person_following_tracked.json must name its Tracker unit once as {UNIT}"
+        ));
+    }
+    Ok(TRACKED_WIRING_JSON.replacen(UNIT, &format!(r#""name": "Tracker", "model": "{member}""#), 1))
 }
 
 /// The most vehicles a template may expand to (every expansion is bounded work).
@@ -487,6 +490,15 @@ mod tests {
         for (from, to, expected) in cases {
             let e = error(&SMALL.replace(from, to));
             assert!(e.contains(expected), "{expected:?} not in {e:?}");
+        }
+    }
+
+    #[test]
+    fn the_tracked_loop_flies_the_member_it_is_given() {
+        for member in ["GeometricTracker", "PassivityTracker"] {
+            let w = resolve(&tracked_wiring(member).unwrap(), by_identifier).unwrap();
+            let unit = w.unit("Tracker").unwrap();
+            assert_eq!(w.units[unit].identifier, member);
         }
     }
 }
