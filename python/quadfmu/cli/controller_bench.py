@@ -19,6 +19,7 @@ import time
 from quadfmu import ROOT
 from quadfmu.bench import controller_bench as bench
 from quadfmu.cli import options
+from quadfmu.report import controller_figures as figs
 
 
 @options.one_line_errors
@@ -42,11 +43,18 @@ def main(argv: list[str] | None = None) -> int:
         writer.writerows(rows)
     figures = out / "figures"
     figures.mkdir(exist_ok=True)
-    written = bench.comparison_figure(rows, figures)
+    written = figs.comparison_figure(rows, figures, bench.REPRESENTATIVE)
     for row in rows:
         if "record" in row:
-            written += bench.run_figures(row, figures)
-    margins = bench.margins_text(args.compute_margins)
+            mission = bench.MISSIONS[row["scenario"]]
+            written += figs.run_figures(row, figures, bool(mission.goal), mission.boundary,
+                                        lambda t, d=row["disturbance"]: bench.disturbance_at(d, t))
+    if args.compute_margins:
+        from quadfmu.analysis.family import analyse_member, members, points, report
+
+        margins = report([analyse_member(m, est, motion) for m in members() for est in (False, True) for motion in points()])
+    else:
+        margins = bench.published_margins()
     (out / "controller-bench.md").write_text(bench.render(rows, seconds, margins))
     print(bench.verdict(rows))
     print(bench.table(rows))
