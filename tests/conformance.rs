@@ -236,5 +236,6 @@ fn every_function_is_refused_exactly_where_the_state_machine_forbids_it() {
             }
         }
     }
+    println!("{checked} calls checked");
     assert!(checked > 800, "{checked} calls");
 }
