@@ -149,7 +149,7 @@ impl<T: Real> TrackingLaw<T> for Geometric<T> {
             wrench: Wrench { thrust, torque },
             roll_des: euler_d.x,
             pitch_des: euler_d.y,
-            yaw_des: r.yaw,
+            yaw_des: euler_d.z,
             thrust_unclamped: thrust,
             integral_rate: T::zero(),
         }

@@ -279,9 +279,6 @@ mod tests {
     use crate::scene::format::Bounds;
     use crate::scene::generate::open_field;
 
-    /// The nearby-candidates cast gives the hierarchy's hit (distance, point and normal; at a
-    /// start inside overlapping obstacles the normal may be either's), for random rays among
-    /// random cylinders, boxes and spheres.
     /// The nearest points are each obstacle's exact nearest surface point, closest first, and
     /// the closest of them is the clearance; a full array keeps the closest.
     #[test]
@@ -321,6 +318,9 @@ mod tests {
         assert!((out[0].distance + 0.5).abs() < 1e-12, "{:?}", out[0]);
     }
 
+    /// The nearby-candidates cast gives the hierarchy's hit (distance, point and normal; at a
+    /// start inside overlapping obstacles the normal may be either's), for random rays among
+    /// random cylinders, boxes and spheres.
     #[test]
     fn nearby_rays_hit_what_the_hierarchy_hits() {
         let mut rng = SplitMix64::new(99);
