@@ -472,7 +472,7 @@
       <Unknown index="50" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 65 66 67 68 69 70"/>
       <Unknown index="51" dependencies="16 17 18 19 20 21 22 23 24 28 30 31 32 33 34 35 65 66 67"/>
       <Unknown index="52" dependencies="16 17 18 19 20 21 22 23 24 28 30 31 32 33 34 35 65 66 67"/>
-      <Unknown index="53" dependencies="28"/>
+      <Unknown index="53" dependencies="16 17 18 19 20 21 22 23 24 28 30 31 32 33 34 35 65 66 67"/>
       <Unknown index="54" dependencies="16 30"/>
       <Unknown index="55" dependencies="17 31"/>
       <Unknown index="56" dependencies="18 32"/>
@@ -508,7 +508,7 @@
       <Unknown index="50" dependencies="3 4 5 6 7 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 65 66 67 68 69 70 89 90 91 92 94 96"/>
       <Unknown index="51" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 28 30 31 32 33 34 35 57 65 66 67 89 90 91 92"/>
       <Unknown index="52" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 28 30 31 32 33 34 35 57 65 66 67 89 90 91 92"/>
-      <Unknown index="53" dependencies="14 28"/>
+      <Unknown index="53" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 28 30 31 32 33 34 35 57 65 66 67 89 90 91 92"/>
       <Unknown index="54" dependencies="14 16 30"/>
       <Unknown index="55" dependencies="14 17 31"/>
       <Unknown index="56" dependencies="14 18 32"/>

@@ -185,7 +185,7 @@
     <Output valueReference="49" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69"/>
     <Output valueReference="50" dependencies="15 16 17 18 19 20 21 22 23 27 29 30 31 32 33 34 64 65 66"/>
     <Output valueReference="51" dependencies="15 16 17 18 19 20 21 22 23 27 29 30 31 32 33 34 64 65 66"/>
-    <Output valueReference="52" dependencies="27"/>
+    <Output valueReference="52" dependencies="15 16 17 18 19 20 21 22 23 27 29 30 31 32 33 34 64 65 66"/>
     <Output valueReference="53" dependencies="15 29"/>
     <Output valueReference="54" dependencies="16 30"/>
     <Output valueReference="55" dependencies="17 31"/>
@@ -217,7 +217,7 @@
     <InitialUnknown valueReference="49" dependencies="2 3 4 5 6 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 91 93 95"/>
     <InitialUnknown valueReference="50" dependencies="2 3 13 15 16 17 18 19 20 21 22 23 27 29 30 31 32 33 34 56 64 65 66 88 89 90 91"/>
     <InitialUnknown valueReference="51" dependencies="2 3 13 15 16 17 18 19 20 21 22 23 27 29 30 31 32 33 34 56 64 65 66 88 89 90 91"/>
-    <InitialUnknown valueReference="52" dependencies="13 27"/>
+    <InitialUnknown valueReference="52" dependencies="2 3 13 15 16 17 18 19 20 21 22 23 27 29 30 31 32 33 34 56 64 65 66 88 89 90 91"/>
     <InitialUnknown valueReference="53" dependencies="13 15 29"/>
     <InitialUnknown valueReference="54" dependencies="13 16 30"/>
     <InitialUnknown valueReference="55" dependencies="13 17 31"/>
