@@ -451,6 +451,11 @@ fn detected(x: &Inputs<f64>) -> impl Iterator<Item = [f64; 2]> + '_ {
 /// - a crumb laid when the person has walked `spacing` (the trail laid straight behind the
 ///   person when they are not on it);
 /// - with the safety filter on, the blocked logic over the trail ahead.
+///
+/// With the safety filter on, the blocked logic evaluates the controller on the new memory,
+/// trail and mode. That evaluation is returned when the blocked logic left what [`evaluate`]
+/// reads of its state unchanged (blocked or not, and where it holds): it is then exactly the
+/// evaluation at the new state, and a sample need not repeat it.
 #[allow(clippy::too_many_arguments)]
 pub fn next_discrete_state(
     p: &Params<f64>,
@@ -461,7 +466,7 @@ pub fn next_discrete_state(
     smoothed: [f64; 2],
     d: &mut Discrete,
     now: f64,
-) {
+) -> Option<Output<f64>> {
     let h = &o.heuristics;
     let vehicle = [x.position.x, x.position.y];
     let was_active = d.mode.active;
@@ -513,9 +518,14 @@ pub fn next_discrete_state(
             gap_ahead,
             dt,
         };
-        d.blocked = blocked::step(&d.blocked, &progress, dp.stall_time);
+        let before = d.blocked;
+        d.blocked = blocked::step(&before, &progress, dp.stall_time);
+        let after = &d.blocked;
+        let held_alike = after.hold.map(f64::to_bits) == before.hold.map(f64::to_bits);
+        (after.blocked == before.blocked && (!after.blocked || held_alike)).then_some(out)
     } else {
         d.blocked = Discrete::UNBLOCKED;
+        None
     }
 }
 

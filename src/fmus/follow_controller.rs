@@ -21,7 +21,7 @@ use crate::control::airframe_model::AirframeModel;
 use crate::control::blocked::BlockedState;
 use crate::control::cascade::{Cascade, CascadeGains};
 use crate::control::follow::{
-    AsKnown, Discrete, FieldParams, Heuristics, Inputs, Known, Mode, Options, Params, SetpointMode, evaluate,
+    AsKnown, Discrete, FieldParams, Heuristics, Inputs, Known, Mode, Options, Output, Params, SetpointMode, evaluate,
     next_discrete_state,
 };
 use crate::control::follow_params::{DiscreteParams, Guidance, SafetySettings, YawScan, trail_spacing};
@@ -261,6 +261,91 @@ fn inputs<T: Real>(store: &Store, v: &[T]) -> Inputs<T> {
     }
 }
 
+/// The discrete update in place (see [`next_discrete_state`]), returning the evaluation its
+/// blocked logic made when it is the evaluation at the updated state, with the new mode.
+fn update(store: &mut Store) -> Option<(Output<f64>, Mode)> {
+    let r = &store.reals;
+    let (p, o, x) = (params(store, r), options(store), inputs(store, r));
+    let mut d = discrete(store, r);
+    let reused = next_discrete_state(
+        &p,
+        &o,
+        &discrete_params(store),
+        &x,
+        r[V::altitude_integral.i()],
+        [r[V::force_x.i()], r[V::force_y.i()]],
+        &mut d,
+        store.time(),
+    );
+    store_discrete(store, &d);
+    reused.map(|out| (out, d.mode))
+}
+
+/// Writes the controller's outputs, the derivatives of its continuous states and its event
+/// indicator from one evaluation `out` of the inputs `x` in mode `m`.
+fn write_outputs<T: Real>(v: &mut [T], out: &Output<T>, p: &Params<T>, o: &Options, x: &Inputs<T>, m: Mode) {
+    let h = o.heuristics;
+    v[V::rotor_commands.i()..][..ports::ROTORS].copy_from_slice(&out.rotor_speeds);
+    let write = |v: &mut [T], pairs: &[(V, T)]| pairs.iter().for_each(|(slot, value)| v[slot.i()] = *value);
+    write(
+        v,
+        &[
+            (V::setpoint_x, out.setpoint.x),
+            (V::setpoint_y, out.setpoint.y),
+            (V::setpoint_z, out.setpoint.z),
+            (V::roll_des, out.roll_des),
+            (V::pitch_des, out.pitch_des),
+            (V::yaw_des, out.yaw_des),
+            (V::thrust_cmd, out.thrust),
+            (V::torque_x, out.torque.x),
+            (V::torque_y, out.torque.y),
+            (V::torque_z, out.torque.z),
+            (V::f_rep_x, out.f_rep[0]),
+            (V::f_rep_y, out.f_rep[1]),
+            (V::f_vor_x, out.f_vor[0]),
+            (V::f_vor_y, out.f_vor[1]),
+            (V::force_applied_x, out.applied_force[0]),
+            (V::force_applied_y, out.applied_force[1]),
+            (V::blend_weight, out.weight),
+            (V::error_x, out.error.x),
+            (V::error_y, out.error.y),
+            (V::error_z, out.error.z),
+            (V::der_altitude_integral, out.integral_rate),
+            (V::der_force_x, out.force_rate[0]),
+            (V::der_force_y, out.force_rate[1]),
+            (V::barrier, out.barrier),
+            (V::filter_correction, out.filter_correction),
+            (V::accel_cmd_x, out.acceleration[0]),
+            (V::accel_cmd_y, out.acceleration[1]),
+        ],
+    );
+    let guided = V::guided.i();
+    let zero = T::zero();
+    v[guided..][..tracking_ports::REFERENCE].copy_from_slice(&[
+        x.position.x,
+        x.position.y,
+        out.setpoint.z,
+        x.velocity.x,
+        x.velocity.y,
+        zero,
+        out.acceleration[0],
+        out.acceleration[1],
+        zero,
+        zero,
+        zero,
+        zero,
+        out.yaw_des,
+        out.yaw_rate,
+    ]);
+    // the hysteresis' event indicator: d_min - d_off while active, d_min - d_on otherwise
+    let threshold = if m.active && h.hysteresis {
+        p.field.d_off
+    } else {
+        p.field.d_on
+    };
+    v[V::switching_function.i()] = if h.avoidance { x.d_min - threshold } else { T::one() };
+}
+
 impl Model for FollowController {
     const IDENTIFIER: &'static str = "FollowController";
     const DESCRIPTION: &'static str = "Safe person following: setpoint on the person's trail, a safety filter (exponential CBF on remembered range points) on the commanded acceleration, a blocked state; seed 000's cascade (altitude PID, position PD, attitude PD, yaw PD, priority mixer); seed 000's repulsive + vortex field and rigid setpoint selectable";
@@ -329,83 +414,28 @@ impl Model for FollowController {
         let (out, m) = with_known(store, v, |d| {
             (evaluate(&p, &o, &x, integral, smoothed, d, spacing), d.mode)
         });
-        let h = o.heuristics;
-        v[V::rotor_commands.i()..][..ports::ROTORS].copy_from_slice(&out.rotor_speeds);
-        let write = |v: &mut [T], pairs: &[(V, T)]| pairs.iter().for_each(|(slot, value)| v[slot.i()] = *value);
-        write(
-            v,
-            &[
-                (V::setpoint_x, out.setpoint.x),
-                (V::setpoint_y, out.setpoint.y),
-                (V::setpoint_z, out.setpoint.z),
-                (V::roll_des, out.roll_des),
-                (V::pitch_des, out.pitch_des),
-                (V::yaw_des, out.yaw_des),
-                (V::thrust_cmd, out.thrust),
-                (V::torque_x, out.torque.x),
-                (V::torque_y, out.torque.y),
-                (V::torque_z, out.torque.z),
-                (V::f_rep_x, out.f_rep[0]),
-                (V::f_rep_y, out.f_rep[1]),
-                (V::f_vor_x, out.f_vor[0]),
-                (V::f_vor_y, out.f_vor[1]),
-                (V::force_applied_x, out.applied_force[0]),
-                (V::force_applied_y, out.applied_force[1]),
-                (V::blend_weight, out.weight),
-                (V::error_x, out.error.x),
-                (V::error_y, out.error.y),
-                (V::error_z, out.error.z),
-                (V::der_altitude_integral, out.integral_rate),
-                (V::der_force_x, out.force_rate[0]),
-                (V::der_force_y, out.force_rate[1]),
-                (V::barrier, out.barrier),
-                (V::filter_correction, out.filter_correction),
-                (V::accel_cmd_x, out.acceleration[0]),
-                (V::accel_cmd_y, out.acceleration[1]),
-            ],
-        );
-        let guided = V::guided.i();
-        let zero = T::zero();
-        v[guided..][..tracking_ports::REFERENCE].copy_from_slice(&[
-            x.position.x,
-            x.position.y,
-            out.setpoint.z,
-            x.velocity.x,
-            x.velocity.y,
-            zero,
-            out.acceleration[0],
-            out.acceleration[1],
-            zero,
-            zero,
-            zero,
-            zero,
-            out.yaw_des,
-            out.yaw_rate,
-        ]);
-        // the hysteresis' event indicator: d_min - d_off while active, d_min - d_on otherwise
-        let threshold = if m.active && h.hysteresis {
-            p.field.d_off
-        } else {
-            p.field.d_on
-        };
-        v[V::switching_function.i()] = if h.avoidance { x.d_min - threshold } else { T::one() };
+        write_outputs(v, &out, &p, &o, &x, m);
     }
 
     fn update_discrete_states(&self, store: &mut Store) {
-        let r = &store.reals;
-        let (p, o, x) = (params(store, r), options(store), inputs(store, r));
-        let mut d = discrete(store, r);
-        next_discrete_state(
-            &p,
-            &o,
-            &discrete_params(store),
-            &x,
-            r[V::altitude_integral.i()],
-            [r[V::force_x.i()], r[V::force_y.i()]],
-            &mut d,
-            store.time(),
-        );
-        store_discrete(store, &d);
+        update(store);
+    }
+
+    /// A CS sample: the discrete update, whose blocked logic evaluates the controller at the
+    /// new memory, trail and mode; when that evaluation is the one at the updated state (see
+    /// [`next_discrete_state`]) its outputs are written, otherwise the equations run again.
+    /// Either way the store ends as the default's update + equations leave it.
+    fn sample(&self, store: &mut Store) {
+        let reused = update(store);
+        let mut reals = std::mem::take(&mut store.reals);
+        match reused {
+            Some((out, mode)) => {
+                let (p, x) = (params(store, &reals), inputs(store, &reals));
+                write_outputs(&mut reals, &out, &p, &options(store), &x, mode);
+            }
+            None => self.equations(store, &mut reals),
+        }
+        store.reals = reals;
     }
 
     fn next_event_time(&self, store: &Store) -> Option<f64> {
@@ -515,6 +545,80 @@ impl Model for FollowController {
 mod tests {
     #![allow(clippy::unwrap_used)]
     use super::*;
+
+    /// The sample hook leaves the store, bit for bit, as the update and the equations do, at
+    /// every sample of tests/allocations.rs's clutter: the drone at (-0.8, 0) behind the
+    /// person, a 0.6 m door (posts at (-0.4, +-0.3)) ahead, and six rays reporting a new point
+    /// 1 to 4 m away each sample, so the memory fills, the filter acts and the drone blocks
+    /// (the blocked switch is a sample whose update's evaluation is not reused); and the same
+    /// without the door, where the drone stays unblocked.
+    #[test]
+    fn a_sample_ends_as_the_update_and_the_equations_leave_the_store() {
+        for door in [true, false] {
+            let (blocked, switches, unblocked) = sample_in_clutter(door);
+            if door {
+                assert!(blocked && switches > 0, "the drone never blocked");
+            } else {
+                assert!(unblocked > 1000, "the drone was unblocked at only {unblocked} samples");
+            }
+        }
+    }
+
+    /// [`a_sample_ends_as_the_update_and_the_equations_leave_the_store`]'s run: blocked at the
+    /// end, the number of blocked switches, and the number of unblocked samples.
+    fn sample_in_clutter(door: bool) -> (bool, usize, usize) {
+        let table = variable_table();
+        let slot = |name: &str| table.iter().position(|v| v.name == name).unwrap();
+        let mut store = Store::from_table(&table);
+        let mut model = FollowController;
+        model.initialize(&mut store, &Context::default()).unwrap();
+        store.reals[slot("x")] = -0.8;
+        store.reals[slot("y")] = 0.0;
+        let rays = ["N", "NE", "E", "SE", "S", "SW", "W", "NW"];
+        let (mut blocked, mut switches, mut unblocked) = (false, 0, 0);
+        for step in 0..3000 {
+            for (ray, name) in rays.iter().enumerate() {
+                let point = match ray {
+                    0 | 1 if door => [-0.4, 0.3 - 0.6 * ray as f64],
+                    0 | 1 => [-0.8, 10.0 - 20.0 * ray as f64],
+                    _ => {
+                        let k = (step * 6 + ray) as f64;
+                        let (angle, r) = (
+                            k * 2.399_963_229_728_653,
+                            1.0 + 3.0 * (k * 0.618_033_988_749_895).fract(),
+                        );
+                        [-0.8 + r * angle.cos(), r * angle.sin()]
+                    }
+                };
+                store.booleans[slot(&format!("hit_{name}"))] = true;
+                for (axis, value) in ["x", "y", "z"].iter().zip([point[0], point[1], 1.5]) {
+                    store.reals[slot(&format!("hit_{name}_{axis}"))] = value;
+                }
+            }
+            store.set_time(step as f64 * 0.002);
+            let mut expected = store.clone();
+            model.update_discrete_states(&mut expected);
+            let mut reals = std::mem::take(&mut expected.reals);
+            model.equations(&expected, &mut reals);
+            expected.reals = reals;
+            model.sample(&mut store);
+            let bits = |s: &Store| s.reals.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&store), bits(&expected), "reals at sample {step}");
+            assert_eq!(
+                (&store.booleans, &store.integers),
+                (&expected.booleans, &expected.integers)
+            );
+            let now = store.booleans[V::blocked.i()];
+            switches += usize::from(now != blocked);
+            unblocked += usize::from(!now);
+            blocked = now;
+        }
+        assert_eq!(
+            store.integers[V::memory_count.i()] as usize,
+            crate::control::memory::MEMORY_CAPACITY
+        );
+        (blocked, switches, unblocked)
+    }
 
     #[test]
     fn the_table_places_every_parameter_set_where_its_reader_looks() {

@@ -31,6 +31,8 @@ pub trait DynModel: Send + Sync {
     fn next_event_time(&self, store: &Store) -> Option<f64>;
     /// See [`Model::update_discrete_states`].
     fn update_discrete_states(&self, store: &mut Store);
+    /// See [`Model::sample`].
+    fn sample(&self, store: &mut Store);
     /// See [`Model::co_simulation`].
     fn co_simulation(&self, store: &Store) -> CoSim;
     /// See [`Model::input_warning`].
@@ -87,6 +89,9 @@ impl<M: Model> DynModel for M {
     }
     fn input_warning(&self, store: &Store) -> Option<String> {
         Model::input_warning(self, store)
+    }
+    fn sample(&self, store: &mut Store) {
+        Model::sample(self, store);
     }
     fn co_simulation(&self, store: &Store) -> CoSim {
         Model::co_simulation(self, store)

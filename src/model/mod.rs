@@ -212,6 +212,17 @@ pub trait Model: Clone + Send + Sync + 'static {
     /// initialization ends. The default has no discrete state.
     fn update_discrete_states(&self, _store: &mut Store) {}
 
+    /// One sample of a sampled model ([`CoSim::Sampled`]): the discrete update, then the
+    /// equations at the updated store (the Euler step reads the derivatives they write). The
+    /// default is exactly that. A model whose update already evaluated its equations on the
+    /// very values they then read may write that evaluation instead (the store ends the same).
+    fn sample(&self, store: &mut Store) {
+        self.update_discrete_states(store);
+        let mut reals = std::mem::take(&mut store.reals);
+        self.equations(store, &mut reals);
+        store.reals = reals;
+    }
+
     /// Table indices of the variables that are ME event indicators (written by the equations;
     /// a sign change is a state event that calls [`Model::update_discrete_states`]).
     fn event_indicators() -> Vec<usize> {

@@ -266,13 +266,11 @@ pub fn sampled_euler(model: &dyn DynModel, store: &mut Store, states: &[(usize, 
     let count = (((end - slack) / period).ceil() - first).clamp(0.0, MAX_SAMPLES) as u64;
     for i in 0..count {
         store.set_time((first + i as f64) * period);
-        model.update_discrete_states(store);
-        let mut reals = std::mem::take(&mut store.reals);
-        model.equations_f64(store, &mut reals);
+        model.sample(store);
+        let reals = &mut store.reals;
         for &(state, derivative) in states {
             reals[state] += period * reals[derivative];
         }
-        store.reals = reals;
     }
     store.set_time(end);
 }

@@ -94,6 +94,7 @@ fn thrust_factor<T: Real>(p: &QuadrotorParams<T>, z: T) -> T {
 }
 
 /// The plant's right-hand side.
+#[inline(always)]
 pub fn quadrotor_response<T: Real>(
     p: &QuadrotorParams<T>,
     x: &QuadrotorState<T>,
