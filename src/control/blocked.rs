@@ -112,9 +112,17 @@ fn squared_distance_to_segment(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
 /// True when `path` crosses a segment between two `points` closer than `width`. The points
 /// are the obstacle memory's: only the first [`MEMORY_CAPACITY`] near the path are paired.
 pub fn narrow_gap(path: &[[f64; 2]], points: &[Remembered], width: f64) -> bool {
+    // a point farther than `width` from the path's bounding box along x or y is farther than
+    // `width` from every segment: it is culled before the segments are measured (with 1 % to
+    // spare against the rounding of the box's bounds, so the cull never drops a near point)
+    let reach = 1.01 * width;
+    let (low, high) = path.iter().fold(([f64::MAX; 2], [f64::MIN; 2]), |(lo, hi), p| {
+        ([lo[0].min(p[0]), lo[1].min(p[1])], [hi[0].max(p[0]), hi[1].max(p[1])])
+    });
     let near: Points<MEMORY_CAPACITY> = points
         .iter()
         .map(|m| [m.x, m.y])
+        .filter(|p| (0..2).all(|k| p[k] >= low[k] - reach && p[k] <= high[k] + reach))
         .filter(|&p| {
             path.windows(2)
                 .any(|s| squared_distance_to_segment(p, s[0], s[1]) < width * width)
@@ -176,6 +184,51 @@ mod tests {
 
     fn at(x: f64, y: f64) -> Remembered {
         Remembered { x, y, seen: 0.0 }
+    }
+
+    /// The bounding-box cull changes no answer: against the pairing of every near point, on
+    /// random paths and points (half of them gaps narrower than the width, some on the box).
+    #[test]
+    fn the_cull_gives_the_answer_of_pairing_every_near_point() {
+        let reference = |path: &[[f64; 2]], points: &[Remembered], width: f64| {
+            let near: Vec<[f64; 2]> = points
+                .iter()
+                .map(|m| [m.x, m.y])
+                .filter(|&p| {
+                    path.windows(2)
+                        .any(|s| squared_distance_to_segment(p, s[0], s[1]) < width * width)
+                })
+                .collect();
+            near.iter().enumerate().any(|(i, &a)| {
+                near[i + 1..].iter().any(|&b| {
+                    (a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) < width * width
+                        && path.windows(2).any(|s| segments_cross(a, b, s[0], s[1]))
+                })
+            })
+        };
+        let mut rng = crate::math::rng::SplitMix64::new(7);
+        let (mut gaps, mut clear) = (0, 0);
+        for _ in 0..2000 {
+            let path: Vec<[f64; 2]> = (0..1 + (rng.uniform(0.0, 6.0) as usize))
+                .map(|_| [rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0)])
+                .collect();
+            let width = rng.uniform(0.2, 1.2);
+            let points: Vec<Remembered> = (0..(rng.uniform(0.0, 40.0) as usize))
+                .map(|_| at(rng.uniform(-3.5, 3.5), rng.uniform(-3.5, 3.5)))
+                .collect();
+            let expected = reference(&path, &points, width);
+            assert_eq!(
+                narrow_gap(&path, &points, width),
+                expected,
+                "{path:?} {points:?} {width}"
+            );
+            if expected {
+                gaps += 1;
+            } else {
+                clear += 1;
+            }
+        }
+        assert!(gaps > 200 && clear > 200, "{gaps} gaps, {clear} clear");
     }
 
     #[test]

@@ -15,6 +15,19 @@ const SAMPLE_INDEX_LIMIT: f64 = 4e15;
 /// error rather than a hang).
 pub const MAX_SUBSTEPS: f64 = 1e7;
 
+/// The index of the first value of `reals` that is not finite. The common answer (none) is
+/// one pass without a branch per value, which vectorizes; only a failure searches.
+fn first_non_finite(reals: &[f64]) -> Option<usize> {
+    let finite = reals.chunks(8).fold(true, |all, chunk| {
+        all & chunk.iter().fold(true, |c, x| c & x.is_finite())
+    });
+    if finite {
+        None
+    } else {
+        reals.iter().position(|x| !x.is_finite())
+    }
+}
+
 impl Instance {
     /// CS: one communication step from `current` over `h`, by the model's stepping rule
     /// ([`cs_step`], as a composite's units step). A rejected step changes nothing. Warning
@@ -138,7 +151,7 @@ impl Instance {
         work.clone_from(&self.store);
         cs_step(self.model.as_mut(), self.info, work, &mut self.rk4, current, h)
             .map_err(|e| self.failed_step(current, h, &e, now))?;
-        if let Some(index) = self.scratch.reals.iter().position(|x| !x.is_finite()) {
+        if let Some(index) = first_non_finite(&self.scratch.reals) {
             return Err(self.non_finite_step(current, h, index, now));
         }
         self.dirty = true;
@@ -169,7 +182,7 @@ impl Instance {
             return Err(self.failed_step(current, h, &e, now));
         }
         self.info.evaluate(copy.as_ref(), work);
-        if let Some(index) = work.reals.iter().position(|x| !x.is_finite()) {
+        if let Some(index) = first_non_finite(&work.reals) {
             self.scratch_model = Some(copy);
             return Err(self.non_finite_step(current, h, index, now));
         }
@@ -201,6 +214,24 @@ mod tests {
     use crate::fmi::logger::{Callback, Logger};
     use crate::fmi::types::{Interface, Version};
     use crate::model::testing::{Counter, Impostor};
+
+    #[test]
+    fn the_first_non_finite_value_is_found_wherever_it_is() {
+        assert_eq!(first_non_finite(&[]), None);
+        for n in [1, 7, 8, 9, 100] {
+            let mut reals = vec![1.5; n];
+            assert_eq!(first_non_finite(&reals), None);
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                for at in [0, n / 2, n - 1] {
+                    reals[at] = bad;
+                    assert_eq!(first_non_finite(&reals), Some(at), "{bad} at {at} of {n}");
+                    reals[n - 1] = f64::NAN;
+                    assert_eq!(first_non_finite(&reals), Some(at), "the first of two");
+                    reals.fill(1.5);
+                }
+            }
+        }
+    }
     use crate::model::{Model, ModelInfo};
 
     fn stepping<M: Model>() -> Instance {
