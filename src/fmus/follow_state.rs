@@ -701,30 +701,35 @@ pub fn rows() -> Vec<Variable> {
 /// The memory read from the generated rows starting at `base`: its first `count` points
 /// (at most the capacity), zeros beyond them.
 pub fn memory<T: Real>(reals: &[T], base: usize, count: usize) -> [Remembered; MEMORY_CAPACITY] {
-    std::array::from_fn(|k| {
-        let slot = base + 3 * k;
-        if k < count {
-            Remembered {
-                x: reals[slot].re(),
-                y: reals[slot + 1].re(),
-                seen: reals[slot + 2].re(),
-            }
-        } else {
-            Remembered {
-                x: 0.0,
-                y: 0.0,
-                seen: 0.0,
-            }
-        }
-    })
+    let mut points = [Remembered {
+        x: 0.0,
+        y: 0.0,
+        seen: 0.0,
+    }; MEMORY_CAPACITY];
+    let live = reals.get(base..).unwrap_or_default().chunks_exact(3);
+    for (point, slots) in points.iter_mut().zip(live).take(count) {
+        *point = Remembered {
+            x: slots[0].re(),
+            y: slots[1].re(),
+            seen: slots[2].re(),
+        };
+    }
+    points
 }
 
 /// The trail's slots read from the generated rows after the memory's (`base` as for
 /// [`memory`]): every slot, as [`view`] borrows them (the ring's head and count say which
 /// crumbs are live).
 pub fn trail<T: Real>(reals: &[T], base: usize) -> [[f64; 2]; TRAIL_CAPACITY] {
-    let trail = base + 3 * MEMORY_CAPACITY;
-    std::array::from_fn(|k| [reals[trail + 2 * k].re(), reals[trail + 2 * k + 1].re()])
+    let mut crumbs = [[0.0; 2]; TRAIL_CAPACITY];
+    let slots = reals
+        .get(base + 3 * MEMORY_CAPACITY..)
+        .unwrap_or_default()
+        .chunks_exact(2);
+    for (crumb, slots) in crumbs.iter_mut().zip(slots) {
+        *crumb = [slots[0].re(), slots[1].re()];
+    }
+    crumbs
 }
 
 /// The live memory points and the trail borrowed from the generated rows (`rows`, all of them
@@ -752,16 +757,15 @@ pub fn view(
 /// starting at `base` (the slots beyond the counts keep what they hold; the ring's head and
 /// count keep them out of every use).
 pub fn write(reals: &mut [f64], base: usize, d: &Discrete) {
-    for (k, point) in d.memory.iter().enumerate().take(d.memory_count.min(MEMORY_CAPACITY)) {
-        let slot = base + 3 * k;
-        reals[slot] = point.x;
-        reals[slot + 1] = point.y;
-        reals[slot + 2] = point.seen;
+    let Some(rows) = reals.get_mut(base..base + ROWS) else {
+        return;
+    };
+    let (memory, trail) = rows.split_at_mut(3 * MEMORY_CAPACITY);
+    for (slots, point) in memory.chunks_exact_mut(3).zip(&d.memory).take(d.memory_count) {
+        slots.copy_from_slice(&[point.x, point.y, point.seen]);
     }
-    let trail = base + 3 * MEMORY_CAPACITY;
-    for (k, crumb) in d.trail.iter().enumerate().take(d.trail_count.min(TRAIL_CAPACITY)) {
-        reals[trail + 2 * k] = crumb[0];
-        reals[trail + 2 * k + 1] = crumb[1];
+    for (slots, crumb) in trail.chunks_exact_mut(2).zip(&d.trail).take(d.trail_count) {
+        slots.copy_from_slice(crumb);
     }
 }
 
