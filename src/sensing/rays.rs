@@ -69,22 +69,23 @@ pub struct Reading {
 
 /// The world-frame unit direction of every ray for the attitude `q` (body to world).
 pub fn ray_directions(frame: SensorFrame, q: &Quaternion<f64>) -> [Vector3<f64>; 8] {
-    DIRECTIONS.map(|(_, _, degrees)| {
+    let compass = DIRECTIONS.map(|(_, _, degrees)| {
         let angle = degrees.to_radians();
-        let compass = Vector3::new(angle.cos(), angle.sin(), 0.0);
-        match frame {
-            SensorFrame::Body => rotation_matrix(q) * compass,
-            SensorFrame::Level => {
-                let yaw = euler_zyx(q).z;
-                Vector3::new(
-                    yaw.cos() * compass.x - yaw.sin() * compass.y,
-                    yaw.sin() * compass.x + yaw.cos() * compass.y,
-                    0.0,
-                )
-            }
-            SensorFrame::World => compass,
+        Vector3::new(angle.cos(), angle.sin(), 0.0)
+    });
+    // the attitude's part is computed once for all eight rays
+    match frame {
+        SensorFrame::Body => {
+            let rotation = rotation_matrix(q);
+            compass.map(|c| rotation * c)
         }
-    })
+        SensorFrame::Level => {
+            let yaw = euler_zyx(q).z;
+            let (sin, cos) = (yaw.sin(), yaw.cos());
+            compass.map(|c| Vector3::new(cos * c.x - sin * c.y, sin * c.x + cos * c.y, 0.0))
+        }
+        SensorFrame::World => compass,
+    }
 }
 
 /// The eight readings at `position` with attitude `q`; `sample` indexes the noise.
