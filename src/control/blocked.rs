@@ -113,9 +113,9 @@ fn squared_distance_to_segment(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
 /// are the obstacle memory's: only the first [`MEMORY_CAPACITY`] near the path are paired.
 pub fn narrow_gap(path: &[[f64; 2]], points: &[Remembered], width: f64) -> bool {
     // a point farther than `width` from the path's bounding box along x or y is farther than
-    // `width` from every segment: it is culled before the segments are measured (with 1 % to
-    // spare against the rounding of the box's bounds, so the cull never drops a near point)
-    let reach = 1.01 * width;
+    // `width` from every segment: it is culled before the segments are measured. The 1 % to
+    // spare covers the rounding of the distance below (far smaller at the scene's scales)
+    let reach = 1.01 * width.abs();
     let (low, high) = path.iter().fold(([f64::MAX; 2], [f64::MIN; 2]), |(lo, hi), p| {
         ([lo[0].min(p[0]), lo[1].min(p[1])], [hi[0].max(p[0]), hi[1].max(p[1])])
     });
@@ -187,7 +187,7 @@ mod tests {
     }
 
     /// The bounding-box cull changes no answer: against the pairing of every near point, on
-    /// random paths and points (half of them gaps narrower than the width, some on the box).
+    /// random paths and points (gaps and clear ones), a fifth of them with a negative width.
     #[test]
     fn the_cull_gives_the_answer_of_pairing_every_near_point() {
         let reference = |path: &[[f64; 2]], points: &[Remembered], width: f64| {
@@ -208,11 +208,12 @@ mod tests {
         };
         let mut rng = crate::math::rng::SplitMix64::new(7);
         let (mut gaps, mut clear) = (0, 0);
-        for _ in 0..2000 {
+        for k in 0..2000 {
             let path: Vec<[f64; 2]> = (0..1 + (rng.uniform(0.0, 6.0) as usize))
                 .map(|_| [rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0)])
                 .collect();
-            let width = rng.uniform(0.2, 1.2);
+            // a negative width means its magnitude (the test squares it)
+            let width = rng.uniform(0.2, 1.2) * if k % 5 == 0 { -1.0 } else { 1.0 };
             let points: Vec<Remembered> = (0..(rng.uniform(0.0, 40.0) as usize))
                 .map(|_| at(rng.uniform(-3.5, 3.5), rng.uniform(-3.5, 3.5)))
                 .collect();

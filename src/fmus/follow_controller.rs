@@ -548,25 +548,46 @@ mod tests {
 
     /// The sample hook leaves the store, bit for bit, as the update and the equations do, at
     /// every sample of tests/allocations.rs's clutter: the drone at (-0.8, 0) behind the
-    /// person, a 0.6 m door (posts at (-0.4, +-0.3)) ahead, and six rays reporting a new point
-    /// 1 to 4 m away each sample, so the memory fills, the filter acts and the drone blocks
-    /// (the blocked switch is a sample whose update's evaluation is not reused); and the same
-    /// without the door, where the drone stays unblocked.
+    /// person, six rays reporting a new point 1 to 4 m away each sample (the memory fills and
+    /// the filter acts), and
+    /// - a 0.6 m door (posts at (-0.4, +-0.3)) ahead: the drone blocks at the first sample (a
+    ///   switch, whose update's evaluation is not reused) and stays blocked;
+    /// - no door, the person walking east at 2 m/s: the drone stays unblocked and the trail's
+    ///   ring wraps;
+    /// - the same from a restored trail whose live crumbs are not its first slots (head 100,
+    ///   count 50, which `check_discrete_states` admits).
+    ///
+    /// In each, most samples reuse the update's evaluation.
     #[test]
     fn a_sample_ends_as_the_update_and_the_equations_leave_the_store() {
-        for door in [true, false] {
-            let (blocked, switches, unblocked) = sample_in_clutter(door);
+        for (door, ring) in [(true, None), (false, None), (false, Some((100, 50)))] {
+            let run = sample_in_clutter(door, ring);
+            assert!(run.reused > 2000, "{run:?}: few samples reused the update's evaluation");
             if door {
-                assert!(blocked && switches > 0, "the drone never blocked");
+                assert!(
+                    run.blocked_at_end && run.switches > 0,
+                    "{run:?}: the drone never blocked"
+                );
             } else {
-                assert!(unblocked > 1000, "the drone was unblocked at only {unblocked} samples");
+                assert!(run.unblocked > 2000, "{run:?}: the drone was blocked too often");
+                assert_eq!(run.trail_count, crate::control::trail::TRAIL_CAPACITY, "{run:?}");
             }
         }
     }
 
-    /// [`a_sample_ends_as_the_update_and_the_equations_leave_the_store`]'s run: blocked at the
-    /// end, the number of blocked switches, and the number of unblocked samples.
-    fn sample_in_clutter(door: bool) -> (bool, usize, usize) {
+    /// What [`sample_in_clutter`] saw.
+    #[derive(Debug)]
+    struct Run {
+        blocked_at_end: bool,
+        switches: usize,
+        unblocked: usize,
+        reused: usize,
+        trail_count: usize,
+    }
+
+    /// [`a_sample_ends_as_the_update_and_the_equations_leave_the_store`]'s run, 3,000 samples;
+    /// `ring` = (head, count) of a restored trail to start from.
+    fn sample_in_clutter(door: bool, ring: Option<(i32, i32)>) -> Run {
         let table = variable_table();
         let slot = |name: &str| table.iter().position(|v| v.name == name).unwrap();
         let mut store = Store::from_table(&table);
@@ -574,9 +595,31 @@ mod tests {
         model.initialize(&mut store, &Context::default()).unwrap();
         store.reals[slot("x")] = -0.8;
         store.reals[slot("y")] = 0.0;
+        if let Some((head, count)) = ring {
+            store.integers[V::trail_head.i()] = head;
+            store.integers[V::trail_count.i()] = count;
+            // the newest crumb (slot head) at the person, the older ones behind it
+            let capacity = crate::control::trail::TRAIL_CAPACITY;
+            for k in 0..capacity {
+                let age = (head as usize + capacity - k) % capacity;
+                store.reals[slot(&format!("trail_{}_x", k + 1))] = 1.2 - 0.05 * age as f64;
+            }
+            model.check_discrete_states(&store).unwrap();
+        }
         let rays = ["N", "NE", "E", "SE", "S", "SW", "W", "NW"];
-        let (mut blocked, mut switches, mut unblocked) = (false, 0, 0);
+        let mut run = Run {
+            blocked_at_end: false,
+            switches: 0,
+            unblocked: 0,
+            reused: 0,
+            trail_count: 0,
+        };
         for step in 0..3000 {
+            let now = step as f64 * 0.002;
+            if !door {
+                store.reals[slot("person_x")] = 1.2 + 2.0 * now;
+                store.reals[slot("person_vx")] = 2.0;
+            }
             for (ray, name) in rays.iter().enumerate() {
                 let point = match ray {
                     0 | 1 if door => [-0.4, 0.3 - 0.6 * ray as f64],
@@ -595,12 +638,13 @@ mod tests {
                     store.reals[slot(&format!("hit_{name}_{axis}"))] = value;
                 }
             }
-            store.set_time(step as f64 * 0.002);
+            store.set_time(now);
             let mut expected = store.clone();
             model.update_discrete_states(&mut expected);
             let mut reals = std::mem::take(&mut expected.reals);
             model.equations(&expected, &mut reals);
             expected.reals = reals;
+            run.reused += usize::from(update(&mut store.clone()).is_some());
             model.sample(&mut store);
             let bits = |s: &Store| s.reals.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
             assert_eq!(bits(&store), bits(&expected), "reals at sample {step}");
@@ -608,16 +652,17 @@ mod tests {
                 (&store.booleans, &store.integers),
                 (&expected.booleans, &expected.integers)
             );
-            let now = store.booleans[V::blocked.i()];
-            switches += usize::from(now != blocked);
-            unblocked += usize::from(!now);
-            blocked = now;
+            let blocked = store.booleans[V::blocked.i()];
+            run.switches += usize::from(blocked != run.blocked_at_end);
+            run.unblocked += usize::from(!blocked);
+            run.blocked_at_end = blocked;
         }
         assert_eq!(
             store.integers[V::memory_count.i()] as usize,
             crate::control::memory::MEMORY_CAPACITY
         );
-        (blocked, switches, unblocked)
+        run.trail_count = store.integers[V::trail_count.i()] as usize;
+        run
     }
 
     #[test]

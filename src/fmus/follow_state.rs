@@ -753,9 +753,9 @@ pub fn view(
     )
 }
 
-/// Writes the memory's live points and the trail's laid crumbs into the generated rows
-/// starting at `base` (the slots beyond the counts keep what they hold; the ring's head and
-/// count keep them out of every use).
+/// Writes the memory's live points and every slot of the trail's ring into the generated rows
+/// starting at `base` (the memory's slots beyond its count keep what they hold; the count keeps
+/// them out of every use).
 pub fn write(reals: &mut [f64], base: usize, d: &Discrete) {
     let Some(rows) = reals.get_mut(base..base + ROWS) else {
         return;
@@ -764,7 +764,8 @@ pub fn write(reals: &mut [f64], base: usize, d: &Discrete) {
     for (slots, point) in memory.chunks_exact_mut(3).zip(&d.memory).take(d.memory_count) {
         slots.copy_from_slice(&[point.x, point.y, point.seen]);
     }
-    for (slots, crumb) in trail.chunks_exact_mut(2).zip(&d.trail).take(d.trail_count) {
+    // every slot of the ring: a restored state's live crumbs need not be its first trail_count
+    for (slots, crumb) in trail.chunks_exact_mut(2).zip(&d.trail) {
         slots.copy_from_slice(crumb);
     }
 }

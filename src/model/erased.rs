@@ -87,11 +87,11 @@ impl<M: Model> DynModel for M {
     fn update_discrete_states(&self, store: &mut Store) {
         Model::update_discrete_states(self, store);
     }
-    fn input_warning(&self, store: &Store) -> Option<String> {
-        Model::input_warning(self, store)
-    }
     fn sample(&self, store: &mut Store) {
         Model::sample(self, store);
+    }
+    fn input_warning(&self, store: &Store) -> Option<String> {
+        Model::input_warning(self, store)
     }
     fn co_simulation(&self, store: &Store) -> CoSim {
         Model::co_simulation(self, store)

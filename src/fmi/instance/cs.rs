@@ -215,6 +215,8 @@ mod tests {
     use crate::fmi::types::{Interface, Version};
     use crate::model::testing::{Counter, Impostor};
 
+    use crate::model::{Model, ModelInfo};
+
     #[test]
     fn the_first_non_finite_value_is_found_wherever_it_is() {
         assert_eq!(first_non_finite(&[]), None);
@@ -232,7 +234,6 @@ mod tests {
             }
         }
     }
-    use crate::model::{Model, ModelInfo};
 
     fn stepping<M: Model>() -> Instance {
         initialized(Box::leak(Box::new(ModelInfo::of::<M>())))
