@@ -11,7 +11,7 @@ use num_dual::Dual64;
 
 use super::airframe_model::AirframeModel;
 use super::tracking::{ExternalWrench, Reference, TrackingLaw, VehicleState};
-use super::wrench_estimator::{EstimatorStates, ORDER, WrenchEstimator};
+use super::wrench_estimator::{EstimatorStates, EulerState, ORDER, WrenchEstimator};
 use crate::math::attitude::{euler_zyx, quaternion_derivative, quaternion_from_euler, rotation_matrix};
 use crate::model::{Real, Variable};
 use crate::physics::rigid_body::{angular_acceleration, linear_acceleration};
@@ -105,11 +105,13 @@ fn rhs<L: TrackingLaw<f64>>(
 ) -> Closed {
     let airframe = AirframeModel::defaults();
     let mut r = *reference;
-    r.compensation = compensate.then(|| WrenchEstimator::estimate(&c.estimator, &c.x));
+    r.compensation = compensate.then(|| WrenchEstimator::estimate(&c.estimator, &EulerState::of(&c.x)));
     let acceleration = law.acceleration(&c.x, &r);
     let wrench = law.wrench(&c.x, &r, acceleration, 0.0).wrench;
     let rotation = rotation_matrix(&c.x.attitude);
-    let estimator = estimator.map_or_else(no_estimator, |e| e.derivatives(&c.estimator, &c.x, &wrench));
+    let estimator = estimator.map_or_else(no_estimator, |e| {
+        e.derivatives(&c.estimator, &c.x, &EulerState::of(&c.x), &wrench)
+    });
     Closed {
         x: VehicleState {
             position: c.x.velocity,
@@ -165,7 +167,7 @@ pub fn simulate_from<L: TrackingLaw<f64>>(law: &L, scenario: &Scenario, initial:
     Run {
         last: c.x,
         max_tilt,
-        estimate: WrenchEstimator::estimate(&c.estimator, &c.x),
+        estimate: WrenchEstimator::estimate(&c.estimator, &EulerState::of(&c.x)),
     }
 }
 

@@ -19,7 +19,7 @@
 //! [`Real`], and [`WrenchEstimator::estimate`] reads the wrench from them. Whatever the model
 //! leaves out (the plant's drag, a wrong mass) is estimated as part of the external wrench.
 
-use nalgebra::{Vector3, Vector6};
+use nalgebra::{Matrix3, Vector3, Vector6};
 
 use super::airframe_model::AirframeModel;
 use super::exact::quotient;
@@ -53,10 +53,26 @@ pub struct WrenchEstimator<T> {
     pub airframe: AirframeModel<T>,
 }
 
-/// Euler angles and their rates of the vehicle state (eta_dot = Q^-1 omega^b).
-fn euler_state<T: Real>(x: &VehicleState<T>) -> (Vector3<T>, Vector3<T>) {
-    let eta = euler_zyx(&x.attitude);
-    (eta, q_inverse(&eta) * x.rates)
+/// The vehicle state's ZYX Euler angles eta, Q(eta)^-1 and the angle rates eta_dot =
+/// Q^-1 omega^b: computed once per evaluation and shared by the estimator's momentum, its
+/// modelled rate and its estimate (each would otherwise recompute them).
+#[derive(Clone, Copy, Debug)]
+pub struct EulerState<T> {
+    pub eta: Vector3<T>,
+    pub q_inverse: Matrix3<T>,
+    pub eta_dot: Vector3<T>,
+}
+
+impl<T: Real> EulerState<T> {
+    pub fn of(x: &VehicleState<T>) -> Self {
+        let eta = euler_zyx(&x.attitude);
+        let q_inverse = q_inverse(&eta);
+        Self {
+            eta,
+            q_inverse,
+            eta_dot: q_inverse * x.rates,
+        }
+    }
 }
 
 impl<T: Real> WrenchEstimator<T> {
@@ -79,8 +95,8 @@ impl<T: Real> WrenchEstimator<T> {
     }
 
     /// q = [m p_dot; M(eta) eta_dot].
-    pub fn momentum(&self, x: &VehicleState<T>) -> Vector6<T> {
-        let (eta, eta_dot) = euler_state(x);
+    pub fn momentum(&self, x: &VehicleState<T>, euler: &EulerState<T>) -> Vector6<T> {
+        let (eta, eta_dot) = (euler.eta, euler.eta_dot);
         let model = RpyModel::at(&self.airframe.inertia(), &eta, &eta_dot);
         let linear = x.velocity * self.airframe.mass;
         let angular = model.mass * eta_dot;
@@ -90,15 +106,15 @@ impl<T: Real> WrenchEstimator<T> {
     /// The states at the start: the integral at q(0), every gamma zero (estimate zero).
     pub fn initial_states(&self, x: &VehicleState<T>) -> EstimatorStates<T> {
         let mut stages = [Vector6::zeros(); ORDER];
-        stages[0] = self.momentum(x);
+        stages[0] = self.momentum(x, &EulerState::of(x));
         EstimatorStates { stages }
     }
 
     /// The modelled momentum rate [u_T R e3 - m g e3; Q_dot^T I_b omega + Q^T (tau^b - omega x
     /// I_b omega)] for the applied thrust and body torque (the second row is
     /// (M_dot - C) eta_dot + Q^T tau^b).
-    fn modelled_rate(&self, x: &VehicleState<T>, applied: &Wrench<T>) -> Vector6<T> {
-        let (eta, eta_dot) = euler_state(x);
+    fn modelled_rate(&self, x: &VehicleState<T>, euler: &EulerState<T>, applied: &Wrench<T>) -> Vector6<T> {
+        let (eta, eta_dot) = (euler.eta, euler.eta_dot);
         let inertia = self.airframe.inertia();
         let spin = inertia.component_mul(&x.rates);
         let weight = Vector3::new(T::zero(), T::zero(), self.airframe.mass * self.airframe.g);
@@ -109,13 +125,20 @@ impl<T: Real> WrenchEstimator<T> {
     }
 
     /// The states' derivatives: d(integral)/dt = wrench_hat + modelled rate,
-    /// d(gamma_j)/dt = K_j (gamma_(j-1) - wrench_hat) with gamma_1 = K_1 (q - integral).
-    pub fn derivatives(&self, s: &EstimatorStates<T>, x: &VehicleState<T>, applied: &Wrench<T>) -> EstimatorStates<T> {
+    /// d(gamma_j)/dt = K_j (gamma_(j-1) - wrench_hat) with gamma_1 = K_1 (q - integral);
+    /// `euler` is [`EulerState::of`] `x`.
+    pub fn derivatives(
+        &self,
+        s: &EstimatorStates<T>,
+        x: &VehicleState<T>,
+        euler: &EulerState<T>,
+        applied: &Wrench<T>,
+    ) -> EstimatorStates<T> {
         let k = self.stage_gains();
         let estimate = Self::generalized_estimate(s);
         let mut rates = [Vector6::zeros(); ORDER];
-        rates[0] = estimate + self.modelled_rate(x, applied);
-        let mut previous = (self.momentum(x) - s.stages[0]) * k[0];
+        rates[0] = estimate + self.modelled_rate(x, euler, applied);
+        let mut previous = (self.momentum(x, euler) - s.stages[0]) * k[0];
         for j in 1..ORDER {
             rates[j] = (previous - estimate) * k[j];
             previous = s.stages[j];
@@ -129,13 +152,13 @@ impl<T: Real> WrenchEstimator<T> {
     }
 
     /// The estimated wrench in the plant's frames: the world force, and the body torque
-    /// tau_e_hat^b = Q^-T tau_e_hat (what the laws cancel, [`super::tracking::Reference`]).
-    pub fn estimate(s: &EstimatorStates<T>, x: &VehicleState<T>) -> ExternalWrench<T> {
+    /// tau_e_hat^b = Q^-T tau_e_hat (what the laws cancel, [`super::tracking::Reference`]),
+    /// `euler` being the vehicle's [`EulerState`].
+    pub fn estimate(s: &EstimatorStates<T>, euler: &EulerState<T>) -> ExternalWrench<T> {
         let w = Self::generalized_estimate(s);
-        let eta = euler_zyx(&x.attitude);
         ExternalWrench {
             force: Vector3::new(w[0], w[1], w[2]),
-            torque: q_inverse(&eta).transpose() * Vector3::new(w[3], w[4], w[5]),
+            torque: euler.q_inverse.transpose() * Vector3::new(w[3], w[4], w[5]),
         }
     }
 }

@@ -20,7 +20,7 @@ use super::ports::{self, Role, VehicleSlots};
 use super::tracking_ports::{self, ReferenceSlots};
 use crate::control::airframe_model::AirframeModel;
 use crate::control::tracking::{ExternalWrench, Reference, TrackingLaw, VehicleState};
-use crate::control::wrench_estimator::{EstimatorGains, EstimatorStates, ORDER, WrenchEstimator};
+use crate::control::wrench_estimator::{EstimatorGains, EstimatorStates, EulerState, ORDER, WrenchEstimator};
 use crate::math::attitude::{attitude_input, quaternion_from_euler, zero_attitude_warning};
 use crate::math::rng::SplitMix64;
 use crate::model::{CoSim, Context, DefaultExperiment, Model, ModelError, Real, Store, Variable};
@@ -195,10 +195,10 @@ impl<L: TrackerLaw> Model for Tracker<L> {
         let (x, mut r) = (vehicle_state(v), reference(v));
         let (estimator, states) = (estimator(v, airframe), estimator_states(v));
         let estimating = store.booleans[V::wrench_estimator.i()];
-        let estimate = if estimating {
-            WrenchEstimator::estimate(&states, &x)
-        } else {
-            ExternalWrench::zero()
+        let euler = estimating.then(|| EulerState::of(&x));
+        let estimate = match &euler {
+            Some(euler) => WrenchEstimator::estimate(&states, euler),
+            None => ExternalWrench::zero(),
         };
         if estimating {
             r.compensation = Some(estimate);
@@ -216,12 +216,13 @@ impl<L: TrackerLaw> Model for Tracker<L> {
         v[V::rotor_commands.i()..][..ports::ROTORS].copy_from_slice(&mixed.commands);
         // the estimator models the wrench the commanded rotor speeds give (the mixer's limits
         // applied; the motor lag is left to the estimate)
-        let rates = if estimating {
-            estimator
-                .derivatives(&states, &x, &rotors.forward(&mixed.commands))
-                .stages
-        } else {
-            [Vector6::zeros(); ORDER]
+        let rates = match &euler {
+            Some(euler) => {
+                estimator
+                    .derivatives(&states, &x, euler, &rotors.forward(&mixed.commands))
+                    .stages
+            }
+            None => [Vector6::zeros(); ORDER],
         };
         for (j, stage) in rates.iter().enumerate() {
             v[V::der_estimator.i() + 6 * j..][..6].copy_from_slice(stage.as_slice());
