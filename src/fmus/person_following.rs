@@ -14,7 +14,7 @@ use crate::model::{
 use crate::scene::Scene;
 use crate::variable_table;
 
-use super::wiring::{WIRING_JSON, resolve, tracked_wiring};
+use super::wiring::{ModelChoice, TRACKED_WIRING_JSON, TRACKER_UNIT, WIRING_JSON, resolve_choosing};
 use super::{by_identifier, load_scene, registry};
 
 variable_table! {
@@ -201,7 +201,18 @@ pub fn host_value(store: &Store, scene: &Scene, name: &str) -> Option<Value> {
 /// `wiring/person_following.json`; any other wiring over the same host values runs the same
 /// way (the two-drone loop in the tests).
 pub fn build_loop(wiring_json: &str, store: &Store, context: &Context) -> Result<Loop, ModelError> {
-    let wiring = resolve(wiring_json, by_identifier).map_err(ModelError::Failed)?;
+    build_loop_choosing(wiring_json, &[], store, context)
+}
+
+/// [`build_loop`] with the units' models of `choices` (see [`resolve_choosing`]): the tracked
+/// loop with its tracker chosen.
+pub fn build_loop_choosing(
+    wiring_json: &str,
+    choices: &[ModelChoice],
+    store: &Store,
+    context: &Context,
+) -> Result<Loop, ModelError> {
+    let wiring = resolve_choosing(wiring_json, choices, by_identifier).map_err(ModelError::Failed)?;
     let scene = load_scene(&store.strings[V::scene.i()], context)?.scene;
     Loop::build(
         Arc::new(wiring),
@@ -255,12 +266,13 @@ impl Model for PersonFollowing {
 
     fn initialize(&mut self, store: &mut Store, context: &Context) -> Result<(), ModelError> {
         let tracker = &store.strings[V::tracker.i()];
-        let wiring = if tracker.is_empty() {
-            WIRING_JSON.to_owned()
+        let tracked = [(TRACKER_UNIT, tracker.as_str())];
+        let (wiring, choices): (&str, &[ModelChoice]) = if tracker.is_empty() {
+            (WIRING_JSON, &[])
         } else {
-            tracked_wiring(tracker).map_err(ModelError::Failed)?
+            (TRACKED_WIRING_JSON, &tracked)
         };
-        let the_loop = build_loop(&wiring, store, context)?;
+        let the_loop = build_loop_choosing(wiring, choices, store, context)?;
         let taps = Taps::resolve(the_loop.wiring())?;
         store.reals[V::min_clearance.i()] = f64::MAX;
         store.reals[V::min_barrier.i()] = f64::MAX;

@@ -18,20 +18,16 @@ use crate::model::{Causality, Kind, ModelInfo, Value};
 pub const WIRING_JSON: &str = include_str!("../../wiring/person_following.json");
 
 /// The person-following loop with a tracking-family FMU flying the drone
-/// (`wiring/person_following_tracked.json`; its Tracker unit is a CascadeTracker).
+/// (`wiring/person_following_tracked.json`; its [`TRACKER_UNIT`] is a CascadeTracker, and
+/// [`resolve_choosing`] sets it to any member).
 pub const TRACKED_WIRING_JSON: &str = include_str!("../../wiring/person_following_tracked.json");
 
-/// The tracked loop with `member` (a tracking-family FMU's identifier) as its Tracker unit;
-/// an error if the file no longer names its Tracker unit as this expects.
-pub fn tracked_wiring(member: &str) -> Result<String, String> {
-    const UNIT: &str = r#""name": "Tracker", "model": "CascadeTracker""#;
-    if TRACKED_WIRING_JSON.matches(UNIT).count() != 1 {
-        return Err(format!(
-            "wiring/person_following_tracked.json must name its Tracker unit once as {UNIT}"
-        ));
-    }
-    Ok(TRACKED_WIRING_JSON.replacen(UNIT, &format!(r#""name": "Tracker", "model": "{member}""#), 1))
-}
+/// The unit of the tracked loop that flies the drone.
+pub const TRACKER_UNIT: &str = "Tracker";
+
+/// (unit, model): a unit resolved as an instance of `model` instead of the model its file
+/// names (a template unit is named with its `{i}`).
+pub type ModelChoice<'a> = (&'a str, &'a str);
 
 /// The most vehicles a template may expand to (every expansion is bounded work).
 pub const MAX_VEHICLES: u32 = 64;
@@ -277,8 +273,32 @@ fn binding_source(kind: &Kind, value: &serde_json::Value, at: &str) -> Result<So
 /// bindings only on parameters or exact start values with literals of the right type. The
 /// host references are checked when a loop is built ([`Wiring::check_host`]).
 pub fn resolve(text: &str, lookup: impl Fn(&str) -> Option<&'static ModelInfo>) -> Result<Wiring, String> {
-    let file: WiringFile =
+    resolve_choosing(text, &[], lookup)
+}
+
+/// Sets the model of each unit in `choices` on the parsed file; an error when a choice names
+/// no unit, or a name two units share.
+fn choose_models(file: &mut WiringFile, choices: &[ModelChoice]) -> Result<(), String> {
+    for &(unit, model) in choices {
+        let mut named = file.units.iter_mut().filter(|u| u.name == unit);
+        match (named.next(), named.next()) {
+            (Some(entry), None) => entry.model = model.to_owned(),
+            (None, _) => return Err(format!("wiring: no unit is named {unit}, so it cannot be a {model}")),
+            (Some(_), Some(_)) => return Err(format!("wiring: two units are named {unit}")),
+        }
+    }
+    Ok(())
+}
+
+/// [`resolve`], with the units of `choices` instances of the models chosen there.
+pub fn resolve_choosing(
+    text: &str,
+    choices: &[ModelChoice],
+    lookup: impl Fn(&str) -> Option<&'static ModelInfo>,
+) -> Result<Wiring, String> {
+    let mut file: WiringFile =
         serde_json::from_str(text).map_err(|e| format!("wiring: line {}, column {}: {e}", e.line(), e.column()))?;
+    choose_models(&mut file, choices)?;
     if !(file.step.is_finite() && file.step > 0.0) {
         return Err(format!("wiring: step = {} must be positive", file.step));
     }
@@ -495,10 +515,31 @@ mod tests {
 
     #[test]
     fn the_tracked_loop_flies_the_member_it_is_given() {
+        let file = resolve(TRACKED_WIRING_JSON, by_identifier).unwrap();
+        assert_eq!(
+            file.units[file.unit(TRACKER_UNIT).unwrap()].identifier,
+            "CascadeTracker"
+        );
         for member in ["GeometricTracker", "PassivityTracker"] {
-            let w = resolve(&tracked_wiring(member).unwrap(), by_identifier).unwrap();
-            let unit = w.unit("Tracker").unwrap();
+            let w = resolve_choosing(TRACKED_WIRING_JSON, &[(TRACKER_UNIT, member)], by_identifier).unwrap();
+            let unit = w.unit(TRACKER_UNIT).unwrap();
             assert_eq!(w.units[unit].identifier, member);
+            // the rest of the loop is the file's
+            assert_eq!(w.links.len(), file.links.len());
         }
+    }
+
+    #[test]
+    fn a_model_choice_names_one_unit_of_the_file() {
+        let choose = |text: &str, unit| resolve_choosing(text, &[(unit, "GeometricTracker")], by_identifier);
+        let e = choose(TRACKED_WIRING_JSON, "Pilot").unwrap_err();
+        assert!(e.contains("no unit is named Pilot"), "{e}");
+        let twice = TRACKED_WIRING_JSON.replace("\"name\": \"ProximitySensors\"", "\"name\": \"Tracker\"");
+        assert_ne!(twice, TRACKED_WIRING_JSON, "the file names a ProximitySensors unit");
+        let e = choose(&twice, TRACKER_UNIT).unwrap_err();
+        assert!(e.contains("two units are named Tracker"), "{e}");
+        // a choice of a model that is not known fails as a file's unknown model does
+        let e = resolve_choosing(TRACKED_WIRING_JSON, &[(TRACKER_UNIT, "Nope")], by_identifier).unwrap_err();
+        assert!(e.contains("unknown model Nope"), "{e}");
     }
 }
