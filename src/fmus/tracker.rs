@@ -21,7 +21,7 @@ use super::tracking_ports::{self, ReferenceSlots};
 use crate::control::airframe_model::AirframeModel;
 use crate::control::tracking::{ExternalWrench, Reference, TrackingLaw, VehicleState};
 use crate::control::wrench_estimator::{EstimatorGains, EstimatorStates, EulerState, ORDER, WrenchEstimator};
-use crate::math::attitude::{attitude_input, quaternion_from_euler, zero_attitude_warning};
+use crate::math::attitude::{attitude_input, euler_singularity_warning, quaternion_from_euler, zero_attitude_warning};
 use crate::math::rng::SplitMix64;
 use crate::model::{CoSim, Context, DefaultExperiment, Model, ModelError, Real, Store, Variable};
 use crate::physics::layout::RotorLayout;
@@ -66,6 +66,9 @@ pub trait TrackerLaw: Clone + Debug + Default + Send + Sync + 'static {
     const GAINS: usize;
     /// True when the law has an altitude integral state (its `integral` argument).
     const INTEGRAL: bool;
+    /// True when the law maps body rates to ZYX Euler-angle rates (Q(eta)^-1, singular at
+    /// pitch +-90 deg; its `euler_rates` argument): the FMU warns near the singularity.
+    const EULER_RATES: bool;
     /// The law's gains (parameters).
     fn gain_rows() -> Vec<Variable>;
     /// The law from its gains (`gains[..Self::GAINS]`) and the airframe model.
@@ -253,7 +256,12 @@ impl<L: TrackerLaw> Model for Tracker<L> {
 
     fn input_warning(&self, store: &Store) -> Option<String> {
         let [w, x, y, z] = VEHICLE.quaternion(&store.reals);
-        zero_attitude_warning(w, x, y, z)
+        let user = if L::EULER_RATES {
+            Some(L::IDENTIFIER)
+        } else {
+            store.booleans[V::wrench_estimator.i()].then_some("the wrench estimator")
+        };
+        zero_attitude_warning(w, x, y, z).or_else(|| user.and_then(|user| euler_singularity_warning(w, x, y, z, user)))
     }
 
     fn co_simulation(&self, store: &Store) -> CoSim {
@@ -317,7 +325,8 @@ macro_rules! tracker_member {
     ($(#[$doc:meta])* $fmu:ident = $law:ident<$gains:ident> {
         identifier: $identifier:expr,
         description: $description:expr,
-        integral: $integral:expr $(,)?
+        integral: $integral:expr,
+        euler_rates: $euler_rates:expr $(,)?
     }) => {
         $(#[$doc])*
         #[derive(Clone, Debug, Default)]
@@ -328,6 +337,7 @@ macro_rules! tracker_member {
             const DESCRIPTION: &'static str = $description;
             const GAINS: usize = $gains::<f64>::ROWS;
             const INTEGRAL: bool = $integral;
+            const EULER_RATES: bool = $euler_rates;
 
             fn gain_rows() -> Vec<$crate::model::Variable> {
                 $gains::<f64>::rows().to_vec()
@@ -347,4 +357,46 @@ macro_rules! tracker_member {
         /// The FMU.
         pub type $fmu = $crate::fmus::tracker::Tracker<Member>;
     };
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use super::*;
+    use crate::fmus::geometric_tracker::GeometricTracker;
+    use crate::fmus::hierarchical_tracker::HierarchicalTracker;
+    use crate::fmus::passivity_tracker::PassivityTracker;
+
+    /// The warning of model `M` with the vehicle pitched `pitch_deg` (and yawed, rolled a
+    /// little, so the pitch is read from a general quaternion), the estimator on or off.
+    fn warning<M: Model>(pitch_deg: f64, estimator: bool) -> Option<String> {
+        let mut store = Store::from_table(&M::variables());
+        let q = quaternion_from_euler(0.1, pitch_deg.to_radians(), 0.7);
+        // any non-zero norm is a rotation: the warning reads the pitch of the normalized one
+        let scaled = [q.w, q.i, q.j, q.k].map(|c| 3.0 * c);
+        for (i, value) in VEHICLE.quaternion_slots().into_iter().zip(scaled) {
+            store.reals[i] = value;
+        }
+        store.booleans[V::wrench_estimator.i()] = estimator;
+        M::new().input_warning(&store)
+    }
+
+    #[test]
+    fn a_member_that_uses_euler_rates_warns_near_pitch_90_degrees() {
+        for pitch in [-85.0, 85.0] {
+            for estimator in [false, true] {
+                let message = warning::<HierarchicalTracker>(pitch, estimator).unwrap();
+                assert!(message.contains(&format!("pitches {pitch:.1} deg")), "{message}");
+                assert!(message.contains("HierarchicalTracker"), "{message}");
+                assert!(warning::<PassivityTracker>(pitch, estimator).is_some());
+            }
+            // the geometric law works on SO(3): only its estimator uses Euler-angle rates
+            assert_eq!(warning::<GeometricTracker>(pitch, false), None);
+            let message = warning::<GeometricTracker>(pitch, true).unwrap();
+            assert!(message.contains("the wrench estimator"), "{message}");
+        }
+        for pitch in [0.0, 45.0, -79.0] {
+            assert_eq!(warning::<HierarchicalTracker>(pitch, true), None, "{pitch} deg");
+        }
+    }
 }

@@ -48,6 +48,29 @@ pub fn zero_attitude_warning(w: f64, x: f64, y: f64, z: f64) -> Option<String> {
     })
 }
 
+/// The pitch beyond which an FMU that maps body rates to ZYX Euler-angle rates warns [rad]:
+/// Q(eta)^-1 grows as 1/cos(pitch) (5.8 at 80 deg) and is singular at +-90 deg.
+pub const EULER_PITCH_WARNING: f64 = 80.0 * std::f64::consts::PI / 180.0;
+
+/// The warning an FMU whose `user` (a law, the estimator) maps body rates to ZYX Euler-angle
+/// rates gives when the attitude input (w, x, y, z) pitches beyond [`EULER_PITCH_WARNING`].
+pub fn euler_singularity_warning(w: f64, x: f64, y: f64, z: f64, user: &str) -> Option<String> {
+    let norm2 = w * w + x * x + y * y + z * z;
+    if !(norm2 > 0.0 && norm2.is_finite()) {
+        return None;
+    }
+    let pitch = (2.0 * (w * y - z * x) / norm2).clamp(-1.0, 1.0).asin();
+    (pitch.abs() > EULER_PITCH_WARNING).then(|| {
+        format!(
+            "the attitude input pitches {:.1} deg: {user} maps body rates to ZYX Euler-angle rates through \
+             Q(eta)^-1, which grows as 1/cos(pitch) and is singular at +-90 deg, so its outputs grow without \
+             bound there (warned beyond +-{:.0} deg)",
+            pitch.to_degrees(),
+            EULER_PITCH_WARNING.to_degrees()
+        )
+    })
+}
+
 /// The attitude read from a quaternion input: the quaternion itself (consumers normalize it),
 /// or level (the identity) when it has zero norm, see [`is_zero_attitude`]. The FMUs that read
 /// attitude inputs report that substitution as a Warning.
