@@ -14,15 +14,14 @@
 //! allocations -- --nocapture` prints a backtrace of each counted allocation.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, unsafe_code)]
 
+mod common;
+
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::backtrace::Backtrace;
 use std::cell::Cell;
-use std::path::PathBuf;
 
 use quadfmu::control::memory::MEMORY_CAPACITY;
 use quadfmu::fmi::instance::{Instance, TypeTag};
-use quadfmu::fmi::logger::{Callback, Logger};
-use quadfmu::fmi::sequence::Mode;
 use quadfmu::fmi::types::{Interface, Version};
 use quadfmu::fmus::{by_identifier, registry};
 use quadfmu::model::{Causality, Kind, ModelInfo, Value};
@@ -97,21 +96,7 @@ const COUNTED: usize = 200;
 /// A Co-Simulation instance of `info` in `version`, with `settings` applied, initialized and
 /// in step mode, logging off; the repository root is its resources folder.
 fn instance(info: &'static ModelInfo, version: Version, settings: &[(&str, Value)]) -> Instance {
-    let callback = match version {
-        Version::Fmi2 => Callback::Fmi2 {
-            logger: None,
-            environment: std::ptr::null_mut(),
-        },
-        Version::Fmi3 => Callback::Fmi3 {
-            log_message: None,
-            environment: std::ptr::null_mut(),
-        },
-    };
-    let logger = Logger::new(callback, info.identifier, false);
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let mut inst = Instance::new(info, version, Interface::CoSimulation, "alloc", logger, Some(root));
-    inst.setup_experiment(0.0, None, None).unwrap();
-    inst.enter(Mode::InitializationMode);
+    let mut inst = common::initializing(info, version, Interface::CoSimulation, "alloc");
     for (name, value) in settings {
         let vr = vr(info, name);
         let tag = match value {

@@ -530,7 +530,7 @@
       <Unknown index="80" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 62 65 66 67 68 69 70 102"/>
       <Unknown index="81" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 63 65 66 67 68 69 70 102"/>
       <Unknown index="82" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 64 65 66 67 68 69 70 102"/>
-      <Unknown index="103" dependencies="18 32"/>
+      <Unknown index="103" dependencies="18 32 35 36 37 38 39 67 102"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="43" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 65 66 67 68 69 70 89 90 91 93 94 95 96 97 98 99 100 101 102"/>
@@ -565,7 +565,7 @@
       <Unknown index="86" dependencies="14 57 68"/>
       <Unknown index="87" dependencies="14 36 37 38 39 57 68 69 70"/>
       <Unknown index="88" dependencies="14 36 37 38 39 57 68 69 70"/>
-      <Unknown index="103" dependencies="14 18 32 57"/>
+      <Unknown index="103" dependencies="3 4 9 11 12 14 18 32 35 36 37 38 39 57 67 89 90 91 92 102"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

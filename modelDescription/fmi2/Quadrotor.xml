@@ -444,29 +444,29 @@
       <Unknown index="71" dependencies="28 54"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="55" dependencies="41 79 80"/>
-      <Unknown index="56" dependencies="42 79 80"/>
-      <Unknown index="57" dependencies="43 79 80"/>
-      <Unknown index="58" dependencies="3 8 13 14 15 17 18 19 20 21 22 23 29 35 36 37 40 41 42 43 44 45 46 47 51 52 53 54 79 80"/>
-      <Unknown index="59" dependencies="3 8 13 14 15 17 18 19 20 21 22 23 30 35 36 37 40 41 42 43 44 45 46 47 51 52 53 54 79 80"/>
+      <Unknown index="55" dependencies="3 8 13 14 16 19 35 36 37 40 41 42 43 44 46 47 79 80"/>
+      <Unknown index="56" dependencies="3 8 13 14 16 19 35 36 37 40 41 42 43 44 46 47 79 80"/>
+      <Unknown index="57" dependencies="3 8 13 14 16 19 35 36 37 40 41 42 43 44 46 47 79 80"/>
+      <Unknown index="58" dependencies="3 8 13 14 15 16 17 18 19 20 21 22 23 29 35 36 37 40 41 42 43 44 45 46 47 51 52 53 54 79 80"/>
+      <Unknown index="59" dependencies="3 8 13 14 15 16 17 18 19 20 21 22 23 30 35 36 37 40 41 42 43 44 45 46 47 51 52 53 54 79 80"/>
       <Unknown index="60" dependencies="3 8 13 14 15 16 17 18 19 20 21 22 23 31 35 36 37 40 41 42 43 44 45 46 47 51 52 53 54 79 80"/>
-      <Unknown index="61" dependencies="24 44 45 46 47 48 49 50 79 80"/>
-      <Unknown index="62" dependencies="24 44 45 46 47 48 49 50 79 80"/>
-      <Unknown index="63" dependencies="24 44 45 46 47 48 49 50 79 80"/>
-      <Unknown index="64" dependencies="24 44 45 46 47 48 49 50 79 80"/>
-      <Unknown index="65" dependencies="4 5 6 7 8 17 18 19 20 21 22 23 32 40 49 50 51 52 53 54 79 80"/>
-      <Unknown index="66" dependencies="4 5 6 7 8 17 18 19 20 21 22 23 33 40 48 50 51 52 53 54 79 80"/>
-      <Unknown index="67" dependencies="4 5 6 9 34 48 49 51 52 53 54 79 80 83"/>
+      <Unknown index="61" dependencies="3 8 13 14 16 19 24 35 36 37 40 41 42 43 44 45 46 47 48 49 50 79 80"/>
+      <Unknown index="62" dependencies="3 8 13 14 16 19 24 35 36 37 40 41 42 43 44 45 46 47 48 49 50 79 80"/>
+      <Unknown index="63" dependencies="3 8 13 14 16 19 24 35 36 37 40 41 42 43 44 45 46 47 48 49 50 79 80"/>
+      <Unknown index="64" dependencies="3 8 13 14 16 19 24 35 36 37 40 41 42 43 44 45 46 47 48 49 50 79 80"/>
+      <Unknown index="65" dependencies="3 4 5 6 7 8 13 14 16 17 18 19 20 21 22 23 32 35 36 37 40 41 42 43 44 46 47 49 50 51 52 53 54 79 80"/>
+      <Unknown index="66" dependencies="3 4 5 6 7 8 13 14 16 17 18 19 20 21 22 23 33 35 36 37 40 41 42 43 44 46 47 48 50 51 52 53 54 79 80"/>
+      <Unknown index="67" dependencies="3 4 5 6 8 9 13 14 16 19 34 35 36 37 40 41 42 43 44 46 47 48 49 51 52 53 54 79 80 83"/>
       <Unknown index="68" dependencies="10 11 12 25 51 79"/>
       <Unknown index="69" dependencies="10 11 12 26 52 79"/>
       <Unknown index="70" dependencies="10 11 12 27 53 79"/>
       <Unknown index="71" dependencies="10 11 12 28 54 79"/>
-      <Unknown index="72" dependencies="44 45 46 47 79"/>
-      <Unknown index="73" dependencies="44 45 46 47 79"/>
-      <Unknown index="74" dependencies="44 45 46 47 79"/>
+      <Unknown index="72" dependencies="40 44 45 46 47 79"/>
+      <Unknown index="73" dependencies="40 44 45 46 47 79"/>
+      <Unknown index="74" dependencies="40 44 45 46 47 79"/>
       <Unknown index="75" dependencies="8 17 18 19 20 21 22 23 40 51 52 53 54 79"/>
-      <Unknown index="76" dependencies="3 8 13 14 15 17 18 19 20 21 22 23 29 35 36 37 40 41 42 43 44 45 46 47 51 52 53 54 79 80"/>
-      <Unknown index="77" dependencies="3 8 13 14 15 17 18 19 20 21 22 23 30 35 36 37 40 41 42 43 44 45 46 47 51 52 53 54 79 80"/>
+      <Unknown index="76" dependencies="3 8 13 14 15 16 17 18 19 20 21 22 23 29 35 36 37 40 41 42 43 44 45 46 47 51 52 53 54 79 80"/>
+      <Unknown index="77" dependencies="3 8 13 14 15 16 17 18 19 20 21 22 23 30 35 36 37 40 41 42 43 44 45 46 47 51 52 53 54 79 80"/>
       <Unknown index="78" dependencies="3 8 13 14 15 16 17 18 19 20 21 22 23 31 35 36 37 40 41 42 43 44 45 46 47 51 52 53 54 79 80"/>
     </InitialUnknowns>
   </ModelStructure>

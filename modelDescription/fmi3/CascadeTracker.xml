@@ -220,7 +220,7 @@
     <ContinuousStateDerivative valueReference="79" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 61 64 65 66 67 68 69 101"/>
     <ContinuousStateDerivative valueReference="80" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 62 64 65 66 67 68 69 101"/>
     <ContinuousStateDerivative valueReference="81" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 63 64 65 66 67 68 69 101"/>
-    <ContinuousStateDerivative valueReference="102" dependencies="17 31"/>
+    <ContinuousStateDerivative valueReference="102" dependencies="17 31 34 35 36 37 38 66 101"/>
     <InitialUnknown valueReference="42" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
     <InitialUnknown valueReference="43" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
     <InitialUnknown valueReference="44" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
@@ -253,6 +253,6 @@
     <InitialUnknown valueReference="85" dependencies="13 56 67"/>
     <InitialUnknown valueReference="86" dependencies="13 35 36 37 38 56 67 68 69"/>
     <InitialUnknown valueReference="87" dependencies="13 35 36 37 38 56 67 68 69"/>
-    <InitialUnknown valueReference="102" dependencies="13 17 31 56"/>
+    <InitialUnknown valueReference="102" dependencies="2 3 8 10 11 13 17 31 34 35 36 37 38 56 66 88 89 90 91 101"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -192,29 +192,29 @@
     <ContinuousStateDerivative valueReference="68" dependencies="25 51"/>
     <ContinuousStateDerivative valueReference="69" dependencies="26 52"/>
     <ContinuousStateDerivative valueReference="70" dependencies="27 53"/>
-    <InitialUnknown valueReference="54" dependencies="40 78 79"/>
-    <InitialUnknown valueReference="55" dependencies="41 78 79"/>
-    <InitialUnknown valueReference="56" dependencies="42 78 79"/>
-    <InitialUnknown valueReference="57" dependencies="2 7 12 13 14 16 17 18 19 20 21 22 28 34 35 36 39 40 41 42 43 44 45 46 50 51 52 53 78 79"/>
-    <InitialUnknown valueReference="58" dependencies="2 7 12 13 14 16 17 18 19 20 21 22 29 34 35 36 39 40 41 42 43 44 45 46 50 51 52 53 78 79"/>
+    <InitialUnknown valueReference="54" dependencies="2 7 12 13 15 18 34 35 36 39 40 41 42 43 45 46 78 79"/>
+    <InitialUnknown valueReference="55" dependencies="2 7 12 13 15 18 34 35 36 39 40 41 42 43 45 46 78 79"/>
+    <InitialUnknown valueReference="56" dependencies="2 7 12 13 15 18 34 35 36 39 40 41 42 43 45 46 78 79"/>
+    <InitialUnknown valueReference="57" dependencies="2 7 12 13 14 15 16 17 18 19 20 21 22 28 34 35 36 39 40 41 42 43 44 45 46 50 51 52 53 78 79"/>
+    <InitialUnknown valueReference="58" dependencies="2 7 12 13 14 15 16 17 18 19 20 21 22 29 34 35 36 39 40 41 42 43 44 45 46 50 51 52 53 78 79"/>
     <InitialUnknown valueReference="59" dependencies="2 7 12 13 14 15 16 17 18 19 20 21 22 30 34 35 36 39 40 41 42 43 44 45 46 50 51 52 53 78 79"/>
-    <InitialUnknown valueReference="60" dependencies="23 43 44 45 46 47 48 49 78 79"/>
-    <InitialUnknown valueReference="61" dependencies="23 43 44 45 46 47 48 49 78 79"/>
-    <InitialUnknown valueReference="62" dependencies="23 43 44 45 46 47 48 49 78 79"/>
-    <InitialUnknown valueReference="63" dependencies="23 43 44 45 46 47 48 49 78 79"/>
-    <InitialUnknown valueReference="64" dependencies="3 4 5 6 7 16 17 18 19 20 21 22 31 39 48 49 50 51 52 53 78 79"/>
-    <InitialUnknown valueReference="65" dependencies="3 4 5 6 7 16 17 18 19 20 21 22 32 39 47 49 50 51 52 53 78 79"/>
-    <InitialUnknown valueReference="66" dependencies="3 4 5 8 33 47 48 50 51 52 53 78 79 82"/>
+    <InitialUnknown valueReference="60" dependencies="2 7 12 13 15 18 23 34 35 36 39 40 41 42 43 44 45 46 47 48 49 78 79"/>
+    <InitialUnknown valueReference="61" dependencies="2 7 12 13 15 18 23 34 35 36 39 40 41 42 43 44 45 46 47 48 49 78 79"/>
+    <InitialUnknown valueReference="62" dependencies="2 7 12 13 15 18 23 34 35 36 39 40 41 42 43 44 45 46 47 48 49 78 79"/>
+    <InitialUnknown valueReference="63" dependencies="2 7 12 13 15 18 23 34 35 36 39 40 41 42 43 44 45 46 47 48 49 78 79"/>
+    <InitialUnknown valueReference="64" dependencies="2 3 4 5 6 7 12 13 15 16 17 18 19 20 21 22 31 34 35 36 39 40 41 42 43 45 46 48 49 50 51 52 53 78 79"/>
+    <InitialUnknown valueReference="65" dependencies="2 3 4 5 6 7 12 13 15 16 17 18 19 20 21 22 32 34 35 36 39 40 41 42 43 45 46 47 49 50 51 52 53 78 79"/>
+    <InitialUnknown valueReference="66" dependencies="2 3 4 5 7 8 12 13 15 18 33 34 35 36 39 40 41 42 43 45 46 47 48 50 51 52 53 78 79 82"/>
     <InitialUnknown valueReference="67" dependencies="9 10 11 24 50 78"/>
     <InitialUnknown valueReference="68" dependencies="9 10 11 25 51 78"/>
     <InitialUnknown valueReference="69" dependencies="9 10 11 26 52 78"/>
     <InitialUnknown valueReference="70" dependencies="9 10 11 27 53 78"/>
-    <InitialUnknown valueReference="71" dependencies="43 44 45 46 78"/>
-    <InitialUnknown valueReference="72" dependencies="43 44 45 46 78"/>
-    <InitialUnknown valueReference="73" dependencies="43 44 45 46 78"/>
+    <InitialUnknown valueReference="71" dependencies="39 43 44 45 46 78"/>
+    <InitialUnknown valueReference="72" dependencies="39 43 44 45 46 78"/>
+    <InitialUnknown valueReference="73" dependencies="39 43 44 45 46 78"/>
     <InitialUnknown valueReference="74" dependencies="7 16 17 18 19 20 21 22 39 50 51 52 53 78"/>
-    <InitialUnknown valueReference="75" dependencies="2 7 12 13 14 16 17 18 19 20 21 22 28 34 35 36 39 40 41 42 43 44 45 46 50 51 52 53 78 79"/>
-    <InitialUnknown valueReference="76" dependencies="2 7 12 13 14 16 17 18 19 20 21 22 29 34 35 36 39 40 41 42 43 44 45 46 50 51 52 53 78 79"/>
+    <InitialUnknown valueReference="75" dependencies="2 7 12 13 14 15 16 17 18 19 20 21 22 28 34 35 36 39 40 41 42 43 44 45 46 50 51 52 53 78 79"/>
+    <InitialUnknown valueReference="76" dependencies="2 7 12 13 14 15 16 17 18 19 20 21 22 29 34 35 36 39 40 41 42 43 44 45 46 50 51 52 53 78 79"/>
     <InitialUnknown valueReference="77" dependencies="2 7 12 13 14 15 16 17 18 19 20 21 22 30 34 35 36 39 40 41 42 43 44 45 46 50 51 52 53 78 79"/>
     <EventIndicator valueReference="81" dependencies="30 34 35 36 39 40 41 42 43 44 45 46 50 51 52 53"/>
   </ModelStructure>

@@ -21,7 +21,7 @@ mod variables;
 pub use erased::DynModel;
 pub use info::ModelInfo;
 pub use store::{Store, Value};
-pub use structure::{Dependencies, ProbeSpec, Structure};
+pub use structure::{Dependencies, ProbeSpec, Structure, is_initial_known};
 pub use token::{checksum, interface_token};
 pub use variables::{
     Causality, DefaultExperiment, Initial, Kind, Text, Variability, Variable, internal_step_variable, time_variable,

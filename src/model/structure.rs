@@ -11,6 +11,7 @@
 
 use num_dual::Dual64;
 
+use super::Context;
 use super::erased::DynModel;
 use super::store::Store;
 use super::variables::{Causality, Initial, Kind, Variable};
@@ -55,7 +56,7 @@ pub struct Structure {
 }
 
 /// True for a known of the initial-unknown problem: inputs and variables with an exact start.
-fn is_initial_known(v: &Variable) -> bool {
+pub fn is_initial_known(v: &Variable) -> bool {
     v.causality == Causality::Input || (v.initial == Some(Initial::Exact) && v.causality != Causality::Independent)
 }
 
@@ -64,6 +65,75 @@ fn is_initial_known(v: &Variable) -> bool {
 fn is_initial_unknown(v: &Variable) -> bool {
     let approx_or_calculated = matches!(v.initial, Some(Initial::Approx | Initial::Calculated));
     (v.causality == Causality::Output && approx_or_calculated) || v.derivative_of().is_some()
+}
+
+/// How many of the probe points (the model's own first) the initialization is probed at.
+const INITIALIZED_PROBES: usize = 32;
+
+/// The store `model`'s initialization and then its equations give from `point` (what a read
+/// in Initialization Mode sees, `Instance::refresh`), or None when it refuses the point.
+fn initialized(model: &dyn DynModel, point: &Store) -> Option<Store> {
+    model.check_parameters(point).ok()?;
+    let mut copy = model.clone_box();
+    let mut store = point.clone();
+    copy.initialize(&mut store, &Context::default()).ok()?;
+    copy.evaluate(&mut store);
+    Some(store)
+}
+
+/// depends[u][k]: initial unknown u changes through the model's initialization when the
+/// known k of the initial problem is perturbed (as [`Structure::probe`] perturbs), at any of
+/// `points`. A perturbation the initialization refuses says nothing (the point is outside
+/// the model's domain). Parameters are skipped when they reach every output anyway,
+/// strings always (they are assumed to reach every initial unknown).
+fn initialization_dependencies(info: &ProbeSpec, model: &dyn DynModel, points: &[Store]) -> Vec<Vec<bool>> {
+    let table = info.variables;
+    let n = table.len();
+    let mut depends = vec![vec![false; n]; n];
+    let unknowns: Vec<usize> = (0..n).filter(|&u| is_initial_unknown(&table[u])).collect();
+    let probed = |v: &Variable| {
+        is_initial_known(v)
+            && !matches!(v.kind, Kind::String { .. })
+            && !(info.parameters_reach_all_outputs && v.causality == Causality::Parameter)
+    };
+    for point in points {
+        let Some(base) = initialized(model, point) else {
+            continue;
+        };
+        for k in (0..n).filter(|&k| probed(&table[k])) {
+            let bumps: Vec<Store> = match table[k].kind {
+                Kind::Real { .. } => {
+                    let x = point.reals[k];
+                    let scale = x.abs().max(1.0);
+                    [1e-3, -1e-3, 10.0, -10.0]
+                        .iter()
+                        .map(|&d| {
+                            let mut bumped = point.clone();
+                            bumped.reals[k] = x + d * scale;
+                            bumped
+                        })
+                        .collect()
+                }
+                _ => {
+                    let mut bumped = point.clone();
+                    bumped.booleans[k] = !bumped.booleans[k];
+                    bumped.integers[k] = bumped.integers[k].wrapping_add(1);
+                    vec![bumped]
+                }
+            };
+            for other in bumps.iter().filter_map(|bumped| initialized(model, bumped)) {
+                for &u in &unknowns {
+                    depends[u][k] |= match table[u].kind {
+                        Kind::Real { .. } => other.reals[u].to_bits() != base.reals[u].to_bits(),
+                        Kind::Integer { .. } => other.integers[u] != base.integers[u],
+                        Kind::Boolean { .. } => other.booleans[u] != base.booleans[u],
+                        Kind::String { .. } => other.strings[u] != base.strings[u],
+                    };
+                }
+            }
+        }
+    }
+    depends
 }
 
 impl Structure {
@@ -116,7 +186,7 @@ impl Structure {
                         for delta in [1e-3 * scale, -1e-3 * scale, 10.0 * scale, -10.0 * scale] {
                             let mut bumped = point.clone();
                             bumped.reals[k] = x + delta;
-                            mark_changes(&mut depends, &evaluated(&bumped), k, !info.differentiable);
+                            mark_changes(&mut depends, &evaluated(&bumped), k, true);
                         }
                         if info.differentiable {
                             let mut duals: Vec<Dual64> = point.reals.iter().map(|&x| Dual64::from(x)).collect();
@@ -175,6 +245,7 @@ impl Structure {
                 depends[u].clone_from(&union);
             }
         }
+        let initialized = initialization_dependencies(info, model, &points[..points.len().min(INITIALIZED_PROBES)]);
         let knowns_of = |u: usize, accept: &dyn Fn(usize) -> bool| Dependencies {
             unknown: u,
             knowns: (0..n).filter(|&k| depends[u][k] && accept(k)).collect(),
@@ -189,7 +260,12 @@ impl Structure {
             derivatives: info.states.iter().map(|&(_, der)| knowns_of(der, &run_known)).collect(),
             initial_unknowns: (0..n)
                 .filter(|&u| is_initial_unknown(&table[u]))
-                .map(|u| knowns_of(u, &init_known))
+                .map(|u| Dependencies {
+                    unknown: u,
+                    knowns: (0..n)
+                        .filter(|&k| (depends[u][k] || initialized[u][k]) && init_known(k))
+                        .collect(),
+                })
                 .collect(),
             event_indicators: info
                 .event_indicators

@@ -196,3 +196,31 @@ impl Drop for Fmu3 {
         unsafe { fmi3FreeInstance(self.handle) };
     }
 }
+
+/// An in-process instance of `info` (the Rust API the exports call), logging nowhere, the
+/// repository root as its resources folder, set up at t = 0 and in Initialization Mode.
+pub fn initializing(
+    info: &'static quadfmu::model::ModelInfo,
+    version: quadfmu::fmi::types::Version,
+    interface: quadfmu::fmi::types::Interface,
+    name: &str,
+) -> quadfmu::fmi::instance::Instance {
+    use quadfmu::fmi::logger::{Callback, Logger};
+    use quadfmu::fmi::types::Version;
+    let callback = match version {
+        Version::Fmi2 => Callback::Fmi2 {
+            logger: None,
+            environment: std::ptr::null_mut(),
+        },
+        Version::Fmi3 => Callback::Fmi3 {
+            log_message: None,
+            environment: std::ptr::null_mut(),
+        },
+    };
+    let logger = Logger::new(callback, info.identifier, false);
+    let root = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let mut inst = quadfmu::fmi::instance::Instance::new(info, version, interface, name, logger, Some(root));
+    inst.setup_experiment(0.0, None, None).unwrap();
+    inst.enter(quadfmu::fmi::sequence::Mode::InitializationMode);
+    inst
+}

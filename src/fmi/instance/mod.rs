@@ -17,7 +17,7 @@ use super::logger::{Category, Logger};
 use super::sequence::{Mode, Op, SequenceTable};
 use super::types::{Interface, Status, Version};
 use crate::model::stepper::Rk4;
-use crate::model::{Context, DynModel, ModelInfo, Store};
+use crate::model::{Context, DynModel, Kind, ModelInfo, Store, is_initial_known};
 pub use values::TypeTag;
 use values::ValueCheck;
 
@@ -120,7 +120,7 @@ impl Instance {
                 Status::OK,
                 Category::Events,
                 &format!(
-                    "the resource folder {} does not exist (only scenes given by name need it)",
+                    "the resource folder {} does not exist (a bundled scene given by name is then generated in memory)",
                     path.display()
                 ),
             ),
@@ -172,6 +172,54 @@ impl Instance {
         }
         self.info.evaluate(self.model.as_ref(), &mut self.store);
         self.dirty = false;
+    }
+
+    /// Makes the store hold what a read sees now: in Initialization Mode the initial values,
+    /// which the model computes on leaving that mode (its initialization from the values set
+    /// so far, run on a copy, then its equations), so a master that reads in Initialization
+    /// Mode sees what the first step starts from (a sensor's ranges with its scene loaded, a
+    /// reference seeded from the vehicle); otherwise the equations at the current values
+    /// ([`Instance::update`]). Only the initial unknowns and the other calculated variables
+    /// are copied back, never a value the importer may set. An error when the values set so
+    /// far cannot be initialized (exitInitializationMode would refuse them too).
+    pub fn refresh(&mut self) -> Outcome {
+        if self.mode != Mode::InitializationMode {
+            self.update();
+            return Ok(());
+        }
+        if !self.dirty {
+            return Ok(());
+        }
+        let initialized = self
+            .initialized()
+            .map_err(|e| format!("the initial values cannot be computed from the values set so far: {e}"))?;
+        for (k, variable) in self.info.variables.iter().enumerate() {
+            if k == 0 || is_initial_known(variable) {
+                continue;
+            }
+            match variable.kind {
+                Kind::Real { .. } => self.store.reals[k] = initialized.reals[k],
+                Kind::Integer { .. } => self.store.integers[k] = initialized.integers[k],
+                Kind::Boolean { .. } => self.store.booleans[k] = initialized.booleans[k],
+                Kind::String { .. } => {
+                    if self.store.strings[k] != initialized.strings[k] {
+                        std::sync::Arc::make_mut(&mut self.store.strings)[k].clone_from(&initialized.strings[k]);
+                    }
+                }
+            }
+        }
+        self.dirty = false;
+        Ok(())
+    }
+
+    /// The store as exitInitializationMode would leave it (nothing of the instance changed).
+    fn initialized(&self) -> Result<Store, crate::model::ModelError> {
+        self.model.check_parameters(&self.store)?;
+        let mut model = self.model.clone_box();
+        let mut store = self.store.clone();
+        model.initialize(&mut store, &self.context())?;
+        self.info.evaluate(model.as_ref(), &mut store);
+        Ok(store)
     }
 
     /// OK, or Warning with the model's logged message when it reads the current inputs in a

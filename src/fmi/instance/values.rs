@@ -105,7 +105,7 @@ impl Instance {
             self.lookup(vr, tag)?;
         }
         if self.mode != Mode::Instantiated {
-            self.update();
+            self.refresh()?;
         }
         if tag == TypeTag::Float64 {
             for &vr in vrs {

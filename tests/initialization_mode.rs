@@ -1,0 +1,144 @@
+//! What a master reads in Initialization Mode is the truth: the initial values the FMU starts
+//! from (its initialization computed from the values set so far: a sensor's ranges with its
+//! scene loaded, a navigator's reference seeded from the vehicle), and the declared
+//! InitialUnknowns dependencies hold for them. Every FMU of the registry, FMI 3 and FMI 2,
+//! every interface it declares.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+mod common;
+
+use quadfmu::fmi::instance::{Instance, TypeTag};
+use quadfmu::fmi::types::{Interface, Version};
+use quadfmu::fmus::registry;
+use quadfmu::model::{Causality, Kind, ModelInfo, Value, is_initial_known};
+
+fn initializing(info: &'static ModelInfo, version: Version, interface: Interface) -> Instance {
+    common::initializing(info, version, interface, "init")
+}
+
+/// The interfaces `info` declares.
+fn interfaces(info: &ModelInfo) -> Vec<Interface> {
+    let mut all = vec![Interface::CoSimulation];
+    if info.model_exchange {
+        all.push(Interface::ModelExchange);
+    }
+    all
+}
+
+/// The Float64 variables a read returns that are not knowns of the initial problem: the
+/// outputs and the calculated locals.
+fn calculated_reals(info: &ModelInfo) -> Vec<u32> {
+    (1..info.variables.len())
+        .filter(|&k| {
+            let v = &info.variables[k];
+            matches!(v.kind, Kind::Real { .. }) && !is_initial_known(v)
+        })
+        .map(|k| k as u32)
+        .collect()
+}
+
+/// The values of `vrs` (Float64, Int32 or Boolean variables) as bits, or the read's error.
+fn try_read(inst: &mut Instance, vrs: &[u32]) -> Result<Vec<u64>, String> {
+    let info = inst.info;
+    let mut out = vec![0; vrs.len()];
+    for (tag, of_type) in [
+        (
+            TypeTag::Float64,
+            (|k: &Kind| matches!(k, Kind::Real { .. })) as fn(&Kind) -> bool,
+        ),
+        (TypeTag::Int32, |k| matches!(k, Kind::Integer { .. })),
+        (TypeTag::Boolean, |k| matches!(k, Kind::Boolean { .. })),
+    ] {
+        let slots: Vec<usize> = (0..vrs.len())
+            .filter(|&j| of_type(&info.variables[vrs[j] as usize].kind))
+            .collect();
+        let these: Vec<u32> = slots.iter().map(|&j| vrs[j]).collect();
+        inst.get(&these, tag, |i, v| {
+            out[slots[i]] = match v {
+                Value::Real(x) => x.to_bits(),
+                Value::Integer(n) => n as u64,
+                Value::Boolean(b) => b as u64,
+                Value::String(_) => 0,
+            }
+        })?;
+    }
+    Ok(out)
+}
+
+fn read(inst: &mut Instance, vrs: &[u32]) -> Vec<u64> {
+    try_read(inst, vrs).unwrap_or_else(|e| panic!("{}: {e}", inst.info.identifier))
+}
+
+#[test]
+fn the_values_read_in_initialization_mode_are_those_the_first_step_starts_from() {
+    for info in registry() {
+        let outputs = calculated_reals(info);
+        for version in [Version::Fmi3, Version::Fmi2] {
+            for interface in interfaces(info) {
+                let mut inst = initializing(info, version, interface);
+                let during = read(&mut inst, &outputs);
+                inst.exit_initialization().unwrap();
+                let after = read(&mut inst, &outputs);
+                for (k, &vr) in outputs.iter().enumerate() {
+                    assert_eq!(
+                        during[k],
+                        after[k],
+                        "{} ({version:?}, {interface:?}): {} reads {} in Initialization Mode and {} after it",
+                        info.identifier,
+                        info.variables[vr as usize].name,
+                        f64::from_bits(during[k]),
+                        f64::from_bits(after[k])
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// Moving one real known of the initial problem (an input, a parameter, an exact start) in
+/// Initialization Mode changes only the initial unknowns declared to depend on it: each
+/// known by a small and a large step (a large one flips discrete results), at the defaults.
+#[test]
+fn the_declared_initial_dependencies_hold_in_initialization_mode() {
+    for info in registry() {
+        let structure = info.structure();
+        let unknowns: Vec<u32> = structure.initial_unknowns.iter().map(|d| d.unknown as u32).collect();
+        let reals: Vec<usize> = (1..info.variables.len())
+            .filter(|&k| {
+                let v = &info.variables[k];
+                matches!(v.kind, Kind::Real { .. }) && is_initial_known(v) && v.causality != Causality::Independent
+            })
+            .collect();
+        let mut inst = initializing(info, Version::Fmi3, Interface::CoSimulation);
+        let base = read(&mut inst, &unknowns);
+        let mut checked = 0;
+        for &k in &reals {
+            let x = inst.store.reals[k];
+            for step in [1e-3, 10.0] {
+                let moved = x + step * x.abs().max(1.0);
+                if inst
+                    .set(&[k as u32], TypeTag::Float64, &[moved], |x| Value::Real(*x))
+                    .is_err()
+                {
+                    continue; // outside the declared range
+                }
+                // a value the initialization refuses is no dependency (the read says why)
+                if let Ok(now) = try_read(&mut inst, &unknowns) {
+                    checked += 1;
+                    for (j, d) in structure.initial_unknowns.iter().enumerate() {
+                        assert!(
+                            now[j] == base[j] || d.knowns.contains(&k),
+                            "{}: the initial value of {} moves with {} ({x} -> {moved}), which its InitialUnknown does not list",
+                            info.identifier,
+                            info.variables[d.unknown].name,
+                            info.variables[k].name
+                        );
+                    }
+                }
+                inst.set(&[k as u32], TypeTag::Float64, &[x], |x| Value::Real(*x))
+                    .unwrap();
+            }
+        }
+        assert!(checked > 0, "{}: no known could be moved", info.identifier);
+    }
+}
