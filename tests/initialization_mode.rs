@@ -77,8 +77,14 @@ fn the_values_read_in_initialization_mode_are_those_the_first_step_starts_from()
             for interface in interfaces(info) {
                 let mut inst = initializing(info, version, interface);
                 let during = read(&mut inst, &outputs);
+                let me = interface == Interface::ModelExchange;
+                let vectors =
+                    |inst: &mut Instance| me.then(|| (inst.derivatives().unwrap(), inst.event_indicators().unwrap()));
+                let vectors_during = vectors(&mut inst);
                 inst.exit_initialization().unwrap();
                 let after = read(&mut inst, &outputs);
+                // Model Exchange's derivative and event-indicator vectors agree too
+                assert_eq!(vectors_during, vectors(&mut inst), "{} ({version:?})", info.identifier);
                 for (k, &vr) in outputs.iter().enumerate() {
                     assert_eq!(
                         during[k],

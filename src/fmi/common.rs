@@ -263,7 +263,7 @@ pub unsafe fn read_states(
 pub unsafe fn get_event_indicators(handle: *mut c_void, function: &str, target: *mut f64, n: usize) -> Status {
     unsafe {
         with_instance(handle, function, Some(Op::GetContinuousStateValues), |inst| {
-            let values = inst.event_indicators();
+            let values = inst.event_indicators()?;
             if n != values.len() {
                 return Err(format!(
                     "{n} event indicators requested, but this FMU has {}",

@@ -26,14 +26,16 @@ impl Instance {
         (self.input_status(), states_changed)
     }
 
-    /// ME: the event indicators' values.
-    pub fn event_indicators(&mut self) -> Vec<f64> {
-        self.update();
-        self.info
+    /// ME: the event indicators' values (in Initialization Mode, the initial ones: see
+    /// [`Instance::refresh`]).
+    pub fn event_indicators(&mut self) -> Outcome<Vec<f64>> {
+        self.refresh()?;
+        Ok(self
+            .info
             .event_indicators
             .iter()
             .map(|&i| self.store.reals[i])
-            .collect()
+            .collect())
     }
 
     /// The model's next time event after now (ME event mode), if any.
@@ -106,9 +108,10 @@ impl Instance {
         Ok(())
     }
 
-    /// ME: the state derivatives at the current time, states and inputs.
+    /// ME: the state derivatives at the current time, states and inputs (in Initialization
+    /// Mode, the initial ones: see [`Instance::refresh`]).
     pub fn derivatives(&mut self) -> Outcome<Vec<f64>> {
-        self.update();
+        self.refresh()?;
         let derivatives: Vec<f64> = self.info.states.iter().map(|&(_, d)| self.store.reals[d]).collect();
         if let Some(i) = derivatives.iter().position(|v| !v.is_finite()) {
             return Err(format!(
