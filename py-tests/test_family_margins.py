@@ -34,11 +34,7 @@ def result(results, member, estimator, point) -> family.Result:
 
 #: The measured misses, each reported (docs/margins.md, "The tracking family") and expected to fail
 #: (strict: a change that meets the bar fails here until the entry is removed)
-KNOWN_MISSES = {
-    ("CascadeTracker", True): "roll/pitch PM 43.0 deg: the estimator (c0 = 10 rad/s, the seed's) cancels the "
-                              "torque injected at the cut, half a decade below the cascade's 20 rad/s attitude "
-                              "crossover; the cascade's gains are FollowController's, not retuned",
-}
+KNOWN_MISSES: dict = {}
 
 
 @pytest.mark.parametrize("point", list(POINTS))

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PassivityTracker" guid="{9b9f1505-f96c-823a-bbfb-49ffcce5bca7}" description="Tracking law: seed 001&apos;s passivity-based control (outer PD with feed-forward, an inner loop shaping the Euler-angle dynamics without cancelling them; the seed&apos;s gains) on the tracking family&apos;s interface, with seed 001&apos;s wrench estimator switchable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PassivityTracker" guid="{faf7b5b2-e915-e5d7-3e12-106e1611e336}" description="Tracking law: seed 001&apos;s passivity-based control (outer PD with feed-forward, an inner loop shaping the Euler-angle dynamics without cancelling them; the seed&apos;s gains) on the tracking family&apos;s interface, with seed 001&apos;s wrench estimator switchable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="PassivityTracker" completedIntegratorStepNotNeeded="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="PassivityTracker" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -304,224 +304,228 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="est_c0" valueReference="57" description="Pole c0 of the estimator&apos;s G(s) = c0^r / (s + c0)^r (the seed&apos;s 10, with k0 = c0): a constant wrench is estimated to 5 % in 4.74 / c0 s, 0.47 s at the default; est_c0 x sample_period must not exceed 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="est_c0" valueReference="57" description="Pole c0 of the force estimate&apos;s G(s) = c0^r / (s + c0)^r (the seed&apos;s 10, with k0 = c0): a constant force is estimated to 5 % in 4.74 / c0 s, 0.47 s at the default; est_c0 x sample_period must not exceed 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="1e-6" max="100000.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="est_momentum_x" valueReference="58" description="Wrench estimator state, x component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact">
-      <Real unit="N.s" start="0.0"/>
+    <ScalarVariable name="est_c0_torque" valueReference="58" description="Pole of the torque estimate&apos;s G(s) (the seed uses c0 for both): 7 keeps the attitude loops&apos; phase margin &gt;= 45 deg with the cascade&apos;s 20 rad/s crossover (43.0 deg at 10); a constant torque is estimated to 5 % in 4.74 / est_c0_torque s, 0.68 s at the default; est_c0_torque x sample_period must not exceed 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="1e-6" max="100000.0" start="7.0"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="est_momentum_y" valueReference="59" description="Wrench estimator state, y component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact">
+    <ScalarVariable name="est_momentum_x" valueReference="59" description="Wrench estimator state, x component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact">
       <Real unit="N.s" start="0.0"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="est_momentum_z" valueReference="60" description="Wrench estimator state, z component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact">
+    <ScalarVariable name="est_momentum_y" valueReference="60" description="Wrench estimator state, y component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact">
       <Real unit="N.s" start="0.0"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="est_momentum_roll" valueReference="61" description="Wrench estimator state, roll component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact">
-      <Real unit="N.m.s" start="0.0"/>
+    <ScalarVariable name="est_momentum_z" valueReference="61" description="Wrench estimator state, z component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact">
+      <Real unit="N.s" start="0.0"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="est_momentum_pitch" valueReference="62" description="Wrench estimator state, pitch component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact">
+    <ScalarVariable name="est_momentum_roll" valueReference="62" description="Wrench estimator state, roll component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact">
       <Real unit="N.m.s" start="0.0"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="est_momentum_yaw" valueReference="63" description="Wrench estimator state, yaw component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact">
+    <ScalarVariable name="est_momentum_pitch" valueReference="63" description="Wrench estimator state, pitch component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact">
       <Real unit="N.m.s" start="0.0"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="est_gamma2_x" valueReference="64" description="Wrench estimator state, x component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact">
-      <Real unit="N" start="0.0"/>
+    <ScalarVariable name="est_momentum_yaw" valueReference="64" description="Wrench estimator state, yaw component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact">
+      <Real unit="N.m.s" start="0.0"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="est_gamma2_y" valueReference="65" description="Wrench estimator state, y component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact">
+    <ScalarVariable name="est_gamma2_x" valueReference="65" description="Wrench estimator state, x component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="est_gamma2_z" valueReference="66" description="Wrench estimator state, z component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact">
+    <ScalarVariable name="est_gamma2_y" valueReference="66" description="Wrench estimator state, y component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="est_gamma2_roll" valueReference="67" description="Wrench estimator state, roll component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="est_gamma2_z" valueReference="67" description="Wrench estimator state, z component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact">
+      <Real unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="est_gamma2_pitch" valueReference="68" description="Wrench estimator state, pitch component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact">
+    <ScalarVariable name="est_gamma2_roll" valueReference="68" description="Wrench estimator state, roll component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="est_gamma2_yaw" valueReference="69" description="Wrench estimator state, yaw component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact">
+    <ScalarVariable name="est_gamma2_pitch" valueReference="69" description="Wrench estimator state, pitch component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="der(est_momentum_x)" valueReference="70" description="Time derivative of est_momentum_x" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N" derivative="59"/>
+    <ScalarVariable name="est_gamma2_yaw" valueReference="70" description="Wrench estimator state, yaw component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact">
+      <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="der(est_momentum_y)" valueReference="71" description="Time derivative of est_momentum_y" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(est_momentum_x)" valueReference="71" description="Time derivative of est_momentum_x" causality="local" variability="continuous" initial="calculated">
       <Real unit="N" derivative="60"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="der(est_momentum_z)" valueReference="72" description="Time derivative of est_momentum_z" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(est_momentum_y)" valueReference="72" description="Time derivative of est_momentum_y" causality="local" variability="continuous" initial="calculated">
       <Real unit="N" derivative="61"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="der(est_momentum_roll)" valueReference="73" description="Time derivative of est_momentum_roll" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N.m" derivative="62"/>
+    <ScalarVariable name="der(est_momentum_z)" valueReference="73" description="Time derivative of est_momentum_z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N" derivative="62"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="der(est_momentum_pitch)" valueReference="74" description="Time derivative of est_momentum_pitch" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(est_momentum_roll)" valueReference="74" description="Time derivative of est_momentum_roll" causality="local" variability="continuous" initial="calculated">
       <Real unit="N.m" derivative="63"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="der(est_momentum_yaw)" valueReference="75" description="Time derivative of est_momentum_yaw" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(est_momentum_pitch)" valueReference="75" description="Time derivative of est_momentum_pitch" causality="local" variability="continuous" initial="calculated">
       <Real unit="N.m" derivative="64"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="der(est_gamma2_x)" valueReference="76" description="Time derivative of est_gamma2_x" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N/s" derivative="65"/>
+    <ScalarVariable name="der(est_momentum_yaw)" valueReference="76" description="Time derivative of est_momentum_yaw" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m" derivative="65"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="der(est_gamma2_y)" valueReference="77" description="Time derivative of est_gamma2_y" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(est_gamma2_x)" valueReference="77" description="Time derivative of est_gamma2_x" causality="local" variability="continuous" initial="calculated">
       <Real unit="N/s" derivative="66"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="der(est_gamma2_z)" valueReference="78" description="Time derivative of est_gamma2_z" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(est_gamma2_y)" valueReference="78" description="Time derivative of est_gamma2_y" causality="local" variability="continuous" initial="calculated">
       <Real unit="N/s" derivative="67"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="der(est_gamma2_roll)" valueReference="79" description="Time derivative of est_gamma2_roll" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N.m/s" derivative="68"/>
+    <ScalarVariable name="der(est_gamma2_z)" valueReference="79" description="Time derivative of est_gamma2_z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N/s" derivative="68"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="der(est_gamma2_pitch)" valueReference="80" description="Time derivative of est_gamma2_pitch" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(est_gamma2_roll)" valueReference="80" description="Time derivative of est_gamma2_roll" causality="local" variability="continuous" initial="calculated">
       <Real unit="N.m/s" derivative="69"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="der(est_gamma2_yaw)" valueReference="81" description="Time derivative of est_gamma2_yaw" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(est_gamma2_pitch)" valueReference="81" description="Time derivative of est_gamma2_pitch" causality="local" variability="continuous" initial="calculated">
       <Real unit="N.m/s" derivative="70"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="est_force_x" valueReference="82" description="Estimated external force, world x (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="der(est_gamma2_yaw)" valueReference="82" description="Time derivative of est_gamma2_yaw" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m/s" derivative="71"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="est_force_y" valueReference="83" description="Estimated external force, world y (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="est_force_x" valueReference="83" description="Estimated external force, world x (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="est_force_z" valueReference="84" description="Estimated external force, world z (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="est_force_y" valueReference="84" description="Estimated external force, world y (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="est_torque_x" valueReference="85" description="Estimated external torque, body x (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="est_force_z" valueReference="85" description="Estimated external force, world z (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="est_torque_y" valueReference="86" description="Estimated external torque, body y (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="est_torque_x" valueReference="86" description="Estimated external torque, body x (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="est_torque_z" valueReference="87" description="Estimated external torque, body z (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="est_torque_y" valueReference="87" description="Estimated external torque, body y (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="pbc_kp" valueReference="88" description="Position gain K_p (the seed&apos;s 1.5 I)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="0.0" max="10000.0" start="1.5"/>
+    <ScalarVariable name="est_torque_z" valueReference="88" description="Estimated external torque, body z (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="pbc_kd" valueReference="89" description="Velocity gain K_D (0.82 damping with pbc_kp). The seed&apos;s I (0.41 damping) leaves 41.9 deg of phase margin in the position loops with the wrench estimator on (docs/margins.md)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" max="10000.0" start="2.0"/>
+    <ScalarVariable name="pbc_kp" valueReference="89" description="Position gain K_p (the seed&apos;s 1.5 I)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0.0" max="10000.0" start="1.5"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="pbc_sigma" valueReference="90" description="Coupling sigma of eta_dot_r and v_eta (the seed&apos;s 25); K_0 = sigma D_0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" max="10000.0" start="25.0"/>
+    <ScalarVariable name="pbc_kd" valueReference="90" description="Velocity gain K_D (0.82 damping with pbc_kp). The seed&apos;s I (0.41 damping) leaves 41.9 deg of phase margin in the position loops with the wrench estimator on (docs/margins.md)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="10000.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="pbc_nu" valueReference="91" description="Coupling nu of eta_ddot_r: the angular loop&apos;s damping is nu + D_0 and its stiffness 2 sigma D_0. The seed&apos;s 10 with its D_0 is a 25 rad/s, 0.45-damped roll loop with 24 deg of phase margin at the plant input; 20 with pbc_D0_xy = 2.5 is 11 rad/s, 1.0-damped (&gt;= 48 deg, docs/margins.md)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" max="10000.0" start="20.0"/>
+    <ScalarVariable name="pbc_sigma" valueReference="91" description="Coupling sigma of eta_dot_r and v_eta (the seed&apos;s 25); K_0 = sigma D_0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="10000.0" start="25.0"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="pbc_D0_xy" valueReference="92" description="Roll/pitch damping D_0 / J (K_0 / J = 62.5 1/s2 with pbc_sigma). The seed&apos;s 15 N.m.s/rad on its 1.2416 kg.m2 (12.1 1/s) gives 24 deg of phase margin at the plant input (docs/margins.md)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" max="100000.0" start="2.5"/>
+    <ScalarVariable name="pbc_nu" valueReference="92" description="Coupling nu of eta_ddot_r: the angular loop&apos;s damping is nu + D_0 and its stiffness 2 sigma D_0. The seed&apos;s 10 with its D_0 is a 25 rad/s, 0.45-damped roll loop with 24 deg of phase margin at the plant input; 20 with pbc_D0_xy = 2.5 is 11 rad/s, 1.0-damped (&gt;= 48 deg, docs/margins.md)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="10000.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="pbc_D0_z" valueReference="93" description="Yaw damping D_0 / J (a 5 rad/s, 2-damped yaw loop with pbc_nu and pbc_sigma). The seed&apos;s 15 N.m.s/rad on its 2.4832 kg.m2 (6.04 1/s) gives 32 deg of phase margin in yaw (docs/margins.md)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pbc_D0_xy" valueReference="93" description="Roll/pitch damping D_0 / J (K_0 / J = 62.5 1/s2 with pbc_sigma). The seed&apos;s 15 N.m.s/rad on its 1.2416 kg.m2 (12.1 1/s) gives 24 deg of phase margin at the plant input (docs/margins.md)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="100000.0" start="2.5"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="pbc_D0_z" valueReference="94" description="Yaw damping D_0 / J (a 5 rad/s, 2-damped yaw loop with pbc_nu and pbc_sigma). The seed&apos;s 15 N.m.s/rad on its 2.4832 kg.m2 (6.04 1/s) gives 32 deg of phase margin in yaw (docs/margins.md)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" max="100000.0" start="0.5"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="43" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 65 66 67 68 69 70"/>
-      <Unknown index="44" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 65 66 67 68 69 70"/>
-      <Unknown index="45" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 65 66 67 68 69 70"/>
-      <Unknown index="46" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 65 66 67 68 69 70"/>
-      <Unknown index="47" dependencies="16 17 18 19 20 21 22 23 24 30 31 32 33 34 35 65 66 67"/>
-      <Unknown index="48" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 65 66 67 68"/>
-      <Unknown index="49" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 65 66 67 68 69 70"/>
-      <Unknown index="50" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 65 66 67 68 69 70"/>
-      <Unknown index="51" dependencies="16 17 18 19 20 21 22 23 24 28 30 31 32 33 34 35 65 66 67"/>
-      <Unknown index="52" dependencies="16 17 18 19 20 21 22 23 24 28 30 31 32 33 34 35 65 66 67"/>
+      <Unknown index="43" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71"/>
+      <Unknown index="44" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71"/>
+      <Unknown index="45" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71"/>
+      <Unknown index="46" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71"/>
+      <Unknown index="47" dependencies="16 17 18 19 20 21 22 23 24 30 31 32 33 34 35 66 67 68"/>
+      <Unknown index="48" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69"/>
+      <Unknown index="49" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71"/>
+      <Unknown index="50" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71"/>
+      <Unknown index="51" dependencies="16 17 18 19 20 21 22 23 24 28 30 31 32 33 34 35 66 67 68"/>
+      <Unknown index="52" dependencies="16 17 18 19 20 21 22 23 24 28 30 31 32 33 34 35 66 67 68"/>
       <Unknown index="53" dependencies="28"/>
       <Unknown index="54" dependencies="16 30"/>
       <Unknown index="55" dependencies="17 31"/>
       <Unknown index="56" dependencies="18 32"/>
-      <Unknown index="83" dependencies="65"/>
       <Unknown index="84" dependencies="66"/>
       <Unknown index="85" dependencies="67"/>
       <Unknown index="86" dependencies="68"/>
-      <Unknown index="87" dependencies="36 37 38 39 68 69 70"/>
-      <Unknown index="88" dependencies="36 37 38 39 68 69 70"/>
+      <Unknown index="87" dependencies="69"/>
+      <Unknown index="88" dependencies="36 37 38 39 69 70 71"/>
+      <Unknown index="89" dependencies="36 37 38 39 69 70 71"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="71" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 65 66 67 68 69 70"/>
-      <Unknown index="72" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 65 66 67 68 69 70"/>
-      <Unknown index="73" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 65 66 67 68 69 70"/>
-      <Unknown index="74" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 65 66 67 68 69 70"/>
-      <Unknown index="75" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 65 66 67 68 69 70"/>
-      <Unknown index="76" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 65 66 67 68 69 70"/>
-      <Unknown index="77" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 59 65 66 67 68 69 70"/>
-      <Unknown index="78" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 60 65 66 67 68 69 70"/>
-      <Unknown index="79" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 61 65 66 67 68 69 70"/>
-      <Unknown index="80" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 62 65 66 67 68 69 70"/>
-      <Unknown index="81" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 63 65 66 67 68 69 70"/>
-      <Unknown index="82" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 64 65 66 67 68 69 70"/>
+      <Unknown index="72" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71"/>
+      <Unknown index="73" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71"/>
+      <Unknown index="74" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71"/>
+      <Unknown index="75" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71"/>
+      <Unknown index="76" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71"/>
+      <Unknown index="77" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71"/>
+      <Unknown index="78" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 60 66 67 68 69 70 71"/>
+      <Unknown index="79" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 61 66 67 68 69 70 71"/>
+      <Unknown index="80" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 62 66 67 68 69 70 71"/>
+      <Unknown index="81" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 63 66 67 68 69 70 71"/>
+      <Unknown index="82" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 64 66 67 68 69 70 71"/>
+      <Unknown index="83" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 65 66 67 68 69 70 71"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="43" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 65 66 67 68 69 70 89 90 91 92 93 94"/>
-      <Unknown index="44" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 65 66 67 68 69 70 89 90 91 92 93 94"/>
-      <Unknown index="45" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 65 66 67 68 69 70 89 90 91 92 93 94"/>
-      <Unknown index="46" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 65 66 67 68 69 70 89 90 91 92 93 94"/>
-      <Unknown index="47" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 30 31 32 33 34 35 57 65 66 67 89 90"/>
-      <Unknown index="48" dependencies="3 4 5 6 7 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 65 66 67 68 89 90 91 92 93"/>
-      <Unknown index="49" dependencies="3 4 5 6 7 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 65 66 67 68 69 70 89 90 91 92 93 94"/>
-      <Unknown index="50" dependencies="3 4 5 6 7 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 65 66 67 68 69 70 89 90 91 92 93 94"/>
-      <Unknown index="51" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 28 30 31 32 33 34 35 57 65 66 67 89 90"/>
-      <Unknown index="52" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 28 30 31 32 33 34 35 57 65 66 67 89 90"/>
+      <Unknown index="43" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95"/>
+      <Unknown index="44" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95"/>
+      <Unknown index="45" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95"/>
+      <Unknown index="46" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95"/>
+      <Unknown index="47" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 30 31 32 33 34 35 57 66 67 68 90 91"/>
+      <Unknown index="48" dependencies="3 4 5 6 7 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 90 91 92 93 94"/>
+      <Unknown index="49" dependencies="3 4 5 6 7 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95"/>
+      <Unknown index="50" dependencies="3 4 5 6 7 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95"/>
+      <Unknown index="51" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 28 30 31 32 33 34 35 57 66 67 68 90 91"/>
+      <Unknown index="52" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 28 30 31 32 33 34 35 57 66 67 68 90 91"/>
       <Unknown index="53" dependencies="14 28"/>
       <Unknown index="54" dependencies="14 16 30"/>
       <Unknown index="55" dependencies="14 17 31"/>
       <Unknown index="56" dependencies="14 18 32"/>
-      <Unknown index="71" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 65 66 67 68 69 70 89 90 91 92 93 94"/>
-      <Unknown index="72" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 65 66 67 68 69 70 89 90 91 92 93 94"/>
-      <Unknown index="73" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 65 66 67 68 69 70 89 90 91 92 93 94"/>
-      <Unknown index="74" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 65 66 67 68 69 70 89 90 91 92 93 94"/>
-      <Unknown index="75" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 65 66 67 68 69 70 89 90 91 92 93 94"/>
-      <Unknown index="76" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 65 66 67 68 69 70 89 90 91 92 93 94"/>
-      <Unknown index="77" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 59 65 66 67 68 69 70 89 90 91 92 93 94"/>
-      <Unknown index="78" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 60 65 66 67 68 69 70 89 90 91 92 93 94"/>
-      <Unknown index="79" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 61 65 66 67 68 69 70 89 90 91 92 93 94"/>
-      <Unknown index="80" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 62 65 66 67 68 69 70 89 90 91 92 93 94"/>
-      <Unknown index="81" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 63 65 66 67 68 69 70 89 90 91 92 93 94"/>
-      <Unknown index="82" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 64 65 66 67 68 69 70 89 90 91 92 93 94"/>
-      <Unknown index="83" dependencies="14 57 65"/>
+      <Unknown index="72" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95"/>
+      <Unknown index="73" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95"/>
+      <Unknown index="74" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95"/>
+      <Unknown index="75" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95"/>
+      <Unknown index="76" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95"/>
+      <Unknown index="77" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95"/>
+      <Unknown index="78" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 60 66 67 68 69 70 71 90 91 92 93 94 95"/>
+      <Unknown index="79" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 61 66 67 68 69 70 71 90 91 92 93 94 95"/>
+      <Unknown index="80" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 62 66 67 68 69 70 71 90 91 92 93 94 95"/>
+      <Unknown index="81" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 59 63 66 67 68 69 70 71 90 91 92 93 94 95"/>
+      <Unknown index="82" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 59 64 66 67 68 69 70 71 90 91 92 93 94 95"/>
+      <Unknown index="83" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 59 65 66 67 68 69 70 71 90 91 92 93 94 95"/>
       <Unknown index="84" dependencies="14 57 66"/>
       <Unknown index="85" dependencies="14 57 67"/>
       <Unknown index="86" dependencies="14 57 68"/>
-      <Unknown index="87" dependencies="14 36 37 38 39 57 68 69 70"/>
-      <Unknown index="88" dependencies="14 36 37 38 39 57 68 69 70"/>
+      <Unknown index="87" dependencies="14 57 69"/>
+      <Unknown index="88" dependencies="14 36 37 38 39 57 69 70 71"/>
+      <Unknown index="89" dependencies="14 36 37 38 39 57 69 70 71"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="CascadeTracker" instantiationToken="{00850d6f-40cc-224f-fbee-eb8f00eade90}" description="Tracking law: seed 000&apos;s cascade (heading-frame position PD, altitude PID with anti-windup, attitude and yaw PDs, priority mixer) on the tracking family&apos;s interface, with seed 001&apos;s wrench estimator switchable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="CascadeTracker" instantiationToken="{c9d21c20-a0a3-0183-df4d-189683ebacea}" description="Tracking law: seed 000&apos;s cascade (heading-frame position PD, altitude PID with anti-windup, attitude and yaw PDs, priority mixer) on the tracking family&apos;s interface, with seed 001&apos;s wrench estimator switchable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="CascadeTracker" needsCompletedIntegratorStep="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>
   <CoSimulation modelIdentifier="CascadeTracker" canHandleVariableCommunicationStepSize="true" hasEventMode="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>
   <UnitDefinitions>
@@ -140,119 +140,120 @@
     <Float64 name="error_y" valueReference="54" description="Position error ref_y - y" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="error_z" valueReference="55" description="Position error ref_z - z" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Boolean name="wrench_estimator" valueReference="56" description="Seed 001&apos;s momentum-based external-wrench estimator (order r = 2): on, the law cancels the estimated force and torque; off, its states hold and the estimates read 0" causality="parameter" variability="fixed" initial="exact" start="false"/>
-    <Float64 name="est_c0" valueReference="57" description="Pole c0 of the estimator&apos;s G(s) = c0^r / (s + c0)^r (the seed&apos;s 10, with k0 = c0): a constant wrench is estimated to 5 % in 4.74 / c0 s, 0.47 s at the default; est_c0 x sample_period must not exceed 1" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="1e-6" max="100000.0" start="10.0"/>
-    <Float64 name="est_momentum_x" valueReference="58" description="Wrench estimator state, x component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact" unit="N.s" start="0.0"/>
-    <Float64 name="est_momentum_y" valueReference="59" description="Wrench estimator state, y component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact" unit="N.s" start="0.0"/>
-    <Float64 name="est_momentum_z" valueReference="60" description="Wrench estimator state, z component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact" unit="N.s" start="0.0"/>
-    <Float64 name="est_momentum_roll" valueReference="61" description="Wrench estimator state, roll component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact" unit="N.m.s" start="0.0"/>
-    <Float64 name="est_momentum_pitch" valueReference="62" description="Wrench estimator state, pitch component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact" unit="N.m.s" start="0.0"/>
-    <Float64 name="est_momentum_yaw" valueReference="63" description="Wrench estimator state, yaw component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact" unit="N.m.s" start="0.0"/>
-    <Float64 name="est_gamma2_x" valueReference="64" description="Wrench estimator state, x component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact" unit="N" start="0.0"/>
-    <Float64 name="est_gamma2_y" valueReference="65" description="Wrench estimator state, y component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact" unit="N" start="0.0"/>
-    <Float64 name="est_gamma2_z" valueReference="66" description="Wrench estimator state, z component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact" unit="N" start="0.0"/>
-    <Float64 name="est_gamma2_roll" valueReference="67" description="Wrench estimator state, roll component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact" unit="N.m" start="0.0"/>
-    <Float64 name="est_gamma2_pitch" valueReference="68" description="Wrench estimator state, pitch component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact" unit="N.m" start="0.0"/>
-    <Float64 name="est_gamma2_yaw" valueReference="69" description="Wrench estimator state, yaw component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact" unit="N.m" start="0.0"/>
-    <Float64 name="der(est_momentum_x)" valueReference="70" description="Time derivative of est_momentum_x" causality="local" variability="continuous" initial="calculated" unit="N" derivative="58"/>
-    <Float64 name="der(est_momentum_y)" valueReference="71" description="Time derivative of est_momentum_y" causality="local" variability="continuous" initial="calculated" unit="N" derivative="59"/>
-    <Float64 name="der(est_momentum_z)" valueReference="72" description="Time derivative of est_momentum_z" causality="local" variability="continuous" initial="calculated" unit="N" derivative="60"/>
-    <Float64 name="der(est_momentum_roll)" valueReference="73" description="Time derivative of est_momentum_roll" causality="local" variability="continuous" initial="calculated" unit="N.m" derivative="61"/>
-    <Float64 name="der(est_momentum_pitch)" valueReference="74" description="Time derivative of est_momentum_pitch" causality="local" variability="continuous" initial="calculated" unit="N.m" derivative="62"/>
-    <Float64 name="der(est_momentum_yaw)" valueReference="75" description="Time derivative of est_momentum_yaw" causality="local" variability="continuous" initial="calculated" unit="N.m" derivative="63"/>
-    <Float64 name="der(est_gamma2_x)" valueReference="76" description="Time derivative of est_gamma2_x" causality="local" variability="continuous" initial="calculated" unit="N/s" derivative="64"/>
-    <Float64 name="der(est_gamma2_y)" valueReference="77" description="Time derivative of est_gamma2_y" causality="local" variability="continuous" initial="calculated" unit="N/s" derivative="65"/>
-    <Float64 name="der(est_gamma2_z)" valueReference="78" description="Time derivative of est_gamma2_z" causality="local" variability="continuous" initial="calculated" unit="N/s" derivative="66"/>
-    <Float64 name="der(est_gamma2_roll)" valueReference="79" description="Time derivative of est_gamma2_roll" causality="local" variability="continuous" initial="calculated" unit="N.m/s" derivative="67"/>
-    <Float64 name="der(est_gamma2_pitch)" valueReference="80" description="Time derivative of est_gamma2_pitch" causality="local" variability="continuous" initial="calculated" unit="N.m/s" derivative="68"/>
-    <Float64 name="der(est_gamma2_yaw)" valueReference="81" description="Time derivative of est_gamma2_yaw" causality="local" variability="continuous" initial="calculated" unit="N.m/s" derivative="69"/>
-    <Float64 name="est_force_x" valueReference="82" description="Estimated external force, world x (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="est_force_y" valueReference="83" description="Estimated external force, world y (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="est_force_z" valueReference="84" description="Estimated external force, world z (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="est_torque_x" valueReference="85" description="Estimated external torque, body x (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="est_torque_y" valueReference="86" description="Estimated external torque, body y (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="est_torque_z" valueReference="87" description="Estimated external torque, body z (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="kp_z" valueReference="88" description="Altitude P gain [m/s^2 per m]: with kd_z a 3 rad/s, 0.9-damped vertical loop" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="10000.0" start="9.0"/>
-    <Float64 name="ki_z" valueReference="89" description="Altitude I gain [m/s^2 per m s]: removes the hover thrust error" causality="parameter" variability="fixed" initial="exact" unit="1/s3" min="0.0" max="10000.0" start="2.0"/>
-    <Float64 name="kd_z" valueReference="90" description="Altitude D gain [m/s^2 per m/s] on the vertical velocity" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="5.4"/>
-    <Float64 name="integral_limit" valueReference="91" description="Anti-windup: bound of the altitude integral" causality="parameter" variability="fixed" initial="exact" unit="m.s" min="0.0" max="10000.0" start="2.0"/>
-    <Float64 name="kp_xy" valueReference="92" description="Horizontal P gain: a 1.5 rad/s outer loop, well below the attitude loop" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="10000.0" start="2.25"/>
-    <Float64 name="kd_xy" valueReference="93" description="Horizontal D gain on the velocity error (0.9 damping)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="2.7"/>
-    <Float64 name="max_tilt" valueReference="94" description="Tilt limit of the desired roll and pitch (20 deg)" causality="parameter" variability="fixed" initial="exact" unit="rad" min="0.0" max="1.2" start="0.35"/>
-    <Float64 name="error_max" valueReference="95" description="Bound of the horizontal position error before the avoidance force is added (lets the field outweigh a distant setpoint)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="1000.0" start="2.0"/>
-    <Float64 name="kp_att" valueReference="96" description="Roll/pitch P gain [rad/s^2 per rad]: a 12 rad/s inner loop" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="150.0"/>
-    <Float64 name="kd_att" valueReference="97" description="Roll/pitch D gain on the body rate (0.8 damping)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="100000.0" start="20.0"/>
-    <Float64 name="kp_yaw" valueReference="98" description="Yaw P gain on the wrapped heading error" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="9.0"/>
-    <Float64 name="kd_yaw" valueReference="99" description="Yaw D gain on the yaw rate error" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="100000.0" start="6.0"/>
-    <Float64 name="yaw_accel_max" valueReference="100" description="Bound of the yaw acceleration the heading PD asks for [rad/s^2]: 4 rad/s^2 is 0.22 N.m on the Iris, a quarter of its yaw authority at hover, so a sharp turn of the heading does not run rotors at their limit" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="4.0"/>
-    <Float64 name="altitude_integral" valueReference="101" description="State: integral of the altitude error" causality="local" variability="continuous" initial="exact" unit="m.s" start="0.0"/>
-    <Float64 name="der(altitude_integral)" valueReference="102" description="Altitude error (anti-windup applied)" causality="local" variability="continuous" initial="calculated" unit="m" derivative="101"/>
+    <Float64 name="est_c0" valueReference="57" description="Pole c0 of the force estimate&apos;s G(s) = c0^r / (s + c0)^r (the seed&apos;s 10, with k0 = c0): a constant force is estimated to 5 % in 4.74 / c0 s, 0.47 s at the default; est_c0 x sample_period must not exceed 1" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="1e-6" max="100000.0" start="10.0"/>
+    <Float64 name="est_c0_torque" valueReference="58" description="Pole of the torque estimate&apos;s G(s) (the seed uses c0 for both): 7 keeps the attitude loops&apos; phase margin &gt;= 45 deg with the cascade&apos;s 20 rad/s crossover (43.0 deg at 10); a constant torque is estimated to 5 % in 4.74 / est_c0_torque s, 0.68 s at the default; est_c0_torque x sample_period must not exceed 1" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="1e-6" max="100000.0" start="7.0"/>
+    <Float64 name="est_momentum_x" valueReference="59" description="Wrench estimator state, x component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact" unit="N.s" start="0.0"/>
+    <Float64 name="est_momentum_y" valueReference="60" description="Wrench estimator state, y component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact" unit="N.s" start="0.0"/>
+    <Float64 name="est_momentum_z" valueReference="61" description="Wrench estimator state, z component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact" unit="N.s" start="0.0"/>
+    <Float64 name="est_momentum_roll" valueReference="62" description="Wrench estimator state, roll component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact" unit="N.m.s" start="0.0"/>
+    <Float64 name="est_momentum_pitch" valueReference="63" description="Wrench estimator state, pitch component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact" unit="N.m.s" start="0.0"/>
+    <Float64 name="est_momentum_yaw" valueReference="64" description="Wrench estimator state, yaw component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact" unit="N.m.s" start="0.0"/>
+    <Float64 name="est_gamma2_x" valueReference="65" description="Wrench estimator state, x component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact" unit="N" start="0.0"/>
+    <Float64 name="est_gamma2_y" valueReference="66" description="Wrench estimator state, y component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact" unit="N" start="0.0"/>
+    <Float64 name="est_gamma2_z" valueReference="67" description="Wrench estimator state, z component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact" unit="N" start="0.0"/>
+    <Float64 name="est_gamma2_roll" valueReference="68" description="Wrench estimator state, roll component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact" unit="N.m" start="0.0"/>
+    <Float64 name="est_gamma2_pitch" valueReference="69" description="Wrench estimator state, pitch component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact" unit="N.m" start="0.0"/>
+    <Float64 name="est_gamma2_yaw" valueReference="70" description="Wrench estimator state, yaw component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact" unit="N.m" start="0.0"/>
+    <Float64 name="der(est_momentum_x)" valueReference="71" description="Time derivative of est_momentum_x" causality="local" variability="continuous" initial="calculated" unit="N" derivative="59"/>
+    <Float64 name="der(est_momentum_y)" valueReference="72" description="Time derivative of est_momentum_y" causality="local" variability="continuous" initial="calculated" unit="N" derivative="60"/>
+    <Float64 name="der(est_momentum_z)" valueReference="73" description="Time derivative of est_momentum_z" causality="local" variability="continuous" initial="calculated" unit="N" derivative="61"/>
+    <Float64 name="der(est_momentum_roll)" valueReference="74" description="Time derivative of est_momentum_roll" causality="local" variability="continuous" initial="calculated" unit="N.m" derivative="62"/>
+    <Float64 name="der(est_momentum_pitch)" valueReference="75" description="Time derivative of est_momentum_pitch" causality="local" variability="continuous" initial="calculated" unit="N.m" derivative="63"/>
+    <Float64 name="der(est_momentum_yaw)" valueReference="76" description="Time derivative of est_momentum_yaw" causality="local" variability="continuous" initial="calculated" unit="N.m" derivative="64"/>
+    <Float64 name="der(est_gamma2_x)" valueReference="77" description="Time derivative of est_gamma2_x" causality="local" variability="continuous" initial="calculated" unit="N/s" derivative="65"/>
+    <Float64 name="der(est_gamma2_y)" valueReference="78" description="Time derivative of est_gamma2_y" causality="local" variability="continuous" initial="calculated" unit="N/s" derivative="66"/>
+    <Float64 name="der(est_gamma2_z)" valueReference="79" description="Time derivative of est_gamma2_z" causality="local" variability="continuous" initial="calculated" unit="N/s" derivative="67"/>
+    <Float64 name="der(est_gamma2_roll)" valueReference="80" description="Time derivative of est_gamma2_roll" causality="local" variability="continuous" initial="calculated" unit="N.m/s" derivative="68"/>
+    <Float64 name="der(est_gamma2_pitch)" valueReference="81" description="Time derivative of est_gamma2_pitch" causality="local" variability="continuous" initial="calculated" unit="N.m/s" derivative="69"/>
+    <Float64 name="der(est_gamma2_yaw)" valueReference="82" description="Time derivative of est_gamma2_yaw" causality="local" variability="continuous" initial="calculated" unit="N.m/s" derivative="70"/>
+    <Float64 name="est_force_x" valueReference="83" description="Estimated external force, world x (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="est_force_y" valueReference="84" description="Estimated external force, world y (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="est_force_z" valueReference="85" description="Estimated external force, world z (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="est_torque_x" valueReference="86" description="Estimated external torque, body x (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="est_torque_y" valueReference="87" description="Estimated external torque, body y (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="est_torque_z" valueReference="88" description="Estimated external torque, body z (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="kp_z" valueReference="89" description="Altitude P gain [m/s^2 per m]: with kd_z a 3 rad/s, 0.9-damped vertical loop" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="10000.0" start="9.0"/>
+    <Float64 name="ki_z" valueReference="90" description="Altitude I gain [m/s^2 per m s]: removes the hover thrust error" causality="parameter" variability="fixed" initial="exact" unit="1/s3" min="0.0" max="10000.0" start="2.0"/>
+    <Float64 name="kd_z" valueReference="91" description="Altitude D gain [m/s^2 per m/s] on the vertical velocity" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="5.4"/>
+    <Float64 name="integral_limit" valueReference="92" description="Anti-windup: bound of the altitude integral" causality="parameter" variability="fixed" initial="exact" unit="m.s" min="0.0" max="10000.0" start="2.0"/>
+    <Float64 name="kp_xy" valueReference="93" description="Horizontal P gain: a 1.5 rad/s outer loop, well below the attitude loop" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="10000.0" start="2.25"/>
+    <Float64 name="kd_xy" valueReference="94" description="Horizontal D gain on the velocity error (0.9 damping)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="2.7"/>
+    <Float64 name="max_tilt" valueReference="95" description="Tilt limit of the desired roll and pitch (20 deg)" causality="parameter" variability="fixed" initial="exact" unit="rad" min="0.0" max="1.2" start="0.35"/>
+    <Float64 name="error_max" valueReference="96" description="Bound of the horizontal position error before the avoidance force is added (lets the field outweigh a distant setpoint)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="1000.0" start="2.0"/>
+    <Float64 name="kp_att" valueReference="97" description="Roll/pitch P gain [rad/s^2 per rad]: a 12 rad/s inner loop" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="150.0"/>
+    <Float64 name="kd_att" valueReference="98" description="Roll/pitch D gain on the body rate (0.8 damping)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="100000.0" start="20.0"/>
+    <Float64 name="kp_yaw" valueReference="99" description="Yaw P gain on the wrapped heading error" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="9.0"/>
+    <Float64 name="kd_yaw" valueReference="100" description="Yaw D gain on the yaw rate error" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="100000.0" start="6.0"/>
+    <Float64 name="yaw_accel_max" valueReference="101" description="Bound of the yaw acceleration the heading PD asks for [rad/s^2]: 4 rad/s^2 is 0.22 N.m on the Iris, a quarter of its yaw authority at hover, so a sharp turn of the heading does not run rotors at their limit" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="4.0"/>
+    <Float64 name="altitude_integral" valueReference="102" description="State: integral of the altitude error" causality="local" variability="continuous" initial="exact" unit="m.s" start="0.0"/>
+    <Float64 name="der(altitude_integral)" valueReference="103" description="Altitude error (anti-windup applied)" causality="local" variability="continuous" initial="calculated" unit="m" derivative="102"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="42" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 101"/>
-    <Output valueReference="43" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 101"/>
-    <Output valueReference="44" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 101"/>
-    <Output valueReference="45" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 101"/>
-    <Output valueReference="46" dependencies="17 31 34 35 36 37 38 66 101"/>
-    <Output valueReference="47" dependencies="15 16 18 19 21 22 29 30 32 33 35 36 37 38 39 64 65 66 67"/>
-    <Output valueReference="48" dependencies="15 16 18 19 21 22 29 30 32 33 35 36 37 38 40 64 65 66 67 68 69"/>
-    <Output valueReference="49" dependencies="27 28 35 36 37 38 41 67 68 69"/>
-    <Output valueReference="50" dependencies="15 16 18 19 21 22 29 30 32 33 35 36 37 38 64 65 66"/>
-    <Output valueReference="51" dependencies="15 16 18 19 21 22 29 30 32 33 35 36 37 38 64 65 66"/>
+    <Output valueReference="42" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 102"/>
+    <Output valueReference="43" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 102"/>
+    <Output valueReference="44" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 102"/>
+    <Output valueReference="45" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 102"/>
+    <Output valueReference="46" dependencies="17 31 34 35 36 37 38 67 102"/>
+    <Output valueReference="47" dependencies="15 16 18 19 21 22 29 30 32 33 35 36 37 38 39 65 66 67 68"/>
+    <Output valueReference="48" dependencies="15 16 18 19 21 22 29 30 32 33 35 36 37 38 40 65 66 67 68 69 70"/>
+    <Output valueReference="49" dependencies="27 28 35 36 37 38 41 68 69 70"/>
+    <Output valueReference="50" dependencies="15 16 18 19 21 22 29 30 32 33 35 36 37 38 65 66 67"/>
+    <Output valueReference="51" dependencies="15 16 18 19 21 22 29 30 32 33 35 36 37 38 65 66 67"/>
     <Output valueReference="52" dependencies="27"/>
     <Output valueReference="53" dependencies="15 29"/>
     <Output valueReference="54" dependencies="16 30"/>
     <Output valueReference="55" dependencies="17 31"/>
-    <Output valueReference="82" dependencies="64"/>
     <Output valueReference="83" dependencies="65"/>
     <Output valueReference="84" dependencies="66"/>
     <Output valueReference="85" dependencies="67"/>
-    <Output valueReference="86" dependencies="35 36 37 38 67 68 69"/>
-    <Output valueReference="87" dependencies="35 36 37 38 67 68 69"/>
-    <ContinuousStateDerivative valueReference="70" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 101"/>
-    <ContinuousStateDerivative valueReference="71" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 101"/>
-    <ContinuousStateDerivative valueReference="72" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 101"/>
-    <ContinuousStateDerivative valueReference="73" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 101"/>
-    <ContinuousStateDerivative valueReference="74" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 101"/>
-    <ContinuousStateDerivative valueReference="75" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 101"/>
-    <ContinuousStateDerivative valueReference="76" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 58 64 65 66 67 68 69 101"/>
-    <ContinuousStateDerivative valueReference="77" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 59 64 65 66 67 68 69 101"/>
-    <ContinuousStateDerivative valueReference="78" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 60 64 65 66 67 68 69 101"/>
-    <ContinuousStateDerivative valueReference="79" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 61 64 65 66 67 68 69 101"/>
-    <ContinuousStateDerivative valueReference="80" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 62 64 65 66 67 68 69 101"/>
-    <ContinuousStateDerivative valueReference="81" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 63 64 65 66 67 68 69 101"/>
-    <ContinuousStateDerivative valueReference="102" dependencies="17 31 34 35 36 37 38 66 101"/>
-    <InitialUnknown valueReference="42" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
-    <InitialUnknown valueReference="43" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
-    <InitialUnknown valueReference="44" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
-    <InitialUnknown valueReference="45" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
-    <InitialUnknown valueReference="46" dependencies="2 3 8 10 11 13 17 31 34 35 36 37 38 56 66 88 89 90 101"/>
-    <InitialUnknown valueReference="47" dependencies="2 3 4 13 15 16 18 19 21 22 29 30 32 33 35 36 37 38 39 56 64 65 66 67 92 93 94 95 96 97"/>
-    <InitialUnknown valueReference="48" dependencies="2 3 5 13 15 16 18 19 21 22 29 30 32 33 35 36 37 38 40 56 64 65 66 67 68 69 92 93 94 95 96 97"/>
-    <InitialUnknown valueReference="49" dependencies="6 13 27 28 35 36 37 38 41 56 67 68 69 98 99 100"/>
-    <InitialUnknown valueReference="50" dependencies="2 3 13 15 16 18 19 21 22 29 30 32 33 35 36 37 38 56 64 65 66 92 93 94 95"/>
-    <InitialUnknown valueReference="51" dependencies="2 3 13 15 16 18 19 21 22 29 30 32 33 35 36 37 38 56 64 65 66 92 93 94 95"/>
+    <Output valueReference="86" dependencies="68"/>
+    <Output valueReference="87" dependencies="35 36 37 38 68 69 70"/>
+    <Output valueReference="88" dependencies="35 36 37 38 68 69 70"/>
+    <ContinuousStateDerivative valueReference="71" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 102"/>
+    <ContinuousStateDerivative valueReference="72" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 102"/>
+    <ContinuousStateDerivative valueReference="73" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 102"/>
+    <ContinuousStateDerivative valueReference="74" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 102"/>
+    <ContinuousStateDerivative valueReference="75" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 102"/>
+    <ContinuousStateDerivative valueReference="76" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 102"/>
+    <ContinuousStateDerivative valueReference="77" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 59 65 66 67 68 69 70 102"/>
+    <ContinuousStateDerivative valueReference="78" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 60 65 66 67 68 69 70 102"/>
+    <ContinuousStateDerivative valueReference="79" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 61 65 66 67 68 69 70 102"/>
+    <ContinuousStateDerivative valueReference="80" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 62 65 66 67 68 69 70 102"/>
+    <ContinuousStateDerivative valueReference="81" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 63 65 66 67 68 69 70 102"/>
+    <ContinuousStateDerivative valueReference="82" dependencies="15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 70 102"/>
+    <ContinuousStateDerivative valueReference="103" dependencies="17 31 34 35 36 37 38 67 102"/>
+    <InitialUnknown valueReference="42" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 93 94 95 96 97 98 99 100 101 102"/>
+    <InitialUnknown valueReference="43" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 93 94 95 96 97 98 99 100 101 102"/>
+    <InitialUnknown valueReference="44" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 93 94 95 96 97 98 99 100 101 102"/>
+    <InitialUnknown valueReference="45" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 93 94 95 96 97 98 99 100 101 102"/>
+    <InitialUnknown valueReference="46" dependencies="2 3 8 10 11 13 17 31 34 35 36 37 38 56 67 89 90 91 102"/>
+    <InitialUnknown valueReference="47" dependencies="2 3 4 13 15 16 18 19 21 22 29 30 32 33 35 36 37 38 39 56 65 66 67 68 93 94 95 96 97 98"/>
+    <InitialUnknown valueReference="48" dependencies="2 3 5 13 15 16 18 19 21 22 29 30 32 33 35 36 37 38 40 56 65 66 67 68 69 70 93 94 95 96 97 98"/>
+    <InitialUnknown valueReference="49" dependencies="6 13 27 28 35 36 37 38 41 56 68 69 70 99 100 101"/>
+    <InitialUnknown valueReference="50" dependencies="2 3 13 15 16 18 19 21 22 29 30 32 33 35 36 37 38 56 65 66 67 93 94 95 96"/>
+    <InitialUnknown valueReference="51" dependencies="2 3 13 15 16 18 19 21 22 29 30 32 33 35 36 37 38 56 65 66 67 93 94 95 96"/>
     <InitialUnknown valueReference="52" dependencies="13 27"/>
     <InitialUnknown valueReference="53" dependencies="13 15 29"/>
     <InitialUnknown valueReference="54" dependencies="13 16 30"/>
     <InitialUnknown valueReference="55" dependencies="13 17 31"/>
-    <InitialUnknown valueReference="70" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
-    <InitialUnknown valueReference="71" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
-    <InitialUnknown valueReference="72" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
-    <InitialUnknown valueReference="73" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
-    <InitialUnknown valueReference="74" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
-    <InitialUnknown valueReference="75" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
-    <InitialUnknown valueReference="76" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 58 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
-    <InitialUnknown valueReference="77" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 59 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
-    <InitialUnknown valueReference="78" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 60 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
-    <InitialUnknown valueReference="79" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 61 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
-    <InitialUnknown valueReference="80" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 62 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
-    <InitialUnknown valueReference="81" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 63 64 65 66 67 68 69 88 89 90 92 93 94 95 96 97 98 99 100 101"/>
-    <InitialUnknown valueReference="82" dependencies="13 56 64"/>
+    <InitialUnknown valueReference="71" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 93 94 95 96 97 98 99 100 101 102"/>
+    <InitialUnknown valueReference="72" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 93 94 95 96 97 98 99 100 101 102"/>
+    <InitialUnknown valueReference="73" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 93 94 95 96 97 98 99 100 101 102"/>
+    <InitialUnknown valueReference="74" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 93 94 95 96 97 98 99 100 101 102"/>
+    <InitialUnknown valueReference="75" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 93 94 95 96 97 98 99 100 101 102"/>
+    <InitialUnknown valueReference="76" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 93 94 95 96 97 98 99 100 101 102"/>
+    <InitialUnknown valueReference="77" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 59 65 66 67 68 69 70 89 90 91 93 94 95 96 97 98 99 100 101 102"/>
+    <InitialUnknown valueReference="78" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 60 65 66 67 68 69 70 89 90 91 93 94 95 96 97 98 99 100 101 102"/>
+    <InitialUnknown valueReference="79" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 61 65 66 67 68 69 70 89 90 91 93 94 95 96 97 98 99 100 101 102"/>
+    <InitialUnknown valueReference="80" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 58 62 65 66 67 68 69 70 89 90 91 93 94 95 96 97 98 99 100 101 102"/>
+    <InitialUnknown valueReference="81" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 58 63 65 66 67 68 69 70 89 90 91 93 94 95 96 97 98 99 100 101 102"/>
+    <InitialUnknown valueReference="82" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 21 22 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 58 64 65 66 67 68 69 70 89 90 91 93 94 95 96 97 98 99 100 101 102"/>
     <InitialUnknown valueReference="83" dependencies="13 56 65"/>
     <InitialUnknown valueReference="84" dependencies="13 56 66"/>
     <InitialUnknown valueReference="85" dependencies="13 56 67"/>
-    <InitialUnknown valueReference="86" dependencies="13 35 36 37 38 56 67 68 69"/>
-    <InitialUnknown valueReference="87" dependencies="13 35 36 37 38 56 67 68 69"/>
-    <InitialUnknown valueReference="102" dependencies="2 3 8 10 11 13 17 31 34 35 36 37 38 56 66 88 89 90 91 101"/>
+    <InitialUnknown valueReference="86" dependencies="13 56 68"/>
+    <InitialUnknown valueReference="87" dependencies="13 35 36 37 38 56 68 69 70"/>
+    <InitialUnknown valueReference="88" dependencies="13 35 36 37 38 56 68 69 70"/>
+    <InitialUnknown valueReference="103" dependencies="2 3 8 10 11 13 17 31 34 35 36 37 38 56 67 89 90 91 92 102"/>
   </ModelStructure>
 </fmiModelDescription>

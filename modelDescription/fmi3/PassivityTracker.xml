@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="PassivityTracker" instantiationToken="{9b9f1505-f96c-823a-bbfb-49ffcce5bca7}" description="Tracking law: seed 001&apos;s passivity-based control (outer PD with feed-forward, an inner loop shaping the Euler-angle dynamics without cancelling them; the seed&apos;s gains) on the tracking family&apos;s interface, with seed 001&apos;s wrench estimator switchable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="PassivityTracker" instantiationToken="{faf7b5b2-e915-e5d7-3e12-106e1611e336}" description="Tracking law: seed 001&apos;s passivity-based control (outer PD with feed-forward, an inner loop shaping the Euler-angle dynamics without cancelling them; the seed&apos;s gains) on the tracking family&apos;s interface, with seed 001&apos;s wrench estimator switchable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="PassivityTracker" needsCompletedIntegratorStep="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>
   <CoSimulation modelIdentifier="PassivityTracker" canHandleVariableCommunicationStepSize="true" hasEventMode="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>
   <UnitDefinitions>
@@ -134,108 +134,109 @@
     <Float64 name="error_y" valueReference="54" description="Position error ref_y - y" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="error_z" valueReference="55" description="Position error ref_z - z" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Boolean name="wrench_estimator" valueReference="56" description="Seed 001&apos;s momentum-based external-wrench estimator (order r = 2): on, the law cancels the estimated force and torque; off, its states hold and the estimates read 0" causality="parameter" variability="fixed" initial="exact" start="false"/>
-    <Float64 name="est_c0" valueReference="57" description="Pole c0 of the estimator&apos;s G(s) = c0^r / (s + c0)^r (the seed&apos;s 10, with k0 = c0): a constant wrench is estimated to 5 % in 4.74 / c0 s, 0.47 s at the default; est_c0 x sample_period must not exceed 1" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="1e-6" max="100000.0" start="10.0"/>
-    <Float64 name="est_momentum_x" valueReference="58" description="Wrench estimator state, x component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact" unit="N.s" start="0.0"/>
-    <Float64 name="est_momentum_y" valueReference="59" description="Wrench estimator state, y component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact" unit="N.s" start="0.0"/>
-    <Float64 name="est_momentum_z" valueReference="60" description="Wrench estimator state, z component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact" unit="N.s" start="0.0"/>
-    <Float64 name="est_momentum_roll" valueReference="61" description="Wrench estimator state, roll component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact" unit="N.m.s" start="0.0"/>
-    <Float64 name="est_momentum_pitch" valueReference="62" description="Wrench estimator state, pitch component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact" unit="N.m.s" start="0.0"/>
-    <Float64 name="est_momentum_yaw" valueReference="63" description="Wrench estimator state, yaw component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact" unit="N.m.s" start="0.0"/>
-    <Float64 name="est_gamma2_x" valueReference="64" description="Wrench estimator state, x component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact" unit="N" start="0.0"/>
-    <Float64 name="est_gamma2_y" valueReference="65" description="Wrench estimator state, y component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact" unit="N" start="0.0"/>
-    <Float64 name="est_gamma2_z" valueReference="66" description="Wrench estimator state, z component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact" unit="N" start="0.0"/>
-    <Float64 name="est_gamma2_roll" valueReference="67" description="Wrench estimator state, roll component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact" unit="N.m" start="0.0"/>
-    <Float64 name="est_gamma2_pitch" valueReference="68" description="Wrench estimator state, pitch component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact" unit="N.m" start="0.0"/>
-    <Float64 name="est_gamma2_yaw" valueReference="69" description="Wrench estimator state, yaw component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact" unit="N.m" start="0.0"/>
-    <Float64 name="der(est_momentum_x)" valueReference="70" description="Time derivative of est_momentum_x" causality="local" variability="continuous" initial="calculated" unit="N" derivative="58"/>
-    <Float64 name="der(est_momentum_y)" valueReference="71" description="Time derivative of est_momentum_y" causality="local" variability="continuous" initial="calculated" unit="N" derivative="59"/>
-    <Float64 name="der(est_momentum_z)" valueReference="72" description="Time derivative of est_momentum_z" causality="local" variability="continuous" initial="calculated" unit="N" derivative="60"/>
-    <Float64 name="der(est_momentum_roll)" valueReference="73" description="Time derivative of est_momentum_roll" causality="local" variability="continuous" initial="calculated" unit="N.m" derivative="61"/>
-    <Float64 name="der(est_momentum_pitch)" valueReference="74" description="Time derivative of est_momentum_pitch" causality="local" variability="continuous" initial="calculated" unit="N.m" derivative="62"/>
-    <Float64 name="der(est_momentum_yaw)" valueReference="75" description="Time derivative of est_momentum_yaw" causality="local" variability="continuous" initial="calculated" unit="N.m" derivative="63"/>
-    <Float64 name="der(est_gamma2_x)" valueReference="76" description="Time derivative of est_gamma2_x" causality="local" variability="continuous" initial="calculated" unit="N/s" derivative="64"/>
-    <Float64 name="der(est_gamma2_y)" valueReference="77" description="Time derivative of est_gamma2_y" causality="local" variability="continuous" initial="calculated" unit="N/s" derivative="65"/>
-    <Float64 name="der(est_gamma2_z)" valueReference="78" description="Time derivative of est_gamma2_z" causality="local" variability="continuous" initial="calculated" unit="N/s" derivative="66"/>
-    <Float64 name="der(est_gamma2_roll)" valueReference="79" description="Time derivative of est_gamma2_roll" causality="local" variability="continuous" initial="calculated" unit="N.m/s" derivative="67"/>
-    <Float64 name="der(est_gamma2_pitch)" valueReference="80" description="Time derivative of est_gamma2_pitch" causality="local" variability="continuous" initial="calculated" unit="N.m/s" derivative="68"/>
-    <Float64 name="der(est_gamma2_yaw)" valueReference="81" description="Time derivative of est_gamma2_yaw" causality="local" variability="continuous" initial="calculated" unit="N.m/s" derivative="69"/>
-    <Float64 name="est_force_x" valueReference="82" description="Estimated external force, world x (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="est_force_y" valueReference="83" description="Estimated external force, world y (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="est_force_z" valueReference="84" description="Estimated external force, world z (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="est_torque_x" valueReference="85" description="Estimated external torque, body x (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="est_torque_y" valueReference="86" description="Estimated external torque, body y (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="est_torque_z" valueReference="87" description="Estimated external torque, body z (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="pbc_kp" valueReference="88" description="Position gain K_p (the seed&apos;s 1.5 I)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="10000.0" start="1.5"/>
-    <Float64 name="pbc_kd" valueReference="89" description="Velocity gain K_D (0.82 damping with pbc_kp). The seed&apos;s I (0.41 damping) leaves 41.9 deg of phase margin in the position loops with the wrench estimator on (docs/margins.md)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="2.0"/>
-    <Float64 name="pbc_sigma" valueReference="90" description="Coupling sigma of eta_dot_r and v_eta (the seed&apos;s 25); K_0 = sigma D_0" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="25.0"/>
-    <Float64 name="pbc_nu" valueReference="91" description="Coupling nu of eta_ddot_r: the angular loop&apos;s damping is nu + D_0 and its stiffness 2 sigma D_0. The seed&apos;s 10 with its D_0 is a 25 rad/s, 0.45-damped roll loop with 24 deg of phase margin at the plant input; 20 with pbc_D0_xy = 2.5 is 11 rad/s, 1.0-damped (&gt;= 48 deg, docs/margins.md)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="20.0"/>
-    <Float64 name="pbc_D0_xy" valueReference="92" description="Roll/pitch damping D_0 / J (K_0 / J = 62.5 1/s2 with pbc_sigma). The seed&apos;s 15 N.m.s/rad on its 1.2416 kg.m2 (12.1 1/s) gives 24 deg of phase margin at the plant input (docs/margins.md)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="100000.0" start="2.5"/>
-    <Float64 name="pbc_D0_z" valueReference="93" description="Yaw damping D_0 / J (a 5 rad/s, 2-damped yaw loop with pbc_nu and pbc_sigma). The seed&apos;s 15 N.m.s/rad on its 2.4832 kg.m2 (6.04 1/s) gives 32 deg of phase margin in yaw (docs/margins.md)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="100000.0" start="0.5"/>
+    <Float64 name="est_c0" valueReference="57" description="Pole c0 of the force estimate&apos;s G(s) = c0^r / (s + c0)^r (the seed&apos;s 10, with k0 = c0): a constant force is estimated to 5 % in 4.74 / c0 s, 0.47 s at the default; est_c0 x sample_period must not exceed 1" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="1e-6" max="100000.0" start="10.0"/>
+    <Float64 name="est_c0_torque" valueReference="58" description="Pole of the torque estimate&apos;s G(s) (the seed uses c0 for both): 7 keeps the attitude loops&apos; phase margin &gt;= 45 deg with the cascade&apos;s 20 rad/s crossover (43.0 deg at 10); a constant torque is estimated to 5 % in 4.74 / est_c0_torque s, 0.68 s at the default; est_c0_torque x sample_period must not exceed 1" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="1e-6" max="100000.0" start="7.0"/>
+    <Float64 name="est_momentum_x" valueReference="59" description="Wrench estimator state, x component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact" unit="N.s" start="0.0"/>
+    <Float64 name="est_momentum_y" valueReference="60" description="Wrench estimator state, y component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact" unit="N.s" start="0.0"/>
+    <Float64 name="est_momentum_z" valueReference="61" description="Wrench estimator state, z component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact" unit="N.s" start="0.0"/>
+    <Float64 name="est_momentum_roll" valueReference="62" description="Wrench estimator state, roll component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact" unit="N.m.s" start="0.0"/>
+    <Float64 name="est_momentum_pitch" valueReference="63" description="Wrench estimator state, pitch component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact" unit="N.m.s" start="0.0"/>
+    <Float64 name="est_momentum_yaw" valueReference="64" description="Wrench estimator state, yaw component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact" unit="N.m.s" start="0.0"/>
+    <Float64 name="est_gamma2_x" valueReference="65" description="Wrench estimator state, x component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact" unit="N" start="0.0"/>
+    <Float64 name="est_gamma2_y" valueReference="66" description="Wrench estimator state, y component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact" unit="N" start="0.0"/>
+    <Float64 name="est_gamma2_z" valueReference="67" description="Wrench estimator state, z component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact" unit="N" start="0.0"/>
+    <Float64 name="est_gamma2_roll" valueReference="68" description="Wrench estimator state, roll component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact" unit="N.m" start="0.0"/>
+    <Float64 name="est_gamma2_pitch" valueReference="69" description="Wrench estimator state, pitch component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact" unit="N.m" start="0.0"/>
+    <Float64 name="est_gamma2_yaw" valueReference="70" description="Wrench estimator state, yaw component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact" unit="N.m" start="0.0"/>
+    <Float64 name="der(est_momentum_x)" valueReference="71" description="Time derivative of est_momentum_x" causality="local" variability="continuous" initial="calculated" unit="N" derivative="59"/>
+    <Float64 name="der(est_momentum_y)" valueReference="72" description="Time derivative of est_momentum_y" causality="local" variability="continuous" initial="calculated" unit="N" derivative="60"/>
+    <Float64 name="der(est_momentum_z)" valueReference="73" description="Time derivative of est_momentum_z" causality="local" variability="continuous" initial="calculated" unit="N" derivative="61"/>
+    <Float64 name="der(est_momentum_roll)" valueReference="74" description="Time derivative of est_momentum_roll" causality="local" variability="continuous" initial="calculated" unit="N.m" derivative="62"/>
+    <Float64 name="der(est_momentum_pitch)" valueReference="75" description="Time derivative of est_momentum_pitch" causality="local" variability="continuous" initial="calculated" unit="N.m" derivative="63"/>
+    <Float64 name="der(est_momentum_yaw)" valueReference="76" description="Time derivative of est_momentum_yaw" causality="local" variability="continuous" initial="calculated" unit="N.m" derivative="64"/>
+    <Float64 name="der(est_gamma2_x)" valueReference="77" description="Time derivative of est_gamma2_x" causality="local" variability="continuous" initial="calculated" unit="N/s" derivative="65"/>
+    <Float64 name="der(est_gamma2_y)" valueReference="78" description="Time derivative of est_gamma2_y" causality="local" variability="continuous" initial="calculated" unit="N/s" derivative="66"/>
+    <Float64 name="der(est_gamma2_z)" valueReference="79" description="Time derivative of est_gamma2_z" causality="local" variability="continuous" initial="calculated" unit="N/s" derivative="67"/>
+    <Float64 name="der(est_gamma2_roll)" valueReference="80" description="Time derivative of est_gamma2_roll" causality="local" variability="continuous" initial="calculated" unit="N.m/s" derivative="68"/>
+    <Float64 name="der(est_gamma2_pitch)" valueReference="81" description="Time derivative of est_gamma2_pitch" causality="local" variability="continuous" initial="calculated" unit="N.m/s" derivative="69"/>
+    <Float64 name="der(est_gamma2_yaw)" valueReference="82" description="Time derivative of est_gamma2_yaw" causality="local" variability="continuous" initial="calculated" unit="N.m/s" derivative="70"/>
+    <Float64 name="est_force_x" valueReference="83" description="Estimated external force, world x (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="est_force_y" valueReference="84" description="Estimated external force, world y (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="est_force_z" valueReference="85" description="Estimated external force, world z (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="est_torque_x" valueReference="86" description="Estimated external torque, body x (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="est_torque_y" valueReference="87" description="Estimated external torque, body y (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="est_torque_z" valueReference="88" description="Estimated external torque, body z (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="pbc_kp" valueReference="89" description="Position gain K_p (the seed&apos;s 1.5 I)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="10000.0" start="1.5"/>
+    <Float64 name="pbc_kd" valueReference="90" description="Velocity gain K_D (0.82 damping with pbc_kp). The seed&apos;s I (0.41 damping) leaves 41.9 deg of phase margin in the position loops with the wrench estimator on (docs/margins.md)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="2.0"/>
+    <Float64 name="pbc_sigma" valueReference="91" description="Coupling sigma of eta_dot_r and v_eta (the seed&apos;s 25); K_0 = sigma D_0" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="25.0"/>
+    <Float64 name="pbc_nu" valueReference="92" description="Coupling nu of eta_ddot_r: the angular loop&apos;s damping is nu + D_0 and its stiffness 2 sigma D_0. The seed&apos;s 10 with its D_0 is a 25 rad/s, 0.45-damped roll loop with 24 deg of phase margin at the plant input; 20 with pbc_D0_xy = 2.5 is 11 rad/s, 1.0-damped (&gt;= 48 deg, docs/margins.md)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="20.0"/>
+    <Float64 name="pbc_D0_xy" valueReference="93" description="Roll/pitch damping D_0 / J (K_0 / J = 62.5 1/s2 with pbc_sigma). The seed&apos;s 15 N.m.s/rad on its 1.2416 kg.m2 (12.1 1/s) gives 24 deg of phase margin at the plant input (docs/margins.md)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="100000.0" start="2.5"/>
+    <Float64 name="pbc_D0_z" valueReference="94" description="Yaw damping D_0 / J (a 5 rad/s, 2-damped yaw loop with pbc_nu and pbc_sigma). The seed&apos;s 15 N.m.s/rad on its 2.4832 kg.m2 (6.04 1/s) gives 32 deg of phase margin in yaw (docs/margins.md)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="100000.0" start="0.5"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="42" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69"/>
-    <Output valueReference="43" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69"/>
-    <Output valueReference="44" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69"/>
-    <Output valueReference="45" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69"/>
-    <Output valueReference="46" dependencies="15 16 17 18 19 20 21 22 23 29 30 31 32 33 34 64 65 66"/>
-    <Output valueReference="47" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67"/>
-    <Output valueReference="48" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69"/>
-    <Output valueReference="49" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69"/>
-    <Output valueReference="50" dependencies="15 16 17 18 19 20 21 22 23 27 29 30 31 32 33 34 64 65 66"/>
-    <Output valueReference="51" dependencies="15 16 17 18 19 20 21 22 23 27 29 30 31 32 33 34 64 65 66"/>
+    <Output valueReference="42" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70"/>
+    <Output valueReference="43" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70"/>
+    <Output valueReference="44" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70"/>
+    <Output valueReference="45" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70"/>
+    <Output valueReference="46" dependencies="15 16 17 18 19 20 21 22 23 29 30 31 32 33 34 65 66 67"/>
+    <Output valueReference="47" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68"/>
+    <Output valueReference="48" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70"/>
+    <Output valueReference="49" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70"/>
+    <Output valueReference="50" dependencies="15 16 17 18 19 20 21 22 23 27 29 30 31 32 33 34 65 66 67"/>
+    <Output valueReference="51" dependencies="15 16 17 18 19 20 21 22 23 27 29 30 31 32 33 34 65 66 67"/>
     <Output valueReference="52" dependencies="27"/>
     <Output valueReference="53" dependencies="15 29"/>
     <Output valueReference="54" dependencies="16 30"/>
     <Output valueReference="55" dependencies="17 31"/>
-    <Output valueReference="82" dependencies="64"/>
     <Output valueReference="83" dependencies="65"/>
     <Output valueReference="84" dependencies="66"/>
     <Output valueReference="85" dependencies="67"/>
-    <Output valueReference="86" dependencies="35 36 37 38 67 68 69"/>
-    <Output valueReference="87" dependencies="35 36 37 38 67 68 69"/>
-    <ContinuousStateDerivative valueReference="70" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69"/>
-    <ContinuousStateDerivative valueReference="71" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69"/>
-    <ContinuousStateDerivative valueReference="72" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69"/>
-    <ContinuousStateDerivative valueReference="73" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69"/>
-    <ContinuousStateDerivative valueReference="74" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69"/>
-    <ContinuousStateDerivative valueReference="75" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69"/>
-    <ContinuousStateDerivative valueReference="76" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 58 64 65 66 67 68 69"/>
-    <ContinuousStateDerivative valueReference="77" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 59 64 65 66 67 68 69"/>
-    <ContinuousStateDerivative valueReference="78" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 60 64 65 66 67 68 69"/>
-    <ContinuousStateDerivative valueReference="79" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 61 64 65 66 67 68 69"/>
-    <ContinuousStateDerivative valueReference="80" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 62 64 65 66 67 68 69"/>
-    <ContinuousStateDerivative valueReference="81" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 63 64 65 66 67 68 69"/>
-    <InitialUnknown valueReference="42" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 91 92 93"/>
-    <InitialUnknown valueReference="43" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 91 92 93"/>
-    <InitialUnknown valueReference="44" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 91 92 93"/>
-    <InitialUnknown valueReference="45" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 91 92 93"/>
-    <InitialUnknown valueReference="46" dependencies="2 3 13 15 16 17 18 19 20 21 22 23 29 30 31 32 33 34 56 64 65 66 88 89"/>
-    <InitialUnknown valueReference="47" dependencies="2 3 4 5 6 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 88 89 90 91 92"/>
-    <InitialUnknown valueReference="48" dependencies="2 3 4 5 6 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 91 92 93"/>
-    <InitialUnknown valueReference="49" dependencies="2 3 4 5 6 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 91 92 93"/>
-    <InitialUnknown valueReference="50" dependencies="2 3 13 15 16 17 18 19 20 21 22 23 27 29 30 31 32 33 34 56 64 65 66 88 89"/>
-    <InitialUnknown valueReference="51" dependencies="2 3 13 15 16 17 18 19 20 21 22 23 27 29 30 31 32 33 34 56 64 65 66 88 89"/>
+    <Output valueReference="86" dependencies="68"/>
+    <Output valueReference="87" dependencies="35 36 37 38 68 69 70"/>
+    <Output valueReference="88" dependencies="35 36 37 38 68 69 70"/>
+    <ContinuousStateDerivative valueReference="71" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70"/>
+    <ContinuousStateDerivative valueReference="72" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70"/>
+    <ContinuousStateDerivative valueReference="73" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70"/>
+    <ContinuousStateDerivative valueReference="74" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70"/>
+    <ContinuousStateDerivative valueReference="75" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70"/>
+    <ContinuousStateDerivative valueReference="76" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70"/>
+    <ContinuousStateDerivative valueReference="77" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 59 65 66 67 68 69 70"/>
+    <ContinuousStateDerivative valueReference="78" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 60 65 66 67 68 69 70"/>
+    <ContinuousStateDerivative valueReference="79" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 61 65 66 67 68 69 70"/>
+    <ContinuousStateDerivative valueReference="80" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 62 65 66 67 68 69 70"/>
+    <ContinuousStateDerivative valueReference="81" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 63 65 66 67 68 69 70"/>
+    <ContinuousStateDerivative valueReference="82" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 70"/>
+    <InitialUnknown valueReference="42" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94"/>
+    <InitialUnknown valueReference="43" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94"/>
+    <InitialUnknown valueReference="44" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94"/>
+    <InitialUnknown valueReference="45" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94"/>
+    <InitialUnknown valueReference="46" dependencies="2 3 13 15 16 17 18 19 20 21 22 23 29 30 31 32 33 34 56 65 66 67 89 90"/>
+    <InitialUnknown valueReference="47" dependencies="2 3 4 5 6 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 89 90 91 92 93"/>
+    <InitialUnknown valueReference="48" dependencies="2 3 4 5 6 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94"/>
+    <InitialUnknown valueReference="49" dependencies="2 3 4 5 6 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94"/>
+    <InitialUnknown valueReference="50" dependencies="2 3 13 15 16 17 18 19 20 21 22 23 27 29 30 31 32 33 34 56 65 66 67 89 90"/>
+    <InitialUnknown valueReference="51" dependencies="2 3 13 15 16 17 18 19 20 21 22 23 27 29 30 31 32 33 34 56 65 66 67 89 90"/>
     <InitialUnknown valueReference="52" dependencies="13 27"/>
     <InitialUnknown valueReference="53" dependencies="13 15 29"/>
     <InitialUnknown valueReference="54" dependencies="13 16 30"/>
     <InitialUnknown valueReference="55" dependencies="13 17 31"/>
-    <InitialUnknown valueReference="70" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 91 92 93"/>
-    <InitialUnknown valueReference="71" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 91 92 93"/>
-    <InitialUnknown valueReference="72" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 91 92 93"/>
-    <InitialUnknown valueReference="73" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 91 92 93"/>
-    <InitialUnknown valueReference="74" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 91 92 93"/>
-    <InitialUnknown valueReference="75" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 64 65 66 67 68 69 88 89 90 91 92 93"/>
-    <InitialUnknown valueReference="76" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 58 64 65 66 67 68 69 88 89 90 91 92 93"/>
-    <InitialUnknown valueReference="77" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 59 64 65 66 67 68 69 88 89 90 91 92 93"/>
-    <InitialUnknown valueReference="78" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 60 64 65 66 67 68 69 88 89 90 91 92 93"/>
-    <InitialUnknown valueReference="79" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 61 64 65 66 67 68 69 88 89 90 91 92 93"/>
-    <InitialUnknown valueReference="80" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 62 64 65 66 67 68 69 88 89 90 91 92 93"/>
-    <InitialUnknown valueReference="81" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 63 64 65 66 67 68 69 88 89 90 91 92 93"/>
-    <InitialUnknown valueReference="82" dependencies="13 56 64"/>
+    <InitialUnknown valueReference="71" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94"/>
+    <InitialUnknown valueReference="72" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94"/>
+    <InitialUnknown valueReference="73" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94"/>
+    <InitialUnknown valueReference="74" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94"/>
+    <InitialUnknown valueReference="75" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94"/>
+    <InitialUnknown valueReference="76" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94"/>
+    <InitialUnknown valueReference="77" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 59 65 66 67 68 69 70 89 90 91 92 93 94"/>
+    <InitialUnknown valueReference="78" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 60 65 66 67 68 69 70 89 90 91 92 93 94"/>
+    <InitialUnknown valueReference="79" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 61 65 66 67 68 69 70 89 90 91 92 93 94"/>
+    <InitialUnknown valueReference="80" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 58 62 65 66 67 68 69 70 89 90 91 92 93 94"/>
+    <InitialUnknown valueReference="81" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 58 63 65 66 67 68 69 70 89 90 91 92 93 94"/>
+    <InitialUnknown valueReference="82" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 58 64 65 66 67 68 69 70 89 90 91 92 93 94"/>
     <InitialUnknown valueReference="83" dependencies="13 56 65"/>
     <InitialUnknown valueReference="84" dependencies="13 56 66"/>
     <InitialUnknown valueReference="85" dependencies="13 56 67"/>
-    <InitialUnknown valueReference="86" dependencies="13 35 36 37 38 56 67 68 69"/>
-    <InitialUnknown valueReference="87" dependencies="13 35 36 37 38 56 67 68 69"/>
+    <InitialUnknown valueReference="86" dependencies="13 56 68"/>
+    <InitialUnknown valueReference="87" dependencies="13 35 36 37 38 56 68 69 70"/>
+    <InitialUnknown valueReference="88" dependencies="13 35 36 37 38 56 68 69 70"/>
   </ModelStructure>
 </fmiModelDescription>

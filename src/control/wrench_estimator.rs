@@ -12,7 +12,10 @@
 //!   gamma_j = K_j integral_0^t (gamma_(j-1) - wrench_hat), j = 2..r, wrench_hat = gamma_r;
 //! - so that wrench_hat = G(s) wrench with G(s) = c0^r / (s + c0)^r; the K_j follow from the
 //!   coefficients of (s + c0)^r = s^r + c_(r-1) s^(r-1) + .. + c_0 as K_r = c_(r-1) and
-//!   K_j = c_(j-1) / (K_(j+1) .. K_r). The seed uses r = 2, c0 = 10 (K_1 = 5, K_2 = 20).
+//!   K_j = c_(j-1) / (K_(j+1) .. K_r). The seed uses r = 2, c0 = 10 (K_1 = 5, K_2 = 20) for
+//!   the whole wrench; here the torque rows have their own pole (`est_c0_torque`, 7 by
+//!   default), a departure from the seed: at 10 the torque estimate, half a decade below the
+//!   cascade's 20 rad/s attitude crossover, cut its phase margin to 43.0 deg.
 //!
 //! As a dynamic block its continuous states are the momentum integral (6) and gamma_2..gamma_r
 //! (6 each); [`WrenchEstimator::derivatives`] is their right-hand side, pure and generic over
@@ -29,9 +32,10 @@ use crate::math::attitude::{euler_zyx, rotation_matrix};
 use crate::model::{Real, Variable};
 
 crate::parameter_set! {
-    /// The estimator's bandwidth.
+    /// The estimator's bandwidths: the force channel's and the torque channel's.
     pub struct EstimatorGains {
-        est_c0 = Variable::parameter("est_c0", 10.0, "1/s", "Pole c0 of the estimator's G(s) = c0^r / (s + c0)^r (the seed's 10, with k0 = c0): a constant wrench is estimated to 5 % in 4.74 / c0 s, 0.47 s at the default; est_c0 x sample_period must not exceed 1").min(1e-06).max(100000.0),
+        est_c0 = Variable::parameter("est_c0", 10.0, "1/s", "Pole c0 of the force estimate's G(s) = c0^r / (s + c0)^r (the seed's 10, with k0 = c0): a constant force is estimated to 5 % in 4.74 / c0 s, 0.47 s at the default; est_c0 x sample_period must not exceed 1").min(1e-06).max(100000.0),
+        est_c0_torque = Variable::parameter("est_c0_torque", 7.0, "1/s", "Pole of the torque estimate's G(s) (the seed uses c0 for both): 7 keeps the attitude loops' phase margin >= 45 deg with the cascade's 20 rad/s crossover (43.0 deg at 10); a constant torque is estimated to 5 % in 4.74 / est_c0_torque s, 0.68 s at the default; est_c0_torque x sample_period must not exceed 1").min(1e-06).max(100000.0),
     }
 }
 
@@ -76,9 +80,9 @@ impl<T: Real> EulerState<T> {
 }
 
 impl<T: Real> WrenchEstimator<T> {
-    /// K_1..K_r from the coefficients c_k = binom(r, k) c0^(r-k) of (s + c0)^r.
-    pub fn stage_gains(&self) -> [T; ORDER] {
-        let c0 = self.gains.est_c0;
+    /// K_1..K_r of one channel from the coefficients c_k = binom(r, k) c0^(r-k) of
+    /// (s + c0)^r.
+    pub fn channel_gains(c0: T) -> [T; ORDER] {
         let mut k = [T::zero(); ORDER];
         let mut product = T::one();
         let mut binomial = 1.0;
@@ -92,6 +96,16 @@ impl<T: Real> WrenchEstimator<T> {
             product *= k[stage];
         }
         k
+    }
+
+    /// K_1..K_r per row of the wrench: the force rows at est_c0, the torque rows at
+    /// est_c0_torque.
+    pub fn stage_gains(&self) -> [Vector6<T>; ORDER] {
+        let (force, torque) = (
+            Self::channel_gains(self.gains.est_c0),
+            Self::channel_gains(self.gains.est_c0_torque),
+        );
+        std::array::from_fn(|j| Vector6::new(force[j], force[j], force[j], torque[j], torque[j], torque[j]))
     }
 
     /// q = [m p_dot; M(eta) eta_dot].
@@ -138,9 +152,9 @@ impl<T: Real> WrenchEstimator<T> {
         let estimate = Self::generalized_estimate(s);
         let mut rates = [Vector6::zeros(); ORDER];
         rates[0] = estimate + self.modelled_rate(x, euler, applied);
-        let mut previous = (self.momentum(x, euler) - s.stages[0]) * k[0];
+        let mut previous = (self.momentum(x, euler) - s.stages[0]).component_mul(&k[0]);
         for j in 1..ORDER {
-            rates[j] = (previous - estimate) * k[j];
+            rates[j] = (previous - estimate).component_mul(&k[j]);
             previous = s.stages[j];
         }
         EstimatorStates { stages: rates }
@@ -178,9 +192,13 @@ mod tests {
     }
 
     #[test]
-    fn stage_gains_are_the_seeds() {
+    fn stage_gains_are_the_seeds_for_the_force_and_slower_for_the_torque() {
         let k = estimator::<f64>().stage_gains();
-        assert_eq!(k, [5.0, 20.0]);
+        // the seed's K_1 = 5, K_2 = 20 at c0 = 10; at 7: K_2 = 2 c0 = 14, K_1 = c0^2 / K_2 = 3.5
+        assert_eq!(
+            k.map(|g| [g[0], g[2], g[3], g[5]]),
+            [[5.0, 5.0, 3.5, 3.5], [20.0, 20.0, 14.0, 14.0]]
+        );
     }
 
     /// A 2 N lateral force and a 0.1 N.m yaw torque on the body hovering under the geometric

@@ -171,18 +171,21 @@ impl<L: TrackerLaw> Model for Tracker<L> {
     fn check_parameters(&self, store: &Store) -> Result<(), ModelError> {
         super::check_layout(&store.strings[V::mixer.i()])?;
         AirframeModel::read(&store.reals, V::airframe.i()).check()?;
-        // forward Euler at the sample period keeps the estimator's double pole at -c0 stable
+        // forward Euler at the sample period keeps the estimator's double poles at -c0 stable
         // and without overshoot only while c0 T <= 1
-        let (c0, period) = (store.reals[V::estimator_gains.i()], store.reals[V::sample_period.i()]);
-        if store.booleans[V::wrench_estimator.i()] && c0 * period > 1.0 {
-            return Err(ModelError::invalid(
-                "est_c0",
-                c0,
-                format!(
-                    "est_c0 x sample_period = {} must not exceed 1 (the estimator steps by forward Euler at sample_period = {period} s)",
-                    c0 * period
-                ),
-            ));
+        let period = store.reals[V::sample_period.i()];
+        for (k, name) in ["est_c0", "est_c0_torque"].into_iter().enumerate() {
+            let c0 = store.reals[V::estimator_gains.i() + k];
+            if store.booleans[V::wrench_estimator.i()] && c0 * period > 1.0 {
+                return Err(ModelError::invalid(
+                    name,
+                    c0,
+                    format!(
+                        "{name} x sample_period = {} must not exceed 1 (the estimator steps by forward Euler at sample_period = {period} s)",
+                        c0 * period
+                    ),
+                ));
+            }
         }
         Ok(())
     }
