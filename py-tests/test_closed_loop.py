@@ -166,7 +166,11 @@ def test_container_fmu_validates_applies_its_parameters_and_agrees_within_5_cm()
     moved = simulate_fmu(str(path), stop_time=0.1, output_interval=0.01, start_values={"Quadrotor.x_start": -10.0})
     assert abs(moved["Quadrotor.x"][0] + 10.0) < 1e-9
     gap = agreement.gap(agreement.four_fmus("fmi3", 30.0), agreement.container(30.0))
-    assert 1e-6 < gap < 0.05, gap  # measured 2.3 mm (the container's Jacobi exchange)
+    # the issue's bar is 5 cm; measured 0: the container exchanges in the connections' order
+    # as our master does. (Its 2.3 mm before came from reading the units' start values in
+    # Initialization Mode, where they now read their initial values.) That it ran is shown by
+    # the start value it applied above.
+    assert gap < 0.05, gap
 
 
 def test_follow_bench_on_a_dask_local_cluster_gives_the_serial_rows():

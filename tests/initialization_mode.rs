@@ -25,14 +25,22 @@ fn interfaces(info: &ModelInfo) -> Vec<Interface> {
     all
 }
 
-/// The Float64 variables a read returns that are not knowns of the initial problem: the
-/// outputs and the calculated locals.
-fn calculated_reals(info: &ModelInfo) -> Vec<u32> {
+/// The Float64, Int32 and Boolean variables a read returns that are not knowns of the
+/// initial problem: the outputs, the calculated locals and the discrete states.
+fn calculated(info: &ModelInfo) -> Vec<u32> {
     (1..info.variables.len())
         .filter(|&k| {
             let v = &info.variables[k];
-            matches!(v.kind, Kind::Real { .. }) && !is_initial_known(v)
+            !matches!(v.kind, Kind::String { .. }) && !is_initial_known(v)
         })
+        .map(|k| k as u32)
+        .collect()
+}
+
+/// Every Float64, Int32 and Boolean variable but the time.
+fn every_value(info: &ModelInfo) -> Vec<u32> {
+    (1..info.variables.len())
+        .filter(|&k| !matches!(info.variables[k].kind, Kind::String { .. }))
         .map(|k| k as u32)
         .collect()
 }
@@ -72,7 +80,7 @@ fn read(inst: &mut Instance, vrs: &[u32]) -> Vec<u64> {
 #[test]
 fn the_values_read_in_initialization_mode_are_those_the_first_step_starts_from() {
     for info in registry() {
-        let outputs = calculated_reals(info);
+        let outputs = calculated(info);
         for version in [Version::Fmi3, Version::Fmi2] {
             for interface in interfaces(info) {
                 let mut inst = initializing(info, version, interface);
@@ -115,36 +123,95 @@ fn the_declared_initial_dependencies_hold_in_initialization_mode() {
                 matches!(v.kind, Kind::Real { .. }) && is_initial_known(v) && v.causality != Causality::Independent
             })
             .collect();
-        let mut inst = initializing(info, Version::Fmi3, Interface::CoSimulation);
-        let base = read(&mut inst, &unknowns);
-        let mut checked = 0;
-        for &k in &reals {
-            let x = inst.store.reals[k];
-            for step in [1e-3, 10.0] {
-                let moved = x + step * x.abs().max(1.0);
-                if inst
-                    .set(&[k as u32], TypeTag::Float64, &[moved], |x| Value::Real(*x))
-                    .is_err()
-                {
-                    continue; // outside the declared range
-                }
-                // a value the initialization refuses is no dependency (the read says why)
-                if let Ok(now) = try_read(&mut inst, &unknowns) {
-                    checked += 1;
-                    for (j, d) in structure.initial_unknowns.iter().enumerate() {
-                        assert!(
-                            now[j] == base[j] || d.knowns.contains(&k),
-                            "{}: the initial value of {} moves with {} ({x} -> {moved}), which its InitialUnknown does not list",
-                            info.identifier,
-                            info.variables[d.unknown].name,
-                            info.variables[k].name
-                        );
+        for interface in interfaces(info) {
+            let mut inst = initializing(info, Version::Fmi3, interface);
+            let base = read(&mut inst, &unknowns);
+            let mut checked = 0;
+            for &k in &reals {
+                let x = inst.store.reals[k];
+                for step in [1e-3, -1e-3, 10.0, -10.0] {
+                    let moved = x + step * x.abs().max(1.0);
+                    if inst
+                        .set(&[k as u32], TypeTag::Float64, &[moved], |x| Value::Real(*x))
+                        .is_err()
+                    {
+                        continue; // outside the declared range
                     }
+                    // a value the initialization refuses is no dependency (the read says why)
+                    if let Ok(now) = try_read(&mut inst, &unknowns) {
+                        checked += 1;
+                        for (j, d) in structure.initial_unknowns.iter().enumerate() {
+                            assert!(
+                                now[j] == base[j] || d.knowns.contains(&k),
+                                "{}: the initial value of {} moves with {} ({x} -> {moved}), which its InitialUnknown does not list",
+                                info.identifier,
+                                info.variables[d.unknown].name,
+                                info.variables[k].name
+                            );
+                        }
+                    }
+                    inst.set(&[k as u32], TypeTag::Float64, &[x], |x| Value::Real(*x))
+                        .unwrap();
                 }
-                inst.set(&[k as u32], TypeTag::Float64, &[x], |x| Value::Real(*x))
-                    .unwrap();
             }
+            assert!(checked > 0, "{}: no known could be moved", info.identifier);
         }
-        assert!(checked > 0, "{}: no known could be moved", info.identifier);
+    }
+}
+
+/// The instance after exitInitializationMode, every value as bits (or its refusal).
+fn exited(mut inst: Instance) -> Result<Vec<u64>, String> {
+    inst.exit_initialization()?;
+    let all = every_value(inst.info);
+    Ok(read(&mut inst, &all))
+}
+
+/// Reading in Initialization Mode changes nothing the FMU starts from: an instance read
+/// there after every change ends initialization exactly as one never read. Every known is
+/// moved in turn (the values it passes through differ from the final ones), and the
+/// Quadrotor passes through a start on the ground (its initialization lands it there).
+#[test]
+fn reading_in_initialization_mode_changes_nothing_the_fmu_starts_from() {
+    for info in registry() {
+        let unknowns = calculated(info);
+        for interface in interfaces(info) {
+            let mut read_on_the_way = initializing(info, Version::Fmi3, interface);
+            let mut never_read = initializing(info, Version::Fmi3, interface);
+            let _ = try_read(&mut read_on_the_way, &unknowns);
+            let knowns: Vec<usize> = (1..info.variables.len())
+                .filter(|&k| {
+                    let v = &info.variables[k];
+                    matches!(v.kind, Kind::Real { .. }) && is_initial_known(v)
+                })
+                .collect();
+            let set = |inst: &mut Instance, k: usize, x: f64| {
+                inst.set(&[k as u32], TypeTag::Float64, &[x], |x| Value::Real(*x))
+                    .is_ok()
+            };
+            if info.identifier == "Quadrotor" {
+                let z = info.variables.iter().position(|v| v.name == "z").unwrap();
+                assert!(set(&mut read_on_the_way, z, 0.0));
+                let _ = try_read(&mut read_on_the_way, &unknowns);
+            }
+            for &k in &knowns {
+                let x = read_on_the_way.store.reals[k];
+                let moved = x + 1e-3 * x.abs().max(1.0);
+                if set(&mut read_on_the_way, k, moved + 1.0) {
+                    let _ = try_read(&mut read_on_the_way, &unknowns);
+                }
+                if set(&mut read_on_the_way, k, moved) {
+                    let _ = try_read(&mut read_on_the_way, &unknowns);
+                    assert!(set(&mut never_read, k, moved));
+                } else {
+                    assert!(set(&mut read_on_the_way, k, x));
+                }
+            }
+            assert_eq!(
+                exited(read_on_the_way),
+                exited(never_read),
+                "{} ({interface:?}): reads in Initialization Mode changed how it starts",
+                info.identifier
+            );
+        }
     }
 }

@@ -55,9 +55,9 @@ pub fn by_identifier(identifier: &str) -> Option<&'static ModelInfo> {
 }
 
 /// Loads the scene a `scene` parameter names: a bundled scene in the FMU's
-/// `resources/scenes/`, else a file path, else (no resource folder given, or no such file in
-/// it) a bundled scene generated in memory, the same scene as its file. Errors name the file
-/// and the field.
+/// `resources/scenes/`; else, for a bundled name (no resource folder given, or no such file
+/// in it), that scene generated in memory, the same scene as its file; else a file path.
+/// Errors name the file and the field.
 pub fn load_scene(name: &str, context: &Context) -> Result<World, ModelError> {
     if name.trim().is_empty() {
         return Err(ModelError::Failed(format!(
@@ -71,14 +71,15 @@ pub fn load_scene(name: &str, context: &Context) -> Result<World, ModelError> {
         .map(|r| r.join("scenes").join(format!("{name}.json")));
     let path = match bundled {
         Some(path) if path.is_file() => path,
+        // without the resource folder, a bundled scene is generated as scene-gen writes it
+        // (before any file of that name, so a bundled name means the same scene everywhere)
+        _ if generate::BUNDLED.contains(&name) => {
+            return generate::bundled(name)
+                .map(World::new)
+                .map_err(|e| ModelError::Failed(format!("scene = \"{name}\": {e}")));
+        }
         _ => PathBuf::from(name),
     };
-    // without the resource folder, a bundled scene is generated as scene-gen writes it
-    if !path.is_file() && generate::BUNDLED.contains(&name) {
-        return generate::bundled(name)
-            .map(World::new)
-            .map_err(|e| ModelError::Failed(format!("scene = \"{name}\": {e}")));
-    }
     crate::scene::Scene::from_file(&path)
         .map(World::new)
         .map_err(|e| ModelError::Failed(format!("scene = \"{name}\": {e}")))

@@ -67,16 +67,60 @@ fn is_initial_unknown(v: &Variable) -> bool {
     (v.causality == Causality::Output && approx_or_calculated) || v.derivative_of().is_some()
 }
 
+/// Adds to `depends` what the model declares beyond its probe: every parameter for every
+/// initial unknown ([`super::Model::parameters_reach_all_outputs`]), the dependencies an
+/// alias inherits, and the groups of knowns and unknowns that go together.
+fn close_over_declarations(info: &ProbeSpec, depends: &mut [Vec<bool>]) {
+    let table = info.variables;
+    let n = table.len();
+    if info.parameters_reach_all_outputs {
+        for (u, row) in depends.iter_mut().enumerate() {
+            if is_initial_unknown(&table[u]) {
+                for (k, mark) in row.iter_mut().enumerate() {
+                    *mark |= table[k].causality == Causality::Parameter;
+                }
+            }
+        }
+    }
+    for &(alias, source) in info.dependency_aliases {
+        let inherited = depends[source].clone();
+        for (mark, from) in depends[alias].iter_mut().zip(inherited) {
+            *mark |= from;
+        }
+    }
+    for group in info.symmetric_knowns {
+        for row in depends.iter_mut() {
+            if group.iter().any(|&k| row[k]) {
+                for &k in group {
+                    row[k] = true;
+                }
+            }
+        }
+    }
+    for group in info.symmetric_unknowns {
+        let union: Vec<bool> = (0..n).map(|k| group.iter().any(|&u| depends[u][k])).collect();
+        for &u in group {
+            depends[u].clone_from(&union);
+        }
+    }
+}
+
 /// How many of the probe points (the model's own first) the initialization is probed at.
 const INITIALIZED_PROBES: usize = 32;
 
-/// The store `model`'s initialization and then its equations give from `point` (what a read
-/// in Initialization Mode sees, `Instance::refresh`), or None when it refuses the point.
-fn initialized(model: &dyn DynModel, point: &Store) -> Option<Store> {
+/// The store `model`'s initialization (for Model Exchange or Co-Simulation, without a
+/// resource folder: the probe gives the same answer in any process) and then its equations
+/// give from `point` (what a read in Initialization Mode sees, `Instance::refresh`), or None
+/// when it refuses the point.
+fn initialized(model: &dyn DynModel, point: &Store, co_simulation: bool) -> Option<Store> {
     model.check_parameters(point).ok()?;
     let mut copy = model.clone_box();
     let mut store = point.clone();
-    copy.initialize(&mut store, &Context::default()).ok()?;
+    let context = Context {
+        resources: None,
+        co_simulation,
+    };
+    copy.initialize(&mut store, &context).ok()?;
     copy.evaluate(&mut store);
     Some(store)
 }
@@ -96,8 +140,8 @@ fn initialization_dependencies(info: &ProbeSpec, model: &dyn DynModel, points: &
             && !matches!(v.kind, Kind::String { .. })
             && !(info.parameters_reach_all_outputs && v.causality == Causality::Parameter)
     };
-    for point in points {
-        let Some(base) = initialized(model, point) else {
+    for (point, co_simulation) in points.iter().flat_map(|p| [(p, false), (p, true)]) {
+        let Some(base) = initialized(model, point, co_simulation) else {
             continue;
         };
         for k in (0..n).filter(|&k| probed(&table[k])) {
@@ -121,7 +165,10 @@ fn initialization_dependencies(info: &ProbeSpec, model: &dyn DynModel, points: &
                     vec![bumped]
                 }
             };
-            for other in bumps.iter().filter_map(|bumped| initialized(model, bumped)) {
+            for other in bumps
+                .iter()
+                .filter_map(|bumped| initialized(model, bumped, co_simulation))
+            {
                 for &u in &unknowns {
                     depends[u][k] |= match table[u].kind {
                         Kind::Real { .. } => other.reals[u].to_bits() != base.reals[u].to_bits(),
@@ -215,37 +262,15 @@ impl Structure {
                 }
             }
         }
-        if info.parameters_reach_all_outputs {
-            for (u, row) in depends.iter_mut().enumerate() {
-                if is_initial_unknown(&table[u]) {
-                    for (k, mark) in row.iter_mut().enumerate() {
-                        *mark |= table[k].causality == Causality::Parameter;
-                    }
-                }
-            }
-        }
-        for &(alias, source) in info.dependency_aliases {
-            let inherited = depends[source].clone();
-            for (mark, from) in depends[alias].iter_mut().zip(inherited) {
+        // the initial unknowns: what the equations show, and what the initialization adds
+        let mut initial = initialization_dependencies(info, model, &points[..points.len().min(INITIALIZED_PROBES)]);
+        for (row, equations) in initial.iter_mut().zip(&depends) {
+            for (mark, &from) in row.iter_mut().zip(equations) {
                 *mark |= from;
             }
         }
-        for group in info.symmetric_knowns {
-            for row in depends.iter_mut() {
-                if group.iter().any(|&k| row[k]) {
-                    for &k in group {
-                        row[k] = true;
-                    }
-                }
-            }
-        }
-        for group in info.symmetric_unknowns {
-            let union: Vec<bool> = (0..n).map(|k| group.iter().any(|&u| depends[u][k])).collect();
-            for &u in group {
-                depends[u].clone_from(&union);
-            }
-        }
-        let initialized = initialization_dependencies(info, model, &points[..points.len().min(INITIALIZED_PROBES)]);
+        close_over_declarations(info, &mut depends);
+        close_over_declarations(info, &mut initial);
         let knowns_of = |u: usize, accept: &dyn Fn(usize) -> bool| Dependencies {
             unknown: u,
             knowns: (0..n).filter(|&k| depends[u][k] && accept(k)).collect(),
@@ -262,9 +287,7 @@ impl Structure {
                 .filter(|&u| is_initial_unknown(&table[u]))
                 .map(|u| Dependencies {
                     unknown: u,
-                    knowns: (0..n)
-                        .filter(|&k| (depends[u][k] || initialized[u][k]) && init_known(k))
-                        .collect(),
+                    knowns: (0..n).filter(|&k| initial[u][k] && init_known(k)).collect(),
                 })
                 .collect(),
             event_indicators: info

@@ -112,7 +112,7 @@ impl Instance {
             current,
             h,
         );
-        self.dirty = true;
+        self.touch();
         // the integrator checked the states as it wrote them; only a failure looks for which
         let non_finite = if self.rk4.states_finite() {
             None
@@ -154,7 +154,7 @@ impl Instance {
         if let Some(index) = first_non_finite(&self.scratch.reals) {
             return Err(self.non_finite_step(current, h, index, now));
         }
-        self.dirty = true;
+        self.touch();
         std::mem::swap(&mut self.store, &mut self.scratch);
         Ok(())
     }

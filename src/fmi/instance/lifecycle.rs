@@ -67,7 +67,7 @@ impl Instance {
         self.model = self.info.new_model();
         self.stop_time = None;
         self.last_step_time = 0.0;
-        self.dirty = true;
+        self.touch();
         self.enter(Mode::Instantiated);
     }
 
@@ -119,7 +119,7 @@ impl Instance {
         self.store = store;
         self.model = model;
         self.last_step_time = last_step_time;
-        self.dirty = true;
+        self.touch();
         self.enter(mode);
     }
 }

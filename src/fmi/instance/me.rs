@@ -21,7 +21,7 @@ impl Instance {
             .iter()
             .zip(&self.state_backup)
             .any(|(&(state, _), &before)| self.store.reals[state].to_bits() != before.to_bits());
-        self.dirty = true;
+        self.touch();
         self.update();
         (self.input_status(), states_changed)
     }
@@ -34,7 +34,7 @@ impl Instance {
             .info
             .event_indicators
             .iter()
-            .map(|&i| self.store.reals[i])
+            .map(|&i| self.read_view(i).reals[i])
             .collect())
     }
 
@@ -82,7 +82,7 @@ impl Instance {
             ));
         }
         self.store.set_time(time);
-        self.dirty = true;
+        self.touch();
         Ok(())
     }
 
@@ -104,7 +104,7 @@ impl Instance {
         for (&(s, _), &value) in self.info.states.iter().zip(x) {
             self.store.reals[s] = value;
         }
-        self.dirty = true;
+        self.touch();
         Ok(())
     }
 
@@ -112,7 +112,12 @@ impl Instance {
     /// Mode, the initial ones: see [`Instance::refresh`]).
     pub fn derivatives(&mut self) -> Outcome<Vec<f64>> {
         self.refresh()?;
-        let derivatives: Vec<f64> = self.info.states.iter().map(|&(_, d)| self.store.reals[d]).collect();
+        let derivatives: Vec<f64> = self
+            .info
+            .states
+            .iter()
+            .map(|&(_, d)| self.read_view(d).reals[d])
+            .collect();
         if let Some(i) = derivatives.iter().position(|v| !v.is_finite()) {
             return Err(format!(
                 "{} evaluated to {}: the state left the model's valid range",

@@ -17,7 +17,7 @@ use super::logger::{Category, Logger};
 use super::sequence::{Mode, Op, SequenceTable};
 use super::types::{Interface, Status, Version};
 use crate::model::stepper::Rk4;
-use crate::model::{Context, DynModel, Kind, ModelInfo, Store, is_initial_known};
+use crate::model::{Context, DynModel, ModelInfo, Store, is_initial_known};
 pub use values::TypeTag;
 use values::ValueCheck;
 
@@ -63,6 +63,9 @@ pub struct Instance {
     checks: Vec<ValueCheck>,
     /// [`Instance::may_set`] of every variable in the mode it was computed for.
     settable: (Option<Mode>, Vec<bool>),
+    /// In Initialization Mode, the initial values a read of a calculated variable sees
+    /// ([`Instance::refresh`]); None until the first such read and outside that mode.
+    initial_values: Option<Store>,
     /// A composite model's working copy (see `do_step`), kept between steps.
     scratch_model: Option<Box<dyn DynModel>>,
     /// The addresses of the FMU states this instance handed out and has not freed.
@@ -103,6 +106,7 @@ impl Instance {
             flag_backup: Vec::with_capacity(info.variables.len()),
             checks: info.variables.iter().map(ValueCheck::of).collect(),
             settable: (None, Vec::new()),
+            initial_values: None,
             scratch_model: None,
             fmu_states: std::collections::HashSet::new(),
         }
@@ -174,42 +178,57 @@ impl Instance {
         self.dirty = false;
     }
 
-    /// Makes the store hold what a read sees now: in Initialization Mode the initial values,
-    /// which the model computes on leaving that mode (its initialization from the values set
-    /// so far, run on a copy, then its equations), so a master that reads in Initialization
-    /// Mode sees what the first step starts from (a sensor's ranges with its scene loaded, a
-    /// reference seeded from the vehicle); otherwise the equations at the current values
-    /// ([`Instance::update`]). Only the initial unknowns and the other calculated variables
-    /// are copied back, never a value the importer may set. An error when the values set so
-    /// far cannot be initialized (exitInitializationMode would refuse them too).
+    /// Makes what a read sees current: in Initialization Mode the initial values, which the
+    /// model computes on leaving that mode (its initialization from the values set so far,
+    /// run on a copy, then its equations), kept apart from the store in
+    /// [`Instance::initial_values`] so the store, and so exitInitializationMode, stay exactly
+    /// as the importer set them; a master that reads in Initialization Mode sees what the
+    /// first step starts from (a sensor's ranges with its scene loaded, a reference seeded
+    /// from the vehicle). Otherwise the equations at the current values
+    /// ([`Instance::update`]). An error when the values set so far cannot be initialized
+    /// (exitInitializationMode would refuse them too).
     pub fn refresh(&mut self) -> Outcome {
         if self.mode != Mode::InitializationMode {
+            self.initial_values = None;
             self.update();
             return Ok(());
         }
-        if !self.dirty {
-            return Ok(());
+        if self.initial_values.is_none() {
+            let initialized = self
+                .initialized()
+                .map_err(|e| format!("the initial values cannot be computed from the values set so far: {e}"))?;
+            self.initial_values = Some(initialized);
         }
-        let initialized = self
-            .initialized()
-            .map_err(|e| format!("the initial values cannot be computed from the values set so far: {e}"))?;
-        for (k, variable) in self.info.variables.iter().enumerate() {
-            if k == 0 || is_initial_known(variable) {
-                continue;
-            }
-            match variable.kind {
-                Kind::Real { .. } => self.store.reals[k] = initialized.reals[k],
-                Kind::Integer { .. } => self.store.integers[k] = initialized.integers[k],
-                Kind::Boolean { .. } => self.store.booleans[k] = initialized.booleans[k],
-                Kind::String { .. } => {
-                    if self.store.strings[k] != initialized.strings[k] {
-                        std::sync::Arc::make_mut(&mut self.store.strings)[k].clone_from(&initialized.strings[k]);
-                    }
-                }
-            }
-        }
-        self.dirty = false;
         Ok(())
+    }
+
+    /// Marks every calculated value stale: the next read recomputes it.
+    fn touch(&mut self) {
+        self.dirty = true;
+        self.initial_values = None;
+    }
+
+    /// The store a read of variable `index` sees: in Initialization Mode a calculated
+    /// variable's initial value ([`Instance::refresh`]), else the store (a known reads as set).
+    pub fn read_view(&self, index: usize) -> &Store {
+        match &self.initial_values {
+            Some(initial)
+                if self.mode == Mode::InitializationMode && !is_initial_known(&self.info.variables[index]) =>
+            {
+                initial
+            }
+            _ => &self.store,
+        }
+    }
+
+    /// True when reading `vrs` needs [`Instance::refresh`]: outside Initialization Mode
+    /// always; in it, only for a calculated variable (a known reads as set, so reading one
+    /// never runs the initialization).
+    pub fn reads_calculated(&self, vrs: &[u32]) -> bool {
+        self.mode != Mode::InitializationMode
+            || vrs
+                .iter()
+                .any(|&vr| !is_initial_known(&self.info.variables[vr as usize]))
     }
 
     /// The store as exitInitializationMode would leave it (nothing of the instance changed).

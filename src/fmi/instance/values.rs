@@ -104,12 +104,13 @@ impl Instance {
         for &vr in vrs {
             self.lookup(vr, tag)?;
         }
-        if self.mode != Mode::Instantiated {
+        if self.mode != Mode::Instantiated && self.reads_calculated(vrs) {
             self.refresh()?;
         }
         if tag == TypeTag::Float64 {
             for &vr in vrs {
-                let (index, x) = (vr as usize, self.store.reals[vr as usize]); // index 0 is the time
+                let index = vr as usize; // index 0 is the time
+                let x = self.read_view(index).reals[index];
                 if !x.is_finite() {
                     return Err(format!(
                         "{} evaluated to {x}: the model left its valid range (check parameters and inputs)",
@@ -119,7 +120,8 @@ impl Instance {
             }
         }
         for (k, &vr) in vrs.iter().enumerate() {
-            emit(k, self.store.value(&self.info.variables, vr as usize));
+            let index = vr as usize;
+            emit(k, self.read_view(index).value(&self.info.variables, index));
         }
         Ok(())
     }
@@ -241,7 +243,7 @@ impl Instance {
                 Value::String(x) => self.store.set_string(index, x),
             }
         }
-        self.dirty = true;
+        self.touch();
         Ok(())
     }
 }
