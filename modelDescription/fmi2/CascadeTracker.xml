@@ -314,7 +314,7 @@
       <Real unit="1/s" min="1e-6" max="100000.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="est_c0_torque" valueReference="58" description="Pole of the torque estimate&apos;s G(s) (the seed uses c0 for both): 7 keeps the attitude loops&apos; phase margin &gt;= 45 deg with the cascade&apos;s 20 rad/s crossover (43.0 deg at 10); a constant torque is estimated to 5 % in 4.74 / est_c0_torque s, 0.68 s at the default; est_c0_torque x sample_period must not exceed 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="est_c0_torque" valueReference="58" description="Pole of the torque estimate&apos;s G(s): the seed&apos;s c0 = 10 (it uses one c0 for the whole wrench), except CascadeTracker&apos;s 7, which keeps its attitude loops&apos; phase margin &gt;= 45 deg (43.0 deg at 10, 46.8 at 7; docs/margins.md); a constant torque is estimated to 5 % in 4.74 / est_c0_torque s; est_c0_torque x sample_period must not exceed 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="1e-6" max="100000.0" start="7.0"/>
     </ScalarVariable>
     <!-- index 60 -->

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PassivityTracker" guid="{faf7b5b2-e915-e5d7-3e12-106e1611e336}" description="Tracking law: seed 001&apos;s passivity-based control (outer PD with feed-forward, an inner loop shaping the Euler-angle dynamics without cancelling them; the seed&apos;s gains) on the tracking family&apos;s interface, with seed 001&apos;s wrench estimator switchable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PassivityTracker" guid="{f09e5dfb-2c1d-12b5-f1a2-5d79933ca19c}" description="Tracking law: seed 001&apos;s passivity-based control (outer PD with feed-forward, an inner loop shaping the Euler-angle dynamics without cancelling them; the seed&apos;s gains) on the tracking family&apos;s interface, with seed 001&apos;s wrench estimator switchable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="PassivityTracker" completedIntegratorStepNotNeeded="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="PassivityTracker" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -308,8 +308,8 @@
       <Real unit="1/s" min="1e-6" max="100000.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="est_c0_torque" valueReference="58" description="Pole of the torque estimate&apos;s G(s) (the seed uses c0 for both): 7 keeps the attitude loops&apos; phase margin &gt;= 45 deg with the cascade&apos;s 20 rad/s crossover (43.0 deg at 10); a constant torque is estimated to 5 % in 4.74 / est_c0_torque s, 0.68 s at the default; est_c0_torque x sample_period must not exceed 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="1e-6" max="100000.0" start="7.0"/>
+    <ScalarVariable name="est_c0_torque" valueReference="58" description="Pole of the torque estimate&apos;s G(s): the seed&apos;s c0 = 10 (it uses one c0 for the whole wrench), except CascadeTracker&apos;s 7, which keeps its attitude loops&apos; phase margin &gt;= 45 deg (43.0 deg at 10, 46.8 at 7; docs/margins.md); a constant torque is estimated to 5 % in 4.74 / est_c0_torque s; est_c0_torque x sample_period must not exceed 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="1e-6" max="100000.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 60 -->
     <ScalarVariable name="est_momentum_x" valueReference="59" description="Wrench estimator state, x component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact">

@@ -13,9 +13,11 @@
 //! - so that wrench_hat = G(s) wrench with G(s) = c0^r / (s + c0)^r; the K_j follow from the
 //!   coefficients of (s + c0)^r = s^r + c_(r-1) s^(r-1) + .. + c_0 as K_r = c_(r-1) and
 //!   K_j = c_(j-1) / (K_(j+1) .. K_r). The seed uses r = 2, c0 = 10 (K_1 = 5, K_2 = 20) for
-//!   the whole wrench; here the torque rows have their own pole (`est_c0_torque`, 7 by
-//!   default), a departure from the seed: at 10 the torque estimate, half a decade below the
-//!   cascade's 20 rad/s attitude crossover, cut its phase margin to 43.0 deg.
+//!   the whole wrench; here the torque rows have their own pole (`est_c0_torque`), the seed's
+//!   10 except in CascadeTracker, where it is 7, a departure from the seed: at 10 the torque
+//!   estimate, half a decade below the cascade's 20 rad/s attitude crossover, cut its phase
+//!   margin to 43.0 deg. (Slower for every law, it let the seed's 0.8 N m yaw disturbance
+//!   saturate the hierarchical law.)
 //!
 //! As a dynamic block its continuous states are the momentum integral (6) and gamma_2..gamma_r
 //! (6 each); [`WrenchEstimator::derivatives`] is their right-hand side, pure and generic over
@@ -35,7 +37,7 @@ crate::parameter_set! {
     /// The estimator's bandwidths: the force channel's and the torque channel's.
     pub struct EstimatorGains {
         est_c0 = Variable::parameter("est_c0", 10.0, "1/s", "Pole c0 of the force estimate's G(s) = c0^r / (s + c0)^r (the seed's 10, with k0 = c0): a constant force is estimated to 5 % in 4.74 / c0 s, 0.47 s at the default; est_c0 x sample_period must not exceed 1").min(1e-06).max(100000.0),
-        est_c0_torque = Variable::parameter("est_c0_torque", 7.0, "1/s", "Pole of the torque estimate's G(s) (the seed uses c0 for both): 7 keeps the attitude loops' phase margin >= 45 deg with the cascade's 20 rad/s crossover (43.0 deg at 10); a constant torque is estimated to 5 % in 4.74 / est_c0_torque s, 0.68 s at the default; est_c0_torque x sample_period must not exceed 1").min(1e-06).max(100000.0),
+        est_c0_torque = Variable::parameter("est_c0_torque", 10.0, "1/s", "Pole of the torque estimate's G(s): the seed's c0 = 10 (it uses one c0 for the whole wrench), except CascadeTracker's 7, which keeps its attitude loops' phase margin >= 45 deg (43.0 deg at 10, 46.8 at 7; docs/margins.md); a constant torque is estimated to 5 % in 4.74 / est_c0_torque s; est_c0_torque x sample_period must not exceed 1").min(1e-06).max(100000.0),
     }
 }
 
@@ -192,11 +194,14 @@ mod tests {
     }
 
     #[test]
-    fn stage_gains_are_the_seeds_for_the_force_and_slower_for_the_torque() {
-        let k = estimator::<f64>().stage_gains();
-        // the seed's K_1 = 5, K_2 = 20 at c0 = 10; at 7: K_2 = 2 c0 = 14, K_1 = c0^2 / K_2 = 3.5
+    fn stage_gains_are_the_seeds_and_the_torque_rows_have_their_own() {
+        let mut e = estimator::<f64>();
+        // the seed's K_1 = 5, K_2 = 20 at c0 = 10
+        assert_eq!(e.stage_gains().map(|g| [g[0], g[2], g[3], g[5]]), [[5.0; 4], [20.0; 4]]);
+        // the torque at 7: K_2 = 2 c0 = 14, K_1 = c0^2 / K_2 = 3.5
+        e.gains.est_c0_torque = 7.0;
         assert_eq!(
-            k.map(|g| [g[0], g[2], g[3], g[5]]),
+            e.stage_gains().map(|g| [g[0], g[2], g[3], g[5]]),
             [[5.0, 5.0, 3.5, 3.5], [20.0, 20.0, 14.0, 14.0]]
         );
     }

@@ -10,5 +10,6 @@ crate::tracker_member! {
         description: "Tracking law: seed 001's geometric control on SO(3) (Lee, Leok and McClamroch: thrust along the desired b3, attitude error on the rotation group) on the tracking family's interface, with seed 001's wrench estimator switchable",
         integral: false,
         euler_rates: false,
+        est_c0_torque: 10.0,
     }
 }

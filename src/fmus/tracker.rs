@@ -23,7 +23,7 @@ use crate::control::tracking::{ExternalWrench, Reference, TrackingLaw, VehicleSt
 use crate::control::wrench_estimator::{EstimatorGains, EstimatorStates, EulerState, ORDER, WrenchEstimator};
 use crate::math::attitude::{attitude_input, euler_singularity_warning, quaternion_from_euler, zero_attitude_warning};
 use crate::math::rng::SplitMix64;
-use crate::model::{CoSim, Context, DefaultExperiment, Model, ModelError, Real, Store, Variable};
+use crate::model::{CoSim, Context, DefaultExperiment, Kind, Model, ModelError, Real, Store, Variable};
 use crate::physics::layout::RotorLayout;
 use crate::physics::vehicle::Vehicle;
 use crate::variable_table;
@@ -69,6 +69,8 @@ pub trait TrackerLaw: Clone + Debug + Default + Send + Sync + 'static {
     /// True when the law maps body rates to ZYX Euler-angle rates (Q(eta)^-1, singular at
     /// pitch +-90 deg; its `euler_rates` argument): the FMU warns near the singularity.
     const EULER_RATES: bool;
+    /// The default of `est_c0_torque` for this law (its `est_c0_torque` argument).
+    const EST_C0_TORQUE: f64;
     /// The law's gains (parameters).
     fn gain_rows() -> Vec<Variable>;
     /// The law from its gains (`gains[..Self::GAINS]`) and the airframe model.
@@ -85,6 +87,9 @@ impl<L: TrackerLaw> Tracker<L> {
 
     fn table() -> Vec<Variable> {
         let mut table = variable_table();
+        if let Kind::Real { start, .. } = &mut table[V::estimator_gains.i() + 1].kind {
+            *start = Some(L::EST_C0_TORQUE);
+        }
         table.extend(L::gain_rows());
         if L::INTEGRAL {
             let (state, _) = Self::INTEGRAL_SLOTS;
@@ -329,7 +334,8 @@ macro_rules! tracker_member {
         identifier: $identifier:expr,
         description: $description:expr,
         integral: $integral:expr,
-        euler_rates: $euler_rates:expr $(,)?
+        euler_rates: $euler_rates:expr,
+        est_c0_torque: $est_c0_torque:expr $(,)?
     }) => {
         $(#[$doc])*
         #[derive(Clone, Debug, Default)]
@@ -341,6 +347,7 @@ macro_rules! tracker_member {
             const GAINS: usize = $gains::<f64>::ROWS;
             const INTEGRAL: bool = $integral;
             const EULER_RATES: bool = $euler_rates;
+            const EST_C0_TORQUE: f64 = $est_c0_torque;
 
             fn gain_rows() -> Vec<$crate::model::Variable> {
                 $gains::<f64>::rows().to_vec()
