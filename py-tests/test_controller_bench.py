@@ -85,3 +85,17 @@ def test_the_switched_ground_effect_oscillates_at_the_boundary_and_the_continuou
     # goes off above 0.6 m and the vehicle chatters across it (measured: hundreds of crossings)
     assert smooth["boundary_crossings"] <= 2, smooth
     assert switched["boundary_crossings"] >= 20, switched
+
+
+def test_person_following_carries_the_disturbance_and_the_estimator_cancels_it(quick):
+    _, rows = quick
+    law = bench.tasks(quick=True)[0]["member"]
+    off = run(rows, law, bench.FOLLOW, "constant", "off")
+    on = run(rows, law, bench.FOLLOW, "constant", "on")
+    # PersonFollowing's force_ext/torque_ext reach its plant and its wrench_estimator the tracker:
+    # 2 N off leaves the law's offset (0.59 m along x) in the setpoint error; on, the estimate
+    # cancels it after its first second (tests/person_following_wrench.rs: 0.52 m against 0.0002 m
+    # averaged over the last 5 s of 15 s)
+    assert off["error_rms_m"] > 0.3, off
+    assert on["error_rms_m"] < off["error_rms_m"] / 3, (on, off)
+    assert on["collision"] == 0 and off["collision"] == 0

@@ -137,9 +137,15 @@ fn no_output_moves_with_an_undeclared_input_of_a_model_without_derivatives() {
             points.len(),
             missing.len()
         );
-        // the perturbations reach the outputs, so the check has something to check
+        // the perturbations reach the outputs, so the check has something to check; a model
+        // that declares no output on an input (PersonFollowing: its inputs act through its
+        // steps only, tested in tests/composite.rs) must show no move at all
+        let declares_feedthrough = structure
+            .outputs
+            .iter()
+            .any(|d| d.knowns.iter().any(|k| info.inputs.contains(k)));
         assert!(
-            moved_declared > 1000,
+            moved_declared > 1000 || (!declares_feedthrough && missing.is_empty()),
             "{}: only {moved_declared} output moves",
             info.identifier
         );

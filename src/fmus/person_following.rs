@@ -14,6 +14,7 @@ use crate::model::{
 use crate::scene::Scene;
 use crate::variable_table;
 
+use super::ports;
 use super::wiring::{ModelChoice, TRACKED_WIRING_JSON, TRACKER_UNIT, WIRING_JSON, resolve_choosing};
 use super::{by_identifier, load_scene, registry};
 
@@ -76,6 +77,8 @@ variable_table! {
         tracker = Variable::text("tracker", "", "Empty: FollowController flies the drone with seed 000's cascade (wiring/person_following.json). The identifier of a tracking-family FMU (CascadeTracker, GeometricTracker, HierarchicalTracker, PassivityTracker): FollowController guides and that law flies the drone (wiring/person_following_tracked.json)"),
         layout = Variable::text("layout", "+", "Quadrotor and FollowController: the rotor layout, '+' (rotor 1 on the nose, seed 000) or 'x' (rotor 1 front-right); both units get it, so the mixer always matches the plant"),
         rotor_1_clockwise = Variable::flag("rotor_1_clockwise", true, "Quadrotor and FollowController: rotors 1 and 3 spin clockwise seen from above, 2 and 4 counter-clockwise (false: the other way round)"),
+        wrench_estimator = Variable::flag("wrench_estimator", false, "The tracker's seed 001 wrench estimator (needs tracker set: FollowController's own cascade has none)"),
+        wrench[ports::WRENCH] = ports::external_wrench(),
     }
 }
 
@@ -121,6 +124,8 @@ struct Taps {
     barrier: Tap,
     filter_correction: Tap,
     blocked: Tap,
+    /// The plant's external-wrench inputs, set from this FMU's before every step.
+    wrench: [Tap; ports::WRENCH],
 }
 
 /// The units of `wiring/person_following.json` the metrics read.
@@ -144,8 +149,23 @@ impl Taps {
             barrier: Tap::resolve(w, CONTROLLER, "barrier")?,
             filter_correction: Tap::resolve(w, CONTROLLER, "filter_correction")?,
             blocked: Tap::resolve(w, CONTROLLER, "blocked")?,
+            wrench: unlinked(w, Tap::resolve_all(w, DRONE, WRENCH_INPUTS)?)?,
         })
     }
+}
+
+/// `taps`, refused when a link drives one of them (the exchange would overwrite what this
+/// FMU sets).
+fn unlinked<const N: usize>(w: &Wiring, taps: [Tap; N]) -> Result<[Tap; N], ModelError> {
+    for tap in &taps {
+        if w.links_into(tap.0).iter().any(|l| l.input == tap.1) {
+            let name = &w.units[tap.0].variables[tap.1].name;
+            return Err(ModelError::Failed(format!(
+                "{DRONE}.{name} is driven by a link: PersonFollowing's {name} sets it"
+            )));
+        }
+    }
+    Ok(taps)
 }
 
 /// The unit whose rotor commands fly the drone: the source of its `rotor_speed_cmd_1`
@@ -165,6 +185,16 @@ fn commander(w: &Wiring) -> Result<&str, ModelError> {
         .ok_or_else(missing)?;
     Ok(&w.names[link.source])
 }
+
+/// The plant's inputs this FMU's `force_ext_*` and `torque_ext_*` drive (the same names).
+const WRENCH_INPUTS: [&str; ports::WRENCH] = [
+    "force_ext_x",
+    "force_ext_y",
+    "force_ext_z",
+    "torque_ext_x",
+    "torque_ext_y",
+    "torque_ext_z",
+];
 
 const ROTOR_COMMANDS: [&str; 4] = [
     "rotor_speed_cmd_1",
@@ -249,6 +279,13 @@ impl Model for PersonFollowing {
     fn check_parameters(&self, store: &Store) -> Result<(), ModelError> {
         super::check_layout(&store.strings[V::layout.i()])?;
         let tracker = &store.strings[V::tracker.i()];
+        if tracker.is_empty() && store.booleans[V::wrench_estimator.i()] {
+            return Err(ModelError::InvalidValue {
+                name: "wrench_estimator",
+                value: "true".to_owned(),
+                reason: "needs a tracker (FollowController's own cascade has no estimator): set tracker to a tracking-family FMU".to_owned(),
+            });
+        }
         if tracker.is_empty() || (tracker.ends_with("Tracker") && by_identifier(tracker).is_some()) {
             return Ok(());
         }
@@ -304,6 +341,10 @@ impl Composite for PersonFollowing {
             return Err(ModelError::Failed("PersonFollowing is not initialized".to_owned()));
         };
         let start = store.time();
+        // the external wrench holds over the communication step (a zero-order hold)
+        for (k, tap) in taps.wrench.iter().enumerate() {
+            tap.set_real(the_loop, store.reals[V::wrench.i() + k]);
+        }
         the_loop.advance(start, h, &mut Metrics { taps, store })
     }
 }

@@ -437,6 +437,12 @@ impl Tap {
         l.units[self.0].store.reals[self.1]
     }
 
+    /// Sets its Real value in `l`: for an input no link drives (the exchange would overwrite
+    /// a linked one), which then holds until set again.
+    pub fn set_real(self, l: &mut Loop, value: f64) {
+        l.units[self.0].store.reals[self.1] = value;
+    }
+
     /// Its Boolean value in `l`.
     pub fn flag(self, l: &Loop) -> bool {
         l.units[self.0].store.booleans[self.1]

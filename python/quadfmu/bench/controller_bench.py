@@ -9,8 +9,8 @@ unit's model swapped for the member; a hover is the navigator with one waypoint 
 A constant disturbance is the plant's force_ext/torque_ext inputs' start values; the
 sinusoidal one is set by the master after every exchange, before each 2 ms step
 (`CoSimulation.run(inputs=...)`), so it is a zero-order hold of d(t) at the step. Person following
-is the Rust PersonFollowing composite with its `tracker` parameter (it has no disturbance input and
-no estimator switch, so it is flown undisturbed, estimator off).
+is the Rust PersonFollowing composite with its `tracker` parameter, every disturbance on its
+force_ext/torque_ext inputs and the estimator switched by its `wrench_estimator`.
 """
 
 from __future__ import annotations
@@ -106,6 +106,7 @@ MISSIONS = {
 GROUND_CEILING = [k for k, m in MISSIONS.items() if m.boundary is not None]
 FOLLOW = "person-following"
 FOLLOW_SCENE, FOLLOW_STOP = "open", 35.0
+FOLLOW_STEP = 0.01  # s: the communication step of the person-following runs (PersonFollowing steps 2 ms inside)
 AFTER_ARRIVAL = 3.0  # s flown after the navigator's `arrived`
 
 NAVIGATOR = ["arrived", "stalled", "ref_x", "ref_y", "ref_z", "ref_vx", "ref_vy", "ref_vz",
@@ -250,17 +251,31 @@ def measure(r: np.ndarray, mission: Mission, disturbance: str, estimator: bool) 
     return row
 
 
-def follow(member: str, stop: float = FOLLOW_STOP) -> dict:
-    """One open-field person-following run through the PersonFollowing composite (`tracker`)."""
+def follow(member: str, disturbance: str = "none", estimator: bool = False, stop: float = FOLLOW_STOP) -> dict:
+    """One open-field person-following run through the PersonFollowing composite (`tracker`), its
+    force_ext/torque_ext inputs carrying the disturbance (a constant one as their start values,
+    the sine as an input table at the 10 ms communication step, held over each step) and its
+    `wrench_estimator` the tracker's switch."""
     from fmpy import simulate_fmu
 
     started = time.monotonic()
     out = ["roll", "pitch", "setpoint_error", "follow_error", "min_clearance", "saturation_time", "collision", "arrived"]
-    r = simulate_fmu(str(fmu_path("PersonFollowing", "fmi3")), stop_time=stop, step_size=0.01, output_interval=0.02,
-                     start_values={"scene": FOLLOW_SCENE, "tracker": member}, output=out)
+    start = {"scene": FOLLOW_SCENE, "tracker": member, "wrench_estimator": estimator}
+    signal = None
+    if DISTURBANCES[disturbance] == "sine":
+        times = np.arange(0.0, stop + FOLLOW_STEP, FOLLOW_STEP)
+        signal = np.zeros(len(times), dtype=[("time", float)] + [(n, float) for n in FORCE + TORQUE])
+        signal["time"] = times
+        for name in FORCE:
+            signal[name] = np.sin(SINE_RATE * times)
+    else:
+        start.update(dict(zip(FORCE + TORQUE, DISTURBANCES[disturbance])))
+    r = simulate_fmu(str(fmu_path("PersonFollowing", "fmi3")), stop_time=stop, step_size=FOLLOW_STEP,
+                     output_interval=0.02, start_values=start, input=signal, output=out)
     t, e = r["time"], r["setpoint_error"]
     min_clear = float(r["min_clearance"][-1])
-    return {"law": member, "scenario": FOLLOW, "disturbance": "none", "estimator": "off", "duration_s": float(t[-1]),
+    return {"law": member, "scenario": FOLLOW, "disturbance": disturbance, "estimator": "on" if estimator else "off",
+            "duration_s": float(t[-1]),
             "error_rms_m": float(np.sqrt(np.mean(e**2))), "error_max_m": float(np.max(e)),
             "tilt_peak_deg": float(np.degrees(max(np.max(np.abs(r["roll"])), np.max(np.abs(r["pitch"]))))),
             "effort_rms_rad_s": float("nan"), "saturation_share": float(r["saturation_time"][-1] / t[-1]),
@@ -291,7 +306,8 @@ def tasks(quick: bool) -> list[dict]:
                   "estimator": True, "stop": 30.0, "keep": True}]
         plan += [{"kind": "fly", "member": two[0], "scenario": s, "disturbance": "none", "estimator": False,
                   "stop": 15.0, "keep": True} for s in ("ground", "ground-switched")]
-        plan += [{"kind": "follow", "member": two[0], "stop": 10.0}]
+        plan += [{"kind": "follow", "member": two[0], "disturbance": "constant", "estimator": est, "stop": 10.0}
+                 for est in (False, True)]
         return plan
     plan = []
     for m in laws:
@@ -305,13 +321,15 @@ def tasks(quick: bool) -> list[dict]:
             for est in (False, True):
                 plan.append({"kind": "fly", "member": m, "scenario": s, "disturbance": "none", "estimator": est,
                              "keep": not est})
-        plan.append({"kind": "follow", "member": m})
+        plan += [{"kind": "follow", "member": m, "disturbance": d, "estimator": est}
+                 for d in DISTURBANCES for est in (False, True)]
     return plan
 
 
 def run_task(task: dict) -> dict:
     if task["kind"] == "follow":
-        return follow(task["member"], task.get("stop", FOLLOW_STOP))
+        return follow(task["member"], task.get("disturbance", "none"), task.get("estimator", False),
+                      task.get("stop", FOLLOW_STOP))
     if "stop" in task:  # a shortened mission (--quick)
         mission = MISSIONS[task["scenario"]]
         MISSIONS[task["scenario"]] = dataclasses.replace(mission, stop=task["stop"])
