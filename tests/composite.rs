@@ -126,3 +126,50 @@ fn a_wiring_whose_mixer_assumes_another_layout_than_its_plant_is_refused() {
     // the file as it is binds both to one parameter
     assert!(build_loop(&text, &store, &context()).is_ok());
 }
+
+/// Flies `wiring/apf_tracking_sensed.json` on `scene` for up to `seconds` with the navigator's
+/// `escape` (`blind`: the sensors' returns not wired to it): whether the navigator arrived, and
+/// the smallest exact clearance the sensors' ground truth saw (centre to surface).
+fn fly_sensed(scene: &str, seconds: f64, escape: &str, blind: bool) -> (bool, f64) {
+    let mut json: serde_json::Value = serde_json::from_str(&wiring("apf_tracking_sensed.json")).unwrap();
+    json["units"][0]["parameters"]["escape"] = serde_json::json!({ "value": escape });
+    if blind {
+        // the rays' returns never reach the navigator (its hit_K inputs keep their start: false)
+        let connections = json["connections"].as_array_mut().unwrap();
+        connections.retain(|c| !(c["from"] == "ProximitySensors" && c["to"] == "ApfNavigator"));
+    }
+    let mut l = build_loop(&json.to_string(), &host(scene), &context()).unwrap();
+    let arrived = Tap::resolve(l.wiring(), "ApfNavigator", "arrived").unwrap();
+    let clearance = Tap::resolve(l.wiring(), "ProximitySensors", "clearance").unwrap();
+    let (h, mut closest) = (0.01, f64::MAX);
+    for k in 0..(seconds / h) as usize {
+        l.advance(k as f64 * h, h, &mut ()).unwrap();
+        closest = closest.min(clearance.real(&l));
+        if arrived.flag(&l) {
+            return (true, closest);
+        }
+    }
+    (false, closest)
+}
+
+#[test]
+fn the_apf_navigator_on_its_sensors_flies_seed_001s_scenes_to_the_goal_without_contact() {
+    // obstacles = sensors: the navigator knows only the rays' returns, yet reaches the goal with
+    // the body (0.35 m) clear of every obstacle (the filter keeps the reference 0.6 m from each
+    // returned point); the local minimum is left by the tangential escape
+    for (scene, seconds, escape) in [
+        ("seed001-three-obstacles", 90.0, "none"),
+        ("seed001-city", 200.0, "none"),
+        ("seed001-local-minimum", 90.0, "tangential"),
+    ] {
+        let (arrived, closest) = fly_sensed(scene, seconds, escape, false);
+        println!("{scene} ({escape}): arrived {arrived}, smallest clearance {closest:.3} m (centre to surface)");
+        assert!(arrived, "{scene}: the goal was not reached in {seconds} s");
+        assert!(closest > 0.35, "{scene}: {closest} m from the centre to an obstacle");
+    }
+    // what kept it clear is the returns: with none wired, the same navigator flies its route
+    // through the obstacle between the start and the goal
+    let (_, blind) = fly_sensed("seed001-local-minimum", 90.0, "tangential", true);
+    println!("blind: smallest clearance {blind:.3} m");
+    assert!(blind < 0.0, "blind: {blind} m");
+}

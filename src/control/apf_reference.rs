@@ -20,6 +20,14 @@
 //! filter brakes). What it does not: the vehicle's clearance is the reference's less the
 //! tracker's error, so safety_margin must cover that error; obstacles above or below the
 //! reference (a roof, an overhang) are left to the APF's 3-D repulsion.
+//!
+//! Sensed obstacles ([`Obstacles::Sensed`]): the obstacles are then the points the vehicle's
+//! rays return at each sample, not the scene (the seed's "replace the predefined knowledge of
+//! obstacles with sensors"). Each point repels as a point of surface, and the filter keeps the
+//! reference vehicle_radius + safety_margin from each one (a point barrier: no surface normal
+//! is known). What this does not guarantee: a point no ray returns is not known (no memory:
+//! an obstacle narrower than the gap between two rays at its range can be missed), and the
+//! rays start at the vehicle, so the reference is guarded against what the vehicle sees.
 
 use nalgebra::Vector3;
 
@@ -68,6 +76,15 @@ pub struct Navigation {
     pub period: f64,
 }
 
+/// What repels the reference and what its filter guards against, given to each evaluation.
+#[derive(Clone, Copy, Debug)]
+pub enum Obstacles<'a> {
+    /// The world's obstacles, known exactly.
+    Scene,
+    /// Points of obstacle surfaces the sensors return now (no normal known).
+    Sensed(&'a [Vector3<f64>]),
+}
+
 /// The reference point's state between samples.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ReferenceState {
@@ -98,17 +115,53 @@ fn saturate(v: Vector3<f64>, limit: f64) -> Vector3<f64> {
 }
 
 impl Navigation {
+    /// How far behind an obstacle's surface its filter point lies: [`FLAT`] for the scene's
+    /// obstacles, 0 for sensed points (the point itself: no normal is known).
+    fn flat(obstacles: Obstacles) -> f64 {
+        match obstacles {
+            Obstacles::Scene => FLAT,
+            Obstacles::Sensed(_) => 0.0,
+        }
+    }
+
     /// How far a sample looks for obstacles: rho0, and every point the filter can bind for
     /// (see [`super::safety::filter`]'s reach) plus one period of motion, at most [`MAX_RANGE`].
-    fn range(&self) -> f64 {
+    fn range(&self, obstacles: Obstacles) -> f64 {
         let s = &self.settings;
         let epsilon = s.vehicle_radius + s.safety_margin;
         let (v, lambda) = (s.speed_limit, s.barrier_rate);
         let filter_reach = epsilon
-            + (2.0 * lambda * v + v * v / (epsilon + FLAT) + std::f64::consts::SQRT_2 * s.accel_limit)
+            + (2.0 * lambda * v + v * v / (epsilon + Self::flat(obstacles)) + std::f64::consts::SQRT_2 * s.accel_limit)
                 / (lambda * lambda)
             + v * self.period;
         self.gains.rho0.max(filter_reach).min(MAX_RANGE)
+    }
+
+    /// The obstacles' points within `range` of `at`, nearest first, into `out`; their count.
+    /// The world's nearest surface points, or the sensed points themselves.
+    fn nearest(
+        &self,
+        at: &Vector3<f64>,
+        range: f64,
+        obstacles: Obstacles,
+        out: &mut [SurfacePoint; MAX_NEAR],
+    ) -> usize {
+        let Obstacles::Sensed(sensed) = obstacles else {
+            return self.world.nearest_points(at, range, out);
+        };
+        let mut n = 0;
+        for point in sensed {
+            let distance = (at - point).norm();
+            if distance <= range && n < MAX_NEAR {
+                out[n] = SurfacePoint {
+                    point: *point,
+                    distance,
+                };
+                n += 1;
+            }
+        }
+        out[..n].sort_by(|a, b| a.distance.total_cmp(&b.distance));
+        n
     }
 
     /// The goal the state seeks.
@@ -116,13 +169,13 @@ impl Navigation {
         self.route[state.waypoint.min(self.route.len() - 1)]
     }
 
-    /// The forces and the filtered acceleration at the state.
-    pub fn command(&self, state: &ReferenceState) -> Command {
+    /// The forces and the filtered acceleration at the state among `obstacles`.
+    pub fn command(&self, state: &ReferenceState, obstacles: Obstacles) -> Command {
         let mut near = [SurfacePoint {
             point: Vector3::zeros(),
             distance: 0.0,
         }; MAX_NEAR];
-        let n = self.world.nearest_points(&state.position, self.range(), &mut near);
+        let n = self.nearest(&state.position, self.range(obstacles), obstacles, &mut near);
         let near = &near[..n];
         let goal = self.goal(state);
         let f = forces(
@@ -138,20 +191,23 @@ impl Navigation {
         let mut a = saturate((desired - state.velocity) / s.response_time, s.accel_limit);
         let mut correction = 0.0;
         if self.safety_filter {
-            let p = &state.position;
+            let (p, flat) = (&state.position, Self::flat(obstacles));
+            let sensed = matches!(obstacles, Obstacles::Sensed(_));
             // obstacles beside the reference (their nearest point at its altitude), as points
-            // FLAT behind their surface
+            // `flat` behind their surface; sensed points as they are (the rays are level with
+            // the vehicle, which keeps near the reference's altitude)
             let points = near.iter().filter_map(|o| {
                 let offset = p - o.point;
                 let planar = offset.xy().norm();
                 let outward = if o.distance < 0.0 { -1.0 } else { 1.0 };
-                (planar > 1e-9 && offset.z.abs() <= 1e-9 * planar.max(1.0)).then(|| {
+                let beside = sensed || offset.z.abs() <= 1e-9 * planar.max(1.0);
+                (planar > 1e-9 && beside).then(|| {
                     let n = offset.xy() * (outward / planar);
-                    [o.point.x - n.x * FLAT, o.point.y - n.y * FLAT]
+                    [o.point.x - n.x * flat, o.point.y - n.y * flat]
                 })
             });
             let params = SafetyParams {
-                radius: s.vehicle_radius + s.safety_margin + FLAT,
+                radius: s.vehicle_radius + s.safety_margin + flat,
                 sampling_margin: 0.0,
                 rate: s.barrier_rate,
                 accel_limit: s.accel_limit,
@@ -164,7 +220,7 @@ impl Navigation {
                 [0.0; 2],
                 0.0,
                 points,
-                self.range(),
+                self.range(obstacles),
                 &params,
                 true,
             );
@@ -182,7 +238,7 @@ impl Navigation {
 
     /// The state at the start: at the vehicle's position and velocity, seeking the first
     /// waypoint, its acceleration the command there.
-    pub fn start(&self, position: Vector3<f64>, velocity: Vector3<f64>) -> ReferenceState {
+    pub fn start(&self, position: Vector3<f64>, velocity: Vector3<f64>, obstacles: Obstacles) -> ReferenceState {
         let mut state = ReferenceState {
             position,
             velocity,
@@ -191,13 +247,14 @@ impl Navigation {
             monitor: StallMonitor::CLEAR,
             arrived: false,
         };
-        state.acceleration = self.command(&state).acceleration;
+        state.acceleration = self.command(&state, obstacles).acceleration;
         state
     }
 
     /// One sample: the held acceleration moves the point over the period, then the waypoint,
-    /// the stall monitor, the arrival (the vehicle at `vehicle`) and the next acceleration.
-    pub fn step(&self, state: &mut ReferenceState, vehicle: &Vector3<f64>) {
+    /// the stall monitor, the arrival (the vehicle at `vehicle`) and the next acceleration
+    /// among `obstacles` (as they are at this sample).
+    pub fn step(&self, state: &mut ReferenceState, vehicle: &Vector3<f64>, obstacles: Obstacles) {
         let h = self.period;
         let a = state.acceleration;
         state.position += state.velocity * h + a * (0.5 * h * h);
@@ -212,7 +269,7 @@ impl Navigation {
         let at_goal = |p: &Vector3<f64>| state.waypoint >= last && (goal - p).norm() < s.arrival_radius;
         let seeking = !at_goal(&state.position);
         state.arrived = state.arrived || (!seeking && at_goal(vehicle));
-        let before = self.command(state);
+        let before = self.command(state, obstacles);
         let rule = StallRule {
             speed: s.stall_speed,
             time: s.stall_time,
@@ -222,7 +279,7 @@ impl Navigation {
                 point: Vector3::zeros(),
                 distance: 0.0,
             }; MAX_NEAR];
-            let n = self.world.nearest_points(&state.position, self.gains.rho0, &mut near);
+            let n = self.nearest(&state.position, self.gains.rho0, obstacles, &mut near);
             side_basis(self.escape, &state.position, &goal, &near[..n])
         };
         let mut monitor = state.monitor;
@@ -236,7 +293,7 @@ impl Navigation {
         let changed = monitor.escaping != state.monitor.escaping;
         state.monitor = monitor;
         state.acceleration = if changed {
-            self.command(state).acceleration
+            self.command(state, obstacles).acceleration
         } else {
             before.acceleration
         };

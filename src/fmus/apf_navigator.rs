@@ -16,15 +16,21 @@
 //! exact motion under the held acceleration, so they are continuous in time; the jerk output
 //! is 0 (the acceleration steps at the samples). The vehicle inputs start the reference and
 //! decide `arrived`; of the outputs only `lag` depends on them directly.
+//!
+//! Obstacles (`obstacles`): the scene's, known exactly (seed 001's setting), or `sensors`: the
+//! points the rays `hit_K` return, read at each sample (wiring/apf_tracking_sensed.json wires
+//! ProximitySensors to them). With sensors, the force, clearance and filter_correction outputs
+//! are evaluated at the returns of the instant, so they depend on the ray inputs directly;
+//! the reference depends on them through the samples only.
 
 use std::sync::Arc;
 
 use nalgebra::Vector3;
 
-use super::ports::{self, Role, VehicleSlots};
+use super::ports::{self, RaySlots, Role, VehicleSlots};
 use super::tracking_ports::{self, REFERENCE};
 use crate::control::apf::{ApfGains, Escape, Escaping, StallMonitor};
-use crate::control::apf_reference::{Navigation, ReferenceSettings, ReferenceState};
+use crate::control::apf_reference::{Navigation, Obstacles, ReferenceSettings, ReferenceState};
 use crate::model::{CoSim, Context, DefaultExperiment, Model, ModelError, Real, Store, Variable};
 use crate::scene::{World, seed001};
 use crate::variable_table;
@@ -81,6 +87,7 @@ variable_table! {
     pub enum V {
         scene = Variable::text("scene", "seed001-three-obstacles", "Scene: a bundled name (seed001-city, seed001-three-obstacles, seed001-local-minimum, open, forest-sparse, forest-dense, corridor, city) or a path to a scene JSON file; its obstacles repel"),
         waypoints = Variable::text("waypoints", "", "Waypoints \"x,y,z; x,y,z; ...\" in m (\"x,y\" flies at cruise_altitude); empty: the scene's route"),
+        obstacles = Variable::text("obstacles", "scene", "What repels and what the safety filter guards against: scene (the scene's obstacles, known exactly) or sensors (the points the rays hit_K return at each sample, no memory: docs/tracking-family.md, \"APF navigation\")"),
         escape = Variable::text("escape", "none", "Local-minimum escape: none (plain APF), virtual (seed 001's optimized APF: its repulsion and the virtual force K_vir / rho) or tangential (a force along the obstacle's surface)"),
         gains[ApfGains::ROWS] = ApfGains::rows(),
         settings[ReferenceSettings::ROWS] = ReferenceSettings::rows(),
@@ -89,6 +96,7 @@ variable_table! {
         safety_filter = Variable::flag("safety_filter", true, "Filter the reference point's horizontal acceleration (exponential CBF, exact projection) so that it keeps vehicle_radius + safety_margin from every obstacle beside it"),
         sample_period = Variable::parameter("sample_period", 0.01, "s", "The reference point is stepped every sample_period (Co-Simulation samples, Model Exchange time events)").min(1e-4).max(1.0),
         vehicle[VEHICLE_INPUTS] = vehicle_inputs(),
+        rays[ports::RAY_RETURNS] = ports::ray_returns(Role::From("ProximitySensors")),
         reference[REFERENCE] = tracking_ports::reference_outputs("; to a tracking law's input of the same name"),
         forces[9] = force_outputs(),
         clearance = Variable::output("clearance", "m", "The reference point's clearance to the nearest obstacle within the query range (the largest double when none is)"),
@@ -107,6 +115,47 @@ variable_table! {
 }
 
 const VEHICLE: VehicleSlots = VehicleSlots(V::vehicle.i());
+const RAYS: RaySlots = RaySlots(V::rays.i());
+
+/// The rays' returns (finite points whose flag is set) in the store, as points; the count.
+/// Read only with `obstacles` = sensors (else none).
+fn sensed(store: &Store) -> ([Vector3<f64>; 8], usize) {
+    let mut points = [Vector3::zeros(); 8];
+    if !matches!(sensed_of(store), Ok(true)) {
+        return (points, 0);
+    }
+    let (flags, hits) = (RAYS.flags(&store.booleans), RAYS.points(&store.reals));
+    let mut n = 0;
+    for (flag, hit) in flags.iter().zip(hits) {
+        if *flag && hit.iter().all(|x| x.is_finite()) {
+            points[n] = Vector3::from(hit);
+            n += 1;
+        }
+    }
+    (points, n)
+}
+
+/// The obstacles of an evaluation: the scene's, or (`obstacles` = sensors) the `n` returns.
+fn obstacles_of<'a>(store: &Store, points: &'a [Vector3<f64>]) -> Obstacles<'a> {
+    if matches!(sensed_of(store), Ok(true)) {
+        Obstacles::Sensed(points)
+    } else {
+        Obstacles::Scene
+    }
+}
+
+/// `obstacles` read: true for sensors.
+fn sensed_of(store: &Store) -> Result<bool, ModelError> {
+    match store.strings[V::obstacles.i()].as_str() {
+        "scene" => Ok(false),
+        "sensors" => Ok(true),
+        other => Err(ModelError::InvalidValue {
+            name: "obstacles",
+            value: format!("{other:?}"),
+            reason: "must be scene or sensors".to_owned(),
+        }),
+    }
+}
 
 /// The navigator; its discrete state lives in the store, the scene and route here.
 #[derive(Clone, Debug, Default)]
@@ -206,7 +255,7 @@ const MAX_CATCH_UP: f64 = 1000.0;
 
 impl Model for ApfNavigator {
     const IDENTIFIER: &'static str = "ApfNavigator";
-    const DESCRIPTION: &'static str = "Seed 001's Artificial Potential Field navigation as a reference source: a reference point moved by the normalized attraction to the waypoints and the repulsion of the scene's obstacles within rho0, with the virtual-force or tangential-force escape from local minima and a CBF safety filter; outputs the tracking family's reference";
+    const DESCRIPTION: &'static str = "Seed 001's Artificial Potential Field navigation as a reference source: a reference point moved by the normalized attraction to the waypoints and the repulsion of the obstacles within rho0 (the scene's, or the points the rays return), with the virtual-force or tangential-force escape from local minima and a CBF safety filter; outputs the tracking family's reference";
     const DIFFERENTIABLE: bool = false;
 
     fn variables() -> Vec<Variable> {
@@ -228,6 +277,7 @@ impl Model for ApfNavigator {
 
     fn check_parameters(&self, store: &Store) -> Result<(), ModelError> {
         escape_of(store)?;
+        sensed_of(store)?;
         parse_waypoints(&store.strings[V::waypoints.i()], store.reals[V::cruise_altitude.i()]).map(|_| ())
     }
 
@@ -237,7 +287,8 @@ impl Model for ApfNavigator {
             return Err(ModelError::Failed("the navigation was not built".to_owned()));
         };
         let (position, velocity) = (VEHICLE.position(&store.reals), VEHICLE.velocity(&store.reals));
-        let state = navigation.start(position, velocity);
+        let (points, n) = sensed(store);
+        let state = navigation.start(position, velocity, obstacles_of(store, &points[..n]));
         write_state(store, &state);
         store.reals[V::update_time.i()] = store.time();
         store.reals[V::first_stall.i()] = -1.0;
@@ -279,8 +330,9 @@ impl Model for ApfNavigator {
             return;
         }
         let mut state = read_state(store);
+        let (points, n) = sensed(store);
         for _ in 0..due as usize {
-            navigation.step(&mut state, &vehicle);
+            navigation.step(&mut state, &vehicle, obstacles_of(store, &points[..n]));
             if state.monitor.stalled && store.reals[V::first_stall.i()] < 0.0 {
                 store.reals[V::first_stall.i()] = last + h;
             }
@@ -294,7 +346,8 @@ impl Model for ApfNavigator {
             return;
         };
         let state = read_state(store);
-        let command = navigation.command(&state);
+        let (points, n) = sensed(store);
+        let command = navigation.command(&state, obstacles_of(store, &points[..n]));
         let s = (store.time() - store.reals[V::update_time.i()]).clamp(0.0, navigation.period);
         let a = state.acceleration;
         let position = state.position + state.velocity * s + a * (0.5 * s * s);
@@ -338,14 +391,34 @@ impl Model for ApfNavigator {
         }
     }
 
+    fn symmetric_knowns() -> Vec<Vec<usize>> {
+        // the eight returns enter the field and the filter alike (as 3-D points), and their flags
+        let coordinates = (0..8).flat_map(|k| RAYS.point(k)).collect();
+        let flags = (0..8).map(|k| RAYS.flag(k)).collect();
+        vec![coordinates, flags]
+    }
+
     fn probe_points(defaults: &Store) -> Vec<Store> {
-        [0.0, 0.005, 3.0]
+        let mut points: Vec<Store> = [0.0, 0.005, 3.0]
             .into_iter()
             .map(|t| {
                 let mut s = defaults.clone();
                 s.set_time(t);
                 s
             })
-            .collect()
+            .collect();
+        // obstacles = sensors with three returns within rho0 of the reference (at the origin):
+        // the forces, the clearance and the filter then read the ray inputs
+        let mut sensed = defaults.clone();
+        sensed.set_string(V::obstacles.i(), "sensors".to_owned());
+        for (k, hit) in [(0, [0.0, 1.0, 0.0]), (2, [1.5, 0.0, 0.0]), (4, [0.1, -1.8, 0.2])] {
+            sensed.booleans[RAYS.flag(k)] = true;
+            for (i, x) in RAYS.point(k).into_iter().zip(hit) {
+                sensed.reals[i] = x;
+            }
+        }
+        sensed.set_time(0.005);
+        points.push(sensed);
+        points
     }
 }
