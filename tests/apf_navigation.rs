@@ -54,8 +54,9 @@ fn world(scene: &str) -> World {
     World::new(Scene::from_file(&path).unwrap())
 }
 
-/// Flies `scene` for `seconds` from its drone start with the navigator's `parameters`.
-fn fly(scene: &'static str, parameters: &[(&str, Value)], seconds: f64) -> Flight {
+/// Flies `scene` for `seconds` from its drone start with the navigator's `parameters` and the
+/// plant's `push` (its external-wrench inputs by name).
+fn fly(scene: &'static str, parameters: &[(&str, Value)], push: &[(&str, f64)], seconds: f64) -> Flight {
     let world = world(scene);
     let goal = Vector3::from(*world.scene.route.last().unwrap());
     let (plant, law, navigator) = (
@@ -73,6 +74,9 @@ fn fly(scene: &'static str, parameters: &[(&str, Value)], seconds: f64) -> Fligh
         assert_eq!(law.set(name, value), Status::OK);
     }
     assert_eq!(law.set("ref_z", world.scene.drone.start[2]), Status::OK);
+    for (name, value) in push {
+        assert_eq!(plant.set(name, *value), Status::OK, "{name}");
+    }
     plant.initialize();
     navigator.initialize();
     law.initialize();
@@ -119,7 +123,7 @@ fn fly(scene: &'static str, parameters: &[(&str, Value)], seconds: f64) -> Fligh
 #[test]
 fn plain_apf_stalls_in_the_local_minimum_and_both_escapes_leave_it() {
     let scene = "seed001-local-minimum";
-    let plain = fly(scene, &[("escape", Value::Text("none"))], 40.0);
+    let plain = fly(scene, &[("escape", Value::Text("none"))], &[], 40.0);
     println!("{scene}, escape none: {plain:?}");
     // plain APF: stopped in front of the wall, 20 m to the goal at the start and the wall
     // 9.5 m out, so it is still ~11 m away, flagged; within the 16 s its 1.25 m/s takes to the
@@ -129,7 +133,7 @@ fn plain_apf_stalls_in_the_local_minimum_and_both_escapes_leave_it() {
     assert!(plain.first_stall.is_some_and(|t| t < 25.0), "{plain:?}");
     assert!(plain.min_clearance > 0.0, "{plain:?}");
     for escape in ["virtual", "tangential"] {
-        let flight = fly(scene, &[("escape", Value::Text(escape))], 60.0);
+        let flight = fly(scene, &[("escape", Value::Text(escape))], &[], 60.0);
         println!("{scene}, escape {escape}: {flight:?}");
         // the local minimum was met (detected), left, and the goal reached: arrived means the
         // reference and the vehicle both within arrival_radius = 0.3 m of it
@@ -144,9 +148,29 @@ fn plain_apf_stalls_in_the_local_minimum_and_both_escapes_leave_it() {
 }
 
 #[test]
+fn a_steady_tracking_offset_widens_the_filters_margin_and_the_vehicle_stays_clear() {
+    // controller-bench's constant wrench (2 N along world x, 0.1 N m of yaw) with no estimator:
+    // the geometric law holds an offset F / (m K_x) = 0.59 m, more than the 0.25 m safety margin.
+    // The filter widens its margin by the vehicle's lag behind the reference (filter_lag), so the
+    // vehicle keeps clear (measured 0.22 m beyond its radius; without the widening -0.30 m, a
+    // contact). Plain APF stalls as without the push; the virtual force still leads the
+    // reference to the goal, the vehicle ending at its offset from it; the tangential escape
+    // stays stalled here (measured, not asserted either way)
+    let push = [("force_ext_x", 2.0), ("torque_ext_z", 0.1)];
+    for escape in ["none", "tangential", "virtual"] {
+        let flight = fly("seed001-local-minimum", &[("escape", Value::Text(escape))], &push, 60.0);
+        println!("local minimum, 2 N, escape {escape}: {flight:?}");
+        assert!(flight.min_clearance > 0.1, "{escape}: {flight:?}");
+        if escape == "virtual" {
+            assert!(flight.final_distance < 1.0, "{flight:?}");
+        }
+    }
+}
+
+#[test]
 fn the_city_is_flown_to_its_last_waypoint() {
     // seed 001's city: K_att = 1.25, K_rep = 0.5, rho0 = 2 m (the defaults), plain APF
-    let flight = fly("seed001-city", &[("escape", Value::Text("none"))], 150.0);
+    let flight = fly("seed001-city", &[("escape", Value::Text("none"))], &[], 150.0);
     println!("seed001-city: {flight:?}");
     assert!(flight.arrived_at.is_some() && flight.final_distance < 0.3, "{flight:?}");
     assert!(flight.min_clearance > 0.0, "{flight:?}");

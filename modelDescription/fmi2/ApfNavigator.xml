@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ApfNavigator" guid="{a84ce358-0355-0520-4499-f506885fcaed}" description="Seed 001&apos;s Artificial Potential Field navigation as a reference source: a reference point moved by the normalized attraction to the waypoints and the repulsion of the obstacles within rho0 (the scene&apos;s, or the points the rays return), with the virtual-force or tangential-force escape from local minima and a CBF safety filter; outputs the tracking family&apos;s reference" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ApfNavigator" guid="{efeee855-ef41-3648-ec99-81c0d49a0459}" description="Seed 001&apos;s Artificial Potential Field navigation as a reference source: a reference point moved by the normalized attraction to the waypoints and the repulsion of the obstacles within rho0 (the scene&apos;s, or the points the rays return), with the virtual-force or tangential-force escape from local minima and a CBF safety filter; outputs the tracking family&apos;s reference" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="ApfNavigator" completedIntegratorStepNotNeeded="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="ApfNavigator" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -397,7 +397,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="lag" valueReference="87" description="The vehicle&apos;s distance from the reference position (what the tracker has yet to close; the safety filter&apos;s margin must cover it)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lag" valueReference="87" description="The vehicle&apos;s distance from the reference position (what the tracker has yet to close; the safety filter widens its margin by it at each sample: filter_lag)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 89 -->
@@ -471,6 +471,10 @@
     <!-- index 106 -->
     <ScalarVariable name="first_stall" valueReference="105" description="Time the first local minimum was detected (-1: none yet)" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="filter_lag" valueReference="106" description="The vehicle&apos;s planar distance from the reference point at the last sample: the safety filter widens its margin by it" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

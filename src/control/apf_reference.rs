@@ -15,10 +15,13 @@
 //! radius grown by as much: the filter's point barrier is then the obstacle's tangent plane,
 //! whose curvature term (|v_t|^2 / (d + FLAT)) is below any convex obstacle's, so the condition
 //! is a sufficient one for the true clearance of a convex obstacle. What it guarantees: the
-//! reference point's lateral clearance stays >= vehicle_radius + safety_margin, up to the
-//! sampling (a held over one period) and while the half-planes have a common point (else the
-//! filter brakes). What it does not: the vehicle's clearance is the reference's less the
-//! tracker's error, so safety_margin must cover that error; obstacles above or below the
+//! reference point's lateral clearance stays >= vehicle_radius + safety_margin + lag, up to the
+//! sampling (a held a over one period) and while the half-planes have a common point (else the
+//! filter brakes), where lag is the vehicle's planar distance behind the reference at the
+//! last sample. The vehicle's clearance is the reference's less the tracker's error, so it
+//! keeps vehicle_radius + safety_margin while its error changes less than safety_margin in
+//! a sample: a steady offset (an uncancelled constant wrench) widens the margin by itself, and
+//! a vehicle far behind holds the reference back until it closes up. Obstacles above or below the
 //! reference (a roof, an overhang) are left to the APF's 3-D repulsion.
 //!
 //! Sensed obstacles ([`Obstacles::Sensed`]): the obstacles are then the points the vehicle's
@@ -96,6 +99,9 @@ pub struct ReferenceState {
     pub waypoint: usize,
     pub monitor: StallMonitor,
     pub arrived: bool,
+    /// The vehicle's planar distance from the reference at the last sample [m]: the filter
+    /// widens its margin by it.
+    pub lag: f64,
 }
 
 /// What one evaluation at the reference point gives.
@@ -126,9 +132,9 @@ impl Navigation {
 
     /// How far a sample looks for obstacles: rho0, and every point the filter can bind for
     /// (see [`super::safety::filter`]'s reach) plus one period of motion, at most [`MAX_RANGE`].
-    fn range(&self, obstacles: Obstacles) -> f64 {
+    fn range(&self, obstacles: Obstacles, lag: f64) -> f64 {
         let s = &self.settings;
-        let epsilon = s.vehicle_radius + s.safety_margin;
+        let epsilon = s.vehicle_radius + s.safety_margin + lag;
         let (v, lambda) = (s.speed_limit, s.barrier_rate);
         let filter_reach = epsilon
             + (2.0 * lambda * v + v * v / (epsilon + Self::flat(obstacles)) + std::f64::consts::SQRT_2 * s.accel_limit)
@@ -175,7 +181,7 @@ impl Navigation {
             point: Vector3::zeros(),
             distance: 0.0,
         }; MAX_NEAR];
-        let n = self.nearest(&state.position, self.range(obstacles), obstacles, &mut near);
+        let n = self.nearest(&state.position, self.range(obstacles, state.lag), obstacles, &mut near);
         let near = &near[..n];
         let goal = self.goal(state);
         let f = forces(
@@ -207,7 +213,7 @@ impl Navigation {
                 })
             });
             let params = SafetyParams {
-                radius: s.vehicle_radius + s.safety_margin + flat,
+                radius: s.vehicle_radius + s.safety_margin + state.lag + flat,
                 sampling_margin: 0.0,
                 rate: s.barrier_rate,
                 accel_limit: s.accel_limit,
@@ -220,7 +226,7 @@ impl Navigation {
                 [0.0; 2],
                 0.0,
                 points,
-                self.range(obstacles),
+                self.range(obstacles, state.lag),
                 &params,
                 true,
             );
@@ -246,6 +252,7 @@ impl Navigation {
             waypoint: 0,
             monitor: StallMonitor::CLEAR,
             arrived: false,
+            lag: 0.0,
         };
         state.acceleration = self.command(&state, obstacles).acceleration;
         state
@@ -259,6 +266,7 @@ impl Navigation {
         let a = state.acceleration;
         state.position += state.velocity * h + a * (0.5 * h * h);
         state.velocity += a * h;
+        state.lag = (vehicle - state.position).xy().norm();
         let s = &self.settings;
         let last = self.route.len() - 1;
         if state.waypoint < last && (self.goal(state) - state.position).norm() < s.waypoint_radius {

@@ -100,7 +100,7 @@ variable_table! {
         reference[REFERENCE] = tracking_ports::reference_outputs("; to a tracking law's input of the same name"),
         forces[9] = force_outputs(),
         clearance = Variable::output("clearance", "m", "The reference point's clearance to the nearest obstacle within the query range (the largest double when none is)"),
-        lag = Variable::output("lag", "m", "The vehicle's distance from the reference position (what the tracker has yet to close; the safety filter's margin must cover it)"),
+        lag = Variable::output("lag", "m", "The vehicle's distance from the reference position (what the tracker has yet to close; the safety filter widens its margin by it at each sample: filter_lag)"),
         filter_correction = Variable::output("filter_correction", "m/s2", "What the safety filter changed in the reference point's horizontal acceleration"),
         arrived = Variable::flag_output("arrived", "The reference and the vehicle are both within arrival_radius of the last waypoint (latched)"),
         stalled = Variable::flag_output("stalled", "A local minimum is detected: plain APF while it holds, with an escape until the escape ends"),
@@ -111,6 +111,7 @@ variable_table! {
         stall_timer = Variable::discrete_local("stall_timer", "s", "How long the stall condition has held"),
         escape_side = Variable::discrete_local("escape_side", "1", "The escape's side: +1 counter-clockwise, -1 clockwise seen from above, 0 not escaping"),
         first_stall = Variable::discrete_local("first_stall", "s", "Time the first local minimum was detected (-1: none yet)"),
+        filter_lag = Variable::discrete_local("filter_lag", "m", "The vehicle's planar distance from the reference point at the last sample: the safety filter widens its margin by it"),
     }
 }
 
@@ -234,6 +235,7 @@ fn read_state(store: &Store) -> ReferenceState {
             escaping: (side != 0.0).then_some(Escaping { side }),
         },
         arrived: store.booleans[V::arrived.i()],
+        lag: r[V::filter_lag.i()],
     }
 }
 
@@ -248,6 +250,7 @@ fn write_state(store: &mut Store, state: &ReferenceState) {
     store.booleans[V::stalled.i()] = state.monitor.stalled;
     store.booleans[V::escaping.i()] = state.monitor.escaping.is_some();
     store.booleans[V::arrived.i()] = state.arrived;
+    store.reals[V::filter_lag.i()] = state.lag;
 }
 
 /// The most samples one update catches up on (a restored state far behind the time).
@@ -309,6 +312,14 @@ impl Model for ApfNavigator {
         let side = r[V::escape_side.i()];
         if ![-1.0, 0.0, 1.0].contains(&side) {
             return Err(ModelError::invalid("escape_side", side, "must be -1, 0 or 1"));
+        }
+        let lag = r[V::filter_lag.i()];
+        if !(lag >= 0.0 && lag.is_finite()) {
+            return Err(ModelError::invalid(
+                "filter_lag",
+                lag,
+                "must be finite and not negative",
+            ));
         }
         let last = r[V::update_time.i()];
         if last > store.time() + 1e-9 * store.time().abs().max(1.0) {
