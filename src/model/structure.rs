@@ -125,6 +125,44 @@ fn initialized(model: &dyn DynModel, point: &Store, co_simulation: bool) -> Opti
     Some(store)
 }
 
+/// The probe's perturbations of known `k` at `point`: a Real by +-1e-3 and +-10 times its
+/// scale (small steps see smooth dependencies; large ones flip discrete outputs, as a ray
+/// that stops hitting when the vehicle moves away), a Boolean flipped, an Integer bumped by
+/// one; a String none (strings are assumed to reach every unknown).
+fn perturbations(table: &[Variable], point: &Store, k: usize) -> Vec<Store> {
+    match table[k].kind {
+        Kind::Real { .. } => {
+            let x = point.reals[k];
+            let scale = x.abs().max(1.0);
+            [1e-3, -1e-3, 10.0, -10.0]
+                .iter()
+                .map(|&d| {
+                    let mut bumped = point.clone();
+                    bumped.reals[k] = x + d * scale;
+                    bumped
+                })
+                .collect()
+        }
+        Kind::Boolean { .. } | Kind::Integer { .. } => {
+            let mut bumped = point.clone();
+            bumped.booleans[k] = !bumped.booleans[k];
+            bumped.integers[k] = bumped.integers[k].wrapping_add(1);
+            vec![bumped]
+        }
+        Kind::String { .. } => Vec::new(),
+    }
+}
+
+/// Whether unknown `u` (of kind `kind`) differs between `a` and `b`: bit for bit for a Real.
+fn differs(kind: &Kind, a: &Store, b: &Store, u: usize) -> bool {
+    match kind {
+        Kind::Real { .. } => a.reals[u].to_bits() != b.reals[u].to_bits(),
+        Kind::Integer { .. } => a.integers[u] != b.integers[u],
+        Kind::Boolean { .. } => a.booleans[u] != b.booleans[u],
+        Kind::String { .. } => a.strings[u] != b.strings[u],
+    }
+}
+
 /// depends[u][k]: initial unknown u changes through the model's initialization when the
 /// known k of the initial problem is perturbed (as [`Structure::probe`] perturbs), at any of
 /// `points`. A perturbation the initialization refuses says nothing (the point is outside
@@ -145,37 +183,12 @@ fn initialization_dependencies(info: &ProbeSpec, model: &dyn DynModel, points: &
             continue;
         };
         for k in (0..n).filter(|&k| probed(&table[k])) {
-            let bumps: Vec<Store> = match table[k].kind {
-                Kind::Real { .. } => {
-                    let x = point.reals[k];
-                    let scale = x.abs().max(1.0);
-                    [1e-3, -1e-3, 10.0, -10.0]
-                        .iter()
-                        .map(|&d| {
-                            let mut bumped = point.clone();
-                            bumped.reals[k] = x + d * scale;
-                            bumped
-                        })
-                        .collect()
-                }
-                _ => {
-                    let mut bumped = point.clone();
-                    bumped.booleans[k] = !bumped.booleans[k];
-                    bumped.integers[k] = bumped.integers[k].wrapping_add(1);
-                    vec![bumped]
-                }
-            };
-            for other in bumps
+            for other in perturbations(table, point, k)
                 .iter()
                 .filter_map(|bumped| initialized(model, bumped, co_simulation))
             {
                 for &u in &unknowns {
-                    depends[u][k] |= match table[u].kind {
-                        Kind::Real { .. } => other.reals[u].to_bits() != base.reals[u].to_bits(),
-                        Kind::Integer { .. } => other.integers[u] != base.integers[u],
-                        Kind::Boolean { .. } => other.booleans[u] != base.booleans[u],
-                        Kind::String { .. } => other.strings[u] != base.strings[u],
-                    };
+                    depends[u][k] |= differs(&table[u].kind, &other, &base, u);
                 }
             }
         }
@@ -205,17 +218,9 @@ impl Structure {
         for point in points {
             let base = evaluated(point);
             // marks every unknown whose value differs between `base` and `other`
-            let mark_changes = |depends: &mut Vec<Vec<bool>>, other: &Store, k: usize, reals_too: bool| {
-                for u in 0..n {
-                    let changed = match table[u].kind {
-                        Kind::Real { .. } => reals_too && other.reals[u].to_bits() != base.reals[u].to_bits(),
-                        Kind::Integer { .. } => other.integers[u] != base.integers[u],
-                        Kind::Boolean { .. } => other.booleans[u] != base.booleans[u],
-                        Kind::String { .. } => other.strings[u] != base.strings[u],
-                    };
-                    if changed {
-                        depends[u][k] = true;
-                    }
+            let mark_changes = |depends: &mut Vec<Vec<bool>>, other: &Store, k: usize| {
+                for u in (0..n).filter(|&u| differs(&table[u].kind, other, &base, u)) {
+                    depends[u][k] = true;
                 }
             };
             for k in 0..n {
@@ -224,41 +229,28 @@ impl Structure {
                 if !is_known {
                     continue;
                 }
+                for bumped in perturbations(table, point, k) {
+                    mark_changes(&mut depends, &evaluated(&bumped), k);
+                }
                 match v.kind {
-                    Kind::Real { .. } => {
-                        let x = point.reals[k];
-                        let scale = x.abs().max(1.0);
-                        // small steps see smooth dependencies; large ones flip discrete
-                        // outputs (a ray that stops hitting when the vehicle moves away)
-                        for delta in [1e-3 * scale, -1e-3 * scale, 10.0 * scale, -10.0 * scale] {
-                            let mut bumped = point.clone();
-                            bumped.reals[k] = x + delta;
-                            mark_changes(&mut depends, &evaluated(&bumped), k, true);
-                        }
-                        if info.differentiable {
-                            let mut duals: Vec<Dual64> = point.reals.iter().map(|&x| Dual64::from(x)).collect();
-                            duals[k].eps = 1.0;
-                            model.equations_dual(point, &mut duals);
-                            // a NaN derivative part (sqrt at 0, say) says nothing: the
-                            // random points decide those entries
-                            for (u, d) in duals.iter().enumerate() {
-                                if d.eps != 0.0 && d.eps.is_finite() {
-                                    depends[u][k] = true;
-                                }
+                    Kind::Real { .. } if info.differentiable => {
+                        let mut duals: Vec<Dual64> = point.reals.iter().map(|&x| Dual64::from(x)).collect();
+                        duals[k].eps = 1.0;
+                        model.equations_dual(point, &mut duals);
+                        // a NaN derivative part (sqrt at 0, say) says nothing: the random
+                        // points decide those entries
+                        for (u, d) in duals.iter().enumerate() {
+                            if d.eps != 0.0 && d.eps.is_finite() {
+                                depends[u][k] = true;
                             }
                         }
-                    }
-                    Kind::Boolean { .. } | Kind::Integer { .. } => {
-                        let mut bumped = point.clone();
-                        bumped.booleans[k] = !bumped.booleans[k];
-                        bumped.integers[k] = bumped.integers[k].wrapping_add(1);
-                        mark_changes(&mut depends, &evaluated(&bumped), k, true);
                     }
                     Kind::String { .. } => {
                         for row in depends.iter_mut() {
                             row[k] = true;
                         }
                     }
+                    _ => {}
                 }
             }
         }
