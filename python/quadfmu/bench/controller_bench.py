@@ -50,6 +50,9 @@ DISTURBANCES = {
     "none": (0.0,) * 6,
     "constant": (2.0, 0.0, 0.0, 0.0, 0.0, 0.1),
     "seed": SEED_ENU,
+    # the seed's forces without its D_yaw, which is 99 % of the Iris's yaw authority at hover
+    # (docs/controller-bench.md, "The seed's yaw disturbance"): what the forces alone do
+    "seed-forces": SEED_ENU[:3] + (0.0, 0.0, 0.0),
     "sine": "sine",  # d(t) = sin(0.2 t) N on each force component, no torque
 }
 SINE_RATE = 0.2  # rad/s
@@ -403,7 +406,7 @@ def verdict(rows: list[dict], scenario: str = "three-obstacles", disturbance: st
 
 def render(rows: list[dict], seconds: float, margins: str) -> str:
     return "\n\n".join(["# controller-bench", f"{len(rows)} runs in {seconds:.0f} s (legend: docs/controller-bench.md).",
-                        verdict(rows), table(rows), "## Margins\n\n" + margins]) + "\n"
+                        verdict(rows), verdict(rows, disturbance="seed-forces"), table(rows), "## Margins\n\n" + margins]) + "\n"
 
 
 def published_margins() -> str:
