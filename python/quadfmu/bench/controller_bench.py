@@ -405,8 +405,9 @@ def verdict(rows: list[dict], scenario: str = "three-obstacles", disturbance: st
 
 
 def render(rows: list[dict], seconds: float, margins: str) -> str:
-    return "\n\n".join(["# controller-bench", f"{len(rows)} runs in {seconds:.0f} s (legend: docs/controller-bench.md).",
-                        verdict(rows), verdict(rows, disturbance="seed-forces"), table(rows), "## Margins\n\n" + margins]) + "\n"
+    parts = ["# controller-bench", f"{len(rows)} runs in {seconds:.0f} s (legend: docs/controller-bench.md).",
+             verdict(rows), verdict(rows, disturbance="seed-forces"), table(rows), "## Margins\n\n" + margins]
+    return "\n\n".join(p for p in parts if p) + "\n"
 
 
 def published_margins() -> str:
