@@ -87,7 +87,9 @@ impl<L: TrackerLaw> Tracker<L> {
 
     fn table() -> Vec<Variable> {
         let mut table = variable_table();
-        if let Kind::Real { start, .. } = &mut table[V::estimator_gains.i() + 1].kind {
+        // the member's own torque pole (EstimatorGains' est_c0_torque row)
+        let torque_pole = table.iter_mut().find(|v| v.name == "est_c0_torque");
+        if let Some(Kind::Real { start, .. }) = torque_pole.map(|v| &mut v.kind) {
             *start = Some(L::EST_C0_TORQUE);
         }
         table.extend(L::gain_rows());
@@ -179,8 +181,8 @@ impl<L: TrackerLaw> Model for Tracker<L> {
         // forward Euler at the sample period keeps the estimator's double poles at -c0 stable
         // and without overshoot only while c0 T <= 1
         let period = store.reals[V::sample_period.i()];
-        for (k, name) in ["est_c0", "est_c0_torque"].into_iter().enumerate() {
-            let c0 = store.reals[V::estimator_gains.i() + k];
+        let poles = EstimatorGains::read(&store.reals, V::estimator_gains.i());
+        for (name, c0) in [("est_c0", poles.est_c0), ("est_c0_torque", poles.est_c0_torque)] {
             if store.booleans[V::wrench_estimator.i()] && c0 * period > 1.0 {
                 return Err(ModelError::invalid(
                     name,
