@@ -215,3 +215,56 @@ fn reading_in_initialization_mode_changes_nothing_the_fmu_starts_from() {
         }
     }
 }
+
+/// The Jacobian a master takes in Initialization Mode is the one at the initial values (the
+/// Quadrotor's quaternion set to twice its norm is normalized by its initialization): every
+/// column of d(derivatives, outputs)/d(states, inputs) of every differentiable FMU equals the
+/// one after exitInitializationMode, bit for bit.
+#[test]
+fn directional_derivatives_in_initialization_mode_are_taken_at_the_initial_values() {
+    for info in registry().iter().filter(|m| m.differentiable) {
+        let knowns: Vec<u32> = info
+            .states
+            .iter()
+            .map(|&(state, _)| state as u32)
+            .chain(info.inputs.iter().map(|&k| k as u32))
+            .filter(|&k| matches!(info.variables[k as usize].kind, Kind::Real { .. }))
+            .collect();
+        let unknowns: Vec<u32> = info
+            .states
+            .iter()
+            .map(|&(_, der)| der as u32)
+            .chain(
+                (0..info.variables.len())
+                    .filter(|&u| {
+                        info.variables[u].causality == Causality::Output
+                            && matches!(info.variables[u].kind, Kind::Real { .. })
+                    })
+                    .map(|u| u as u32),
+            )
+            .collect();
+        let jacobian = |inst: &mut Instance| -> Vec<Vec<u64>> {
+            (0..knowns.len())
+                .map(|j| {
+                    let seed = [1.0];
+                    inst.directional_derivative(&unknowns, &knowns[j..=j], &seed)
+                        .unwrap()
+                        .iter()
+                        .map(|x| x.to_bits())
+                        .collect()
+                })
+                .collect()
+        };
+        for interface in interfaces(info) {
+            let mut inst = initializing(info, Version::Fmi3, interface);
+            if let Some(qw) = info.variables.iter().position(|v| v.name == "qw") {
+                inst.set(&[qw as u32], TypeTag::Float64, &[2.0], |x| Value::Real(*x))
+                    .unwrap();
+            }
+            let during = jacobian(&mut inst);
+            inst.exit_initialization().unwrap();
+            let after = jacobian(&mut inst);
+            assert_eq!(during, after, "{} ({interface:?})", info.identifier);
+        }
+    }
+}

@@ -14,12 +14,32 @@ impl Instance {
         if let Some(i) = seed.iter().position(|v| !v.is_finite()) {
             return Err(format!("seed[{i}] = {}: not a finite number", seed[i]));
         }
-        let mut duals: Vec<Dual64> = self.store.reals.iter().map(|&x| Dual64::from(x)).collect();
+        self.refresh_linearization_point()?;
+        let at = self.linearization_store();
+        let mut duals: Vec<Dual64> = at.reals.iter().map(|&x| Dual64::from(x)).collect();
         for (&k, &s) in knowns.iter().zip(seed) {
             duals[k].eps += s;
         }
-        self.model.equations_dual(&self.store, &mut duals);
+        self.model.equations_dual(at, &mut duals);
         Ok(unknowns.iter().map(|&u| duals[u].eps).collect())
+    }
+
+    /// Makes [`Instance::linearization_store`] current: in Initialization Mode, the initial
+    /// values ([`Instance::refresh`]).
+    fn refresh_linearization_point(&mut self) -> Outcome {
+        if self.mode == Mode::InitializationMode {
+            self.refresh()?;
+        }
+        Ok(())
+    }
+
+    /// Where the derivatives are taken: in Initialization Mode the initial values a read sees
+    /// (the model initialized on a copy from the values set so far), else the current values.
+    fn linearization_store(&self) -> &crate::model::Store {
+        match (&self.initial_values, self.mode) {
+            (Some(initial), Mode::InitializationMode) => initial,
+            _ => &self.store,
+        }
     }
 
     /// v^T J (FMI 3 adjoint derivatives): one dual evaluation per known.
@@ -28,11 +48,13 @@ impl Instance {
         if let Some(i) = seed.iter().position(|v| !v.is_finite()) {
             return Err(format!("seed[{i}] = {}: not a finite number", seed[i]));
         }
+        self.refresh_linearization_point()?;
+        let at = self.linearization_store();
         let mut sensitivity = Vec::with_capacity(known_indices.len());
         for &k in &known_indices {
-            let mut duals: Vec<Dual64> = self.store.reals.iter().map(|&x| Dual64::from(x)).collect();
+            let mut duals: Vec<Dual64> = at.reals.iter().map(|&x| Dual64::from(x)).collect();
             duals[k].eps = 1.0;
-            self.model.equations_dual(&self.store, &mut duals);
+            self.model.equations_dual(at, &mut duals);
             sensitivity.push(unknown_indices.iter().zip(seed).map(|(&u, &s)| s * duals[u].eps).sum());
         }
         Ok(sensitivity)
