@@ -155,8 +155,8 @@ fn fly_sensed(scene: &str, seconds: f64, escape: &str, blind: bool) -> (bool, f6
 #[test]
 fn the_apf_navigator_on_its_sensors_flies_seed_001s_scenes_to_the_goal_without_contact() {
     // obstacles = sensors: the navigator knows only the rays' returns, yet reaches the goal with
-    // the body (0.35 m) clear of every obstacle (the filter keeps the reference 0.6 m from each
-    // returned point); the local minimum is left by the tangential escape
+    // the body (0.35 m) clear of every obstacle (the filter keeps the reference 0.6 m + the vehicle's
+    // lag from each returned point); the local minimum is left by the tangential escape
     for (scene, seconds, escape) in [
         ("seed001-three-obstacles", 90.0, "none"),
         ("seed001-city", 200.0, "none"),

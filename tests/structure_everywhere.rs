@@ -137,15 +137,17 @@ fn no_output_moves_with_an_undeclared_input_of_a_model_without_derivatives() {
             points.len(),
             missing.len()
         );
-        // the perturbations reach the outputs, so the check has something to check; a model
-        // that declares no output on an input (PersonFollowing: its inputs act through its
-        // steps only, tested in tests/composite.rs) must show no move at all
+        // the perturbations reach the outputs, so the check has something to check; only a
+        // Co-Simulation-only model that declares no output on an input may show no move
+        // (PersonFollowing: its evaluation computes nothing, its inputs act through its steps,
+        // tested in tests/person_following_wrench.rs)
         let declares_feedthrough = structure
             .outputs
             .iter()
             .any(|d| d.knowns.iter().any(|k| info.inputs.contains(k)));
+        let step_only = !info.model_exchange && !declares_feedthrough;
         assert!(
-            moved_declared > 1000 || (!declares_feedthrough && missing.is_empty()),
+            moved_declared > 1000 || (step_only && missing.is_empty()),
             "{}: only {moved_declared} output moves",
             info.identifier
         );

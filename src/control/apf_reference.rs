@@ -18,17 +18,19 @@
 //! reference point's lateral clearance stays >= vehicle_radius + safety_margin + lag, up to the
 //! sampling (a held a over one period) and while the half-planes have a common point (else the
 //! filter brakes), where lag is the vehicle's planar distance behind the reference at the
-//! last sample. The vehicle's clearance is the reference's less the tracker's error, so it
-//! keeps vehicle_radius + safety_margin while its error changes less than safety_margin in
-//! a sample: a steady offset (an uncancelled constant wrench) widens the margin by itself, and
-//! a vehicle far behind holds the reference back until it closes up. Obstacles above or below the
+//! last sample, at most lag_margin_max. The vehicle's clearance is the reference's less the
+//! tracker's error, so it keeps vehicle_radius + safety_margin less what its error grew by
+//! since the last sample (and beyond lag_margin_max): a steady offset (an uncancelled constant
+//! wrench) widens the margin by itself, and safety_margin covers the error's change. The cap
+//! bounds the widening when the vehicle is far behind or not connected (its inputs left at
+//! their starts), so the filter's push never grows without bound. Obstacles above or below the
 //! reference (a roof, an overhang) are left to the APF's 3-D repulsion.
 //!
 //! Sensed obstacles ([`Obstacles::Sensed`]): the obstacles are then the points the vehicle's
 //! rays return at each sample, not the scene (the seed's "replace the predefined knowledge of
 //! obstacles with sensors"). Each point repels as a point of surface, and the filter keeps the
-//! reference vehicle_radius + safety_margin from each one (a point barrier: no surface normal
-//! is known). What this does not guarantee: a point no ray returns is not known (no memory:
+//! reference vehicle_radius + safety_margin + lag from each one (a point barrier: no surface
+//! normal is known). What this does not guarantee: a point no ray returns is not known (no memory:
 //! an obstacle narrower than the gap between two rays at its range can be missed), and the
 //! rays start at the vehicle, so the reference is guarded against what the vehicle sees.
 
@@ -55,7 +57,8 @@ crate::parameter_set! {
         stall_speed = Variable::parameter("stall_speed", 0.05, "m/s", "Local minimum: the reference slower than this with an obstacle within rho0 and the goal not reached ...").min(0.0).max(10.0),
         stall_time = Variable::parameter("stall_time", 1.0, "s", "... for this long").min(0.0).max(1000.0),
         vehicle_radius = Variable::parameter("vehicle_radius", 0.35, "m", "Safety filter: the vehicle's radius").min(0.0).max(100.0),
-        safety_margin = Variable::parameter("safety_margin", 0.25, "m", "Safety filter: margin beyond vehicle_radius, to cover the tracker's error").min(0.0).max(100.0),
+        safety_margin = Variable::parameter("safety_margin", 0.25, "m", "Safety filter: margin beyond vehicle_radius (and the vehicle's lag), to cover how much the tracker's error grows within a sample").min(0.0).max(100.0),
+        lag_margin_max = Variable::parameter("lag_margin_max", 1.0, "m", "Safety filter: the most it widens its margin by the vehicle's lag behind the reference (0: never)").min(0.0).max(100.0),
         barrier_rate = Variable::parameter("barrier_rate", 1.5, "1/s", "Safety filter: the double pole lambda of the barrier dynamics").min(0.01).max(100.0),
     }
 }
@@ -99,8 +102,8 @@ pub struct ReferenceState {
     pub waypoint: usize,
     pub monitor: StallMonitor,
     pub arrived: bool,
-    /// The vehicle's planar distance from the reference at the last sample [m]: the filter
-    /// widens its margin by it.
+    /// The vehicle's planar distance from the reference at the last sample, at most
+    /// `lag_margin_max` [m]: the filter widens its margin by it.
     pub lag: f64,
 }
 
@@ -266,8 +269,9 @@ impl Navigation {
         let a = state.acceleration;
         state.position += state.velocity * h + a * (0.5 * h * h);
         state.velocity += a * h;
-        state.lag = (vehicle - state.position).xy().norm();
+        // at most lag_margin_max (an overflowing or far vehicle gives the cap, not infinity)
         let s = &self.settings;
+        state.lag = (vehicle - state.position).xy().norm().min(s.lag_margin_max);
         let last = self.route.len() - 1;
         if state.waypoint < last && (self.goal(state) - state.position).norm() < s.waypoint_radius {
             state.waypoint += 1;
@@ -305,5 +309,44 @@ impl Navigation {
         } else {
             before.acceleration
         };
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::seed001;
+
+    /// The vehicle never leaves the start (its inputs unwired): the lag grows to the cap and
+    /// stays there; the reference still flies the route to its end, lag_margin_max farther
+    /// from the obstacles than the margin, instead of being pushed off without bound.
+    #[test]
+    fn a_vehicle_left_behind_widens_the_margin_only_up_to_its_cap() {
+        let world = World::new(seed001::three_obstacles());
+        let route: Vec<Vector3<f64>> = world.scene.route.iter().map(|p| Vector3::from(*p)).collect();
+        let start = Vector3::from(world.scene.drone.start);
+        let navigation = Navigation {
+            world,
+            route,
+            gains: ApfGains::defaults(),
+            settings: ReferenceSettings::defaults(),
+            escape: Escape::None,
+            safety_filter: true,
+            period: 0.01,
+        };
+        let s = navigation.settings;
+        let mut state = navigation.start(start, Vector3::zeros(), Obstacles::Scene);
+        let mut closest = f64::INFINITY;
+        for _ in 0..12_000 {
+            navigation.step(&mut state, &start, Obstacles::Scene);
+            assert!(state.lag <= s.lag_margin_max, "{}", state.lag);
+            closest = closest.min(navigation.world.clearance(&state.position));
+        }
+        let goal = navigation.route[navigation.route.len() - 1];
+        let to_goal = (state.position - goal).norm();
+        assert!(to_goal < s.arrival_radius, "the reference ended {to_goal} m from the goal");
+        // the reference kept the widened margin (up to the sampling: 1 cm)
+        let widened = s.vehicle_radius + s.safety_margin + s.lag_margin_max;
+        assert!(closest > widened - 0.01, "closest {closest} m, widened margin {widened} m");
     }
 }

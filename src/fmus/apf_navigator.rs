@@ -87,20 +87,20 @@ variable_table! {
     pub enum V {
         scene = Variable::text("scene", "seed001-three-obstacles", "Scene: a bundled name (seed001-city, seed001-three-obstacles, seed001-local-minimum, open, forest-sparse, forest-dense, corridor, city) or a path to a scene JSON file; its obstacles repel"),
         waypoints = Variable::text("waypoints", "", "Waypoints \"x,y,z; x,y,z; ...\" in m (\"x,y\" flies at cruise_altitude); empty: the scene's route"),
-        obstacles = Variable::text("obstacles", "scene", "What repels and what the safety filter guards against: scene (the scene's obstacles, known exactly) or sensors (the points the rays hit_K return at each sample, no memory: docs/tracking-family.md, \"APF navigation\")"),
+        obstacles = Variable::text("obstacles", "scene", "What repels and what the safety filter guards against: scene (the scene's obstacles, known exactly) or sensors (the points the rays hit_K return at each sample, no memory; the rays must be level, ProximitySensors frame = level or world: docs/tracking-family.md, \"Reference sources\")"),
         escape = Variable::text("escape", "none", "Local-minimum escape: none (plain APF), virtual (seed 001's optimized APF: its repulsion and the virtual force K_vir / rho) or tangential (a force along the obstacle's surface)"),
         gains[ApfGains::ROWS] = ApfGains::rows(),
         settings[ReferenceSettings::ROWS] = ReferenceSettings::rows(),
         cruise_altitude = Variable::parameter("cruise_altitude", 7.0, "m", "Altitude of a waypoint given as \"x,y\"").min(-1e6).max(1e6),
         heading = Variable::parameter("heading", 0.0, "rad", "The reference heading ref_yaw (held)").display("deg").min(-1e3).max(1e3),
-        safety_filter = Variable::flag("safety_filter", true, "Filter the reference point's horizontal acceleration (exponential CBF, exact projection) so that it keeps vehicle_radius + safety_margin from every obstacle beside it"),
+        safety_filter = Variable::flag("safety_filter", true, "Filter the reference point's horizontal acceleration (exponential CBF, exact projection) so that it keeps vehicle_radius + safety_margin + filter_lag from every obstacle beside it"),
         sample_period = Variable::parameter("sample_period", 0.01, "s", "The reference point is stepped every sample_period (Co-Simulation samples, Model Exchange time events)").min(1e-4).max(1.0),
         vehicle[VEHICLE_INPUTS] = vehicle_inputs(),
         rays[ports::RAY_RETURNS] = ports::ray_returns(Role::From("ProximitySensors")),
         reference[REFERENCE] = tracking_ports::reference_outputs("; to a tracking law's input of the same name"),
         forces[9] = force_outputs(),
         clearance = Variable::output("clearance", "m", "The reference point's clearance to the nearest obstacle within the query range (the largest double when none is)"),
-        lag = Variable::output("lag", "m", "The vehicle's distance from the reference position (what the tracker has yet to close; the safety filter widens its margin by it at each sample: filter_lag)"),
+        lag = Variable::output("lag", "m", "The vehicle's distance from the reference position (what the tracker has yet to close; the safety filter widens its margin by its planar part at the last sample, filter_lag)"),
         filter_correction = Variable::output("filter_correction", "m/s2", "What the safety filter changed in the reference point's horizontal acceleration"),
         arrived = Variable::flag_output("arrived", "The reference and the vehicle are both within arrival_radius of the last waypoint (latched)"),
         stalled = Variable::flag_output("stalled", "A local minimum is detected: plain APF while it holds, with an escape until the escape ends"),
@@ -111,7 +111,7 @@ variable_table! {
         stall_timer = Variable::discrete_local("stall_timer", "s", "How long the stall condition has held"),
         escape_side = Variable::discrete_local("escape_side", "1", "The escape's side: +1 counter-clockwise, -1 clockwise seen from above, 0 not escaping"),
         first_stall = Variable::discrete_local("first_stall", "s", "Time the first local minimum was detected (-1: none yet)"),
-        filter_lag = Variable::discrete_local("filter_lag", "m", "The vehicle's planar distance from the reference point at the last sample: the safety filter widens its margin by it"),
+        filter_lag = Variable::discrete_local("filter_lag", "m", "The vehicle's planar distance from the reference point at the last sample, at most lag_margin_max: the safety filter widens its margin by it"),
     }
 }
 
@@ -400,6 +400,14 @@ impl Model for ApfNavigator {
                 .ok()
                 .map(Arc::new),
         }
+    }
+
+    fn dependency_aliases() -> Vec<(usize, usize)> {
+        // the escape force comes from the same obstacle points as the repulsion (tangential:
+        // along each repelling point; virtual: from the nearest one), so with sensed obstacles
+        // it reads the rays as the repulsion does (the probe's points do not escape)
+        let (forces, escape) = (V::forces.i(), V::forces.i() + 6);
+        (0..3).map(|k| (escape + k, forces + 3 + k)).collect()
     }
 
     fn symmetric_knowns() -> Vec<Vec<usize>> {

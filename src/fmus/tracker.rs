@@ -393,6 +393,26 @@ mod tests {
         M::new().input_warning(&store)
     }
 
+    /// The start of `est_c0_torque` in model `M`'s table.
+    fn torque_pole<M: Model>() -> Option<f64> {
+        M::variables()
+            .iter()
+            .find(|v| v.name == "est_c0_torque")
+            .and_then(|v| match v.kind {
+                Kind::Real { start, .. } => start,
+                _ => None,
+            })
+    }
+
+    #[test]
+    fn each_member_starts_its_torque_pole_at_its_own_value() {
+        // the table finds the row by name: a renamed row would leave every member at 10
+        assert_eq!(torque_pole::<crate::fmus::cascade_tracker::CascadeTracker>(), Some(7.0));
+        assert_eq!(torque_pole::<GeometricTracker>(), Some(10.0));
+        assert_eq!(torque_pole::<HierarchicalTracker>(), Some(10.0));
+        assert_eq!(torque_pole::<PassivityTracker>(), Some(10.0));
+    }
+
     #[test]
     fn a_member_that_uses_euler_rates_warns_near_pitch_90_degrees() {
         for pitch in [-85.0, 85.0] {

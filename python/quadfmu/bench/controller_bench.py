@@ -296,10 +296,11 @@ REPRESENTATIVE = ("three-obstacles", "seed")  # figures for each law, estimator 
 
 
 def tasks(quick: bool) -> list[dict]:
-    """The runs: every member x disturbance x estimator on the APF and hover missions, every member
-    x estimator on the ground/ceiling ones (undisturbed), every member following the person.
+    """The runs: every member x disturbance x estimator on the APF and hover missions and on the
+    person following, every member x estimator on the ground/ceiling ones (undisturbed).
     --quick: two laws hovering with and without the constant wrench, one three-obstacle run,
-    the ground-effect pair (continuous, switched) and one person-following run."""
+    the ground-effect pair (continuous, switched) and the person following under the constant
+    wrench, estimator off and on."""
     laws = members()
     if quick:
         two = [m for m in ("GeometricTracker", "PassivityTracker") if m in laws]
