@@ -344,9 +344,15 @@ mod tests {
         }
         let goal = navigation.route[navigation.route.len() - 1];
         let to_goal = (state.position - goal).norm();
-        assert!(to_goal < s.arrival_radius, "the reference ended {to_goal} m from the goal");
+        assert!(
+            to_goal < s.arrival_radius,
+            "the reference ended {to_goal} m from the goal"
+        );
         // the reference kept the widened margin (up to the sampling: 1 cm)
         let widened = s.vehicle_radius + s.safety_margin + s.lag_margin_max;
-        assert!(closest > widened - 0.01, "closest {closest} m, widened margin {widened} m");
+        assert!(
+            closest > widened - 0.01,
+            "closest {closest} m, widened margin {widened} m"
+        );
     }
 }
