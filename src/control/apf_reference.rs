@@ -184,7 +184,8 @@ impl Navigation {
             point: Vector3::zeros(),
             distance: 0.0,
         }; MAX_NEAR];
-        let n = self.nearest(&state.position, self.range(obstacles, state.lag), obstacles, &mut near);
+        let range = self.range(obstacles, state.lag);
+        let n = self.nearest(&state.position, range, obstacles, &mut near);
         let near = &near[..n];
         let goal = self.goal(state);
         let f = forces(
@@ -229,7 +230,7 @@ impl Navigation {
                 [0.0; 2],
                 0.0,
                 points,
-                self.range(obstacles, state.lag),
+                range,
                 &params,
                 true,
             );

@@ -118,13 +118,15 @@ variable_table! {
 const VEHICLE: VehicleSlots = VehicleSlots(V::vehicle.i());
 const RAYS: RaySlots = RaySlots(V::rays.i());
 
-/// The rays' returns (finite points whose flag is set) in the store, as points; the count.
-/// Read only with `obstacles` = sensors (else none).
-fn sensed(store: &Store) -> ([Vector3<f64>; 8], usize) {
-    let mut points = [Vector3::zeros(); 8];
+/// The rays' returns (finite points whose flag is set) in the store, as points, and their
+/// count; None with `obstacles` = scene (the rays are not read).
+type Returns = Option<([Vector3<f64>; 8], usize)>;
+
+fn returns(store: &Store) -> Returns {
     if !matches!(sensed_of(store), Ok(true)) {
-        return (points, 0);
+        return None;
     }
+    let mut points = [Vector3::zeros(); 8];
     let (flags, hits) = (RAYS.flags(&store.booleans), RAYS.points(&store.reals));
     let mut n = 0;
     for (flag, hit) in flags.iter().zip(hits) {
@@ -133,15 +135,14 @@ fn sensed(store: &Store) -> ([Vector3<f64>; 8], usize) {
             n += 1;
         }
     }
-    (points, n)
+    Some((points, n))
 }
 
-/// The obstacles of an evaluation: the scene's, or (`obstacles` = sensors) the `n` returns.
-fn obstacles_of<'a>(store: &Store, points: &'a [Vector3<f64>]) -> Obstacles<'a> {
-    if matches!(sensed_of(store), Ok(true)) {
-        Obstacles::Sensed(points)
-    } else {
-        Obstacles::Scene
+/// The obstacles of an evaluation: the scene's, or the sensed returns.
+fn obstacles_of(returns: &Returns) -> Obstacles<'_> {
+    match returns {
+        Some((points, n)) => Obstacles::Sensed(&points[..*n]),
+        None => Obstacles::Scene,
     }
 }
 
@@ -290,8 +291,8 @@ impl Model for ApfNavigator {
             return Err(ModelError::Failed("the navigation was not built".to_owned()));
         };
         let (position, velocity) = (VEHICLE.position(&store.reals), VEHICLE.velocity(&store.reals));
-        let (points, n) = sensed(store);
-        let state = navigation.start(position, velocity, obstacles_of(store, &points[..n]));
+        let sensed = returns(store);
+        let state = navigation.start(position, velocity, obstacles_of(&sensed));
         write_state(store, &state);
         store.reals[V::update_time.i()] = store.time();
         store.reals[V::first_stall.i()] = -1.0;
@@ -341,9 +342,9 @@ impl Model for ApfNavigator {
             return;
         }
         let mut state = read_state(store);
-        let (points, n) = sensed(store);
+        let sensed = returns(store);
         for _ in 0..due as usize {
-            navigation.step(&mut state, &vehicle, obstacles_of(store, &points[..n]));
+            navigation.step(&mut state, &vehicle, obstacles_of(&sensed));
             if state.monitor.stalled && store.reals[V::first_stall.i()] < 0.0 {
                 store.reals[V::first_stall.i()] = last + h;
             }
@@ -357,8 +358,8 @@ impl Model for ApfNavigator {
             return;
         };
         let state = read_state(store);
-        let (points, n) = sensed(store);
-        let command = navigation.command(&state, obstacles_of(store, &points[..n]));
+        let sensed = returns(store);
+        let command = navigation.command(&state, obstacles_of(&sensed));
         let s = (store.time() - store.reals[V::update_time.i()]).clamp(0.0, navigation.period);
         let a = state.acceleration;
         let position = state.position + state.velocity * s + a * (0.5 * s * s);
