@@ -9,28 +9,11 @@
 
 mod common;
 
-use common::{Fmu3, Value};
+use common::{Fmu3, REFERENCE, VEHICLE_STATE, Value};
 use nalgebra::Vector3;
 use quadfmu::fmi::types::Status;
 use quadfmu::scene::{Scene, World};
 
-const STATE: [&str; 13] = ["x", "y", "z", "vx", "vy", "vz", "qw", "qx", "qy", "qz", "p", "q", "r"];
-const REFERENCE: [&str; 14] = [
-    "ref_x",
-    "ref_y",
-    "ref_z",
-    "ref_vx",
-    "ref_vy",
-    "ref_vz",
-    "ref_ax",
-    "ref_ay",
-    "ref_az",
-    "ref_jx",
-    "ref_jy",
-    "ref_jz",
-    "ref_yaw",
-    "ref_yaw_rate",
-];
 const H: f64 = 0.002;
 /// The navigator's default vehicle_radius [m] (the design note's drone radius).
 const VEHICLE_RADIUS: f64 = 0.35;
@@ -90,7 +73,7 @@ fn fly(scene: &'static str, parameters: &[(&str, Value)], push: &[(&str, f64)], 
     let steps = (seconds / H).round() as usize;
     for k in 0..steps {
         let t = k as f64 * H;
-        for name in STATE {
+        for name in VEHICLE_STATE {
             let value = plant.get(name);
             assert_eq!(law.set(name, value), Status::OK);
             if k > 0 && ["x", "y", "z", "vx", "vy", "vz"].contains(&name) {

@@ -5,10 +5,9 @@
 
 mod common;
 
-use common::{Fmu3, Value, models};
+use common::{Fmu3, VEHICLE_STATE, Value, models};
 use quadfmu::fmi::types::Status;
 
-const STATE: [&str; 13] = ["x", "y", "z", "vx", "vy", "vz", "qw", "qx", "qy", "qz", "p", "q", "r"];
 const H: f64 = 0.002;
 
 fn trackers() -> Vec<&'static str> {
@@ -61,7 +60,7 @@ fn fly_from(
     let steps = (seconds / H).round() as usize;
     for k in 0..steps {
         let t = k as f64 * H;
-        for name in STATE {
+        for name in VEHICLE_STATE {
             assert_eq!(law.set(name, plant.get(name)), Status::OK);
         }
         for i in 1..=4 {

@@ -7,7 +7,7 @@ use super::airframe_model::AirframeModel;
 use super::attitude::attitude_torques;
 use super::avoidance::saturate;
 use super::position::{collective_thrust, horizontal_acceleration, integrator_rate, tilt_for_acceleration};
-use super::tracking::{Reference, Tracked, TrackingLaw, VehicleState, Wrench};
+use super::tracking::{LawStates, Reference, Tracked, TrackingLaw, VehicleState, Wrench, no_law_states};
 use crate::math::attitude::euler_zyx;
 use crate::model::{Real, Variable};
 
@@ -45,7 +45,7 @@ pub fn heading<T: Real>(attitude: &nalgebra::Quaternion<T>) -> T {
 impl<T: Real> TrackingLaw<T> for Cascade<T> {
     /// a = kp_xy (sat(p_ref - p, error_max) + shift) + kd_xy (v_ref - v) + a_ref, horizontal
     /// (seed 000's PD; the feed-forward a_ref is 0 in FollowController).
-    fn acceleration(&self, x: &VehicleState<T>, r: &Reference<T>) -> [T; 2] {
+    fn acceleration(&self, x: &VehicleState<T>, r: &Reference<T>, _states: &LawStates<T>) -> [T; 2] {
         let raw_error = [r.position.x - x.position.x, r.position.y - x.position.y];
         let bounded = saturate(raw_error, self.gains.error_max);
         let error_xy = [bounded[0] + r.shift[0], bounded[1] + r.shift[1]];
@@ -57,7 +57,9 @@ impl<T: Real> TrackingLaw<T> for Cascade<T> {
     /// With a compensation (seed 001's estimated wrench), the tilt realizes the acceleration
     /// less f_e_hat / m, the altitude loop's gravity is g - f_e_hat_z / m and tau_e_hat is
     /// taken off the torque; without one the law is seed 000's, bit for bit.
-    fn wrench(&self, x: &VehicleState<T>, r: &Reference<T>, acceleration: [T; 2], integral: T) -> Tracked<T> {
+    fn wrench(&self, x: &VehicleState<T>, r: &Reference<T>, acceleration: [T; 2], states: &LawStates<T>) -> Tracked<T> {
+        // the law's one state: the altitude integral
+        let integral = states[0];
         let mass = self.airframe.mass;
         let (acceleration, gravity) = match &r.compensation {
             Some(w) => (
@@ -111,7 +113,11 @@ impl<T: Real> TrackingLaw<T> for Cascade<T> {
             pitch_des,
             yaw_des: r.yaw,
             thrust_unclamped: unclamped,
-            integral_rate,
+            state_rates: {
+                let mut rates = no_law_states();
+                rates[0] = integral_rate;
+                rates
+            },
         }
     }
 }

@@ -20,7 +20,7 @@ use super::reference::avoidance_field;
 pub use super::reference::{FieldParams, Heuristics};
 use super::safety::filter;
 use super::setpoint::virtual_setpoint;
-use super::tracking::{Reference, TrackingLaw, VehicleState};
+use super::tracking::{Reference, TrackingLaw, VehicleState, no_law_states};
 use super::trail::{TRAIL_CAPACITY, Trail, extend, point_behind, straight};
 use crate::model::Real;
 use crate::physics::vehicle::Vehicle;
@@ -381,7 +381,9 @@ pub fn evaluate<T: Real>(
     }
     let state = x.vehicle();
     let law = &p.cascade;
-    let nominal = law.acceleration(&state, &reference);
+    let mut states = no_law_states();
+    states[0] = integral;
+    let nominal = law.acceleration(&state, &reference, &states);
     // the barrier is built from the memory alone: the discrete update merges the rays' hits
     // into it at every sample before the outputs are computed, so it holds every point the
     // rays see, and a ray's noise does not make the barrier jump between samples
@@ -402,7 +404,7 @@ pub fn evaluate<T: Real>(
         &p.safety,
         o.safety_filter,
     );
-    let tracked = law.wrench(&state, &reference, filtered.acceleration, integral);
+    let tracked = law.wrench(&state, &reference, filtered.acceleration, &states);
     let wrench = tracked.wrench;
     let mixed = p.cascade.airframe.rotor_craft(p.rotors).allocate(&wrench);
     Output {
@@ -423,7 +425,7 @@ pub fn evaluate<T: Real>(
             setpoint.y - x.position.y,
             setpoint.z - x.position.z,
         ),
-        integral_rate: tracked.integral_rate,
+        integral_rate: tracked.state_rates[0],
         force_rate: field.force_rate,
         saturated: mixed.saturated || tracked.thrust_unclamped != wrench.thrust,
         acceleration_nominal: nominal,

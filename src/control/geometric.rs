@@ -17,7 +17,7 @@ use nalgebra::{Matrix3, Vector3};
 use super::airframe_model::AirframeModel;
 use super::exact::{scaled_down, unit};
 use super::rpy_model::skew;
-use super::tracking::{Reference, Tracked, TrackingLaw, VehicleState, Wrench};
+use super::tracking::{LawStates, Reference, Tracked, TrackingLaw, VehicleState, Wrench, no_law_states};
 use super::translational::{thrust_acceleration, virtual_input, with_horizontal};
 use crate::math::attitude::rotation_matrix;
 use crate::model::{Real, Variable};
@@ -126,12 +126,18 @@ fn euler_of<T: Real>(r: &Matrix3<T>) -> Vector3<T> {
 impl<T: Real> TrackingLaw<T> for Geometric<T> {
     /// The horizontal part of F_d / m - g e3 without the compensation: -K_x e_x - K_v e_v
     /// + m p_ddot_d, per unit mass (the acceleration the compensated vehicle gets).
-    fn acceleration(&self, x: &VehicleState<T>, r: &Reference<T>) -> [T; 2] {
+    fn acceleration(&self, x: &VehicleState<T>, r: &Reference<T>, _states: &LawStates<T>) -> [T; 2] {
         let mu = virtual_input(x, r, &self.position_gain(), &self.velocity_gain());
         [mu.x, mu.y]
     }
 
-    fn wrench(&self, x: &VehicleState<T>, r: &Reference<T>, acceleration: [T; 2], _integral: T) -> Tracked<T> {
+    fn wrench(
+        &self,
+        x: &VehicleState<T>,
+        r: &Reference<T>,
+        acceleration: [T; 2],
+        _states: &LawStates<T>,
+    ) -> Tracked<T> {
         let mass = self.airframe.mass;
         let compensation = r.compensation_or_zero();
         let mu = with_horizontal(
@@ -151,7 +157,7 @@ impl<T: Real> TrackingLaw<T> for Geometric<T> {
             pitch_des: euler_d.y,
             yaw_des: euler_d.z,
             thrust_unclamped: thrust,
-            integral_rate: T::zero(),
+            state_rates: no_law_states(),
         }
     }
 }

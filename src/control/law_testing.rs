@@ -10,7 +10,7 @@ use nalgebra::Vector3;
 use num_dual::Dual64;
 
 use super::airframe_model::AirframeModel;
-use super::tracking::{ExternalWrench, Reference, TrackingLaw, VehicleState};
+use super::tracking::{ExternalWrench, Reference, TrackingLaw, VehicleState, no_law_states};
 use super::wrench_estimator::{EstimatorStates, EulerState, ORDER, WrenchEstimator};
 use crate::math::attitude::{euler_zyx, quaternion_derivative, quaternion_from_euler, rotation_matrix};
 use crate::model::{Real, Variable};
@@ -46,7 +46,7 @@ pub fn hover_reference() -> Reference<f64> {
     }
 }
 
-fn at_rest(position: Vector3<f64>, yaw: f64) -> VehicleState<f64> {
+pub fn at_rest(position: Vector3<f64>, yaw: f64) -> VehicleState<f64> {
     VehicleState {
         position,
         velocity: Vector3::zeros(),
@@ -106,8 +106,8 @@ fn rhs<L: TrackingLaw<f64>>(
     let airframe = AirframeModel::defaults();
     let mut r = *reference;
     r.compensation = compensate.then(|| WrenchEstimator::estimate(&c.estimator, &EulerState::of(&c.x)));
-    let acceleration = law.acceleration(&c.x, &r);
-    let wrench = law.wrench(&c.x, &r, acceleration, 0.0).wrench;
+    let acceleration = law.acceleration(&c.x, &r, &no_law_states());
+    let wrench = law.wrench(&c.x, &r, acceleration, &no_law_states()).wrench;
     let rotation = rotation_matrix(&c.x.attitude);
     let estimator = estimator.map_or_else(no_estimator, |e| {
         e.derivatives(&c.estimator, &c.x, &EulerState::of(&c.x), &wrench)
@@ -184,11 +184,11 @@ pub fn check_hover<L: TrackingLaw<f64>>(law: &L) {
     let airframe = AirframeModel::defaults();
     let r = hover_reference();
     let x = at_rest(r.position, r.yaw);
-    let tracked = law.wrench(&x, &r, law.acceleration(&x, &r), 0.0);
+    let tracked = law.wrench(&x, &r, law.acceleration(&x, &r, &no_law_states()), &no_law_states());
     let weight = airframe.mass * airframe.g;
     assert!((tracked.wrench.thrust - weight).abs() <= 1e-12 * weight, "{tracked:?}");
     assert!(tracked.wrench.torque.norm() < 1e-12, "{tracked:?}");
-    assert_eq!(tracked.integral_rate, 0.0);
+    assert_eq!(tracked.state_rates, no_law_states::<f64>());
     let (x, r) = point(0.0);
     let without = Reference {
         compensation: None,
@@ -285,8 +285,8 @@ fn point<T: Real>(s: T) -> (VehicleState<T>, Reference<T>) {
 
 /// The law's outputs: commanded horizontal acceleration, thrust, torque.
 fn outputs<T: Real, L: TrackingLaw<T>>(law: &L, x: &VehicleState<T>, r: &Reference<T>) -> [T; 6] {
-    let a = law.acceleration(x, r);
-    let w = law.wrench(x, r, a, T::zero()).wrench;
+    let a = law.acceleration(x, r, &no_law_states());
+    let w = law.wrench(x, r, a, &no_law_states()).wrench;
     [a[0], a[1], w.thrust, w.torque.x, w.torque.y, w.torque.z]
 }
 

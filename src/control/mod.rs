@@ -1,12 +1,13 @@
 //! The avoidance-augmented cascaded controller of seed 000, one law per function, plain Rust,
-//! and seed 001's tracking laws (geometric, hierarchical, passivity-based) and external-wrench
-//! estimator.
+//! seed 001's tracking laws (geometric, hierarchical, passivity-based) and external-wrench
+//! estimator, and seed 003's adaptive sliding-mode law.
 //! Generic over [`crate::model::Real`] where the law is smooth, so its Jacobian is exact.
 #![forbid(unsafe_code)]
 
 pub mod airframe_model;
 pub mod apf;
 pub mod apf_reference;
+pub mod asmc;
 pub mod attitude;
 pub mod avoidance;
 pub mod blocked;

@@ -81,7 +81,7 @@ pub fn rpy_wrench<T: Real>(
         pitch_des: tilt.eta.y,
         yaw_des: tilt.eta.z,
         thrust_unclamped: tilt.thrust,
-        integral_rate: T::zero(),
+        state_rates: super::tracking::no_law_states(),
     }
 }
 
@@ -107,6 +107,7 @@ macro_rules! rpy_tracking_law {
                 &self,
                 x: &$crate::control::tracking::VehicleState<T>,
                 r: &$crate::control::tracking::Reference<T>,
+                _states: &$crate::control::tracking::LawStates<T>,
             ) -> [T; 2] {
                 $crate::control::rpy_law::outer_acceleration(x, r, &self.outer_gains())
             }
@@ -116,7 +117,7 @@ macro_rules! rpy_tracking_law {
                 x: &$crate::control::tracking::VehicleState<T>,
                 r: &$crate::control::tracking::Reference<T>,
                 acceleration: [T; 2],
-                _integral: T,
+                _states: &$crate::control::tracking::LawStates<T>,
             ) -> $crate::control::tracking::Tracked<T> {
                 $crate::control::rpy_law::rpy_wrench(x, r, acceleration, &self.outer_gains(), self.airframe(), |t| {
                     self.inner_torque(t)

@@ -81,16 +81,28 @@ pub struct Tracked<T> {
     pub yaw_des: T,
     /// The thrust before the rotor range limited it.
     pub thrust_unclamped: T,
-    /// d(altitude integral)/dt (the cascade's continuous state; zero for a law without one,
-    /// as seed 001's three laws are).
-    pub integral_rate: T,
+    /// The time derivatives of the law's own states (the cascade's altitude integral, the
+    /// ASMC's bound estimates; zero in the slots a law does not use).
+    pub state_rates: LawStates<T>,
+}
+
+/// The most continuous states a law keeps (seed 003's ASMC: six bound estimates).
+pub const LAW_STATES: usize = 6;
+
+/// A law's own continuous states, or their rates; a law with fewer uses the first slots.
+pub type LawStates<T> = [T; LAW_STATES];
+
+/// No states, or no rates.
+pub fn no_law_states<T: Real>() -> LawStates<T> {
+    [T::zero(); LAW_STATES]
 }
 
 /// A tracking law, split at the commanded horizontal acceleration.
 pub trait TrackingLaw<T: Real> {
-    /// The outer loop: the world-frame horizontal acceleration [m/s^2] the law commands.
-    fn acceleration(&self, x: &VehicleState<T>, r: &Reference<T>) -> [T; 2];
+    /// The outer loop: the world-frame horizontal acceleration [m/s^2] the law commands
+    /// (`states` are the law's own states).
+    fn acceleration(&self, x: &VehicleState<T>, r: &Reference<T>, states: &LawStates<T>) -> [T; 2];
     /// The rest of the law: the wrench that realizes `acceleration` (the filtered one) and
-    /// holds the reference's altitude and heading. `integral` is the law's state.
-    fn wrench(&self, x: &VehicleState<T>, r: &Reference<T>, acceleration: [T; 2], integral: T) -> Tracked<T>;
+    /// holds the reference's altitude and heading. `states` are the law's own states.
+    fn wrench(&self, x: &VehicleState<T>, r: &Reference<T>, acceleration: [T; 2], states: &LawStates<T>) -> Tracked<T>;
 }

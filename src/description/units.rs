@@ -216,6 +216,14 @@ pub fn unit_definitions() -> &'static [UnitDefinition] {
             display: &[("deg/s2", DEG)],
         },
         UnitDefinition {
+            name: "rad/s3",
+            kg: 0,
+            m: 0,
+            s: -3,
+            rad: 1,
+            display: &[("deg/s3", DEG)],
+        },
+        UnitDefinition {
             name: "1",
             kg: 0,
             m: 0,

@@ -9,7 +9,7 @@ crate::tracker_member! {
     CascadeTracker = Cascade<CascadeGains> {
         identifier: "CascadeTracker",
         description: "Tracking law: seed 000's cascade (heading-frame position PD, altitude PID with anti-windup, attitude and yaw PDs, priority mixer) on the tracking family's interface, with seed 001's wrench estimator switchable",
-        integral: true,
+        states: 1, crate::fmus::tracker::altitude_integral_rows,
         euler_rates: false,
         est_c0_torque: 7.0,
     }

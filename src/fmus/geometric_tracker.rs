@@ -8,7 +8,7 @@ crate::tracker_member! {
     GeometricTracker = Geometric<GeometricGains> {
         identifier: "GeometricTracker",
         description: "Tracking law: seed 001's geometric control on SO(3) (Lee, Leok and McClamroch: thrust along the desired b3, attitude error on the rotation group) on the tracking family's interface, with seed 001's wrench estimator switchable",
-        integral: false,
+        states: 0, crate::fmus::tracker::no_state_rows,
         euler_rates: false,
         est_c0_torque: 10.0,
     }

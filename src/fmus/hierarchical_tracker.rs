@@ -9,7 +9,7 @@ crate::tracker_member! {
     HierarchicalTracker = Hierarchical<HierarchicalGains> {
         identifier: "HierarchicalTracker",
         description: "Tracking law: seed 001's hierarchical control (virtual input mu, thrust and desired roll and pitch from it, feedback linearization of the Euler-angle dynamics) on the tracking family's interface, with seed 001's wrench estimator switchable",
-        integral: false,
+        states: 0, crate::fmus::tracker::no_state_rows,
         euler_rates: true,
         est_c0_torque: 10.0,
     }

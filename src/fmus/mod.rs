@@ -3,11 +3,13 @@
 #![forbid(unsafe_code)]
 
 pub mod apf_navigator;
+pub mod asmc_tracker;
 pub mod cascade_tracker;
 pub mod follow_controller;
 mod follow_state;
 pub mod geometric_tracker;
 pub mod hierarchical_tracker;
+pub mod mission_trajectory;
 pub mod passivity_tracker;
 pub mod person_following;
 pub mod person_target;
@@ -39,7 +41,9 @@ pub fn registry() -> &'static [ModelInfo] {
             ModelInfo::of::<geometric_tracker::GeometricTracker>(),
             ModelInfo::of::<hierarchical_tracker::HierarchicalTracker>(),
             ModelInfo::of::<passivity_tracker::PassivityTracker>(),
+            ModelInfo::of::<asmc_tracker::AsmcTracker>(),
             ModelInfo::of::<apf_navigator::ApfNavigator>(),
+            ModelInfo::of::<mission_trajectory::MissionTrajectory>(),
         ]
     })
 }

@@ -8,7 +8,7 @@ crate::tracker_member! {
     PassivityTracker = Passivity<PassivityGains> {
         identifier: "PassivityTracker",
         description: "Tracking law: seed 001's passivity-based control (outer PD with feed-forward, an inner loop shaping the Euler-angle dynamics without cancelling them; the seed's gains) on the tracking family's interface, with seed 001's wrench estimator switchable",
-        integral: false,
+        states: 0, crate::fmus::tracker::no_state_rows,
         euler_rates: true,
         est_c0_torque: 10.0,
     }

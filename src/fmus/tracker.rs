@@ -4,8 +4,9 @@
 //! reference source or a plant connects to any member unchanged. A member is one file that
 //! names its law ([`TrackerLaw`]): its identifier, its gain rows and how to build the law.
 //!
-//! Table: this file's rows, then the law's gains (at [`V::COUNT`]), then the law's integral
-//! state and its derivative when it has one.
+//! Table: this file's rows, then the law's gains (at [`V::COUNT`]), then the law's own
+//! continuous states (the cascade's altitude integral, the ASMC's bound estimates) and their
+//! derivatives.
 //!
 //! Time: in Co-Simulation the law samples every `sample_period` with its inputs held and steps
 //! its states by forward Euler over the period; its outputs are always the law at the current
@@ -19,7 +20,7 @@ use nalgebra::Vector6;
 use super::ports::{self, Role, VehicleSlots};
 use super::tracking_ports::{self, ReferenceSlots};
 use crate::control::airframe_model::AirframeModel;
-use crate::control::tracking::{ExternalWrench, Reference, TrackingLaw, VehicleState};
+use crate::control::tracking::{ExternalWrench, LAW_STATES, Reference, TrackingLaw, VehicleState, no_law_states};
 use crate::control::wrench_estimator::{EstimatorGains, EstimatorStates, EulerState, ORDER, WrenchEstimator};
 use crate::math::attitude::{attitude_input, euler_singularity_warning, quaternion_from_euler, zero_attitude_warning};
 use crate::math::rng::SplitMix64;
@@ -64,8 +65,8 @@ pub trait TrackerLaw: Clone + Debug + Default + Send + Sync + 'static {
     const DESCRIPTION: &'static str;
     /// How many gain rows [`TrackerLaw::gain_rows`] returns.
     const GAINS: usize;
-    /// True when the law has an altitude integral state (its `integral` argument).
-    const INTEGRAL: bool;
+    /// How many continuous states the law keeps (at most [`LAW_STATES`]; its `states` argument).
+    const STATES: usize;
     /// True when the law maps body rates to ZYX Euler-angle rates (Q(eta)^-1, singular at
     /// pitch +-90 deg; its `euler_rates` argument): the FMU warns near the singularity.
     const EULER_RATES: bool;
@@ -73,6 +74,9 @@ pub trait TrackerLaw: Clone + Debug + Default + Send + Sync + 'static {
     const EST_C0_TORQUE: f64;
     /// The law's gains (parameters).
     fn gain_rows() -> Vec<Variable>;
+    /// The law's states, then their derivatives (`STATES` of each), the states from table
+    /// index `first`.
+    fn state_rows(first: usize) -> Vec<Variable>;
     /// The law from its gains (`gains[..Self::GAINS]`) and the airframe model.
     fn law<T: Real>(gains: &[T], airframe: AirframeModel<T>) -> impl TrackingLaw<T>;
 }
@@ -82,8 +86,12 @@ pub trait TrackerLaw: Clone + Debug + Default + Send + Sync + 'static {
 pub struct Tracker<L: TrackerLaw>(L);
 
 impl<L: TrackerLaw> Tracker<L> {
-    /// The slot of the integral state (a law with one), and of its derivative.
-    const INTEGRAL_SLOTS: (usize, usize) = (GAINS + L::GAINS, GAINS + L::GAINS + 1);
+    /// The slots of the law's first state and of its derivative.
+    const STATE_SLOTS: (usize, usize) = {
+        // a law keeps at most LAW_STATES states (a member with more fails to compile)
+        assert!(L::STATES <= LAW_STATES);
+        (GAINS + L::GAINS, GAINS + L::GAINS + L::STATES)
+    };
 
     fn table() -> Vec<Variable> {
         let mut table = variable_table();
@@ -93,23 +101,27 @@ impl<L: TrackerLaw> Tracker<L> {
             *start = Some(L::EST_C0_TORQUE);
         }
         table.extend(L::gain_rows());
-        if L::INTEGRAL {
-            let (state, _) = Self::INTEGRAL_SLOTS;
-            table.push(Variable::local_state(
-                "altitude_integral",
-                0.0,
-                "m.s",
-                "State: integral of the altitude error",
-            ));
-            table.push(Variable::derivative(
-                "der(altitude_integral)",
-                state,
-                "m",
-                "Altitude error (anti-windup applied)",
-            ));
-        }
+        table.extend(L::state_rows(Self::STATE_SLOTS.0));
         table
     }
+}
+
+/// The cascade's one state, the altitude integral, and its derivative.
+pub fn altitude_integral_rows(first: usize) -> Vec<Variable> {
+    vec![
+        Variable::local_state("altitude_integral", 0.0, "m.s", "State: integral of the altitude error"),
+        Variable::derivative(
+            "der(altitude_integral)",
+            first,
+            "m",
+            "Altitude error (anti-windup applied)",
+        ),
+    ]
+}
+
+/// A law without states.
+pub fn no_state_rows(_first: usize) -> Vec<Variable> {
+    Vec::new()
 }
 
 fn rotor_layout(store: &Store) -> RotorLayout {
@@ -216,12 +228,13 @@ impl<L: TrackerLaw> Model for Tracker<L> {
         if estimating {
             r.compensation = Some(estimate);
         }
-        let (state, derivative) = Self::INTEGRAL_SLOTS;
-        let integral = if L::INTEGRAL { v[state] } else { T::zero() };
+        let (state, derivative) = Self::STATE_SLOTS;
+        let mut law_states = no_law_states();
+        law_states[..L::STATES].copy_from_slice(&v[state..state + L::STATES]);
         let tracked = {
             let law = L::law(&v[GAINS..], airframe);
-            let acceleration = law.acceleration(&x, &r);
-            law.wrench(&x, &r, acceleration, integral)
+            let acceleration = law.acceleration(&x, &r, &law_states);
+            law.wrench(&x, &r, acceleration, &law_states)
         };
         let wrench = tracked.wrench;
         let rotors = airframe.rotor_craft(rotor_layout(store));
@@ -259,9 +272,7 @@ impl<L: TrackerLaw> Model for Tracker<L> {
         for (slot, value) in outputs {
             v[slot] = value;
         }
-        if L::INTEGRAL {
-            v[derivative] = tracked.integral_rate;
-        }
+        v[derivative..derivative + L::STATES].copy_from_slice(&tracked.state_rates[..L::STATES]);
     }
 
     fn input_warning(&self, store: &Store) -> Option<String> {
@@ -312,8 +323,8 @@ impl<L: TrackerLaw> Model for Tracker<L> {
                 for i in V::reference.i()..V::reference.i() + tracking_ports::REFERENCE {
                     s.reals[i] += rng.uniform(-0.5, 0.5);
                 }
-                if L::INTEGRAL {
-                    s.reals[Self::INTEGRAL_SLOTS.0] = rng.uniform(-0.2, 0.2);
+                for k in 0..L::STATES {
+                    s.reals[Self::STATE_SLOTS.0 + k] = rng.uniform(-0.2, 0.2);
                 }
                 if k >= 4 {
                     s.reals[V::reference.i() + 2] += 8.0;
@@ -335,7 +346,7 @@ macro_rules! tracker_member {
     ($(#[$doc:meta])* $fmu:ident = $law:ident<$gains:ident> {
         identifier: $identifier:expr,
         description: $description:expr,
-        integral: $integral:expr,
+        states: $states:expr, $state_rows:path,
         euler_rates: $euler_rates:expr,
         est_c0_torque: $est_c0_torque:expr $(,)?
     }) => {
@@ -347,12 +358,16 @@ macro_rules! tracker_member {
             const IDENTIFIER: &'static str = $identifier;
             const DESCRIPTION: &'static str = $description;
             const GAINS: usize = $gains::<f64>::ROWS;
-            const INTEGRAL: bool = $integral;
+            const STATES: usize = $states;
             const EULER_RATES: bool = $euler_rates;
             const EST_C0_TORQUE: f64 = $est_c0_torque;
 
             fn gain_rows() -> Vec<$crate::model::Variable> {
                 $gains::<f64>::rows().to_vec()
+            }
+
+            fn state_rows(first: usize) -> Vec<$crate::model::Variable> {
+                $state_rows(first)
             }
 
             fn law<T: $crate::model::Real>(

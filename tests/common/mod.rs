@@ -24,6 +24,27 @@ pub struct Fmu3 {
     pub model: &'static str,
 }
 
+/// The Quadrotor's state outputs, which a tracking-family member reads under the same names.
+pub const VEHICLE_STATE: [&str; 13] = ["x", "y", "z", "vx", "vy", "vz", "qw", "qx", "qy", "qz", "p", "q", "r"];
+
+/// The tracking family's reference port: a source's outputs, a member's inputs.
+pub const REFERENCE: [&str; 14] = [
+    "ref_x",
+    "ref_y",
+    "ref_z",
+    "ref_vx",
+    "ref_vy",
+    "ref_vz",
+    "ref_ax",
+    "ref_ay",
+    "ref_az",
+    "ref_jx",
+    "ref_jy",
+    "ref_jz",
+    "ref_yaw",
+    "ref_yaw_rate",
+];
+
 /// Every FMU's model identifier, from the library's registry.
 pub fn models() -> Vec<&'static str> {
     quadfmu::fmus::registry().iter().map(|m| m.identifier).collect()

@@ -16,7 +16,7 @@ import scipy.linalg
 
 from quadfmu import fmu_path
 from quadfmu.analysis.linearize import linearize
-from quadfmu.analysis.trim import (CONTROLLER, PERSON_POSITION, PLANT, POSE, PLANT_OUTPUTS, SENSORS, ROTOR_COMMANDS, WRENCH,
+from quadfmu.analysis.trim import (ADAPTIVE_PREFIX, CONTROLLER, PERSON_POSITION, PLANT, POSE, PLANT_OUTPUTS, SENSORS, ROTOR_COMMANDS, WRENCH,
                                    OperatingPoint, following, hover, turn)
 from quadfmu.sim.wiring import load
 
@@ -88,10 +88,12 @@ def measurement_break(signal: str) -> tuple[str, str]:
 def held_states_removed(sys_: control.StateSpace, kept: list[str]) -> control.StateSpace:
     """`sys_` with only the states `kept`. The others must be held (zero rows of A and B) and
     read by nothing (zero columns of A and C, exactly): modes at s = 0 that no input reaches and
-    no output sees, so every transfer function is unchanged, and they are no closed-loop poles."""
+    no output sees, so every transfer function is unchanged, and they are no closed-loop poles.
+    Frozen adaptive estimates (`trim.ADAPTIVE_PREFIX`) are parameters of the linear model, not
+    states: they are removed unchecked (a perturbation of them is 0 by definition)."""
     labels = list(sys_.state_labels)
     keep = [labels.index(s) for s in kept]
-    drop = [i for i in range(len(labels)) if i not in keep]
+    drop = [i for i in range(len(labels)) if i not in keep and not labels[i].startswith(ADAPTIVE_PREFIX)]
     coupled = np.abs(sys_.A[drop]).max(initial=0.0) + np.abs(sys_.B[drop]).max(initial=0.0) \
         + np.abs(sys_.A[:, drop]).max(initial=0.0) + np.abs(sys_.C[:, drop]).max(initial=0.0)
     if coupled != 0.0:

@@ -160,6 +160,12 @@ REFERENCE = ["ref_x", "ref_y", "ref_z", "ref_vx", "ref_vy", "ref_vz", "ref_ax", 
 TRACKING_ALTITUDE = 1.5
 #: The wrench estimator's states in every member (`est_momentum_*`, `est_gamma2_*`)
 ESTIMATOR_PREFIX = "est_"
+#: AsmcTracker's adaptive bound estimates (`asmc_theta_*`). The analysis freezes them at their start
+#: (0), the frozen-parameter linearization of an adaptive law: the loop at the bounds it has. They are
+#: no equilibrium states where a sliding surface stays off 0 (in 1.5 m/s flight the drag, which the
+#: law does not model, leaves S_L ~ 0.1 m/s, and the bound grows at Gamma |S| ~ 1e-4 m/s^2 per
+#: second, 1e4 times slower than the loops), so they are left out of the trim and the linear model.
+ADAPTIVE_PREFIX = "asmc_theta_"
 
 
 def _track(motion: Motion) -> dict:
@@ -172,8 +178,10 @@ def tracker(model: str, estimator: bool = False) -> ControllerSpec:
     """A member of the tracking family flying the motion's reference (level, at
     TRACKING_ALTITUDE), its wrench estimator on or off. Off, the estimator's states hold and no
     output reads them: they are left out of the trim (held at their start) and of the linear
-    model (`quadfmu.analysis.loops.loop_model` checks that they are decoupled)."""
-    kept = [s for s in states(model) if estimator or not s.startswith(ESTIMATOR_PREFIX)]
+    model (`quadfmu.analysis.loops.loop_model` checks that they are decoupled). Adaptive bound
+    estimates are frozen the same way (ADAPTIVE_PREFIX)."""
+    kept = [s for s in states(model)
+            if (estimator or not s.startswith(ESTIMATOR_PREFIX)) and not s.startswith(ADAPTIVE_PREFIX)]
     return ControllerSpec(model, kept, REFERENCE[:3], {"wrench_estimator": estimator}, _track,
                           lambda motion, _: [*motion.person, TRACKING_ALTITUDE])
 

@@ -1,0 +1,292 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="AsmcTracker" instantiationToken="{bab458b8-2614-9dc2-0977-8203fc0a1d2f}" description="Tracking law: seed 003&apos;s adaptive sliding-mode control (sliding surfaces on the position and Euler-angle errors, adaptive switching gains in a boundary layer) on the tracking family&apos;s interface, with seed 001&apos;s wrench estimator switchable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
+  <ModelExchange modelIdentifier="AsmcTracker" needsCompletedIntegratorStep="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>
+  <CoSimulation modelIdentifier="AsmcTracker" canHandleVariableCommunicationStepSize="true" hasEventMode="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>
+  <UnitDefinitions>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="N.s2/rad2">
+      <BaseUnit kg="1" m="1" rad="-2"/>
+    </Unit>
+    <Unit name="N.m.s2/rad2">
+      <BaseUnit kg="1" m="2" rad="-2"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s3">
+      <BaseUnit m="1" s="-3"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="N.s">
+      <BaseUnit kg="1" m="1" s="-1"/>
+    </Unit>
+    <Unit name="N.m.s">
+      <BaseUnit kg="1" m="2" s="-1"/>
+    </Unit>
+    <Unit name="N/s">
+      <BaseUnit kg="1" m="1" s="-3"/>
+    </Unit>
+    <Unit name="N.m/s">
+      <BaseUnit kg="1" m="2" s="-3"/>
+    </Unit>
+    <Unit name="1/s2">
+      <BaseUnit s="-2"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s3">
+      <BaseUnit s="-3" rad="1"/>
+      <DisplayUnit name="deg/s3" factor="57.29577951308232"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Mode changes, initialization and event handling"/>
+    <Category name="logStatusWarning" description="Calls that return Warning"/>
+    <Category name="logStatusError" description="Calls that return Error or Fatal, with the reason"/>
+    <Category name="logAll" description="Every call, with its arguments"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="10.0" tolerance="1e-8" stepSize="0.002"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="internal_step" valueReference="1" description="Co-Simulation: fixed step of the internal RK4 solver (ignored in Model Exchange, and by sampled models, which step at their sample period)" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-6" max="0.1" start="0.001"/>
+    <Float64 name="mass" valueReference="2" description="Vehicle mass (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0.001" max="1000.0" start="1.5"/>
+    <Float64 name="g" valueReference="3" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact" unit="m/s2" min="0.0" max="100.0" start="9.80665"/>
+    <Float64 name="Ixx" valueReference="4" description="Inertia about body x (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="1e-9" max="1000.0" start="0.029125"/>
+    <Float64 name="Iyy" valueReference="5" description="Inertia about body y (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="1e-9" max="1000.0" start="0.029125"/>
+    <Float64 name="Izz" valueReference="6" description="Inertia about body z (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="1e-9" max="1000.0" start="0.055225"/>
+    <Float64 name="arm_length" valueReference="7" description="Arm length l of the mixer (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10.0" start="0.255"/>
+    <Float64 name="k_f" valueReference="8" description="Rotor thrust coefficient (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="N.s2/rad2" min="1e-12" max="1.0" start="5.84e-6"/>
+    <Float64 name="k_m" valueReference="9" description="Rotor drag-torque coefficient (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="N.m.s2/rad2" min="0.0" max="1.0" start="3.5039999999999996e-7"/>
+    <Float64 name="w_min" valueReference="10" description="Minimum rotor speed command (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="rad/s" min="0.0" max="100000.0" start="0.0"/>
+    <Float64 name="w_max" valueReference="11" description="Maximum rotor speed command (Quadrotor default)" causality="parameter" variability="fixed" initial="exact" unit="rad/s" min="0.0" max="100000.0" start="1100.0"/>
+    <Float64 name="sample_period" valueReference="12" description="Co-Simulation: the law samples its inputs and steps its states (forward Euler) every sample_period; the outputs always follow the current inputs. Model Exchange: continuous" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-5" max="1.0" start="0.002"/>
+    <String name="layout" valueReference="13" description="Rotor layout of the mixer: &apos;+&apos; (rotor 1 on the nose, seed 000) or &apos;x&apos; (rotor 1 front-right, 45 deg off the nose); rotors count counter-clockwise seen from above; must be the plant&apos;s" causality="parameter" variability="fixed" initial="exact">
+      <Start value="+"/>
+    </String>
+    <Boolean name="rotor_1_clockwise" valueReference="14" description="Mixer: rotors 1 and 3 spin clockwise seen from above, 2 and 4 counter-clockwise; false: the other way round; must be the plant&apos;s" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Float64 name="ref_x" valueReference="15" description="Reference position, world ENU x (east); from the reference source (mission or guidance), finite" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="ref_y" valueReference="16" description="Reference position, world ENU y (north); from the reference source (mission or guidance), finite" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="ref_z" valueReference="17" description="Reference position, world ENU z (up); from the reference source (mission or guidance), finite" causality="input" variability="continuous" unit="m" start="1.5"/>
+    <Float64 name="ref_vx" valueReference="18" description="Reference velocity, world ENU x; from the reference source (mission or guidance), finite" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="ref_vy" valueReference="19" description="Reference velocity, world ENU y; from the reference source (mission or guidance), finite" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="ref_vz" valueReference="20" description="Reference velocity, world ENU z; from the reference source (mission or guidance), finite" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="ref_ax" valueReference="21" description="Reference acceleration (feed-forward), world ENU x; from the reference source (mission or guidance), finite" causality="input" variability="continuous" unit="m/s2" start="0.0"/>
+    <Float64 name="ref_ay" valueReference="22" description="Reference acceleration (feed-forward), world ENU y; from the reference source (mission or guidance), finite" causality="input" variability="continuous" unit="m/s2" start="0.0"/>
+    <Float64 name="ref_az" valueReference="23" description="Reference acceleration (feed-forward), world ENU z; from the reference source (mission or guidance), finite" causality="input" variability="continuous" unit="m/s2" start="0.0"/>
+    <Float64 name="ref_jx" valueReference="24" description="Reference jerk, world ENU x (optional: leave 0 when the source has none); from the reference source (mission or guidance), finite" causality="input" variability="continuous" unit="m/s3" start="0.0"/>
+    <Float64 name="ref_jy" valueReference="25" description="Reference jerk, world ENU y (optional: leave 0 when the source has none); from the reference source (mission or guidance), finite" causality="input" variability="continuous" unit="m/s3" start="0.0"/>
+    <Float64 name="ref_jz" valueReference="26" description="Reference jerk, world ENU z (optional: leave 0 when the source has none); from the reference source (mission or guidance), finite" causality="input" variability="continuous" unit="m/s3" start="0.0"/>
+    <Float64 name="ref_yaw" valueReference="27" description="Reference heading: the ZYX yaw, counter-clockwise from world x (east) seen from above; from the reference source (mission or guidance), finite" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="ref_yaw_rate" valueReference="28" description="Rate of ref_yaw; from the reference source (mission or guidance), finite" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    <Float64 name="x" valueReference="29" description="Vehicle position, world ENU x (east) (Quadrotor.x)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="y" valueReference="30" description="Vehicle position, world ENU y (north) (Quadrotor.y)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="z" valueReference="31" description="Vehicle position, world ENU z (up) (Quadrotor.z)" causality="input" variability="continuous" unit="m" start="1.5"/>
+    <Float64 name="vx" valueReference="32" description="Vehicle velocity, world ENU x (Quadrotor.vx)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="vy" valueReference="33" description="Vehicle velocity, world ENU y (Quadrotor.vy)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="vz" valueReference="34" description="Vehicle velocity, world ENU z (Quadrotor.vz)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="qw" valueReference="35" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component w (Quadrotor.qw)" causality="input" variability="continuous" unit="1" start="1.0"/>
+    <Float64 name="qx" valueReference="36" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component x (Quadrotor.qx)" causality="input" variability="continuous" unit="1" start="0.0"/>
+    <Float64 name="qy" valueReference="37" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component y (Quadrotor.qy)" causality="input" variability="continuous" unit="1" start="0.0"/>
+    <Float64 name="qz" valueReference="38" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component z (Quadrotor.qz)" causality="input" variability="continuous" unit="1" start="0.0"/>
+    <Float64 name="p" valueReference="39" description="Angular rate about body FLU x (forward, roll rate), in the body frame (Quadrotor.p)" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    <Float64 name="q" valueReference="40" description="Angular rate about body FLU y (left, pitch rate), in the body frame (Quadrotor.q)" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    <Float64 name="r" valueReference="41" description="Angular rate about body FLU z (up, yaw rate), in the body frame (Quadrotor.r)" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    <Float64 name="rotor_speed_cmd_1" valueReference="42" description="Speed command of rotor 1 (&apos;+&apos;: front, body (+l, 0, 0); &apos;x&apos;: front-right, body (+c, -c, 0), c = l/sqrt(2); spins clockwise seen from above, the other way when rotor_1_clockwise = false; the plant&apos;s layout and spins must match this controller&apos;s)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="rotor_speed_cmd_2" valueReference="43" description="Speed command of rotor 2 (&apos;+&apos;: left, body (0, +l, 0); &apos;x&apos;: front-left, body (+c, +c, 0), c = l/sqrt(2); spins counter-clockwise seen from above, the other way when rotor_1_clockwise = false; the plant&apos;s layout and spins must match this controller&apos;s)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="rotor_speed_cmd_3" valueReference="44" description="Speed command of rotor 3 (&apos;+&apos;: back, body (-l, 0, 0); &apos;x&apos;: back-left, body (-c, +c, 0), c = l/sqrt(2); spins clockwise seen from above, the other way when rotor_1_clockwise = false; the plant&apos;s layout and spins must match this controller&apos;s)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="rotor_speed_cmd_4" valueReference="45" description="Speed command of rotor 4 (&apos;+&apos;: right, body (0, -l, 0); &apos;x&apos;: back-right, body (-c, -c, 0), c = l/sqrt(2); spins counter-clockwise seen from above, the other way when rotor_1_clockwise = false; the plant&apos;s layout and spins must match this controller&apos;s)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="thrust_cmd" valueReference="46" description="Collective thrust command" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="torque_x" valueReference="47" description="Roll torque command" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="torque_y" valueReference="48" description="Pitch torque command" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="torque_z" valueReference="49" description="Yaw torque command" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="roll_des" valueReference="50" description="Desired roll (ZYX) of the law&apos;s attitude command" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="pitch_des" valueReference="51" description="Desired pitch (ZYX) of the law&apos;s attitude command" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="yaw_des" valueReference="52" description="Desired yaw (ZYX) of the law&apos;s attitude command" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="error_x" valueReference="53" description="Position error ref_x - x" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="error_y" valueReference="54" description="Position error ref_y - y" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="error_z" valueReference="55" description="Position error ref_z - z" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Boolean name="wrench_estimator" valueReference="56" description="Seed 001&apos;s momentum-based external-wrench estimator (order r = 2): on, the law cancels the estimated force and torque; off, its states hold and the estimates read 0" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="est_c0" valueReference="57" description="Pole c0 of the force estimate&apos;s G(s) = c0^r / (s + c0)^r (the seed&apos;s 10, with k0 = c0): a constant force is estimated to 5 % in 4.74 / c0 s, 0.47 s at the default; est_c0 x sample_period must not exceed 1" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="1e-6" max="100000.0" start="10.0"/>
+    <Float64 name="est_c0_torque" valueReference="58" description="Pole of the torque estimate&apos;s G(s): the seed&apos;s c0 = 10 (it uses one c0 for the whole wrench), except CascadeTracker&apos;s 7, which keeps its attitude loops&apos; phase margin &gt;= 45 deg (43.0 deg at 10, 46.8 at 7; docs/margins.md); a constant torque is estimated to 5 % in 4.74 / est_c0_torque s; est_c0_torque x sample_period must not exceed 1" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="1e-6" max="100000.0" start="10.0"/>
+    <Float64 name="est_momentum_x" valueReference="59" description="Wrench estimator state, x component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact" unit="N.s" start="0.0"/>
+    <Float64 name="est_momentum_y" valueReference="60" description="Wrench estimator state, y component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact" unit="N.s" start="0.0"/>
+    <Float64 name="est_momentum_z" valueReference="61" description="Wrench estimator state, z component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact" unit="N.s" start="0.0"/>
+    <Float64 name="est_momentum_roll" valueReference="62" description="Wrench estimator state, roll component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact" unit="N.m.s" start="0.0"/>
+    <Float64 name="est_momentum_pitch" valueReference="63" description="Wrench estimator state, pitch component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact" unit="N.m.s" start="0.0"/>
+    <Float64 name="est_momentum_yaw" valueReference="64" description="Wrench estimator state, yaw component: the integral of the estimate plus the modelled momentum rate; its start is the vehicle&apos;s initial momentum (0 at rest: a vehicle that starts moving with these at 0 shows its momentum as a transient of the estimate, decaying at est_c0)" causality="local" variability="continuous" initial="exact" unit="N.m.s" start="0.0"/>
+    <Float64 name="est_gamma2_x" valueReference="65" description="Wrench estimator state, x component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact" unit="N" start="0.0"/>
+    <Float64 name="est_gamma2_y" valueReference="66" description="Wrench estimator state, y component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact" unit="N" start="0.0"/>
+    <Float64 name="est_gamma2_z" valueReference="67" description="Wrench estimator state, z component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact" unit="N" start="0.0"/>
+    <Float64 name="est_gamma2_roll" valueReference="68" description="Wrench estimator state, roll component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact" unit="N.m" start="0.0"/>
+    <Float64 name="est_gamma2_pitch" valueReference="69" description="Wrench estimator state, pitch component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact" unit="N.m" start="0.0"/>
+    <Float64 name="est_gamma2_yaw" valueReference="70" description="Wrench estimator state, yaw component: a stage of the estimate (the last stage is the estimate, in the generalized coordinates)" causality="local" variability="continuous" initial="exact" unit="N.m" start="0.0"/>
+    <Float64 name="der(est_momentum_x)" valueReference="71" description="Time derivative of est_momentum_x" causality="local" variability="continuous" initial="calculated" unit="N" derivative="59"/>
+    <Float64 name="der(est_momentum_y)" valueReference="72" description="Time derivative of est_momentum_y" causality="local" variability="continuous" initial="calculated" unit="N" derivative="60"/>
+    <Float64 name="der(est_momentum_z)" valueReference="73" description="Time derivative of est_momentum_z" causality="local" variability="continuous" initial="calculated" unit="N" derivative="61"/>
+    <Float64 name="der(est_momentum_roll)" valueReference="74" description="Time derivative of est_momentum_roll" causality="local" variability="continuous" initial="calculated" unit="N.m" derivative="62"/>
+    <Float64 name="der(est_momentum_pitch)" valueReference="75" description="Time derivative of est_momentum_pitch" causality="local" variability="continuous" initial="calculated" unit="N.m" derivative="63"/>
+    <Float64 name="der(est_momentum_yaw)" valueReference="76" description="Time derivative of est_momentum_yaw" causality="local" variability="continuous" initial="calculated" unit="N.m" derivative="64"/>
+    <Float64 name="der(est_gamma2_x)" valueReference="77" description="Time derivative of est_gamma2_x" causality="local" variability="continuous" initial="calculated" unit="N/s" derivative="65"/>
+    <Float64 name="der(est_gamma2_y)" valueReference="78" description="Time derivative of est_gamma2_y" causality="local" variability="continuous" initial="calculated" unit="N/s" derivative="66"/>
+    <Float64 name="der(est_gamma2_z)" valueReference="79" description="Time derivative of est_gamma2_z" causality="local" variability="continuous" initial="calculated" unit="N/s" derivative="67"/>
+    <Float64 name="der(est_gamma2_roll)" valueReference="80" description="Time derivative of est_gamma2_roll" causality="local" variability="continuous" initial="calculated" unit="N.m/s" derivative="68"/>
+    <Float64 name="der(est_gamma2_pitch)" valueReference="81" description="Time derivative of est_gamma2_pitch" causality="local" variability="continuous" initial="calculated" unit="N.m/s" derivative="69"/>
+    <Float64 name="der(est_gamma2_yaw)" valueReference="82" description="Time derivative of est_gamma2_yaw" causality="local" variability="continuous" initial="calculated" unit="N.m/s" derivative="70"/>
+    <Float64 name="est_force_x" valueReference="83" description="Estimated external force, world x (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="est_force_y" valueReference="84" description="Estimated external force, world y (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="est_force_z" valueReference="85" description="Estimated external force, world z (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="est_torque_x" valueReference="86" description="Estimated external torque, body x (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="est_torque_y" valueReference="87" description="Estimated external torque, body y (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="est_torque_z" valueReference="88" description="Estimated external torque, body z (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="asmc_lambda_xy" valueReference="89" description="Horizontal sliding slope lambda_L (seed 003: 20; with its k_L a 20 rad/s position loop, faster than the attitude loop can follow on a plant with motor lag: here the hierarchical law&apos;s 1.5 rad/s)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="1000.0" start="1.5"/>
+    <Float64 name="asmc_lambda_z" valueReference="90" description="Vertical sliding slope lambda_L (seed 003: 50; here the hierarchical law&apos;s 3 rad/s)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="1000.0" start="3.0"/>
+    <Float64 name="asmc_k_xy" valueReference="91" description="Horizontal reaching gain k_L (seed 003: 20)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="1000.0" start="1.5"/>
+    <Float64 name="asmc_k_z" valueReference="92" description="Vertical reaching gain k_L (seed 003: 50)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="1000.0" start="3.0"/>
+    <Float64 name="asmc_lambda_rp" valueReference="93" description="Roll/pitch sliding slope lambda_A (the seed gives none; the hierarchical law&apos;s 12 rad/s inner loop)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="12.0"/>
+    <Float64 name="asmc_k_rp" valueReference="94" description="Roll/pitch reaching gain k_A (the seed gives none)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="12.0"/>
+    <Float64 name="asmc_lambda_yaw" valueReference="95" description="Yaw sliding slope lambda_A (the seed gives none; about the hierarchical law&apos;s yaw loop)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="4.0"/>
+    <Float64 name="asmc_k_yaw" valueReference="96" description="Yaw reaching gain k_A (the seed gives none)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="4.0"/>
+    <Float64 name="asmc_gamma_x" valueReference="97" description="Adaptation gain Gamma_1 of the x bound (seed 003: 0.001)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="0.001"/>
+    <Float64 name="asmc_gamma_y" valueReference="98" description="Adaptation gain Gamma_2 of the y bound (seed 003: 0.001)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="0.001"/>
+    <Float64 name="asmc_gamma_z" valueReference="99" description="Adaptation gain Gamma_3 of the z bound (seed 003: 0.001)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="0.001"/>
+    <Float64 name="asmc_gamma_roll" valueReference="100" description="Adaptation gain Gamma_4 of the roll bound (seed 003: 0.001)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="0.001"/>
+    <Float64 name="asmc_gamma_pitch" valueReference="101" description="Adaptation gain Gamma_5 of the pitch bound (seed 003: 0.001)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="0.001"/>
+    <Float64 name="asmc_gamma_yaw" valueReference="102" description="Adaptation gain Gamma_6 of the yaw bound (seed 003: 0.001)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="0.001"/>
+    <Float64 name="asmc_phi_L" valueReference="103" description="Boundary layer of S_L: sign(S) is sat(S / phi); 0 is the seed&apos;s sign (chatters at the sample rate)" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="0.0" max="100.0" start="0.05"/>
+    <Float64 name="asmc_phi_A" valueReference="104" description="Boundary layer of S_A (0: the seed&apos;s sign)" causality="parameter" variability="fixed" initial="exact" unit="rad/s" min="0.0" max="100.0" start="0.05"/>
+    <Float64 name="asmc_theta_max_L" valueReference="105" description="Cap of the translational bound estimates (projection; the seed has none)" causality="parameter" variability="fixed" initial="exact" unit="m/s2" min="0.0" max="1000.0" start="5.0"/>
+    <Float64 name="asmc_theta_max_A" valueReference="106" description="Cap of the rotational bound estimates (projection; the seed has none)" causality="parameter" variability="fixed" initial="exact" unit="rad/s2" min="0.0" max="100000.0" start="50.0"/>
+    <Float64 name="asmc_theta_x" valueReference="107" description="State: the adaptive bound estimate of the x disturbance (seed 003&apos;s theta_hat; grows as Gamma |S| outside the boundary layer, held in [0, cap])" causality="output" variability="continuous" initial="exact" unit="m/s2" start="0.0"/>
+    <Float64 name="asmc_theta_y" valueReference="108" description="State: the adaptive bound estimate of the y disturbance (seed 003&apos;s theta_hat; grows as Gamma |S| outside the boundary layer, held in [0, cap])" causality="output" variability="continuous" initial="exact" unit="m/s2" start="0.0"/>
+    <Float64 name="asmc_theta_z" valueReference="109" description="State: the adaptive bound estimate of the z disturbance (seed 003&apos;s theta_hat; grows as Gamma |S| outside the boundary layer, held in [0, cap])" causality="output" variability="continuous" initial="exact" unit="m/s2" start="0.0"/>
+    <Float64 name="asmc_theta_roll" valueReference="110" description="State: the adaptive bound estimate of the roll disturbance (seed 003&apos;s theta_hat; grows as Gamma |S| outside the boundary layer, held in [0, cap])" causality="output" variability="continuous" initial="exact" unit="rad/s2" start="0.0"/>
+    <Float64 name="asmc_theta_pitch" valueReference="111" description="State: the adaptive bound estimate of the pitch disturbance (seed 003&apos;s theta_hat; grows as Gamma |S| outside the boundary layer, held in [0, cap])" causality="output" variability="continuous" initial="exact" unit="rad/s2" start="0.0"/>
+    <Float64 name="asmc_theta_yaw" valueReference="112" description="State: the adaptive bound estimate of the yaw disturbance (seed 003&apos;s theta_hat; grows as Gamma |S| outside the boundary layer, held in [0, cap])" causality="output" variability="continuous" initial="exact" unit="rad/s2" start="0.0"/>
+    <Float64 name="der(asmc_theta_x)" valueReference="113" description="Adaptation rate of asmc_theta_x" causality="local" variability="continuous" initial="calculated" unit="m/s3" derivative="107"/>
+    <Float64 name="der(asmc_theta_y)" valueReference="114" description="Adaptation rate of asmc_theta_y" causality="local" variability="continuous" initial="calculated" unit="m/s3" derivative="108"/>
+    <Float64 name="der(asmc_theta_z)" valueReference="115" description="Adaptation rate of asmc_theta_z" causality="local" variability="continuous" initial="calculated" unit="m/s3" derivative="109"/>
+    <Float64 name="der(asmc_theta_roll)" valueReference="116" description="Adaptation rate of asmc_theta_roll" causality="local" variability="continuous" initial="calculated" unit="rad/s3" derivative="110"/>
+    <Float64 name="der(asmc_theta_pitch)" valueReference="117" description="Adaptation rate of asmc_theta_pitch" causality="local" variability="continuous" initial="calculated" unit="rad/s3" derivative="111"/>
+    <Float64 name="der(asmc_theta_yaw)" valueReference="118" description="Adaptation rate of asmc_theta_yaw" causality="local" variability="continuous" initial="calculated" unit="rad/s3" derivative="112"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="42" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 107 108 109 110 111 112"/>
+    <Output valueReference="43" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 107 108 109 110 111 112"/>
+    <Output valueReference="44" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 107 108 109 110 111 112"/>
+    <Output valueReference="45" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 107 108 109 110 111 112"/>
+    <Output valueReference="46" dependencies="15 16 17 18 19 20 21 22 23 29 30 31 32 33 34 65 66 67 107 108 109"/>
+    <Output valueReference="47" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 107 108 109 110 112"/>
+    <Output valueReference="48" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 40 41 65 66 67 68 69 70 107 108 109 111 112"/>
+    <Output valueReference="49" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 40 41 65 66 67 68 69 70 107 108 109 111 112"/>
+    <Output valueReference="50" dependencies="15 16 17 18 19 20 21 22 23 27 29 30 31 32 33 34 65 66 67 107 108 109"/>
+    <Output valueReference="51" dependencies="15 16 17 18 19 20 21 22 23 27 29 30 31 32 33 34 65 66 67 107 108 109"/>
+    <Output valueReference="52" dependencies="27"/>
+    <Output valueReference="53" dependencies="15 29"/>
+    <Output valueReference="54" dependencies="16 30"/>
+    <Output valueReference="55" dependencies="17 31"/>
+    <Output valueReference="83" dependencies="65"/>
+    <Output valueReference="84" dependencies="66"/>
+    <Output valueReference="85" dependencies="67"/>
+    <Output valueReference="86" dependencies="68"/>
+    <Output valueReference="87" dependencies="35 36 37 38 68 69 70"/>
+    <Output valueReference="88" dependencies="35 36 37 38 68 69 70"/>
+    <Output valueReference="107" dependencies="107"/>
+    <Output valueReference="108" dependencies="108"/>
+    <Output valueReference="109" dependencies="109"/>
+    <Output valueReference="110" dependencies="110"/>
+    <Output valueReference="111" dependencies="111"/>
+    <Output valueReference="112" dependencies="112"/>
+    <ContinuousStateDerivative valueReference="71" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 107 108 109 110 111 112"/>
+    <ContinuousStateDerivative valueReference="72" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 107 108 109 110 111 112"/>
+    <ContinuousStateDerivative valueReference="73" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 107 108 109 110 111 112"/>
+    <ContinuousStateDerivative valueReference="74" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 107 108 109 110 111 112"/>
+    <ContinuousStateDerivative valueReference="75" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 107 108 109 110 111 112"/>
+    <ContinuousStateDerivative valueReference="76" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 107 108 109 110 111 112"/>
+    <ContinuousStateDerivative valueReference="77" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 59 65 66 67 68 69 70 107 108 109 110 111 112"/>
+    <ContinuousStateDerivative valueReference="78" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 60 65 66 67 68 69 70 107 108 109 110 111 112"/>
+    <ContinuousStateDerivative valueReference="79" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 61 65 66 67 68 69 70 107 108 109 110 111 112"/>
+    <ContinuousStateDerivative valueReference="80" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 62 65 66 67 68 69 70 107 108 109 110 111 112"/>
+    <ContinuousStateDerivative valueReference="81" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 63 65 66 67 68 69 70 107 108 109 110 111 112"/>
+    <ContinuousStateDerivative valueReference="82" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 70 107 108 109 110 111 112"/>
+    <ContinuousStateDerivative valueReference="113" dependencies="15 18 29 32 107"/>
+    <ContinuousStateDerivative valueReference="114" dependencies="16 19 30 33 108"/>
+    <ContinuousStateDerivative valueReference="115" dependencies="17 20 31 34 109"/>
+    <ContinuousStateDerivative valueReference="116" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 107 108 109 110"/>
+    <ContinuousStateDerivative valueReference="117" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 40 41 65 66 67 107 108 109 111"/>
+    <ContinuousStateDerivative valueReference="118" dependencies="27 28 35 36 37 38 40 41 112"/>
+    <InitialUnknown valueReference="42" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 107 108 109 110 111 112"/>
+    <InitialUnknown valueReference="43" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 107 108 109 110 111 112"/>
+    <InitialUnknown valueReference="44" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 107 108 109 110 111 112"/>
+    <InitialUnknown valueReference="45" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 107 108 109 110 111 112"/>
+    <InitialUnknown valueReference="46" dependencies="2 3 13 15 16 17 18 19 20 21 22 23 29 30 31 32 33 34 56 65 66 67 89 90 91 92 103 107 108 109"/>
+    <InitialUnknown valueReference="47" dependencies="2 3 4 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 89 90 91 92 93 94 95 96 103 104 107 108 109 110 112"/>
+    <InitialUnknown valueReference="48" dependencies="2 3 5 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 107 108 109 111 112"/>
+    <InitialUnknown valueReference="49" dependencies="2 3 6 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 107 108 109 111 112"/>
+    <InitialUnknown valueReference="50" dependencies="2 3 13 15 16 17 18 19 20 21 22 23 27 29 30 31 32 33 34 56 65 66 67 89 90 91 92 103 107 108 109"/>
+    <InitialUnknown valueReference="51" dependencies="2 3 13 15 16 17 18 19 20 21 22 23 27 29 30 31 32 33 34 56 65 66 67 89 90 91 92 103 107 108 109"/>
+    <InitialUnknown valueReference="52" dependencies="13 27"/>
+    <InitialUnknown valueReference="53" dependencies="13 15 29"/>
+    <InitialUnknown valueReference="54" dependencies="13 16 30"/>
+    <InitialUnknown valueReference="55" dependencies="13 17 31"/>
+    <InitialUnknown valueReference="71" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 107 108 109 110 111 112"/>
+    <InitialUnknown valueReference="72" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 107 108 109 110 111 112"/>
+    <InitialUnknown valueReference="73" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 107 108 109 110 111 112"/>
+    <InitialUnknown valueReference="74" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 107 108 109 110 111 112"/>
+    <InitialUnknown valueReference="75" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 107 108 109 110 111 112"/>
+    <InitialUnknown valueReference="76" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 107 108 109 110 111 112"/>
+    <InitialUnknown valueReference="77" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 59 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 107 108 109 110 111 112"/>
+    <InitialUnknown valueReference="78" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 60 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 107 108 109 110 111 112"/>
+    <InitialUnknown valueReference="79" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 61 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 107 108 109 110 111 112"/>
+    <InitialUnknown valueReference="80" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 58 62 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 107 108 109 110 111 112"/>
+    <InitialUnknown valueReference="81" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 58 63 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 107 108 109 110 111 112"/>
+    <InitialUnknown valueReference="82" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 58 64 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 107 108 109 110 111 112"/>
+    <InitialUnknown valueReference="83" dependencies="13 56 65"/>
+    <InitialUnknown valueReference="84" dependencies="13 56 66"/>
+    <InitialUnknown valueReference="85" dependencies="13 56 67"/>
+    <InitialUnknown valueReference="86" dependencies="13 56 68"/>
+    <InitialUnknown valueReference="87" dependencies="13 35 36 37 38 56 68 69 70"/>
+    <InitialUnknown valueReference="88" dependencies="13 35 36 37 38 56 68 69 70"/>
+    <InitialUnknown valueReference="113" dependencies="13 15 18 29 32 89 97 103 105 107"/>
+    <InitialUnknown valueReference="114" dependencies="13 16 19 30 33 89 98 103 105 108"/>
+    <InitialUnknown valueReference="115" dependencies="13 17 20 31 34 90 99 103 105 109"/>
+    <InitialUnknown valueReference="116" dependencies="2 3 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 89 90 91 92 93 100 103 104 106 107 108 109 110"/>
+    <InitialUnknown valueReference="117" dependencies="2 3 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 40 41 56 65 66 67 89 90 91 92 93 101 103 104 106 107 108 109 111"/>
+    <InitialUnknown valueReference="118" dependencies="13 27 28 35 36 37 38 40 41 95 102 104 106 112"/>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,141 @@
+//! Seed 003's co-planar missions flown through the FMI 3 C functions in-process:
+//! MissionTrajectory's reference into a tracking-family member, its rotor commands into the
+//! Quadrotor (motor lag, 2 ms exchange), the plant's state back (Co-Simulation), nominal and
+//! under seed 003's d(t) = sin(0.2 t) N on each force component (held over each step).
+//! Every member is stable on both missions; the errors are printed for docs/mission-bench.md.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+mod common;
+
+use common::{Fmu3, REFERENCE, VEHICLE_STATE, Value};
+use quadfmu::fmi::types::Status;
+
+const H: f64 = 0.002;
+
+/// What a mission flight saw.
+#[derive(Debug)]
+struct Flight {
+    /// RMS and largest position error over the whole mission [m].
+    rms: f64,
+    max: f64,
+    /// Largest tilt of the body from level [deg].
+    max_tilt_deg: f64,
+    /// Position error at the end of the dead time [m].
+    final_error: f64,
+}
+
+/// Flies `mission` with tracking law `law` and its `gains`, the external force sin(0.2 t) on
+/// every axis when `disturbed`, the wrench estimator on when `estimator`.
+fn fly(mission: &'static str, law: &'static str, disturbed: bool, estimator: bool, gains: &[(&str, f64)]) -> Flight {
+    let (plant, tracker, source) = (
+        Fmu3::of("Quadrotor", true),
+        Fmu3::of(law, true),
+        Fmu3::of("MissionTrajectory", true),
+    );
+    assert_eq!(source.set_value("mission", &Value::Text(mission)), Status::OK);
+    // the mission starts at rest 1 m up at the origin, heading east
+    for fmu in [&plant, &tracker] {
+        assert_eq!(fmu.set("z", 1.0), Status::OK);
+    }
+    assert_eq!(tracker.set_flag("wrench_estimator", estimator), Status::OK);
+    for (name, value) in gains {
+        assert_eq!(tracker.set(name, *value), Status::OK, "{name}");
+    }
+    for fmu in [&plant, &tracker, &source] {
+        fmu.initialize();
+    }
+    let end = source.get("mission_end");
+    let steps = (end / H).round() as usize;
+    let (mut sum, mut max, mut max_tilt) = (0.0, 0.0_f64, 0.0_f64);
+    let mut error = 0.0;
+    for k in 0..steps {
+        let t = k as f64 * H;
+        for name in VEHICLE_STATE {
+            assert_eq!(tracker.set(name, plant.get(name)), Status::OK);
+        }
+        for name in REFERENCE {
+            assert_eq!(tracker.set(name, source.get(name)), Status::OK);
+        }
+        for i in 1..=4 {
+            let name = format!("rotor_speed_cmd_{i}");
+            assert_eq!(plant.set(&name, tracker.get(&name)), Status::OK);
+        }
+        let push = if disturbed { (0.2 * t).sin() } else { 0.0 };
+        for axis in ["x", "y", "z"] {
+            assert_eq!(plant.set(&format!("force_ext_{axis}"), push), Status::OK);
+        }
+        let e = [
+            source.get("ref_x") - plant.get("x"),
+            source.get("ref_y") - plant.get("y"),
+            source.get("ref_z") - plant.get("z"),
+        ];
+        error = (e[0] * e[0] + e[1] * e[1] + e[2] * e[2]).sqrt();
+        sum += error * error;
+        max = max.max(error);
+        // the body z axis's vertical component is 1 - 2 (qx^2 + qy^2)
+        let (qx, qy) = (plant.get("qx"), plant.get("qy"));
+        max_tilt = max_tilt.max((1.0 - 2.0 * (qx * qx + qy * qy)).clamp(-1.0, 1.0).acos().to_degrees());
+        for fmu in [&source, &tracker, &plant] {
+            assert_eq!(fmu.step(t, H), Status::OK, "{} at {t}: {:?}", fmu.model, fmu.errors());
+        }
+    }
+    Flight {
+        rms: (sum / steps as f64).sqrt(),
+        max,
+        max_tilt_deg: max_tilt,
+        final_error: error,
+    }
+}
+
+/// Every member flies both co-planar missions, nominal, disturbed, and disturbed with the
+/// wrench estimator on. Stable: the tilt stays below the 35 deg bar and the error bounded, below
+/// 1 m: sin(0.2 t) N on each axis is up to sqrt(3) N = 1.15 m/s^2 on the 1.5 kg vehicle, a
+/// steady 0.51 m against the 2.25 1/s^2 position gain of most members (0.77 m against the
+/// passivity law's 1.5). Nominal, 10 s of dead time bring the vehicle to within 1 mm of the end
+/// point (double poles at 1.5 rad/s decay by e^-15 in 10 s); the estimator (10 rad/s poles
+/// against a 0.2 rad/s disturbance) removes at least 3/4 of the RMS error the disturbance adds.
+#[test]
+fn every_member_flies_the_coplanar_missions_nominal_and_disturbed() {
+    for mission in ["coplanar-square", "coplanar-circle"] {
+        for law in [
+            "HierarchicalTracker",
+            "AsmcTracker",
+            "GeometricTracker",
+            "PassivityTracker",
+            "CascadeTracker",
+        ] {
+            let nominal = fly(mission, law, false, false, &[]);
+            let disturbed = fly(mission, law, true, false, &[]);
+            let estimated = fly(mission, law, true, true, &[]);
+            println!(
+                "{mission} {law}:\n  nominal   {nominal:?}\n  disturbed {disturbed:?}\n  disturbed, estimator {estimated:?}"
+            );
+            for f in [&nominal, &disturbed, &estimated] {
+                assert!(f.max < 1.0 && f.max_tilt_deg < 35.0, "{mission} {law}: {f:?}");
+            }
+            assert!(nominal.final_error < 1e-3, "{mission} {law}: {nominal:?}");
+            // the estimator removes at least 3/4 of the error the disturbance adds
+            let bar = nominal.rms + 0.25 * (disturbed.rms - nominal.rms);
+            assert!(estimated.rms < bar, "{mission} {law}: {estimated:?} vs {disturbed:?}");
+        }
+    }
+}
+
+/// The seed's own ASMC gains (lambda_L = k_L = diag(20, 20, 50)) with the defaults' attitude
+/// loop, on the plant with motor lag and the 2 ms hold: a 20 rad/s position loop over a
+/// 12 rad/s attitude loop cannot hold (measured: the tilt runs into the laws' 45 deg guard and
+/// the vehicle leaves the square by metres), which is why the defaults are retuned.
+#[test]
+fn the_seeds_asmc_gains_on_this_plant() {
+    let seed = [
+        ("asmc_lambda_xy", 20.0),
+        ("asmc_k_xy", 20.0),
+        ("asmc_lambda_z", 50.0),
+        ("asmc_k_z", 50.0),
+    ];
+    for disturbed in [false, true] {
+        let f = fly("coplanar-square", "AsmcTracker", disturbed, false, &seed);
+        println!("coplanar-square AsmcTracker, the seed's gains, disturbed {disturbed}: {f:?}");
+        assert!(f.max > 1.0 && f.max_tilt_deg > 35.0, "{f:?}");
+    }
+}
