@@ -22,6 +22,9 @@ struct Flight {
     max_tilt_deg: f64,
     /// Position error at the end of the dead time [m].
     final_error: f64,
+    /// Total variation of the roll and pitch torque commands per second of flight [N m/s]:
+    /// the chattering measure.
+    torque_variation: f64,
 }
 
 /// Flies `mission` with tracking law `law` and its `gains`, the external force sin(0.2 t) on
@@ -48,6 +51,7 @@ fn fly(mission: &'static str, law: &'static str, disturbed: bool, estimator: boo
     let steps = (end / H).round() as usize;
     let (mut sum, mut max, mut max_tilt) = (0.0, 0.0_f64, 0.0_f64);
     let mut error = 0.0;
+    let (mut variation, mut last) = (0.0, None::<[f64; 2]>);
     for k in 0..steps {
         let t = k as f64 * H;
         for name in VEHICLE_STATE {
@@ -75,6 +79,11 @@ fn fly(mission: &'static str, law: &'static str, disturbed: bool, estimator: boo
         // the body z axis's vertical component is 1 - 2 (qx^2 + qy^2)
         let (qx, qy) = (plant.get("qx"), plant.get("qy"));
         max_tilt = max_tilt.max((1.0 - 2.0 * (qx * qx + qy * qy)).clamp(-1.0, 1.0).acos().to_degrees());
+        let torque = [tracker.get("torque_x"), tracker.get("torque_y")];
+        if let Some([x, y]) = last {
+            variation += (torque[0] - x).abs() + (torque[1] - y).abs();
+        }
+        last = Some(torque);
         for fmu in [&source, &tracker, &plant] {
             assert_eq!(fmu.step(t, H), Status::OK, "{} at {t}: {:?}", fmu.model, fmu.errors());
         }
@@ -84,6 +93,7 @@ fn fly(mission: &'static str, law: &'static str, disturbed: bool, estimator: boo
         max,
         max_tilt_deg: max_tilt,
         final_error: error,
+        torque_variation: variation / end,
     }
 }
 
@@ -138,4 +148,34 @@ fn the_seeds_asmc_gains_on_this_plant() {
         println!("coplanar-square AsmcTracker, the seed's gains, disturbed {disturbed}: {f:?}");
         assert!(f.max > 1.0 && f.max_tilt_deg > 35.0, "{f:?}");
     }
+}
+
+/// Chattering: with the seed's Gamma = 0.001 the bounds stay ~1e-4 and the switching term is
+/// invisible; raised to Gamma = 1 (bounds of ~0.1-1 m/s^2 within the mission under d(t)), the
+/// seed's pure sign (phi = 0) switches the commanded tilt at the 2 ms sample rate, and the
+/// boundary layer phi = 0.05 removes most of it. Measured as the total variation of the roll and
+/// pitch torque commands per second, printed for docs/tracking-family.md; the layer must at
+/// least halve it.
+#[test]
+fn the_boundary_layer_removes_the_chattering_of_the_sign() {
+    let fast = [
+        ("asmc_gamma_x", 1.0),
+        ("asmc_gamma_y", 1.0),
+        ("asmc_gamma_z", 1.0),
+        ("asmc_gamma_roll", 1.0),
+        ("asmc_gamma_pitch", 1.0),
+        ("asmc_gamma_yaw", 1.0),
+    ];
+    let mut runs = Vec::new();
+    for (gamma, label) in [(&fast[..0], "Gamma 0.001"), (&fast[..], "Gamma 1")] {
+        for phi in [0.0, 0.05] {
+            let mut gains = gamma.to_vec();
+            gains.extend([("asmc_phi_L", phi), ("asmc_phi_A", phi)]);
+            let f = fly("coplanar-square", "AsmcTracker", true, false, &gains);
+            println!("coplanar-square AsmcTracker disturbed, {label}, phi {phi}: {f:?}");
+            assert!(f.max < 1.0 && f.max_tilt_deg < 35.0, "{label} {phi}: {f:?}");
+            runs.push(f);
+        }
+    }
+    assert!(runs[3].torque_variation < 0.5 * runs[2].torque_variation, "{runs:?}");
 }
