@@ -25,6 +25,8 @@ struct Flight {
     /// Total variation of the roll and pitch torque commands per second of flight [N m/s]:
     /// the chattering measure.
     torque_variation: f64,
+    /// AsmcTracker: its largest and smallest bound estimate at the end (0 for other laws).
+    bounds: (f64, f64),
 }
 
 /// Flies `mission` with tracking law `law` and its `gains`, the external force sin(0.2 t) on
@@ -94,6 +96,15 @@ fn fly(mission: &'static str, law: &'static str, disturbed: bool, estimator: boo
         max_tilt_deg: max_tilt,
         final_error: error,
         torque_variation: variation / end,
+        bounds: if law == "AsmcTracker" {
+            let b = ["x", "y", "z", "roll", "pitch", "yaw"].map(|a| tracker.get(&format!("asmc_theta_{a}")));
+            (
+                b.iter().copied().fold(f64::MIN, f64::max),
+                b.iter().copied().fold(f64::MAX, f64::min),
+            )
+        } else {
+            (0.0, 0.0)
+        },
     }
 }
 
@@ -155,7 +166,8 @@ fn the_seeds_asmc_gains_on_this_plant() {
 /// seed's pure sign (phi = 0) switches the commanded tilt at the 2 ms sample rate, and the
 /// boundary layer phi = 0.05 removes most of it. Measured as the total variation of the roll and
 /// pitch torque commands per second, printed for docs/tracking-family.md; the layer must at
-/// least halve it.
+/// least halve it. With Gamma = 1 the bounds grow (above 0.01, within the caps 1 m/s^2 and
+/// 5 rad/s^2, never below 0) and at least halve the disturbed error.
 #[test]
 fn the_boundary_layer_removes_the_chattering_of_the_sign() {
     let fast = [
@@ -178,4 +190,10 @@ fn the_boundary_layer_removes_the_chattering_of_the_sign() {
         }
     }
     assert!(runs[3].torque_variation < 0.5 * runs[2].torque_variation, "{runs:?}");
+    for f in &runs[2..] {
+        // a state passes its cap by at most one forward-Euler step, Gamma |S| T < 0.01 (the
+        // law reads it as the cap)
+        assert!(f.bounds.0 > 0.01 && f.bounds.0 <= 5.01 && f.bounds.1 >= 0.0, "{f:?}");
+        assert!(f.rms < 0.5 * runs[1].rms, "{f:?} vs {:?}", runs[1]);
+    }
 }

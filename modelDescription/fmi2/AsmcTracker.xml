@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AsmcTracker" guid="{bab458b8-2614-9dc2-0977-8203fc0a1d2f}" description="Tracking law: seed 003&apos;s adaptive sliding-mode control (sliding surfaces on the position and Euler-angle errors, adaptive switching gains in a boundary layer) on the tracking family&apos;s interface, with seed 001&apos;s wrench estimator switchable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AsmcTracker" guid="{f0636afb-f0db-6254-4a0c-e9e7a631c735}" description="Tracking law: seed 003&apos;s adaptive sliding-mode control (sliding surfaces on the position and Euler-angle errors, adaptive switching gains in a boundary layer) on the tracking family&apos;s interface, with seed 001&apos;s wrench estimator switchable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="AsmcTracker" completedIntegratorStepNotNeeded="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="AsmcTracker" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -496,7 +496,7 @@
       <Real unit="1/s2" min="0.0" max="1000000.0" start="0.001"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="asmc_phi_L" valueReference="103" description="Boundary layer of S_L: sign(S) is sat(S / phi); 0 is the seed&apos;s sign (chatters at the sample rate)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="asmc_phi_L" valueReference="103" description="Boundary layer of S_L: sign(S) is sat(S / phi); 0 is the seed&apos;s sign (chatters at the sample rate in Co-Simulation; in Model Exchange a discontinuous right-hand side without an event indicator)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.0" max="100.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 105 -->
@@ -504,12 +504,12 @@
       <Real unit="rad/s" min="0.0" max="100.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="asmc_theta_max_L" valueReference="105" description="Cap of the translational bound estimates (projection; the seed has none)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0.0" max="1000.0" start="5.0"/>
+    <ScalarVariable name="asmc_cap_L" valueReference="105" description="Cap of the translational bound estimates (projection; the seed has none). Inside the boundary layer the reaching gain is k + theta_hat / phi: at the defaults up to 21.5 1/s horizontally, so a cap raised with phi kept can destabilize the loop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" max="1000.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="asmc_theta_max_A" valueReference="106" description="Cap of the rotational bound estimates (projection; the seed has none)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" min="0.0" max="100000.0" start="50.0"/>
+    <ScalarVariable name="asmc_cap_A" valueReference="106" description="Cap of the rotational bound estimates (projection; the seed has none; the reaching gain inside the layer is k + theta_hat / phi)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" min="0.0" max="100000.0" start="5.0"/>
     </ScalarVariable>
     <!-- index 108 -->
     <ScalarVariable name="asmc_theta_x" valueReference="107" description="State: the adaptive bound estimate of the x disturbance (seed 003&apos;s theta_hat; grows as Gamma |S| outside the boundary layer, held in [0, cap])" causality="output" variability="continuous" initial="exact">
@@ -610,32 +610,32 @@
       <Unknown index="119" dependencies="28 29 36 37 38 39 41 42 113"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="43" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 108 109 110 111 112 113"/>
-      <Unknown index="44" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 108 109 110 111 112 113"/>
-      <Unknown index="45" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 108 109 110 111 112 113"/>
-      <Unknown index="46" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 108 109 110 111 112 113"/>
-      <Unknown index="47" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 30 31 32 33 34 35 57 66 67 68 90 91 92 93 104 108 109 110"/>
-      <Unknown index="48" dependencies="3 4 5 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 90 91 92 93 94 95 96 97 104 105 108 109 110 111 113"/>
-      <Unknown index="49" dependencies="3 4 6 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 108 109 110 112 113"/>
-      <Unknown index="50" dependencies="3 4 7 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 108 109 110 112 113"/>
-      <Unknown index="51" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 28 30 31 32 33 34 35 57 66 67 68 90 91 92 93 104 108 109 110"/>
-      <Unknown index="52" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 28 30 31 32 33 34 35 57 66 67 68 90 91 92 93 104 108 109 110"/>
+      <Unknown index="43" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 112 113"/>
+      <Unknown index="44" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 112 113"/>
+      <Unknown index="45" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 112 113"/>
+      <Unknown index="46" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 112 113"/>
+      <Unknown index="47" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 30 31 32 33 34 35 57 66 67 68 90 91 92 93 104 106 108 109 110"/>
+      <Unknown index="48" dependencies="3 4 5 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 113"/>
+      <Unknown index="49" dependencies="3 4 6 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 112 113"/>
+      <Unknown index="50" dependencies="3 4 7 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 112 113"/>
+      <Unknown index="51" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 28 30 31 32 33 34 35 57 66 67 68 90 91 92 93 104 106 108 109 110"/>
+      <Unknown index="52" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 28 30 31 32 33 34 35 57 66 67 68 90 91 92 93 104 106 108 109 110"/>
       <Unknown index="53" dependencies="14 28"/>
       <Unknown index="54" dependencies="14 16 30"/>
       <Unknown index="55" dependencies="14 17 31"/>
       <Unknown index="56" dependencies="14 18 32"/>
-      <Unknown index="72" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 108 109 110 111 112 113"/>
-      <Unknown index="73" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 108 109 110 111 112 113"/>
-      <Unknown index="74" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 108 109 110 111 112 113"/>
-      <Unknown index="75" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 108 109 110 111 112 113"/>
-      <Unknown index="76" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 108 109 110 111 112 113"/>
-      <Unknown index="77" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 108 109 110 111 112 113"/>
-      <Unknown index="78" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 60 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 108 109 110 111 112 113"/>
-      <Unknown index="79" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 61 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 108 109 110 111 112 113"/>
-      <Unknown index="80" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 62 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 108 109 110 111 112 113"/>
-      <Unknown index="81" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 59 63 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 108 109 110 111 112 113"/>
-      <Unknown index="82" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 59 64 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 108 109 110 111 112 113"/>
-      <Unknown index="83" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 59 65 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 108 109 110 111 112 113"/>
+      <Unknown index="72" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 112 113"/>
+      <Unknown index="73" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 112 113"/>
+      <Unknown index="74" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 112 113"/>
+      <Unknown index="75" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 112 113"/>
+      <Unknown index="76" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 112 113"/>
+      <Unknown index="77" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 112 113"/>
+      <Unknown index="78" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 60 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 112 113"/>
+      <Unknown index="79" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 61 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 112 113"/>
+      <Unknown index="80" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 62 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 112 113"/>
+      <Unknown index="81" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 59 63 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 112 113"/>
+      <Unknown index="82" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 59 64 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 112 113"/>
+      <Unknown index="83" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 59 65 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 112 113"/>
       <Unknown index="84" dependencies="14 57 66"/>
       <Unknown index="85" dependencies="14 57 67"/>
       <Unknown index="86" dependencies="14 57 68"/>
@@ -645,8 +645,8 @@
       <Unknown index="114" dependencies="14 16 19 30 33 90 98 104 106 108"/>
       <Unknown index="115" dependencies="14 17 20 31 34 90 99 104 106 109"/>
       <Unknown index="116" dependencies="14 18 21 32 35 91 100 104 106 110"/>
-      <Unknown index="117" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 90 91 92 93 94 101 104 105 107 108 109 110 111"/>
-      <Unknown index="118" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 41 42 57 66 67 68 90 91 92 93 94 102 104 105 107 108 109 110 112"/>
+      <Unknown index="117" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 90 91 92 93 94 101 104 105 106 107 108 109 110 111"/>
+      <Unknown index="118" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 41 42 57 66 67 68 90 91 92 93 94 102 104 105 106 107 108 109 110 112"/>
       <Unknown index="119" dependencies="14 28 29 36 37 38 39 41 42 96 103 105 107 113"/>
     </InitialUnknowns>
   </ModelStructure>

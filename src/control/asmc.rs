@@ -18,8 +18,11 @@
 //!   (S^T S_dot <= -k |S|^2 - (theta_hat - theta) |S|) needs the term to oppose S: "+" here.
 //! - sign(S) is sat(S / phi) inside a boundary layer phi (0 gives the seed's sign): with the
 //!   2 ms sample-and-hold a pure sign chatters at the sample rate.
-//! - The estimates are held in [0, theta_max] (projection): theta_hat_dot >= 0 always, so
-//!   without a cap a persistent error (noise, a bias inside the layer) winds it up for ever.
+//! - The estimates are held in [0, cap] (projection: the rate stops at the cap and the law
+//!   reads a value outside as the nearest bound): theta_hat_dot >= 0 always, so without a cap a
+//!   persistent error (noise, a bias inside the layer) winds it up for ever. Inside the layer
+//!   the switching term is theta_hat S / phi, a reaching gain of k + theta_hat / phi: the caps
+//!   bound it.
 //! - C p_dot (the seed's drag compensation) is left out: the controller's airframe model has no
 //!   drag coefficient, so drag is one of the effects the adaptive bound covers. zeta (the
 //!   Coriolis and gyroscopic terms) is not cancelled either: the seed leaves it to theta_2_hat.
@@ -56,10 +59,10 @@ crate::parameter_set! {
         asmc_gamma_roll = Variable::parameter("asmc_gamma_roll", 0.001, "1/s2", "Adaptation gain Gamma_4 of the roll bound (seed 003: 0.001)").min(0.0).max(1e6),
         asmc_gamma_pitch = Variable::parameter("asmc_gamma_pitch", 0.001, "1/s2", "Adaptation gain Gamma_5 of the pitch bound (seed 003: 0.001)").min(0.0).max(1e6),
         asmc_gamma_yaw = Variable::parameter("asmc_gamma_yaw", 0.001, "1/s2", "Adaptation gain Gamma_6 of the yaw bound (seed 003: 0.001)").min(0.0).max(1e6),
-        asmc_phi_L = Variable::parameter("asmc_phi_L", 0.05, "m/s", "Boundary layer of S_L: sign(S) is sat(S / phi); 0 is the seed's sign (chatters at the sample rate)").min(0.0).max(100.0),
+        asmc_phi_L = Variable::parameter("asmc_phi_L", 0.05, "m/s", "Boundary layer of S_L: sign(S) is sat(S / phi); 0 is the seed's sign (chatters at the sample rate in Co-Simulation; in Model Exchange a discontinuous right-hand side without an event indicator)").min(0.0).max(100.0),
         asmc_phi_A = Variable::parameter("asmc_phi_A", 0.05, "rad/s", "Boundary layer of S_A (0: the seed's sign)").min(0.0).max(100.0),
-        asmc_theta_max_L = Variable::parameter("asmc_theta_max_L", 5.0, "m/s2", "Cap of the translational bound estimates (projection; the seed has none)").min(0.0).max(1000.0),
-        asmc_theta_max_A = Variable::parameter("asmc_theta_max_A", 50.0, "rad/s2", "Cap of the rotational bound estimates (projection; the seed has none)").min(0.0).max(100000.0),
+        asmc_cap_L = Variable::parameter("asmc_cap_L", 1.0, "m/s2", "Cap of the translational bound estimates (projection; the seed has none). Inside the boundary layer the reaching gain is k + theta_hat / phi: at the defaults up to 21.5 1/s horizontally, so a cap raised with phi kept can destabilize the loop").min(0.0).max(1000.0),
+        asmc_cap_A = Variable::parameter("asmc_cap_A", 5.0, "rad/s2", "Cap of the rotational bound estimates (projection; the seed has none; the reaching gain inside the layer is k + theta_hat / phi)").min(0.0).max(100000.0),
     }
 }
 
@@ -86,6 +89,12 @@ fn switching<T: Real>(s: T, phi: T) -> T {
     } else {
         T::zero()
     }
+}
+
+/// An estimate as the law uses it: held in [0, cap] (a start outside, or an integrator's
+/// overshoot past the cap, acts as the nearest bound).
+fn bound<T: Real>(estimate: T, cap: T) -> T {
+    estimate.max(T::zero()).min(cap)
 }
 
 /// The adaptation rate Gamma s sat(s / phi), held at 0 once the estimate reaches its cap.
@@ -122,7 +131,7 @@ impl<T: Real> Asmc<T> {
     fn translational(&self, x: &VehicleState<T>, r: &Reference<T>, states: &LawStates<T>) -> (Vector3<T>, Vector3<T>) {
         let (e2, s) = self.translational_surface(x, r);
         let phi = self.gains.asmc_phi_L;
-        let switch = Vector3::from_fn(|i, _| states[i] * switching(s[i], phi));
+        let switch = Vector3::from_fn(|i, _| bound(states[i], self.gains.asmc_cap_L) * switching(s[i], phi));
         let a = r.acceleration + self.lambda_l().component_mul(&e2) + self.k_l().component_mul(&s) + switch;
         (a, s)
     }
@@ -150,8 +159,9 @@ impl<T: Real> TrackingLaw<T> for Asmc<T> {
         let lambda_a = Vector3::new(g.asmc_lambda_rp, g.asmc_lambda_rp, g.asmc_lambda_yaw);
         let k_a = Vector3::new(g.asmc_k_rp, g.asmc_k_rp, g.asmc_k_yaw);
         let s_a = e4 + lambda_a.component_mul(&e3);
-        let switch = Vector3::from_fn(|i, _| states[3 + i] * switching(s_a[i], g.asmc_phi_A));
+        let switch = Vector3::from_fn(|i, _| bound(states[3 + i], g.asmc_cap_A) * switching(s_a[i], g.asmc_phi_A));
         // eta_ddot_d = (0, 0, psi_ddot_d): the roll and pitch parts need the reference's snap
+        // (and the tracking family's reference port carries no psi_ddot_d: 0 there)
         let eta_ddot_d = Vector3::new(T::zero(), T::zero(), r.yaw_acceleration);
         let v = eta_ddot_d + lambda_a.component_mul(&e4) + k_a.component_mul(&s_a) + switch;
         // U = M^-1 v = I_b Q v
@@ -167,8 +177,8 @@ impl<T: Real> TrackingLaw<T> for Asmc<T> {
         ];
         let mut state_rates = no_law_states();
         for i in 0..3 {
-            state_rates[i] = adaptation(gammas[i], s_l[i], g.asmc_phi_L, states[i], g.asmc_theta_max_L);
-            state_rates[3 + i] = adaptation(gammas[3 + i], s_a[i], g.asmc_phi_A, states[3 + i], g.asmc_theta_max_A);
+            state_rates[i] = adaptation(gammas[i], s_l[i], g.asmc_phi_L, states[i], g.asmc_cap_L);
+            state_rates[3 + i] = adaptation(gammas[3 + i], s_a[i], g.asmc_phi_A, states[3 + i], g.asmc_cap_A);
         }
         Tracked {
             wrench: Wrench {

@@ -91,8 +91,7 @@ impl<T: Real> Geometric<T> {
         Vector3::new(g.geo_kv_xy, g.geo_kv_xy, g.geo_kv_z)
     }
 
-    /// tau = -K_R e_R - K_Omega e_Omega + Omega x J Omega
-    /// - J (hat(Omega) R^T R_d Omega_d - R^T R_d Omega_d_dot) - tau_e_hat (Lee's eq. for M).
+    /// Lee's attitude law with this law's gains, less the estimated torque.
     fn torque(
         &self,
         rotation: &Matrix3<T>,
@@ -102,19 +101,41 @@ impl<T: Real> Geometric<T> {
         torque_hat: &Vector3<T>,
     ) -> Vector3<T> {
         let g = &self.gains;
-        let inertia = self.airframe.inertia();
-        let k_r = inertia.component_mul(&Vector3::new(g.geo_kR_xy, g.geo_kR_xy, g.geo_kR_z));
-        let k_omega = inertia.component_mul(&Vector3::new(g.geo_kOmega_xy, g.geo_kOmega_xy, g.geo_kOmega_z));
-        let e_r = vee(&(r_d.transpose() * rotation - rotation.transpose() * r_d)) * T::from(0.5);
-        let relative = rotation.transpose() * r_d;
-        let (omega_d, omega_d_dot) = desired;
-        let omega_d_body = relative * omega_d;
-        let e_omega = rates - omega_d_body;
-        let feedforward = skew(rates) * omega_d_body - relative * omega_d_dot;
-        -k_r.component_mul(&e_r) - k_omega.component_mul(&e_omega) + rates.cross(&inertia.component_mul(rates))
-            - inertia.component_mul(&feedforward)
-            - torque_hat
+        let gains = (
+            Vector3::new(g.geo_kR_xy, g.geo_kR_xy, g.geo_kR_z),
+            Vector3::new(g.geo_kOmega_xy, g.geo_kOmega_xy, g.geo_kOmega_z),
+        );
+        so3_torque(&self.airframe.inertia(), gains, rotation, r_d, rates, desired) - torque_hat
     }
+}
+
+/// Lee's attitude law on SO(3): tau = -K_R e_R - K_Omega e_Omega + Omega x J Omega -
+/// J (hat(Omega) R^T R_d Omega_d - R^T R_d Omega_d_dot), with e_R = 1/2 vee(R_d^T R - R^T R_d)
+/// and e_Omega = Omega - R^T R_d Omega_d; the gains per unit inertia (K_R = J k_R,
+/// K_Omega = J k_Omega), `desired` = (Omega_d, Omega_d_dot) in the desired body frame.
+pub fn so3_torque<T: Real>(
+    inertia: &Vector3<T>,
+    gains: (Vector3<T>, Vector3<T>),
+    rotation: &Matrix3<T>,
+    r_d: &Matrix3<T>,
+    rates: &Vector3<T>,
+    desired: (Vector3<T>, Vector3<T>),
+) -> Vector3<T> {
+    let k_r = inertia.component_mul(&gains.0);
+    let k_omega = inertia.component_mul(&gains.1);
+    let e_r = attitude_error(rotation, r_d);
+    let relative = rotation.transpose() * r_d;
+    let (omega_d, omega_d_dot) = desired;
+    let omega_d_body = relative * omega_d;
+    let e_omega = rates - omega_d_body;
+    let feedforward = skew(rates) * omega_d_body - relative * omega_d_dot;
+    -k_r.component_mul(&e_r) - k_omega.component_mul(&e_omega) + rates.cross(&inertia.component_mul(rates))
+        - inertia.component_mul(&feedforward)
+}
+
+/// e_R = 1/2 vee(R_d^T R - R^T R_d), Lee's attitude error.
+pub fn attitude_error<T: Real>(rotation: &Matrix3<T>, r_d: &Matrix3<T>) -> Vector3<T> {
+    vee(&(r_d.transpose() * rotation - rotation.transpose() * r_d)) * T::from(0.5)
 }
 
 /// The ZYX Euler angles (roll, pitch, yaw) of a rotation matrix.

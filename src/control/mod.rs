@@ -17,6 +17,7 @@ pub mod follow;
 pub mod follow_params;
 pub mod geometric;
 pub mod hierarchical;
+pub mod holocopter;
 #[cfg(test)]
 mod law_testing;
 pub mod memory;

@@ -9,6 +9,7 @@ pub mod follow_controller;
 mod follow_state;
 pub mod geometric_tracker;
 pub mod hierarchical_tracker;
+pub mod holocopter_controller;
 pub mod mission_trajectory;
 pub mod passivity_tracker;
 pub mod person_following;
@@ -16,6 +17,7 @@ pub mod person_target;
 pub mod ports;
 pub mod proximity_sensors;
 pub mod quadrotor;
+pub mod tilting_quadrotor;
 pub mod tracker;
 pub mod tracking_ports;
 pub mod wiring;
@@ -44,6 +46,8 @@ pub fn registry() -> &'static [ModelInfo] {
             ModelInfo::of::<asmc_tracker::AsmcTracker>(),
             ModelInfo::of::<apf_navigator::ApfNavigator>(),
             ModelInfo::of::<mission_trajectory::MissionTrajectory>(),
+            ModelInfo::of::<tilting_quadrotor::TiltingQuadrotor>(),
+            ModelInfo::of::<holocopter_controller::HolocopterController>(),
         ]
     })
 }
@@ -110,6 +114,39 @@ pub fn parse_points(name: &str, text: &str, counts: &[usize], expected: &str) ->
             }
         })
         .collect()
+}
+
+/// Refuses an empty rotor speed range: the real at `w_max` must exceed the one at `w_min`.
+pub fn check_speed_range(store: &crate::model::Store, w_min: usize, w_max: usize) -> Result<(), ModelError> {
+    let r = &store.reals;
+    if r[w_max] <= r[w_min] {
+        return Err(ModelError::invalid(
+            "w_max",
+            r[w_max],
+            format!("must exceed w_min = {}", r[w_min]),
+        ));
+    }
+    Ok(())
+}
+
+/// Normalizes the attitude quaternion at `slots` (w, x, y, z), refusing one of norm ~0.
+pub fn normalize_quaternion(store: &mut crate::model::Store, slots: [usize; 4]) -> Result<(), ModelError> {
+    let norm = slots
+        .iter()
+        .map(|&i| store.reals[i] * store.reals[i])
+        .sum::<f64>()
+        .sqrt();
+    if norm.is_nan() || norm <= 1e-6 {
+        return Err(ModelError::invalid(
+            "qw",
+            store.reals[slots[0]],
+            format!("the attitude quaternion has norm {norm}; it must be non-zero"),
+        ));
+    }
+    for i in slots {
+        store.reals[i] /= norm;
+    }
+    Ok(())
 }
 
 /// Refuses a `layout` parameter that names no rotor layout.

@@ -198,34 +198,11 @@ impl Model for Quadrotor {
 
     fn check_parameters(&self, store: &Store) -> Result<(), ModelError> {
         super::check_layout(&store.strings[V::layout.i()])?;
-        let r = &store.reals;
-        if r[V::w_max.i()] <= r[V::w_min.i()] {
-            return Err(ModelError::invalid(
-                "w_max",
-                r[V::w_max.i()],
-                format!("must exceed w_min = {}", r[V::w_min.i()]),
-            ));
-        }
-        Ok(())
+        super::check_speed_range(store, V::w_min.i(), V::w_max.i())
     }
 
     fn initialize(&mut self, store: &mut Store, _context: &Context) -> Result<(), ModelError> {
-        let slots = STATE.quaternion_slots();
-        let norm = slots
-            .iter()
-            .map(|&i| store.reals[i] * store.reals[i])
-            .sum::<f64>()
-            .sqrt();
-        if norm.is_nan() || norm <= 1e-6 {
-            return Err(ModelError::invalid(
-                "qw",
-                store.reals[slots[0]],
-                format!("the attitude quaternion has norm {norm}; it must be non-zero"),
-            ));
-        }
-        for i in slots {
-            store.reals[i] /= norm;
-        }
+        super::normalize_quaternion(store, STATE.quaternion_slots())?;
         // a vehicle that starts on (or under) the ground rests there from the start
         self.update_discrete_states(store);
         Ok(())

@@ -10,4 +10,5 @@ pub mod mixer;
 pub mod quadrotor;
 pub mod rigid_body;
 pub mod rotors;
+pub mod tilting;
 pub mod vehicle;

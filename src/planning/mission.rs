@@ -9,8 +9,9 @@
 //! numbers as ZYX angles in ENU/FLU. This is the seed's mission mirrored through the
 //! horizontal plane, which keeps what its text says of it: the yaw turns x toward y, and on
 //! the tilting circle roll = -15 deg sin(alpha), pitch = 15 deg cos(alpha) lean the thrust
-//! axis outward, away from the centre (R e3 ~ (theta, -phi, 1) = 15 deg (cos, sin) alpha), so a
-//! downward camera looks at the centre.
+//! axis outward, away from the centre (in the heading frame R e3 ~ (theta, -phi, 1) = 15 deg
+//! (cos, sin) alpha; in the world the lean is turned by the 5 deg yaw), so a downward camera
+//! looks at the centre.
 
 use std::f64::consts::PI;
 
@@ -278,7 +279,7 @@ mod tests {
 
     /// Each derivative is the time derivative of the one before: central differences with
     /// h = 1e-5 s have a truncation error ~ h^2 |f'''| / 6 < 1e-7 and a rounding error ~
-    /// 1e-16 * 4 / h < 1e-10, so 1e-6 relative to the largest magnitude on the mission.
+    /// 1e-16 * 4 / h < 1e-10, so 1e-6 relative to the derivative's magnitude there (or to 1).
     #[test]
     fn the_derivatives_are_the_derivatives() {
         let h = 1e-5;
@@ -349,17 +350,24 @@ mod tests {
             );
             assert!(close(s.yaw[0], 5.0 * deg));
         }
-        // the tilting circle leans its thrust axis outward by 15 deg once eased in
+        // the tilting circle leans its thrust axis outward by 15 deg once eased in: R e3 of the
+        // attitude, in the world, points away from the centre within the 5 deg yaw (plus < 1 deg
+        // from composing roll and pitch of up to 15 deg in ZYX order), and its tilt
+        // from the vertical is 15 deg within 0.1 deg (roll and pitch of 10.6 deg compose to
+        // slightly less than their root sum square)
         let circle = Mission::TiltingCircle;
         for t in [16.0, 23.0, 31.0, 44.0] {
             let s = circle.at(t);
             let (dx, dy) = (s.axes[0][0] - 1.0, s.axes[1][0] - 1.0);
             assert!(close(dx.hypot(dy), 2f64.sqrt()));
-            let lean = [s.pitch[0], -s.roll[0]];
-            let outward = (lean[0] * dx + lean[1] * dy) / (lean[0].hypot(lean[1]) * dx.hypot(dy));
+            let q = crate::math::attitude::quaternion_from_euler(s.roll[0], s.pitch[0], s.yaw[0]);
+            let up = crate::math::attitude::rotation_matrix(&q).column(2).into_owned();
+            let off_radial = ((up.x * dx + up.y * dy) / (up.xy().norm() * dx.hypot(dy))).acos();
+            assert!(off_radial <= 6.0 * deg, "{t}: {} deg off radial", off_radial / deg);
             assert!(
-                close(outward, 1.0) && close(lean[0].hypot(lean[1]), 15.0 * deg),
-                "{t}: {s:?}"
+                (up.z.acos() - 15.0 * deg).abs() < 0.1 * deg,
+                "{t}: tilt {} deg",
+                up.z.acos() / deg
             );
         }
         assert_eq!(circle.at(10.0).roll[0], 0.0);
