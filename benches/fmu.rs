@@ -399,9 +399,28 @@ fn tracker_step(c: &mut Criterion) {
     group.finish();
 }
 
+/// Seed 003's FMUs, one 2 ms Co-Simulation step each through the Rust FMI layer at their start
+/// values: the mission (a polynomial evaluation), the holocopter law (its allocation solves a 6 x 6
+/// system) and the tilting plant (RK4 at its internal step over the 2 ms).
+fn seed003_step(c: &mut Criterion) {
+    let mut group = c.benchmark_group("seed003_step");
+    for model in ["MissionTrajectory", "HolocopterController", "TiltingQuadrotor"] {
+        let mut inst = instance_with(model, &[]);
+        let mut t = 0.0;
+        group.bench_function(model, |b| {
+            b.iter(|| {
+                inst.do_step(t, 0.002).unwrap();
+                t += 0.002;
+            })
+        });
+    }
+    group.finish();
+}
+
 criterion_group!(
     benches,
     tracker_step,
+    seed003_step,
     plant_rk4_step,
     sensor_queries,
     safety_filter,

@@ -154,8 +154,9 @@ TRACKED = {
 @pytest.mark.parametrize("version", VERSIONS)
 @pytest.mark.parametrize("member", TRACKERS)
 def test_every_tracker_has_exact_directional_derivatives(version, member):
-    """Every tracking-family member with its estimator on and its estimator states away from 0:
-    the same comparison and tolerances as the plant's."""
+    """Every tracking-family member with its estimator on and its estimator states away from 0 (and
+    AsmcTracker's bound estimates inside their caps): the same comparison and tolerances as the
+    plant's."""
     fmu = Fmu(version, "ModelExchange", member)
     fmu.initialize(wrench_estimator=True, **TRACKED)
     x = fmu.states()
@@ -164,6 +165,10 @@ def test_every_tracker_has_exact_directional_derivatives(version, member):
     for i, name in enumerate(names):
         if name.startswith("est_"):
             x[i] += rng.uniform(-0.3, 0.3)
+        elif name.startswith("asmc_theta_"):
+            # AsmcTracker's bound estimates inside their [0, cap] (the law reads them clamped:
+            # at 0 a central difference would straddle the clamp's kink)
+            x[i] = rng.uniform(0.05, 0.5)
     fmu.set_states(x)
     exact, numeric, unknowns, knowns = jacobians(fmu)
     row_scale = np.max(np.abs(exact), axis=1, keepdims=True)

@@ -388,7 +388,7 @@
       <Unknown index="72" dependencies="25 45"/>
       <Unknown index="73" dependencies="26 46"/>
       <Unknown index="74" dependencies="36 38 41 50 51 52 53"/>
-      <Unknown index="75" dependencies="24 25 26 27 28 29 30 31 36 37 38 42 44 45 46 47 48 49 50 51 52 53 55 56"/>
+      <Unknown index="75" dependencies="24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="57" dependencies="3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
@@ -409,7 +409,7 @@
       <Unknown index="72" dependencies="25 45"/>
       <Unknown index="73" dependencies="26 46"/>
       <Unknown index="74" dependencies="36 38 41 50 51 52 53"/>
-      <Unknown index="75" dependencies="3 4 5 6 7 8 9 10 12 13 16 17 18 19 20 22 24 25 26 27 28 29 30 31 36 37 38 42 44 45 46 47 48 49 50 51 52 53 55 56"/>
+      <Unknown index="75" dependencies="3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

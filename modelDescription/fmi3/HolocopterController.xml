@@ -162,7 +162,7 @@
     <Output valueReference="71" dependencies="24 44"/>
     <Output valueReference="72" dependencies="25 45"/>
     <Output valueReference="73" dependencies="35 37 40 49 50 51 52"/>
-    <Output valueReference="74" dependencies="23 24 25 26 27 28 29 30 35 36 37 41 43 44 45 46 47 48 49 50 51 52 54 55"/>
+    <Output valueReference="74" dependencies="23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
     <InitialUnknown valueReference="56" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
     <InitialUnknown valueReference="57" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
     <InitialUnknown valueReference="58" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
@@ -181,6 +181,6 @@
     <InitialUnknown valueReference="71" dependencies="24 44"/>
     <InitialUnknown valueReference="72" dependencies="25 45"/>
     <InitialUnknown valueReference="73" dependencies="35 37 40 49 50 51 52"/>
-    <InitialUnknown valueReference="74" dependencies="2 3 4 5 6 7 8 9 11 12 15 16 17 18 19 21 23 24 25 26 27 28 29 30 35 36 37 41 43 44 45 46 47 48 49 50 51 52 54 55"/>
+    <InitialUnknown valueReference="74" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
   </ModelStructure>
 </fmiModelDescription>

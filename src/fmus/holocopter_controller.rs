@@ -197,6 +197,14 @@ impl Model for HolocopterController {
         vec![(0..2 * ROTORS).map(|k| V::rotor_commands.i() + k).collect()]
     }
 
+    fn dependency_aliases() -> Vec<(usize, usize)> {
+        // the clamp flag is a step function of the allocation (zero slope, so a probe by dual
+        // numbers sees no dependency): it depends on all the commands depend on
+        (0..2 * ROTORS)
+            .map(|k| (V::allocation_saturated.i(), V::rotor_commands.i() + k))
+            .collect()
+    }
+
     fn probe_points(defaults: &Store) -> Vec<Store> {
         // tilted, turning, off the reference, both spins; the last far below the reference
         let mut rng = crate::math::rng::SplitMix64::new(0x5eed_0032);
