@@ -11,7 +11,8 @@ use common::{Fmu3, REFERENCE, VEHICLE_STATE, Value};
 use quadfmu::fmi::types::Status;
 
 const H: f64 = 0.002;
-const ATTITUDE: [&str; 6] = [
+const ATTITUDE: [&str; 7] = [
+    "ref_yaw_acc",
     "ref_roll",
     "ref_roll_rate",
     "ref_roll_acc",

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HolocopterController" guid="{e90f36e2-7e34-078b-8c63-22603f26bdd6}" description="Seed 003&apos;s holocopter control for the TiltingQuadrotor: a virtual wrench from the position and full-attitude errors (Lee&apos;s SO(3) law), the seed&apos;s pseudo-inverse allocation to rotor speeds and tilts, clamped and flagged" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HolocopterController" guid="{73d3567b-fc9a-4e43-89ee-a9e8393bd310}" description="Seed 003&apos;s holocopter control for the TiltingQuadrotor: a virtual wrench from the position and full-attitude errors (Lee&apos;s SO(3) law), the seed&apos;s pseudo-inverse allocation to rotor speeds and tilts, clamped and flagged" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="HolocopterController" completedIntegratorStepNotNeeded="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="HolocopterController" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -216,200 +216,204 @@
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="ref_roll" valueReference="37" description="Reference roll (ZYX, world ENU to body FLU); from MissionTrajectory.ref_roll" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    <ScalarVariable name="ref_yaw_acc" valueReference="37" description="Second derivative of ref_yaw; from MissionTrajectory.ref_yaw_acc (0 when the source has none)" causality="input" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="ref_roll_rate" valueReference="38" description="Rate of ref_roll" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 40 -->
-    <ScalarVariable name="ref_roll_acc" valueReference="39" description="Second derivative of ref_roll" causality="input" variability="continuous">
-      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 41 -->
-    <ScalarVariable name="ref_pitch" valueReference="40" description="Reference pitch (ZYX, world ENU to body FLU); from MissionTrajectory.ref_pitch" causality="input" variability="continuous">
+    <ScalarVariable name="ref_roll" valueReference="38" description="Reference roll (ZYX, world ENU to body FLU); from MissionTrajectory.ref_roll" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- index 42 -->
-    <ScalarVariable name="ref_pitch_rate" valueReference="41" description="Rate of ref_pitch" causality="input" variability="continuous">
+    <!-- index 40 -->
+    <ScalarVariable name="ref_roll_rate" valueReference="39" description="Rate of ref_roll" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
-    <!-- index 43 -->
-    <ScalarVariable name="ref_pitch_acc" valueReference="42" description="Second derivative of ref_pitch" causality="input" variability="continuous">
+    <!-- index 41 -->
+    <ScalarVariable name="ref_roll_acc" valueReference="40" description="Second derivative of ref_roll" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="ref_pitch" valueReference="41" description="Reference pitch (ZYX, world ENU to body FLU); from MissionTrajectory.ref_pitch" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="ref_pitch_rate" valueReference="42" description="Rate of ref_pitch" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="x" valueReference="43" description="Vehicle position, world ENU x (east) (TiltingQuadrotor.x)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="ref_pitch_acc" valueReference="43" description="Second derivative of ref_pitch" causality="input" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="y" valueReference="44" description="Vehicle position, world ENU y (north) (TiltingQuadrotor.y)" causality="input" variability="continuous">
+    <ScalarVariable name="x" valueReference="44" description="Vehicle position, world ENU x (east) (TiltingQuadrotor.x)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="z" valueReference="45" description="Vehicle position, world ENU z (up) (TiltingQuadrotor.z)" causality="input" variability="continuous">
-      <Real unit="m" start="1.5"/>
+    <ScalarVariable name="y" valueReference="45" description="Vehicle position, world ENU y (north) (TiltingQuadrotor.y)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="vx" valueReference="46" description="Vehicle velocity, world ENU x (TiltingQuadrotor.vx)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="z" valueReference="46" description="Vehicle position, world ENU z (up) (TiltingQuadrotor.z)" causality="input" variability="continuous">
+      <Real unit="m" start="1.5"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="vy" valueReference="47" description="Vehicle velocity, world ENU y (TiltingQuadrotor.vy)" causality="input" variability="continuous">
+    <ScalarVariable name="vx" valueReference="47" description="Vehicle velocity, world ENU x (TiltingQuadrotor.vx)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="vz" valueReference="48" description="Vehicle velocity, world ENU z (TiltingQuadrotor.vz)" causality="input" variability="continuous">
+    <ScalarVariable name="vy" valueReference="48" description="Vehicle velocity, world ENU y (TiltingQuadrotor.vy)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="qw" valueReference="49" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component w (TiltingQuadrotor.qw)" causality="input" variability="continuous">
-      <Real unit="1" start="1.0"/>
+    <ScalarVariable name="vz" valueReference="49" description="Vehicle velocity, world ENU z (TiltingQuadrotor.vz)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="qx" valueReference="50" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component x (TiltingQuadrotor.qx)" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="qw" valueReference="50" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component w (TiltingQuadrotor.qw)" causality="input" variability="continuous">
+      <Real unit="1" start="1.0"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="qy" valueReference="51" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component y (TiltingQuadrotor.qy)" causality="input" variability="continuous">
+    <ScalarVariable name="qx" valueReference="51" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component x (TiltingQuadrotor.qx)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="qz" valueReference="52" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component z (TiltingQuadrotor.qz)" causality="input" variability="continuous">
+    <ScalarVariable name="qy" valueReference="52" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component y (TiltingQuadrotor.qy)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="p" valueReference="53" description="Angular rate about body FLU x (forward, roll rate), in the body frame (TiltingQuadrotor.p)" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    <ScalarVariable name="qz" valueReference="53" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component z (TiltingQuadrotor.qz)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="q" valueReference="54" description="Angular rate about body FLU y (left, pitch rate), in the body frame (TiltingQuadrotor.q)" causality="input" variability="continuous">
+    <ScalarVariable name="p" valueReference="54" description="Angular rate about body FLU x (forward, roll rate), in the body frame (TiltingQuadrotor.p)" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="r" valueReference="55" description="Angular rate about body FLU z (up, yaw rate), in the body frame (TiltingQuadrotor.r)" causality="input" variability="continuous">
+    <ScalarVariable name="q" valueReference="55" description="Angular rate about body FLU y (left, pitch rate), in the body frame (TiltingQuadrotor.q)" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="rotor_speed_cmd_1" valueReference="56" description="Speed command of rotor 1: right arm (0, -l, 0) body FLU, tilts about body y (alpha &gt; 0 leans its thrust toward +x), spins clockwise seen from above unless rotor_1_clockwise is false (the TiltingQuadrotor&apos;s rotor numbering)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="r" valueReference="56" description="Angular rate about body FLU z (up, yaw rate), in the body frame (TiltingQuadrotor.r)" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="rotor_speed_cmd_2" valueReference="57" description="Speed command of rotor 2: left arm (0, +l, 0), tilts about body y (alpha &gt; 0 leans its thrust toward +x), spins as rotor 1 (the TiltingQuadrotor&apos;s rotor numbering)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rotor_speed_cmd_1" valueReference="57" description="Speed command of rotor 1: right arm (0, -l, 0) body FLU, tilts about body y (alpha &gt; 0 leans its thrust toward +x), spins clockwise seen from above unless rotor_1_clockwise is false (the TiltingQuadrotor&apos;s rotor numbering)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="rotor_speed_cmd_3" valueReference="58" description="Speed command of rotor 3: front arm (+l, 0, 0), tilts about body x (alpha &gt; 0 leans its thrust toward -y), spins against rotor 1 (the TiltingQuadrotor&apos;s rotor numbering)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rotor_speed_cmd_2" valueReference="58" description="Speed command of rotor 2: left arm (0, +l, 0), tilts about body y (alpha &gt; 0 leans its thrust toward +x), spins as rotor 1 (the TiltingQuadrotor&apos;s rotor numbering)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="rotor_speed_cmd_4" valueReference="59" description="Speed command of rotor 4: back arm (-l, 0, 0), tilts about body x (alpha &gt; 0 leans its thrust toward -y), spins as rotor 3 (the TiltingQuadrotor&apos;s rotor numbering)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rotor_speed_cmd_3" valueReference="59" description="Speed command of rotor 3: front arm (+l, 0, 0), tilts about body x (alpha &gt; 0 leans its thrust toward -y), spins against rotor 1 (the TiltingQuadrotor&apos;s rotor numbering)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="tilt_cmd_1" valueReference="60" description="Tilt command of rotor 1: right arm (0, -l, 0) body FLU, tilts about body y (alpha &gt; 0 leans its thrust toward +x), spins clockwise seen from above unless rotor_1_clockwise is false (the TiltingQuadrotor&apos;s rotor numbering)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="rotor_speed_cmd_4" valueReference="60" description="Speed command of rotor 4: back arm (-l, 0, 0), tilts about body x (alpha &gt; 0 leans its thrust toward -y), spins as rotor 3 (the TiltingQuadrotor&apos;s rotor numbering)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="tilt_cmd_2" valueReference="61" description="Tilt command of rotor 2: left arm (0, +l, 0), tilts about body y (alpha &gt; 0 leans its thrust toward +x), spins as rotor 1 (the TiltingQuadrotor&apos;s rotor numbering)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tilt_cmd_1" valueReference="61" description="Tilt command of rotor 1: right arm (0, -l, 0) body FLU, tilts about body y (alpha &gt; 0 leans its thrust toward +x), spins clockwise seen from above unless rotor_1_clockwise is false (the TiltingQuadrotor&apos;s rotor numbering)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="tilt_cmd_3" valueReference="62" description="Tilt command of rotor 3: front arm (+l, 0, 0), tilts about body x (alpha &gt; 0 leans its thrust toward -y), spins against rotor 1 (the TiltingQuadrotor&apos;s rotor numbering)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tilt_cmd_2" valueReference="62" description="Tilt command of rotor 2: left arm (0, +l, 0), tilts about body y (alpha &gt; 0 leans its thrust toward +x), spins as rotor 1 (the TiltingQuadrotor&apos;s rotor numbering)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="tilt_cmd_4" valueReference="63" description="Tilt command of rotor 4: back arm (-l, 0, 0), tilts about body x (alpha &gt; 0 leans its thrust toward -y), spins as rotor 3 (the TiltingQuadrotor&apos;s rotor numbering)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tilt_cmd_3" valueReference="63" description="Tilt command of rotor 3: front arm (+l, 0, 0), tilts about body x (alpha &gt; 0 leans its thrust toward -y), spins against rotor 1 (the TiltingQuadrotor&apos;s rotor numbering)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="force_cmd_x" valueReference="64" description="Virtual force, body x (before the allocation&apos;s limits)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="tilt_cmd_4" valueReference="64" description="Tilt command of rotor 4: back arm (-l, 0, 0), tilts about body x (alpha &gt; 0 leans its thrust toward -y), spins as rotor 3 (the TiltingQuadrotor&apos;s rotor numbering)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="force_cmd_y" valueReference="65" description="Virtual force, body y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="force_cmd_x" valueReference="65" description="Virtual force, body x (before the allocation&apos;s limits)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="force_cmd_z" valueReference="66" description="Virtual force, body z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="force_cmd_y" valueReference="66" description="Virtual force, body y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="torque_cmd_x" valueReference="67" description="Virtual torque, body x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="force_cmd_z" valueReference="67" description="Virtual force, body z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="torque_cmd_y" valueReference="68" description="Virtual torque, body y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque_cmd_x" valueReference="68" description="Virtual torque, body x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="torque_cmd_z" valueReference="69" description="Virtual torque, body z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque_cmd_y" valueReference="69" description="Virtual torque, body y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="error_x" valueReference="70" description="Position error ref_x - x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="torque_cmd_z" valueReference="70" description="Virtual torque, body z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="error_y" valueReference="71" description="Position error ref_y - y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="error_x" valueReference="71" description="Position error ref_x - x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="error_z" valueReference="72" description="Position error ref_z - z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="error_y" valueReference="72" description="Position error ref_y - y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="attitude_error" valueReference="73" description="|e_R|, Lee&apos;s attitude error (the sine of the angle between the attitude and its reference)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="error_z" valueReference="73" description="Position error ref_z - z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="allocation_saturated" valueReference="74" description="1 when the allocation clamped a rotor&apos;s speed to [w_min, w_max] or its tilt to [-tilt_max, tilt_max] (rotor by rotor, no redistribution), else 0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="attitude_error" valueReference="74" description="|e_R|, Lee&apos;s attitude error (the sine of the angle between the attitude and its reference)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="allocation_saturated" valueReference="75" description="1 when the allocation clamped a rotor&apos;s speed to [w_min, w_max] or its tilt to [-tilt_max, tilt_max] (rotor by rotor, no redistribution), else 0" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="57" dependencies="24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
-      <Unknown index="58" dependencies="24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
-      <Unknown index="59" dependencies="24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
-      <Unknown index="60" dependencies="24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
-      <Unknown index="61" dependencies="24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
-      <Unknown index="62" dependencies="24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
-      <Unknown index="63" dependencies="24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
-      <Unknown index="64" dependencies="24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
-      <Unknown index="65" dependencies="24 25 26 27 28 29 30 31 32 44 45 46 47 48 49 50 51 52 53"/>
-      <Unknown index="66" dependencies="24 25 26 27 28 29 30 31 32 44 45 46 47 48 49 50 51 52 53"/>
-      <Unknown index="67" dependencies="24 25 26 27 28 29 30 31 32 44 45 46 47 48 49 50 51 52 53"/>
-      <Unknown index="68" dependencies="36 37 38 39 40 41 42 43 50 51 52 53 54 55 56"/>
-      <Unknown index="69" dependencies="36 37 38 39 40 41 42 43 50 51 52 53 54 55 56"/>
-      <Unknown index="70" dependencies="36 37 38 39 40 41 42 43 50 51 52 53 54 55 56"/>
-      <Unknown index="71" dependencies="24 44"/>
-      <Unknown index="72" dependencies="25 45"/>
-      <Unknown index="73" dependencies="26 46"/>
-      <Unknown index="74" dependencies="36 38 41 50 51 52 53"/>
-      <Unknown index="75" dependencies="24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+      <Unknown index="58" dependencies="24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57"/>
+      <Unknown index="59" dependencies="24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57"/>
+      <Unknown index="60" dependencies="24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57"/>
+      <Unknown index="61" dependencies="24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57"/>
+      <Unknown index="62" dependencies="24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57"/>
+      <Unknown index="63" dependencies="24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57"/>
+      <Unknown index="64" dependencies="24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57"/>
+      <Unknown index="65" dependencies="24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57"/>
+      <Unknown index="66" dependencies="24 25 26 27 28 29 30 31 32 45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="67" dependencies="24 25 26 27 28 29 30 31 32 45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="68" dependencies="24 25 26 27 28 29 30 31 32 45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="69" dependencies="36 37 38 39 40 41 42 43 44 51 52 53 54 55 56 57"/>
+      <Unknown index="70" dependencies="36 37 38 39 40 41 42 43 44 51 52 53 54 55 56 57"/>
+      <Unknown index="71" dependencies="36 37 38 39 40 41 42 43 44 51 52 53 54 55 56 57"/>
+      <Unknown index="72" dependencies="24 45"/>
+      <Unknown index="73" dependencies="25 46"/>
+      <Unknown index="74" dependencies="26 47"/>
+      <Unknown index="75" dependencies="36 39 42 51 52 53 54"/>
+      <Unknown index="76" dependencies="24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="57" dependencies="3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
-      <Unknown index="58" dependencies="3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
-      <Unknown index="59" dependencies="3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
-      <Unknown index="60" dependencies="3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
-      <Unknown index="61" dependencies="3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
-      <Unknown index="62" dependencies="3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
-      <Unknown index="63" dependencies="3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
-      <Unknown index="64" dependencies="3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
-      <Unknown index="65" dependencies="3 4 16 17 18 19 24 25 26 27 28 29 30 31 32 44 45 46 47 48 49 50 51 52 53"/>
-      <Unknown index="66" dependencies="3 4 16 17 18 19 24 25 26 27 28 29 30 31 32 44 45 46 47 48 49 50 51 52 53"/>
-      <Unknown index="67" dependencies="3 4 16 17 18 19 24 25 26 27 28 29 30 31 32 44 45 46 47 48 49 50 51 52 53"/>
-      <Unknown index="68" dependencies="5 6 7 20 22 36 37 38 39 40 41 42 43 50 51 52 53 54 55 56"/>
-      <Unknown index="69" dependencies="5 6 7 20 22 36 37 38 39 40 41 42 43 50 51 52 53 54 55 56"/>
-      <Unknown index="70" dependencies="5 6 7 21 23 36 37 38 39 40 41 42 43 50 51 52 53 54 55 56"/>
-      <Unknown index="71" dependencies="24 44"/>
-      <Unknown index="72" dependencies="25 45"/>
-      <Unknown index="73" dependencies="26 46"/>
-      <Unknown index="74" dependencies="36 38 41 50 51 52 53"/>
-      <Unknown index="75" dependencies="3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+      <Unknown index="58" dependencies="3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57"/>
+      <Unknown index="59" dependencies="3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57"/>
+      <Unknown index="60" dependencies="3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57"/>
+      <Unknown index="61" dependencies="3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57"/>
+      <Unknown index="62" dependencies="3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57"/>
+      <Unknown index="63" dependencies="3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57"/>
+      <Unknown index="64" dependencies="3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57"/>
+      <Unknown index="65" dependencies="3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57"/>
+      <Unknown index="66" dependencies="3 4 16 17 18 19 24 25 26 27 28 29 30 31 32 45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="67" dependencies="3 4 16 17 18 19 24 25 26 27 28 29 30 31 32 45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="68" dependencies="3 4 16 17 18 19 24 25 26 27 28 29 30 31 32 45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="69" dependencies="5 6 7 20 22 36 37 38 39 40 41 42 43 44 51 52 53 54 55 56 57"/>
+      <Unknown index="70" dependencies="5 6 7 20 22 36 37 38 39 40 41 42 43 44 51 52 53 54 55 56 57"/>
+      <Unknown index="71" dependencies="5 6 7 21 23 36 37 38 39 40 41 42 43 44 51 52 53 54 55 56 57"/>
+      <Unknown index="72" dependencies="24 45"/>
+      <Unknown index="73" dependencies="25 46"/>
+      <Unknown index="74" dependencies="26 47"/>
+      <Unknown index="75" dependencies="36 39 42 51 52 53 54"/>
+      <Unknown index="76" dependencies="3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HolocopterController" instantiationToken="{e90f36e2-7e34-078b-8c63-22603f26bdd6}" description="Seed 003&apos;s holocopter control for the TiltingQuadrotor: a virtual wrench from the position and full-attitude errors (Lee&apos;s SO(3) law), the seed&apos;s pseudo-inverse allocation to rotor speeds and tilts, clamped and flagged" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="HolocopterController" instantiationToken="{73d3567b-fc9a-4e43-89ee-a9e8393bd310}" description="Seed 003&apos;s holocopter control for the TiltingQuadrotor: a virtual wrench from the position and full-attitude errors (Lee&apos;s SO(3) law), the seed&apos;s pseudo-inverse allocation to rotor speeds and tilts, clamped and flagged" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="HolocopterController" needsCompletedIntegratorStep="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>
   <CoSimulation modelIdentifier="HolocopterController" canHandleVariableCommunicationStepSize="true" hasEventMode="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>
   <UnitDefinitions>
@@ -104,83 +104,84 @@
     <Float64 name="ref_jz" valueReference="34" description="Reference jerk, world ENU z (optional: leave 0 when the source has none); from the reference source (mission or guidance), finite" causality="input" variability="continuous" unit="m/s3" start="0.0"/>
     <Float64 name="ref_yaw" valueReference="35" description="Reference heading: the ZYX yaw, counter-clockwise from world x (east) seen from above; from the reference source (mission or guidance), finite" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0.0"/>
     <Float64 name="ref_yaw_rate" valueReference="36" description="Rate of ref_yaw; from the reference source (mission or guidance), finite" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0.0"/>
-    <Float64 name="ref_roll" valueReference="37" description="Reference roll (ZYX, world ENU to body FLU); from MissionTrajectory.ref_roll" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0.0"/>
-    <Float64 name="ref_roll_rate" valueReference="38" description="Rate of ref_roll" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0.0"/>
-    <Float64 name="ref_roll_acc" valueReference="39" description="Second derivative of ref_roll" causality="input" variability="continuous" unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
-    <Float64 name="ref_pitch" valueReference="40" description="Reference pitch (ZYX, world ENU to body FLU); from MissionTrajectory.ref_pitch" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0.0"/>
-    <Float64 name="ref_pitch_rate" valueReference="41" description="Rate of ref_pitch" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0.0"/>
-    <Float64 name="ref_pitch_acc" valueReference="42" description="Second derivative of ref_pitch" causality="input" variability="continuous" unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
-    <Float64 name="x" valueReference="43" description="Vehicle position, world ENU x (east) (TiltingQuadrotor.x)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="y" valueReference="44" description="Vehicle position, world ENU y (north) (TiltingQuadrotor.y)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="z" valueReference="45" description="Vehicle position, world ENU z (up) (TiltingQuadrotor.z)" causality="input" variability="continuous" unit="m" start="1.5"/>
-    <Float64 name="vx" valueReference="46" description="Vehicle velocity, world ENU x (TiltingQuadrotor.vx)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
-    <Float64 name="vy" valueReference="47" description="Vehicle velocity, world ENU y (TiltingQuadrotor.vy)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
-    <Float64 name="vz" valueReference="48" description="Vehicle velocity, world ENU z (TiltingQuadrotor.vz)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
-    <Float64 name="qw" valueReference="49" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component w (TiltingQuadrotor.qw)" causality="input" variability="continuous" unit="1" start="1.0"/>
-    <Float64 name="qx" valueReference="50" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component x (TiltingQuadrotor.qx)" causality="input" variability="continuous" unit="1" start="0.0"/>
-    <Float64 name="qy" valueReference="51" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component y (TiltingQuadrotor.qy)" causality="input" variability="continuous" unit="1" start="0.0"/>
-    <Float64 name="qz" valueReference="52" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component z (TiltingQuadrotor.qz)" causality="input" variability="continuous" unit="1" start="0.0"/>
-    <Float64 name="p" valueReference="53" description="Angular rate about body FLU x (forward, roll rate), in the body frame (TiltingQuadrotor.p)" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0.0"/>
-    <Float64 name="q" valueReference="54" description="Angular rate about body FLU y (left, pitch rate), in the body frame (TiltingQuadrotor.q)" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0.0"/>
-    <Float64 name="r" valueReference="55" description="Angular rate about body FLU z (up, yaw rate), in the body frame (TiltingQuadrotor.r)" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0.0"/>
-    <Float64 name="rotor_speed_cmd_1" valueReference="56" description="Speed command of rotor 1: right arm (0, -l, 0) body FLU, tilts about body y (alpha &gt; 0 leans its thrust toward +x), spins clockwise seen from above unless rotor_1_clockwise is false (the TiltingQuadrotor&apos;s rotor numbering)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="rotor_speed_cmd_2" valueReference="57" description="Speed command of rotor 2: left arm (0, +l, 0), tilts about body y (alpha &gt; 0 leans its thrust toward +x), spins as rotor 1 (the TiltingQuadrotor&apos;s rotor numbering)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="rotor_speed_cmd_3" valueReference="58" description="Speed command of rotor 3: front arm (+l, 0, 0), tilts about body x (alpha &gt; 0 leans its thrust toward -y), spins against rotor 1 (the TiltingQuadrotor&apos;s rotor numbering)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="rotor_speed_cmd_4" valueReference="59" description="Speed command of rotor 4: back arm (-l, 0, 0), tilts about body x (alpha &gt; 0 leans its thrust toward -y), spins as rotor 3 (the TiltingQuadrotor&apos;s rotor numbering)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="tilt_cmd_1" valueReference="60" description="Tilt command of rotor 1: right arm (0, -l, 0) body FLU, tilts about body y (alpha &gt; 0 leans its thrust toward +x), spins clockwise seen from above unless rotor_1_clockwise is false (the TiltingQuadrotor&apos;s rotor numbering)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="tilt_cmd_2" valueReference="61" description="Tilt command of rotor 2: left arm (0, +l, 0), tilts about body y (alpha &gt; 0 leans its thrust toward +x), spins as rotor 1 (the TiltingQuadrotor&apos;s rotor numbering)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="tilt_cmd_3" valueReference="62" description="Tilt command of rotor 3: front arm (+l, 0, 0), tilts about body x (alpha &gt; 0 leans its thrust toward -y), spins against rotor 1 (the TiltingQuadrotor&apos;s rotor numbering)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="tilt_cmd_4" valueReference="63" description="Tilt command of rotor 4: back arm (-l, 0, 0), tilts about body x (alpha &gt; 0 leans its thrust toward -y), spins as rotor 3 (the TiltingQuadrotor&apos;s rotor numbering)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="force_cmd_x" valueReference="64" description="Virtual force, body x (before the allocation&apos;s limits)" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="force_cmd_y" valueReference="65" description="Virtual force, body y" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="force_cmd_z" valueReference="66" description="Virtual force, body z" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="torque_cmd_x" valueReference="67" description="Virtual torque, body x" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="torque_cmd_y" valueReference="68" description="Virtual torque, body y" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="torque_cmd_z" valueReference="69" description="Virtual torque, body z" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="error_x" valueReference="70" description="Position error ref_x - x" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="error_y" valueReference="71" description="Position error ref_y - y" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="error_z" valueReference="72" description="Position error ref_z - z" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="attitude_error" valueReference="73" description="|e_R|, Lee&apos;s attitude error (the sine of the angle between the attitude and its reference)" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="allocation_saturated" valueReference="74" description="1 when the allocation clamped a rotor&apos;s speed to [w_min, w_max] or its tilt to [-tilt_max, tilt_max] (rotor by rotor, no redistribution), else 0" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="ref_yaw_acc" valueReference="37" description="Second derivative of ref_yaw; from MissionTrajectory.ref_yaw_acc (0 when the source has none)" causality="input" variability="continuous" unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
+    <Float64 name="ref_roll" valueReference="38" description="Reference roll (ZYX, world ENU to body FLU); from MissionTrajectory.ref_roll" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="ref_roll_rate" valueReference="39" description="Rate of ref_roll" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    <Float64 name="ref_roll_acc" valueReference="40" description="Second derivative of ref_roll" causality="input" variability="continuous" unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
+    <Float64 name="ref_pitch" valueReference="41" description="Reference pitch (ZYX, world ENU to body FLU); from MissionTrajectory.ref_pitch" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="ref_pitch_rate" valueReference="42" description="Rate of ref_pitch" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    <Float64 name="ref_pitch_acc" valueReference="43" description="Second derivative of ref_pitch" causality="input" variability="continuous" unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
+    <Float64 name="x" valueReference="44" description="Vehicle position, world ENU x (east) (TiltingQuadrotor.x)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="y" valueReference="45" description="Vehicle position, world ENU y (north) (TiltingQuadrotor.y)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="z" valueReference="46" description="Vehicle position, world ENU z (up) (TiltingQuadrotor.z)" causality="input" variability="continuous" unit="m" start="1.5"/>
+    <Float64 name="vx" valueReference="47" description="Vehicle velocity, world ENU x (TiltingQuadrotor.vx)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="vy" valueReference="48" description="Vehicle velocity, world ENU y (TiltingQuadrotor.vy)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="vz" valueReference="49" description="Vehicle velocity, world ENU z (TiltingQuadrotor.vz)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="qw" valueReference="50" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component w (TiltingQuadrotor.qw)" causality="input" variability="continuous" unit="1" start="1.0"/>
+    <Float64 name="qx" valueReference="51" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component x (TiltingQuadrotor.qx)" causality="input" variability="continuous" unit="1" start="0.0"/>
+    <Float64 name="qy" valueReference="52" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component y (TiltingQuadrotor.qy)" causality="input" variability="continuous" unit="1" start="0.0"/>
+    <Float64 name="qz" valueReference="53" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component z (TiltingQuadrotor.qz)" causality="input" variability="continuous" unit="1" start="0.0"/>
+    <Float64 name="p" valueReference="54" description="Angular rate about body FLU x (forward, roll rate), in the body frame (TiltingQuadrotor.p)" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    <Float64 name="q" valueReference="55" description="Angular rate about body FLU y (left, pitch rate), in the body frame (TiltingQuadrotor.q)" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    <Float64 name="r" valueReference="56" description="Angular rate about body FLU z (up, yaw rate), in the body frame (TiltingQuadrotor.r)" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    <Float64 name="rotor_speed_cmd_1" valueReference="57" description="Speed command of rotor 1: right arm (0, -l, 0) body FLU, tilts about body y (alpha &gt; 0 leans its thrust toward +x), spins clockwise seen from above unless rotor_1_clockwise is false (the TiltingQuadrotor&apos;s rotor numbering)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="rotor_speed_cmd_2" valueReference="58" description="Speed command of rotor 2: left arm (0, +l, 0), tilts about body y (alpha &gt; 0 leans its thrust toward +x), spins as rotor 1 (the TiltingQuadrotor&apos;s rotor numbering)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="rotor_speed_cmd_3" valueReference="59" description="Speed command of rotor 3: front arm (+l, 0, 0), tilts about body x (alpha &gt; 0 leans its thrust toward -y), spins against rotor 1 (the TiltingQuadrotor&apos;s rotor numbering)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="rotor_speed_cmd_4" valueReference="60" description="Speed command of rotor 4: back arm (-l, 0, 0), tilts about body x (alpha &gt; 0 leans its thrust toward -y), spins as rotor 3 (the TiltingQuadrotor&apos;s rotor numbering)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="tilt_cmd_1" valueReference="61" description="Tilt command of rotor 1: right arm (0, -l, 0) body FLU, tilts about body y (alpha &gt; 0 leans its thrust toward +x), spins clockwise seen from above unless rotor_1_clockwise is false (the TiltingQuadrotor&apos;s rotor numbering)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="tilt_cmd_2" valueReference="62" description="Tilt command of rotor 2: left arm (0, +l, 0), tilts about body y (alpha &gt; 0 leans its thrust toward +x), spins as rotor 1 (the TiltingQuadrotor&apos;s rotor numbering)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="tilt_cmd_3" valueReference="63" description="Tilt command of rotor 3: front arm (+l, 0, 0), tilts about body x (alpha &gt; 0 leans its thrust toward -y), spins against rotor 1 (the TiltingQuadrotor&apos;s rotor numbering)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="tilt_cmd_4" valueReference="64" description="Tilt command of rotor 4: back arm (-l, 0, 0), tilts about body x (alpha &gt; 0 leans its thrust toward -y), spins as rotor 3 (the TiltingQuadrotor&apos;s rotor numbering)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="force_cmd_x" valueReference="65" description="Virtual force, body x (before the allocation&apos;s limits)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="force_cmd_y" valueReference="66" description="Virtual force, body y" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="force_cmd_z" valueReference="67" description="Virtual force, body z" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="torque_cmd_x" valueReference="68" description="Virtual torque, body x" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="torque_cmd_y" valueReference="69" description="Virtual torque, body y" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="torque_cmd_z" valueReference="70" description="Virtual torque, body z" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="error_x" valueReference="71" description="Position error ref_x - x" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="error_y" valueReference="72" description="Position error ref_y - y" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="error_z" valueReference="73" description="Position error ref_z - z" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="attitude_error" valueReference="74" description="|e_R|, Lee&apos;s attitude error (the sine of the angle between the attitude and its reference)" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="allocation_saturated" valueReference="75" description="1 when the allocation clamped a rotor&apos;s speed to [w_min, w_max] or its tilt to [-tilt_max, tilt_max] (rotor by rotor, no redistribution), else 0" causality="output" variability="continuous" initial="calculated" unit="1"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="56" dependencies="23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
-    <Output valueReference="57" dependencies="23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
-    <Output valueReference="58" dependencies="23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
-    <Output valueReference="59" dependencies="23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
-    <Output valueReference="60" dependencies="23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
-    <Output valueReference="61" dependencies="23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
-    <Output valueReference="62" dependencies="23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
-    <Output valueReference="63" dependencies="23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
-    <Output valueReference="64" dependencies="23 24 25 26 27 28 29 30 31 43 44 45 46 47 48 49 50 51 52"/>
-    <Output valueReference="65" dependencies="23 24 25 26 27 28 29 30 31 43 44 45 46 47 48 49 50 51 52"/>
-    <Output valueReference="66" dependencies="23 24 25 26 27 28 29 30 31 43 44 45 46 47 48 49 50 51 52"/>
-    <Output valueReference="67" dependencies="35 36 37 38 39 40 41 42 49 50 51 52 53 54 55"/>
-    <Output valueReference="68" dependencies="35 36 37 38 39 40 41 42 49 50 51 52 53 54 55"/>
-    <Output valueReference="69" dependencies="35 36 37 38 39 40 41 42 49 50 51 52 53 54 55"/>
-    <Output valueReference="70" dependencies="23 43"/>
-    <Output valueReference="71" dependencies="24 44"/>
-    <Output valueReference="72" dependencies="25 45"/>
-    <Output valueReference="73" dependencies="35 37 40 49 50 51 52"/>
-    <Output valueReference="74" dependencies="23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
-    <InitialUnknown valueReference="56" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
-    <InitialUnknown valueReference="57" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
-    <InitialUnknown valueReference="58" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
-    <InitialUnknown valueReference="59" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
-    <InitialUnknown valueReference="60" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
-    <InitialUnknown valueReference="61" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
-    <InitialUnknown valueReference="62" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
-    <InitialUnknown valueReference="63" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
-    <InitialUnknown valueReference="64" dependencies="2 3 15 16 17 18 23 24 25 26 27 28 29 30 31 43 44 45 46 47 48 49 50 51 52"/>
-    <InitialUnknown valueReference="65" dependencies="2 3 15 16 17 18 23 24 25 26 27 28 29 30 31 43 44 45 46 47 48 49 50 51 52"/>
-    <InitialUnknown valueReference="66" dependencies="2 3 15 16 17 18 23 24 25 26 27 28 29 30 31 43 44 45 46 47 48 49 50 51 52"/>
-    <InitialUnknown valueReference="67" dependencies="4 5 6 19 21 35 36 37 38 39 40 41 42 49 50 51 52 53 54 55"/>
-    <InitialUnknown valueReference="68" dependencies="4 5 6 19 21 35 36 37 38 39 40 41 42 49 50 51 52 53 54 55"/>
-    <InitialUnknown valueReference="69" dependencies="4 5 6 20 22 35 36 37 38 39 40 41 42 49 50 51 52 53 54 55"/>
-    <InitialUnknown valueReference="70" dependencies="23 43"/>
-    <InitialUnknown valueReference="71" dependencies="24 44"/>
-    <InitialUnknown valueReference="72" dependencies="25 45"/>
-    <InitialUnknown valueReference="73" dependencies="35 37 40 49 50 51 52"/>
-    <InitialUnknown valueReference="74" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
+    <Output valueReference="57" dependencies="23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+    <Output valueReference="58" dependencies="23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+    <Output valueReference="59" dependencies="23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+    <Output valueReference="60" dependencies="23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+    <Output valueReference="61" dependencies="23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+    <Output valueReference="62" dependencies="23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+    <Output valueReference="63" dependencies="23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+    <Output valueReference="64" dependencies="23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+    <Output valueReference="65" dependencies="23 24 25 26 27 28 29 30 31 44 45 46 47 48 49 50 51 52 53"/>
+    <Output valueReference="66" dependencies="23 24 25 26 27 28 29 30 31 44 45 46 47 48 49 50 51 52 53"/>
+    <Output valueReference="67" dependencies="23 24 25 26 27 28 29 30 31 44 45 46 47 48 49 50 51 52 53"/>
+    <Output valueReference="68" dependencies="35 36 37 38 39 40 41 42 43 50 51 52 53 54 55 56"/>
+    <Output valueReference="69" dependencies="35 36 37 38 39 40 41 42 43 50 51 52 53 54 55 56"/>
+    <Output valueReference="70" dependencies="35 36 37 38 39 40 41 42 43 50 51 52 53 54 55 56"/>
+    <Output valueReference="71" dependencies="23 44"/>
+    <Output valueReference="72" dependencies="24 45"/>
+    <Output valueReference="73" dependencies="25 46"/>
+    <Output valueReference="74" dependencies="35 38 41 50 51 52 53"/>
+    <Output valueReference="75" dependencies="23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+    <InitialUnknown valueReference="57" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+    <InitialUnknown valueReference="58" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+    <InitialUnknown valueReference="59" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+    <InitialUnknown valueReference="60" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+    <InitialUnknown valueReference="61" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+    <InitialUnknown valueReference="62" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+    <InitialUnknown valueReference="63" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+    <InitialUnknown valueReference="64" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+    <InitialUnknown valueReference="65" dependencies="2 3 15 16 17 18 23 24 25 26 27 28 29 30 31 44 45 46 47 48 49 50 51 52 53"/>
+    <InitialUnknown valueReference="66" dependencies="2 3 15 16 17 18 23 24 25 26 27 28 29 30 31 44 45 46 47 48 49 50 51 52 53"/>
+    <InitialUnknown valueReference="67" dependencies="2 3 15 16 17 18 23 24 25 26 27 28 29 30 31 44 45 46 47 48 49 50 51 52 53"/>
+    <InitialUnknown valueReference="68" dependencies="4 5 6 19 21 35 36 37 38 39 40 41 42 43 50 51 52 53 54 55 56"/>
+    <InitialUnknown valueReference="69" dependencies="4 5 6 19 21 35 36 37 38 39 40 41 42 43 50 51 52 53 54 55 56"/>
+    <InitialUnknown valueReference="70" dependencies="4 5 6 20 22 35 36 37 38 39 40 41 42 43 50 51 52 53 54 55 56"/>
+    <InitialUnknown valueReference="71" dependencies="23 44"/>
+    <InitialUnknown valueReference="72" dependencies="24 45"/>
+    <InitialUnknown valueReference="73" dependencies="25 46"/>
+    <InitialUnknown valueReference="74" dependencies="35 38 41 50 51 52 53"/>
+    <InitialUnknown valueReference="75" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -2,16 +2,19 @@
 //! [`crate::physics::tilting`] airframe: a virtual wrench v = (f^b, tau^b), then the seed's
 //! pseudo-inverse allocation u' = B^+ v, then rotor speeds and tilts.
 //!
-//! - Position: f^b = R^T (m (p_ddot_d - K_p e_p - K_v e_v + g e3) - f_e_hat), e_p = p - p_d.
+//! - Position: f^b = R^T (m (p_ddot_d - k_p e_p - k_v e_v + g e3) - f_e_hat), e_p = p - p_d
+//!   (k_p = K_p / m, k_v = K_v / m: closed-loop accelerations).
 //! - Attitude: the full reference R_d = R(phi_d, theta_d, psi_d) (the mission's roll and pitch,
 //!   not derived from the thrust), omega_d = Q(eta_d) eta_dot_d,
 //!   omega_dot_d = Q eta_ddot_d + Q_dot eta_dot_d, and Lee's law on SO(3)
 //!   ([`super::geometric::so3_torque`]: the seed's e_R, e_omega).
 //! - Allocation: u' = B^+ v with B the exact effectiveness of the rotors' force components
-//!   ([`crate::physics::tilting::effectiveness`]); rotor i's speed w_i = sqrt(|f_i| / k_f) and
+//!   ([`crate::physics::tilting::effectiveness_of`]); rotor i's speed w_i = sqrt(|f_i| / k_f) and
 //!   tilt alpha_i = atan2(lateral, f_iz) (the seed's u_omega and alpha_i).
 //! - Saturation: each rotor's tilt is clamped to [-tilt_max, tilt_max] and its speed to
-//!   [w_min, w_max], rotor by rotor (no redistribution); `saturated` reports a clamp.
+//!   [w_min, w_max], rotor by rotor (no redistribution); a rotor asked for a force with no
+//!   upward part (which no tilt within +-90 deg gives) idles at w_min, untilted; `saturated`
+//!   reports any of these.
 //!
 //! The departure from the seed: its law inverts the dynamics at the jerk level
 //! ([u_nu; u_alpha] = A^+ (v - b)), commanding the rates of the squared rotor speeds and of the
@@ -152,6 +155,11 @@ pub fn allocate<T: Real>(
     let mut saturated = false;
     let speeds_tilts: [(T, T); ROTORS] = std::array::from_fn(|i| {
         let (lateral, vertical) = (u[2 * i], u[2 * i + 1]);
+        if vertical <= T::zero() {
+            // no upward part: no tilt can give it (and atan2, sqrt have no derivative at 0)
+            saturated = true;
+            return (m.w_min, T::zero());
+        }
         // rotors 1, 2 lean toward +x with alpha > 0, rotors 3, 4 toward -y
         let lean = if i < 2 { lateral } else { -lateral };
         let magnitude = (lateral * lateral + vertical * vertical).sqrt();
@@ -227,5 +235,12 @@ mod tests {
         let (w, alpha, saturated) = allocate(&m, &Vector3::new(30.0, 0.0, 5.0), &Vector3::zeros());
         assert!(saturated);
         assert!(alpha.iter().all(|a| a.abs() <= m.tilt_max) && w.iter().all(|w| *w <= m.w_max));
+    }
+
+    #[test]
+    fn a_rotor_asked_to_push_down_idles_untilted() {
+        let m = model();
+        let (w, alpha, saturated) = allocate(&m, &Vector3::new(0.0, 0.0, -5.0), &Vector3::zeros());
+        assert!(saturated && w == [m.w_min; ROTORS] && alpha == [0.0; ROTORS]);
     }
 }

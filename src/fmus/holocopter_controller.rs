@@ -68,6 +68,7 @@ variable_table! {
         sample_period = Variable::parameter("sample_period", 0.002, "s", "Co-Simulation: the law samples its inputs every sample_period; the outputs always follow the current inputs. Model Exchange: continuous").min(1e-5).max(1.0),
         gains[HolocopterGains::ROWS] = HolocopterGains::rows(),
         reference[tracking_ports::REFERENCE] = tracking_ports::reference_inputs(),
+        ref_yaw_acc = Variable::input("ref_yaw_acc", 0.0, "rad/s2", "Second derivative of ref_yaw; from MissionTrajectory.ref_yaw_acc (0 when the source has none)").display("deg/s2"),
         roll_reference[3] = attitude_inputs("roll"),
         pitch_reference[3] = attitude_inputs("pitch"),
         vehicle[ports::VEHICLE_STATE] = ports::vehicle_state(Role::From("TiltingQuadrotor")),
@@ -122,8 +123,7 @@ fn reference<T: Real>(v: &[T]) -> TiltingReference<T> {
         acceleration: REFERENCE.acceleration(v),
         eta: Vector3::new(v[roll], v[pitch], yaw),
         eta_dot: Vector3::new(v[roll + 1], v[pitch + 1], yaw_rate),
-        // the reference port carries no yaw acceleration
-        eta_ddot: Vector3::new(v[roll + 2], v[pitch + 2], T::zero()),
+        eta_ddot: Vector3::new(v[roll + 2], v[pitch + 2], v[V::ref_yaw_acc.i()]),
     }
 }
 
@@ -221,7 +221,7 @@ impl Model for HolocopterController {
                     s.reals[i] = rng.uniform(-0.5, 0.5);
                 }
                 for i in (V::reference.i()..V::reference.i() + tracking_ports::REFERENCE)
-                    .chain(V::roll_reference.i()..V::pitch_reference.i() + 3)
+                    .chain(V::ref_yaw_acc.i()..V::pitch_reference.i() + 3)
                 {
                     s.reals[i] += rng.uniform(-0.3, 0.3);
                 }
