@@ -166,26 +166,6 @@ pub struct Report {
     pub markdown: String,
 }
 
-/// The floor step [ns]: the minimum over `repetitions` of `steps` hand-written RK4 steps.
-pub fn floor_ns((repetitions, steps): (usize, usize)) -> f64 {
-    let floor = plant::FloorPlant::iris();
-    let hover = quadfmu::physics::airframe::Airframe::IRIS.hover_speed(quadfmu::physics::airframe::STANDARD_GRAVITY);
-    (0..repetitions)
-        .map(|_| {
-            let mut state: plant::State = [0.0; 17];
-            state[2] = 1.5;
-            state[6] = 1.0;
-            state[13..].fill(hover);
-            let started = Instant::now();
-            for _ in 0..steps {
-                plant::rk4_step(&floor, &mut state, black_box(&[hover; 4]), PHYSICS_STEP);
-            }
-            black_box(state[2]);
-            started.elapsed().as_secs_f64() * 1e9 / steps as f64
-        })
-        .fold(f64::INFINITY, f64::min)
-}
-
 fn vr(name: &str) -> u32 {
     let info = by_identifier("PersonFollowing").unwrap();
     info.variables.iter().position(|v| v.name == name).unwrap() as u32
@@ -515,7 +495,7 @@ The floor, in the same process: the hand-written f64 RK4 step of the plant (`ben
 /// Measures everything `options` asks for, in this process.
 pub fn run(options: &Options) -> Report {
     let floor_plan = options.floor_plan();
-    let floor_ns = floor_ns(floor_plan);
+    let floor_ns = plant::floor_ns(floor_plan);
     let lengths: Vec<Flight> = options
         .lengths()
         .into_iter()

@@ -24,6 +24,8 @@ SETUP = {
     "FollowController": ({}, lambda t: {"person_x": 1.2 + 0.3 * t, "person_y": 0.1 * t, "vx": 0.2}),
     "TiltingQuadrotor": ({"vx": 1.0, "r": 0.3, "rotor_speed_cmd_1": 797.0, "tilt_cmd_3": 0.2}, lambda t: {}),
     "HolocopterController": ({}, lambda t: {"ref_x": 0.5 * t, "ref_roll": 0.1 * t, "vx": 0.3, "z": 1.5 - 0.05 * t}),
+    # the plan (the warm start) is part of the state: a restore must solve alike
+    "NmpcController": ({}, lambda t: {"ref_x": 0.5 * t, "ref_roll": 0.1 * t, "vx": 0.3, "z": 1.5 - 0.05 * t}),
 }
 NO_SETUP = ({}, lambda t: {})
 # every tracking-family member: a reference that moves away and a vehicle that drifts, the

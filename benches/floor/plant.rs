@@ -104,3 +104,26 @@ pub fn rk4_step(p: &FloorPlant, s: &mut State, command: &[f64; 4], h: f64) {
         s[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
     }
 }
+
+/// The floor step [ns]: the minimum over `repetitions` of `steps` hand-written 1 ms RK4 steps.
+#[allow(dead_code)] // benches/scaling.rs and benches/nmpc.rs use it; tests/floor.rs and benches/fmu.rs do not
+pub fn floor_ns((repetitions, steps): (usize, usize)) -> f64 {
+    use std::hint::black_box;
+    use std::time::Instant;
+    let floor = FloorPlant::iris();
+    let hover = quadfmu::physics::airframe::Airframe::IRIS.hover_speed(quadfmu::physics::airframe::STANDARD_GRAVITY);
+    (0..repetitions)
+        .map(|_| {
+            let mut state: State = [0.0; 17];
+            state[2] = 1.5;
+            state[6] = 1.0;
+            state[13..].fill(hover);
+            let started = Instant::now();
+            for _ in 0..steps {
+                rk4_step(&floor, &mut state, black_box(&[hover; 4]), 0.001);
+            }
+            black_box(state[2]);
+            started.elapsed().as_secs_f64() * 1e9 / steps as f64
+        })
+        .fold(f64::INFINITY, f64::min)
+}

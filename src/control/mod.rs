@@ -21,6 +21,7 @@ pub mod holocopter;
 #[cfg(test)]
 mod law_testing;
 pub mod memory;
+pub mod nmpc;
 pub mod passivity;
 pub mod position;
 pub mod reference;

@@ -231,6 +231,46 @@ pub fn unit_definitions() -> &'static [UnitDefinition] {
             rad: 0,
             display: &[],
         },
+        UnitDefinition {
+            name: "1/m2",
+            kg: 0,
+            m: -2,
+            s: 0,
+            rad: 0,
+            display: &[],
+        },
+        UnitDefinition {
+            name: "s2/m2",
+            kg: 0,
+            m: -2,
+            s: 2,
+            rad: 0,
+            display: &[],
+        },
+        UnitDefinition {
+            name: "s2",
+            kg: 0,
+            m: 0,
+            s: 2,
+            rad: 0,
+            display: &[],
+        },
+        UnitDefinition {
+            name: "1/N2",
+            kg: -2,
+            m: -2,
+            s: 4,
+            rad: 0,
+            display: &[],
+        },
+        UnitDefinition {
+            name: "1/(N.m)2",
+            kg: -2,
+            m: -4,
+            s: 4,
+            rad: 0,
+            display: &[],
+        },
     ];
     UNITS
 }

@@ -441,12 +441,7 @@ impl Model for FollowController {
     fn next_event_time(&self, store: &Store) -> Option<f64> {
         // Model Exchange: the discrete update (memory, trail, blocked) at every sample tick
         let period = FieldParams::read(&store.reals, V::field.i()).sample_period;
-        let now = store.time();
-        let mut next = ((now / period).floor() + 1.0) * period;
-        if next <= now {
-            next += period;
-        }
-        next.is_finite().then_some(next)
+        super::next_sample(store.time(), period)
     }
 
     fn event_indicators() -> Vec<usize> {

@@ -8,72 +8,23 @@
 use nalgebra::{Quaternion, Vector3};
 
 use super::ports::{self, Role, VehicleSlots};
+use super::tilting_ports;
 use super::tracking_ports::{self, ReferenceSlots};
-use crate::control::holocopter::{Holocopter, HolocopterGains, TiltingModel, TiltingReference, TiltingVehicle};
-use crate::math::attitude::{attitude_input, quaternion_from_euler, zero_attitude_warning};
+use crate::control::holocopter::{Holocopter, HolocopterGains};
+use crate::math::attitude::{quaternion_from_euler, zero_attitude_warning};
 use crate::model::{CoSim, Context, DefaultExperiment, Model, ModelError, Real, Store, Variable};
-use crate::physics::airframe::{Airframe, STANDARD_GRAVITY};
-use crate::physics::tilting::{ROTOR_SENTENCES, ROTORS};
+use crate::physics::tilting::ROTORS;
 use crate::variable_table;
-
-const AF: Airframe = Airframe::IRIS;
-
-fn attitude_inputs(name: &'static str) -> [Variable; 3] {
-    [
-        Variable::input(
-            format!("ref_{name}"),
-            0.0,
-            "rad",
-            format!("Reference {name} (ZYX, world ENU to body FLU); from MissionTrajectory.ref_{name}"),
-        )
-        .display("deg"),
-        Variable::input(format!("ref_{name}_rate"), 0.0, "rad/s", format!("Rate of ref_{name}")).display("deg/s"),
-        Variable::input(
-            format!("ref_{name}_acc"),
-            0.0,
-            "rad/s2",
-            format!("Second derivative of ref_{name}"),
-        )
-        .display("deg/s2"),
-    ]
-}
-
-fn commands(name: &'static str, unit: &'static str, what: &'static str) -> [Variable; ROTORS] {
-    std::array::from_fn(|k| {
-        Variable::output(
-            format!("{name}_{}", k + 1),
-            unit,
-            format!(
-                "{what} of {} (the TiltingQuadrotor's rotor numbering)",
-                ROTOR_SENTENCES[k]
-            ),
-        )
-    })
-}
 
 variable_table! {
     pub enum V {
-        mass = Variable::parameter("mass", AF.mass, "kg", "Vehicle mass (TiltingQuadrotor default)").min(0.001).max(1000.0),
-        g = Variable::parameter("g", STANDARD_GRAVITY, "m/s2", "Gravitational acceleration").min(0.0).max(100.0),
-        Ixx = Variable::parameter("Ixx", AF.inertia[0], "kg.m2", "Inertia about body x (TiltingQuadrotor default)").min(1e-09).max(1000.0),
-        Iyy = Variable::parameter("Iyy", AF.inertia[1], "kg.m2", "Inertia about body y (TiltingQuadrotor default)").min(1e-09).max(1000.0),
-        Izz = Variable::parameter("Izz", AF.inertia[2], "kg.m2", "Inertia about body z (TiltingQuadrotor default)").min(1e-09).max(1000.0),
-        arm_length = Variable::parameter("arm_length", AF.arm_length, "m", "Arm length l (TiltingQuadrotor default)").min(0.001).max(10.0),
-        k_f = Variable::parameter("k_f", AF.k_f, "N.s2/rad2", "Rotor thrust coefficient (TiltingQuadrotor default)").min(1e-12).max(1.0),
-        k_m = Variable::parameter("k_m", AF.k_m, "N.m.s2/rad2", "Rotor drag-torque coefficient (TiltingQuadrotor default)").min(0.0).max(1.0),
-        w_min = Variable::parameter("w_min", AF.w_min, "rad/s", "Minimum rotor speed command (TiltingQuadrotor default)").min(0.0).max(100000.0),
-        w_max = Variable::parameter("w_max", AF.w_max, "rad/s", "Maximum rotor speed command (TiltingQuadrotor default); must exceed w_min").min(0.0).max(100000.0),
-        tilt_max = Variable::parameter("tilt_max", std::f64::consts::FRAC_PI_4, "rad", "Tilt command bound (TiltingQuadrotor default)").min(0.0).max(1.5).display("deg"),
-        rotor_1_clockwise = Variable::flag("rotor_1_clockwise", true, "Rotors 1 and 2 spin clockwise seen from above, 3 and 4 counter-clockwise; false: the other way round; must be the plant's"),
+        airframe[tilting_ports::AIRFRAME] = tilting_ports::airframe(),
         sample_period = Variable::parameter("sample_period", 0.002, "s", "Co-Simulation: the law samples its inputs every sample_period; the outputs always follow the current inputs. Model Exchange: continuous").min(1e-5).max(1.0),
         gains[HolocopterGains::ROWS] = HolocopterGains::rows(),
         reference[tracking_ports::REFERENCE] = tracking_ports::reference_inputs(),
-        ref_yaw_acc = Variable::input("ref_yaw_acc", 0.0, "rad/s2", "Second derivative of ref_yaw; from MissionTrajectory.ref_yaw_acc (0 when the source has none)").display("deg/s2"),
-        roll_reference[3] = attitude_inputs("roll"),
-        pitch_reference[3] = attitude_inputs("pitch"),
+        attitude_reference[tilting_ports::ATTITUDE_REFERENCE] = tilting_ports::attitude_reference(),
         vehicle[ports::VEHICLE_STATE] = ports::vehicle_state(Role::From("TiltingQuadrotor")),
-        rotor_commands[ROTORS] = commands("rotor_speed_cmd", "rad/s", "Speed command"),
-        tilt_commands[ROTORS] = commands("tilt_cmd", "rad", "Tilt command"),
+        commands[tilting_ports::COMMANDS] = tilting_ports::commands(""),
         force_cmd_x = Variable::output("force_cmd_x", "N", "Virtual force, body x (before the allocation's limits)"),
         force_cmd_y = Variable::output("force_cmd_y", "N", "Virtual force, body y"),
         force_cmd_z = Variable::output("force_cmd_z", "N", "Virtual force, body z"),
@@ -94,48 +45,6 @@ const REFERENCE: ReferenceSlots = ReferenceSlots(V::reference.i());
 /// The FMU; it has no state of its own.
 #[derive(Clone, Debug, Default)]
 pub struct HolocopterController;
-
-fn vec3<T: Real>(v: &[T], at: usize) -> Vector3<T> {
-    Vector3::new(v[at], v[at + 1], v[at + 2])
-}
-
-fn model<T: Real>(store: &Store, v: &[T]) -> TiltingModel<T> {
-    TiltingModel {
-        mass: v[V::mass.i()],
-        gravity: v[V::g.i()],
-        inertia: vec3(v, V::Ixx.i()),
-        arm_length: v[V::arm_length.i()],
-        k_f: v[V::k_f.i()],
-        k_m: v[V::k_m.i()],
-        w_min: v[V::w_min.i()],
-        w_max: v[V::w_max.i()],
-        tilt_max: v[V::tilt_max.i()],
-        rotor_1_clockwise: store.booleans[V::rotor_1_clockwise.i()],
-    }
-}
-
-fn reference<T: Real>(v: &[T]) -> TiltingReference<T> {
-    let (yaw, yaw_rate) = REFERENCE.yaw(v);
-    let (roll, pitch) = (V::roll_reference.i(), V::pitch_reference.i());
-    TiltingReference {
-        position: REFERENCE.position(v),
-        velocity: REFERENCE.velocity(v),
-        acceleration: REFERENCE.acceleration(v),
-        eta: Vector3::new(v[roll], v[pitch], yaw),
-        eta_dot: Vector3::new(v[roll + 1], v[pitch + 1], yaw_rate),
-        eta_ddot: Vector3::new(v[roll + 2], v[pitch + 2], v[V::ref_yaw_acc.i()]),
-    }
-}
-
-fn vehicle<T: Real>(v: &[T]) -> TiltingVehicle<T> {
-    let [w, x, y, z] = VEHICLE.quaternion(v);
-    TiltingVehicle {
-        position: VEHICLE.position(v),
-        velocity: VEHICLE.velocity(v),
-        attitude: attitude_input(w, x, y, z),
-        rates: VEHICLE.rates(v),
-    }
-}
 
 impl Model for HolocopterController {
     const IDENTIFIER: &'static str = "HolocopterController";
@@ -159,7 +68,7 @@ impl Model for HolocopterController {
     }
 
     fn check_parameters(&self, store: &Store) -> Result<(), ModelError> {
-        super::check_speed_range(store, V::w_min.i(), V::w_max.i())
+        super::check_speed_range(store, V::airframe.i() + 8, V::airframe.i() + 9)
     }
 
     fn initialize(&mut self, _store: &mut Store, _context: &Context) -> Result<(), ModelError> {
@@ -169,12 +78,13 @@ impl Model for HolocopterController {
     fn equations<T: Real>(&self, store: &Store, v: &mut [T]) {
         let law = Holocopter {
             gains: HolocopterGains::read(v, V::gains.i()),
-            model: model(store, v),
+            model: tilting_ports::model(store, v, V::airframe.i()),
         };
-        let (x, r) = (vehicle(v), reference(v));
+        let x = tilting_ports::vehicle(v, VEHICLE);
+        let r = tilting_ports::reference(v, REFERENCE, V::attitude_reference.i());
         let out = law.command(&x, &r, &Vector3::zeros());
-        v[V::rotor_commands.i()..][..ROTORS].copy_from_slice(&out.rotor_speeds);
-        v[V::tilt_commands.i()..][..ROTORS].copy_from_slice(&out.tilts);
+        v[V::commands.i()..][..ROTORS].copy_from_slice(&out.rotor_speeds);
+        v[V::commands.i() + ROTORS..][..ROTORS].copy_from_slice(&out.tilts);
         v[V::force_cmd_x.i()..][..3].copy_from_slice(out.force.as_slice());
         v[V::torque_cmd_x.i()..][..3].copy_from_slice(out.torque.as_slice());
         let error = r.position - x.position;
@@ -194,14 +104,14 @@ impl Model for HolocopterController {
 
     fn symmetric_unknowns() -> Vec<Vec<usize>> {
         // one allocation computes every speed and tilt from the same wrench
-        vec![(0..2 * ROTORS).map(|k| V::rotor_commands.i() + k).collect()]
+        vec![(0..2 * ROTORS).map(|k| V::commands.i() + k).collect()]
     }
 
     fn dependency_aliases() -> Vec<(usize, usize)> {
         // the clamp flag is a step function of the allocation (zero slope, so a probe by dual
         // numbers sees no dependency): it depends on all the commands depend on
         (0..2 * ROTORS)
-            .map(|k| (V::allocation_saturated.i(), V::rotor_commands.i() + k))
+            .map(|k| (V::allocation_saturated.i(), V::commands.i() + k))
             .collect()
     }
 
@@ -211,7 +121,7 @@ impl Model for HolocopterController {
         (0..6)
             .map(|k| {
                 let mut s = defaults.clone();
-                s.booleans[V::rotor_1_clockwise.i()] = k % 2 == 0;
+                s.booleans[V::airframe.i() + 11] = k % 2 == 0;
                 let q: Quaternion<f64> =
                     quaternion_from_euler(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.uniform(-1.0, 1.0));
                 for (i, value) in VEHICLE.quaternion_slots().into_iter().zip([q.w, q.i, q.j, q.k]) {
@@ -221,7 +131,7 @@ impl Model for HolocopterController {
                     s.reals[i] = rng.uniform(-0.5, 0.5);
                 }
                 for i in (V::reference.i()..V::reference.i() + tracking_ports::REFERENCE)
-                    .chain(V::ref_yaw_acc.i()..V::pitch_reference.i() + 3)
+                    .chain(V::attitude_reference.i()..V::attitude_reference.i() + tilting_ports::ATTITUDE_REFERENCE)
                 {
                     s.reals[i] += rng.uniform(-0.3, 0.3);
                 }

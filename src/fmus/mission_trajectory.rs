@@ -7,28 +7,10 @@ use crate::model::{Context, DefaultExperiment, Model, ModelError, Real, Store, V
 use crate::planning::{Derivatives, Mission};
 use crate::variable_table;
 
-use super::tracking_ports;
+use super::{tilting_ports, tracking_ports};
 
 /// What every reference output says of its source.
 const NOTE: &str = "; seed 003's mission (7th-degree polynomials: continuous through the jerk), a function of time since the start of the experiment";
-
-fn angle_outputs(name: &'static str, what: &'static str) -> [Variable; 3] {
-    [
-        Variable::output(
-            format!("ref_{name}"),
-            "rad",
-            format!("Reference {what} (ZYX, world ENU to body FLU){NOTE}"),
-        )
-        .display("deg"),
-        Variable::output(format!("ref_{name}_rate"), "rad/s", format!("Rate of ref_{name}")).display("deg/s"),
-        Variable::output(
-            format!("ref_{name}_acc"),
-            "rad/s2",
-            format!("Second derivative of ref_{name}"),
-        )
-        .display("deg/s2"),
-    ]
-}
 
 variable_table! {
     pub enum V {
@@ -37,9 +19,7 @@ variable_table! {
         origin_y = Variable::parameter("origin_y", 0.0, "m", "Offset added to the mission's y (world ENU)").min(-1e6).max(1e6),
         origin_z = Variable::parameter("origin_z", 0.0, "m", "Offset added to the mission's altitude z (world ENU; the mission starts 1 m above it)").min(-1e6).max(1e6),
         reference[tracking_ports::REFERENCE] = tracking_ports::reference_outputs(NOTE),
-        ref_yaw_acc = Variable::output("ref_yaw_acc", "rad/s2", "Second derivative of ref_yaw").display("deg/s2"),
-        roll[3] = angle_outputs("roll", "roll: 0 on the co-planar missions, where the tracking law sets its own"),
-        pitch[3] = angle_outputs("pitch", "pitch: 0 on the co-planar missions, where the tracking law sets its own"),
+        attitude_reference[tilting_ports::ATTITUDE_REFERENCE] = tilting_ports::attitude_reference_outputs(NOTE, "roll: 0 on the co-planar missions, where the tracking law sets its own", "pitch: 0 on the co-planar missions, where the tracking law sets its own"),
         mission_end = Variable::output("mission_end", "s", "Time at which the mission ends, its 10 s of dead time included (the outputs hold after it)"),
         mission_start = Variable::discrete_local("mission_start", "s", "Simulation time at which the mission starts (the start time of the experiment)"),
     }
@@ -125,8 +105,11 @@ impl Model for MissionTrajectory {
         }
         r[reference + 12] = sample.yaw[0];
         r[reference + 13] = sample.yaw[1];
-        r[V::ref_yaw_acc.i()] = sample.yaw[2];
-        let angles: [(usize, &Derivatives); 2] = [(V::roll.i(), &sample.roll), (V::pitch.i(), &sample.pitch)];
+        r[V::attitude_reference.i()] = sample.yaw[2];
+        let angles: [(usize, &Derivatives); 2] = [
+            (V::attitude_reference.i() + 1, &sample.roll),
+            (V::attitude_reference.i() + 4, &sample.pitch),
+        ];
         for (slot, d) in angles {
             r[slot..slot + 3].copy_from_slice(&d[..3]);
         }

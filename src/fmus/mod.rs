@@ -11,12 +11,14 @@ pub mod geometric_tracker;
 pub mod hierarchical_tracker;
 pub mod holocopter_controller;
 pub mod mission_trajectory;
+pub mod nmpc_controller;
 pub mod passivity_tracker;
 pub mod person_following;
 pub mod person_target;
 pub mod ports;
 pub mod proximity_sensors;
 pub mod quadrotor;
+pub mod tilting_ports;
 pub mod tilting_quadrotor;
 pub mod tracker;
 pub mod tracking_ports;
@@ -48,6 +50,7 @@ pub fn registry() -> &'static [ModelInfo] {
             ModelInfo::of::<mission_trajectory::MissionTrajectory>(),
             ModelInfo::of::<tilting_quadrotor::TiltingQuadrotor>(),
             ModelInfo::of::<holocopter_controller::HolocopterController>(),
+            ModelInfo::of::<nmpc_controller::NmpcController>(),
         ]
     })
 }
@@ -127,6 +130,15 @@ pub fn check_speed_range(store: &crate::model::Store, w_min: usize, w_max: usize
         ));
     }
     Ok(())
+}
+
+/// The first sample instant k period after `now` (a sampled model's next ME time event).
+pub fn next_sample(now: f64, period: f64) -> Option<f64> {
+    let mut next = ((now / period).floor() + 1.0) * period;
+    if next <= now {
+        next += period;
+    }
+    next.is_finite().then_some(next)
 }
 
 /// Normalizes the attitude quaternion at `slots` (w, x, y, z), refusing one of norm ~0.

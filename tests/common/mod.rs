@@ -2,6 +2,8 @@
 //! exports), with a logger that collects messages through the instance environment.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, dead_code, unsafe_code)]
 
+pub mod tilting;
+
 use std::ffi::{CStr, CString, c_char, c_void};
 use std::sync::Mutex;
 
@@ -158,6 +160,15 @@ impl Fmu3 {
         let mut value = f64::NAN;
         assert_eq!(
             unsafe { fmi3GetFloat64(self.handle, &vr_of(self.model, name), 1, &mut value, 1) },
+            Status::OK
+        );
+        value
+    }
+
+    pub fn get_integer(&self, name: &str) -> i32 {
+        let mut value = 0i32;
+        assert_eq!(
+            unsafe { fmi3GetInt32(self.handle, &vr_of(self.model, name), 1, &mut value, 1) },
             Status::OK
         );
         value
