@@ -18,7 +18,8 @@ mod plant;
 
 use std::time::Instant;
 
-use common::tilting::{Disturbance, H, fly};
+use common::Disturbance;
+use common::tilting::{H, fly};
 
 fn percentile(sorted: &[f64], q: f64) -> f64 {
     sorted[((sorted.len() - 1) as f64 * q).round() as usize]

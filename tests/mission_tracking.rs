@@ -1,13 +1,14 @@
 //! Seed 003's co-planar missions flown through the FMI 3 C functions in-process:
 //! MissionTrajectory's reference into a tracking-family member, its rotor commands into the
-//! Quadrotor (motor lag, 2 ms exchange), the plant's state back (Co-Simulation), nominal and
-//! under seed 003's d(t) = sin(0.2 t) N on each force component (held over each step).
+//! Quadrotor (motor lag, 2 ms exchange), the plant's state back (Co-Simulation), nominal, under
+//! seed 003's d(t) = sin(0.2 t) N on each force component (held over each step) and under a
+//! constant wrench.
 //! Every member is stable on both missions; the errors are printed for docs/mission-bench.md.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 mod common;
 
-use common::{Fmu3, REFERENCE, VEHICLE_STATE, Value};
+use common::{Disturbance, Fmu3, REFERENCE, VEHICLE_STATE, Value};
 use quadfmu::fmi::types::Status;
 
 const H: f64 = 0.002;
@@ -29,9 +30,15 @@ struct Flight {
     bounds: (f64, f64),
 }
 
-/// Flies `mission` with tracking law `law` and its `gains`, the external force sin(0.2 t) on
-/// every axis when `disturbed`, the wrench estimator on when `estimator`.
-fn fly(mission: &'static str, law: &'static str, disturbed: bool, estimator: bool, gains: &[(&str, f64)]) -> Flight {
+/// Flies `mission` with tracking law `law` and its `gains` under `disturbance`, the wrench
+/// estimator on when `estimator`.
+fn fly(
+    mission: &'static str,
+    law: &'static str,
+    disturbance: Disturbance,
+    estimator: bool,
+    gains: &[(&str, f64)],
+) -> Flight {
     let (plant, tracker, source) = (
         Fmu3::of("Quadrotor", true),
         Fmu3::of(law, true),
@@ -66,10 +73,7 @@ fn fly(mission: &'static str, law: &'static str, disturbed: bool, estimator: boo
             let name = format!("rotor_speed_cmd_{i}");
             assert_eq!(plant.set(&name, tracker.get(&name)), Status::OK);
         }
-        let push = if disturbed { (0.2 * t).sin() } else { 0.0 };
-        for axis in ["x", "y", "z"] {
-            assert_eq!(plant.set(&format!("force_ext_{axis}"), push), Status::OK);
-        }
+        disturbance.apply(&plant, t);
         let e = [
             source.get("ref_x") - plant.get("x"),
             source.get("ref_y") - plant.get("y"),
@@ -125,9 +129,9 @@ fn every_member_flies_the_coplanar_missions_nominal_and_disturbed() {
             "PassivityTracker",
             "CascadeTracker",
         ] {
-            let nominal = fly(mission, law, false, false, &[]);
-            let disturbed = fly(mission, law, true, false, &[]);
-            let estimated = fly(mission, law, true, true, &[]);
+            let nominal = fly(mission, law, Disturbance::None, false, &[]);
+            let disturbed = fly(mission, law, Disturbance::Sine, false, &[]);
+            let estimated = fly(mission, law, Disturbance::Sine, true, &[]);
             println!(
                 "{mission} {law}:\n  nominal   {nominal:?}\n  disturbed {disturbed:?}\n  disturbed, estimator {estimated:?}"
             );
@@ -138,6 +142,32 @@ fn every_member_flies_the_coplanar_missions_nominal_and_disturbed() {
             // the estimator removes at least 3/4 of the error the disturbance adds
             let bar = nominal.rms + 0.25 * (disturbed.rms - nominal.rms);
             assert!(estimated.rms < bar, "{mission} {law}: {estimated:?} vs {disturbed:?}");
+        }
+    }
+}
+
+/// The constant-wrench case (1 N on each force axis, 0.02 N m about each body axis): every
+/// member is stable (the same bars as under d(t); a constant wrench of that size is the peak
+/// of d(t)), and with the wrench estimator the error at the end of the dead time is below
+/// 1 cm: the estimator converges on a constant wrench (10 rad/s poles, 10 s of dead time), so
+/// what is left is the members' nominal error, below 1 mm (the test above).
+#[test]
+fn every_member_flies_the_coplanar_missions_under_a_constant_wrench() {
+    for mission in ["coplanar-square", "coplanar-circle"] {
+        for law in [
+            "HierarchicalTracker",
+            "AsmcTracker",
+            "GeometricTracker",
+            "PassivityTracker",
+            "CascadeTracker",
+        ] {
+            let plain = fly(mission, law, Disturbance::Constant, false, &[]);
+            let estimated = fly(mission, law, Disturbance::Constant, true, &[]);
+            println!("{mission} {law}, constant wrench:\n  {plain:?}\n  estimator {estimated:?}");
+            for f in [&plain, &estimated] {
+                assert!(f.max < 1.0 && f.max_tilt_deg < 35.0, "{mission} {law}: {f:?}");
+            }
+            assert!(estimated.final_error < 0.01, "{mission} {law}: {estimated:?}");
         }
     }
 }
@@ -155,7 +185,12 @@ fn the_seeds_asmc_gains_on_this_plant() {
         ("asmc_k_z", 50.0),
     ];
     for disturbed in [false, true] {
-        let f = fly("coplanar-square", "AsmcTracker", disturbed, false, &seed);
+        let disturbance = if disturbed {
+            Disturbance::Sine
+        } else {
+            Disturbance::None
+        };
+        let f = fly("coplanar-square", "AsmcTracker", disturbance, false, &seed);
         println!("coplanar-square AsmcTracker, the seed's gains, disturbed {disturbed}: {f:?}");
         assert!(f.max > 1.0 && f.max_tilt_deg > 35.0, "{f:?}");
     }
@@ -183,7 +218,7 @@ fn the_boundary_layer_removes_the_chattering_of_the_sign() {
         for phi in [0.0, 0.05] {
             let mut gains = gamma.to_vec();
             gains.extend([("asmc_phi_L", phi), ("asmc_phi_A", phi)]);
-            let f = fly("coplanar-square", "AsmcTracker", true, false, &gains);
+            let f = fly("coplanar-square", "AsmcTracker", Disturbance::Sine, false, &gains);
             println!("coplanar-square AsmcTracker disturbed, {label}, phi {phi}: {f:?}");
             assert!(f.max < 1.0 && f.max_tilt_deg < 35.0, "{label} {phi}: {f:?}");
             runs.push(f);

@@ -4,7 +4,8 @@
 
 mod common;
 
-use common::tilting::{Disturbance, H, fly};
+use common::Disturbance;
+use common::tilting::{H, fly};
 
 /// Issue 19's bars, for either law: the reference's 15 deg of roll and pitch are held while
 /// the position error RMS stays <= 5 cm nominal; the allocation clamps at most 1 % of the steps;

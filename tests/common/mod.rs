@@ -256,3 +256,35 @@ pub fn initializing(
     inst.enter(quadfmu::fmi::sequence::Mode::InitializationMode);
     inst
 }
+
+/// The external wrench on the plant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Disturbance {
+    None,
+    /// Seed 003's d(t) = sin(0.2 t) N on each force component.
+    Sine,
+    /// The constant-wrench case: 1 N on each force component and 0.02 N m about each body axis.
+    Constant,
+}
+
+impl Disturbance {
+    pub const ALL: [Disturbance; 3] = [Disturbance::None, Disturbance::Sine, Disturbance::Constant];
+
+    /// Sets the plant's external force and torque inputs (force_ext_*, torque_ext_*) for time t.
+    pub fn apply(self, plant: &Fmu3, t: f64) {
+        let (push, twist) = self.at(t);
+        for axis in ["x", "y", "z"] {
+            assert_eq!(plant.set(&format!("force_ext_{axis}"), push), Status::OK);
+            assert_eq!(plant.set(&format!("torque_ext_{axis}"), twist), Status::OK);
+        }
+    }
+
+    /// The force per axis [N] and torque per axis [N m] at time t.
+    pub fn at(self, t: f64) -> (f64, f64) {
+        match self {
+            Disturbance::None => (0.0, 0.0),
+            Disturbance::Sine => ((0.2 * t).sin(), 0.0),
+            Disturbance::Constant => (1.0, 0.02),
+        }
+    }
+}

@@ -5,7 +5,7 @@
 //! force component, or under a constant wrench. Shared by tests/tilting_mission.rs and benches/nmpc.rs (which times the
 //! controller's steps through the hook).
 
-use super::{Fmu3, REFERENCE, VEHICLE_STATE, Value};
+use super::{Disturbance, Fmu3, REFERENCE, VEHICLE_STATE, Value};
 use quadfmu::fmi::types::Status;
 
 pub const H: f64 = 0.002;
@@ -18,29 +18,6 @@ pub const ATTITUDE: [&str; 7] = [
     "ref_pitch_rate",
     "ref_pitch_acc",
 ];
-
-/// The external wrench on the plant.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Disturbance {
-    None,
-    /// Seed 003's d(t) = sin(0.2 t) N on each force component.
-    Sine,
-    /// The constant-wrench case: 1 N on each force component and 0.02 N m about each body axis.
-    Constant,
-}
-
-impl Disturbance {
-    pub const ALL: [Disturbance; 3] = [Disturbance::None, Disturbance::Sine, Disturbance::Constant];
-
-    /// The force per axis [N] and torque per axis [N m] at time t.
-    pub fn at(self, t: f64) -> (f64, f64) {
-        match self {
-            Disturbance::None => (0.0, 0.0),
-            Disturbance::Sine => ((0.2 * t).sin(), 0.0),
-            Disturbance::Constant => (1.0, 0.02),
-        }
-    }
-}
 
 /// What a tilting flight saw.
 #[derive(Debug)]
@@ -94,11 +71,7 @@ pub fn fly(
                 assert_eq!(plant.set(&name, law.get(&name)), Status::OK);
             }
         }
-        let (push, twist) = disturbance.at(t);
-        for axis in ["x", "y", "z"] {
-            assert_eq!(plant.set(&format!("force_ext_{axis}"), push), Status::OK);
-            assert_eq!(plant.set(&format!("torque_ext_{axis}"), twist), Status::OK);
-        }
+        disturbance.apply(&plant, t);
         let e = ["x", "y", "z"].map(|a| law.get(&format!("error_{a}")));
         let error = (e[0] * e[0] + e[1] * e[1] + e[2] * e[2]).sqrt();
         sum += error * error;
