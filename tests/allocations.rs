@@ -205,6 +205,17 @@ struct Counts {
 
 /// Warms `inst` up ([`WARM_UP`] steps), then counts the allocations of `counted` steps of `h`.
 fn run(inst: &mut Instance, h: f64, counted: usize, importer: &mut dyn Importer) -> Counts {
+    run_after(inst, h, counted, importer, &mut |_| {})
+}
+
+/// [`run`], calling `warmed` on the instance between the warm-up and the counted steps.
+fn run_after(
+    inst: &mut Instance,
+    h: f64,
+    counted: usize,
+    importer: &mut dyn Importer,
+    warmed: &mut dyn FnMut(&Instance),
+) -> Counts {
     let mut reads = Reads::of(inst.info);
     let mut t = inst.store.time();
     let mut step = |inst: &mut Instance, k: usize, counts: &mut Counts| {
@@ -219,6 +230,7 @@ fn run(inst: &mut Instance, h: f64, counted: usize, importer: &mut dyn Importer)
     for k in 0..WARM_UP {
         step(inst, k, &mut warm);
     }
+    warmed(inst);
     let mut counts = Counts::default();
     for k in WARM_UP..WARM_UP + counted {
         step(inst, k, &mut counts);
@@ -236,12 +248,14 @@ fn no_fmu_allocates_in_a_step_or_a_read_with_its_default_parameters() {
             let mut inst = instance(info, version, &[]);
             let h = info.default_experiment.step_size;
             let solves = info.variables.iter().position(|v| v.name == "nmpc_solves");
-            let before = solves.map(|i| inst.store.integers[i]);
-            let counts = run(&mut inst, h, COUNTED, &mut Held);
+            let mut before = None;
+            let counts = run_after(&mut inst, h, COUNTED, &mut Held, &mut |inst| {
+                before = solves.map(|i| inst.store.integers[i]);
+            });
             // NmpcController: optimization_engine's PANOC allocates one workspace per solve
             // (its Lipschitz estimate at start-up, DECISIONS f64, freed before the solve
-            // returns), so at most one per solve of the run (warm-up included); nothing else.
-            // Every other FMU: nothing.
+            // returns), so at most one per solve of the counted steps; nothing else. Every
+            // other FMU: nothing.
             let allowed = match (solves, before) {
                 (Some(i), Some(before)) => (inst.store.integers[i] - before) as usize,
                 _ => 0,

@@ -45,7 +45,25 @@ fn the_holocopter_law_holds_the_tilted_attitude_while_it_tracks_the_missions() {
     check("HolocopterController");
 }
 
+/// The NMPC against the holocopter law, the seed's comparison: under either disturbance the
+/// NMPC re-plans from the disturbed state at every sample and its RMS error is at most half the
+/// holocopter law's (seed 003: "the NMPC demonstrates greater robustness to the same
+/// disturbance"); nominally it stays within 2 mm RMS, the seed's NMPC order (1e-3 m).
 #[test]
 fn the_nmpc_holds_the_tilted_attitude_while_it_tracks_the_missions() {
     check("NmpcController");
+    for mission in ["tilting-square", "tilting-circle"] {
+        let nominal = fly("NmpcController", mission, Disturbance::None, &mut |law, t| {
+            law.step(t, H)
+        });
+        assert!(nominal.rms <= 0.002, "{mission}: {nominal:?}");
+        for disturbance in [Disturbance::Sine, Disturbance::Constant] {
+            let [nmpc, holocopter] = ["NmpcController", "HolocopterController"]
+                .map(|law| fly(law, mission, disturbance, &mut |law, t| law.step(t, H)));
+            assert!(
+                nmpc.rms <= 0.5 * holocopter.rms,
+                "{mission} {disturbance:?}: NMPC {nmpc:?} holocopter {holocopter:?}"
+            );
+        }
+    }
 }

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="NmpcController" guid="{cbe483de-f432-7047-f151-95608fed79e6}" description="Seed 003&apos;s NMPC for the TiltingQuadrotor: the virtual wrench over a 20-stage horizon of the seed&apos;s rigid-body model minimizes the tracking errors (e_R, e_omega as in the tilting law) and the wrench, with the rotor bounds through the pseudo-inverse allocation; PANOC, warm-started; the holocopter law as fallback" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="NmpcController" guid="{6e79fae4-68a0-d674-650f-8856c3125059}" description="Seed 003&apos;s NMPC for the TiltingQuadrotor: the virtual wrench over a 20-stage horizon of the seed&apos;s rigid-body model minimizes the tracking errors (e_R, e_omega as in the tilting law) and the wrench, with the rotor bounds through the pseudo-inverse allocation; PANOC, warm-started; the holocopter law as fallback" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="NmpcController" completedIntegratorStepNotNeeded="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="NmpcController" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -205,7 +205,7 @@
       <Real unit="1" min="0.0" max="1000000000000.0" start="10000.0"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="nmpc_tolerance" valueReference="29" description="PANOC&apos;s tolerance on the fixed-point residual (the decision is the wrench over m g for the force and over J_max / s2 for the torque)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="nmpc_tolerance" valueReference="29" description="PANOC&apos;s tolerance on its fixed-point residual |u - T(u)| (u: the wrench over m g for the force, over J_max x 1 rad/s2 for the torque; T: its projected gradient step of length 0.95 / L, L its Lipschitz estimate of the gradient, which the penalty raises)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="1e-12" max="1.0" start="0.0001"/>
     </ScalarVariable>
     <!-- index 31 -->
@@ -481,483 +481,487 @@
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="nmpc_plan_1_fx" valueReference="98" description="The plan of the last solve: stage 1 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="nmpc_initial" valueReference="98" description="The last solve was the one when initialization ended: the start time&apos;s sample solves again with the inputs then" causality="local" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="nmpc_plan_1_fy" valueReference="99" description="The plan of the last solve: stage 1 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_1_fx" valueReference="99" description="The plan of the last solve: stage 1 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="nmpc_plan_1_fz" valueReference="100" description="The plan of the last solve: stage 1 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_1_fy" valueReference="100" description="The plan of the last solve: stage 1 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="nmpc_plan_1_tx" valueReference="101" description="The plan of the last solve: stage 1 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="nmpc_plan_1_fz" valueReference="101" description="The plan of the last solve: stage 1 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="nmpc_plan_1_ty" valueReference="102" description="The plan of the last solve: stage 1 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_1_tx" valueReference="102" description="The plan of the last solve: stage 1 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="nmpc_plan_1_tz" valueReference="103" description="The plan of the last solve: stage 1 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_1_ty" valueReference="103" description="The plan of the last solve: stage 1 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="nmpc_plan_2_fx" valueReference="104" description="The plan of the last solve: stage 2 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="nmpc_plan_1_tz" valueReference="104" description="The plan of the last solve: stage 1 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="nmpc_plan_2_fy" valueReference="105" description="The plan of the last solve: stage 2 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_2_fx" valueReference="105" description="The plan of the last solve: stage 2 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="nmpc_plan_2_fz" valueReference="106" description="The plan of the last solve: stage 2 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_2_fy" valueReference="106" description="The plan of the last solve: stage 2 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="nmpc_plan_2_tx" valueReference="107" description="The plan of the last solve: stage 2 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="nmpc_plan_2_fz" valueReference="107" description="The plan of the last solve: stage 2 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="nmpc_plan_2_ty" valueReference="108" description="The plan of the last solve: stage 2 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_2_tx" valueReference="108" description="The plan of the last solve: stage 2 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="nmpc_plan_2_tz" valueReference="109" description="The plan of the last solve: stage 2 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_2_ty" valueReference="109" description="The plan of the last solve: stage 2 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="nmpc_plan_3_fx" valueReference="110" description="The plan of the last solve: stage 3 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="nmpc_plan_2_tz" valueReference="110" description="The plan of the last solve: stage 2 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 112 -->
-    <ScalarVariable name="nmpc_plan_3_fy" valueReference="111" description="The plan of the last solve: stage 3 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_3_fx" valueReference="111" description="The plan of the last solve: stage 3 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="nmpc_plan_3_fz" valueReference="112" description="The plan of the last solve: stage 3 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_3_fy" valueReference="112" description="The plan of the last solve: stage 3 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="nmpc_plan_3_tx" valueReference="113" description="The plan of the last solve: stage 3 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="nmpc_plan_3_fz" valueReference="113" description="The plan of the last solve: stage 3 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="nmpc_plan_3_ty" valueReference="114" description="The plan of the last solve: stage 3 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_3_tx" valueReference="114" description="The plan of the last solve: stage 3 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="nmpc_plan_3_tz" valueReference="115" description="The plan of the last solve: stage 3 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_3_ty" valueReference="115" description="The plan of the last solve: stage 3 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="nmpc_plan_4_fx" valueReference="116" description="The plan of the last solve: stage 4 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="nmpc_plan_3_tz" valueReference="116" description="The plan of the last solve: stage 3 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="nmpc_plan_4_fy" valueReference="117" description="The plan of the last solve: stage 4 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_4_fx" valueReference="117" description="The plan of the last solve: stage 4 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="nmpc_plan_4_fz" valueReference="118" description="The plan of the last solve: stage 4 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_4_fy" valueReference="118" description="The plan of the last solve: stage 4 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="nmpc_plan_4_tx" valueReference="119" description="The plan of the last solve: stage 4 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="nmpc_plan_4_fz" valueReference="119" description="The plan of the last solve: stage 4 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="nmpc_plan_4_ty" valueReference="120" description="The plan of the last solve: stage 4 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_4_tx" valueReference="120" description="The plan of the last solve: stage 4 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="nmpc_plan_4_tz" valueReference="121" description="The plan of the last solve: stage 4 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_4_ty" valueReference="121" description="The plan of the last solve: stage 4 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 123 -->
-    <ScalarVariable name="nmpc_plan_5_fx" valueReference="122" description="The plan of the last solve: stage 5 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="nmpc_plan_4_tz" valueReference="122" description="The plan of the last solve: stage 4 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 124 -->
-    <ScalarVariable name="nmpc_plan_5_fy" valueReference="123" description="The plan of the last solve: stage 5 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_5_fx" valueReference="123" description="The plan of the last solve: stage 5 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 125 -->
-    <ScalarVariable name="nmpc_plan_5_fz" valueReference="124" description="The plan of the last solve: stage 5 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_5_fy" valueReference="124" description="The plan of the last solve: stage 5 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 126 -->
-    <ScalarVariable name="nmpc_plan_5_tx" valueReference="125" description="The plan of the last solve: stage 5 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="nmpc_plan_5_fz" valueReference="125" description="The plan of the last solve: stage 5 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 127 -->
-    <ScalarVariable name="nmpc_plan_5_ty" valueReference="126" description="The plan of the last solve: stage 5 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_5_tx" valueReference="126" description="The plan of the last solve: stage 5 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 128 -->
-    <ScalarVariable name="nmpc_plan_5_tz" valueReference="127" description="The plan of the last solve: stage 5 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_5_ty" valueReference="127" description="The plan of the last solve: stage 5 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 129 -->
-    <ScalarVariable name="nmpc_plan_6_fx" valueReference="128" description="The plan of the last solve: stage 6 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="nmpc_plan_5_tz" valueReference="128" description="The plan of the last solve: stage 5 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 130 -->
-    <ScalarVariable name="nmpc_plan_6_fy" valueReference="129" description="The plan of the last solve: stage 6 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_6_fx" valueReference="129" description="The plan of the last solve: stage 6 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 131 -->
-    <ScalarVariable name="nmpc_plan_6_fz" valueReference="130" description="The plan of the last solve: stage 6 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_6_fy" valueReference="130" description="The plan of the last solve: stage 6 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 132 -->
-    <ScalarVariable name="nmpc_plan_6_tx" valueReference="131" description="The plan of the last solve: stage 6 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="nmpc_plan_6_fz" valueReference="131" description="The plan of the last solve: stage 6 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 133 -->
-    <ScalarVariable name="nmpc_plan_6_ty" valueReference="132" description="The plan of the last solve: stage 6 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_6_tx" valueReference="132" description="The plan of the last solve: stage 6 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 134 -->
-    <ScalarVariable name="nmpc_plan_6_tz" valueReference="133" description="The plan of the last solve: stage 6 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_6_ty" valueReference="133" description="The plan of the last solve: stage 6 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 135 -->
-    <ScalarVariable name="nmpc_plan_7_fx" valueReference="134" description="The plan of the last solve: stage 7 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="nmpc_plan_6_tz" valueReference="134" description="The plan of the last solve: stage 6 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 136 -->
-    <ScalarVariable name="nmpc_plan_7_fy" valueReference="135" description="The plan of the last solve: stage 7 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_7_fx" valueReference="135" description="The plan of the last solve: stage 7 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 137 -->
-    <ScalarVariable name="nmpc_plan_7_fz" valueReference="136" description="The plan of the last solve: stage 7 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_7_fy" valueReference="136" description="The plan of the last solve: stage 7 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 138 -->
-    <ScalarVariable name="nmpc_plan_7_tx" valueReference="137" description="The plan of the last solve: stage 7 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="nmpc_plan_7_fz" valueReference="137" description="The plan of the last solve: stage 7 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 139 -->
-    <ScalarVariable name="nmpc_plan_7_ty" valueReference="138" description="The plan of the last solve: stage 7 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_7_tx" valueReference="138" description="The plan of the last solve: stage 7 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 140 -->
-    <ScalarVariable name="nmpc_plan_7_tz" valueReference="139" description="The plan of the last solve: stage 7 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_7_ty" valueReference="139" description="The plan of the last solve: stage 7 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 141 -->
-    <ScalarVariable name="nmpc_plan_8_fx" valueReference="140" description="The plan of the last solve: stage 8 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="nmpc_plan_7_tz" valueReference="140" description="The plan of the last solve: stage 7 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 142 -->
-    <ScalarVariable name="nmpc_plan_8_fy" valueReference="141" description="The plan of the last solve: stage 8 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_8_fx" valueReference="141" description="The plan of the last solve: stage 8 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 143 -->
-    <ScalarVariable name="nmpc_plan_8_fz" valueReference="142" description="The plan of the last solve: stage 8 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_8_fy" valueReference="142" description="The plan of the last solve: stage 8 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 144 -->
-    <ScalarVariable name="nmpc_plan_8_tx" valueReference="143" description="The plan of the last solve: stage 8 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="nmpc_plan_8_fz" valueReference="143" description="The plan of the last solve: stage 8 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 145 -->
-    <ScalarVariable name="nmpc_plan_8_ty" valueReference="144" description="The plan of the last solve: stage 8 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_8_tx" valueReference="144" description="The plan of the last solve: stage 8 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 146 -->
-    <ScalarVariable name="nmpc_plan_8_tz" valueReference="145" description="The plan of the last solve: stage 8 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_8_ty" valueReference="145" description="The plan of the last solve: stage 8 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 147 -->
-    <ScalarVariable name="nmpc_plan_9_fx" valueReference="146" description="The plan of the last solve: stage 9 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="nmpc_plan_8_tz" valueReference="146" description="The plan of the last solve: stage 8 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 148 -->
-    <ScalarVariable name="nmpc_plan_9_fy" valueReference="147" description="The plan of the last solve: stage 9 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_9_fx" valueReference="147" description="The plan of the last solve: stage 9 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 149 -->
-    <ScalarVariable name="nmpc_plan_9_fz" valueReference="148" description="The plan of the last solve: stage 9 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_9_fy" valueReference="148" description="The plan of the last solve: stage 9 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 150 -->
-    <ScalarVariable name="nmpc_plan_9_tx" valueReference="149" description="The plan of the last solve: stage 9 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="nmpc_plan_9_fz" valueReference="149" description="The plan of the last solve: stage 9 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 151 -->
-    <ScalarVariable name="nmpc_plan_9_ty" valueReference="150" description="The plan of the last solve: stage 9 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_9_tx" valueReference="150" description="The plan of the last solve: stage 9 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 152 -->
-    <ScalarVariable name="nmpc_plan_9_tz" valueReference="151" description="The plan of the last solve: stage 9 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_9_ty" valueReference="151" description="The plan of the last solve: stage 9 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 153 -->
-    <ScalarVariable name="nmpc_plan_10_fx" valueReference="152" description="The plan of the last solve: stage 10 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="nmpc_plan_9_tz" valueReference="152" description="The plan of the last solve: stage 9 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 154 -->
-    <ScalarVariable name="nmpc_plan_10_fy" valueReference="153" description="The plan of the last solve: stage 10 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_10_fx" valueReference="153" description="The plan of the last solve: stage 10 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 155 -->
-    <ScalarVariable name="nmpc_plan_10_fz" valueReference="154" description="The plan of the last solve: stage 10 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_10_fy" valueReference="154" description="The plan of the last solve: stage 10 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 156 -->
-    <ScalarVariable name="nmpc_plan_10_tx" valueReference="155" description="The plan of the last solve: stage 10 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="nmpc_plan_10_fz" valueReference="155" description="The plan of the last solve: stage 10 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 157 -->
-    <ScalarVariable name="nmpc_plan_10_ty" valueReference="156" description="The plan of the last solve: stage 10 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_10_tx" valueReference="156" description="The plan of the last solve: stage 10 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 158 -->
-    <ScalarVariable name="nmpc_plan_10_tz" valueReference="157" description="The plan of the last solve: stage 10 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_10_ty" valueReference="157" description="The plan of the last solve: stage 10 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 159 -->
-    <ScalarVariable name="nmpc_plan_11_fx" valueReference="158" description="The plan of the last solve: stage 11 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="nmpc_plan_10_tz" valueReference="158" description="The plan of the last solve: stage 10 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 160 -->
-    <ScalarVariable name="nmpc_plan_11_fy" valueReference="159" description="The plan of the last solve: stage 11 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_11_fx" valueReference="159" description="The plan of the last solve: stage 11 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 161 -->
-    <ScalarVariable name="nmpc_plan_11_fz" valueReference="160" description="The plan of the last solve: stage 11 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_11_fy" valueReference="160" description="The plan of the last solve: stage 11 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 162 -->
-    <ScalarVariable name="nmpc_plan_11_tx" valueReference="161" description="The plan of the last solve: stage 11 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="nmpc_plan_11_fz" valueReference="161" description="The plan of the last solve: stage 11 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 163 -->
-    <ScalarVariable name="nmpc_plan_11_ty" valueReference="162" description="The plan of the last solve: stage 11 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_11_tx" valueReference="162" description="The plan of the last solve: stage 11 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 164 -->
-    <ScalarVariable name="nmpc_plan_11_tz" valueReference="163" description="The plan of the last solve: stage 11 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_11_ty" valueReference="163" description="The plan of the last solve: stage 11 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 165 -->
-    <ScalarVariable name="nmpc_plan_12_fx" valueReference="164" description="The plan of the last solve: stage 12 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="nmpc_plan_11_tz" valueReference="164" description="The plan of the last solve: stage 11 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 166 -->
-    <ScalarVariable name="nmpc_plan_12_fy" valueReference="165" description="The plan of the last solve: stage 12 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_12_fx" valueReference="165" description="The plan of the last solve: stage 12 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 167 -->
-    <ScalarVariable name="nmpc_plan_12_fz" valueReference="166" description="The plan of the last solve: stage 12 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_12_fy" valueReference="166" description="The plan of the last solve: stage 12 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 168 -->
-    <ScalarVariable name="nmpc_plan_12_tx" valueReference="167" description="The plan of the last solve: stage 12 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="nmpc_plan_12_fz" valueReference="167" description="The plan of the last solve: stage 12 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 169 -->
-    <ScalarVariable name="nmpc_plan_12_ty" valueReference="168" description="The plan of the last solve: stage 12 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_12_tx" valueReference="168" description="The plan of the last solve: stage 12 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 170 -->
-    <ScalarVariable name="nmpc_plan_12_tz" valueReference="169" description="The plan of the last solve: stage 12 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_12_ty" valueReference="169" description="The plan of the last solve: stage 12 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 171 -->
-    <ScalarVariable name="nmpc_plan_13_fx" valueReference="170" description="The plan of the last solve: stage 13 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="nmpc_plan_12_tz" valueReference="170" description="The plan of the last solve: stage 12 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 172 -->
-    <ScalarVariable name="nmpc_plan_13_fy" valueReference="171" description="The plan of the last solve: stage 13 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_13_fx" valueReference="171" description="The plan of the last solve: stage 13 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 173 -->
-    <ScalarVariable name="nmpc_plan_13_fz" valueReference="172" description="The plan of the last solve: stage 13 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_13_fy" valueReference="172" description="The plan of the last solve: stage 13 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 174 -->
-    <ScalarVariable name="nmpc_plan_13_tx" valueReference="173" description="The plan of the last solve: stage 13 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="nmpc_plan_13_fz" valueReference="173" description="The plan of the last solve: stage 13 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 175 -->
-    <ScalarVariable name="nmpc_plan_13_ty" valueReference="174" description="The plan of the last solve: stage 13 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_13_tx" valueReference="174" description="The plan of the last solve: stage 13 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 176 -->
-    <ScalarVariable name="nmpc_plan_13_tz" valueReference="175" description="The plan of the last solve: stage 13 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_13_ty" valueReference="175" description="The plan of the last solve: stage 13 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 177 -->
-    <ScalarVariable name="nmpc_plan_14_fx" valueReference="176" description="The plan of the last solve: stage 14 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="nmpc_plan_13_tz" valueReference="176" description="The plan of the last solve: stage 13 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 178 -->
-    <ScalarVariable name="nmpc_plan_14_fy" valueReference="177" description="The plan of the last solve: stage 14 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_14_fx" valueReference="177" description="The plan of the last solve: stage 14 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 179 -->
-    <ScalarVariable name="nmpc_plan_14_fz" valueReference="178" description="The plan of the last solve: stage 14 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_14_fy" valueReference="178" description="The plan of the last solve: stage 14 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 180 -->
-    <ScalarVariable name="nmpc_plan_14_tx" valueReference="179" description="The plan of the last solve: stage 14 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="nmpc_plan_14_fz" valueReference="179" description="The plan of the last solve: stage 14 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 181 -->
-    <ScalarVariable name="nmpc_plan_14_ty" valueReference="180" description="The plan of the last solve: stage 14 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_14_tx" valueReference="180" description="The plan of the last solve: stage 14 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 182 -->
-    <ScalarVariable name="nmpc_plan_14_tz" valueReference="181" description="The plan of the last solve: stage 14 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_14_ty" valueReference="181" description="The plan of the last solve: stage 14 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 183 -->
-    <ScalarVariable name="nmpc_plan_15_fx" valueReference="182" description="The plan of the last solve: stage 15 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="nmpc_plan_14_tz" valueReference="182" description="The plan of the last solve: stage 14 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 184 -->
-    <ScalarVariable name="nmpc_plan_15_fy" valueReference="183" description="The plan of the last solve: stage 15 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_15_fx" valueReference="183" description="The plan of the last solve: stage 15 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 185 -->
-    <ScalarVariable name="nmpc_plan_15_fz" valueReference="184" description="The plan of the last solve: stage 15 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_15_fy" valueReference="184" description="The plan of the last solve: stage 15 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 186 -->
-    <ScalarVariable name="nmpc_plan_15_tx" valueReference="185" description="The plan of the last solve: stage 15 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="nmpc_plan_15_fz" valueReference="185" description="The plan of the last solve: stage 15 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 187 -->
-    <ScalarVariable name="nmpc_plan_15_ty" valueReference="186" description="The plan of the last solve: stage 15 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_15_tx" valueReference="186" description="The plan of the last solve: stage 15 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 188 -->
-    <ScalarVariable name="nmpc_plan_15_tz" valueReference="187" description="The plan of the last solve: stage 15 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_15_ty" valueReference="187" description="The plan of the last solve: stage 15 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 189 -->
-    <ScalarVariable name="nmpc_plan_16_fx" valueReference="188" description="The plan of the last solve: stage 16 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="nmpc_plan_15_tz" valueReference="188" description="The plan of the last solve: stage 15 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 190 -->
-    <ScalarVariable name="nmpc_plan_16_fy" valueReference="189" description="The plan of the last solve: stage 16 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_16_fx" valueReference="189" description="The plan of the last solve: stage 16 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 191 -->
-    <ScalarVariable name="nmpc_plan_16_fz" valueReference="190" description="The plan of the last solve: stage 16 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_16_fy" valueReference="190" description="The plan of the last solve: stage 16 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 192 -->
-    <ScalarVariable name="nmpc_plan_16_tx" valueReference="191" description="The plan of the last solve: stage 16 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="nmpc_plan_16_fz" valueReference="191" description="The plan of the last solve: stage 16 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 193 -->
-    <ScalarVariable name="nmpc_plan_16_ty" valueReference="192" description="The plan of the last solve: stage 16 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_16_tx" valueReference="192" description="The plan of the last solve: stage 16 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 194 -->
-    <ScalarVariable name="nmpc_plan_16_tz" valueReference="193" description="The plan of the last solve: stage 16 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_16_ty" valueReference="193" description="The plan of the last solve: stage 16 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 195 -->
-    <ScalarVariable name="nmpc_plan_17_fx" valueReference="194" description="The plan of the last solve: stage 17 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="nmpc_plan_16_tz" valueReference="194" description="The plan of the last solve: stage 16 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 196 -->
-    <ScalarVariable name="nmpc_plan_17_fy" valueReference="195" description="The plan of the last solve: stage 17 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_17_fx" valueReference="195" description="The plan of the last solve: stage 17 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 197 -->
-    <ScalarVariable name="nmpc_plan_17_fz" valueReference="196" description="The plan of the last solve: stage 17 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_17_fy" valueReference="196" description="The plan of the last solve: stage 17 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 198 -->
-    <ScalarVariable name="nmpc_plan_17_tx" valueReference="197" description="The plan of the last solve: stage 17 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="nmpc_plan_17_fz" valueReference="197" description="The plan of the last solve: stage 17 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 199 -->
-    <ScalarVariable name="nmpc_plan_17_ty" valueReference="198" description="The plan of the last solve: stage 17 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_17_tx" valueReference="198" description="The plan of the last solve: stage 17 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 200 -->
-    <ScalarVariable name="nmpc_plan_17_tz" valueReference="199" description="The plan of the last solve: stage 17 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_17_ty" valueReference="199" description="The plan of the last solve: stage 17 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 201 -->
-    <ScalarVariable name="nmpc_plan_18_fx" valueReference="200" description="The plan of the last solve: stage 18 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="nmpc_plan_17_tz" valueReference="200" description="The plan of the last solve: stage 17 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 202 -->
-    <ScalarVariable name="nmpc_plan_18_fy" valueReference="201" description="The plan of the last solve: stage 18 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_18_fx" valueReference="201" description="The plan of the last solve: stage 18 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 203 -->
-    <ScalarVariable name="nmpc_plan_18_fz" valueReference="202" description="The plan of the last solve: stage 18 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_18_fy" valueReference="202" description="The plan of the last solve: stage 18 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 204 -->
-    <ScalarVariable name="nmpc_plan_18_tx" valueReference="203" description="The plan of the last solve: stage 18 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="nmpc_plan_18_fz" valueReference="203" description="The plan of the last solve: stage 18 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 205 -->
-    <ScalarVariable name="nmpc_plan_18_ty" valueReference="204" description="The plan of the last solve: stage 18 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_18_tx" valueReference="204" description="The plan of the last solve: stage 18 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 206 -->
-    <ScalarVariable name="nmpc_plan_18_tz" valueReference="205" description="The plan of the last solve: stage 18 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_18_ty" valueReference="205" description="The plan of the last solve: stage 18 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 207 -->
-    <ScalarVariable name="nmpc_plan_19_fx" valueReference="206" description="The plan of the last solve: stage 19 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="nmpc_plan_18_tz" valueReference="206" description="The plan of the last solve: stage 18 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 208 -->
-    <ScalarVariable name="nmpc_plan_19_fy" valueReference="207" description="The plan of the last solve: stage 19 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_19_fx" valueReference="207" description="The plan of the last solve: stage 19 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 209 -->
-    <ScalarVariable name="nmpc_plan_19_fz" valueReference="208" description="The plan of the last solve: stage 19 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_19_fy" valueReference="208" description="The plan of the last solve: stage 19 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 210 -->
-    <ScalarVariable name="nmpc_plan_19_tx" valueReference="209" description="The plan of the last solve: stage 19 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="nmpc_plan_19_fz" valueReference="209" description="The plan of the last solve: stage 19 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 211 -->
-    <ScalarVariable name="nmpc_plan_19_ty" valueReference="210" description="The plan of the last solve: stage 19 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_19_tx" valueReference="210" description="The plan of the last solve: stage 19 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 212 -->
-    <ScalarVariable name="nmpc_plan_19_tz" valueReference="211" description="The plan of the last solve: stage 19 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_19_ty" valueReference="211" description="The plan of the last solve: stage 19 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 213 -->
-    <ScalarVariable name="nmpc_plan_20_fx" valueReference="212" description="The plan of the last solve: stage 20 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="nmpc_plan_19_tz" valueReference="212" description="The plan of the last solve: stage 19 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 214 -->
-    <ScalarVariable name="nmpc_plan_20_fy" valueReference="213" description="The plan of the last solve: stage 20 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_20_fx" valueReference="213" description="The plan of the last solve: stage 20 of 20&apos;s virtual wrench, body fx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 215 -->
-    <ScalarVariable name="nmpc_plan_20_fz" valueReference="214" description="The plan of the last solve: stage 20 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_20_fy" valueReference="214" description="The plan of the last solve: stage 20 of 20&apos;s virtual wrench, body fy (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 216 -->
-    <ScalarVariable name="nmpc_plan_20_tx" valueReference="215" description="The plan of the last solve: stage 20 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="nmpc_plan_20_fz" valueReference="215" description="The plan of the last solve: stage 20 of 20&apos;s virtual wrench, body fz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 217 -->
-    <ScalarVariable name="nmpc_plan_20_ty" valueReference="216" description="The plan of the last solve: stage 20 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_20_tx" valueReference="216" description="The plan of the last solve: stage 20 of 20&apos;s virtual wrench, body tx (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 218 -->
-    <ScalarVariable name="nmpc_plan_20_tz" valueReference="217" description="The plan of the last solve: stage 20 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="nmpc_plan_20_ty" valueReference="217" description="The plan of the last solve: stage 20 of 20&apos;s virtual wrench, body ty (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 219 -->
+    <ScalarVariable name="nmpc_plan_20_tz" valueReference="218" description="The plan of the last solve: stage 20 of 20&apos;s virtual wrench, body tz (stage 1 is flown until the next sample; the next solve starts from the plan shifted by the stages elapsed)" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
   </ModelVariables>

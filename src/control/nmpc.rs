@@ -50,7 +50,7 @@ crate::parameter_set! {
         nmpc_r_tau = Variable::parameter("nmpc_r_tau", 20.0, "1/(N.m)2", "Input weight r_tau on |tau - tau_d|^2").min(1e-9).max(1e8),
         nmpc_terminal = Variable::parameter("nmpc_terminal", 10.0, "1", "Terminal multiplier w_N of the last stage's state weights (1: the seed's Phi = 0)").min(1.0).max(1e6),
         nmpc_penalty = Variable::parameter("nmpc_penalty", 1e4, "1", "Penalty rho on the squared excess of the allocation bounds (rotor force over k_f w_max^2 as a fraction of it, and so on)").min(0.0).max(1e12),
-        nmpc_tolerance = Variable::parameter("nmpc_tolerance", 1e-4, "1", "PANOC's tolerance on the fixed-point residual (the decision is the wrench over m g for the force and over J_max / s2 for the torque)").min(1e-12).max(1.0),
+        nmpc_tolerance = Variable::parameter("nmpc_tolerance", 1e-4, "1", "PANOC's tolerance on its fixed-point residual |u - T(u)| (u: the wrench over m g for the force, over J_max x 1 rad/s2 for the torque; T: its projected gradient step of length 0.95 / L, L its Lipschitz estimate of the gradient, which the penalty raises)").min(1e-12).max(1.0),
         nmpc_max_iterations = Variable::parameter("nmpc_max_iterations", 200.0, "1", "PANOC's iteration budget per solve: a solve that has not converged within it falls back to the holocopter law (Warning)").min(1.0).max(1000.0),
     }
 }
@@ -121,8 +121,9 @@ pub struct PresentReference {
 pub type Horizon = [StageReference; STAGES + 1];
 
 /// The reference over the horizon: the Taylor expansion of the present one (position to the
-/// jerk, the angles to their accelerations), with the wrench each stage needs (f_d = R_d^T m
-/// (a_d + g e3), tau_d = J omega_dot_d + omega_d x J omega_d).
+/// jerk, the angles to their accelerations), with the wrench each stage needs in the prediction
+/// model (f_d = R_d^T m (a_d + g e3) + A_T R_d^T v_d, tau_d = J omega_dot_d + omega_d x J omega_d
+/// + A_R omega_d).
 pub fn horizon(p: &Prediction, r: &PresentReference) -> Horizon {
     std::array::from_fn(|k| {
         let s = k as f64 * p.stage;
@@ -140,7 +141,8 @@ pub fn horizon(p: &Prediction, r: &PresentReference) -> Horizon {
             velocity,
             rotation,
             world_rates: rotation * omega,
-            force: rotation.transpose() * ((acceleration + Vector3::z() * p.gravity) * p.mass),
+            force: rotation.transpose() * ((acceleration + Vector3::z() * p.gravity) * p.mass)
+                + p.drag.component_mul(&(rotation.transpose() * velocity)),
             torque: p.inertia.component_mul(&omega_dot)
                 + omega.cross(&j_omega)
                 + p.rotational_drag.component_mul(&omega),
@@ -468,7 +470,7 @@ mod tests {
             stage: 0.02,
             allocation,
             force_max: 5.84e-6 * 1100.0 * 1100.0,
-            force_min: 0.0,
+            force_min: 0.5,
             tan_tilt: 1.0,
         }
     }
@@ -511,20 +513,29 @@ mod tests {
         };
         let mut rng = crate::math::rng::SplitMix64::new(7);
         let mut z = to_decision(&p, &reference_plan(&reference));
-        for (i, v) in z.iter_mut().enumerate() {
-            *v += rng.uniform(-0.3, 0.3) + if i == 2 { 1.5 } else { 0.0 };
+        for v in z.iter_mut() {
+            *v += rng.uniform(-0.3, 0.3);
+        }
+        // stage 0 asks for more than the rotors give, stage 1 for a tilt beyond tilt_max,
+        // stage 2 for less upward force than w_min gives: each branch of the penalty acts
+        z[2] += 1.5;
+        z[INPUTS] += 1.2;
+        z[2 * INPUTS + 2] = 0.02;
+        for k in 0..3 {
+            let (f, t) = wrench(&p, &z, k);
+            assert!(bound_excess(&p, &f, &t).0 > 0.0, "stage {k}: {f} {t}");
         }
         let mut g = [0.0; DECISIONS];
         problem.gradient(&z, &mut g);
-        let (f, t) = wrench(&p, &z, 0);
-        assert!(bound_excess(&p, &f, &t).0 > 0.0);
+        // central differences of 1e-6 on a cost of order 1e4: rounding 1e-16 x 1e4 / 1e-6 =
+        // 1e-6, the curvature's error smaller; 1e-8 of the largest entry (~1e5) is 1e-3
         let scale = g.iter().fold(0.0f64, |a, b| a.max(b.abs()));
         for i in 0..DECISIONS {
             let (mut up, mut down) = (z, z);
             up[i] += 1e-6;
             down[i] -= 1e-6;
             let fd = (problem.cost(&up) - problem.cost(&down)) / 2e-6;
-            assert!((fd - g[i]).abs() <= 1e-5 * scale, "{i}: {fd} vs {}", g[i]);
+            assert!((fd - g[i]).abs() <= 1e-8 * scale, "{i}: {fd} vs {}", g[i]);
         }
     }
 
@@ -583,13 +594,12 @@ mod tests {
                 ..present(Vector3::zeros())
             },
         );
-        let mut x0 = State {
+        let x0 = State {
             position: Vector3::new(0.0, 0.0, 1.8),
             velocity: Vector3::new(0.3, -0.2, 0.1),
             rotation: rotation_matrix(&quaternion_from_euler(0.2, 0.0, 0.0)),
-            rates: Vector3::new(0.1, -0.2, 0.05),
+            rates: Vector3::zeros(),
         };
-        x0.rates = Vector3::zeros();
         let problem = HorizonProblem {
             model: &p,
             weights: &w,

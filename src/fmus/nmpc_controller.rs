@@ -2,10 +2,13 @@
 //! TiltingQuadrotor, with the holocopter law as its fallback; the same ports as
 //! HolocopterController.
 //!
-//! Time: the NMPC solves at every sample instant k sample_period (CS: at the samples within
-//! each doStep, from the inputs held over it; ME: at time events), and once when
-//! initialization ends. Between samples the outputs hold the plan's first wrench, allocated:
-//! they depend on no input at the same instant. A solve that does not converge within
+//! Time: the NMPC solves when initialization ends (so that the outputs have a value), again at
+//! the start time's sample with the inputs then (CS: the first doStep; ME: the first event
+//! update), and at every later sample instant k sample_period (CS: at the samples within each
+//! doStep, from the inputs held over it; ME: at its time events; an event at any other instant,
+//! or a second one at the same instant, solves nothing). Between samples the commands and the wrench outputs hold the
+//! plan's first wrench, allocated: they depend on no input at the same instant (the error
+//! outputs do: they are the current errors). A solve that does not converge within
 //! nmpc_max_iterations flies the holocopter law's wrench for that sample, counts in
 //! nmpc_fallbacks, and makes the calls return Warning until the next converged solve.
 
@@ -86,6 +89,7 @@ variable_table! {
         nmpc_fallbacks = Variable::discrete_counter("nmpc_fallbacks", "Solves so far that fell back to the holocopter law"),
         nmpc_residual = Variable::discrete_local("nmpc_residual", "1", "Fixed-point residual the last solve reached (scaled decision; -1 when the solve met a non-finite cost)"),
         update_time = Variable::discrete_local("update_time", "s", "Time of the last solve"),
+        nmpc_initial = Variable::discrete_flag("nmpc_initial", "The last solve was the one when initialization ended: the start time's sample solves again with the inputs then"),
         plan[DECISIONS] = plan_rows(),
     }
 }
@@ -204,8 +208,20 @@ fn solve_sample(solver: &mut Solver, store: &mut Store) {
     }
 }
 
+/// True when the store's time is a sample instant after the last solve's (within the stepper's
+/// slack of a millionth of a period).
+fn is_new_sample(store: &Store) -> bool {
+    let (now, period) = (store.time(), store.reals[V::sample_period.i()]);
+    let on_grid = ((now / period).round() * period - now).abs() <= 1e-6 * period;
+    on_grid && now > store.reals[V::update_time.i()] + 0.5 * period
+}
+
 impl NmpcController {
     fn sample_now(&self, store: &mut Store) {
+        let initial = std::mem::replace(&mut store.booleans[V::nmpc_initial.i()], false);
+        if store.integers[V::nmpc_solves.i()] > 0 && !initial && !is_new_sample(store) {
+            return;
+        }
         let mut solver = self.solver.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
         solve_sample(&mut solver, store);
     }
@@ -241,6 +257,7 @@ impl Model for NmpcController {
         store.integers[V::nmpc_fallbacks.i()] = 0;
         let solver = self.solver.get_mut().unwrap_or_else(std::sync::PoisonError::into_inner);
         solve_sample(solver, store);
+        store.booleans[V::nmpc_initial.i()] = true;
         Ok(())
     }
 
@@ -255,16 +272,32 @@ impl Model for NmpcController {
                 return Err(ModelError::Failed(format!("{name} = {n} cannot be negative")));
             }
         }
+        let counts = &store.integers;
+        if counts[V::nmpc_fallbacks.i()] > counts[V::nmpc_solves.i()] {
+            return Err(ModelError::Failed(format!(
+                "nmpc_fallbacks = {} cannot exceed nmpc_solves = {}",
+                counts[V::nmpc_fallbacks.i()],
+                counts[V::nmpc_solves.i()]
+            )));
+        }
         let r = &store.reals;
         if let Some(i) = (0..DECISIONS).find(|&i| !r[V::plan.i() + i].is_finite()) {
             return Err(ModelError::invalid("nmpc_plan", r[V::plan.i() + i], "must be finite"));
         }
+        let residual = r[V::nmpc_residual.i()];
+        if !residual.is_finite() || (residual < 0.0 && residual != -1.0) {
+            return Err(ModelError::invalid(
+                "nmpc_residual",
+                residual,
+                "must be finite and not negative, or -1",
+            ));
+        }
         let updated = r[V::update_time.i()];
-        if updated.is_nan() || updated > store.time() {
+        if !updated.is_finite() || updated > store.time() {
             return Err(ModelError::invalid(
                 "update_time",
-                r[V::update_time.i()],
-                "cannot be after the time",
+                updated,
+                "must be finite and not after the time",
             ));
         }
         Ok(())
