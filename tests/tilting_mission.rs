@@ -34,7 +34,8 @@ fn check(controller: &'static str) {
             };
             assert!(position && attitude, "{controller} {mission} {disturbance:?}: {f:?}");
             if controller == "NmpcController" {
-                assert!(f.solves > 1000, "{f:?}");
+                // once when initialization ends, then every 10 ms sample of the 60 s from 0
+                assert_eq!(f.solves, 6001, "{f:?}");
             }
         }
     }

@@ -208,12 +208,16 @@ fn solve_sample(solver: &mut Solver, store: &mut Store) {
     }
 }
 
-/// True when the store's time is a sample instant after the last solve's (within the stepper's
-/// slack of a millionth of a period).
+/// True when the store's time is a sample instant k period (within the stepper's slack of a
+/// millionth of a period) later than the last solve's sample: the last solve was at or after
+/// sample j = floor(update_time / period), and k > j. (A solve off the grid, at a start time
+/// between samples, is counted with the sample before it, so the next grid sample solves.)
 fn is_new_sample(store: &Store) -> bool {
     let (now, period) = (store.time(), store.reals[V::sample_period.i()]);
-    let on_grid = ((now / period).round() * period - now).abs() <= 1e-6 * period;
-    on_grid && now > store.reals[V::update_time.i()] + 0.5 * period
+    let k = (now / period).round();
+    let on_grid = (k * period - now).abs() <= 1e-6 * period;
+    let last = (store.reals[V::update_time.i()] / period + 1e-6).floor();
+    on_grid && k > last
 }
 
 impl NmpcController {

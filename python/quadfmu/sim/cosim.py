@@ -30,7 +30,7 @@ from quadfmu.sim.values import set_values
 from quadfmu.sim.wiring import WIRING_FILE, Wiring, check, check_rotor_layouts, load, start_values
 
 RECORD = {  # by part of the loop (quadfmu.sim.roles): every unit playing it is recorded as "<instance>.<variable>"
-    # (the variables its model has: the TiltingQuadrotor has no "thrust")
+    # (for the plant, the variables its model has: the TiltingQuadrotor has no "thrust")
     "plant": ["x", "y", "z", "vx", "vy", "roll", "pitch", "yaw", "thrust",
               "rotor_speed_1", "rotor_speed_2", "rotor_speed_3", "rotor_speed_4"],
     "person": ["x", "y", "yaw", "speed", "arrived"],
@@ -150,7 +150,8 @@ class CoSimulation:
             for u in self.wiring.units:
                 if u.name in playing:
                     unit = self.units[u.name]
-                    recorded.append((u.name, [n for n in names if n in unit.var] if names else unit.outputs()))
+                    kept = [n for n in names if n in unit.var] if names and part == "plant" else names
+                    recorded.append((u.name, kept or unit.outputs()))
         return recorded + list(self.extra.items())
 
     def columns(self) -> list[str]:
