@@ -13,6 +13,15 @@ use quadfmu::fmi::types::Status;
 
 const H: f64 = 0.002;
 
+/// The tracking family's members.
+const MEMBERS: [&str; 5] = [
+    "HierarchicalTracker",
+    "AsmcTracker",
+    "GeometricTracker",
+    "PassivityTracker",
+    "CascadeTracker",
+];
+
 /// What a mission flight saw.
 #[derive(Debug)]
 struct Flight {
@@ -122,13 +131,7 @@ fn fly(
 #[test]
 fn every_member_flies_the_coplanar_missions_nominal_and_disturbed() {
     for mission in ["coplanar-square", "coplanar-circle"] {
-        for law in [
-            "HierarchicalTracker",
-            "AsmcTracker",
-            "GeometricTracker",
-            "PassivityTracker",
-            "CascadeTracker",
-        ] {
+        for law in MEMBERS {
             let nominal = fly(mission, law, Disturbance::None, false, &[]);
             let disturbed = fly(mission, law, Disturbance::Sine, false, &[]);
             let estimated = fly(mission, law, Disturbance::Sine, true, &[]);
@@ -154,13 +157,7 @@ fn every_member_flies_the_coplanar_missions_nominal_and_disturbed() {
 #[test]
 fn every_member_flies_the_coplanar_missions_under_a_constant_wrench() {
     for mission in ["coplanar-square", "coplanar-circle"] {
-        for law in [
-            "HierarchicalTracker",
-            "AsmcTracker",
-            "GeometricTracker",
-            "PassivityTracker",
-            "CascadeTracker",
-        ] {
+        for law in MEMBERS {
             let plain = fly(mission, law, Disturbance::Constant, false, &[]);
             let estimated = fly(mission, law, Disturbance::Constant, true, &[]);
             println!("{mission} {law}, constant wrench:\n  {plain:?}\n  estimator {estimated:?}");
