@@ -94,14 +94,38 @@ def test_quaternion_stays_unit_norm_while_tumbling(version, interface):
 
 
 @pytest.mark.parametrize("version", VERSIONS)
-def test_crazyflie_parameter_file_hovers(version):
+@pytest.mark.parametrize("preset", ["crazyflie2.json", "seed004-f450.json"])
+def test_airframe_preset_files_hover(version, preset):
     import json
     from harness import ROOT
 
-    params = json.loads((ROOT / "airframes" / "crazyflie2.json").read_text())
+    params = json.loads((ROOT / "airframes" / preset).read_text())
     w = hover_speed(params["mass"], params["k_f"])
+    assert params["w_min"] < w < params["w_max"]
     result = simulate(version, "CoSimulation", 2.0, {**params, "z": 1.0, **hover_start(w)})
     assert np.max(np.abs(result["z"] - 1.0)) < 1e-9
+
+
+@pytest.mark.parametrize("version", VERSIONS)
+def test_seed004_rotor_limits_hold_1200_to_8000_rpm(version):
+    """Seed 004's preset clamps every command into 1200-8000 rpm: a command of 0 spins the
+    rotors down to 1200 rpm and no further, one of 20000 rpm up to 8000 rpm (the motor lag's
+    0.0136 s leaves e^-73 of the step after 1 s)."""
+    import json
+    from harness import ROOT
+
+    params = json.loads((ROOT / "airframes" / "seed004-f450.json").read_text())
+    rpm = 2 * math.pi / 60
+    assert params["w_min"] == pytest.approx(1200 * rpm, rel=1e-9) and params["w_max"] == pytest.approx(8000 * rpm, rel=1e-9)
+    w = hover_speed(params["mass"], params["k_f"])
+    for command, limit in ((0.0, params["w_min"]), (20000 * rpm, params["w_max"])):
+        start = {**params, "z": 50.0, **hover_start(w), **{f"rotor_speed_cmd_{i}": command for i in range(1, 5)}}
+        result = simulate_fmu(str(fmu_path("Quadrotor", version)), fmi_type="CoSimulation", stop_time=1.0,
+                              start_values=start, step_size=1e-3, output=["rotor_speed_1", "rotor_speed_3"])
+        for name in ("rotor_speed_1", "rotor_speed_3"):
+            assert result[name][-1] == pytest.approx(limit, rel=1e-9)
+            assert np.all(result[name] >= params["w_min"] * (1 - 1e-12))
+            assert np.all(result[name] <= params["w_max"] * (1 + 1e-12))
 
 
 @pytest.mark.parametrize("version", VERSIONS)

@@ -14,8 +14,9 @@ use quadfmu::fmi::types::Status;
 const H: f64 = 0.002;
 
 /// The tracking family's members.
-const MEMBERS: [&str; 5] = [
+const MEMBERS: [&str; 6] = [
     "HierarchicalTracker",
+    "BacksteppingTracker",
     "AsmcTracker",
     "GeometricTracker",
     "PassivityTracker",
@@ -37,6 +38,82 @@ struct Flight {
     torque_variation: f64,
     /// AsmcTracker: its largest and smallest bound estimate at the end (0 for other laws).
     bounds: (f64, f64),
+    /// RMS of the attitude error (roll, pitch and yaw against the law's desired ZYX angles)
+    /// over the whole mission [deg].
+    attitude_rms_deg: f64,
+    /// RMS of the extended state observer's estimate error |D_hat - D| [rad/s^2] (0 without a
+    /// lumped disturbance).
+    eso_error_rms: f64,
+}
+
+/// Which estimator the law runs.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Estimator {
+    None,
+    /// Seed 001's wrench estimator.
+    Wrench,
+    /// Seed 002's extended state observer.
+    Eso,
+}
+
+/// A disturbance on the plant, set before each step from the time and the law's commands.
+trait Disturb: Copy {
+    /// Sets the plant's force_ext/torque_ext for time `t`; returns the lumped angular
+    /// acceleration disturbance D it makes [rad/s^2] (none: None).
+    fn apply(self, plant: &Fmu3, tracker: &Fmu3, t: f64) -> Option<[f64; 3]>;
+}
+
+impl Disturb for Disturbance {
+    fn apply(self, plant: &Fmu3, _tracker: &Fmu3, t: f64) -> Option<[f64; 3]> {
+        Disturbance::apply(self, plant, t);
+        None
+    }
+}
+
+/// Seed 002's lumped attitude disturbance (section 4.3: "constant biases, sinusoidal terms, and
+/// time-varying components related to the control input"), as an angular acceleration
+/// D = b + a sin(w t) + c J^-1 tau_cmd about the body axes, applied as the body torque J D
+/// (torque_ext): b = (2, -2, 0.5) rad/s^2, a = (3, 3, 1) rad/s^2 at w = 1 rad/s, and c = -0.2
+/// (a fifth of the commanded torque lost: the input-dependent term), all our choices (the seed
+/// gives no numbers). The commanded torque is the law's output held from the last step.
+#[derive(Clone, Copy, Debug)]
+struct Lumped;
+
+impl Lumped {
+    const BIAS: [f64; 3] = [2.0, -2.0, 0.5];
+    const AMPLITUDE: [f64; 3] = [3.0, 3.0, 1.0];
+    const FREQUENCY: f64 = 1.0;
+    const INPUT_GAIN: f64 = -0.2;
+}
+
+impl Disturb for Lumped {
+    fn apply(self, plant: &Fmu3, tracker: &Fmu3, t: f64) -> Option<[f64; 3]> {
+        let mut d = [0.0; 3];
+        for (k, axis) in ["x", "y", "z"].into_iter().enumerate() {
+            let inertia = plant.get(["Ixx", "Iyy", "Izz"][k]);
+            let commanded = tracker.get(&format!("torque_{axis}"));
+            d[k] = Self::BIAS[k]
+                + Self::AMPLITUDE[k] * (Self::FREQUENCY * t).sin()
+                + Self::INPUT_GAIN * commanded / inertia;
+            assert_eq!(plant.set(&format!("torque_ext_{axis}"), inertia * d[k]), Status::OK);
+        }
+        Some(d)
+    }
+}
+
+/// Roll, pitch and yaw (ZYX) of the plant's attitude [rad].
+fn euler_angles(plant: &Fmu3) -> [f64; 3] {
+    let [w, x, y, z] = ["qw", "qx", "qy", "qz"].map(|n| plant.get(n));
+    [
+        (2.0 * (w * x + y * z)).atan2(1.0 - 2.0 * (x * x + y * y)),
+        (2.0 * (w * y - z * x)).clamp(-1.0, 1.0).asin(),
+        (2.0 * (w * z + x * y)).atan2(1.0 - 2.0 * (y * y + z * z)),
+    ]
+}
+
+/// The angle `a` wrapped to (-pi, pi].
+fn wrapped(a: f64) -> f64 {
+    (a + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
 }
 
 /// Flies `mission` with tracking law `law` and its `gains` under `disturbance`, the wrench
@@ -44,8 +121,8 @@ struct Flight {
 fn fly(
     mission: &'static str,
     law: &'static str,
-    disturbance: Disturbance,
-    estimator: bool,
+    disturbance: impl Disturb,
+    estimator: Estimator,
     gains: &[(&str, f64)],
 ) -> Flight {
     let (plant, tracker, source) = (
@@ -58,7 +135,11 @@ fn fly(
     for fmu in [&plant, &tracker] {
         assert_eq!(fmu.set("z", 1.0), Status::OK);
     }
-    assert_eq!(tracker.set_flag("wrench_estimator", estimator), Status::OK);
+    assert_eq!(
+        tracker.set_flag("wrench_estimator", estimator == Estimator::Wrench),
+        Status::OK
+    );
+    assert_eq!(tracker.set_flag("eso", estimator == Estimator::Eso), Status::OK);
     for (name, value) in gains {
         assert_eq!(tracker.set(name, *value), Status::OK, "{name}");
     }
@@ -70,6 +151,7 @@ fn fly(
     let (mut sum, mut max, mut max_tilt) = (0.0, 0.0_f64, 0.0_f64);
     let mut error = 0.0;
     let (mut variation, mut last) = (0.0, None::<[f64; 2]>);
+    let (mut attitude_sum, mut eso_sum) = (0.0, 0.0);
     for k in 0..steps {
         let t = k as f64 * H;
         for name in VEHICLE_STATE {
@@ -82,7 +164,13 @@ fn fly(
             let name = format!("rotor_speed_cmd_{i}");
             assert_eq!(plant.set(&name, tracker.get(&name)), Status::OK);
         }
-        disturbance.apply(&plant, t);
+        if let Some(d) = disturbance.apply(&plant, &tracker, t) {
+            let estimate = ["x", "y", "z"].map(|a| tracker.get(&format!("eso_disturbance_{a}")));
+            eso_sum += (0..3).map(|k| (estimate[k] - d[k]).powi(2)).sum::<f64>();
+        }
+        let eta = euler_angles(&plant);
+        let desired = ["roll_des", "pitch_des", "yaw_des"].map(|n| tracker.get(n));
+        attitude_sum += (0..3).map(|k| wrapped(eta[k] - desired[k]).powi(2)).sum::<f64>();
         let e = [
             source.get("ref_x") - plant.get("x"),
             source.get("ref_y") - plant.get("y"),
@@ -118,6 +206,8 @@ fn fly(
         } else {
             (0.0, 0.0)
         },
+        attitude_rms_deg: (attitude_sum / steps as f64).sqrt().to_degrees(),
+        eso_error_rms: (eso_sum / steps as f64).sqrt(),
     }
 }
 
@@ -132,9 +222,9 @@ fn fly(
 fn every_member_flies_the_coplanar_missions_nominal_and_disturbed() {
     for mission in ["coplanar-square", "coplanar-circle"] {
         for law in MEMBERS {
-            let nominal = fly(mission, law, Disturbance::None, false, &[]);
-            let disturbed = fly(mission, law, Disturbance::Sine, false, &[]);
-            let estimated = fly(mission, law, Disturbance::Sine, true, &[]);
+            let nominal = fly(mission, law, Disturbance::None, Estimator::None, &[]);
+            let disturbed = fly(mission, law, Disturbance::Sine, Estimator::None, &[]);
+            let estimated = fly(mission, law, Disturbance::Sine, Estimator::Wrench, &[]);
             println!(
                 "{mission} {law}:\n  nominal   {nominal:?}\n  disturbed {disturbed:?}\n  disturbed, estimator {estimated:?}"
             );
@@ -158,8 +248,8 @@ fn every_member_flies_the_coplanar_missions_nominal_and_disturbed() {
 fn every_member_flies_the_coplanar_missions_under_a_constant_wrench() {
     for mission in ["coplanar-square", "coplanar-circle"] {
         for law in MEMBERS {
-            let plain = fly(mission, law, Disturbance::Constant, false, &[]);
-            let estimated = fly(mission, law, Disturbance::Constant, true, &[]);
+            let plain = fly(mission, law, Disturbance::Constant, Estimator::None, &[]);
+            let estimated = fly(mission, law, Disturbance::Constant, Estimator::Wrench, &[]);
             println!("{mission} {law}, constant wrench:\n  {plain:?}\n  estimator {estimated:?}");
             for f in [&plain, &estimated] {
                 assert!(f.max < 1.0 && f.max_tilt_deg < 35.0, "{mission} {law}: {f:?}");
@@ -187,7 +277,7 @@ fn the_seeds_asmc_gains_on_this_plant() {
         } else {
             Disturbance::None
         };
-        let f = fly("coplanar-square", "AsmcTracker", disturbance, false, &seed);
+        let f = fly("coplanar-square", "AsmcTracker", disturbance, Estimator::None, &seed);
         println!("coplanar-square AsmcTracker, the seed's gains, disturbed {disturbed}: {f:?}");
         assert!(f.max > 1.0 && f.max_tilt_deg > 35.0, "{f:?}");
     }
@@ -215,7 +305,13 @@ fn the_boundary_layer_removes_the_chattering_of_the_sign() {
         for phi in [0.0, 0.05] {
             let mut gains = gamma.to_vec();
             gains.extend([("asmc_phi_L", phi), ("asmc_phi_A", phi)]);
-            let f = fly("coplanar-square", "AsmcTracker", Disturbance::Sine, false, &gains);
+            let f = fly(
+                "coplanar-square",
+                "AsmcTracker",
+                Disturbance::Sine,
+                Estimator::None,
+                &gains,
+            );
             println!("coplanar-square AsmcTracker disturbed, {label}, phi {phi}: {f:?}");
             assert!(f.max < 1.0 && f.max_tilt_deg < 35.0, "{label} {phi}: {f:?}");
             runs.push(f);
@@ -228,4 +324,34 @@ fn the_boundary_layer_removes_the_chattering_of_the_sign() {
         assert!(f.bounds.0 > 0.01 && f.bounds.0 <= 5.01 && f.bounds.1 >= 0.0, "{f:?}");
         assert!(f.rms < 0.5 * runs[1].rms, "{f:?} vs {:?}", runs[1]);
     }
+}
+
+/// Seed 002's comparison (section 4.4): backstepping without the observer shows "noticeably
+/// larger attitude tracking oscillations in the presence of disturbances". Under the lumped
+/// disturbance ([`Lumped`]) on the co-planar square, the observer must cut the RMS attitude
+/// error at least five times (the issue's bar), estimate D to 0.5 rad/s^2 RMS (|D| is ~4.2
+/// rad/s^2 RMS; the observer's 10 rad/s poles leave |1 - beta_2 / (beta_2 - 1 + i beta_1)| =
+/// 0.10 of the 1 rad/s sinusoid, 0.31 rad/s^2 RMS, and the input term moves with the commands:
+/// measured 0.39), and every flight stays within the family's bars.
+#[test]
+fn the_extended_state_observer_rejects_the_lumped_attitude_disturbance() {
+    let plain = fly("coplanar-square", "BacksteppingTracker", Lumped, Estimator::None, &[]);
+    let observed = fly("coplanar-square", "BacksteppingTracker", Lumped, Estimator::Eso, &[]);
+    let nominal = fly(
+        "coplanar-square",
+        "BacksteppingTracker",
+        Disturbance::None,
+        Estimator::Eso,
+        &[],
+    );
+    println!(
+        "coplanar-square BacksteppingTracker, lumped disturbance:\n  without the ESO {plain:?}\n  with the ESO    {observed:?}\n  nominal, ESO on {nominal:?}"
+    );
+    for f in [&plain, &observed, &nominal] {
+        assert!(f.max < 1.0 && f.max_tilt_deg < 35.0, "{f:?}");
+    }
+    let ratio = plain.attitude_rms_deg / observed.attitude_rms_deg;
+    println!("attitude RMS ratio without / with the ESO: {ratio:.2}");
+    assert!(ratio >= 5.0, "{ratio}");
+    assert!(observed.eso_error_rms < 0.5, "{observed:?}");
 }

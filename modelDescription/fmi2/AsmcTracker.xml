@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AsmcTracker" guid="{f0636afb-f0db-6254-4a0c-e9e7a631c735}" description="Tracking law: seed 003&apos;s adaptive sliding-mode control (sliding surfaces on the position and Euler-angle errors, adaptive switching gains in a boundary layer) on the tracking family&apos;s interface, with seed 001&apos;s wrench estimator switchable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AsmcTracker" guid="{6c4594c8-e4ab-7612-f655-093c79955f51}" description="Tracking law: seed 003&apos;s adaptive sliding-mode control (sliding surfaces on the position and Euler-angle errors, adaptive switching gains in a boundary layer) on the tracking family&apos;s interface, with seed 001&apos;s wrench estimator switchable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="AsmcTracker" completedIntegratorStepNotNeeded="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="AsmcTracker" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -440,138 +440,198 @@
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="asmc_lambda_xy" valueReference="89" description="Horizontal sliding slope lambda_L (seed 003: 20; with its k_L a 20 rad/s position loop, faster than the attitude loop can follow on a plant with motor lag: here the hierarchical law&apos;s 1.5 rad/s)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" max="1000.0" start="1.5"/>
+    <ScalarVariable name="eso" valueReference="89" description="Seed 002&apos;s extended state observer of the lumped attitude disturbance: on, the law cancels the torque J D_hat (with wrench_estimator on too, the estimator gives the force and the observer the torque); off, its states hold" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="asmc_lambda_z" valueReference="90" description="Vertical sliding slope lambda_L (seed 003: 50; here the hierarchical law&apos;s 3 rad/s)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" max="1000.0" start="3.0"/>
+    <ScalarVariable name="eso_beta1" valueReference="90" description="Extended state observer gain beta_1 (seed 002: 10): with eso_beta2 the error poles are the roots of s^2 + beta_1 s + beta_2; forward Euler at sample_period must keep them inside the unit circle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="1e-6" max="100000.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="asmc_k_xy" valueReference="91" description="Horizontal reaching gain k_L (seed 003: 20)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" max="1000.0" start="1.5"/>
+    <ScalarVariable name="eso_beta2" valueReference="91" description="Extended state observer gain beta_2 (seed 002: 100): the disturbance estimate&apos;s bandwidth is sqrt(beta_2) rad/s" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="1e-6" max="10000000000.0" start="100.0"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="asmc_k_z" valueReference="92" description="Vertical reaching gain k_L (seed 003: 50)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" max="1000.0" start="3.0"/>
+    <ScalarVariable name="eso_rate_x" valueReference="92" description="Extended state observer state: the body x rate estimate omega_hat (seed 002&apos;s Omega_hat; held with eso off)" causality="local" variability="continuous" initial="exact">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="asmc_lambda_rp" valueReference="93" description="Roll/pitch sliding slope lambda_A (the seed gives none; the hierarchical law&apos;s 12 rad/s inner loop)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" max="10000.0" start="12.0"/>
+    <ScalarVariable name="eso_rate_y" valueReference="93" description="Extended state observer state: the body y rate estimate omega_hat (seed 002&apos;s Omega_hat; held with eso off)" causality="local" variability="continuous" initial="exact">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="asmc_k_rp" valueReference="94" description="Roll/pitch reaching gain k_A (the seed gives none)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" max="10000.0" start="12.0"/>
+    <ScalarVariable name="eso_rate_z" valueReference="94" description="Extended state observer state: the body z rate estimate omega_hat (seed 002&apos;s Omega_hat; held with eso off)" causality="local" variability="continuous" initial="exact">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="asmc_lambda_yaw" valueReference="95" description="Yaw sliding slope lambda_A (the seed gives none; about the hierarchical law&apos;s yaw loop)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" max="10000.0" start="4.0"/>
+    <ScalarVariable name="eso_disturbance_x" valueReference="95" description="Extended state observer state: the lumped angular-acceleration disturbance estimate D_hat about body x (seed 002; held with eso off; the law cancels the torque J D_hat with eso on)" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="asmc_k_yaw" valueReference="96" description="Yaw reaching gain k_A (the seed gives none)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" max="10000.0" start="4.0"/>
+    <ScalarVariable name="eso_disturbance_y" valueReference="96" description="Extended state observer state: the lumped angular-acceleration disturbance estimate D_hat about body y (seed 002; held with eso off; the law cancels the torque J D_hat with eso on)" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="asmc_gamma_x" valueReference="97" description="Adaptation gain Gamma_1 of the x bound (seed 003: 0.001)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="0.0" max="1000000.0" start="0.001"/>
+    <ScalarVariable name="eso_disturbance_z" valueReference="97" description="Extended state observer state: the lumped angular-acceleration disturbance estimate D_hat about body z (seed 002; held with eso off; the law cancels the torque J D_hat with eso on)" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="asmc_gamma_y" valueReference="98" description="Adaptation gain Gamma_2 of the y bound (seed 003: 0.001)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="0.0" max="1000000.0" start="0.001"/>
+    <ScalarVariable name="der(eso_rate_x)" valueReference="98" description="Time derivative of eso_rate_x" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="93"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="asmc_gamma_z" valueReference="99" description="Adaptation gain Gamma_3 of the z bound (seed 003: 0.001)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="0.0" max="1000000.0" start="0.001"/>
+    <ScalarVariable name="der(eso_rate_y)" valueReference="99" description="Time derivative of eso_rate_y" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="94"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="asmc_gamma_roll" valueReference="100" description="Adaptation gain Gamma_4 of the roll bound (seed 003: 0.001)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="0.0" max="1000000.0" start="0.001"/>
+    <ScalarVariable name="der(eso_rate_z)" valueReference="100" description="Time derivative of eso_rate_z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="95"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="asmc_gamma_pitch" valueReference="101" description="Adaptation gain Gamma_5 of the pitch bound (seed 003: 0.001)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="0.0" max="1000000.0" start="0.001"/>
+    <ScalarVariable name="der(eso_disturbance_x)" valueReference="101" description="Time derivative of eso_disturbance_x" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s3" derivative="96"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="asmc_gamma_yaw" valueReference="102" description="Adaptation gain Gamma_6 of the yaw bound (seed 003: 0.001)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="0.0" max="1000000.0" start="0.001"/>
+    <ScalarVariable name="der(eso_disturbance_y)" valueReference="102" description="Time derivative of eso_disturbance_y" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s3" derivative="97"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="asmc_phi_L" valueReference="103" description="Boundary layer of S_L: sign(S) is sat(S / phi); 0 is the seed&apos;s sign (chatters at the sample rate in Co-Simulation; in Model Exchange a discontinuous right-hand side without an event indicator)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0.0" max="100.0" start="0.05"/>
+    <ScalarVariable name="der(eso_disturbance_z)" valueReference="103" description="Time derivative of eso_disturbance_z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s3" derivative="98"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="asmc_phi_A" valueReference="104" description="Boundary layer of S_A (0: the seed&apos;s sign)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="0.0" max="100.0" start="0.05"/>
+    <ScalarVariable name="asmc_lambda_xy" valueReference="104" description="Horizontal sliding slope lambda_L (seed 003: 20; with its k_L a 20 rad/s position loop, faster than the attitude loop can follow on a plant with motor lag: here the hierarchical law&apos;s 1.5 rad/s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="1000.0" start="1.5"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="asmc_cap_L" valueReference="105" description="Cap of the translational bound estimates (projection; the seed has none). Inside the boundary layer the reaching gain is k + theta_hat / phi: at the defaults up to 21.5 1/s horizontally, so a cap raised with phi kept can destabilize the loop" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0.0" max="1000.0" start="1.0"/>
+    <ScalarVariable name="asmc_lambda_z" valueReference="105" description="Vertical sliding slope lambda_L (seed 003: 50; here the hierarchical law&apos;s 3 rad/s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="1000.0" start="3.0"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="asmc_cap_A" valueReference="106" description="Cap of the rotational bound estimates (projection; the seed has none; the reaching gain inside the layer is k + theta_hat / phi)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" min="0.0" max="100000.0" start="5.0"/>
+    <ScalarVariable name="asmc_k_xy" valueReference="106" description="Horizontal reaching gain k_L (seed 003: 20)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="1000.0" start="1.5"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="asmc_theta_x" valueReference="107" description="State: the adaptive bound estimate of the x disturbance (seed 003&apos;s theta_hat; grows as Gamma |S| outside the boundary layer, held in [0, cap])" causality="output" variability="continuous" initial="exact">
-      <Real unit="m/s2" start="0.0"/>
+    <ScalarVariable name="asmc_k_z" valueReference="107" description="Vertical reaching gain k_L (seed 003: 50)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="1000.0" start="3.0"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="asmc_theta_y" valueReference="108" description="State: the adaptive bound estimate of the y disturbance (seed 003&apos;s theta_hat; grows as Gamma |S| outside the boundary layer, held in [0, cap])" causality="output" variability="continuous" initial="exact">
-      <Real unit="m/s2" start="0.0"/>
+    <ScalarVariable name="asmc_lambda_rp" valueReference="108" description="Roll/pitch sliding slope lambda_A (the seed gives none; the hierarchical law&apos;s 12 rad/s inner loop)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="10000.0" start="12.0"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="asmc_theta_z" valueReference="109" description="State: the adaptive bound estimate of the z disturbance (seed 003&apos;s theta_hat; grows as Gamma |S| outside the boundary layer, held in [0, cap])" causality="output" variability="continuous" initial="exact">
-      <Real unit="m/s2" start="0.0"/>
+    <ScalarVariable name="asmc_k_rp" valueReference="109" description="Roll/pitch reaching gain k_A (the seed gives none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="10000.0" start="12.0"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="asmc_theta_roll" valueReference="110" description="State: the adaptive bound estimate of the roll disturbance (seed 003&apos;s theta_hat; grows as Gamma |S| outside the boundary layer, held in [0, cap])" causality="output" variability="continuous" initial="exact">
-      <Real unit="rad/s2" start="0.0"/>
+    <ScalarVariable name="asmc_lambda_yaw" valueReference="110" description="Yaw sliding slope lambda_A (the seed gives none; about the hierarchical law&apos;s yaw loop)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="10000.0" start="4.0"/>
     </ScalarVariable>
     <!-- index 112 -->
-    <ScalarVariable name="asmc_theta_pitch" valueReference="111" description="State: the adaptive bound estimate of the pitch disturbance (seed 003&apos;s theta_hat; grows as Gamma |S| outside the boundary layer, held in [0, cap])" causality="output" variability="continuous" initial="exact">
-      <Real unit="rad/s2" start="0.0"/>
+    <ScalarVariable name="asmc_k_yaw" valueReference="111" description="Yaw reaching gain k_A (the seed gives none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="10000.0" start="4.0"/>
     </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="asmc_theta_yaw" valueReference="112" description="State: the adaptive bound estimate of the yaw disturbance (seed 003&apos;s theta_hat; grows as Gamma |S| outside the boundary layer, held in [0, cap])" causality="output" variability="continuous" initial="exact">
-      <Real unit="rad/s2" start="0.0"/>
+    <ScalarVariable name="asmc_gamma_x" valueReference="112" description="Adaptation gain Gamma_1 of the x bound (seed 003: 0.001)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0.0" max="1000000.0" start="0.001"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="der(asmc_theta_x)" valueReference="113" description="Adaptation rate of asmc_theta_x" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s3" derivative="108"/>
+    <ScalarVariable name="asmc_gamma_y" valueReference="113" description="Adaptation gain Gamma_2 of the y bound (seed 003: 0.001)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0.0" max="1000000.0" start="0.001"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="der(asmc_theta_y)" valueReference="114" description="Adaptation rate of asmc_theta_y" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s3" derivative="109"/>
+    <ScalarVariable name="asmc_gamma_z" valueReference="114" description="Adaptation gain Gamma_3 of the z bound (seed 003: 0.001)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0.0" max="1000000.0" start="0.001"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="der(asmc_theta_z)" valueReference="115" description="Adaptation rate of asmc_theta_z" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s3" derivative="110"/>
+    <ScalarVariable name="asmc_gamma_roll" valueReference="115" description="Adaptation gain Gamma_4 of the roll bound (seed 003: 0.001)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0.0" max="1000000.0" start="0.001"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="der(asmc_theta_roll)" valueReference="116" description="Adaptation rate of asmc_theta_roll" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s3" derivative="111"/>
+    <ScalarVariable name="asmc_gamma_pitch" valueReference="116" description="Adaptation gain Gamma_5 of the pitch bound (seed 003: 0.001)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0.0" max="1000000.0" start="0.001"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="der(asmc_theta_pitch)" valueReference="117" description="Adaptation rate of asmc_theta_pitch" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s3" derivative="112"/>
+    <ScalarVariable name="asmc_gamma_yaw" valueReference="117" description="Adaptation gain Gamma_6 of the yaw bound (seed 003: 0.001)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0.0" max="1000000.0" start="0.001"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="der(asmc_theta_yaw)" valueReference="118" description="Adaptation rate of asmc_theta_yaw" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s3" derivative="113"/>
+    <ScalarVariable name="asmc_phi_L" valueReference="118" description="Boundary layer of S_L: sign(S) is sat(S / phi); 0 is the seed&apos;s sign (chatters at the sample rate in Co-Simulation; in Model Exchange a discontinuous right-hand side without an event indicator)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.0" max="100.0" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="asmc_phi_A" valueReference="119" description="Boundary layer of S_A (0: the seed&apos;s sign)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" max="100.0" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable name="asmc_cap_L" valueReference="120" description="Cap of the translational bound estimates (projection; the seed has none). Inside the boundary layer the reaching gain is k + theta_hat / phi: at the defaults up to 21.5 1/s horizontally, so a cap raised with phi kept can destabilize the loop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" max="1000.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable name="asmc_cap_A" valueReference="121" description="Cap of the rotational bound estimates (projection; the seed has none; the reaching gain inside the layer is k + theta_hat / phi)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" min="0.0" max="100000.0" start="5.0"/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="asmc_theta_x" valueReference="122" description="State: the adaptive bound estimate of the x disturbance (seed 003&apos;s theta_hat; grows as Gamma |S| outside the boundary layer, held in [0, cap])" causality="output" variability="continuous" initial="exact">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="asmc_theta_y" valueReference="123" description="State: the adaptive bound estimate of the y disturbance (seed 003&apos;s theta_hat; grows as Gamma |S| outside the boundary layer, held in [0, cap])" causality="output" variability="continuous" initial="exact">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="asmc_theta_z" valueReference="124" description="State: the adaptive bound estimate of the z disturbance (seed 003&apos;s theta_hat; grows as Gamma |S| outside the boundary layer, held in [0, cap])" causality="output" variability="continuous" initial="exact">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable name="asmc_theta_roll" valueReference="125" description="State: the adaptive bound estimate of the roll disturbance (seed 003&apos;s theta_hat; grows as Gamma |S| outside the boundary layer, held in [0, cap])" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 127 -->
+    <ScalarVariable name="asmc_theta_pitch" valueReference="126" description="State: the adaptive bound estimate of the pitch disturbance (seed 003&apos;s theta_hat; grows as Gamma |S| outside the boundary layer, held in [0, cap])" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 128 -->
+    <ScalarVariable name="asmc_theta_yaw" valueReference="127" description="State: the adaptive bound estimate of the yaw disturbance (seed 003&apos;s theta_hat; grows as Gamma |S| outside the boundary layer, held in [0, cap])" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable name="der(asmc_theta_x)" valueReference="128" description="Adaptation rate of asmc_theta_x" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s3" derivative="123"/>
+    </ScalarVariable>
+    <!-- index 130 -->
+    <ScalarVariable name="der(asmc_theta_y)" valueReference="129" description="Adaptation rate of asmc_theta_y" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s3" derivative="124"/>
+    </ScalarVariable>
+    <!-- index 131 -->
+    <ScalarVariable name="der(asmc_theta_z)" valueReference="130" description="Adaptation rate of asmc_theta_z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s3" derivative="125"/>
+    </ScalarVariable>
+    <!-- index 132 -->
+    <ScalarVariable name="der(asmc_theta_roll)" valueReference="131" description="Adaptation rate of asmc_theta_roll" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s3" derivative="126"/>
+    </ScalarVariable>
+    <!-- index 133 -->
+    <ScalarVariable name="der(asmc_theta_pitch)" valueReference="132" description="Adaptation rate of asmc_theta_pitch" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s3" derivative="127"/>
+    </ScalarVariable>
+    <!-- index 134 -->
+    <ScalarVariable name="der(asmc_theta_yaw)" valueReference="133" description="Adaptation rate of asmc_theta_yaw" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s3" derivative="128"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="43" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 108 109 110 111 112 113"/>
-      <Unknown index="44" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 108 109 110 111 112 113"/>
-      <Unknown index="45" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 108 109 110 111 112 113"/>
-      <Unknown index="46" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 108 109 110 111 112 113"/>
-      <Unknown index="47" dependencies="16 17 18 19 20 21 22 23 24 30 31 32 33 34 35 66 67 68 108 109 110"/>
-      <Unknown index="48" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 108 109 110 111 113"/>
-      <Unknown index="49" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 41 42 66 67 68 69 70 71 108 109 110 112 113"/>
-      <Unknown index="50" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 41 42 66 67 68 69 70 71 108 109 110 112 113"/>
-      <Unknown index="51" dependencies="16 17 18 19 20 21 22 23 24 28 30 31 32 33 34 35 66 67 68 108 109 110"/>
-      <Unknown index="52" dependencies="16 17 18 19 20 21 22 23 24 28 30 31 32 33 34 35 66 67 68 108 109 110"/>
+      <Unknown index="43" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 96 97 98 123 124 125 126 127 128"/>
+      <Unknown index="44" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 96 97 98 123 124 125 126 127 128"/>
+      <Unknown index="45" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 96 97 98 123 124 125 126 127 128"/>
+      <Unknown index="46" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 96 97 98 123 124 125 126 127 128"/>
+      <Unknown index="47" dependencies="16 17 18 19 20 21 22 23 24 30 31 32 33 34 35 66 67 68 123 124 125"/>
+      <Unknown index="48" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 96 123 124 125 126 128"/>
+      <Unknown index="49" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 41 42 66 67 68 69 70 71 97 123 124 125 127 128"/>
+      <Unknown index="50" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 41 42 66 67 68 69 70 71 98 123 124 125 127 128"/>
+      <Unknown index="51" dependencies="16 17 18 19 20 21 22 23 24 28 30 31 32 33 34 35 66 67 68 123 124 125"/>
+      <Unknown index="52" dependencies="16 17 18 19 20 21 22 23 24 28 30 31 32 33 34 35 66 67 68 123 124 125"/>
       <Unknown index="53" dependencies="28"/>
       <Unknown index="54" dependencies="16 30"/>
       <Unknown index="55" dependencies="17 31"/>
@@ -582,72 +642,87 @@
       <Unknown index="87" dependencies="69"/>
       <Unknown index="88" dependencies="36 37 38 39 69 70 71"/>
       <Unknown index="89" dependencies="36 37 38 39 69 70 71"/>
-      <Unknown index="108" dependencies="108"/>
-      <Unknown index="109" dependencies="109"/>
-      <Unknown index="110" dependencies="110"/>
-      <Unknown index="111" dependencies="111"/>
-      <Unknown index="112" dependencies="112"/>
-      <Unknown index="113" dependencies="113"/>
+      <Unknown index="96" dependencies="96"/>
+      <Unknown index="97" dependencies="97"/>
+      <Unknown index="98" dependencies="98"/>
+      <Unknown index="123" dependencies="123"/>
+      <Unknown index="124" dependencies="124"/>
+      <Unknown index="125" dependencies="125"/>
+      <Unknown index="126" dependencies="126"/>
+      <Unknown index="127" dependencies="127"/>
+      <Unknown index="128" dependencies="128"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="72" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 108 109 110 111 112 113"/>
-      <Unknown index="73" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 108 109 110 111 112 113"/>
-      <Unknown index="74" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 108 109 110 111 112 113"/>
-      <Unknown index="75" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 108 109 110 111 112 113"/>
-      <Unknown index="76" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 108 109 110 111 112 113"/>
-      <Unknown index="77" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 108 109 110 111 112 113"/>
-      <Unknown index="78" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 60 66 67 68 69 70 71 108 109 110 111 112 113"/>
-      <Unknown index="79" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 61 66 67 68 69 70 71 108 109 110 111 112 113"/>
-      <Unknown index="80" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 62 66 67 68 69 70 71 108 109 110 111 112 113"/>
-      <Unknown index="81" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 63 66 67 68 69 70 71 108 109 110 111 112 113"/>
-      <Unknown index="82" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 64 66 67 68 69 70 71 108 109 110 111 112 113"/>
-      <Unknown index="83" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 65 66 67 68 69 70 71 108 109 110 111 112 113"/>
-      <Unknown index="114" dependencies="16 19 30 33 108"/>
-      <Unknown index="115" dependencies="17 20 31 34 109"/>
-      <Unknown index="116" dependencies="18 21 32 35 110"/>
-      <Unknown index="117" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 108 109 110 111"/>
-      <Unknown index="118" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 41 42 66 67 68 108 109 110 112"/>
-      <Unknown index="119" dependencies="28 29 36 37 38 39 41 42 113"/>
+      <Unknown index="72" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 96 97 98 123 124 125 126 127 128"/>
+      <Unknown index="73" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 96 97 98 123 124 125 126 127 128"/>
+      <Unknown index="74" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 96 97 98 123 124 125 126 127 128"/>
+      <Unknown index="75" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 96 97 98 123 124 125 126 127 128"/>
+      <Unknown index="76" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 96 97 98 123 124 125 126 127 128"/>
+      <Unknown index="77" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 96 97 98 123 124 125 126 127 128"/>
+      <Unknown index="78" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 60 66 67 68 69 70 71 96 97 98 123 124 125 126 127 128"/>
+      <Unknown index="79" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 61 66 67 68 69 70 71 96 97 98 123 124 125 126 127 128"/>
+      <Unknown index="80" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 62 66 67 68 69 70 71 96 97 98 123 124 125 126 127 128"/>
+      <Unknown index="81" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 63 66 67 68 69 70 71 96 97 98 123 124 125 126 127 128"/>
+      <Unknown index="82" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 64 66 67 68 69 70 71 96 97 98 123 124 125 126 127 128"/>
+      <Unknown index="83" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 65 66 67 68 69 70 71 96 97 98 123 124 125 126 127 128"/>
+      <Unknown index="99" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 93 96 97 98 123 124 125 126 127 128"/>
+      <Unknown index="100" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 94 96 97 98 123 124 125 126 127 128"/>
+      <Unknown index="101" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 95 96 97 98 123 124 125 126 127 128"/>
+      <Unknown index="102" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 93 96 97 98 123 124 125 126 127 128"/>
+      <Unknown index="103" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 94 96 97 98 123 124 125 126 127 128"/>
+      <Unknown index="104" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 95 96 97 98 123 124 125 126 127 128"/>
+      <Unknown index="129" dependencies="16 19 30 33 123"/>
+      <Unknown index="130" dependencies="17 20 31 34 124"/>
+      <Unknown index="131" dependencies="18 21 32 35 125"/>
+      <Unknown index="132" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 123 124 125 126"/>
+      <Unknown index="133" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 41 42 66 67 68 123 124 125 127"/>
+      <Unknown index="134" dependencies="28 29 36 37 38 39 41 42 128"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="43" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 112 113"/>
-      <Unknown index="44" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 112 113"/>
-      <Unknown index="45" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 112 113"/>
-      <Unknown index="46" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 112 113"/>
-      <Unknown index="47" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 30 31 32 33 34 35 57 66 67 68 90 91 92 93 104 106 108 109 110"/>
-      <Unknown index="48" dependencies="3 4 5 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 113"/>
-      <Unknown index="49" dependencies="3 4 6 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 112 113"/>
-      <Unknown index="50" dependencies="3 4 7 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 112 113"/>
-      <Unknown index="51" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 28 30 31 32 33 34 35 57 66 67 68 90 91 92 93 104 106 108 109 110"/>
-      <Unknown index="52" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 28 30 31 32 33 34 35 57 66 67 68 90 91 92 93 104 106 108 109 110"/>
+      <Unknown index="43" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 96 97 98 105 106 107 108 109 110 111 112 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="44" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 96 97 98 105 106 107 108 109 110 111 112 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="45" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 96 97 98 105 106 107 108 109 110 111 112 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="46" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 96 97 98 105 106 107 108 109 110 111 112 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="47" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 30 31 32 33 34 35 57 66 67 68 105 106 107 108 119 121 123 124 125"/>
+      <Unknown index="48" dependencies="3 4 5 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 90 96 105 106 107 108 109 110 111 112 119 120 121 122 123 124 125 126 128"/>
+      <Unknown index="49" dependencies="3 4 6 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 41 42 57 66 67 68 69 70 71 90 97 105 106 107 108 109 110 111 112 119 120 121 122 123 124 125 127 128"/>
+      <Unknown index="50" dependencies="3 4 7 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 41 42 57 66 67 68 69 70 71 90 98 105 106 107 108 109 110 111 112 119 120 121 122 123 124 125 127 128"/>
+      <Unknown index="51" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 28 30 31 32 33 34 35 57 66 67 68 105 106 107 108 119 121 123 124 125"/>
+      <Unknown index="52" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 28 30 31 32 33 34 35 57 66 67 68 105 106 107 108 119 121 123 124 125"/>
       <Unknown index="53" dependencies="14 28"/>
       <Unknown index="54" dependencies="14 16 30"/>
       <Unknown index="55" dependencies="14 17 31"/>
       <Unknown index="56" dependencies="14 18 32"/>
-      <Unknown index="72" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 112 113"/>
-      <Unknown index="73" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 112 113"/>
-      <Unknown index="74" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 112 113"/>
-      <Unknown index="75" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 112 113"/>
-      <Unknown index="76" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 112 113"/>
-      <Unknown index="77" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 112 113"/>
-      <Unknown index="78" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 60 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 112 113"/>
-      <Unknown index="79" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 61 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 112 113"/>
-      <Unknown index="80" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 62 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 112 113"/>
-      <Unknown index="81" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 59 63 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 112 113"/>
-      <Unknown index="82" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 59 64 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 112 113"/>
-      <Unknown index="83" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 59 65 66 67 68 69 70 71 90 91 92 93 94 95 96 97 104 105 106 107 108 109 110 111 112 113"/>
+      <Unknown index="72" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 96 97 98 105 106 107 108 109 110 111 112 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="73" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 96 97 98 105 106 107 108 109 110 111 112 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="74" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 96 97 98 105 106 107 108 109 110 111 112 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="75" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 96 97 98 105 106 107 108 109 110 111 112 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="76" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 96 97 98 105 106 107 108 109 110 111 112 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="77" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 96 97 98 105 106 107 108 109 110 111 112 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="78" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 60 66 67 68 69 70 71 90 96 97 98 105 106 107 108 109 110 111 112 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="79" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 61 66 67 68 69 70 71 90 96 97 98 105 106 107 108 109 110 111 112 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="80" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 62 66 67 68 69 70 71 90 96 97 98 105 106 107 108 109 110 111 112 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="81" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 59 63 66 67 68 69 70 71 90 96 97 98 105 106 107 108 109 110 111 112 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="82" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 59 64 66 67 68 69 70 71 90 96 97 98 105 106 107 108 109 110 111 112 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="83" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 59 65 66 67 68 69 70 71 90 96 97 98 105 106 107 108 109 110 111 112 119 120 121 122 123 124 125 126 127 128"/>
       <Unknown index="84" dependencies="14 57 66"/>
       <Unknown index="85" dependencies="14 57 67"/>
       <Unknown index="86" dependencies="14 57 68"/>
       <Unknown index="87" dependencies="14 57 69"/>
       <Unknown index="88" dependencies="14 36 37 38 39 57 69 70 71"/>
       <Unknown index="89" dependencies="14 36 37 38 39 57 69 70 71"/>
-      <Unknown index="114" dependencies="14 16 19 30 33 90 98 104 106 108"/>
-      <Unknown index="115" dependencies="14 17 20 31 34 90 99 104 106 109"/>
-      <Unknown index="116" dependencies="14 18 21 32 35 91 100 104 106 110"/>
-      <Unknown index="117" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 90 91 92 93 94 101 104 105 106 107 108 109 110 111"/>
-      <Unknown index="118" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 41 42 57 66 67 68 90 91 92 93 94 102 104 105 106 107 108 109 110 112"/>
-      <Unknown index="119" dependencies="14 28 29 36 37 38 39 41 42 96 103 105 107 113"/>
+      <Unknown index="99" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 93 96 97 98 105 106 107 108 109 110 111 112 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="100" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 94 96 97 98 105 106 107 108 109 110 111 112 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="101" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 95 96 97 98 105 106 107 108 109 110 111 112 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="102" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 92 93 96 97 98 105 106 107 108 109 110 111 112 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="103" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 92 94 96 97 98 105 106 107 108 109 110 111 112 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="104" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 92 95 96 97 98 105 106 107 108 109 110 111 112 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="129" dependencies="14 16 19 30 33 105 113 119 121 123"/>
+      <Unknown index="130" dependencies="14 17 20 31 34 105 114 119 121 124"/>
+      <Unknown index="131" dependencies="14 18 21 32 35 106 115 119 121 125"/>
+      <Unknown index="132" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 105 106 107 108 109 116 119 120 121 122 123 124 125 126"/>
+      <Unknown index="133" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 41 42 57 66 67 68 105 106 107 108 109 117 119 120 121 122 123 124 125 127"/>
+      <Unknown index="134" dependencies="14 28 29 36 37 38 39 41 42 111 118 120 122 128"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

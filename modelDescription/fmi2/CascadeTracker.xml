@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CascadeTracker" guid="{c9d21c20-a0a3-0183-df4d-189683ebacea}" description="Tracking law: seed 000&apos;s cascade (heading-frame position PD, altitude PID with anti-windup, attitude and yaw PDs, priority mixer) on the tracking family&apos;s interface, with seed 001&apos;s wrench estimator switchable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CascadeTracker" guid="{ddfc9e45-a733-85e2-e3c9-109346c30661}" description="Tracking law: seed 000&apos;s cascade (heading-frame position PD, altitude PID with anti-windup, attitude and yaw PDs, priority mixer) on the tracking family&apos;s interface, with seed 001&apos;s wrench estimator switchable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="CascadeTracker" completedIntegratorStepNotNeeded="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="CascadeTracker" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -65,6 +65,14 @@
     </Unit>
     <Unit name="1/s2">
       <BaseUnit s="-2"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s3">
+      <BaseUnit s="-3" rad="1"/>
+      <DisplayUnit name="deg/s3" factor="57.29577951308232"/>
     </Unit>
     <Unit name="1/s3">
       <BaseUnit s="-3"/>
@@ -438,76 +446,136 @@
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="kp_z" valueReference="89" description="Altitude P gain [m/s^2 per m]: with kd_z a 3 rad/s, 0.9-damped vertical loop" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="0.0" max="10000.0" start="9.0"/>
+    <ScalarVariable name="eso" valueReference="89" description="Seed 002&apos;s extended state observer of the lumped attitude disturbance: on, the law cancels the torque J D_hat (with wrench_estimator on too, the estimator gives the force and the observer the torque); off, its states hold" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="ki_z" valueReference="90" description="Altitude I gain [m/s^2 per m s]: removes the hover thrust error" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s3" min="0.0" max="10000.0" start="2.0"/>
+    <ScalarVariable name="eso_beta1" valueReference="90" description="Extended state observer gain beta_1 (seed 002: 10): with eso_beta2 the error poles are the roots of s^2 + beta_1 s + beta_2; forward Euler at sample_period must keep them inside the unit circle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="1e-6" max="100000.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="kd_z" valueReference="91" description="Altitude D gain [m/s^2 per m/s] on the vertical velocity" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" max="10000.0" start="5.4"/>
+    <ScalarVariable name="eso_beta2" valueReference="91" description="Extended state observer gain beta_2 (seed 002: 100): the disturbance estimate&apos;s bandwidth is sqrt(beta_2) rad/s" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="1e-6" max="10000000000.0" start="100.0"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="integral_limit" valueReference="92" description="Anti-windup: bound of the altitude integral" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m.s" min="0.0" max="10000.0" start="2.0"/>
+    <ScalarVariable name="eso_rate_x" valueReference="92" description="Extended state observer state: the body x rate estimate omega_hat (seed 002&apos;s Omega_hat; held with eso off)" causality="local" variability="continuous" initial="exact">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="kp_xy" valueReference="93" description="Horizontal P gain: a 1.5 rad/s outer loop, well below the attitude loop" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="0.0" max="10000.0" start="2.25"/>
+    <ScalarVariable name="eso_rate_y" valueReference="93" description="Extended state observer state: the body y rate estimate omega_hat (seed 002&apos;s Omega_hat; held with eso off)" causality="local" variability="continuous" initial="exact">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="kd_xy" valueReference="94" description="Horizontal D gain on the velocity error (0.9 damping)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" max="10000.0" start="2.7"/>
+    <ScalarVariable name="eso_rate_z" valueReference="94" description="Extended state observer state: the body z rate estimate omega_hat (seed 002&apos;s Omega_hat; held with eso off)" causality="local" variability="continuous" initial="exact">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="max_tilt" valueReference="95" description="Tilt limit of the desired roll and pitch (20 deg)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="0.0" max="1.2" start="0.35"/>
+    <ScalarVariable name="eso_disturbance_x" valueReference="95" description="Extended state observer state: the lumped angular-acceleration disturbance estimate D_hat about body x (seed 002; held with eso off; the law cancels the torque J D_hat with eso on)" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="error_max" valueReference="96" description="Bound of the horizontal position error before the avoidance force is added (lets the field outweigh a distant setpoint)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="1000.0" start="2.0"/>
+    <ScalarVariable name="eso_disturbance_y" valueReference="96" description="Extended state observer state: the lumped angular-acceleration disturbance estimate D_hat about body y (seed 002; held with eso off; the law cancels the torque J D_hat with eso on)" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="kp_att" valueReference="97" description="Roll/pitch P gain [rad/s^2 per rad]: a 12 rad/s inner loop" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="0.0" max="1000000.0" start="150.0"/>
+    <ScalarVariable name="eso_disturbance_z" valueReference="97" description="Extended state observer state: the lumped angular-acceleration disturbance estimate D_hat about body z (seed 002; held with eso off; the law cancels the torque J D_hat with eso on)" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="kd_att" valueReference="98" description="Roll/pitch D gain on the body rate (0.8 damping)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" max="100000.0" start="20.0"/>
+    <ScalarVariable name="der(eso_rate_x)" valueReference="98" description="Time derivative of eso_rate_x" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="93"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="kp_yaw" valueReference="99" description="Yaw P gain on the wrapped heading error" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="0.0" max="1000000.0" start="9.0"/>
+    <ScalarVariable name="der(eso_rate_y)" valueReference="99" description="Time derivative of eso_rate_y" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="94"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="kd_yaw" valueReference="100" description="Yaw D gain on the yaw rate error" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" max="100000.0" start="6.0"/>
+    <ScalarVariable name="der(eso_rate_z)" valueReference="100" description="Time derivative of eso_rate_z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="95"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="yaw_accel_max" valueReference="101" description="Bound of the yaw acceleration the heading PD asks for [rad/s^2]: 4 rad/s^2 is 0.22 N.m on the Iris, a quarter of its yaw authority at hover, so a sharp turn of the heading does not run rotors at their limit" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="0.0" max="1000000.0" start="4.0"/>
+    <ScalarVariable name="der(eso_disturbance_x)" valueReference="101" description="Time derivative of eso_disturbance_x" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s3" derivative="96"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="altitude_integral" valueReference="102" description="State: integral of the altitude error" causality="local" variability="continuous" initial="exact">
-      <Real unit="m.s" start="0.0"/>
+    <ScalarVariable name="der(eso_disturbance_y)" valueReference="102" description="Time derivative of eso_disturbance_y" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s3" derivative="97"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="der(altitude_integral)" valueReference="103" description="Altitude error (anti-windup applied)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m" derivative="103"/>
+    <ScalarVariable name="der(eso_disturbance_z)" valueReference="103" description="Time derivative of eso_disturbance_z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s3" derivative="98"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="kp_z" valueReference="104" description="Altitude P gain [m/s^2 per m]: with kd_z a 3 rad/s, 0.9-damped vertical loop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0.0" max="10000.0" start="9.0"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="ki_z" valueReference="105" description="Altitude I gain [m/s^2 per m s]: removes the hover thrust error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s3" min="0.0" max="10000.0" start="2.0"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="kd_z" valueReference="106" description="Altitude D gain [m/s^2 per m/s] on the vertical velocity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="10000.0" start="5.4"/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="integral_limit" valueReference="107" description="Anti-windup: bound of the altitude integral" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m.s" min="0.0" max="10000.0" start="2.0"/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="kp_xy" valueReference="108" description="Horizontal P gain: a 1.5 rad/s outer loop, well below the attitude loop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0.0" max="10000.0" start="2.25"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="kd_xy" valueReference="109" description="Horizontal D gain on the velocity error (0.9 damping)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="10000.0" start="2.7"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="max_tilt" valueReference="110" description="Tilt limit of the desired roll and pitch (20 deg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="0.0" max="1.2" start="0.35"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="error_max" valueReference="111" description="Bound of the horizontal position error before the avoidance force is added (lets the field outweigh a distant setpoint)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="1000.0" start="2.0"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="kp_att" valueReference="112" description="Roll/pitch P gain [rad/s^2 per rad]: a 12 rad/s inner loop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0.0" max="1000000.0" start="150.0"/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="kd_att" valueReference="113" description="Roll/pitch D gain on the body rate (0.8 damping)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="100000.0" start="20.0"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="kp_yaw" valueReference="114" description="Yaw P gain on the wrapped heading error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0.0" max="1000000.0" start="9.0"/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="kd_yaw" valueReference="115" description="Yaw D gain on the yaw rate error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="100000.0" start="6.0"/>
+    </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable name="yaw_accel_max" valueReference="116" description="Bound of the yaw acceleration the heading PD asks for [rad/s^2]: 4 rad/s^2 is 0.22 N.m on the Iris, a quarter of its yaw authority at hover, so a sharp turn of the heading does not run rotors at their limit" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0.0" max="1000000.0" start="4.0"/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="altitude_integral" valueReference="117" description="State: integral of the altitude error" causality="local" variability="continuous" initial="exact">
+      <Real unit="m.s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="der(altitude_integral)" valueReference="118" description="Altitude error (anti-windup applied)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m" derivative="118"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="43" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 103"/>
-      <Unknown index="44" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 103"/>
-      <Unknown index="45" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 103"/>
-      <Unknown index="46" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 103"/>
-      <Unknown index="47" dependencies="18 32 35 36 37 38 39 68 103"/>
-      <Unknown index="48" dependencies="16 17 19 20 22 23 30 31 33 34 36 37 38 39 40 66 67 68 69"/>
-      <Unknown index="49" dependencies="16 17 19 20 22 23 30 31 33 34 36 37 38 39 41 66 67 68 69 70 71"/>
-      <Unknown index="50" dependencies="28 29 36 37 38 39 42 69 70 71"/>
+      <Unknown index="43" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 96 97 98 118"/>
+      <Unknown index="44" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 96 97 98 118"/>
+      <Unknown index="45" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 96 97 98 118"/>
+      <Unknown index="46" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 96 97 98 118"/>
+      <Unknown index="47" dependencies="18 32 35 36 37 38 39 68 118"/>
+      <Unknown index="48" dependencies="16 17 19 20 22 23 30 31 33 34 36 37 38 39 40 66 67 68 69 96"/>
+      <Unknown index="49" dependencies="16 17 19 20 22 23 30 31 33 34 36 37 38 39 41 66 67 68 69 70 71 97"/>
+      <Unknown index="50" dependencies="28 29 36 37 38 39 42 69 70 71 98"/>
       <Unknown index="51" dependencies="16 17 19 20 22 23 30 31 33 34 36 37 38 39 66 67 68"/>
       <Unknown index="52" dependencies="16 17 19 20 22 23 30 31 33 34 36 37 38 39 66 67 68"/>
       <Unknown index="53" dependencies="28"/>
@@ -520,56 +588,71 @@
       <Unknown index="87" dependencies="69"/>
       <Unknown index="88" dependencies="36 37 38 39 69 70 71"/>
       <Unknown index="89" dependencies="36 37 38 39 69 70 71"/>
+      <Unknown index="96" dependencies="96"/>
+      <Unknown index="97" dependencies="97"/>
+      <Unknown index="98" dependencies="98"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="72" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 103"/>
-      <Unknown index="73" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 103"/>
-      <Unknown index="74" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 103"/>
-      <Unknown index="75" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 103"/>
-      <Unknown index="76" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 103"/>
-      <Unknown index="77" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 103"/>
-      <Unknown index="78" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 60 66 67 68 69 70 71 103"/>
-      <Unknown index="79" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 61 66 67 68 69 70 71 103"/>
-      <Unknown index="80" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 62 66 67 68 69 70 71 103"/>
-      <Unknown index="81" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 63 66 67 68 69 70 71 103"/>
-      <Unknown index="82" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 64 66 67 68 69 70 71 103"/>
-      <Unknown index="83" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 65 66 67 68 69 70 71 103"/>
-      <Unknown index="104" dependencies="18 32 35 36 37 38 39 68 103"/>
+      <Unknown index="72" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 96 97 98 118"/>
+      <Unknown index="73" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 96 97 98 118"/>
+      <Unknown index="74" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 96 97 98 118"/>
+      <Unknown index="75" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 96 97 98 118"/>
+      <Unknown index="76" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 96 97 98 118"/>
+      <Unknown index="77" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 96 97 98 118"/>
+      <Unknown index="78" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 60 66 67 68 69 70 71 96 97 98 118"/>
+      <Unknown index="79" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 61 66 67 68 69 70 71 96 97 98 118"/>
+      <Unknown index="80" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 62 66 67 68 69 70 71 96 97 98 118"/>
+      <Unknown index="81" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 63 66 67 68 69 70 71 96 97 98 118"/>
+      <Unknown index="82" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 64 66 67 68 69 70 71 96 97 98 118"/>
+      <Unknown index="83" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 65 66 67 68 69 70 71 96 97 98 118"/>
+      <Unknown index="99" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 93 96 97 98 118"/>
+      <Unknown index="100" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 94 96 97 98 118"/>
+      <Unknown index="101" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 95 96 97 98 118"/>
+      <Unknown index="102" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 93 96 97 98 118"/>
+      <Unknown index="103" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 94 96 97 98 118"/>
+      <Unknown index="104" dependencies="16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 95 96 97 98 118"/>
+      <Unknown index="119" dependencies="18 32 35 36 37 38 39 68 118"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="43" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 94 95 96 97 98 99 100 101 102 103"/>
-      <Unknown index="44" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 94 95 96 97 98 99 100 101 102 103"/>
-      <Unknown index="45" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 94 95 96 97 98 99 100 101 102 103"/>
-      <Unknown index="46" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 94 95 96 97 98 99 100 101 102 103"/>
-      <Unknown index="47" dependencies="3 4 9 11 12 14 18 32 35 36 37 38 39 57 68 90 91 92 103"/>
-      <Unknown index="48" dependencies="3 4 5 14 16 17 19 20 22 23 30 31 33 34 36 37 38 39 40 57 66 67 68 69 94 95 96 97 98 99"/>
-      <Unknown index="49" dependencies="3 4 6 14 16 17 19 20 22 23 30 31 33 34 36 37 38 39 41 57 66 67 68 69 70 71 94 95 96 97 98 99"/>
-      <Unknown index="50" dependencies="7 14 28 29 36 37 38 39 42 57 69 70 71 100 101 102"/>
-      <Unknown index="51" dependencies="3 4 14 16 17 19 20 22 23 30 31 33 34 36 37 38 39 57 66 67 68 94 95 96 97"/>
-      <Unknown index="52" dependencies="3 4 14 16 17 19 20 22 23 30 31 33 34 36 37 38 39 57 66 67 68 94 95 96 97"/>
+      <Unknown index="43" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 96 97 98 105 106 107 109 110 111 112 113 114 115 116 117 118"/>
+      <Unknown index="44" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 96 97 98 105 106 107 109 110 111 112 113 114 115 116 117 118"/>
+      <Unknown index="45" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 96 97 98 105 106 107 109 110 111 112 113 114 115 116 117 118"/>
+      <Unknown index="46" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 96 97 98 105 106 107 109 110 111 112 113 114 115 116 117 118"/>
+      <Unknown index="47" dependencies="3 4 9 11 12 14 18 32 35 36 37 38 39 57 68 105 106 107 118"/>
+      <Unknown index="48" dependencies="3 4 5 14 16 17 19 20 22 23 30 31 33 34 36 37 38 39 40 57 66 67 68 69 90 96 109 110 111 112 113 114"/>
+      <Unknown index="49" dependencies="3 4 6 14 16 17 19 20 22 23 30 31 33 34 36 37 38 39 41 57 66 67 68 69 70 71 90 97 109 110 111 112 113 114"/>
+      <Unknown index="50" dependencies="7 14 28 29 36 37 38 39 42 57 69 70 71 90 98 115 116 117"/>
+      <Unknown index="51" dependencies="3 4 14 16 17 19 20 22 23 30 31 33 34 36 37 38 39 57 66 67 68 109 110 111 112"/>
+      <Unknown index="52" dependencies="3 4 14 16 17 19 20 22 23 30 31 33 34 36 37 38 39 57 66 67 68 109 110 111 112"/>
       <Unknown index="53" dependencies="14 28"/>
       <Unknown index="54" dependencies="14 16 30"/>
       <Unknown index="55" dependencies="14 17 31"/>
       <Unknown index="56" dependencies="14 18 32"/>
-      <Unknown index="72" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 94 95 96 97 98 99 100 101 102 103"/>
-      <Unknown index="73" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 94 95 96 97 98 99 100 101 102 103"/>
-      <Unknown index="74" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 94 95 96 97 98 99 100 101 102 103"/>
-      <Unknown index="75" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 94 95 96 97 98 99 100 101 102 103"/>
-      <Unknown index="76" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 94 95 96 97 98 99 100 101 102 103"/>
-      <Unknown index="77" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 94 95 96 97 98 99 100 101 102 103"/>
-      <Unknown index="78" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 60 66 67 68 69 70 71 90 91 92 94 95 96 97 98 99 100 101 102 103"/>
-      <Unknown index="79" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 61 66 67 68 69 70 71 90 91 92 94 95 96 97 98 99 100 101 102 103"/>
-      <Unknown index="80" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 62 66 67 68 69 70 71 90 91 92 94 95 96 97 98 99 100 101 102 103"/>
-      <Unknown index="81" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 59 63 66 67 68 69 70 71 90 91 92 94 95 96 97 98 99 100 101 102 103"/>
-      <Unknown index="82" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 59 64 66 67 68 69 70 71 90 91 92 94 95 96 97 98 99 100 101 102 103"/>
-      <Unknown index="83" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 59 65 66 67 68 69 70 71 90 91 92 94 95 96 97 98 99 100 101 102 103"/>
+      <Unknown index="72" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 96 97 98 105 106 107 109 110 111 112 113 114 115 116 117 118"/>
+      <Unknown index="73" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 96 97 98 105 106 107 109 110 111 112 113 114 115 116 117 118"/>
+      <Unknown index="74" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 96 97 98 105 106 107 109 110 111 112 113 114 115 116 117 118"/>
+      <Unknown index="75" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 96 97 98 105 106 107 109 110 111 112 113 114 115 116 117 118"/>
+      <Unknown index="76" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 96 97 98 105 106 107 109 110 111 112 113 114 115 116 117 118"/>
+      <Unknown index="77" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 96 97 98 105 106 107 109 110 111 112 113 114 115 116 117 118"/>
+      <Unknown index="78" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 60 66 67 68 69 70 71 90 96 97 98 105 106 107 109 110 111 112 113 114 115 116 117 118"/>
+      <Unknown index="79" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 61 66 67 68 69 70 71 90 96 97 98 105 106 107 109 110 111 112 113 114 115 116 117 118"/>
+      <Unknown index="80" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 62 66 67 68 69 70 71 90 96 97 98 105 106 107 109 110 111 112 113 114 115 116 117 118"/>
+      <Unknown index="81" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 59 63 66 67 68 69 70 71 90 96 97 98 105 106 107 109 110 111 112 113 114 115 116 117 118"/>
+      <Unknown index="82" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 59 64 66 67 68 69 70 71 90 96 97 98 105 106 107 109 110 111 112 113 114 115 116 117 118"/>
+      <Unknown index="83" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 59 65 66 67 68 69 70 71 90 96 97 98 105 106 107 109 110 111 112 113 114 115 116 117 118"/>
       <Unknown index="84" dependencies="14 57 66"/>
       <Unknown index="85" dependencies="14 57 67"/>
       <Unknown index="86" dependencies="14 57 68"/>
       <Unknown index="87" dependencies="14 57 69"/>
       <Unknown index="88" dependencies="14 36 37 38 39 57 69 70 71"/>
       <Unknown index="89" dependencies="14 36 37 38 39 57 69 70 71"/>
-      <Unknown index="104" dependencies="3 4 9 11 12 14 18 32 35 36 37 38 39 57 68 90 91 92 93 103"/>
+      <Unknown index="99" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 93 96 97 98 105 106 107 109 110 111 112 113 114 115 116 117 118"/>
+      <Unknown index="100" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 94 96 97 98 105 106 107 109 110 111 112 113 114 115 116 117 118"/>
+      <Unknown index="101" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 95 96 97 98 105 106 107 109 110 111 112 113 114 115 116 117 118"/>
+      <Unknown index="102" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 92 93 96 97 98 105 106 107 109 110 111 112 113 114 115 116 117 118"/>
+      <Unknown index="103" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 92 94 96 97 98 105 106 107 109 110 111 112 113 114 115 116 117 118"/>
+      <Unknown index="104" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 22 23 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 92 95 96 97 98 105 106 107 109 110 111 112 113 114 115 116 117 118"/>
+      <Unknown index="119" dependencies="3 4 9 11 12 14 18 32 35 36 37 38 39 57 68 105 106 107 108 118"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

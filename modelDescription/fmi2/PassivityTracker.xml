@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PassivityTracker" guid="{f09e5dfb-2c1d-12b5-f1a2-5d79933ca19c}" description="Tracking law: seed 001&apos;s passivity-based control (outer PD with feed-forward, an inner loop shaping the Euler-angle dynamics without cancelling them; the seed&apos;s gains) on the tracking family&apos;s interface, with seed 001&apos;s wrench estimator switchable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PassivityTracker" guid="{eb8a53b8-db61-37d0-38b8-4eb38f60ea01}" description="Tracking law: seed 001&apos;s passivity-based control (outer PD with feed-forward, an inner loop shaping the Euler-angle dynamics without cancelling them; the seed&apos;s gains) on the tracking family&apos;s interface, with seed 001&apos;s wrench estimator switchable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="PassivityTracker" completedIntegratorStepNotNeeded="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="PassivityTracker" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -65,6 +65,14 @@
     </Unit>
     <Unit name="1/s2">
       <BaseUnit s="-2"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s3">
+      <BaseUnit s="-3" rad="1"/>
+      <DisplayUnit name="deg/s3" factor="57.29577951308232"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -432,40 +440,100 @@
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="pbc_kp" valueReference="89" description="Position gain K_p (the seed&apos;s 1.5 I)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="0.0" max="10000.0" start="1.5"/>
+    <ScalarVariable name="eso" valueReference="89" description="Seed 002&apos;s extended state observer of the lumped attitude disturbance: on, the law cancels the torque J D_hat (with wrench_estimator on too, the estimator gives the force and the observer the torque); off, its states hold" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="pbc_kd" valueReference="90" description="Velocity gain K_D (0.82 damping with pbc_kp). The seed&apos;s I (0.41 damping) leaves 41.9 deg of phase margin in the position loops with the wrench estimator on (docs/margins.md)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" max="10000.0" start="2.0"/>
+    <ScalarVariable name="eso_beta1" valueReference="90" description="Extended state observer gain beta_1 (seed 002: 10): with eso_beta2 the error poles are the roots of s^2 + beta_1 s + beta_2; forward Euler at sample_period must keep them inside the unit circle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="1e-6" max="100000.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="pbc_sigma" valueReference="91" description="Coupling sigma of eta_dot_r and v_eta (the seed&apos;s 25); K_0 = sigma D_0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" max="10000.0" start="25.0"/>
+    <ScalarVariable name="eso_beta2" valueReference="91" description="Extended state observer gain beta_2 (seed 002: 100): the disturbance estimate&apos;s bandwidth is sqrt(beta_2) rad/s" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="1e-6" max="10000000000.0" start="100.0"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="pbc_nu" valueReference="92" description="Coupling nu of eta_ddot_r: the angular loop&apos;s damping is nu + D_0 and its stiffness 2 sigma D_0. The seed&apos;s 10 with its D_0 is a 25 rad/s, 0.45-damped roll loop with 24 deg of phase margin at the plant input; 20 with pbc_D0_xy = 2.5 is 11 rad/s, 1.0-damped (&gt;= 48 deg, docs/margins.md)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" max="10000.0" start="20.0"/>
+    <ScalarVariable name="eso_rate_x" valueReference="92" description="Extended state observer state: the body x rate estimate omega_hat (seed 002&apos;s Omega_hat; held with eso off)" causality="local" variability="continuous" initial="exact">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="pbc_D0_xy" valueReference="93" description="Roll/pitch damping D_0 / J (K_0 / J = 62.5 1/s2 with pbc_sigma). The seed&apos;s 15 N.m.s/rad on its 1.2416 kg.m2 (12.1 1/s) gives 24 deg of phase margin at the plant input (docs/margins.md)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" max="100000.0" start="2.5"/>
+    <ScalarVariable name="eso_rate_y" valueReference="93" description="Extended state observer state: the body y rate estimate omega_hat (seed 002&apos;s Omega_hat; held with eso off)" causality="local" variability="continuous" initial="exact">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="pbc_D0_z" valueReference="94" description="Yaw damping D_0 / J (a 5 rad/s, 2-damped yaw loop with pbc_nu and pbc_sigma). The seed&apos;s 15 N.m.s/rad on its 2.4832 kg.m2 (6.04 1/s) gives 32 deg of phase margin in yaw (docs/margins.md)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="eso_rate_z" valueReference="94" description="Extended state observer state: the body z rate estimate omega_hat (seed 002&apos;s Omega_hat; held with eso off)" causality="local" variability="continuous" initial="exact">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="eso_disturbance_x" valueReference="95" description="Extended state observer state: the lumped angular-acceleration disturbance estimate D_hat about body x (seed 002; held with eso off; the law cancels the torque J D_hat with eso on)" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="eso_disturbance_y" valueReference="96" description="Extended state observer state: the lumped angular-acceleration disturbance estimate D_hat about body y (seed 002; held with eso off; the law cancels the torque J D_hat with eso on)" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="eso_disturbance_z" valueReference="97" description="Extended state observer state: the lumped angular-acceleration disturbance estimate D_hat about body z (seed 002; held with eso off; the law cancels the torque J D_hat with eso on)" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="der(eso_rate_x)" valueReference="98" description="Time derivative of eso_rate_x" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="93"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="der(eso_rate_y)" valueReference="99" description="Time derivative of eso_rate_y" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="94"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="der(eso_rate_z)" valueReference="100" description="Time derivative of eso_rate_z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="95"/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable name="der(eso_disturbance_x)" valueReference="101" description="Time derivative of eso_disturbance_x" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s3" derivative="96"/>
+    </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="der(eso_disturbance_y)" valueReference="102" description="Time derivative of eso_disturbance_y" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s3" derivative="97"/>
+    </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="der(eso_disturbance_z)" valueReference="103" description="Time derivative of eso_disturbance_z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s3" derivative="98"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="pbc_kp" valueReference="104" description="Position gain K_p (the seed&apos;s 1.5 I)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0.0" max="10000.0" start="1.5"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="pbc_kd" valueReference="105" description="Velocity gain K_D (0.82 damping with pbc_kp). The seed&apos;s I (0.41 damping) leaves 41.9 deg of phase margin in the position loops with the wrench estimator on (docs/margins.md)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="10000.0" start="2.0"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="pbc_sigma" valueReference="106" description="Coupling sigma of eta_dot_r and v_eta (the seed&apos;s 25); K_0 = sigma D_0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="10000.0" start="25.0"/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="pbc_nu" valueReference="107" description="Coupling nu of eta_ddot_r: the angular loop&apos;s damping is nu + D_0 and its stiffness 2 sigma D_0. The seed&apos;s 10 with its D_0 is a 25 rad/s, 0.45-damped roll loop with 24 deg of phase margin at the plant input; 20 with pbc_D0_xy = 2.5 is 11 rad/s, 1.0-damped (&gt;= 48 deg, docs/margins.md)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="10000.0" start="20.0"/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="pbc_D0_xy" valueReference="108" description="Roll/pitch damping D_0 / J (K_0 / J = 62.5 1/s2 with pbc_sigma). The seed&apos;s 15 N.m.s/rad on its 1.2416 kg.m2 (12.1 1/s) gives 24 deg of phase margin at the plant input (docs/margins.md)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="100000.0" start="2.5"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="pbc_D0_z" valueReference="109" description="Yaw damping D_0 / J (a 5 rad/s, 2-damped yaw loop with pbc_nu and pbc_sigma). The seed&apos;s 15 N.m.s/rad on its 2.4832 kg.m2 (6.04 1/s) gives 32 deg of phase margin in yaw (docs/margins.md)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" max="100000.0" start="0.5"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="43" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71"/>
-      <Unknown index="44" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71"/>
-      <Unknown index="45" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71"/>
-      <Unknown index="46" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71"/>
+      <Unknown index="43" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 96 97 98"/>
+      <Unknown index="44" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 96 97 98"/>
+      <Unknown index="45" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 96 97 98"/>
+      <Unknown index="46" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 96 97 98"/>
       <Unknown index="47" dependencies="16 17 18 19 20 21 22 23 24 30 31 32 33 34 35 66 67 68"/>
-      <Unknown index="48" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69"/>
-      <Unknown index="49" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71"/>
-      <Unknown index="50" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71"/>
+      <Unknown index="48" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 96"/>
+      <Unknown index="49" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 97"/>
+      <Unknown index="50" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 98"/>
       <Unknown index="51" dependencies="16 17 18 19 20 21 22 23 24 28 30 31 32 33 34 35 66 67 68"/>
       <Unknown index="52" dependencies="16 17 18 19 20 21 22 23 24 28 30 31 32 33 34 35 66 67 68"/>
       <Unknown index="53" dependencies="28"/>
@@ -478,54 +546,69 @@
       <Unknown index="87" dependencies="69"/>
       <Unknown index="88" dependencies="36 37 38 39 69 70 71"/>
       <Unknown index="89" dependencies="36 37 38 39 69 70 71"/>
+      <Unknown index="96" dependencies="96"/>
+      <Unknown index="97" dependencies="97"/>
+      <Unknown index="98" dependencies="98"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="72" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71"/>
-      <Unknown index="73" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71"/>
-      <Unknown index="74" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71"/>
-      <Unknown index="75" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71"/>
-      <Unknown index="76" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71"/>
-      <Unknown index="77" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71"/>
-      <Unknown index="78" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 60 66 67 68 69 70 71"/>
-      <Unknown index="79" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 61 66 67 68 69 70 71"/>
-      <Unknown index="80" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 62 66 67 68 69 70 71"/>
-      <Unknown index="81" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 63 66 67 68 69 70 71"/>
-      <Unknown index="82" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 64 66 67 68 69 70 71"/>
-      <Unknown index="83" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 65 66 67 68 69 70 71"/>
+      <Unknown index="72" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 96 97 98"/>
+      <Unknown index="73" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 96 97 98"/>
+      <Unknown index="74" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 96 97 98"/>
+      <Unknown index="75" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 96 97 98"/>
+      <Unknown index="76" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 96 97 98"/>
+      <Unknown index="77" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 96 97 98"/>
+      <Unknown index="78" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 60 66 67 68 69 70 71 96 97 98"/>
+      <Unknown index="79" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 61 66 67 68 69 70 71 96 97 98"/>
+      <Unknown index="80" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 62 66 67 68 69 70 71 96 97 98"/>
+      <Unknown index="81" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 63 66 67 68 69 70 71 96 97 98"/>
+      <Unknown index="82" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 64 66 67 68 69 70 71 96 97 98"/>
+      <Unknown index="83" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 65 66 67 68 69 70 71 96 97 98"/>
+      <Unknown index="99" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 93 96 97 98"/>
+      <Unknown index="100" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 94 96 97 98"/>
+      <Unknown index="101" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 95 96 97 98"/>
+      <Unknown index="102" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 93 96 97 98"/>
+      <Unknown index="103" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 94 96 97 98"/>
+      <Unknown index="104" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 66 67 68 69 70 71 95 96 97 98"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="43" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95"/>
-      <Unknown index="44" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95"/>
-      <Unknown index="45" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95"/>
-      <Unknown index="46" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95"/>
-      <Unknown index="47" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 30 31 32 33 34 35 57 66 67 68 90 91"/>
-      <Unknown index="48" dependencies="3 4 5 6 7 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 90 91 92 93 94"/>
-      <Unknown index="49" dependencies="3 4 5 6 7 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95"/>
-      <Unknown index="50" dependencies="3 4 5 6 7 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95"/>
-      <Unknown index="51" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 28 30 31 32 33 34 35 57 66 67 68 90 91"/>
-      <Unknown index="52" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 28 30 31 32 33 34 35 57 66 67 68 90 91"/>
+      <Unknown index="43" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 96 97 98 105 106 107 108 109 110"/>
+      <Unknown index="44" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 96 97 98 105 106 107 108 109 110"/>
+      <Unknown index="45" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 96 97 98 105 106 107 108 109 110"/>
+      <Unknown index="46" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 96 97 98 105 106 107 108 109 110"/>
+      <Unknown index="47" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 30 31 32 33 34 35 57 66 67 68 105 106"/>
+      <Unknown index="48" dependencies="3 4 5 6 7 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 90 96 105 106 107 108 109"/>
+      <Unknown index="49" dependencies="3 4 5 6 7 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 97 105 106 107 108 109 110"/>
+      <Unknown index="50" dependencies="3 4 5 6 7 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 98 105 106 107 108 109 110"/>
+      <Unknown index="51" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 28 30 31 32 33 34 35 57 66 67 68 105 106"/>
+      <Unknown index="52" dependencies="3 4 14 16 17 18 19 20 21 22 23 24 28 30 31 32 33 34 35 57 66 67 68 105 106"/>
       <Unknown index="53" dependencies="14 28"/>
       <Unknown index="54" dependencies="14 16 30"/>
       <Unknown index="55" dependencies="14 17 31"/>
       <Unknown index="56" dependencies="14 18 32"/>
-      <Unknown index="72" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95"/>
-      <Unknown index="73" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95"/>
-      <Unknown index="74" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95"/>
-      <Unknown index="75" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95"/>
-      <Unknown index="76" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95"/>
-      <Unknown index="77" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 92 93 94 95"/>
-      <Unknown index="78" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 60 66 67 68 69 70 71 90 91 92 93 94 95"/>
-      <Unknown index="79" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 61 66 67 68 69 70 71 90 91 92 93 94 95"/>
-      <Unknown index="80" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 62 66 67 68 69 70 71 90 91 92 93 94 95"/>
-      <Unknown index="81" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 59 63 66 67 68 69 70 71 90 91 92 93 94 95"/>
-      <Unknown index="82" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 59 64 66 67 68 69 70 71 90 91 92 93 94 95"/>
-      <Unknown index="83" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 59 65 66 67 68 69 70 71 90 91 92 93 94 95"/>
+      <Unknown index="72" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 96 97 98 105 106 107 108 109 110"/>
+      <Unknown index="73" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 96 97 98 105 106 107 108 109 110"/>
+      <Unknown index="74" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 96 97 98 105 106 107 108 109 110"/>
+      <Unknown index="75" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 96 97 98 105 106 107 108 109 110"/>
+      <Unknown index="76" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 96 97 98 105 106 107 108 109 110"/>
+      <Unknown index="77" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 96 97 98 105 106 107 108 109 110"/>
+      <Unknown index="78" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 60 66 67 68 69 70 71 90 96 97 98 105 106 107 108 109 110"/>
+      <Unknown index="79" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 61 66 67 68 69 70 71 90 96 97 98 105 106 107 108 109 110"/>
+      <Unknown index="80" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 58 62 66 67 68 69 70 71 90 96 97 98 105 106 107 108 109 110"/>
+      <Unknown index="81" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 59 63 66 67 68 69 70 71 90 96 97 98 105 106 107 108 109 110"/>
+      <Unknown index="82" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 59 64 66 67 68 69 70 71 90 96 97 98 105 106 107 108 109 110"/>
+      <Unknown index="83" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 59 65 66 67 68 69 70 71 90 96 97 98 105 106 107 108 109 110"/>
       <Unknown index="84" dependencies="14 57 66"/>
       <Unknown index="85" dependencies="14 57 67"/>
       <Unknown index="86" dependencies="14 57 68"/>
       <Unknown index="87" dependencies="14 57 69"/>
       <Unknown index="88" dependencies="14 36 37 38 39 57 69 70 71"/>
       <Unknown index="89" dependencies="14 36 37 38 39 57 69 70 71"/>
+      <Unknown index="99" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 93 96 97 98 105 106 107 108 109 110"/>
+      <Unknown index="100" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 94 96 97 98 105 106 107 108 109 110"/>
+      <Unknown index="101" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 91 95 96 97 98 105 106 107 108 109 110"/>
+      <Unknown index="102" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 92 93 96 97 98 105 106 107 108 109 110"/>
+      <Unknown index="103" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 92 94 96 97 98 105 106 107 108 109 110"/>
+      <Unknown index="104" dependencies="3 4 5 6 7 8 9 10 11 12 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 57 66 67 68 69 70 71 90 92 95 96 97 98 105 106 107 108 109 110"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

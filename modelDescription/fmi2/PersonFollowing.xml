@@ -261,7 +261,7 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="tracker" valueReference="56" description="Empty: FollowController flies the drone with seed 000&apos;s cascade (wiring/person_following.json). The identifier of a tracking-family FMU (CascadeTracker, GeometricTracker, HierarchicalTracker, PassivityTracker, AsmcTracker): FollowController guides and that law flies the drone (wiring/person_following_tracked.json)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tracker" valueReference="56" description="Empty: FollowController flies the drone with seed 000&apos;s cascade (wiring/person_following.json). The identifier of a tracking-family FMU (CascadeTracker, GeometricTracker, HierarchicalTracker, PassivityTracker, AsmcTracker, BacksteppingTracker): FollowController guides and that law flies the drone (wiring/person_following_tracked.json)" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
     <!-- index 58 -->

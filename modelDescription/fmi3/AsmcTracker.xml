@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="AsmcTracker" instantiationToken="{f0636afb-f0db-6254-4a0c-e9e7a631c735}" description="Tracking law: seed 003&apos;s adaptive sliding-mode control (sliding surfaces on the position and Euler-angle errors, adaptive switching gains in a boundary layer) on the tracking family&apos;s interface, with seed 001&apos;s wrench estimator switchable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="AsmcTracker" instantiationToken="{6c4594c8-e4ab-7612-f655-093c79955f51}" description="Tracking law: seed 003&apos;s adaptive sliding-mode control (sliding surfaces on the position and Euler-angle errors, adaptive switching gains in a boundary layer) on the tracking family&apos;s interface, with seed 001&apos;s wrench estimator switchable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="AsmcTracker" needsCompletedIntegratorStep="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>
   <CoSimulation modelIdentifier="AsmcTracker" canHandleVariableCommunicationStepSize="true" hasEventMode="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>
   <UnitDefinitions>
@@ -174,48 +174,63 @@
     <Float64 name="est_torque_x" valueReference="86" description="Estimated external torque, body x (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
     <Float64 name="est_torque_y" valueReference="87" description="Estimated external torque, body y (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
     <Float64 name="est_torque_z" valueReference="88" description="Estimated external torque, body z (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="asmc_lambda_xy" valueReference="89" description="Horizontal sliding slope lambda_L (seed 003: 20; with its k_L a 20 rad/s position loop, faster than the attitude loop can follow on a plant with motor lag: here the hierarchical law&apos;s 1.5 rad/s)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="1000.0" start="1.5"/>
-    <Float64 name="asmc_lambda_z" valueReference="90" description="Vertical sliding slope lambda_L (seed 003: 50; here the hierarchical law&apos;s 3 rad/s)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="1000.0" start="3.0"/>
-    <Float64 name="asmc_k_xy" valueReference="91" description="Horizontal reaching gain k_L (seed 003: 20)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="1000.0" start="1.5"/>
-    <Float64 name="asmc_k_z" valueReference="92" description="Vertical reaching gain k_L (seed 003: 50)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="1000.0" start="3.0"/>
-    <Float64 name="asmc_lambda_rp" valueReference="93" description="Roll/pitch sliding slope lambda_A (the seed gives none; the hierarchical law&apos;s 12 rad/s inner loop)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="12.0"/>
-    <Float64 name="asmc_k_rp" valueReference="94" description="Roll/pitch reaching gain k_A (the seed gives none)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="12.0"/>
-    <Float64 name="asmc_lambda_yaw" valueReference="95" description="Yaw sliding slope lambda_A (the seed gives none; about the hierarchical law&apos;s yaw loop)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="4.0"/>
-    <Float64 name="asmc_k_yaw" valueReference="96" description="Yaw reaching gain k_A (the seed gives none)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="4.0"/>
-    <Float64 name="asmc_gamma_x" valueReference="97" description="Adaptation gain Gamma_1 of the x bound (seed 003: 0.001)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="0.001"/>
-    <Float64 name="asmc_gamma_y" valueReference="98" description="Adaptation gain Gamma_2 of the y bound (seed 003: 0.001)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="0.001"/>
-    <Float64 name="asmc_gamma_z" valueReference="99" description="Adaptation gain Gamma_3 of the z bound (seed 003: 0.001)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="0.001"/>
-    <Float64 name="asmc_gamma_roll" valueReference="100" description="Adaptation gain Gamma_4 of the roll bound (seed 003: 0.001)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="0.001"/>
-    <Float64 name="asmc_gamma_pitch" valueReference="101" description="Adaptation gain Gamma_5 of the pitch bound (seed 003: 0.001)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="0.001"/>
-    <Float64 name="asmc_gamma_yaw" valueReference="102" description="Adaptation gain Gamma_6 of the yaw bound (seed 003: 0.001)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="0.001"/>
-    <Float64 name="asmc_phi_L" valueReference="103" description="Boundary layer of S_L: sign(S) is sat(S / phi); 0 is the seed&apos;s sign (chatters at the sample rate in Co-Simulation; in Model Exchange a discontinuous right-hand side without an event indicator)" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="0.0" max="100.0" start="0.05"/>
-    <Float64 name="asmc_phi_A" valueReference="104" description="Boundary layer of S_A (0: the seed&apos;s sign)" causality="parameter" variability="fixed" initial="exact" unit="rad/s" min="0.0" max="100.0" start="0.05"/>
-    <Float64 name="asmc_cap_L" valueReference="105" description="Cap of the translational bound estimates (projection; the seed has none). Inside the boundary layer the reaching gain is k + theta_hat / phi: at the defaults up to 21.5 1/s horizontally, so a cap raised with phi kept can destabilize the loop" causality="parameter" variability="fixed" initial="exact" unit="m/s2" min="0.0" max="1000.0" start="1.0"/>
-    <Float64 name="asmc_cap_A" valueReference="106" description="Cap of the rotational bound estimates (projection; the seed has none; the reaching gain inside the layer is k + theta_hat / phi)" causality="parameter" variability="fixed" initial="exact" unit="rad/s2" min="0.0" max="100000.0" start="5.0"/>
-    <Float64 name="asmc_theta_x" valueReference="107" description="State: the adaptive bound estimate of the x disturbance (seed 003&apos;s theta_hat; grows as Gamma |S| outside the boundary layer, held in [0, cap])" causality="output" variability="continuous" initial="exact" unit="m/s2" start="0.0"/>
-    <Float64 name="asmc_theta_y" valueReference="108" description="State: the adaptive bound estimate of the y disturbance (seed 003&apos;s theta_hat; grows as Gamma |S| outside the boundary layer, held in [0, cap])" causality="output" variability="continuous" initial="exact" unit="m/s2" start="0.0"/>
-    <Float64 name="asmc_theta_z" valueReference="109" description="State: the adaptive bound estimate of the z disturbance (seed 003&apos;s theta_hat; grows as Gamma |S| outside the boundary layer, held in [0, cap])" causality="output" variability="continuous" initial="exact" unit="m/s2" start="0.0"/>
-    <Float64 name="asmc_theta_roll" valueReference="110" description="State: the adaptive bound estimate of the roll disturbance (seed 003&apos;s theta_hat; grows as Gamma |S| outside the boundary layer, held in [0, cap])" causality="output" variability="continuous" initial="exact" unit="rad/s2" start="0.0"/>
-    <Float64 name="asmc_theta_pitch" valueReference="111" description="State: the adaptive bound estimate of the pitch disturbance (seed 003&apos;s theta_hat; grows as Gamma |S| outside the boundary layer, held in [0, cap])" causality="output" variability="continuous" initial="exact" unit="rad/s2" start="0.0"/>
-    <Float64 name="asmc_theta_yaw" valueReference="112" description="State: the adaptive bound estimate of the yaw disturbance (seed 003&apos;s theta_hat; grows as Gamma |S| outside the boundary layer, held in [0, cap])" causality="output" variability="continuous" initial="exact" unit="rad/s2" start="0.0"/>
-    <Float64 name="der(asmc_theta_x)" valueReference="113" description="Adaptation rate of asmc_theta_x" causality="local" variability="continuous" initial="calculated" unit="m/s3" derivative="107"/>
-    <Float64 name="der(asmc_theta_y)" valueReference="114" description="Adaptation rate of asmc_theta_y" causality="local" variability="continuous" initial="calculated" unit="m/s3" derivative="108"/>
-    <Float64 name="der(asmc_theta_z)" valueReference="115" description="Adaptation rate of asmc_theta_z" causality="local" variability="continuous" initial="calculated" unit="m/s3" derivative="109"/>
-    <Float64 name="der(asmc_theta_roll)" valueReference="116" description="Adaptation rate of asmc_theta_roll" causality="local" variability="continuous" initial="calculated" unit="rad/s3" derivative="110"/>
-    <Float64 name="der(asmc_theta_pitch)" valueReference="117" description="Adaptation rate of asmc_theta_pitch" causality="local" variability="continuous" initial="calculated" unit="rad/s3" derivative="111"/>
-    <Float64 name="der(asmc_theta_yaw)" valueReference="118" description="Adaptation rate of asmc_theta_yaw" causality="local" variability="continuous" initial="calculated" unit="rad/s3" derivative="112"/>
+    <Boolean name="eso" valueReference="89" description="Seed 002&apos;s extended state observer of the lumped attitude disturbance: on, the law cancels the torque J D_hat (with wrench_estimator on too, the estimator gives the force and the observer the torque); off, its states hold" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="eso_beta1" valueReference="90" description="Extended state observer gain beta_1 (seed 002: 10): with eso_beta2 the error poles are the roots of s^2 + beta_1 s + beta_2; forward Euler at sample_period must keep them inside the unit circle" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="1e-6" max="100000.0" start="10.0"/>
+    <Float64 name="eso_beta2" valueReference="91" description="Extended state observer gain beta_2 (seed 002: 100): the disturbance estimate&apos;s bandwidth is sqrt(beta_2) rad/s" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="1e-6" max="10000000000.0" start="100.0"/>
+    <Float64 name="eso_rate_x" valueReference="92" description="Extended state observer state: the body x rate estimate omega_hat (seed 002&apos;s Omega_hat; held with eso off)" causality="local" variability="continuous" initial="exact" unit="rad/s" start="0.0"/>
+    <Float64 name="eso_rate_y" valueReference="93" description="Extended state observer state: the body y rate estimate omega_hat (seed 002&apos;s Omega_hat; held with eso off)" causality="local" variability="continuous" initial="exact" unit="rad/s" start="0.0"/>
+    <Float64 name="eso_rate_z" valueReference="94" description="Extended state observer state: the body z rate estimate omega_hat (seed 002&apos;s Omega_hat; held with eso off)" causality="local" variability="continuous" initial="exact" unit="rad/s" start="0.0"/>
+    <Float64 name="eso_disturbance_x" valueReference="95" description="Extended state observer state: the lumped angular-acceleration disturbance estimate D_hat about body x (seed 002; held with eso off; the law cancels the torque J D_hat with eso on)" causality="output" variability="continuous" initial="exact" unit="rad/s2" start="0.0"/>
+    <Float64 name="eso_disturbance_y" valueReference="96" description="Extended state observer state: the lumped angular-acceleration disturbance estimate D_hat about body y (seed 002; held with eso off; the law cancels the torque J D_hat with eso on)" causality="output" variability="continuous" initial="exact" unit="rad/s2" start="0.0"/>
+    <Float64 name="eso_disturbance_z" valueReference="97" description="Extended state observer state: the lumped angular-acceleration disturbance estimate D_hat about body z (seed 002; held with eso off; the law cancels the torque J D_hat with eso on)" causality="output" variability="continuous" initial="exact" unit="rad/s2" start="0.0"/>
+    <Float64 name="der(eso_rate_x)" valueReference="98" description="Time derivative of eso_rate_x" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="92"/>
+    <Float64 name="der(eso_rate_y)" valueReference="99" description="Time derivative of eso_rate_y" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="93"/>
+    <Float64 name="der(eso_rate_z)" valueReference="100" description="Time derivative of eso_rate_z" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="94"/>
+    <Float64 name="der(eso_disturbance_x)" valueReference="101" description="Time derivative of eso_disturbance_x" causality="local" variability="continuous" initial="calculated" unit="rad/s3" derivative="95"/>
+    <Float64 name="der(eso_disturbance_y)" valueReference="102" description="Time derivative of eso_disturbance_y" causality="local" variability="continuous" initial="calculated" unit="rad/s3" derivative="96"/>
+    <Float64 name="der(eso_disturbance_z)" valueReference="103" description="Time derivative of eso_disturbance_z" causality="local" variability="continuous" initial="calculated" unit="rad/s3" derivative="97"/>
+    <Float64 name="asmc_lambda_xy" valueReference="104" description="Horizontal sliding slope lambda_L (seed 003: 20; with its k_L a 20 rad/s position loop, faster than the attitude loop can follow on a plant with motor lag: here the hierarchical law&apos;s 1.5 rad/s)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="1000.0" start="1.5"/>
+    <Float64 name="asmc_lambda_z" valueReference="105" description="Vertical sliding slope lambda_L (seed 003: 50; here the hierarchical law&apos;s 3 rad/s)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="1000.0" start="3.0"/>
+    <Float64 name="asmc_k_xy" valueReference="106" description="Horizontal reaching gain k_L (seed 003: 20)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="1000.0" start="1.5"/>
+    <Float64 name="asmc_k_z" valueReference="107" description="Vertical reaching gain k_L (seed 003: 50)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="1000.0" start="3.0"/>
+    <Float64 name="asmc_lambda_rp" valueReference="108" description="Roll/pitch sliding slope lambda_A (the seed gives none; the hierarchical law&apos;s 12 rad/s inner loop)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="12.0"/>
+    <Float64 name="asmc_k_rp" valueReference="109" description="Roll/pitch reaching gain k_A (the seed gives none)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="12.0"/>
+    <Float64 name="asmc_lambda_yaw" valueReference="110" description="Yaw sliding slope lambda_A (the seed gives none; about the hierarchical law&apos;s yaw loop)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="4.0"/>
+    <Float64 name="asmc_k_yaw" valueReference="111" description="Yaw reaching gain k_A (the seed gives none)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="4.0"/>
+    <Float64 name="asmc_gamma_x" valueReference="112" description="Adaptation gain Gamma_1 of the x bound (seed 003: 0.001)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="0.001"/>
+    <Float64 name="asmc_gamma_y" valueReference="113" description="Adaptation gain Gamma_2 of the y bound (seed 003: 0.001)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="0.001"/>
+    <Float64 name="asmc_gamma_z" valueReference="114" description="Adaptation gain Gamma_3 of the z bound (seed 003: 0.001)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="0.001"/>
+    <Float64 name="asmc_gamma_roll" valueReference="115" description="Adaptation gain Gamma_4 of the roll bound (seed 003: 0.001)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="0.001"/>
+    <Float64 name="asmc_gamma_pitch" valueReference="116" description="Adaptation gain Gamma_5 of the pitch bound (seed 003: 0.001)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="0.001"/>
+    <Float64 name="asmc_gamma_yaw" valueReference="117" description="Adaptation gain Gamma_6 of the yaw bound (seed 003: 0.001)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="0.001"/>
+    <Float64 name="asmc_phi_L" valueReference="118" description="Boundary layer of S_L: sign(S) is sat(S / phi); 0 is the seed&apos;s sign (chatters at the sample rate in Co-Simulation; in Model Exchange a discontinuous right-hand side without an event indicator)" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="0.0" max="100.0" start="0.05"/>
+    <Float64 name="asmc_phi_A" valueReference="119" description="Boundary layer of S_A (0: the seed&apos;s sign)" causality="parameter" variability="fixed" initial="exact" unit="rad/s" min="0.0" max="100.0" start="0.05"/>
+    <Float64 name="asmc_cap_L" valueReference="120" description="Cap of the translational bound estimates (projection; the seed has none). Inside the boundary layer the reaching gain is k + theta_hat / phi: at the defaults up to 21.5 1/s horizontally, so a cap raised with phi kept can destabilize the loop" causality="parameter" variability="fixed" initial="exact" unit="m/s2" min="0.0" max="1000.0" start="1.0"/>
+    <Float64 name="asmc_cap_A" valueReference="121" description="Cap of the rotational bound estimates (projection; the seed has none; the reaching gain inside the layer is k + theta_hat / phi)" causality="parameter" variability="fixed" initial="exact" unit="rad/s2" min="0.0" max="100000.0" start="5.0"/>
+    <Float64 name="asmc_theta_x" valueReference="122" description="State: the adaptive bound estimate of the x disturbance (seed 003&apos;s theta_hat; grows as Gamma |S| outside the boundary layer, held in [0, cap])" causality="output" variability="continuous" initial="exact" unit="m/s2" start="0.0"/>
+    <Float64 name="asmc_theta_y" valueReference="123" description="State: the adaptive bound estimate of the y disturbance (seed 003&apos;s theta_hat; grows as Gamma |S| outside the boundary layer, held in [0, cap])" causality="output" variability="continuous" initial="exact" unit="m/s2" start="0.0"/>
+    <Float64 name="asmc_theta_z" valueReference="124" description="State: the adaptive bound estimate of the z disturbance (seed 003&apos;s theta_hat; grows as Gamma |S| outside the boundary layer, held in [0, cap])" causality="output" variability="continuous" initial="exact" unit="m/s2" start="0.0"/>
+    <Float64 name="asmc_theta_roll" valueReference="125" description="State: the adaptive bound estimate of the roll disturbance (seed 003&apos;s theta_hat; grows as Gamma |S| outside the boundary layer, held in [0, cap])" causality="output" variability="continuous" initial="exact" unit="rad/s2" start="0.0"/>
+    <Float64 name="asmc_theta_pitch" valueReference="126" description="State: the adaptive bound estimate of the pitch disturbance (seed 003&apos;s theta_hat; grows as Gamma |S| outside the boundary layer, held in [0, cap])" causality="output" variability="continuous" initial="exact" unit="rad/s2" start="0.0"/>
+    <Float64 name="asmc_theta_yaw" valueReference="127" description="State: the adaptive bound estimate of the yaw disturbance (seed 003&apos;s theta_hat; grows as Gamma |S| outside the boundary layer, held in [0, cap])" causality="output" variability="continuous" initial="exact" unit="rad/s2" start="0.0"/>
+    <Float64 name="der(asmc_theta_x)" valueReference="128" description="Adaptation rate of asmc_theta_x" causality="local" variability="continuous" initial="calculated" unit="m/s3" derivative="122"/>
+    <Float64 name="der(asmc_theta_y)" valueReference="129" description="Adaptation rate of asmc_theta_y" causality="local" variability="continuous" initial="calculated" unit="m/s3" derivative="123"/>
+    <Float64 name="der(asmc_theta_z)" valueReference="130" description="Adaptation rate of asmc_theta_z" causality="local" variability="continuous" initial="calculated" unit="m/s3" derivative="124"/>
+    <Float64 name="der(asmc_theta_roll)" valueReference="131" description="Adaptation rate of asmc_theta_roll" causality="local" variability="continuous" initial="calculated" unit="rad/s3" derivative="125"/>
+    <Float64 name="der(asmc_theta_pitch)" valueReference="132" description="Adaptation rate of asmc_theta_pitch" causality="local" variability="continuous" initial="calculated" unit="rad/s3" derivative="126"/>
+    <Float64 name="der(asmc_theta_yaw)" valueReference="133" description="Adaptation rate of asmc_theta_yaw" causality="local" variability="continuous" initial="calculated" unit="rad/s3" derivative="127"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="42" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 107 108 109 110 111 112"/>
-    <Output valueReference="43" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 107 108 109 110 111 112"/>
-    <Output valueReference="44" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 107 108 109 110 111 112"/>
-    <Output valueReference="45" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 107 108 109 110 111 112"/>
-    <Output valueReference="46" dependencies="15 16 17 18 19 20 21 22 23 29 30 31 32 33 34 65 66 67 107 108 109"/>
-    <Output valueReference="47" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 107 108 109 110 112"/>
-    <Output valueReference="48" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 40 41 65 66 67 68 69 70 107 108 109 111 112"/>
-    <Output valueReference="49" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 40 41 65 66 67 68 69 70 107 108 109 111 112"/>
-    <Output valueReference="50" dependencies="15 16 17 18 19 20 21 22 23 27 29 30 31 32 33 34 65 66 67 107 108 109"/>
-    <Output valueReference="51" dependencies="15 16 17 18 19 20 21 22 23 27 29 30 31 32 33 34 65 66 67 107 108 109"/>
+    <Output valueReference="42" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 95 96 97 122 123 124 125 126 127"/>
+    <Output valueReference="43" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 95 96 97 122 123 124 125 126 127"/>
+    <Output valueReference="44" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 95 96 97 122 123 124 125 126 127"/>
+    <Output valueReference="45" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 95 96 97 122 123 124 125 126 127"/>
+    <Output valueReference="46" dependencies="15 16 17 18 19 20 21 22 23 29 30 31 32 33 34 65 66 67 122 123 124"/>
+    <Output valueReference="47" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 95 122 123 124 125 127"/>
+    <Output valueReference="48" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 40 41 65 66 67 68 69 70 96 122 123 124 126 127"/>
+    <Output valueReference="49" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 40 41 65 66 67 68 69 70 97 122 123 124 126 127"/>
+    <Output valueReference="50" dependencies="15 16 17 18 19 20 21 22 23 27 29 30 31 32 33 34 65 66 67 122 123 124"/>
+    <Output valueReference="51" dependencies="15 16 17 18 19 20 21 22 23 27 29 30 31 32 33 34 65 66 67 122 123 124"/>
     <Output valueReference="52" dependencies="27"/>
     <Output valueReference="53" dependencies="15 29"/>
     <Output valueReference="54" dependencies="16 30"/>
@@ -226,67 +241,82 @@
     <Output valueReference="86" dependencies="68"/>
     <Output valueReference="87" dependencies="35 36 37 38 68 69 70"/>
     <Output valueReference="88" dependencies="35 36 37 38 68 69 70"/>
-    <Output valueReference="107" dependencies="107"/>
-    <Output valueReference="108" dependencies="108"/>
-    <Output valueReference="109" dependencies="109"/>
-    <Output valueReference="110" dependencies="110"/>
-    <Output valueReference="111" dependencies="111"/>
-    <Output valueReference="112" dependencies="112"/>
-    <ContinuousStateDerivative valueReference="71" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 107 108 109 110 111 112"/>
-    <ContinuousStateDerivative valueReference="72" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 107 108 109 110 111 112"/>
-    <ContinuousStateDerivative valueReference="73" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 107 108 109 110 111 112"/>
-    <ContinuousStateDerivative valueReference="74" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 107 108 109 110 111 112"/>
-    <ContinuousStateDerivative valueReference="75" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 107 108 109 110 111 112"/>
-    <ContinuousStateDerivative valueReference="76" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 107 108 109 110 111 112"/>
-    <ContinuousStateDerivative valueReference="77" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 59 65 66 67 68 69 70 107 108 109 110 111 112"/>
-    <ContinuousStateDerivative valueReference="78" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 60 65 66 67 68 69 70 107 108 109 110 111 112"/>
-    <ContinuousStateDerivative valueReference="79" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 61 65 66 67 68 69 70 107 108 109 110 111 112"/>
-    <ContinuousStateDerivative valueReference="80" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 62 65 66 67 68 69 70 107 108 109 110 111 112"/>
-    <ContinuousStateDerivative valueReference="81" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 63 65 66 67 68 69 70 107 108 109 110 111 112"/>
-    <ContinuousStateDerivative valueReference="82" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 70 107 108 109 110 111 112"/>
-    <ContinuousStateDerivative valueReference="113" dependencies="15 18 29 32 107"/>
-    <ContinuousStateDerivative valueReference="114" dependencies="16 19 30 33 108"/>
-    <ContinuousStateDerivative valueReference="115" dependencies="17 20 31 34 109"/>
-    <ContinuousStateDerivative valueReference="116" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 107 108 109 110"/>
-    <ContinuousStateDerivative valueReference="117" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 40 41 65 66 67 107 108 109 111"/>
-    <ContinuousStateDerivative valueReference="118" dependencies="27 28 35 36 37 38 40 41 112"/>
-    <InitialUnknown valueReference="42" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 105 106 107 108 109 110 111 112"/>
-    <InitialUnknown valueReference="43" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 105 106 107 108 109 110 111 112"/>
-    <InitialUnknown valueReference="44" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 105 106 107 108 109 110 111 112"/>
-    <InitialUnknown valueReference="45" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 105 106 107 108 109 110 111 112"/>
-    <InitialUnknown valueReference="46" dependencies="2 3 13 15 16 17 18 19 20 21 22 23 29 30 31 32 33 34 56 65 66 67 89 90 91 92 103 105 107 108 109"/>
-    <InitialUnknown valueReference="47" dependencies="2 3 4 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 89 90 91 92 93 94 95 96 103 104 105 106 107 108 109 110 112"/>
-    <InitialUnknown valueReference="48" dependencies="2 3 5 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 105 106 107 108 109 111 112"/>
-    <InitialUnknown valueReference="49" dependencies="2 3 6 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 105 106 107 108 109 111 112"/>
-    <InitialUnknown valueReference="50" dependencies="2 3 13 15 16 17 18 19 20 21 22 23 27 29 30 31 32 33 34 56 65 66 67 89 90 91 92 103 105 107 108 109"/>
-    <InitialUnknown valueReference="51" dependencies="2 3 13 15 16 17 18 19 20 21 22 23 27 29 30 31 32 33 34 56 65 66 67 89 90 91 92 103 105 107 108 109"/>
+    <Output valueReference="95" dependencies="95"/>
+    <Output valueReference="96" dependencies="96"/>
+    <Output valueReference="97" dependencies="97"/>
+    <Output valueReference="122" dependencies="122"/>
+    <Output valueReference="123" dependencies="123"/>
+    <Output valueReference="124" dependencies="124"/>
+    <Output valueReference="125" dependencies="125"/>
+    <Output valueReference="126" dependencies="126"/>
+    <Output valueReference="127" dependencies="127"/>
+    <ContinuousStateDerivative valueReference="71" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 95 96 97 122 123 124 125 126 127"/>
+    <ContinuousStateDerivative valueReference="72" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 95 96 97 122 123 124 125 126 127"/>
+    <ContinuousStateDerivative valueReference="73" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 95 96 97 122 123 124 125 126 127"/>
+    <ContinuousStateDerivative valueReference="74" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 95 96 97 122 123 124 125 126 127"/>
+    <ContinuousStateDerivative valueReference="75" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 95 96 97 122 123 124 125 126 127"/>
+    <ContinuousStateDerivative valueReference="76" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 95 96 97 122 123 124 125 126 127"/>
+    <ContinuousStateDerivative valueReference="77" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 59 65 66 67 68 69 70 95 96 97 122 123 124 125 126 127"/>
+    <ContinuousStateDerivative valueReference="78" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 60 65 66 67 68 69 70 95 96 97 122 123 124 125 126 127"/>
+    <ContinuousStateDerivative valueReference="79" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 61 65 66 67 68 69 70 95 96 97 122 123 124 125 126 127"/>
+    <ContinuousStateDerivative valueReference="80" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 62 65 66 67 68 69 70 95 96 97 122 123 124 125 126 127"/>
+    <ContinuousStateDerivative valueReference="81" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 63 65 66 67 68 69 70 95 96 97 122 123 124 125 126 127"/>
+    <ContinuousStateDerivative valueReference="82" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 70 95 96 97 122 123 124 125 126 127"/>
+    <ContinuousStateDerivative valueReference="98" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 92 95 96 97 122 123 124 125 126 127"/>
+    <ContinuousStateDerivative valueReference="99" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 93 95 96 97 122 123 124 125 126 127"/>
+    <ContinuousStateDerivative valueReference="100" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 94 95 96 97 122 123 124 125 126 127"/>
+    <ContinuousStateDerivative valueReference="101" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 92 95 96 97 122 123 124 125 126 127"/>
+    <ContinuousStateDerivative valueReference="102" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 93 95 96 97 122 123 124 125 126 127"/>
+    <ContinuousStateDerivative valueReference="103" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 94 95 96 97 122 123 124 125 126 127"/>
+    <ContinuousStateDerivative valueReference="128" dependencies="15 18 29 32 122"/>
+    <ContinuousStateDerivative valueReference="129" dependencies="16 19 30 33 123"/>
+    <ContinuousStateDerivative valueReference="130" dependencies="17 20 31 34 124"/>
+    <ContinuousStateDerivative valueReference="131" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 122 123 124 125"/>
+    <ContinuousStateDerivative valueReference="132" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 40 41 65 66 67 122 123 124 126"/>
+    <ContinuousStateDerivative valueReference="133" dependencies="27 28 35 36 37 38 40 41 127"/>
+    <InitialUnknown valueReference="42" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 95 96 97 104 105 106 107 108 109 110 111 118 119 120 121 122 123 124 125 126 127"/>
+    <InitialUnknown valueReference="43" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 95 96 97 104 105 106 107 108 109 110 111 118 119 120 121 122 123 124 125 126 127"/>
+    <InitialUnknown valueReference="44" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 95 96 97 104 105 106 107 108 109 110 111 118 119 120 121 122 123 124 125 126 127"/>
+    <InitialUnknown valueReference="45" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 95 96 97 104 105 106 107 108 109 110 111 118 119 120 121 122 123 124 125 126 127"/>
+    <InitialUnknown valueReference="46" dependencies="2 3 13 15 16 17 18 19 20 21 22 23 29 30 31 32 33 34 56 65 66 67 104 105 106 107 118 120 122 123 124"/>
+    <InitialUnknown valueReference="47" dependencies="2 3 4 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 89 95 104 105 106 107 108 109 110 111 118 119 120 121 122 123 124 125 127"/>
+    <InitialUnknown valueReference="48" dependencies="2 3 5 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 40 41 56 65 66 67 68 69 70 89 96 104 105 106 107 108 109 110 111 118 119 120 121 122 123 124 126 127"/>
+    <InitialUnknown valueReference="49" dependencies="2 3 6 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 40 41 56 65 66 67 68 69 70 89 97 104 105 106 107 108 109 110 111 118 119 120 121 122 123 124 126 127"/>
+    <InitialUnknown valueReference="50" dependencies="2 3 13 15 16 17 18 19 20 21 22 23 27 29 30 31 32 33 34 56 65 66 67 104 105 106 107 118 120 122 123 124"/>
+    <InitialUnknown valueReference="51" dependencies="2 3 13 15 16 17 18 19 20 21 22 23 27 29 30 31 32 33 34 56 65 66 67 104 105 106 107 118 120 122 123 124"/>
     <InitialUnknown valueReference="52" dependencies="13 27"/>
     <InitialUnknown valueReference="53" dependencies="13 15 29"/>
     <InitialUnknown valueReference="54" dependencies="13 16 30"/>
     <InitialUnknown valueReference="55" dependencies="13 17 31"/>
-    <InitialUnknown valueReference="71" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 105 106 107 108 109 110 111 112"/>
-    <InitialUnknown valueReference="72" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 105 106 107 108 109 110 111 112"/>
-    <InitialUnknown valueReference="73" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 105 106 107 108 109 110 111 112"/>
-    <InitialUnknown valueReference="74" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 105 106 107 108 109 110 111 112"/>
-    <InitialUnknown valueReference="75" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 105 106 107 108 109 110 111 112"/>
-    <InitialUnknown valueReference="76" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 105 106 107 108 109 110 111 112"/>
-    <InitialUnknown valueReference="77" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 59 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 105 106 107 108 109 110 111 112"/>
-    <InitialUnknown valueReference="78" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 60 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 105 106 107 108 109 110 111 112"/>
-    <InitialUnknown valueReference="79" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 61 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 105 106 107 108 109 110 111 112"/>
-    <InitialUnknown valueReference="80" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 58 62 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 105 106 107 108 109 110 111 112"/>
-    <InitialUnknown valueReference="81" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 58 63 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 105 106 107 108 109 110 111 112"/>
-    <InitialUnknown valueReference="82" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 58 64 65 66 67 68 69 70 89 90 91 92 93 94 95 96 103 104 105 106 107 108 109 110 111 112"/>
+    <InitialUnknown valueReference="71" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 95 96 97 104 105 106 107 108 109 110 111 118 119 120 121 122 123 124 125 126 127"/>
+    <InitialUnknown valueReference="72" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 95 96 97 104 105 106 107 108 109 110 111 118 119 120 121 122 123 124 125 126 127"/>
+    <InitialUnknown valueReference="73" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 95 96 97 104 105 106 107 108 109 110 111 118 119 120 121 122 123 124 125 126 127"/>
+    <InitialUnknown valueReference="74" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 95 96 97 104 105 106 107 108 109 110 111 118 119 120 121 122 123 124 125 126 127"/>
+    <InitialUnknown valueReference="75" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 95 96 97 104 105 106 107 108 109 110 111 118 119 120 121 122 123 124 125 126 127"/>
+    <InitialUnknown valueReference="76" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 95 96 97 104 105 106 107 108 109 110 111 118 119 120 121 122 123 124 125 126 127"/>
+    <InitialUnknown valueReference="77" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 59 65 66 67 68 69 70 89 95 96 97 104 105 106 107 108 109 110 111 118 119 120 121 122 123 124 125 126 127"/>
+    <InitialUnknown valueReference="78" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 60 65 66 67 68 69 70 89 95 96 97 104 105 106 107 108 109 110 111 118 119 120 121 122 123 124 125 126 127"/>
+    <InitialUnknown valueReference="79" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 61 65 66 67 68 69 70 89 95 96 97 104 105 106 107 108 109 110 111 118 119 120 121 122 123 124 125 126 127"/>
+    <InitialUnknown valueReference="80" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 58 62 65 66 67 68 69 70 89 95 96 97 104 105 106 107 108 109 110 111 118 119 120 121 122 123 124 125 126 127"/>
+    <InitialUnknown valueReference="81" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 58 63 65 66 67 68 69 70 89 95 96 97 104 105 106 107 108 109 110 111 118 119 120 121 122 123 124 125 126 127"/>
+    <InitialUnknown valueReference="82" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 58 64 65 66 67 68 69 70 89 95 96 97 104 105 106 107 108 109 110 111 118 119 120 121 122 123 124 125 126 127"/>
     <InitialUnknown valueReference="83" dependencies="13 56 65"/>
     <InitialUnknown valueReference="84" dependencies="13 56 66"/>
     <InitialUnknown valueReference="85" dependencies="13 56 67"/>
     <InitialUnknown valueReference="86" dependencies="13 56 68"/>
     <InitialUnknown valueReference="87" dependencies="13 35 36 37 38 56 68 69 70"/>
     <InitialUnknown valueReference="88" dependencies="13 35 36 37 38 56 68 69 70"/>
-    <InitialUnknown valueReference="113" dependencies="13 15 18 29 32 89 97 103 105 107"/>
-    <InitialUnknown valueReference="114" dependencies="13 16 19 30 33 89 98 103 105 108"/>
-    <InitialUnknown valueReference="115" dependencies="13 17 20 31 34 90 99 103 105 109"/>
-    <InitialUnknown valueReference="116" dependencies="2 3 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 89 90 91 92 93 100 103 104 105 106 107 108 109 110"/>
-    <InitialUnknown valueReference="117" dependencies="2 3 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 40 41 56 65 66 67 89 90 91 92 93 101 103 104 105 106 107 108 109 111"/>
-    <InitialUnknown valueReference="118" dependencies="13 27 28 35 36 37 38 40 41 95 102 104 106 112"/>
+    <InitialUnknown valueReference="98" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 92 95 96 97 104 105 106 107 108 109 110 111 118 119 120 121 122 123 124 125 126 127"/>
+    <InitialUnknown valueReference="99" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 93 95 96 97 104 105 106 107 108 109 110 111 118 119 120 121 122 123 124 125 126 127"/>
+    <InitialUnknown valueReference="100" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 94 95 96 97 104 105 106 107 108 109 110 111 118 119 120 121 122 123 124 125 126 127"/>
+    <InitialUnknown valueReference="101" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 91 92 95 96 97 104 105 106 107 108 109 110 111 118 119 120 121 122 123 124 125 126 127"/>
+    <InitialUnknown valueReference="102" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 91 93 95 96 97 104 105 106 107 108 109 110 111 118 119 120 121 122 123 124 125 126 127"/>
+    <InitialUnknown valueReference="103" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 91 94 95 96 97 104 105 106 107 108 109 110 111 118 119 120 121 122 123 124 125 126 127"/>
+    <InitialUnknown valueReference="128" dependencies="13 15 18 29 32 104 112 118 120 122"/>
+    <InitialUnknown valueReference="129" dependencies="13 16 19 30 33 104 113 118 120 123"/>
+    <InitialUnknown valueReference="130" dependencies="13 17 20 31 34 105 114 118 120 124"/>
+    <InitialUnknown valueReference="131" dependencies="2 3 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 104 105 106 107 108 115 118 119 120 121 122 123 124 125"/>
+    <InitialUnknown valueReference="132" dependencies="2 3 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 40 41 56 65 66 67 104 105 106 107 108 116 118 119 120 121 122 123 124 126"/>
+    <InitialUnknown valueReference="133" dependencies="13 27 28 35 36 37 38 40 41 110 117 119 121 127"/>
   </ModelStructure>
 </fmiModelDescription>

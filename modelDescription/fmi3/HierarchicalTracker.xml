@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HierarchicalTracker" instantiationToken="{e5020185-d29b-b369-40f8-0ea972ce3798}" description="Tracking law: seed 001&apos;s hierarchical control (virtual input mu, thrust and desired roll and pitch from it, feedback linearization of the Euler-angle dynamics) on the tracking family&apos;s interface, with seed 001&apos;s wrench estimator switchable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="HierarchicalTracker" instantiationToken="{ff657ef1-1668-9114-5e1a-a8b46389caa1}" description="Tracking law: seed 001&apos;s hierarchical control (virtual input mu, thrust and desired roll and pitch from it, feedback linearization of the Euler-angle dynamics) on the tracking family&apos;s interface, with seed 001&apos;s wrench estimator switchable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="HierarchicalTracker" needsCompletedIntegratorStep="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>
   <CoSimulation modelIdentifier="HierarchicalTracker" canHandleVariableCommunicationStepSize="true" hasEventMode="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>
   <UnitDefinitions>
@@ -65,6 +65,14 @@
     </Unit>
     <Unit name="1/s2">
       <BaseUnit s="-2"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s3">
+      <BaseUnit s="-3" rad="1"/>
+      <DisplayUnit name="deg/s3" factor="57.29577951308232"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -166,24 +174,39 @@
     <Float64 name="est_torque_x" valueReference="86" description="Estimated external torque, body x (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
     <Float64 name="est_torque_y" valueReference="87" description="Estimated external torque, body y (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
     <Float64 name="est_torque_z" valueReference="88" description="Estimated external torque, body z (0 with wrench_estimator off)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="hier_kp_xy" valueReference="89" description="Horizontal position gain of K_p. Seed: 10 1/s2 with 0.7 1/s is 0.11 damping and tilts 45 deg for a 1 m error; here the cascade&apos;s 1.5 rad/s loop" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="10000.0" start="2.25"/>
-    <Float64 name="hier_kp_z" valueReference="90" description="Vertical position gain of K_p (seed: 10; here the cascade&apos;s 3 rad/s loop)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="10000.0" start="9.0"/>
-    <Float64 name="hier_kd_xy" valueReference="91" description="Horizontal velocity gain of K_p (seed: 0.7; here 0.9 damping with hier_kp_xy)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="2.7"/>
-    <Float64 name="hier_kd_z" valueReference="92" description="Vertical velocity gain of K_p (seed: 0.7; here 0.9 damping with hier_kp_z)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="5.4"/>
-    <Float64 name="hier_ke_rp" valueReference="93" description="Roll/pitch angle gain of K_e. Seed: K_e = [15 I, 15 I] has a 1.1 rad/s pole, slower than the position loop it must outrun; here a 12 rad/s loop" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="144.0"/>
-    <Float64 name="hier_ked_rp" valueReference="94" description="Roll/pitch rate gain of K_e (0.9 damping with hier_ke_rp)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="100000.0" start="21.6"/>
-    <Float64 name="hier_ke_yaw" valueReference="95" description="Yaw angle gain of K_e (the seed&apos;s 15)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="15.0"/>
-    <Float64 name="hier_ked_yaw" valueReference="96" description="Yaw rate gain of K_e (the seed&apos;s 15)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="100000.0" start="15.0"/>
+    <Boolean name="eso" valueReference="89" description="Seed 002&apos;s extended state observer of the lumped attitude disturbance: on, the law cancels the torque J D_hat (with wrench_estimator on too, the estimator gives the force and the observer the torque); off, its states hold" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="eso_beta1" valueReference="90" description="Extended state observer gain beta_1 (seed 002: 10): with eso_beta2 the error poles are the roots of s^2 + beta_1 s + beta_2; forward Euler at sample_period must keep them inside the unit circle" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="1e-6" max="100000.0" start="10.0"/>
+    <Float64 name="eso_beta2" valueReference="91" description="Extended state observer gain beta_2 (seed 002: 100): the disturbance estimate&apos;s bandwidth is sqrt(beta_2) rad/s" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="1e-6" max="10000000000.0" start="100.0"/>
+    <Float64 name="eso_rate_x" valueReference="92" description="Extended state observer state: the body x rate estimate omega_hat (seed 002&apos;s Omega_hat; held with eso off)" causality="local" variability="continuous" initial="exact" unit="rad/s" start="0.0"/>
+    <Float64 name="eso_rate_y" valueReference="93" description="Extended state observer state: the body y rate estimate omega_hat (seed 002&apos;s Omega_hat; held with eso off)" causality="local" variability="continuous" initial="exact" unit="rad/s" start="0.0"/>
+    <Float64 name="eso_rate_z" valueReference="94" description="Extended state observer state: the body z rate estimate omega_hat (seed 002&apos;s Omega_hat; held with eso off)" causality="local" variability="continuous" initial="exact" unit="rad/s" start="0.0"/>
+    <Float64 name="eso_disturbance_x" valueReference="95" description="Extended state observer state: the lumped angular-acceleration disturbance estimate D_hat about body x (seed 002; held with eso off; the law cancels the torque J D_hat with eso on)" causality="output" variability="continuous" initial="exact" unit="rad/s2" start="0.0"/>
+    <Float64 name="eso_disturbance_y" valueReference="96" description="Extended state observer state: the lumped angular-acceleration disturbance estimate D_hat about body y (seed 002; held with eso off; the law cancels the torque J D_hat with eso on)" causality="output" variability="continuous" initial="exact" unit="rad/s2" start="0.0"/>
+    <Float64 name="eso_disturbance_z" valueReference="97" description="Extended state observer state: the lumped angular-acceleration disturbance estimate D_hat about body z (seed 002; held with eso off; the law cancels the torque J D_hat with eso on)" causality="output" variability="continuous" initial="exact" unit="rad/s2" start="0.0"/>
+    <Float64 name="der(eso_rate_x)" valueReference="98" description="Time derivative of eso_rate_x" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="92"/>
+    <Float64 name="der(eso_rate_y)" valueReference="99" description="Time derivative of eso_rate_y" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="93"/>
+    <Float64 name="der(eso_rate_z)" valueReference="100" description="Time derivative of eso_rate_z" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="94"/>
+    <Float64 name="der(eso_disturbance_x)" valueReference="101" description="Time derivative of eso_disturbance_x" causality="local" variability="continuous" initial="calculated" unit="rad/s3" derivative="95"/>
+    <Float64 name="der(eso_disturbance_y)" valueReference="102" description="Time derivative of eso_disturbance_y" causality="local" variability="continuous" initial="calculated" unit="rad/s3" derivative="96"/>
+    <Float64 name="der(eso_disturbance_z)" valueReference="103" description="Time derivative of eso_disturbance_z" causality="local" variability="continuous" initial="calculated" unit="rad/s3" derivative="97"/>
+    <Float64 name="hier_kp_xy" valueReference="104" description="Horizontal position gain of K_p. Seed: 10 1/s2 with 0.7 1/s is 0.11 damping and tilts 45 deg for a 1 m error; here the cascade&apos;s 1.5 rad/s loop" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="10000.0" start="2.25"/>
+    <Float64 name="hier_kp_z" valueReference="105" description="Vertical position gain of K_p (seed: 10; here the cascade&apos;s 3 rad/s loop)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="10000.0" start="9.0"/>
+    <Float64 name="hier_kd_xy" valueReference="106" description="Horizontal velocity gain of K_p (seed: 0.7; here 0.9 damping with hier_kp_xy)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="2.7"/>
+    <Float64 name="hier_kd_z" valueReference="107" description="Vertical velocity gain of K_p (seed: 0.7; here 0.9 damping with hier_kp_z)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="10000.0" start="5.4"/>
+    <Float64 name="hier_ke_rp" valueReference="108" description="Roll/pitch angle gain of K_e. Seed: K_e = [15 I, 15 I] has a 1.1 rad/s pole, slower than the position loop it must outrun; here a 12 rad/s loop" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="144.0"/>
+    <Float64 name="hier_ked_rp" valueReference="109" description="Roll/pitch rate gain of K_e (0.9 damping with hier_ke_rp)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="100000.0" start="21.6"/>
+    <Float64 name="hier_ke_yaw" valueReference="110" description="Yaw angle gain of K_e (the seed&apos;s 15)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000.0" start="15.0"/>
+    <Float64 name="hier_ked_yaw" valueReference="111" description="Yaw rate gain of K_e (the seed&apos;s 15)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="100000.0" start="15.0"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="42" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70"/>
-    <Output valueReference="43" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70"/>
-    <Output valueReference="44" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70"/>
-    <Output valueReference="45" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70"/>
+    <Output valueReference="42" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 95 96 97"/>
+    <Output valueReference="43" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 95 96 97"/>
+    <Output valueReference="44" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 95 96 97"/>
+    <Output valueReference="45" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 95 96 97"/>
     <Output valueReference="46" dependencies="15 16 17 18 19 20 21 22 23 29 30 31 32 33 34 65 66 67"/>
-    <Output valueReference="47" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68"/>
-    <Output valueReference="48" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70"/>
-    <Output valueReference="49" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70"/>
+    <Output valueReference="47" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 95"/>
+    <Output valueReference="48" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 96"/>
+    <Output valueReference="49" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 97"/>
     <Output valueReference="50" dependencies="15 16 17 18 19 20 21 22 23 27 29 30 31 32 33 34 65 66 67"/>
     <Output valueReference="51" dependencies="15 16 17 18 19 20 21 22 23 27 29 30 31 32 33 34 65 66 67"/>
     <Output valueReference="52" dependencies="27"/>
@@ -196,49 +219,64 @@
     <Output valueReference="86" dependencies="68"/>
     <Output valueReference="87" dependencies="35 36 37 38 68 69 70"/>
     <Output valueReference="88" dependencies="35 36 37 38 68 69 70"/>
-    <ContinuousStateDerivative valueReference="71" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70"/>
-    <ContinuousStateDerivative valueReference="72" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70"/>
-    <ContinuousStateDerivative valueReference="73" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70"/>
-    <ContinuousStateDerivative valueReference="74" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70"/>
-    <ContinuousStateDerivative valueReference="75" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70"/>
-    <ContinuousStateDerivative valueReference="76" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70"/>
-    <ContinuousStateDerivative valueReference="77" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 59 65 66 67 68 69 70"/>
-    <ContinuousStateDerivative valueReference="78" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 60 65 66 67 68 69 70"/>
-    <ContinuousStateDerivative valueReference="79" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 61 65 66 67 68 69 70"/>
-    <ContinuousStateDerivative valueReference="80" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 62 65 66 67 68 69 70"/>
-    <ContinuousStateDerivative valueReference="81" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 63 65 66 67 68 69 70"/>
-    <ContinuousStateDerivative valueReference="82" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 70"/>
-    <InitialUnknown valueReference="42" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96"/>
-    <InitialUnknown valueReference="43" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96"/>
-    <InitialUnknown valueReference="44" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96"/>
-    <InitialUnknown valueReference="45" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96"/>
-    <InitialUnknown valueReference="46" dependencies="2 3 13 15 16 17 18 19 20 21 22 23 29 30 31 32 33 34 56 65 66 67 89 90 91 92"/>
-    <InitialUnknown valueReference="47" dependencies="2 3 4 5 6 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 89 90 91 92 93 94 95 96"/>
-    <InitialUnknown valueReference="48" dependencies="2 3 4 5 6 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96"/>
-    <InitialUnknown valueReference="49" dependencies="2 3 4 5 6 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96"/>
-    <InitialUnknown valueReference="50" dependencies="2 3 13 15 16 17 18 19 20 21 22 23 27 29 30 31 32 33 34 56 65 66 67 89 90 91 92"/>
-    <InitialUnknown valueReference="51" dependencies="2 3 13 15 16 17 18 19 20 21 22 23 27 29 30 31 32 33 34 56 65 66 67 89 90 91 92"/>
+    <Output valueReference="95" dependencies="95"/>
+    <Output valueReference="96" dependencies="96"/>
+    <Output valueReference="97" dependencies="97"/>
+    <ContinuousStateDerivative valueReference="71" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 95 96 97"/>
+    <ContinuousStateDerivative valueReference="72" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 95 96 97"/>
+    <ContinuousStateDerivative valueReference="73" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 95 96 97"/>
+    <ContinuousStateDerivative valueReference="74" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 95 96 97"/>
+    <ContinuousStateDerivative valueReference="75" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 95 96 97"/>
+    <ContinuousStateDerivative valueReference="76" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 95 96 97"/>
+    <ContinuousStateDerivative valueReference="77" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 59 65 66 67 68 69 70 95 96 97"/>
+    <ContinuousStateDerivative valueReference="78" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 60 65 66 67 68 69 70 95 96 97"/>
+    <ContinuousStateDerivative valueReference="79" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 61 65 66 67 68 69 70 95 96 97"/>
+    <ContinuousStateDerivative valueReference="80" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 62 65 66 67 68 69 70 95 96 97"/>
+    <ContinuousStateDerivative valueReference="81" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 63 65 66 67 68 69 70 95 96 97"/>
+    <ContinuousStateDerivative valueReference="82" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 64 65 66 67 68 69 70 95 96 97"/>
+    <ContinuousStateDerivative valueReference="98" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 92 95 96 97"/>
+    <ContinuousStateDerivative valueReference="99" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 93 95 96 97"/>
+    <ContinuousStateDerivative valueReference="100" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 94 95 96 97"/>
+    <ContinuousStateDerivative valueReference="101" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 92 95 96 97"/>
+    <ContinuousStateDerivative valueReference="102" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 93 95 96 97"/>
+    <ContinuousStateDerivative valueReference="103" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 65 66 67 68 69 70 94 95 96 97"/>
+    <InitialUnknown valueReference="42" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 95 96 97 104 105 106 107 108 109 110 111"/>
+    <InitialUnknown valueReference="43" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 95 96 97 104 105 106 107 108 109 110 111"/>
+    <InitialUnknown valueReference="44" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 95 96 97 104 105 106 107 108 109 110 111"/>
+    <InitialUnknown valueReference="45" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 95 96 97 104 105 106 107 108 109 110 111"/>
+    <InitialUnknown valueReference="46" dependencies="2 3 13 15 16 17 18 19 20 21 22 23 29 30 31 32 33 34 56 65 66 67 104 105 106 107"/>
+    <InitialUnknown valueReference="47" dependencies="2 3 4 5 6 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 89 95 104 105 106 107 108 109 110 111"/>
+    <InitialUnknown valueReference="48" dependencies="2 3 4 5 6 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 96 104 105 106 107 108 109 110 111"/>
+    <InitialUnknown valueReference="49" dependencies="2 3 4 5 6 13 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 97 104 105 106 107 108 109 110 111"/>
+    <InitialUnknown valueReference="50" dependencies="2 3 13 15 16 17 18 19 20 21 22 23 27 29 30 31 32 33 34 56 65 66 67 104 105 106 107"/>
+    <InitialUnknown valueReference="51" dependencies="2 3 13 15 16 17 18 19 20 21 22 23 27 29 30 31 32 33 34 56 65 66 67 104 105 106 107"/>
     <InitialUnknown valueReference="52" dependencies="13 27"/>
     <InitialUnknown valueReference="53" dependencies="13 15 29"/>
     <InitialUnknown valueReference="54" dependencies="13 16 30"/>
     <InitialUnknown valueReference="55" dependencies="13 17 31"/>
-    <InitialUnknown valueReference="71" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96"/>
-    <InitialUnknown valueReference="72" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96"/>
-    <InitialUnknown valueReference="73" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96"/>
-    <InitialUnknown valueReference="74" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96"/>
-    <InitialUnknown valueReference="75" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96"/>
-    <InitialUnknown valueReference="76" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 91 92 93 94 95 96"/>
-    <InitialUnknown valueReference="77" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 59 65 66 67 68 69 70 89 90 91 92 93 94 95 96"/>
-    <InitialUnknown valueReference="78" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 60 65 66 67 68 69 70 89 90 91 92 93 94 95 96"/>
-    <InitialUnknown valueReference="79" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 61 65 66 67 68 69 70 89 90 91 92 93 94 95 96"/>
-    <InitialUnknown valueReference="80" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 58 62 65 66 67 68 69 70 89 90 91 92 93 94 95 96"/>
-    <InitialUnknown valueReference="81" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 58 63 65 66 67 68 69 70 89 90 91 92 93 94 95 96"/>
-    <InitialUnknown valueReference="82" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 58 64 65 66 67 68 69 70 89 90 91 92 93 94 95 96"/>
+    <InitialUnknown valueReference="71" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 95 96 97 104 105 106 107 108 109 110 111"/>
+    <InitialUnknown valueReference="72" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 95 96 97 104 105 106 107 108 109 110 111"/>
+    <InitialUnknown valueReference="73" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 95 96 97 104 105 106 107 108 109 110 111"/>
+    <InitialUnknown valueReference="74" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 95 96 97 104 105 106 107 108 109 110 111"/>
+    <InitialUnknown valueReference="75" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 95 96 97 104 105 106 107 108 109 110 111"/>
+    <InitialUnknown valueReference="76" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 95 96 97 104 105 106 107 108 109 110 111"/>
+    <InitialUnknown valueReference="77" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 59 65 66 67 68 69 70 89 95 96 97 104 105 106 107 108 109 110 111"/>
+    <InitialUnknown valueReference="78" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 60 65 66 67 68 69 70 89 95 96 97 104 105 106 107 108 109 110 111"/>
+    <InitialUnknown valueReference="79" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 57 61 65 66 67 68 69 70 89 95 96 97 104 105 106 107 108 109 110 111"/>
+    <InitialUnknown valueReference="80" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 58 62 65 66 67 68 69 70 89 95 96 97 104 105 106 107 108 109 110 111"/>
+    <InitialUnknown valueReference="81" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 58 63 65 66 67 68 69 70 89 95 96 97 104 105 106 107 108 109 110 111"/>
+    <InitialUnknown valueReference="82" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 58 64 65 66 67 68 69 70 89 95 96 97 104 105 106 107 108 109 110 111"/>
     <InitialUnknown valueReference="83" dependencies="13 56 65"/>
     <InitialUnknown valueReference="84" dependencies="13 56 66"/>
     <InitialUnknown valueReference="85" dependencies="13 56 67"/>
     <InitialUnknown valueReference="86" dependencies="13 56 68"/>
     <InitialUnknown valueReference="87" dependencies="13 35 36 37 38 56 68 69 70"/>
     <InitialUnknown valueReference="88" dependencies="13 35 36 37 38 56 68 69 70"/>
+    <InitialUnknown valueReference="98" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 92 95 96 97 104 105 106 107 108 109 110 111"/>
+    <InitialUnknown valueReference="99" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 93 95 96 97 104 105 106 107 108 109 110 111"/>
+    <InitialUnknown valueReference="100" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 90 94 95 96 97 104 105 106 107 108 109 110 111"/>
+    <InitialUnknown valueReference="101" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 91 92 95 96 97 104 105 106 107 108 109 110 111"/>
+    <InitialUnknown valueReference="102" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 91 93 95 96 97 104 105 106 107 108 109 110 111"/>
+    <InitialUnknown valueReference="103" dependencies="2 3 4 5 6 7 8 9 10 11 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 56 65 66 67 68 69 70 89 91 94 95 96 97 104 105 106 107 108 109 110 111"/>
   </ModelStructure>
 </fmiModelDescription>

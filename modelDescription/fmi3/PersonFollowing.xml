@@ -96,7 +96,7 @@
     <Boolean name="collision" valueReference="53" description="True once the clearance has been negative" causality="output" variability="discrete" initial="calculated"/>
     <Boolean name="avoidance_active" valueReference="54" description="The controller&apos;s avoidance mode" causality="output" variability="discrete" initial="calculated"/>
     <Boolean name="arrived" valueReference="55" description="The person has reached the goal" causality="output" variability="discrete" initial="calculated"/>
-    <String name="tracker" valueReference="56" description="Empty: FollowController flies the drone with seed 000&apos;s cascade (wiring/person_following.json). The identifier of a tracking-family FMU (CascadeTracker, GeometricTracker, HierarchicalTracker, PassivityTracker, AsmcTracker): FollowController guides and that law flies the drone (wiring/person_following_tracked.json)" causality="parameter" variability="fixed" initial="exact">
+    <String name="tracker" valueReference="56" description="Empty: FollowController flies the drone with seed 000&apos;s cascade (wiring/person_following.json). The identifier of a tracking-family FMU (CascadeTracker, GeometricTracker, HierarchicalTracker, PassivityTracker, AsmcTracker, BacksteppingTracker): FollowController guides and that law flies the drone (wiring/person_following_tracked.json)" causality="parameter" variability="fixed" initial="exact">
       <Start value=""/>
     </String>
     <String name="layout" valueReference="57" description="Quadrotor and FollowController: the rotor layout, &apos;+&apos; (rotor 1 on the nose, seed 000) or &apos;x&apos; (rotor 1 front-right); both units get it, so the mixer always matches the plant" causality="parameter" variability="fixed" initial="exact">

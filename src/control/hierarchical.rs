@@ -55,8 +55,7 @@ impl<T: Real> RpyLaw<T> for Hierarchical<T> {
         let kp = Vector3::new(g.hier_ke_rp, g.hier_ke_rp, g.hier_ke_yaw);
         let kd = Vector3::new(g.hier_ked_rp, g.hier_ked_rp, g.hier_ked_yaw);
         let tau_tilde = t.eta_d_ddot - kp.component_mul(&t.error) - kd.component_mul(&t.error_rate);
-        let m = &t.model;
-        self.airframe.inertia().component_mul(&(m.q * tau_tilde)) + m.q_inv.transpose() * (m.coriolis * t.eta_dot)
+        t.linearizing_torque(&self.airframe.inertia(), &tau_tilde)
     }
 }
 

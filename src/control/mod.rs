@@ -1,6 +1,7 @@
 //! The avoidance-augmented cascaded controller of seed 000, one law per function, plain Rust,
 //! seed 001's tracking laws (geometric, hierarchical, passivity-based) and external-wrench
-//! estimator, and seed 003's adaptive sliding-mode law.
+//! estimator, seed 002's backstepping follower law and extended state observer, and seed 003's
+//! adaptive sliding-mode law.
 //! Generic over [`crate::model::Real`] where the law is smooth, so its Jacobian is exact.
 #![forbid(unsafe_code)]
 
@@ -10,8 +11,10 @@ pub mod apf_reference;
 pub mod asmc;
 pub mod attitude;
 pub mod avoidance;
+pub mod backstepping;
 pub mod blocked;
 pub mod cascade;
+pub mod eso;
 pub mod exact;
 pub mod follow;
 pub mod follow_params;

@@ -31,6 +31,15 @@ pub struct EulerTracking<T: Real> {
     pub eta_d_ddot: Vector3<T>,
 }
 
+impl<T: Real> EulerTracking<T> {
+    /// The body torque that makes the Euler-angle dynamics eta_ddot = `tau_tilde` (the
+    /// feedback linearization of eq. (2)): tau^b = I_b Q tau_tilde + Q^-T C eta_dot.
+    pub fn linearizing_torque(&self, inertia: &Vector3<T>, tau_tilde: &Vector3<T>) -> Vector3<T> {
+        let m = &self.model;
+        inertia.component_mul(&(m.q * tau_tilde)) + m.q_inv.transpose() * (m.coriolis * self.eta_dot)
+    }
+}
+
 /// The outer loop's gains (diagonal, per axis x, y, z) [1/s^2], [1/s].
 #[derive(Clone, Copy, Debug)]
 pub struct OuterGains<T> {

@@ -4,6 +4,7 @@
 
 pub mod apf_navigator;
 pub mod asmc_tracker;
+pub mod backstepping_tracker;
 pub mod cascade_tracker;
 pub mod follow_controller;
 mod follow_state;
@@ -46,6 +47,7 @@ pub fn registry() -> &'static [ModelInfo] {
             ModelInfo::of::<hierarchical_tracker::HierarchicalTracker>(),
             ModelInfo::of::<passivity_tracker::PassivityTracker>(),
             ModelInfo::of::<asmc_tracker::AsmcTracker>(),
+            ModelInfo::of::<backstepping_tracker::BacksteppingTracker>(),
             ModelInfo::of::<apf_navigator::ApfNavigator>(),
             ModelInfo::of::<mission_trajectory::MissionTrajectory>(),
             ModelInfo::of::<tilting_quadrotor::TiltingQuadrotor>(),

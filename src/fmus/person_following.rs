@@ -74,7 +74,7 @@ variable_table! {
         collision = Variable::flag_output("collision", "True once the clearance has been negative"),
         avoidance_active = Variable::flag_output("avoidance_active", "The controller's avoidance mode"),
         arrived = Variable::flag_output("arrived", "The person has reached the goal"),
-        tracker = Variable::text("tracker", "", "Empty: FollowController flies the drone with seed 000's cascade (wiring/person_following.json). The identifier of a tracking-family FMU (CascadeTracker, GeometricTracker, HierarchicalTracker, PassivityTracker, AsmcTracker): FollowController guides and that law flies the drone (wiring/person_following_tracked.json)"),
+        tracker = Variable::text("tracker", "", "Empty: FollowController flies the drone with seed 000's cascade (wiring/person_following.json). The identifier of a tracking-family FMU (CascadeTracker, GeometricTracker, HierarchicalTracker, PassivityTracker, AsmcTracker, BacksteppingTracker): FollowController guides and that law flies the drone (wiring/person_following_tracked.json)"),
         layout = Variable::text("layout", "+", "Quadrotor and FollowController: the rotor layout, '+' (rotor 1 on the nose, seed 000) or 'x' (rotor 1 front-right); both units get it, so the mixer always matches the plant"),
         rotor_1_clockwise = Variable::flag("rotor_1_clockwise", true, "Quadrotor and FollowController: rotors 1 and 3 spin clockwise seen from above, 2 and 4 counter-clockwise (false: the other way round)"),
         wrench_estimator = Variable::flag("wrench_estimator", false, "The tracker's seed 001 wrench estimator (needs tracker set: FollowController's own cascade has none)"),

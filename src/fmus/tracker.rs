@@ -15,11 +15,12 @@
 
 use std::fmt::Debug;
 
-use nalgebra::Vector6;
+use nalgebra::{Vector3, Vector6};
 
 use super::ports::{self, Role, VehicleSlots};
 use super::tracking_ports::{self, ReferenceSlots};
 use crate::control::airframe_model::AirframeModel;
+use crate::control::eso::{EsoGains, EsoStates, ExtendedStateObserver, euler_spectral_radius};
 use crate::control::tracking::{ExternalWrench, LAW_STATES, Reference, TrackingLaw, VehicleState, no_law_states};
 use crate::control::wrench_estimator::{EstimatorGains, EstimatorStates, EulerState, ORDER, WrenchEstimator};
 use crate::math::attitude::{attitude_input, euler_singularity_warning, quaternion_from_euler, zero_attitude_warning};
@@ -49,6 +50,10 @@ variable_table! {
         estimator[tracking_ports::ESTIMATOR_STATES] = tracking_ports::estimator_states(),
         der_estimator[tracking_ports::ESTIMATOR_STATES] = tracking_ports::estimator_state_derivatives(V::estimator.i()),
         estimate[tracking_ports::ESTIMATED_WRENCH] = tracking_ports::estimated_wrench_outputs(),
+        eso = Variable::flag("eso", false, "Seed 002's extended state observer of the lumped attitude disturbance: on, the law cancels the torque J D_hat (with wrench_estimator on too, the estimator gives the force and the observer the torque); off, its states hold"),
+        eso_gains[EsoGains::ROWS] = EsoGains::rows(),
+        eso_states[tracking_ports::ESO_STATES] = tracking_ports::eso_states(),
+        der_eso[tracking_ports::ESO_STATES] = tracking_ports::eso_state_derivatives(V::eso_states.i()),
     }
 }
 
@@ -159,6 +164,14 @@ fn estimator_states<T: Real>(v: &[T]) -> EstimatorStates<T> {
     }
 }
 
+fn eso_states<T: Real>(v: &[T]) -> EsoStates<T> {
+    let at = V::eso_states.i();
+    EsoStates {
+        rates: Vector3::new(v[at], v[at + 1], v[at + 2]),
+        disturbance: Vector3::new(v[at + 3], v[at + 4], v[at + 5]),
+    }
+}
+
 fn estimator<T: Real>(v: &[T], airframe: AirframeModel<T>) -> WrenchEstimator<T> {
     WrenchEstimator {
         gains: EstimatorGains::read(v, V::estimator_gains.i()),
@@ -206,6 +219,20 @@ impl<L: TrackerLaw> Model for Tracker<L> {
                 ));
             }
         }
+        if store.booleans[V::eso.i()] {
+            let gains = EsoGains::read(&store.reals, V::eso_gains.i());
+            let radius = euler_spectral_radius(&gains, period);
+            if radius.is_nan() || radius >= 1.0 {
+                return Err(ModelError::invalid(
+                    "eso_beta1",
+                    gains.eso_beta1,
+                    format!(
+                        "the extended state observer steps by forward Euler at sample_period = {period} s, and its error poles lie at |z| = {radius} >= 1 with eso_beta1 = {} and eso_beta2 = {}: lower the gains or the period",
+                        gains.eso_beta1, gains.eso_beta2
+                    ),
+                ));
+            }
+        }
         Ok(())
     }
 
@@ -228,6 +255,17 @@ impl<L: TrackerLaw> Model for Tracker<L> {
         if estimating {
             r.compensation = Some(estimate);
         }
+        let observing = store.booleans[V::eso.i()];
+        let observer = ExtendedStateObserver {
+            gains: EsoGains::read(v, V::eso_gains.i()),
+            airframe,
+        };
+        let observed = eso_states(v);
+        if observing {
+            let mut compensation = r.compensation_or_zero();
+            compensation.torque = observer.compensation(&observed);
+            r.compensation = Some(compensation);
+        }
         let (state, derivative) = Self::STATE_SLOTS;
         let mut law_states = no_law_states();
         law_states[..L::STATES].copy_from_slice(&v[state..state + L::STATES]);
@@ -242,14 +280,20 @@ impl<L: TrackerLaw> Model for Tracker<L> {
         v[V::rotor_commands.i()..][..ports::ROTORS].copy_from_slice(&mixed.commands);
         // the estimator models the wrench the commanded rotor speeds give (the mixer's limits
         // applied; the motor lag is left to the estimate)
-        let rates = match &euler {
-            Some(euler) => {
-                estimator
-                    .derivatives(&states, &x, euler, &rotors.forward(&mixed.commands))
-                    .stages
-            }
-            None => [Vector6::zeros(); ORDER],
+        let applied = (estimating || observing).then(|| rotors.forward(&mixed.commands));
+        let rates = match (&euler, &applied) {
+            (Some(euler), Some(applied)) => estimator.derivatives(&states, &x, euler, applied).stages,
+            _ => [Vector6::zeros(); ORDER],
         };
+        let observer_rates = match (observing, &applied) {
+            (true, Some(applied)) => observer.derivatives(&observed, &x.rates, &applied.torque),
+            _ => EsoStates {
+                rates: Vector3::zeros(),
+                disturbance: Vector3::zeros(),
+            },
+        };
+        v[V::der_eso.i()..][..3].copy_from_slice(observer_rates.rates.as_slice());
+        v[V::der_eso.i() + 3..][..3].copy_from_slice(observer_rates.disturbance.as_slice());
         for (j, stage) in rates.iter().enumerate() {
             v[V::der_estimator.i() + 6 * j..][..6].copy_from_slice(stage.as_slice());
         }
@@ -298,8 +342,11 @@ impl<L: TrackerLaw> Model for Tracker<L> {
         // the estimator's rates are a function of the rotor commands (the wrench they give),
         // the vehicle state and its own states: they depend on all the commands depend on
         // (the mixer's saturation, which a probe rarely reaches, couples every torque in)
-        (0..tracking_ports::ESTIMATOR_STATES)
-            .flat_map(|k| (0..ports::ROTORS).map(move |r| (V::der_estimator.i() + k, V::rotor_commands.i() + r)))
+        let estimator = (0..tracking_ports::ESTIMATOR_STATES).map(|k| V::der_estimator.i() + k);
+        let observer = (0..tracking_ports::ESO_STATES).map(|k| V::der_eso.i() + k);
+        estimator
+            .chain(observer)
+            .flat_map(|d| (0..ports::ROTORS).map(move |r| (d, V::rotor_commands.i() + r)))
             .collect()
     }
 
@@ -332,6 +379,11 @@ impl<L: TrackerLaw> Model for Tracker<L> {
                 // the estimator on at most points, its states away from 0
                 s.booleans[V::wrench_estimator.i()] = k % 4 >= 1;
                 for i in V::estimator.i()..V::estimator.i() + tracking_ports::ESTIMATOR_STATES {
+                    s.reals[i] = rng.uniform(-0.5, 0.5);
+                }
+                // the observer on at half the points, alone and with the estimator
+                s.booleans[V::eso.i()] = k % 2 == 0;
+                for i in V::eso_states.i()..V::eso_states.i() + tracking_ports::ESO_STATES {
                     s.reals[i] = rng.uniform(-0.5, 0.5);
                 }
                 s

@@ -256,6 +256,57 @@ pub fn estimated_wrench_outputs() -> [Variable; ESTIMATED_WRENCH] {
     .map(|(name, unit, what)| Variable::output(name, unit, what))
 }
 
+/// Rows of the extended state observer's states (and of their derivatives): the rate estimate,
+/// then the disturbance estimate, body x, y, z.
+pub const ESO_STATES: usize = 6;
+
+const BODY_AXES: [&str; 3] = ["x", "y", "z"];
+
+/// Seed 002's extended state observer ([`crate::control::eso`]): omega_hat (local states) and
+/// D_hat (states and outputs).
+pub fn eso_states() -> [Variable; ESO_STATES] {
+    std::array::from_fn(|k| {
+        let axis = BODY_AXES[k % 3];
+        if k < 3 {
+            Variable::local_state(
+                format!("eso_rate_{axis}"),
+                0.0,
+                "rad/s",
+                format!(
+                    "Extended state observer state: the body {axis} rate estimate omega_hat (seed 002's Omega_hat; held with eso off)"
+                ),
+            )
+        } else {
+            Variable::state_output(
+                format!("eso_disturbance_{axis}"),
+                0.0,
+                "rad/s2",
+                format!(
+                    "Extended state observer state: the lumped angular-acceleration disturbance estimate D_hat about body {axis} (seed 002; held with eso off; the law cancels the torque J D_hat with eso on)"
+                ),
+            )
+        }
+    })
+}
+
+/// The derivatives of the observer's states whose block starts at `state`.
+pub fn eso_state_derivatives(state: usize) -> [Variable; ESO_STATES] {
+    std::array::from_fn(|k| {
+        let axis = BODY_AXES[k % 3];
+        let (name, unit) = if k < 3 {
+            (format!("eso_rate_{axis}"), "rad/s2")
+        } else {
+            (format!("eso_disturbance_{axis}"), "rad/s3")
+        };
+        Variable::derivative(
+            format!("der({name})"),
+            state + k,
+            unit,
+            format!("Time derivative of {name}"),
+        )
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -160,6 +160,9 @@ REFERENCE = ["ref_x", "ref_y", "ref_z", "ref_vx", "ref_vy", "ref_vz", "ref_ax", 
 TRACKING_ALTITUDE = 1.5
 #: The wrench estimator's states in every member (`est_momentum_*`, `est_gamma2_*`)
 ESTIMATOR_PREFIX = "est_"
+#: Seed 002's extended state observer's states in every member (`eso_rate_*`, `eso_disturbance_*`):
+#: the analysis runs with the observer off, so they hold and nothing reads them
+OBSERVER_PREFIX = "eso_"
 #: AsmcTracker's adaptive bound estimates (`asmc_theta_*`). The analysis freezes them at their start
 #: (0), the frozen-parameter linearization of an adaptive law: the loop at the bounds it has. They are
 #: no equilibrium states where a sliding surface stays off 0 (in 1.5 m/s flight the drag, which the
@@ -181,7 +184,7 @@ def tracker(model: str, estimator: bool = False) -> ControllerSpec:
     model (`quadfmu.analysis.loops.loop_model` checks that they are decoupled). Adaptive bound
     estimates are frozen the same way (ADAPTIVE_PREFIX)."""
     kept = [s for s in states(model)
-            if (estimator or not s.startswith(ESTIMATOR_PREFIX)) and not s.startswith(ADAPTIVE_PREFIX)]
+            if (estimator or not s.startswith(ESTIMATOR_PREFIX)) and not s.startswith((ADAPTIVE_PREFIX, OBSERVER_PREFIX))]
     return ControllerSpec(model, kept, REFERENCE[:3], {"wrench_estimator": estimator}, _track,
                           lambda motion, _: [*motion.person, TRACKING_ALTITUDE])
 
