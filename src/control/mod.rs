@@ -1,6 +1,7 @@
 //! The avoidance-augmented cascaded controller of seed 000, one law per function, plain Rust,
 //! seed 001's tracking laws (geometric, hierarchical, passivity-based) and external-wrench
-//! estimator, and seed 003's adaptive sliding-mode law.
+//! estimator, seed 003's adaptive sliding-mode law, and seed 004's fuzzy avoidance on image
+//! sections.
 //! Generic over [`crate::model::Real`] where the law is smooth, so its Jacobian is exact.
 #![forbid(unsafe_code)]
 
@@ -15,6 +16,7 @@ pub mod cascade;
 pub mod exact;
 pub mod follow;
 pub mod follow_params;
+pub mod fuzzy_sections;
 pub mod geometric;
 pub mod hierarchical;
 pub mod holocopter;
