@@ -16,9 +16,9 @@ from quadfmu.sim.scenes import bundled, scene_file
 BUNDLED = bundled()
 
 
-def test_the_bundled_scenes_are_the_eight_documented_ones():
+def test_the_bundled_scenes_are_the_nine_documented_ones():
     assert BUNDLED == ["city", "corridor", "forest-dense", "forest-sparse", "open",
-                       "seed001-city", "seed001-local-minimum", "seed001-three-obstacles"]
+                       "seed001-city", "seed001-local-minimum", "seed001-three-obstacles", "seed002-formation"]
 
 
 @pytest.mark.parametrize("name", BUNDLED)

@@ -264,7 +264,7 @@ pub fn slalom(count: usize, spacing: f64, offset: f64) -> Result<Scene, String> 
 }
 
 /// The scenes bundled in `scenes/` and in the FMUs' resources.
-pub const BUNDLED: [&str; 8] = [
+pub const BUNDLED: [&str; 9] = [
     "open",
     "forest-sparse",
     "forest-dense",
@@ -273,6 +273,7 @@ pub const BUNDLED: [&str; 8] = [
     "seed001-city",
     "seed001-three-obstacles",
     "seed001-local-minimum",
+    "seed002-formation",
 ];
 
 /// The bundled scene `name`, generated.
@@ -286,6 +287,7 @@ pub fn bundled(name: &str) -> Result<Scene, String> {
         "seed001-city" => checked(super::seed001::city()),
         "seed001-three-obstacles" => checked(super::seed001::three_obstacles()),
         "seed001-local-minimum" => checked(super::seed001::local_minimum()),
+        "seed002-formation" => checked(super::seed002::formation()),
         other => Err(format!(
             "no bundled scene \"{other}\" (bundled: {})",
             BUNDLED.join(", ")

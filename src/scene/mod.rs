@@ -9,6 +9,7 @@ mod footprint;
 mod format;
 pub mod generate;
 pub mod seed001;
+pub mod seed002;
 mod walkable;
 mod world;
 
