@@ -20,6 +20,9 @@ SETUP = {
     "Quadrotor": ({"vx": 1.0, "r": 0.3, "rotor_speed_cmd_1": 797.0, "rotor_speed_cmd_3": 795.0}, lambda t: {}),
     "ProximitySensors": ({"scene": "forest-dense", "range_noise_std": 0.02, "dropout_probability": 0.1},
                          lambda t: {"x": -8.0 + 0.8 * t, "y": 0.5 * t}),
+    # the held inputs (update_period > 0) are part of the state
+    "DepthSections": ({"scene": "forest-dense", "update_period": 0.1},
+                      lambda t: {"x": -8.0 + 0.8 * t, "y": 0.5 * t, "vx": 0.8, "vy": 0.5}),
     "PersonTarget": ({"scene": "forest-dense", "seed": 11}, lambda t: {}),
     "FollowController": ({}, lambda t: {"person_x": 1.2 + 0.3 * t, "person_y": 0.1 * t, "vx": 0.2}),
     "TiltingQuadrotor": ({"vx": 1.0, "r": 0.3, "rotor_speed_cmd_1": 797.0, "tilt_cmd_3": 0.2}, lambda t: {}),

@@ -56,10 +56,12 @@ def test_every_loop_meets_the_margin_bar_and_the_closed_loop_is_stable(request, 
     assert len(r.rows) == 7 and r.model.mixer_residual < 1e-12
     # the estimator's 12 states are in the law's linear model when it is on, out when off
     states = r.model.controller.nstates
-    # (AsmcTracker's adaptive bound estimates are frozen: trim.ADAPTIVE_PREFIX)
+    # (AsmcTracker's adaptive bound estimates are frozen: trim.ADAPTIVE_PREFIX; the extended
+    # state observer, off here, is left out: trim.OBSERVER_PREFIX, its 6 states in every member)
     adaptive = [s for s in trim.states(member) if s.startswith(trim.ADAPTIVE_PREFIX)]
-    assert states == len(trim.states(member)) - len(adaptive) - (0 if estimator else 12), states
-    assert len(adaptive) == (6 if member == "AsmcTracker" else 0)
+    observer = [s for s in trim.states(member) if s.startswith(trim.OBSERVER_PREFIX)]
+    assert states == len(trim.states(member)) - len(adaptive) - len(observer) - (0 if estimator else 12), states
+    assert len(adaptive) == (6 if member == "AsmcTracker" else 0) and len(observer) == 6
     for m in r.rows:
         assert m.gain_margin_db >= family.GAIN_MARGIN_DB and m.phase_margin_deg >= family.PHASE_MARGIN_DEG, m
     assert r.largest_pole < 1.0, r.largest_pole

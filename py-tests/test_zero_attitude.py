@@ -10,6 +10,7 @@ from harness import Fmu
 
 ZERO = {"qw": 0.0, "qx": 0.0, "qy": 0.0, "qz": 0.0}
 OUTPUTS = {"ProximitySensors": ["range_N", "range_E", "hit_NE_x", "clearance"],
+           "DepthSections": ["min_depth_V", "occupied_IV", "nearest_depth", "camera_azimuth"],
            "FollowController": ["rotor_speed_cmd_1", "rotor_speed_cmd_2", "roll_des", "thrust_cmd"]}
 
 

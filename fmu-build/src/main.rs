@@ -112,6 +112,7 @@ fn files_under(dir: &Path) -> Result<Vec<PathBuf>> {
 const RESOURCES: &[(&str, &str, &str)] = &[
     ("Quadrotor", "airframes", "airframes"),
     ("ProximitySensors", "scenes", "scenes"),
+    ("DepthSections", "scenes", "scenes"),
     ("PersonTarget", "scenes", "scenes"),
     ("PersonFollowing", "scenes", "scenes"),
     ("ApfNavigator", "scenes", "scenes"),

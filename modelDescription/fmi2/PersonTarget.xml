@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PersonTarget" guid="{a850bbc6-b366-dada-3cd3-286da8e2b221}" description="The walking person: a seeded RRT-Connect path through the scene, Bezier-smoothed, walked at constant speed with bounded acceleration, yaw along the tangent" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PersonTarget" guid="{0d876cae-f453-7214-41b7-3807c30a18c5}" description="The walking person: a seeded RRT-Connect (or seed 002 Q-learning) path through the scene, Bezier-smoothed, walked at constant speed with bounded acceleration, yaw along the tangent" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="PersonTarget" completedIntegratorStepNotNeeded="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="PersonTarget" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -74,91 +74,100 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 11 -->
-    <ScalarVariable name="seed" valueReference="10" description="Seed of the RRT-Connect sampler (seed 000: 5678)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="seed" valueReference="10" description="Seed of the planner: RRT-Connect&apos;s sampler (seed 000: 5678) or Q-learning&apos;s exploration" causality="parameter" variability="fixed" initial="exact">
       <Integer start="5678"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="walk_speed" valueReference="11" description="Walking speed between the ramps" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0.001" max="20.0" start="1.0"/>
+    <ScalarVariable name="planner" valueReference="11" description="Search of each leg: rrt-connect (seed 000) or q-learning (seed 002&apos;s Q-learning on a planar grid of q_cell over the scene&apos;s bounds, its alpha 0.1, gamma 0.8 and epsilon 0.1; the greedy path is then pruned and rounded like RRT-Connect&apos;s)" causality="parameter" variability="fixed" initial="exact">
+      <String start="rrt-connect"/>
     </ScalarVariable>
     <!-- index 13 -->
-    <ScalarVariable name="acceleration" valueReference="12" description="Acceleration limit at the start and the stop of the walk" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0.001" max="100.0" start="0.5"/>
+    <ScalarVariable name="q_cell" valueReference="12" description="planner = q-learning: the grid spacing; nodes closer than person_radius + 0.05 m + q_cell / sqrt(2) to an obstacle are obstacle nodes" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.05" max="100.0" start="0.5"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="person_radius" valueReference="13" description="Radius by which obstacles are inflated for the walk" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" max="10.0" start="0.3"/>
+    <ScalarVariable name="q_episodes" valueReference="13" description="planner = q-learning: training episodes per leg (seed 002: 600000); charged to plan_time_limit" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="10000000" start="600000"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="budget" valueReference="14" description="Planning budget: RRT-Connect iterations per leg; an exhausted budget is an Error" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="1000000" start="20000"/>
+    <ScalarVariable name="walk_speed" valueReference="14" description="Walking speed between the ramps" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.001" max="20.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="plan_time_limit" valueReference="15" description="Wall-clock limit of planning at initialization (search, pruning, rounding); passing it, or 3e6 clearance tests, or 1.5e9 obstacle-distance evaluations, is an Error that names the limit" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.01" max="8.0" start="5.0"/>
+    <ScalarVariable name="acceleration" valueReference="15" description="Acceleration limit at the start and the stop of the walk" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.001" max="100.0" start="0.5"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="smoothing" valueReference="16" description="Round every corner with a quadratic Bezier curve" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="person_radius" valueReference="16" description="Radius by which obstacles are inflated for the walk" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="10.0" start="0.3"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="shortcut" valueReference="17" description="Prune the raw RRT-Connect path by shortcuts before smoothing" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="budget" valueReference="17" description="Planning budget: RRT-Connect iterations per leg; an exhausted budget is an Error" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000000" start="20000"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="x" valueReference="18" description="Person position, world x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="plan_time_limit" valueReference="18" description="Wall-clock limit of planning at initialization (search, pruning, rounding); passing it, or 3e6 clearance tests, or 1.5e9 obstacle-distance evaluations, is an Error that names the limit" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.01" max="8.0" start="5.0"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="y" valueReference="19" description="Person position, world y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="smoothing" valueReference="19" description="Round every corner with a quadratic Bezier curve" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="z" valueReference="20" description="Ground level under the person (the scene&apos;s floor)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="shortcut" valueReference="20" description="Prune the raw RRT-Connect path by shortcuts before smoothing" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="vx" valueReference="21" description="Person velocity, world x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 23 -->
-    <ScalarVariable name="vy" valueReference="22" description="Person velocity, world y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 24 -->
-    <ScalarVariable name="speed" valueReference="23" description="Person speed along the path" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 25 -->
-    <ScalarVariable name="yaw" valueReference="24" description="Heading = tangent angle of the path, unwrapped (continuous)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
-    </ScalarVariable>
-    <!-- index 26 -->
-    <ScalarVariable name="yaw_rate" valueReference="25" description="Rate of the heading (curvature x speed)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
-    </ScalarVariable>
-    <!-- index 27 -->
-    <ScalarVariable name="path_length" valueReference="26" description="Length of the smoothed path (one lap in loop mode)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="x" valueReference="21" description="Person position, world x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="y" valueReference="22" description="Person position, world y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="z" valueReference="23" description="Ground level under the person (the scene&apos;s floor)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="vx" valueReference="24" description="Person velocity, world x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="vy" valueReference="25" description="Person velocity, world y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="speed" valueReference="26" description="Person speed along the path" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="arrival_time" valueReference="27" description="Time at which the person reaches the goal (a time event in Model Exchange); the largest double (never) in loop mode" causality="output" variability="continuous" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="yaw" valueReference="27" description="Heading = tangent angle of the path, unwrapped (continuous)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="arrived" valueReference="28" description="True once the person has reached the goal" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="yaw_rate" valueReference="28" description="Rate of the heading (curvature x speed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="walk_start" valueReference="29" description="Simulation time at which the walk starts (the start time of the experiment)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="path_length" valueReference="29" description="Length of the smoothed path (one lap in loop mode)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="arrival_time" valueReference="30" description="Time at which the person reaches the goal (a time event in Model Exchange); the largest double (never) in loop mode" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="arrived" valueReference="31" description="True once the person has reached the goal" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="walk_start" valueReference="32" description="Simulation time at which the walk starts (the start time of the experiment)" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="19" dependencies=""/>
-      <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies=""/>
       <Unknown index="22" dependencies=""/>
       <Unknown index="23" dependencies=""/>
       <Unknown index="24" dependencies=""/>
@@ -167,19 +176,22 @@
       <Unknown index="27" dependencies=""/>
       <Unknown index="28" dependencies=""/>
       <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="19" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-      <Unknown index="20" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-      <Unknown index="21" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-      <Unknown index="22" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-      <Unknown index="23" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-      <Unknown index="24" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-      <Unknown index="25" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-      <Unknown index="26" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-      <Unknown index="27" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-      <Unknown index="28" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-      <Unknown index="29" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
+      <Unknown index="22" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="23" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="24" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="25" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="26" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="27" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="28" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="29" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="30" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="31" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="32" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

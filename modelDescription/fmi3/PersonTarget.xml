@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="PersonTarget" instantiationToken="{a850bbc6-b366-dada-3cd3-286da8e2b221}" description="The walking person: a seeded RRT-Connect path through the scene, Bezier-smoothed, walked at constant speed with bounded acceleration, yaw along the tangent" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="PersonTarget" instantiationToken="{0d876cae-f453-7214-41b7-3807c30a18c5}" description="The walking person: a seeded RRT-Connect (or seed 002 Q-learning) path through the scene, Bezier-smoothed, walked at constant speed with bounded acceleration, yaw along the tangent" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="PersonTarget" needsCompletedIntegratorStep="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false"/>
   <CoSimulation modelIdentifier="PersonTarget" canHandleVariableCommunicationStepSize="true" hasEventMode="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false"/>
   <UnitDefinitions>
@@ -47,31 +47,33 @@
       <Start value=""/>
     </String>
     <Boolean name="loop_walk" valueReference="9" description="Walk the route as a closed loop (back to the start and on, never arriving)" causality="parameter" variability="fixed" initial="exact" start="false"/>
-    <Int32 name="seed" valueReference="10" description="Seed of the RRT-Connect sampler (seed 000: 5678)" causality="parameter" variability="fixed" initial="exact" start="5678"/>
-    <Float64 name="walk_speed" valueReference="11" description="Walking speed between the ramps" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="0.001" max="20.0" start="1.0"/>
-    <Float64 name="acceleration" valueReference="12" description="Acceleration limit at the start and the stop of the walk" causality="parameter" variability="fixed" initial="exact" unit="m/s2" min="0.001" max="100.0" start="0.5"/>
-    <Float64 name="person_radius" valueReference="13" description="Radius by which obstacles are inflated for the walk" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="10.0" start="0.3"/>
-    <Int32 name="budget" valueReference="14" description="Planning budget: RRT-Connect iterations per leg; an exhausted budget is an Error" causality="parameter" variability="fixed" initial="exact" min="1" max="1000000" start="20000"/>
-    <Float64 name="plan_time_limit" valueReference="15" description="Wall-clock limit of planning at initialization (search, pruning, rounding); passing it, or 3e6 clearance tests, or 1.5e9 obstacle-distance evaluations, is an Error that names the limit" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.01" max="8.0" start="5.0"/>
-    <Boolean name="smoothing" valueReference="16" description="Round every corner with a quadratic Bezier curve" causality="parameter" variability="fixed" initial="exact" start="true"/>
-    <Boolean name="shortcut" valueReference="17" description="Prune the raw RRT-Connect path by shortcuts before smoothing" causality="parameter" variability="fixed" initial="exact" start="true"/>
-    <Float64 name="x" valueReference="18" description="Person position, world x" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="y" valueReference="19" description="Person position, world y" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="z" valueReference="20" description="Ground level under the person (the scene&apos;s floor)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="vx" valueReference="21" description="Person velocity, world x" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="vy" valueReference="22" description="Person velocity, world y" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="speed" valueReference="23" description="Person speed along the path" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="yaw" valueReference="24" description="Heading = tangent angle of the path, unwrapped (continuous)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="yaw_rate" valueReference="25" description="Rate of the heading (curvature x speed)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="path_length" valueReference="26" description="Length of the smoothed path (one lap in loop mode)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="arrival_time" valueReference="27" description="Time at which the person reaches the goal (a time event in Model Exchange); the largest double (never) in loop mode" causality="output" variability="continuous" initial="calculated" unit="s"/>
-    <Boolean name="arrived" valueReference="28" description="True once the person has reached the goal" causality="output" variability="discrete" initial="calculated"/>
-    <Float64 name="walk_start" valueReference="29" description="Simulation time at which the walk starts (the start time of the experiment)" causality="local" variability="discrete" initial="calculated" unit="s"/>
+    <Int32 name="seed" valueReference="10" description="Seed of the planner: RRT-Connect&apos;s sampler (seed 000: 5678) or Q-learning&apos;s exploration" causality="parameter" variability="fixed" initial="exact" start="5678"/>
+    <String name="planner" valueReference="11" description="Search of each leg: rrt-connect (seed 000) or q-learning (seed 002&apos;s Q-learning on a planar grid of q_cell over the scene&apos;s bounds, its alpha 0.1, gamma 0.8 and epsilon 0.1; the greedy path is then pruned and rounded like RRT-Connect&apos;s)" causality="parameter" variability="fixed" initial="exact">
+      <Start value="rrt-connect"/>
+    </String>
+    <Float64 name="q_cell" valueReference="12" description="planner = q-learning: the grid spacing; nodes closer than person_radius + 0.05 m + q_cell / sqrt(2) to an obstacle are obstacle nodes" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.05" max="100.0" start="0.5"/>
+    <Int32 name="q_episodes" valueReference="13" description="planner = q-learning: training episodes per leg (seed 002: 600000); charged to plan_time_limit" causality="parameter" variability="fixed" initial="exact" min="1" max="10000000" start="600000"/>
+    <Float64 name="walk_speed" valueReference="14" description="Walking speed between the ramps" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="0.001" max="20.0" start="1.0"/>
+    <Float64 name="acceleration" valueReference="15" description="Acceleration limit at the start and the stop of the walk" causality="parameter" variability="fixed" initial="exact" unit="m/s2" min="0.001" max="100.0" start="0.5"/>
+    <Float64 name="person_radius" valueReference="16" description="Radius by which obstacles are inflated for the walk" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="10.0" start="0.3"/>
+    <Int32 name="budget" valueReference="17" description="Planning budget: RRT-Connect iterations per leg; an exhausted budget is an Error" causality="parameter" variability="fixed" initial="exact" min="1" max="1000000" start="20000"/>
+    <Float64 name="plan_time_limit" valueReference="18" description="Wall-clock limit of planning at initialization (search, pruning, rounding); passing it, or 3e6 clearance tests, or 1.5e9 obstacle-distance evaluations, is an Error that names the limit" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.01" max="8.0" start="5.0"/>
+    <Boolean name="smoothing" valueReference="19" description="Round every corner with a quadratic Bezier curve" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Boolean name="shortcut" valueReference="20" description="Prune the raw RRT-Connect path by shortcuts before smoothing" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Float64 name="x" valueReference="21" description="Person position, world x" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="y" valueReference="22" description="Person position, world y" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="z" valueReference="23" description="Ground level under the person (the scene&apos;s floor)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="vx" valueReference="24" description="Person velocity, world x" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="vy" valueReference="25" description="Person velocity, world y" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="speed" valueReference="26" description="Person speed along the path" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="yaw" valueReference="27" description="Heading = tangent angle of the path, unwrapped (continuous)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="yaw_rate" valueReference="28" description="Rate of the heading (curvature x speed)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="path_length" valueReference="29" description="Length of the smoothed path (one lap in loop mode)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="arrival_time" valueReference="30" description="Time at which the person reaches the goal (a time event in Model Exchange); the largest double (never) in loop mode" causality="output" variability="continuous" initial="calculated" unit="s"/>
+    <Boolean name="arrived" valueReference="31" description="True once the person has reached the goal" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="walk_start" valueReference="32" description="Simulation time at which the walk starts (the start time of the experiment)" causality="local" variability="discrete" initial="calculated" unit="s"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="18" dependencies=""/>
-    <Output valueReference="19" dependencies=""/>
-    <Output valueReference="20" dependencies=""/>
     <Output valueReference="21" dependencies=""/>
     <Output valueReference="22" dependencies=""/>
     <Output valueReference="23" dependencies=""/>
@@ -80,16 +82,19 @@
     <Output valueReference="26" dependencies=""/>
     <Output valueReference="27" dependencies=""/>
     <Output valueReference="28" dependencies=""/>
-    <InitialUnknown valueReference="18" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
-    <InitialUnknown valueReference="19" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
-    <InitialUnknown valueReference="20" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
-    <InitialUnknown valueReference="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
-    <InitialUnknown valueReference="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
-    <InitialUnknown valueReference="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
-    <InitialUnknown valueReference="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
-    <InitialUnknown valueReference="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
-    <InitialUnknown valueReference="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
-    <InitialUnknown valueReference="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
-    <InitialUnknown valueReference="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+    <Output valueReference="29" dependencies=""/>
+    <Output valueReference="30" dependencies=""/>
+    <Output valueReference="31" dependencies=""/>
+    <InitialUnknown valueReference="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+    <InitialUnknown valueReference="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+    <InitialUnknown valueReference="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+    <InitialUnknown valueReference="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+    <InitialUnknown valueReference="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+    <InitialUnknown valueReference="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+    <InitialUnknown valueReference="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+    <InitialUnknown valueReference="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+    <InitialUnknown valueReference="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+    <InitialUnknown valueReference="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+    <InitialUnknown valueReference="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -6,6 +6,7 @@ pub mod apf_navigator;
 pub mod asmc_tracker;
 pub mod backstepping_tracker;
 pub mod cascade_tracker;
+pub mod depth_sections;
 pub mod follow_controller;
 mod follow_state;
 pub mod geometric_tracker;
@@ -29,7 +30,7 @@ use std::sync::OnceLock;
 
 use std::path::PathBuf;
 
-use crate::model::{Context, ModelError, ModelInfo};
+use crate::model::{Context, ModelError, ModelInfo, Store};
 use crate::scene::{World, generate};
 
 /// Every FMU this crate exports.
@@ -39,6 +40,7 @@ pub fn registry() -> &'static [ModelInfo] {
         vec![
             ModelInfo::of::<quadrotor::Quadrotor>(),
             ModelInfo::of::<proximity_sensors::ProximitySensors>(),
+            ModelInfo::of::<depth_sections::DepthSections>(),
             ModelInfo::of::<person_target::PersonTarget>(),
             ModelInfo::of::<follow_controller::FollowController>(),
             ModelInfo::of::<person_following::PersonFollowing>(),
@@ -180,6 +182,63 @@ pub fn check_layout(layout: &str) -> Result<(), ModelError> {
 pub fn vary_rotor_layout(store: &mut crate::model::Store, layout: usize, rotor_1_clockwise: usize, k: usize) {
     store.set_string(layout, if k % 2 == 0 { "+" } else { "x" }.to_owned());
     store.booleans[rotor_1_clockwise] = k % 4 < 2;
+}
+
+/// Sample-and-hold of a sensor's inputs in Co-Simulation: with `period` > 0, `current` is
+/// copied into the `held` slots at the first evaluation of each sample interval (the multiples
+/// of `period`), and the held values are returned until the next; `sample_slot` holds 1 + the
+/// index of the last sample (0 before the first). With `period` 0 the current values are
+/// returned. The second value is the noise sample index: the sample's index, or with no hold
+/// the time's bits.
+pub fn sample_and_hold<const N: usize>(
+    store: &mut Store,
+    period: f64,
+    held: [usize; N],
+    sample_slot: usize,
+    current: [f64; N],
+) -> ([f64; N], u64) {
+    if period <= 0.0 {
+        return (current, store.time().to_bits());
+    }
+    let index = (store.time() / period + 1e-9).floor().max(0.0);
+    if store.reals[sample_slot] != index + 1.0 {
+        for (slot, value) in held.iter().zip(current) {
+            store.reals[*slot] = value;
+        }
+        store.reals[sample_slot] = index + 1.0;
+    }
+    (held.map(|slot| store.reals[slot]), index as u64)
+}
+
+/// A restored [`sample_and_hold`] counter must be 0 or 1 + the index of a sample at or before
+/// the time.
+pub fn check_held_sample(store: &Store, period: f64, sample_slot: usize) -> Result<(), ModelError> {
+    let held = store.reals[sample_slot];
+    let latest = if period > 0.0 {
+        (store.time() / period + 1e-9).floor().max(0.0) + 1.0
+    } else {
+        0.0
+    };
+    if held < 0.0 || held.fract() != 0.0 || held > latest {
+        return Err(ModelError::Failed(format!(
+            "held_sample = {held} is not 0 or 1 + the index of a sample at or before the time {} (at most {latest})",
+            store.time()
+        )));
+    }
+    Ok(())
+}
+
+/// Sample-and-hold is a Co-Simulation feature: a positive period `name` in Model Exchange is
+/// an error.
+pub fn check_hold_interface(period: f64, context: &Context, name: &'static str) -> Result<(), ModelError> {
+    if period > 0.0 && !context.co_simulation {
+        return Err(ModelError::invalid(
+            name,
+            period,
+            "sample-and-hold is a Co-Simulation feature; in Model Exchange set it to 0",
+        ));
+    }
+    Ok(())
 }
 
 #[cfg(test)]

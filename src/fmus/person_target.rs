@@ -6,7 +6,7 @@
 use std::sync::Arc;
 
 use crate::model::{Context, DefaultExperiment, Model, ModelError, Real, Store, Variable};
-use crate::planning::{Effort, PlanRequest, Route, Walk, plan_route, smooth};
+use crate::planning::{Effort, PlanRequest, Planner, Route, Walk, plan_route_with, smooth};
 use crate::scene::{Scene, generate};
 use crate::variable_table;
 
@@ -20,7 +20,10 @@ variable_table! {
         goal_y = Variable::parameter("goal_y", 0.0, "m", "Goal of the walk, world y"),
         waypoints = Variable::text("waypoints", "", "Points to pass between start and goal, \"x1,y1; x2,y2; ...\" in m (corners near them are rounded)"),
         loop_walk = Variable::flag("loop_walk", false, "Walk the route as a closed loop (back to the start and on, never arriving)"),
-        seed = Variable::integer("seed", 5678, "Seed of the RRT-Connect sampler (seed 000: 5678)"),
+        seed = Variable::integer("seed", 5678, "Seed of the planner: RRT-Connect's sampler (seed 000: 5678) or Q-learning's exploration"),
+        planner = Variable::text("planner", "rrt-connect", "Search of each leg: rrt-connect (seed 000) or q-learning (seed 002's Q-learning on a planar grid of q_cell over the scene's bounds, its alpha 0.1, gamma 0.8 and epsilon 0.1; the greedy path is then pruned and rounded like RRT-Connect's)"),
+        q_cell = Variable::parameter("q_cell", 0.5, "m", "planner = q-learning: the grid spacing; nodes closer than person_radius + 0.05 m + q_cell / sqrt(2) to an obstacle are obstacle nodes").min(0.05).max(100.0),
+        q_episodes = Variable::integer("q_episodes", 600000, "planner = q-learning: training episodes per leg (seed 002: 600000); charged to plan_time_limit").min(1.0).max(10000000.0),
         walk_speed = Variable::parameter("walk_speed", 1.0, "m/s", "Walking speed between the ramps").min(1e-3).max(20.0),
         acceleration = Variable::parameter("acceleration", 0.5, "m/s2", "Acceleration limit at the start and the stop of the walk").min(1e-3).max(100.0),
         person_radius = Variable::parameter("person_radius", 0.3, "m", "Radius by which obstacles are inflated for the walk").min(0.0).max(10.0),
@@ -63,6 +66,20 @@ fn parse_waypoints(text: &str) -> Result<Vec<[f64; 2]>, ModelError> {
     Ok(points.iter().map(|p| [p[0], p[1]]).collect())
 }
 
+/// The planner the parameters name.
+fn planner(store: &Store) -> Result<Planner, ModelError> {
+    match store.strings[V::planner.i()].as_str() {
+        "rrt-connect" => Ok(Planner::RrtConnect),
+        "q-learning" => Ok(Planner::QLearning {
+            cell: store.reals[V::q_cell.i()],
+            episodes: store.integers[V::q_episodes.i()].max(1) as usize,
+        }),
+        other => Err(ModelError::Failed(format!(
+            "planner = \"{other}\": must be rrt-connect or q-learning"
+        ))),
+    }
+}
+
 /// Plans the walk the parameters in `store` describe, in `scene`.
 pub fn plan_walk(scene: Scene, store: &Store) -> Result<Plan, ModelError> {
     let r = &store.reals;
@@ -91,7 +108,7 @@ pub fn plan_walk(scene: Scene, store: &Store) -> Result<Plan, ModelError> {
     };
     let failed = |e| ModelError::Failed(format!("planning the walk in \"{}\": {e}", scene.name));
     let effort = Effort::new(request.time_limit);
-    let planned = plan_route(&scene, &request, &effort).map_err(failed)?;
+    let planned = plan_route_with(&scene, &request, planner(store)?, &effort).map_err(failed)?;
     let path = smooth(
         &scene,
         &planned.pruned,
@@ -121,7 +138,7 @@ impl PersonTarget {
 
 impl Model for PersonTarget {
     const IDENTIFIER: &'static str = "PersonTarget";
-    const DESCRIPTION: &'static str = "The walking person: a seeded RRT-Connect path through the scene, Bezier-smoothed, walked at constant speed with bounded acceleration, yaw along the tangent";
+    const DESCRIPTION: &'static str = "The walking person: a seeded RRT-Connect (or seed 002 Q-learning) path through the scene, Bezier-smoothed, walked at constant speed with bounded acceleration, yaw along the tangent";
     const DIFFERENTIABLE: bool = false;
 
     fn variables() -> Vec<Variable> {
@@ -142,6 +159,7 @@ impl Model for PersonTarget {
     }
 
     fn check_parameters(&self, store: &Store) -> Result<(), ModelError> {
+        planner(store)?;
         parse_waypoints(&store.strings[V::waypoints.i()]).map(|_| ())
     }
 
@@ -221,5 +239,67 @@ impl Model for PersonTarget {
                 s
             })
             .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use super::*;
+    use crate::scene::ground_clearance;
+
+    /// The parameters' defaults with the planner set to Q-learning.
+    fn q_learning(seed: i32) -> Store {
+        let mut store = Store::from_table(&variable_table());
+        store.set_string(V::planner.i(), "q-learning".to_owned());
+        store.integers[V::seed.i()] = seed;
+        store
+    }
+
+    #[test]
+    fn q_learning_walks_the_open_and_sparse_scenes_clear_of_the_trees_and_bit_for_bit_again() {
+        for name in ["open", "forest-sparse"] {
+            let scene = generate::bundled(name).unwrap();
+            let plan = plan_walk(scene.clone(), &q_learning(5678)).unwrap();
+            let path = &plan.walk.path;
+            let closest = path
+                .sample(0.01)
+                .iter()
+                .map(|p| ground_clearance(&scene, p[0], p[1]))
+                .fold(f64::INFINITY, f64::min);
+            println!(
+                "{name}: Q-learning walk {:.2} m, closest approach {closest:.3} m",
+                path.length()
+            );
+            // the smoothing keeps the person radius (0.3 m) clear
+            assert!(closest >= 0.3 - 1e-9, "{name}: {closest}");
+            let again = plan_walk(scene, &q_learning(5678)).unwrap();
+            assert_eq!(plan.route, again.route, "{name}");
+        }
+    }
+
+    #[test]
+    fn a_grid_whose_gaps_are_closed_is_a_clear_error_before_any_training() {
+        // forest-dense at 0.5 m: obstacle nodes within 0.70 m close every gap; measured, finer
+        // grids (0.25 m, 0.3 m) connect but 3e5-4e5 episodes of the seed's gamma 0.8 leave a
+        // looping greedy policy on its 30 m leg (docs/fmus/PersonTarget.md)
+        let scene = generate::bundled("forest-dense").unwrap();
+        let message = plan_walk(scene, &q_learning(5678))
+            .err()
+            .map(|e| e.to_string())
+            .unwrap_or_default();
+        assert!(message.contains("do not connect the start and the goal"), "{message}");
+    }
+
+    #[test]
+    fn an_unknown_planner_is_a_clear_error() {
+        let mut store = q_learning(1);
+        store.set_string(V::planner.i(), "a-star".to_owned());
+        let message = PersonTarget::new()
+            .check_parameters(&store)
+            .err()
+            .map(|e| e.to_string())
+            .unwrap_or_default();
+        assert!(message.contains("rrt-connect or q-learning"), "{message}");
     }
 }

@@ -130,6 +130,15 @@ pub fn pose(role: Role) -> [Variable; POSE] {
     [0, 1, 2, 6, 7, 8, 9].map(|k| vehicle_row(&VEHICLE[k], role))
 }
 
+/// Rows of the pose-and-velocity port: the vehicle state without the body rates.
+pub const POSE_VELOCITY: usize = 10;
+
+/// The position, velocity and attitude quaternion (the vehicle state's first ten rows, read by
+/// [`VehicleSlots`]), as a consumer's inputs.
+pub fn pose_and_velocity(role: Role) -> [Variable; POSE_VELOCITY] {
+    std::array::from_fn(|k| vehicle_row(&VEHICLE[k], role))
+}
+
 /// Slots of a vehicle state block starting at the index given.
 #[derive(Clone, Copy, Debug)]
 pub struct VehicleSlots(pub usize);

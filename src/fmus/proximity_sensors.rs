@@ -78,19 +78,8 @@ impl ProximitySensors {
     /// The pose the readings use and the noise sample index: the current inputs (index from
     /// the time's bits) or, with an update period, the pose held since the last sample instant.
     fn sample(store: &mut Store) -> ([f64; 7], u64) {
-        let period = store.reals[V::update_period.i()];
-        let current = POSE.values(&store.reals);
-        if period <= 0.0 {
-            return (current, store.time().to_bits());
-        }
-        let index = (store.time() / period + 1e-9).floor().max(0.0);
-        if store.reals[V::held_sample.i()] != index + 1.0 {
-            for (held, value) in HELD.iter().zip(current) {
-                store.reals[held.i()] = value;
-            }
-            store.reals[V::held_sample.i()] = index + 1.0;
-        }
-        (HELD.map(|v| store.reals[v.i()]), index as u64)
+        let (period, current) = (store.reals[V::update_period.i()], POSE.values(&store.reals));
+        super::sample_and_hold(store, period, HELD.map(|v| v.i()), V::held_sample.i(), current)
     }
 
     fn write(store: &mut Store, readings: &[Reading; 8], position: &Vector3<f64>, clearance: f64, max_range: f64) {
@@ -154,32 +143,12 @@ impl Model for ProximitySensors {
     }
 
     fn initialize(&mut self, store: &mut Store, context: &Context) -> Result<(), ModelError> {
-        let period = store.reals[V::update_period.i()];
-        if period > 0.0 && !context.co_simulation {
-            return Err(ModelError::invalid(
-                "update_period",
-                period,
-                "sample-and-hold is a Co-Simulation feature; in Model Exchange set it to 0",
-            ));
-        }
+        super::check_hold_interface(store.reals[V::update_period.i()], context, "update_period")?;
         self.reload(store, context)
     }
 
     fn check_discrete_states(&self, store: &Store) -> Result<(), ModelError> {
-        let held = store.reals[V::held_sample.i()];
-        let period = store.reals[V::update_period.i()];
-        let latest = if period > 0.0 {
-            (store.time() / period + 1e-9).floor().max(0.0) + 1.0
-        } else {
-            0.0
-        };
-        if held < 0.0 || held.fract() != 0.0 || held > latest {
-            return Err(ModelError::Failed(format!(
-                "held_sample = {held} is not 0 or 1 + the index of a sample at or before the time {} (at most {latest})",
-                store.time()
-            )));
-        }
-        Ok(())
+        super::check_held_sample(store, store.reals[V::update_period.i()], V::held_sample.i())
     }
 
     fn reload(&mut self, store: &Store, context: &Context) -> Result<(), ModelError> {

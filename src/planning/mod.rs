@@ -29,7 +29,7 @@ pub use path::{PathPoint, Segment, SmoothPath, smooth};
 pub use q_grid::{DEFAULT_INFLATION, GridError, MAX_NODES, MOVES_2D, MOVES_3D, Node, QEnvironment, QGrid, move_length};
 pub use q_learning::{
     ALPHA, EPISODES, EPSILON, GAMMA, GOAL_REWARD, GreedyPathError, MAX_EPISODES, MAX_TRAINING_STEPS, OBSTACLE_REWARD,
-    QConfig, QLearningError, Training, train,
+    QConfig, QLearningError, Training, train, train_within,
 };
-pub use search::{PlanError, PlanRequest, Route, plan_route};
+pub use search::{PlanError, PlanRequest, Planner, Route, plan_route, plan_route_with};
 pub use walk::{Walk, WalkState};

@@ -224,17 +224,29 @@ impl QEnvironment {
         start: &Vector3<f64>,
         goal: &Vector3<f64>,
     ) -> Result<Self, GridError> {
+        Self::with_clearance(|p| world.clearance(p), grid, inflation, start, goal)
+    }
+
+    /// [`QEnvironment::new`] with another clearance than the world's exact distance (a walker's:
+    /// the distance to the obstacles' footprints).
+    pub fn with_clearance(
+        clearance: impl Fn(&Vector3<f64>) -> f64,
+        grid: QGrid,
+        inflation: f64,
+        start: &Vector3<f64>,
+        goal: &Vector3<f64>,
+    ) -> Result<Self, GridError> {
         grid.check()?;
         if !(inflation.is_finite() && inflation >= 0.0) {
             return Err(GridError::BadInflation(inflation));
         }
         let blocked: Vec<bool> = (0..grid.nodes())
-            .map(|i| world.clearance(&grid.position(grid.node(i))) < inflation)
+            .map(|i| clearance(&grid.position(grid.node(i))) < inflation)
             .collect();
         let place = |which: &'static str, point: &Vector3<f64>| {
             let p = [point.x, point.y, point.z];
             let node = grid.nearest(point).ok_or(GridError::OffGrid { which, point: p })?;
-            let clearance = world.clearance(&grid.position(node));
+            let clearance = clearance(&grid.position(node));
             if clearance < inflation {
                 return Err(GridError::Blocked {
                     which,
@@ -285,6 +297,34 @@ impl QEnvironment {
     /// How many nodes are in Lambda_o.
     pub fn blocked_count(&self) -> usize {
         self.blocked.iter().filter(|&&b| b).count()
+    }
+
+    /// The fewest moves from the start to the goal through free nodes (breadth-first over the
+    /// grid's moves, one visit per node), or None when Lambda_o separates them: then no
+    /// training can find a path.
+    pub fn shortest_moves(&self) -> Option<usize> {
+        let (Some(start), Some(goal)) = (self.grid.index(self.start), self.grid.index(self.goal)) else {
+            return None;
+        };
+        let mut moves = vec![u32::MAX; self.grid.nodes()];
+        moves[start] = 0;
+        let mut queue = std::collections::VecDeque::from([start]);
+        while let Some(i) = queue.pop_front() {
+            if i == goal {
+                return Some(moves[i] as usize);
+            }
+            let node = self.grid.node(i);
+            for &step in self.grid.moves() {
+                let Some(j) = self.grid.neighbour(node, step).and_then(|n| self.grid.index(n)) else {
+                    continue;
+                };
+                if !self.blocked[j] && moves[j] == u32::MAX {
+                    moves[j] = moves[i] + 1;
+                    queue.push_back(j);
+                }
+            }
+        }
+        None
     }
 }
 
@@ -361,6 +401,24 @@ mod tests {
             QEnvironment::new(&world, grid, 1.0, &start, &start),
             Err(GridError::StartIsGoal(_))
         ));
+    }
+
+    #[test]
+    fn the_shortest_free_path_counts_moves_and_a_wall_separates() {
+        let world = World::new(seed002::formation());
+        let (start, goal) = (Vector3::from(seed002::START), Vector3::from(seed002::GOAL));
+        let env = QEnvironment::new(&world, QGrid::seed002(), DEFAULT_INFLATION, &start, &goal).unwrap();
+        // [4, 4, 3] to [29, 37, 10]: 33 moves in free space (the largest index difference),
+        // 36 around the three cylinders
+        assert_eq!(env.shortest_moves(), Some(36));
+        // a wall of obstacle nodes across a planar grid at x = 5 (clearance |x - 5| < 0.6)
+        let grid = QGrid::planar([0.0, 0.0], 0.0, 1.0, [10, 10]);
+        let wall = |p: &Vector3<f64>| (p.x - 5.0).abs();
+        let (a, b) = (Vector3::new(1.0, 1.0, 0.0), Vector3::new(9.0, 8.0, 0.0));
+        let walled = QEnvironment::with_clearance(wall, grid.clone(), 0.6, &a, &b).unwrap();
+        assert_eq!(walled.shortest_moves(), None);
+        let open = QEnvironment::with_clearance(wall, grid, 0.0, &a, &b).unwrap();
+        assert_eq!(open.shortest_moves(), Some(8));
     }
 
     #[test]

@@ -11,9 +11,10 @@
 //!   the leader has crashed, and the Q value of that move is exactly its reward.
 //! - An episode also ends after `max_steps` moves, a time limit and not a terminal state (its
 //!   last update still bootstraps). The default 4 (n_x + n_y + n_z) (340 on the seed's grid)
-//!   is ten times the 33 moves of the seed's shortest start-goal path, room for the early
-//!   exploring episodes (Q = 0 is optimistic: every reward but the goal's is negative), and it
-//!   bounds the work: at most episodes x max_steps moves (2.04e8 for the seed's numbers).
+//!   is nearly ten times the 36 moves of the seed's shortest start-goal path
+//!   ([`QEnvironment::shortest_moves`]), room for the early exploring episodes (Q = 0 is
+//!   optimistic: every reward but the goal's is negative), and it bounds the work: at most
+//!   episodes x max_steps moves (2.04e8 for the seed's numbers).
 //! - argmax ties go to the lowest action index ([`super::MOVES_3D`]'s order); a random action
 //!   is uniform over all of A, the greedy one included.
 //! - The only randomness is one [`SplitMix64`] stream from `seed`: per move one draw decides
@@ -27,6 +28,7 @@
 
 use nalgebra::Vector3;
 
+use super::effort::Effort;
 use super::q_grid::{GridError, Node, QEnvironment, move_length};
 use crate::math::rng::{SplitMix64, unit_interval};
 
@@ -90,6 +92,8 @@ pub enum QLearningError {
         "too much work: {episodes} episodes of up to {max_steps} moves exceed the limit of {MAX_TRAINING_STEPS} moves"
     )]
     TooMuchWork { episodes: usize, max_steps: usize },
+    #[error("training stopped after {episodes} episodes: {detail}")]
+    Stopped { episodes: usize, detail: String },
 }
 
 /// Why the greedy policy gives no path from the start to the goal.
@@ -176,6 +180,15 @@ fn transitions(env: &QEnvironment) -> Vec<u32> {
 
 /// Trains a Q table on `env` (sections 2.2-2.3). Bounded: at most episodes x max_steps moves.
 pub fn train(env: &QEnvironment, config: &QConfig) -> Result<Training, QLearningError> {
+    train_within(env, config, &Effort::new(1e6))
+}
+
+/// How often [`train_within`] reads its budget's clock [episodes].
+const CLOCK_EVERY_EPISODES: usize = 1024;
+
+/// [`train`] charged to `effort`'s wall-clock limit (read every 1024 episodes): a training that
+/// passes it stops with [`QLearningError::Stopped`], never with a partial result.
+pub fn train_within(env: &QEnvironment, config: &QConfig, effort: &Effort) -> Result<Training, QLearningError> {
     check(config)?;
     let grid = env.grid();
     let moves = grid.moves();
@@ -191,7 +204,13 @@ pub fn train(env: &QEnvironment, config: &QConfig) -> Result<Training, QLearning
     let mut rng = SplitMix64::new(config.seed);
     let mut rewards = Vec::with_capacity(config.episodes);
     let mut steps = Vec::with_capacity(config.episodes);
-    for _ in 0..config.episodes {
+    for episode in 0..config.episodes {
+        if episode % CLOCK_EVERY_EPISODES == 0 && !effort.iterate() {
+            return Err(QLearningError::Stopped {
+                episodes: episode,
+                detail: effort.check().err().map(|e| e.to_string()).unwrap_or_default(),
+            });
+        }
         let mut s = start;
         let (mut total, mut count) = (0.0, 0u32);
         while (count as usize) < config.max_steps {
@@ -469,6 +488,18 @@ mod tests {
         let path = training.greedy_path(1000).unwrap();
         assert!(path.iter().all(|n| n[2] == 0 && !env.is_blocked(*n)));
         assert_eq!(path.last(), Some(&env.goal()));
+    }
+
+    #[test]
+    fn a_training_past_its_time_limit_stops_with_an_error() {
+        let env = environment(&world());
+        let stopped = train_within(&env, &QConfig::seed002(&env, 1), &Effort::new(0.0)).err();
+        assert!(
+            matches!(stopped, Some(QLearningError::Stopped { episodes: 0, .. })),
+            "{stopped:?}"
+        );
+        let message = stopped.map(|e| e.to_string()).unwrap_or_default();
+        assert!(message.contains("time"), "{message}");
     }
 
     #[test]

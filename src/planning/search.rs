@@ -2,7 +2,11 @@
 //! free-space test on the scene's footprints, then optional shortcut pruning, all within one
 //! [`Effort`].
 
+use nalgebra::Vector3;
+
 use super::effort::Effort;
+use super::q_grid::{QEnvironment, QGrid};
+use super::q_learning::{QConfig, train_within};
 use super::rrt_connect::dual_rrt_connect;
 use crate::math::rng::SplitMix64;
 use crate::scene::{Scene, ground_clearance};
@@ -28,6 +32,20 @@ pub struct PlanRequest {
     pub time_limit: f64,
 }
 
+/// Which search finds each leg of the route.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Planner {
+    /// Seed 000's RRT-Connect, seeded by the request's seed, within its budget.
+    RrtConnect,
+    /// Seed 002's Q-learning (section 2, its alpha, gamma and epsilon) on a planar grid of
+    /// `cell` m over the scene's bounds with the 8 in-plane moves, `episodes` episodes seeded by
+    /// the request's seed; the greedy path from the node nearest the start to the node nearest
+    /// the goal. A node is an obstacle node (Lambda_o) when its footprint clearance is below
+    /// the person radius + the search margin + cell / sqrt(2): then every point of a move
+    /// between two free nodes, within cell / sqrt(2) of one of them, clears the person radius.
+    QLearning { cell: f64, episodes: usize },
+}
+
 /// Why no path was found.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum PlanError {
@@ -39,6 +57,12 @@ pub enum PlanError {
     },
     #[error("planning stopped: too much work ({what}): {detail}")]
     TooMuchWork { what: String, detail: String },
+    #[error("Q-learning from {from:?} to {to:?}: {detail}")]
+    Learning {
+        from: [f64; 2],
+        to: [f64; 2],
+        detail: String,
+    },
     #[error("no path from {from:?} to {to:?} within the budget of {budget} iterations (the goal may be unreachable)")]
     Exhausted {
         from: [f64; 2],
@@ -99,6 +123,70 @@ fn shortcut(scene: &Scene, points: &[[f64; 2]], radius: f64, effort: &Effort) ->
     Ok(kept)
 }
 
+/// The seed of leg `leg_index` of a route planned with `seed`.
+fn leg_seed(seed: u64, leg_index: u64) -> u64 {
+    seed ^ leg_index.wrapping_mul(0x9e37_79b9_7f4a_7c15)
+}
+
+/// One leg by Q-learning ([`Planner::QLearning`]): the start, the greedy path's nodes, the goal.
+fn q_leg(
+    scene: &Scene,
+    (from, to): ([f64; 2], [f64; 2]),
+    request: &PlanRequest,
+    (cell, episodes): (f64, usize),
+    leg_index: u64,
+    effort: &Effort,
+) -> Result<Vec<[f64; 2]>, PlanError> {
+    let failed = |detail: String| PlanError::Learning { from, to, detail };
+    let b = &scene.bounds;
+    let count = |axis: usize| ((b.max[axis] - b.min[axis]) / cell).floor().clamp(1.0, 1e9) as usize;
+    let grid = QGrid::planar(
+        [b.min[0] + cell / 2.0, b.min[1] + cell / 2.0],
+        b.min[2],
+        cell,
+        [count(0), count(1)],
+    );
+    let inflation = request.person_radius + SEARCH_MARGIN + cell * std::f64::consts::FRAC_1_SQRT_2;
+    let clearance = |p: &Vector3<f64>| {
+        effort.spend(scene.obstacles.len());
+        ground_clearance(scene, p.x, p.y)
+    };
+    let at = |p: [f64; 2]| Vector3::new(p[0], p[1], b.min[2]);
+    let env = QEnvironment::with_clearance(clearance, grid, inflation, &at(from), &at(to)).map_err(|e| {
+        failed(format!(
+            "{e} (grid of {cell} m, obstacle nodes within {inflation:.3} m)"
+        ))
+    })?;
+    effort.check()?;
+    if env.shortest_moves().is_none() {
+        return Err(failed(format!(
+            "the grid's free nodes do not connect the start and the goal (grid of {cell} m, obstacle nodes within {inflation:.3} m of an obstacle; a finer q_cell keeps narrower gaps)"
+        )));
+    }
+    let config = QConfig {
+        episodes,
+        ..QConfig::seed002(&env, leg_seed(request.seed, leg_index))
+    };
+    let training = train_within(&env, &config, effort).map_err(|e| failed(e.to_string()))?;
+    let nodes = training
+        .waypoints(env.grid().nodes())
+        .map_err(|e| failed(format!("{e} after {episodes} episodes (more episodes may converge)")))?;
+    let mut points = vec![from];
+    points.extend(nodes.iter().map(|p| [p.x, p.y]));
+    points.push(to);
+    // the start and the goal are within cell / sqrt(2) of their nodes, and clear
+    for pair in [&points[..2], &points[points.len() - 2..]] {
+        if !segment_clear(scene, pair[0], pair[1], request.person_radius, effort) {
+            effort.check()?;
+            return Err(failed(format!(
+                "the way from {:?} to its grid node {:?} is blocked",
+                pair[0], pair[1]
+            )));
+        }
+    }
+    Ok(points)
+}
+
 /// One leg by RRT-Connect, with a sampler seeded per leg.
 fn leg(
     scene: &Scene,
@@ -109,7 +197,7 @@ fn leg(
     effort: &Effort,
 ) -> Result<Vec<[f64; 2]>, PlanError> {
     let b = &scene.bounds;
-    let mut rng = SplitMix64::new(request.seed ^ leg_index.wrapping_mul(0x9e37_79b9_7f4a_7c15));
+    let mut rng = SplitMix64::new(leg_seed(request.seed, leg_index));
     let sample = || [rng.uniform(b.min[0], b.max[0]), rng.uniform(b.min[1], b.max[1])];
     let free = |q: &[f64; 2]| {
         effort.spend(scene.obstacles.len())
@@ -133,6 +221,16 @@ pub struct Route {
 
 /// Plans the whole route within `effort`.
 pub fn plan_route(scene: &Scene, request: &PlanRequest, effort: &Effort) -> Result<Route, PlanError> {
+    plan_route_with(scene, request, Planner::RrtConnect, effort)
+}
+
+/// [`plan_route`] with the legs found by `planner`.
+pub fn plan_route_with(
+    scene: &Scene,
+    request: &PlanRequest,
+    planner: Planner,
+    effort: &Effort,
+) -> Result<Route, PlanError> {
     for (i, p) in request.route.iter().enumerate() {
         let field = match i {
             0 => "start".to_owned(),
@@ -144,7 +242,12 @@ pub fn plan_route(scene: &Scene, request: &PlanRequest, effort: &Effort) -> Resu
     let mut raw: Vec<[f64; 2]> = Vec::new();
     let mut pruned: Vec<[f64; 2]> = Vec::new();
     for (k, pair) in request.route.windows(2).enumerate() {
-        let points = leg(scene, pair[0], pair[1], request, k as u64, effort)?;
+        let points = match planner {
+            Planner::RrtConnect => leg(scene, pair[0], pair[1], request, k as u64, effort)?,
+            Planner::QLearning { cell, episodes } => {
+                q_leg(scene, (pair[0], pair[1]), request, (cell, episodes), k as u64, effort)?
+            }
+        };
         let short = if request.shortcut {
             shortcut(scene, &points, request.person_radius, effort)?
         } else {
