@@ -8,6 +8,8 @@
 //!   build that fmu-build packs: same code, linked by the system's cc instead of zig).
 //! - `sensor_query/N` and `clearance/N`: an 8-ray query and an exact clearance query at random
 //!   poses in a forest of N pillars (density 0.03 /m2: the field grows with N).
+//! - `depth_camera/N`: one DepthSections sample (32 x 24 rays, the default camera, reduced to
+//!   the six image sections) at the same poses; its floor is `sensor_query/N`'s 8 rays.
 //! - `controller_step`: one 2 ms FollowController step (sampled, through `Instance::do_step`).
 //! - `safety_filter/full_memory`: one safety-filter evaluation with the obstacle memory full
 //!   (128 points 0.45-3 m around the drone, the drone flying towards them), and
@@ -40,6 +42,7 @@ use quadfmu::model::stepper::Rk4;
 use quadfmu::model::{Context, Value};
 use quadfmu::scene::generate::open_field;
 use quadfmu::scene::{Bounds, Obstacle, World};
+use quadfmu::sensing::depth_camera::{DepthCamera, DepthCameraConfig};
 use quadfmu::sensing::{SensorConfig, SensorFrame, read_sensors};
 
 fn root() -> PathBuf {
@@ -290,6 +293,22 @@ fn sensor_queries(c: &mut Criterion) {
         });
     }
     clearance.finish();
+    // DepthSections' sample: 32 x 24 = 768 rays at the same poses, moving at 1 m/s along the
+    // heading (the camera looks along the course), reduced to six sections
+    let camera = DepthCamera::new(DepthCameraConfig::default()).unwrap();
+    let mut depth = c.benchmark_group("depth_camera");
+    for (count, world, poses) in &worlds {
+        let mut k = 0;
+        depth.bench_with_input(BenchmarkId::from_parameter(count), count, |b, _| {
+            b.iter(|| {
+                let (p, q) = &poses[k % poses.len()];
+                k += 1;
+                let yaw = quadfmu::math::attitude::euler_zyx(q).z;
+                black_box(camera.sample(world, p, q, &Vector3::new(yaw.cos(), yaw.sin(), 0.0)))
+            })
+        });
+    }
+    depth.finish();
 }
 
 fn safety_filter(c: &mut Criterion) {

@@ -27,10 +27,10 @@ def quick(tmp_path_factory):
 def test_the_quick_bench_flies_every_law_on_every_mission_nominal_and_disturbed(quick):
     out, rows = quick
     coplanar, tilting = bench.coplanar_laws(), bench.tilting_laws()
-    assert len(coplanar) == 5 and set(tilting) == {"HolocopterController", "NmpcController"}
+    assert len(coplanar) == 6 and set(tilting) == {"HolocopterController", "NmpcController"}
     expected = {(law, m, d) for a, laws in (("coplanar", coplanar), ("tilting", tilting))
                 for law in laws for m in bench.MISSIONS[a] for d in bench.DISTURBANCES}
-    assert len(rows) == 28 and {(r["law"], r["mission"], r["disturbance"]) for r in rows} == expected
+    assert len(rows) == 32 and {(r["law"], r["mission"], r["disturbance"]) for r in rows} == expected
     for r in rows:
         values = {k: float(r[k]) for k in NUMBERS}
         assert all(math.isfinite(v) for v in values.values()), r
@@ -40,7 +40,7 @@ def test_the_quick_bench_flies_every_law_on_every_mission_nominal_and_disturbed(
         assert 10.0 < values["thrust_min_n"] <= values["thrust_max_n"] < 20.0, r
         assert values["saturation_share"] == 0.0, r
     md = (out / "mission-bench.md").read_text()
-    assert md.count("\n| ") == 28 + 1  # the header and one line per flight
+    assert md.count("\n| ") == 32 + 1  # the header and one line per flight
     assert len(list((out / "figures").glob("*.png"))) == 10
 
 

@@ -30,7 +30,7 @@
       <Real unit="s" min="1e-6" max="0.1" start="0.001"/>
     </ScalarVariable>
     <!-- index 3 -->
-    <ScalarVariable name="scene" valueReference="2" description="Scene: the name of a bundled scene (open, forest-sparse, forest-dense, corridor, city) or a path to a scene JSON file" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="scene" valueReference="2" description="Scene (the rays are cast against it): a bundled name (open, forest-sparse, forest-dense, corridor, city, seed001-city, seed001-three-obstacles, seed001-local-minimum, seed002-formation) or a path to a scene JSON file" causality="parameter" variability="fixed" initial="exact">
       <String start="forest-sparse"/>
     </ScalarVariable>
     <!-- index 4 -->

@@ -50,7 +50,7 @@
   <ModelVariables>
     <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
     <Float64 name="internal_step" valueReference="1" description="Co-Simulation: fixed step of the internal RK4 solver (ignored in Model Exchange, and by sampled models, which step at their sample period)" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-6" max="0.1" start="0.001"/>
-    <String name="scene" valueReference="2" description="Scene: a bundled name (seed001-city, seed001-three-obstacles, seed001-local-minimum, open, forest-sparse, forest-dense, corridor, city) or a path to a scene JSON file; its obstacles repel" causality="parameter" variability="fixed" initial="exact">
+    <String name="scene" valueReference="2" description="Scene (its obstacles repel): a bundled name (open, forest-sparse, forest-dense, corridor, city, seed001-city, seed001-three-obstacles, seed001-local-minimum, seed002-formation) or a path to a scene JSON file" causality="parameter" variability="fixed" initial="exact">
       <Start value="seed001-three-obstacles"/>
     </String>
     <String name="waypoints" valueReference="3" description="Waypoints &quot;x,y,z; x,y,z; ...&quot; in m (&quot;x,y&quot; flies at cruise_altitude); empty: the scene&apos;s route" causality="parameter" variability="fixed" initial="exact">

@@ -30,7 +30,7 @@
   <ModelVariables>
     <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
     <Float64 name="internal_step" valueReference="1" description="Co-Simulation: fixed step of the internal RK4 solver (ignored in Model Exchange, and by sampled models, which step at their sample period)" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-6" max="0.1" start="0.001"/>
-    <String name="scene" valueReference="2" description="Scene: the name of a bundled scene (open, forest-sparse, forest-dense, corridor, city) or a path to a scene JSON file" causality="parameter" variability="fixed" initial="exact">
+    <String name="scene" valueReference="2" description="Scene (the rays are cast against it): a bundled name (open, forest-sparse, forest-dense, corridor, city, seed001-city, seed001-three-obstacles, seed001-local-minimum, seed002-formation) or a path to a scene JSON file" causality="parameter" variability="fixed" initial="exact">
       <Start value="forest-sparse"/>
     </String>
     <Float64 name="horizontal_fov" valueReference="3" description="Full horizontal field of view (the seed gives none: 90 deg)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="0.001" max="3.1" start="1.5707963267948966"/>

@@ -85,7 +85,7 @@ fn point_states() -> [Variable; 9] {
 
 variable_table! {
     pub enum V {
-        scene = Variable::text("scene", "seed001-three-obstacles", "Scene: a bundled name (seed001-city, seed001-three-obstacles, seed001-local-minimum, open, forest-sparse, forest-dense, corridor, city) or a path to a scene JSON file; its obstacles repel"),
+        scene = ports::scene_parameter("seed001-three-obstacles", " (its obstacles repel)"),
         waypoints = Variable::text("waypoints", "", "Waypoints \"x,y,z; x,y,z; ...\" in m (\"x,y\" flies at cruise_altitude); empty: the scene's route"),
         obstacles = Variable::text("obstacles", "scene", "What repels and what the safety filter guards against: scene (the scene's obstacles, known exactly) or sensors (the points the rays hit_K return at each sample, no memory; the rays must be level, ProximitySensors frame = level or world: docs/tracking-family.md, \"Reference sources\")"),
         escape = Variable::text("escape", "none", "Local-minimum escape: none (plain APF), virtual (seed 001's optimized APF: its repulsion and the virtual force K_vir / rho) or tangential (a force along the obstacle's surface)"),

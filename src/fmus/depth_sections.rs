@@ -56,7 +56,7 @@ fn place(section: Section) -> &'static str {
 
 variable_table! {
     pub enum V {
-        scene = Variable::text("scene", "forest-sparse", "Scene: the name of a bundled scene (open, forest-sparse, forest-dense, corridor, city) or a path to a scene JSON file"),
+        scene = ports::scene_parameter("forest-sparse", " (the rays are cast against it)"),
         horizontal_fov = Variable::parameter("horizontal_fov", 90f64.to_radians(), "rad", "Full horizontal field of view (the seed gives none: 90 deg)").display("deg").min(1e-3).max(3.1),
         vertical_fov = Variable::parameter("vertical_fov", 60f64.to_radians(), "rad", "Full vertical field of view (60 deg)").display("deg").min(1e-3).max(3.1),
         columns = Variable::integer("columns", 32, "Rays across the image (3 .. 64); columns x rows rays are cast per sample").min(3.0).max(MAX_COLUMNS as f64),

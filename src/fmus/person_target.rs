@@ -5,6 +5,7 @@
 
 use std::sync::Arc;
 
+use super::ports;
 use crate::model::{Context, DefaultExperiment, Model, ModelError, Real, Store, Variable};
 use crate::planning::{Effort, PlanRequest, Planner, Route, Walk, plan_route_with, smooth};
 use crate::scene::{Scene, generate};
@@ -12,7 +13,7 @@ use crate::variable_table;
 
 variable_table! {
     pub enum V {
-        scene = Variable::text("scene", "forest-sparse", "Scene: a bundled name (open, forest-sparse, forest-dense, corridor, city) or a path to a scene JSON file"),
+        scene = ports::scene_parameter("forest-sparse", " (the person walks around its obstacles)"),
         endpoints_from_scene = Variable::flag("endpoints_from_scene", true, "Walk from the scene's person start to its goal (false: use start_x/start_y and goal_x/goal_y)"),
         start_x = Variable::parameter("start_x", -15.0, "m", "Start of the walk, world x (used when endpoints_from_scene is false)"),
         start_y = Variable::parameter("start_y", 0.0, "m", "Start of the walk, world y"),

@@ -125,6 +125,19 @@ fn per_second(unit: &str) -> &'static str {
     }
 }
 
+/// The `scene` parameter of every model that reads a scene (loaded by [`super::load_scene`]):
+/// a bundled name, every one listed, or a path; `what_for` says which parts use it.
+pub fn scene_parameter(start: &'static str, what_for: &str) -> Variable {
+    Variable::text(
+        "scene",
+        start,
+        format!(
+            "Scene{what_for}: a bundled name ({}) or a path to a scene JSON file",
+            crate::scene::generate::BUNDLED.join(", ")
+        ),
+    )
+}
+
 /// The pose: position and attitude quaternion, as a consumer's inputs.
 pub fn pose(role: Role) -> [Variable; POSE] {
     [0, 1, 2, 6, 7, 8, 9].map(|k| vehicle_row(&VEHICLE[k], role))

@@ -16,7 +16,7 @@ use crate::variable_table;
 
 variable_table! {
     pub enum V {
-        scene = Variable::text("scene", "forest-sparse", "Scene: the name of a bundled scene (open, forest-sparse, forest-dense, corridor, city) or a path to a scene JSON file"),
+        scene = ports::scene_parameter("forest-sparse", " (the rays are cast against it)"),
         max_range = Variable::parameter("max_range", 5.0, "m", "Longest range a ray reports; no return is range = max_range with hit = false").min(1e-3).max(1e4),
         frame = Variable::text("frame", "body", "Ray frame: body (rays turn with the full attitude, as in the seed), level (yaw only), world (fixed compass)"),
         body_radius = Variable::parameter("body_radius", 0.35, "m", "Self-filter: surfaces closer than this to the vehicle center are ignored").min(0.0).max(1e3),

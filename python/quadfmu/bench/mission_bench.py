@@ -78,7 +78,7 @@ def tilting_laws() -> list[str]:
 
 
 def plan(quick: bool = False) -> list[dict]:
-    """The 28 flights (with the default registry): every law x its airframe's missions x
+    """The 32 flights (with the default registry): every law x its airframe's missions x
     nominal/disturbed; --quick flies the first QUICK_STOP s of each."""
     laws = {"coplanar": coplanar_laws(), "tilting": tilting_laws()}
     return [{"airframe": a, "law": law, "mission": m, "disturbance": d, "stop": QUICK_STOP if quick else None}
