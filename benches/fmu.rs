@@ -293,7 +293,7 @@ fn sensor_queries(c: &mut Criterion) {
 }
 
 fn safety_filter(c: &mut Criterion) {
-    use quadfmu::control::follow::{Discrete, Inputs, Options, Params, evaluate};
+    use quadfmu::control::follow::{Discrete, Inputs, Options, Params, SectionInputs, evaluate};
     use quadfmu::control::memory::{MEMORY_CAPACITY, Remembered};
     use quadfmu::control::safety::filter;
 
@@ -344,6 +344,8 @@ fn safety_filter(c: &mut Criterion) {
         hits: [[0.0; 3]; 8],
         hit: [false; 8],
         d_min: 5.0,
+        sections: SectionInputs::FREE,
+        climb: 0.0,
     };
     let mut group = c.benchmark_group("controller_evaluate");
     for (label, options) in [("seed", Options::SEED), ("safe", Options::SAFE)] {

@@ -4,7 +4,7 @@
 
 use nalgebra::{Quaternion, Vector3};
 use quadfmu::control::follow::{
-    Discrete, DiscreteParams, Heuristics, Inputs, Options, Params, evaluate, next_discrete_state,
+    Discrete, DiscreteParams, Heuristics, Inputs, Options, Params, SectionInputs, evaluate, next_discrete_state,
 };
 use quadfmu::physics::airframe::Airframe;
 use quadfmu::physics::layout::{Layout, RotorLayout};
@@ -155,6 +155,8 @@ fn fly(
             hits: readings.map(|r| [r.point.x, r.point.y, r.point.z]),
             hit: readings.map(|r| r.hit),
             d_min,
+            sections: SectionInputs::FREE,
+            climb: 0.0,
         };
         let now = k as f64 * p.field.sample_period;
         let inputs = Inputs { time: now, ..inputs };

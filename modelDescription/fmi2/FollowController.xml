@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FollowController" guid="{7ad35d2a-8747-6cad-b17f-006d617e128e}" description="Safe person following: setpoint on the person&apos;s trail, a safety filter (exponential CBF on remembered range points) on the commanded acceleration, a blocked state; seed 000&apos;s cascade (altitude PID, position PD, attitude PD, yaw PD, priority mixer); seed 000&apos;s repulsive + vortex field and rigid setpoint selectable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="1">
+<fmiModelDescription fmiVersion="2.0" modelName="FollowController" guid="{327e8dd8-475d-1632-7fce-34956a186341}" description="Safe person following: setpoint on the person&apos;s trail, a safety filter (exponential CBF on remembered range points) on the commanded acceleration, a blocked state; seed 000&apos;s cascade (altitude PID, position PD, attitude PD, yaw PD, priority mixer); seed 000&apos;s repulsive + vortex field and rigid setpoint selectable" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="1">
   <ModelExchange modelIdentifier="FollowController" completedIntegratorStepNotNeeded="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="FollowController" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -50,6 +50,9 @@
     </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m4/s">
+      <BaseUnit m="4" s="-1"/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
@@ -270,3146 +273,3264 @@
       <Real unit="s" min="0.01" max="1000.0" start="2.5"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="avoidance_enabled" valueReference="50" description="Apply seed 000&apos;s repulsive + vortex field (off by default: with the safety filter it only pushes the drone off the trail; on with safety_filter off and setpoint_mode behind is seed 000&apos;s method)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="avoidance_enabled" valueReference="50" description="Apply the avoidance chosen by avoidance (off by default: with the safety filter the trail already goes round obstacles; vortex on with safety_filter off and setpoint_mode behind is seed 000&apos;s method)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="blending" valueReference="51" description="Heuristic: blend the field in with the cubic weight w(d_min)" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="avoidance" valueReference="51" description="Avoidance method when avoidance_enabled: vortex (seed 000&apos;s repulsive + vortex reference shift), fuzzy-sections (seed 004&apos;s fuzzy roll / pitch / thrust corrections from DepthSections&apos; six image sections: wire min_depth_*, occupied_*, camera_azimuth) or apf (seed 001&apos;s Khatib repulsion from the rays&apos; detected points, a velocity command); every method acts ahead of the safety filter" causality="parameter" variability="fixed" initial="exact">
+      <String start="vortex"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="hysteresis" valueReference="52" description="Heuristic: switch avoidance on below d_on and off above d_off (off: on whenever d_min &lt; d_on)" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="fuzzy_k_phi_max" valueReference="52" description="avoidance = fuzzy-sections: the roll correction k_phi at the top of seed 004&apos;s Fig. 3b surface (the seed gives no number: 0.3 rad, 2.9 m/s2 sideways)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.0" max="1.0" start="0.3"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="smoothing" valueReference="53" description="Heuristic: low-pass the field (exponential smoothing)" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="fuzzy_thrust_fraction" valueReference="53" description="avoidance = fuzzy-sections: the climb k_T as a fraction of the hover thrust (seed 004 eq. 20: 30 % of u1_des)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.3"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="saturation" valueReference="54" description="Heuristic: bound the field by f_max" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="fuzzy_climb_rate" valueReference="54" description="avoidance = fuzzy-sections: while the manoeuvre climbs, the altitude reference rises at this rate (state climb), so the altitude loop holds the climb instead of pulling it back; the seed climbs &apos;until free space appears&apos; and gives no rate" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.0" max="10.0" start="0.5"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="x" valueReference="55" description="Vehicle position, world ENU x (east) (Quadrotor.x)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="fuzzy_climb_release" valueReference="55" description="avoidance = fuzzy-sections: once nothing asks for a climb, the climb returns to 0 with this time constant (the camera no longer sees an obstacle it is passing over; the seed is silent)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.01" max="1000.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="y" valueReference="56" description="Vehicle position, world ENU y (north) (Quadrotor.y)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="fuzzy_climb_max" valueReference="56" description="avoidance = fuzzy-sections: the largest climb above the follow altitude" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="100.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="z" valueReference="57" description="Vehicle position, world ENU z (up) (Quadrotor.z)" causality="input" variability="continuous">
-      <Real unit="m" start="1.5"/>
+    <ScalarVariable name="apf_k_rep" valueReference="57" description="avoidance = apf: Khatib&apos;s gain K_rep of K_rep (1/rho - 1/rho0) / rho^2 per detected point, read as a velocity command (seed 001&apos;s city: 0.5)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m4/s" min="0.0" max="1000.0" start="0.5"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="vx" valueReference="58" description="Vehicle velocity, world ENU x (Quadrotor.vx)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="apf_rho0" valueReference="58" description="avoidance = apf: influence distance rho0 from the vehicle centre (seed 001&apos;s city: 2 m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.01" max="100.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="vy" valueReference="59" description="Vehicle velocity, world ENU y (Quadrotor.vy)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="blending" valueReference="59" description="Heuristic: blend the field in with the cubic weight w(d_min)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="vz" valueReference="60" description="Vehicle velocity, world ENU z (Quadrotor.vz)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="hysteresis" valueReference="60" description="Heuristic: switch avoidance on below d_on and off above d_off (off: on whenever d_min &lt; d_on)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="qw" valueReference="61" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component w (Quadrotor.qw)" causality="input" variability="continuous">
-      <Real unit="1" start="1.0"/>
+    <ScalarVariable name="smoothing" valueReference="61" description="Heuristic: low-pass the field (exponential smoothing)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="qx" valueReference="62" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component x (Quadrotor.qx)" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="saturation" valueReference="62" description="Heuristic: bound the field by f_max" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="qy" valueReference="63" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component y (Quadrotor.qy)" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="x" valueReference="63" description="Vehicle position, world ENU x (east) (Quadrotor.x)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="qz" valueReference="64" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component z (Quadrotor.qz)" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="y" valueReference="64" description="Vehicle position, world ENU y (north) (Quadrotor.y)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="p" valueReference="65" description="Angular rate about body FLU x (forward, roll rate), in the body frame (Quadrotor.p)" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    <ScalarVariable name="z" valueReference="65" description="Vehicle position, world ENU z (up) (Quadrotor.z)" causality="input" variability="continuous">
+      <Real unit="m" start="1.5"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="q" valueReference="66" description="Angular rate about body FLU y (left, pitch rate), in the body frame (Quadrotor.q)" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    <ScalarVariable name="vx" valueReference="66" description="Vehicle velocity, world ENU x (Quadrotor.vx)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="r" valueReference="67" description="Angular rate about body FLU z (up, yaw rate), in the body frame (Quadrotor.r)" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    <ScalarVariable name="vy" valueReference="67" description="Vehicle velocity, world ENU y (Quadrotor.vy)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="person_x" valueReference="68" description="Person position, world ENU x (PersonTarget.x)" causality="input" variability="continuous">
-      <Real unit="m" start="1.2"/>
+    <ScalarVariable name="vz" valueReference="68" description="Vehicle velocity, world ENU z (Quadrotor.vz)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="person_y" valueReference="69" description="Person position, world ENU y (PersonTarget.y)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="qw" valueReference="69" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component w (Quadrotor.qw)" causality="input" variability="continuous">
+      <Real unit="1" start="1.0"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="person_z" valueReference="70" description="Person ground level (PersonTarget.z)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="qx" valueReference="70" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component x (Quadrotor.qx)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="person_vx" valueReference="71" description="Person velocity, world ENU x (PersonTarget.vx)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="qy" valueReference="71" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component y (Quadrotor.qy)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="person_vy" valueReference="72" description="Person velocity, world ENU y (PersonTarget.vy)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="qz" valueReference="72" description="Attitude quaternion, scalar first (w, x, y, z), rotating body FLU vectors into world ENU: component z (Quadrotor.qz)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="person_yaw" valueReference="73" description="Person heading, counter-clockwise from world +x (east), unwrapped (PersonTarget.yaw)" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="p" valueReference="73" description="Angular rate about body FLU x (forward, roll rate), in the body frame (Quadrotor.p)" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="person_yaw_rate" valueReference="74" description="Person heading rate (PersonTarget.yaw_rate)" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+    <ScalarVariable name="q" valueReference="74" description="Angular rate about body FLU y (left, pitch rate), in the body frame (Quadrotor.q)" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="hit_N" valueReference="75" description="Ray N has a return (ProximitySensors.hit_N); false = no return, and hit_N_x/y/z are then ignored" causality="input" variability="discrete">
-      <Boolean start="false"/>
+    <ScalarVariable name="r" valueReference="75" description="Angular rate about body FLU z (up, yaw rate), in the body frame (Quadrotor.r)" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="hit_NE" valueReference="76" description="Ray NE has a return (ProximitySensors.hit_NE); false = no return, and hit_NE_x/y/z are then ignored" causality="input" variability="discrete">
-      <Boolean start="false"/>
+    <ScalarVariable name="person_x" valueReference="76" description="Person position, world ENU x (PersonTarget.x)" causality="input" variability="continuous">
+      <Real unit="m" start="1.2"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="hit_E" valueReference="77" description="Ray E has a return (ProximitySensors.hit_E); false = no return, and hit_E_x/y/z are then ignored" causality="input" variability="discrete">
-      <Boolean start="false"/>
+    <ScalarVariable name="person_y" valueReference="77" description="Person position, world ENU y (PersonTarget.y)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="hit_SE" valueReference="78" description="Ray SE has a return (ProximitySensors.hit_SE); false = no return, and hit_SE_x/y/z are then ignored" causality="input" variability="discrete">
-      <Boolean start="false"/>
+    <ScalarVariable name="person_z" valueReference="78" description="Person ground level (PersonTarget.z)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="hit_S" valueReference="79" description="Ray S has a return (ProximitySensors.hit_S); false = no return, and hit_S_x/y/z are then ignored" causality="input" variability="discrete">
-      <Boolean start="false"/>
+    <ScalarVariable name="person_vx" valueReference="79" description="Person velocity, world ENU x (PersonTarget.vx)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="hit_SW" valueReference="80" description="Ray SW has a return (ProximitySensors.hit_SW); false = no return, and hit_SW_x/y/z are then ignored" causality="input" variability="discrete">
-      <Boolean start="false"/>
+    <ScalarVariable name="person_vy" valueReference="80" description="Person velocity, world ENU y (PersonTarget.vy)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="hit_W" valueReference="81" description="Ray W has a return (ProximitySensors.hit_W); false = no return, and hit_W_x/y/z are then ignored" causality="input" variability="discrete">
-      <Boolean start="false"/>
+    <ScalarVariable name="person_yaw" valueReference="81" description="Person heading, counter-clockwise from world +x (east), unwrapped (PersonTarget.yaw)" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="hit_NW" valueReference="82" description="Ray NW has a return (ProximitySensors.hit_NW); false = no return, and hit_NW_x/y/z are then ignored" causality="input" variability="discrete">
-      <Boolean start="false"/>
+    <ScalarVariable name="person_yaw_rate" valueReference="82" description="Person heading rate (PersonTarget.yaw_rate)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="hit_N_x" valueReference="83" description="Detected point of ray N, world ENU x; read only while hit_N is true (ProximitySensors.hit_N_x)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="hit_N" valueReference="83" description="Ray N has a return (ProximitySensors.hit_N); false = no return, and hit_N_x/y/z are then ignored" causality="input" variability="discrete">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="hit_N_y" valueReference="84" description="Detected point of ray N, world ENU y; read only while hit_N is true (ProximitySensors.hit_N_y)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="hit_NE" valueReference="84" description="Ray NE has a return (ProximitySensors.hit_NE); false = no return, and hit_NE_x/y/z are then ignored" causality="input" variability="discrete">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="hit_N_z" valueReference="85" description="Detected point of ray N, world ENU z; read only while hit_N is true (ProximitySensors.hit_N_z)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="hit_E" valueReference="85" description="Ray E has a return (ProximitySensors.hit_E); false = no return, and hit_E_x/y/z are then ignored" causality="input" variability="discrete">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="hit_NE_x" valueReference="86" description="Detected point of ray NE, world ENU x; read only while hit_NE is true (ProximitySensors.hit_NE_x)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="hit_SE" valueReference="86" description="Ray SE has a return (ProximitySensors.hit_SE); false = no return, and hit_SE_x/y/z are then ignored" causality="input" variability="discrete">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="hit_NE_y" valueReference="87" description="Detected point of ray NE, world ENU y; read only while hit_NE is true (ProximitySensors.hit_NE_y)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="hit_S" valueReference="87" description="Ray S has a return (ProximitySensors.hit_S); false = no return, and hit_S_x/y/z are then ignored" causality="input" variability="discrete">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="hit_NE_z" valueReference="88" description="Detected point of ray NE, world ENU z; read only while hit_NE is true (ProximitySensors.hit_NE_z)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="hit_SW" valueReference="88" description="Ray SW has a return (ProximitySensors.hit_SW); false = no return, and hit_SW_x/y/z are then ignored" causality="input" variability="discrete">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="hit_E_x" valueReference="89" description="Detected point of ray E, world ENU x; read only while hit_E is true (ProximitySensors.hit_E_x)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="hit_W" valueReference="89" description="Ray W has a return (ProximitySensors.hit_W); false = no return, and hit_W_x/y/z are then ignored" causality="input" variability="discrete">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="hit_E_y" valueReference="90" description="Detected point of ray E, world ENU y; read only while hit_E is true (ProximitySensors.hit_E_y)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="hit_NW" valueReference="90" description="Ray NW has a return (ProximitySensors.hit_NW); false = no return, and hit_NW_x/y/z are then ignored" causality="input" variability="discrete">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="hit_E_z" valueReference="91" description="Detected point of ray E, world ENU z; read only while hit_E is true (ProximitySensors.hit_E_z)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_N_x" valueReference="91" description="Detected point of ray N, world ENU x; read only while hit_N is true (ProximitySensors.hit_N_x)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="hit_SE_x" valueReference="92" description="Detected point of ray SE, world ENU x; read only while hit_SE is true (ProximitySensors.hit_SE_x)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_N_y" valueReference="92" description="Detected point of ray N, world ENU y; read only while hit_N is true (ProximitySensors.hit_N_y)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="hit_SE_y" valueReference="93" description="Detected point of ray SE, world ENU y; read only while hit_SE is true (ProximitySensors.hit_SE_y)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_N_z" valueReference="93" description="Detected point of ray N, world ENU z; read only while hit_N is true (ProximitySensors.hit_N_z)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="hit_SE_z" valueReference="94" description="Detected point of ray SE, world ENU z; read only while hit_SE is true (ProximitySensors.hit_SE_z)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_NE_x" valueReference="94" description="Detected point of ray NE, world ENU x; read only while hit_NE is true (ProximitySensors.hit_NE_x)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="hit_S_x" valueReference="95" description="Detected point of ray S, world ENU x; read only while hit_S is true (ProximitySensors.hit_S_x)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_NE_y" valueReference="95" description="Detected point of ray NE, world ENU y; read only while hit_NE is true (ProximitySensors.hit_NE_y)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="hit_S_y" valueReference="96" description="Detected point of ray S, world ENU y; read only while hit_S is true (ProximitySensors.hit_S_y)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_NE_z" valueReference="96" description="Detected point of ray NE, world ENU z; read only while hit_NE is true (ProximitySensors.hit_NE_z)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="hit_S_z" valueReference="97" description="Detected point of ray S, world ENU z; read only while hit_S is true (ProximitySensors.hit_S_z)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_E_x" valueReference="97" description="Detected point of ray E, world ENU x; read only while hit_E is true (ProximitySensors.hit_E_x)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="hit_SW_x" valueReference="98" description="Detected point of ray SW, world ENU x; read only while hit_SW is true (ProximitySensors.hit_SW_x)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_E_y" valueReference="98" description="Detected point of ray E, world ENU y; read only while hit_E is true (ProximitySensors.hit_E_y)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="hit_SW_y" valueReference="99" description="Detected point of ray SW, world ENU y; read only while hit_SW is true (ProximitySensors.hit_SW_y)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_E_z" valueReference="99" description="Detected point of ray E, world ENU z; read only while hit_E is true (ProximitySensors.hit_E_z)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="hit_SW_z" valueReference="100" description="Detected point of ray SW, world ENU z; read only while hit_SW is true (ProximitySensors.hit_SW_z)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_SE_x" valueReference="100" description="Detected point of ray SE, world ENU x; read only while hit_SE is true (ProximitySensors.hit_SE_x)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="hit_W_x" valueReference="101" description="Detected point of ray W, world ENU x; read only while hit_W is true (ProximitySensors.hit_W_x)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_SE_y" valueReference="101" description="Detected point of ray SE, world ENU y; read only while hit_SE is true (ProximitySensors.hit_SE_y)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="hit_W_y" valueReference="102" description="Detected point of ray W, world ENU y; read only while hit_W is true (ProximitySensors.hit_W_y)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_SE_z" valueReference="102" description="Detected point of ray SE, world ENU z; read only while hit_SE is true (ProximitySensors.hit_SE_z)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="hit_W_z" valueReference="103" description="Detected point of ray W, world ENU z; read only while hit_W is true (ProximitySensors.hit_W_z)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_S_x" valueReference="103" description="Detected point of ray S, world ENU x; read only while hit_S is true (ProximitySensors.hit_S_x)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="hit_NW_x" valueReference="104" description="Detected point of ray NW, world ENU x; read only while hit_NW is true (ProximitySensors.hit_NW_x)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_S_y" valueReference="104" description="Detected point of ray S, world ENU y; read only while hit_S is true (ProximitySensors.hit_S_y)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="hit_NW_y" valueReference="105" description="Detected point of ray NW, world ENU y; read only while hit_NW is true (ProximitySensors.hit_NW_y)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_S_z" valueReference="105" description="Detected point of ray S, world ENU z; read only while hit_S is true (ProximitySensors.hit_S_z)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="hit_NW_z" valueReference="106" description="Detected point of ray NW, world ENU z; read only while hit_NW is true (ProximitySensors.hit_NW_z)" causality="input" variability="continuous">
+    <ScalarVariable name="hit_SW_x" valueReference="106" description="Detected point of ray SW, world ENU x; read only while hit_SW is true (ProximitySensors.hit_SW_x)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="d_min" valueReference="107" description="Nearest detection over the eight rays (ProximitySensors.d_min); with no return on any ray feed the sensors&apos; max_range (any value &gt;= d_off means nothing near); finite, as every input" causality="input" variability="continuous">
-      <Real unit="m" start="5.0"/>
+    <ScalarVariable name="hit_SW_y" valueReference="107" description="Detected point of ray SW, world ENU y; read only while hit_SW is true (ProximitySensors.hit_SW_y)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="altitude_integral" valueReference="108" description="State: integral of the altitude error" causality="local" variability="continuous" initial="exact">
-      <Real unit="m.s" start="0.0"/>
+    <ScalarVariable name="hit_SW_z" valueReference="108" description="Detected point of ray SW, world ENU z; read only while hit_SW is true (ProximitySensors.hit_SW_z)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="force_x" valueReference="109" description="State: smoothed avoidance reference shift, x" causality="local" variability="continuous" initial="exact">
+    <ScalarVariable name="hit_W_x" valueReference="109" description="Detected point of ray W, world ENU x; read only while hit_W is true (ProximitySensors.hit_W_x)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="force_y" valueReference="110" description="State: smoothed avoidance reference shift, y" causality="local" variability="continuous" initial="exact">
+    <ScalarVariable name="hit_W_y" valueReference="110" description="Detected point of ray W, world ENU y; read only while hit_W is true (ProximitySensors.hit_W_y)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 112 -->
-    <ScalarVariable name="der(altitude_integral)" valueReference="111" description="Altitude error (anti-windup applied)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m" derivative="109"/>
+    <ScalarVariable name="hit_W_z" valueReference="111" description="Detected point of ray W, world ENU z; read only while hit_W is true (ProximitySensors.hit_W_z)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="der(force_x)" valueReference="112" description="Rate of the smoothed force, x" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="110"/>
+    <ScalarVariable name="hit_NW_x" valueReference="112" description="Detected point of ray NW, world ENU x; read only while hit_NW is true (ProximitySensors.hit_NW_x)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="der(force_y)" valueReference="113" description="Rate of the smoothed force, y" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="111"/>
+    <ScalarVariable name="hit_NW_y" valueReference="113" description="Detected point of ray NW, world ENU y; read only while hit_NW is true (ProximitySensors.hit_NW_y)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="rotor_speed_cmd_1" valueReference="114" description="Speed command of rotor 1 (&apos;+&apos;: front, body (+l, 0, 0); &apos;x&apos;: front-right, body (+c, -c, 0), c = l/sqrt(2); spins clockwise seen from above, the other way when rotor_1_clockwise = false; the plant&apos;s layout and spins must match this controller&apos;s)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="hit_NW_z" valueReference="114" description="Detected point of ray NW, world ENU z; read only while hit_NW is true (ProximitySensors.hit_NW_z)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="rotor_speed_cmd_2" valueReference="115" description="Speed command of rotor 2 (&apos;+&apos;: left, body (0, +l, 0); &apos;x&apos;: front-left, body (+c, +c, 0), c = l/sqrt(2); spins counter-clockwise seen from above, the other way when rotor_1_clockwise = false; the plant&apos;s layout and spins must match this controller&apos;s)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="min_depth_I" valueReference="115" description="avoidance = fuzzy-sections: DepthSections.min_depth_I, the least depth in section I; no return reads DepthSections&apos; range_max (default 8 m). Updated as DepthSections updates it (every evaluation, or held for its update_period)" causality="input" variability="continuous">
+      <Real unit="m" start="8.0"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="rotor_speed_cmd_3" valueReference="116" description="Speed command of rotor 3 (&apos;+&apos;: back, body (-l, 0, 0); &apos;x&apos;: back-left, body (-c, +c, 0), c = l/sqrt(2); spins clockwise seen from above, the other way when rotor_1_clockwise = false; the plant&apos;s layout and spins must match this controller&apos;s)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="min_depth_II" valueReference="116" description="avoidance = fuzzy-sections: DepthSections.min_depth_II, the least depth in section II; no return reads DepthSections&apos; range_max (default 8 m). Updated as DepthSections updates it (every evaluation, or held for its update_period)" causality="input" variability="continuous">
+      <Real unit="m" start="8.0"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="rotor_speed_cmd_4" valueReference="117" description="Speed command of rotor 4 (&apos;+&apos;: right, body (0, -l, 0); &apos;x&apos;: back-right, body (-c, -c, 0), c = l/sqrt(2); spins counter-clockwise seen from above, the other way when rotor_1_clockwise = false; the plant&apos;s layout and spins must match this controller&apos;s)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="min_depth_III" valueReference="117" description="avoidance = fuzzy-sections: DepthSections.min_depth_III, the least depth in section III; no return reads DepthSections&apos; range_max (default 8 m). Updated as DepthSections updates it (every evaluation, or held for its update_period)" causality="input" variability="continuous">
+      <Real unit="m" start="8.0"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="setpoint_x" valueReference="118" description="Virtual setpoint x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="min_depth_IV" valueReference="118" description="avoidance = fuzzy-sections: DepthSections.min_depth_IV, the least depth in section IV; no return reads DepthSections&apos; range_max (default 8 m). Updated as DepthSections updates it (every evaluation, or held for its update_period)" causality="input" variability="continuous">
+      <Real unit="m" start="8.0"/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="setpoint_y" valueReference="119" description="Virtual setpoint y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="min_depth_V" valueReference="119" description="avoidance = fuzzy-sections: DepthSections.min_depth_V, the least depth in section V; no return reads DepthSections&apos; range_max (default 8 m). Updated as DepthSections updates it (every evaluation, or held for its update_period)" causality="input" variability="continuous">
+      <Real unit="m" start="8.0"/>
     </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="setpoint_z" valueReference="120" description="Virtual setpoint z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="min_depth_VI" valueReference="120" description="avoidance = fuzzy-sections: DepthSections.min_depth_VI, the least depth in section VI; no return reads DepthSections&apos; range_max (default 8 m). Updated as DepthSections updates it (every evaluation, or held for its update_period)" causality="input" variability="continuous">
+      <Real unit="m" start="8.0"/>
     </ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="roll_des" valueReference="121" description="Desired roll" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="occupied_I" valueReference="121" description="avoidance = fuzzy-sections: DepthSections.occupied_I, the fraction of section I&apos;s rays returning closer than its occupancy_distance (0 = free; no return counts as free); at most 0.05 reads as free" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 123 -->
-    <ScalarVariable name="pitch_des" valueReference="122" description="Desired pitch" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="occupied_II" valueReference="122" description="avoidance = fuzzy-sections: DepthSections.occupied_II, the fraction of section II&apos;s rays returning closer than its occupancy_distance (0 = free; no return counts as free); at most 0.05 reads as free" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 124 -->
-    <ScalarVariable name="yaw_des" valueReference="123" description="Desired yaw (the person&apos;s heading)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="occupied_III" valueReference="123" description="avoidance = fuzzy-sections: DepthSections.occupied_III, the fraction of section III&apos;s rays returning closer than its occupancy_distance (0 = free; no return counts as free); at most 0.05 reads as free" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 125 -->
-    <ScalarVariable name="thrust_cmd" valueReference="124" description="Collective thrust command" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="occupied_IV" valueReference="124" description="avoidance = fuzzy-sections: DepthSections.occupied_IV, the fraction of section IV&apos;s rays returning closer than its occupancy_distance (0 = free; no return counts as free); at most 0.05 reads as free" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 126 -->
-    <ScalarVariable name="torque_x" valueReference="125" description="Roll torque command" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="occupied_V" valueReference="125" description="avoidance = fuzzy-sections: DepthSections.occupied_V, the fraction of section V&apos;s rays returning closer than its occupancy_distance (0 = free; no return counts as free); at most 0.05 reads as free" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 127 -->
-    <ScalarVariable name="torque_y" valueReference="126" description="Pitch torque command" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="occupied_VI" valueReference="126" description="avoidance = fuzzy-sections: DepthSections.occupied_VI, the fraction of section VI&apos;s rays returning closer than its occupancy_distance (0 = free; no return counts as free); at most 0.05 reads as free" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 128 -->
-    <ScalarVariable name="torque_z" valueReference="127" description="Yaw torque command" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="camera_azimuth" valueReference="127" description="avoidance = fuzzy-sections: DepthSections.camera_azimuth, the optical axis&apos; azimuth (counter-clockwise from east): the roll correction acts across it" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 129 -->
-    <ScalarVariable name="f_rep_x" valueReference="128" description="Raw repulsive component, x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="d_min" valueReference="128" description="Nearest detection over the eight rays (ProximitySensors.d_min); with no return on any ray feed the sensors&apos; max_range (any value &gt;= d_off means nothing near); finite, as every input" causality="input" variability="continuous">
+      <Real unit="m" start="5.0"/>
     </ScalarVariable>
     <!-- index 130 -->
-    <ScalarVariable name="f_rep_y" valueReference="129" description="Raw repulsive component, y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="altitude_integral" valueReference="129" description="State: integral of the altitude error" causality="local" variability="continuous" initial="exact">
+      <Real unit="m.s" start="0.0"/>
     </ScalarVariable>
     <!-- index 131 -->
-    <ScalarVariable name="f_vor_x" valueReference="130" description="Raw vortex component, x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="force_x" valueReference="130" description="State: smoothed avoidance reference shift, x" causality="local" variability="continuous" initial="exact">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 132 -->
-    <ScalarVariable name="f_vor_y" valueReference="131" description="Raw vortex component, y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="force_y" valueReference="131" description="State: smoothed avoidance reference shift, y" causality="local" variability="continuous" initial="exact">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 133 -->
-    <ScalarVariable name="force_applied_x" valueReference="132" description="Avoidance shift applied to the reference, x (after blending, smoothing, saturation)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="climb" valueReference="132" description="State: avoidance = fuzzy-sections: how far the altitude reference has risen above the follow altitude (rises at fuzzy_climb_rate while the manoeuvre climbs, released with fuzzy_climb_release)" causality="local" variability="continuous" initial="exact">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 134 -->
-    <ScalarVariable name="force_applied_y" valueReference="133" description="Avoidance shift applied to the reference, y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="der(altitude_integral)" valueReference="133" description="Altitude error (anti-windup applied)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m" derivative="130"/>
     </ScalarVariable>
     <!-- index 135 -->
-    <ScalarVariable name="blend_weight" valueReference="134" description="Blend weight w" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="der(force_x)" valueReference="134" description="Rate of the smoothed force, x" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="131"/>
     </ScalarVariable>
     <!-- index 136 -->
-    <ScalarVariable name="error_x" valueReference="135" description="Tracking error to the setpoint, x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="der(force_y)" valueReference="135" description="Rate of the smoothed force, y" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="132"/>
     </ScalarVariable>
     <!-- index 137 -->
-    <ScalarVariable name="error_y" valueReference="136" description="Tracking error to the setpoint, y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="der(climb)" valueReference="136" description="Rate of the climb" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="133"/>
     </ScalarVariable>
     <!-- index 138 -->
-    <ScalarVariable name="error_z" valueReference="137" description="Tracking error to the setpoint, z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="rotor_speed_cmd_1" valueReference="137" description="Speed command of rotor 1 (&apos;+&apos;: front, body (+l, 0, 0); &apos;x&apos;: front-right, body (+c, -c, 0), c = l/sqrt(2); spins clockwise seen from above, the other way when rotor_1_clockwise = false; the plant&apos;s layout and spins must match this controller&apos;s)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 139 -->
-    <ScalarVariable name="barrier" valueReference="138" description="Safety barrier h: the smallest distance from the vehicle center to a remembered obstacle point, less body_radius + safety_margin (d_min less that while the memory is empty)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="rotor_speed_cmd_2" valueReference="138" description="Speed command of rotor 2 (&apos;+&apos;: left, body (0, +l, 0); &apos;x&apos;: front-left, body (+c, +c, 0), c = l/sqrt(2); spins counter-clockwise seen from above, the other way when rotor_1_clockwise = false; the plant&apos;s layout and spins must match this controller&apos;s)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 140 -->
-    <ScalarVariable name="filter_correction" valueReference="139" description="Change the safety filter made to the commanded horizontal acceleration (0 with the filter off or inactive)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="rotor_speed_cmd_3" valueReference="139" description="Speed command of rotor 3 (&apos;+&apos;: back, body (-l, 0, 0); &apos;x&apos;: back-left, body (-c, +c, 0), c = l/sqrt(2); spins clockwise seen from above, the other way when rotor_1_clockwise = false; the plant&apos;s layout and spins must match this controller&apos;s)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 141 -->
-    <ScalarVariable name="accel_cmd_x" valueReference="140" description="Commanded horizontal acceleration after the safety filter, world x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="rotor_speed_cmd_4" valueReference="140" description="Speed command of rotor 4 (&apos;+&apos;: right, body (0, -l, 0); &apos;x&apos;: back-right, body (-c, -c, 0), c = l/sqrt(2); spins counter-clockwise seen from above, the other way when rotor_1_clockwise = false; the plant&apos;s layout and spins must match this controller&apos;s)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 142 -->
-    <ScalarVariable name="accel_cmd_y" valueReference="141" description="Commanded horizontal acceleration after the safety filter, world y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="setpoint_x" valueReference="141" description="Virtual setpoint x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 143 -->
-    <ScalarVariable name="ref_x" valueReference="142" description="Reference position, world ENU x (east). Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="setpoint_y" valueReference="142" description="Virtual setpoint y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 144 -->
-    <ScalarVariable name="ref_y" valueReference="143" description="Reference position, world ENU y (north). Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="setpoint_z" valueReference="143" description="Virtual setpoint z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 145 -->
-    <ScalarVariable name="ref_z" valueReference="144" description="Reference position, world ENU z (up). Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 146 -->
-    <ScalarVariable name="ref_vx" valueReference="145" description="Reference velocity, world ENU x. Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 147 -->
-    <ScalarVariable name="ref_vy" valueReference="146" description="Reference velocity, world ENU y. Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 148 -->
-    <ScalarVariable name="ref_vz" valueReference="147" description="Reference velocity, world ENU z. Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 149 -->
-    <ScalarVariable name="ref_ax" valueReference="148" description="Reference acceleration (feed-forward), world ENU x. Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
-    </ScalarVariable>
-    <!-- index 150 -->
-    <ScalarVariable name="ref_ay" valueReference="149" description="Reference acceleration (feed-forward), world ENU y. Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
-    </ScalarVariable>
-    <!-- index 151 -->
-    <ScalarVariable name="ref_az" valueReference="150" description="Reference acceleration (feed-forward), world ENU z. Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
-    </ScalarVariable>
-    <!-- index 152 -->
-    <ScalarVariable name="ref_jx" valueReference="151" description="Reference jerk, world ENU x (optional: leave 0 when the source has none). Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s3"/>
-    </ScalarVariable>
-    <!-- index 153 -->
-    <ScalarVariable name="ref_jy" valueReference="152" description="Reference jerk, world ENU y (optional: leave 0 when the source has none). Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s3"/>
-    </ScalarVariable>
-    <!-- index 154 -->
-    <ScalarVariable name="ref_jz" valueReference="153" description="Reference jerk, world ENU z (optional: leave 0 when the source has none). Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s3"/>
-    </ScalarVariable>
-    <!-- index 155 -->
-    <ScalarVariable name="ref_yaw" valueReference="154" description="Reference heading: the ZYX yaw, counter-clockwise from world x (east) seen from above. Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="roll_des" valueReference="144" description="Desired roll" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
+    <!-- index 146 -->
+    <ScalarVariable name="pitch_des" valueReference="145" description="Desired pitch" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 147 -->
+    <ScalarVariable name="yaw_des" valueReference="146" description="Desired yaw (the person&apos;s heading)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 148 -->
+    <ScalarVariable name="thrust_cmd" valueReference="147" description="Collective thrust command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 149 -->
+    <ScalarVariable name="torque_x" valueReference="148" description="Roll torque command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 150 -->
+    <ScalarVariable name="torque_y" valueReference="149" description="Pitch torque command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 151 -->
+    <ScalarVariable name="torque_z" valueReference="150" description="Yaw torque command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 152 -->
+    <ScalarVariable name="f_rep_x" valueReference="151" description="Raw repulsive component, x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 153 -->
+    <ScalarVariable name="f_rep_y" valueReference="152" description="Raw repulsive component, y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 154 -->
+    <ScalarVariable name="f_vor_x" valueReference="153" description="Raw vortex component, x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 155 -->
+    <ScalarVariable name="f_vor_y" valueReference="154" description="Raw vortex component, y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 156 -->
-    <ScalarVariable name="ref_yaw_rate" valueReference="155" description="Rate of ref_yaw. Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="force_applied_x" valueReference="155" description="Avoidance shift applied to the reference, x (after blending, smoothing, saturation)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 157 -->
-    <ScalarVariable name="blocked" valueReference="156" description="The trail ahead leads through a gap narrower than 2 (body_radius + safety_margin), or the filter held the drone without progress for stall_time: the drone holds its position; changed at samples (CS) and time events (ME)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="force_applied_y" valueReference="156" description="Avoidance shift applied to the reference, y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 158 -->
-    <ScalarVariable name="memory_count" valueReference="157" description="Obstacle memory: the number of live points (memory_1 .. memory_count)" causality="local" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="blend_weight" valueReference="157" description="Blend weight w" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 159 -->
-    <ScalarVariable name="trail_head" valueReference="158" description="Trail: the ring slot of the newest crumb (0-based: trail_{head+1})" causality="local" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="error_x" valueReference="158" description="Tracking error to the setpoint, x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 160 -->
-    <ScalarVariable name="trail_count" valueReference="159" description="Trail: the number of crumbs laid" causality="local" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="error_y" valueReference="159" description="Tracking error to the setpoint, y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 161 -->
-    <ScalarVariable name="hold_x" valueReference="160" description="Blocked: where the drone holds, world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="error_z" valueReference="160" description="Tracking error to the setpoint, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 162 -->
-    <ScalarVariable name="hold_y" valueReference="161" description="Blocked: where the drone holds, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="barrier" valueReference="161" description="Safety barrier h: the smallest distance from the vehicle center to a remembered obstacle point, less body_radius + safety_margin (d_min less that while the memory is empty)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 163 -->
-    <ScalarVariable name="stall_timer" valueReference="162" description="Blocked: how long the stall condition has held" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="filter_correction" valueReference="162" description="Change the safety filter made to the commanded horizontal acceleration (0 with the filter off or inactive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 164 -->
-    <ScalarVariable name="blocked_timer" valueReference="163" description="Blocked: how long the drone has been blocked" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="accel_cmd_x" valueReference="163" description="Commanded horizontal acceleration after the safety filter, world x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 165 -->
-    <ScalarVariable name="update_time" valueReference="164" description="Time of the last discrete update" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="accel_cmd_y" valueReference="164" description="Commanded horizontal acceleration after the safety filter, world y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 166 -->
-    <ScalarVariable name="avoidance_active" valueReference="165" description="Avoidance mode (hysteresis state), changed at samples (CS) and events (ME)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="avoidance_accel_x" valueReference="165" description="What the fuzzy-sections or apf avoidance added to the commanded acceleration ahead of the safety filter, world x (0 with vortex, whose effect is force_applied, or with avoidance off)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 167 -->
-    <ScalarVariable name="rho" valueReference="166" description="Vortex direction: +1 counter-clockwise, -1 clockwise, chosen when avoidance engages" causality="local" variability="discrete" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="avoidance_accel_y" valueReference="166" description="What the fuzzy-sections or apf avoidance added ahead of the safety filter, world y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 168 -->
-    <ScalarVariable name="switching_function" valueReference="167" description="Event indicator of the hysteresis: d_min - d_off while active, d_min - d_on otherwise" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="avoidance_accel_z" valueReference="167" description="avoidance = fuzzy-sections: the climb k_T / m (seed 004 eq. 20, fuzzy_thrust_fraction g) added to the altitude loop&apos;s thrust (its integral holds meanwhile); 0 otherwise" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 169 -->
-    <ScalarVariable name="layout" valueReference="168" description="Rotor layout of the mixer: &apos;+&apos; (rotor 1 on the nose, seed 000) or &apos;x&apos; (rotor 1 front-right, 45 deg off the nose); rotors count counter-clockwise seen from above; must be the plant&apos;s" causality="parameter" variability="fixed" initial="exact">
-      <String start="+"/>
+    <ScalarVariable name="fuzzy_manoeuvre" valueReference="168" description="avoidance = fuzzy-sections: seed 004&apos;s manoeuvre from the sections: 0 V free, 1 roll, 2 climb and roll, 3 climb (II free), 4 climb straight up (nothing free); negative when rolling left; 0 otherwise" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 170 -->
-    <ScalarVariable name="rotor_1_clockwise" valueReference="169" description="Mixer: rotors 1 and 3 spin clockwise seen from above, 2 and 4 counter-clockwise; false: the other way round; must be the plant&apos;s" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="ref_x" valueReference="169" description="Reference position, world ENU x (east). Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 171 -->
-    <ScalarVariable name="memory_1_x" valueReference="170" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="ref_y" valueReference="170" description="Reference position, world ENU y (north). Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 172 -->
-    <ScalarVariable name="memory_1_y" valueReference="171" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="ref_z" valueReference="171" description="Reference position, world ENU z (up). Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 173 -->
-    <ScalarVariable name="memory_1_seen" valueReference="172" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="ref_vx" valueReference="172" description="Reference velocity, world ENU x. Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 174 -->
-    <ScalarVariable name="memory_2_x" valueReference="173" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="ref_vy" valueReference="173" description="Reference velocity, world ENU y. Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 175 -->
-    <ScalarVariable name="memory_2_y" valueReference="174" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="ref_vz" valueReference="174" description="Reference velocity, world ENU z. Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 176 -->
-    <ScalarVariable name="memory_2_seen" valueReference="175" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="ref_ax" valueReference="175" description="Reference acceleration (feed-forward), world ENU x. Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 177 -->
-    <ScalarVariable name="memory_3_x" valueReference="176" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="ref_ay" valueReference="176" description="Reference acceleration (feed-forward), world ENU y. Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 178 -->
-    <ScalarVariable name="memory_3_y" valueReference="177" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="ref_az" valueReference="177" description="Reference acceleration (feed-forward), world ENU z. Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 179 -->
-    <ScalarVariable name="memory_3_seen" valueReference="178" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="ref_jx" valueReference="178" description="Reference jerk, world ENU x (optional: leave 0 when the source has none). Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s3"/>
     </ScalarVariable>
     <!-- index 180 -->
-    <ScalarVariable name="memory_4_x" valueReference="179" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="ref_jy" valueReference="179" description="Reference jerk, world ENU y (optional: leave 0 when the source has none). Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s3"/>
     </ScalarVariable>
     <!-- index 181 -->
-    <ScalarVariable name="memory_4_y" valueReference="180" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="ref_jz" valueReference="180" description="Reference jerk, world ENU z (optional: leave 0 when the source has none). Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s3"/>
     </ScalarVariable>
     <!-- index 182 -->
-    <ScalarVariable name="memory_4_seen" valueReference="181" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="ref_yaw" valueReference="181" description="Reference heading: the ZYX yaw, counter-clockwise from world x (east) seen from above. Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 183 -->
-    <ScalarVariable name="memory_5_x" valueReference="182" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="ref_yaw_rate" valueReference="182" description="Rate of ref_yaw. Guidance for a tracking-family FMU: horizontally the vehicle&apos;s own position and velocity with the safety-filtered acceleration as feed-forward (so the law&apos;s horizontal feedback is 0 and it flies the filtered acceleration); vertically the setpoint&apos;s altitude; the heading and its rate as the cascade&apos;s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 184 -->
-    <ScalarVariable name="memory_5_y" valueReference="183" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="blocked" valueReference="183" description="The trail ahead leads through a gap narrower than 2 (body_radius + safety_margin), or the filter held the drone without progress for stall_time: the drone holds its position; changed at samples (CS) and time events (ME)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 185 -->
-    <ScalarVariable name="memory_5_seen" valueReference="184" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="memory_count" valueReference="184" description="Obstacle memory: the number of live points (memory_1 .. memory_count)" causality="local" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 186 -->
-    <ScalarVariable name="memory_6_x" valueReference="185" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="trail_head" valueReference="185" description="Trail: the ring slot of the newest crumb (0-based: trail_{head+1})" causality="local" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 187 -->
-    <ScalarVariable name="memory_6_y" valueReference="186" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="trail_count" valueReference="186" description="Trail: the number of crumbs laid" causality="local" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 188 -->
-    <ScalarVariable name="memory_6_seen" valueReference="187" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="hold_x" valueReference="187" description="Blocked: where the drone holds, world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 189 -->
-    <ScalarVariable name="memory_7_x" valueReference="188" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="hold_y" valueReference="188" description="Blocked: where the drone holds, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 190 -->
-    <ScalarVariable name="memory_7_y" valueReference="189" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="stall_timer" valueReference="189" description="Blocked: how long the stall condition has held" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 191 -->
-    <ScalarVariable name="memory_7_seen" valueReference="190" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="blocked_timer" valueReference="190" description="Blocked: how long the drone has been blocked" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 192 -->
-    <ScalarVariable name="memory_8_x" valueReference="191" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 193 -->
-    <ScalarVariable name="memory_8_y" valueReference="192" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 194 -->
-    <ScalarVariable name="memory_8_seen" valueReference="193" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="update_time" valueReference="191" description="Time of the last discrete update" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 193 -->
+    <ScalarVariable name="avoidance_active" valueReference="192" description="Avoidance mode (hysteresis state), changed at samples (CS) and events (ME)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 194 -->
+    <ScalarVariable name="rho" valueReference="193" description="Vortex direction: +1 counter-clockwise, -1 clockwise, chosen when avoidance engages" causality="local" variability="discrete" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
     <!-- index 195 -->
-    <ScalarVariable name="memory_9_x" valueReference="194" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="switching_function" valueReference="194" description="Event indicator of the hysteresis: d_min - d_off while active, d_min - d_on otherwise" causality="local" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 196 -->
-    <ScalarVariable name="memory_9_y" valueReference="195" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="layout" valueReference="195" description="Rotor layout of the mixer: &apos;+&apos; (rotor 1 on the nose, seed 000) or &apos;x&apos; (rotor 1 front-right, 45 deg off the nose); rotors count counter-clockwise seen from above; must be the plant&apos;s" causality="parameter" variability="fixed" initial="exact">
+      <String start="+"/>
     </ScalarVariable>
     <!-- index 197 -->
-    <ScalarVariable name="memory_9_seen" valueReference="196" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="rotor_1_clockwise" valueReference="196" description="Mixer: rotors 1 and 3 spin clockwise seen from above, 2 and 4 counter-clockwise; false: the other way round; must be the plant&apos;s" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 198 -->
-    <ScalarVariable name="memory_10_x" valueReference="197" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_1_x" valueReference="197" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 199 -->
-    <ScalarVariable name="memory_10_y" valueReference="198" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_1_y" valueReference="198" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 200 -->
-    <ScalarVariable name="memory_10_seen" valueReference="199" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_1_seen" valueReference="199" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 201 -->
-    <ScalarVariable name="memory_11_x" valueReference="200" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_2_x" valueReference="200" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 202 -->
-    <ScalarVariable name="memory_11_y" valueReference="201" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_2_y" valueReference="201" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 203 -->
-    <ScalarVariable name="memory_11_seen" valueReference="202" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_2_seen" valueReference="202" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 204 -->
-    <ScalarVariable name="memory_12_x" valueReference="203" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_3_x" valueReference="203" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 205 -->
-    <ScalarVariable name="memory_12_y" valueReference="204" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_3_y" valueReference="204" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 206 -->
-    <ScalarVariable name="memory_12_seen" valueReference="205" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_3_seen" valueReference="205" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 207 -->
-    <ScalarVariable name="memory_13_x" valueReference="206" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_4_x" valueReference="206" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 208 -->
-    <ScalarVariable name="memory_13_y" valueReference="207" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_4_y" valueReference="207" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 209 -->
-    <ScalarVariable name="memory_13_seen" valueReference="208" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_4_seen" valueReference="208" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 210 -->
-    <ScalarVariable name="memory_14_x" valueReference="209" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_5_x" valueReference="209" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 211 -->
-    <ScalarVariable name="memory_14_y" valueReference="210" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_5_y" valueReference="210" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 212 -->
-    <ScalarVariable name="memory_14_seen" valueReference="211" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_5_seen" valueReference="211" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 213 -->
-    <ScalarVariable name="memory_15_x" valueReference="212" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_6_x" valueReference="212" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 214 -->
-    <ScalarVariable name="memory_15_y" valueReference="213" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_6_y" valueReference="213" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 215 -->
-    <ScalarVariable name="memory_15_seen" valueReference="214" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_6_seen" valueReference="214" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 216 -->
-    <ScalarVariable name="memory_16_x" valueReference="215" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_7_x" valueReference="215" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 217 -->
-    <ScalarVariable name="memory_16_y" valueReference="216" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_7_y" valueReference="216" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 218 -->
-    <ScalarVariable name="memory_16_seen" valueReference="217" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_7_seen" valueReference="217" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 219 -->
-    <ScalarVariable name="memory_17_x" valueReference="218" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_8_x" valueReference="218" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 220 -->
-    <ScalarVariable name="memory_17_y" valueReference="219" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_8_y" valueReference="219" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 221 -->
-    <ScalarVariable name="memory_17_seen" valueReference="220" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_8_seen" valueReference="220" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 222 -->
-    <ScalarVariable name="memory_18_x" valueReference="221" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_9_x" valueReference="221" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 223 -->
-    <ScalarVariable name="memory_18_y" valueReference="222" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_9_y" valueReference="222" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 224 -->
-    <ScalarVariable name="memory_18_seen" valueReference="223" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_9_seen" valueReference="223" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 225 -->
-    <ScalarVariable name="memory_19_x" valueReference="224" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_10_x" valueReference="224" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 226 -->
-    <ScalarVariable name="memory_19_y" valueReference="225" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_10_y" valueReference="225" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 227 -->
-    <ScalarVariable name="memory_19_seen" valueReference="226" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_10_seen" valueReference="226" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 228 -->
-    <ScalarVariable name="memory_20_x" valueReference="227" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_11_x" valueReference="227" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 229 -->
-    <ScalarVariable name="memory_20_y" valueReference="228" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_11_y" valueReference="228" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 230 -->
-    <ScalarVariable name="memory_20_seen" valueReference="229" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_11_seen" valueReference="229" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 231 -->
-    <ScalarVariable name="memory_21_x" valueReference="230" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_12_x" valueReference="230" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 232 -->
-    <ScalarVariable name="memory_21_y" valueReference="231" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_12_y" valueReference="231" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 233 -->
-    <ScalarVariable name="memory_21_seen" valueReference="232" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_12_seen" valueReference="232" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 234 -->
-    <ScalarVariable name="memory_22_x" valueReference="233" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_13_x" valueReference="233" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 235 -->
-    <ScalarVariable name="memory_22_y" valueReference="234" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_13_y" valueReference="234" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 236 -->
-    <ScalarVariable name="memory_22_seen" valueReference="235" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_13_seen" valueReference="235" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 237 -->
-    <ScalarVariable name="memory_23_x" valueReference="236" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_14_x" valueReference="236" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 238 -->
-    <ScalarVariable name="memory_23_y" valueReference="237" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_14_y" valueReference="237" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 239 -->
-    <ScalarVariable name="memory_23_seen" valueReference="238" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_14_seen" valueReference="238" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 240 -->
-    <ScalarVariable name="memory_24_x" valueReference="239" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_15_x" valueReference="239" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 241 -->
-    <ScalarVariable name="memory_24_y" valueReference="240" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_15_y" valueReference="240" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 242 -->
-    <ScalarVariable name="memory_24_seen" valueReference="241" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_15_seen" valueReference="241" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 243 -->
-    <ScalarVariable name="memory_25_x" valueReference="242" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_16_x" valueReference="242" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 244 -->
-    <ScalarVariable name="memory_25_y" valueReference="243" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_16_y" valueReference="243" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 245 -->
-    <ScalarVariable name="memory_25_seen" valueReference="244" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_16_seen" valueReference="244" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 246 -->
-    <ScalarVariable name="memory_26_x" valueReference="245" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_17_x" valueReference="245" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 247 -->
-    <ScalarVariable name="memory_26_y" valueReference="246" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_17_y" valueReference="246" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 248 -->
-    <ScalarVariable name="memory_26_seen" valueReference="247" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_17_seen" valueReference="247" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 249 -->
-    <ScalarVariable name="memory_27_x" valueReference="248" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_18_x" valueReference="248" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 250 -->
-    <ScalarVariable name="memory_27_y" valueReference="249" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_18_y" valueReference="249" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 251 -->
-    <ScalarVariable name="memory_27_seen" valueReference="250" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_18_seen" valueReference="250" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 252 -->
-    <ScalarVariable name="memory_28_x" valueReference="251" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_19_x" valueReference="251" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 253 -->
-    <ScalarVariable name="memory_28_y" valueReference="252" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_19_y" valueReference="252" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 254 -->
-    <ScalarVariable name="memory_28_seen" valueReference="253" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_19_seen" valueReference="253" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 255 -->
-    <ScalarVariable name="memory_29_x" valueReference="254" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_20_x" valueReference="254" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 256 -->
-    <ScalarVariable name="memory_29_y" valueReference="255" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_20_y" valueReference="255" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 257 -->
-    <ScalarVariable name="memory_29_seen" valueReference="256" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_20_seen" valueReference="256" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 258 -->
-    <ScalarVariable name="memory_30_x" valueReference="257" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_21_x" valueReference="257" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 259 -->
-    <ScalarVariable name="memory_30_y" valueReference="258" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_21_y" valueReference="258" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 260 -->
-    <ScalarVariable name="memory_30_seen" valueReference="259" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_21_seen" valueReference="259" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 261 -->
-    <ScalarVariable name="memory_31_x" valueReference="260" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_22_x" valueReference="260" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 262 -->
-    <ScalarVariable name="memory_31_y" valueReference="261" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_22_y" valueReference="261" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 263 -->
-    <ScalarVariable name="memory_31_seen" valueReference="262" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_22_seen" valueReference="262" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 264 -->
-    <ScalarVariable name="memory_32_x" valueReference="263" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_23_x" valueReference="263" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 265 -->
-    <ScalarVariable name="memory_32_y" valueReference="264" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_23_y" valueReference="264" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 266 -->
-    <ScalarVariable name="memory_32_seen" valueReference="265" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_23_seen" valueReference="265" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 267 -->
-    <ScalarVariable name="memory_33_x" valueReference="266" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_24_x" valueReference="266" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 268 -->
-    <ScalarVariable name="memory_33_y" valueReference="267" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_24_y" valueReference="267" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 269 -->
-    <ScalarVariable name="memory_33_seen" valueReference="268" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_24_seen" valueReference="268" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 270 -->
-    <ScalarVariable name="memory_34_x" valueReference="269" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_25_x" valueReference="269" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 271 -->
-    <ScalarVariable name="memory_34_y" valueReference="270" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_25_y" valueReference="270" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 272 -->
-    <ScalarVariable name="memory_34_seen" valueReference="271" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_25_seen" valueReference="271" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 273 -->
-    <ScalarVariable name="memory_35_x" valueReference="272" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_26_x" valueReference="272" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 274 -->
-    <ScalarVariable name="memory_35_y" valueReference="273" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_26_y" valueReference="273" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 275 -->
-    <ScalarVariable name="memory_35_seen" valueReference="274" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_26_seen" valueReference="274" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 276 -->
-    <ScalarVariable name="memory_36_x" valueReference="275" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_27_x" valueReference="275" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 277 -->
-    <ScalarVariable name="memory_36_y" valueReference="276" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_27_y" valueReference="276" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 278 -->
-    <ScalarVariable name="memory_36_seen" valueReference="277" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_27_seen" valueReference="277" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 279 -->
-    <ScalarVariable name="memory_37_x" valueReference="278" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_28_x" valueReference="278" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 280 -->
-    <ScalarVariable name="memory_37_y" valueReference="279" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_28_y" valueReference="279" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 281 -->
-    <ScalarVariable name="memory_37_seen" valueReference="280" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_28_seen" valueReference="280" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 282 -->
-    <ScalarVariable name="memory_38_x" valueReference="281" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_29_x" valueReference="281" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 283 -->
-    <ScalarVariable name="memory_38_y" valueReference="282" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_29_y" valueReference="282" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 284 -->
-    <ScalarVariable name="memory_38_seen" valueReference="283" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_29_seen" valueReference="283" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 285 -->
-    <ScalarVariable name="memory_39_x" valueReference="284" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_30_x" valueReference="284" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 286 -->
-    <ScalarVariable name="memory_39_y" valueReference="285" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_30_y" valueReference="285" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 287 -->
-    <ScalarVariable name="memory_39_seen" valueReference="286" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_30_seen" valueReference="286" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 288 -->
-    <ScalarVariable name="memory_40_x" valueReference="287" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_31_x" valueReference="287" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 289 -->
-    <ScalarVariable name="memory_40_y" valueReference="288" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_31_y" valueReference="288" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 290 -->
-    <ScalarVariable name="memory_40_seen" valueReference="289" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_31_seen" valueReference="289" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 291 -->
-    <ScalarVariable name="memory_41_x" valueReference="290" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_32_x" valueReference="290" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 292 -->
-    <ScalarVariable name="memory_41_y" valueReference="291" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_32_y" valueReference="291" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 293 -->
-    <ScalarVariable name="memory_41_seen" valueReference="292" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_32_seen" valueReference="292" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 294 -->
-    <ScalarVariable name="memory_42_x" valueReference="293" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_33_x" valueReference="293" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 295 -->
-    <ScalarVariable name="memory_42_y" valueReference="294" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_33_y" valueReference="294" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 296 -->
-    <ScalarVariable name="memory_42_seen" valueReference="295" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_33_seen" valueReference="295" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 297 -->
-    <ScalarVariable name="memory_43_x" valueReference="296" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_34_x" valueReference="296" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 298 -->
-    <ScalarVariable name="memory_43_y" valueReference="297" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_34_y" valueReference="297" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 299 -->
-    <ScalarVariable name="memory_43_seen" valueReference="298" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_34_seen" valueReference="298" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 300 -->
-    <ScalarVariable name="memory_44_x" valueReference="299" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_35_x" valueReference="299" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 301 -->
-    <ScalarVariable name="memory_44_y" valueReference="300" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_35_y" valueReference="300" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 302 -->
-    <ScalarVariable name="memory_44_seen" valueReference="301" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_35_seen" valueReference="301" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 303 -->
-    <ScalarVariable name="memory_45_x" valueReference="302" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_36_x" valueReference="302" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 304 -->
-    <ScalarVariable name="memory_45_y" valueReference="303" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_36_y" valueReference="303" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 305 -->
-    <ScalarVariable name="memory_45_seen" valueReference="304" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_36_seen" valueReference="304" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 306 -->
-    <ScalarVariable name="memory_46_x" valueReference="305" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_37_x" valueReference="305" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 307 -->
-    <ScalarVariable name="memory_46_y" valueReference="306" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_37_y" valueReference="306" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 308 -->
-    <ScalarVariable name="memory_46_seen" valueReference="307" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_37_seen" valueReference="307" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 309 -->
-    <ScalarVariable name="memory_47_x" valueReference="308" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_38_x" valueReference="308" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 310 -->
-    <ScalarVariable name="memory_47_y" valueReference="309" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_38_y" valueReference="309" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 311 -->
-    <ScalarVariable name="memory_47_seen" valueReference="310" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_38_seen" valueReference="310" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 312 -->
-    <ScalarVariable name="memory_48_x" valueReference="311" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_39_x" valueReference="311" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 313 -->
-    <ScalarVariable name="memory_48_y" valueReference="312" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_39_y" valueReference="312" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 314 -->
-    <ScalarVariable name="memory_48_seen" valueReference="313" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_39_seen" valueReference="313" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 315 -->
-    <ScalarVariable name="memory_49_x" valueReference="314" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_40_x" valueReference="314" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 316 -->
-    <ScalarVariable name="memory_49_y" valueReference="315" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_40_y" valueReference="315" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 317 -->
-    <ScalarVariable name="memory_49_seen" valueReference="316" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_40_seen" valueReference="316" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 318 -->
-    <ScalarVariable name="memory_50_x" valueReference="317" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_41_x" valueReference="317" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 319 -->
-    <ScalarVariable name="memory_50_y" valueReference="318" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_41_y" valueReference="318" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 320 -->
-    <ScalarVariable name="memory_50_seen" valueReference="319" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_41_seen" valueReference="319" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 321 -->
-    <ScalarVariable name="memory_51_x" valueReference="320" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_42_x" valueReference="320" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 322 -->
-    <ScalarVariable name="memory_51_y" valueReference="321" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_42_y" valueReference="321" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 323 -->
-    <ScalarVariable name="memory_51_seen" valueReference="322" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_42_seen" valueReference="322" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 324 -->
-    <ScalarVariable name="memory_52_x" valueReference="323" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_43_x" valueReference="323" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 325 -->
-    <ScalarVariable name="memory_52_y" valueReference="324" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_43_y" valueReference="324" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 326 -->
-    <ScalarVariable name="memory_52_seen" valueReference="325" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_43_seen" valueReference="325" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 327 -->
-    <ScalarVariable name="memory_53_x" valueReference="326" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_44_x" valueReference="326" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 328 -->
-    <ScalarVariable name="memory_53_y" valueReference="327" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_44_y" valueReference="327" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 329 -->
-    <ScalarVariable name="memory_53_seen" valueReference="328" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_44_seen" valueReference="328" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 330 -->
-    <ScalarVariable name="memory_54_x" valueReference="329" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_45_x" valueReference="329" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 331 -->
-    <ScalarVariable name="memory_54_y" valueReference="330" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_45_y" valueReference="330" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 332 -->
-    <ScalarVariable name="memory_54_seen" valueReference="331" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_45_seen" valueReference="331" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 333 -->
-    <ScalarVariable name="memory_55_x" valueReference="332" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_46_x" valueReference="332" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 334 -->
-    <ScalarVariable name="memory_55_y" valueReference="333" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_46_y" valueReference="333" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 335 -->
-    <ScalarVariable name="memory_55_seen" valueReference="334" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_46_seen" valueReference="334" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 336 -->
-    <ScalarVariable name="memory_56_x" valueReference="335" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_47_x" valueReference="335" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 337 -->
-    <ScalarVariable name="memory_56_y" valueReference="336" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_47_y" valueReference="336" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 338 -->
-    <ScalarVariable name="memory_56_seen" valueReference="337" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_47_seen" valueReference="337" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 339 -->
-    <ScalarVariable name="memory_57_x" valueReference="338" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_48_x" valueReference="338" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 340 -->
-    <ScalarVariable name="memory_57_y" valueReference="339" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_48_y" valueReference="339" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 341 -->
-    <ScalarVariable name="memory_57_seen" valueReference="340" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_48_seen" valueReference="340" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 342 -->
-    <ScalarVariable name="memory_58_x" valueReference="341" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_49_x" valueReference="341" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 343 -->
-    <ScalarVariable name="memory_58_y" valueReference="342" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_49_y" valueReference="342" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 344 -->
-    <ScalarVariable name="memory_58_seen" valueReference="343" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_49_seen" valueReference="343" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 345 -->
-    <ScalarVariable name="memory_59_x" valueReference="344" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_50_x" valueReference="344" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 346 -->
-    <ScalarVariable name="memory_59_y" valueReference="345" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_50_y" valueReference="345" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 347 -->
-    <ScalarVariable name="memory_59_seen" valueReference="346" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_50_seen" valueReference="346" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 348 -->
-    <ScalarVariable name="memory_60_x" valueReference="347" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_51_x" valueReference="347" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 349 -->
-    <ScalarVariable name="memory_60_y" valueReference="348" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_51_y" valueReference="348" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 350 -->
-    <ScalarVariable name="memory_60_seen" valueReference="349" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_51_seen" valueReference="349" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 351 -->
-    <ScalarVariable name="memory_61_x" valueReference="350" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_52_x" valueReference="350" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 352 -->
-    <ScalarVariable name="memory_61_y" valueReference="351" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_52_y" valueReference="351" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 353 -->
-    <ScalarVariable name="memory_61_seen" valueReference="352" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_52_seen" valueReference="352" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 354 -->
-    <ScalarVariable name="memory_62_x" valueReference="353" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_53_x" valueReference="353" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 355 -->
-    <ScalarVariable name="memory_62_y" valueReference="354" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_53_y" valueReference="354" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 356 -->
-    <ScalarVariable name="memory_62_seen" valueReference="355" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_53_seen" valueReference="355" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 357 -->
-    <ScalarVariable name="memory_63_x" valueReference="356" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_54_x" valueReference="356" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 358 -->
-    <ScalarVariable name="memory_63_y" valueReference="357" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_54_y" valueReference="357" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 359 -->
-    <ScalarVariable name="memory_63_seen" valueReference="358" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_54_seen" valueReference="358" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 360 -->
-    <ScalarVariable name="memory_64_x" valueReference="359" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_55_x" valueReference="359" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 361 -->
-    <ScalarVariable name="memory_64_y" valueReference="360" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_55_y" valueReference="360" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 362 -->
-    <ScalarVariable name="memory_64_seen" valueReference="361" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_55_seen" valueReference="361" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 363 -->
-    <ScalarVariable name="memory_65_x" valueReference="362" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_56_x" valueReference="362" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 364 -->
-    <ScalarVariable name="memory_65_y" valueReference="363" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_56_y" valueReference="363" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 365 -->
-    <ScalarVariable name="memory_65_seen" valueReference="364" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_56_seen" valueReference="364" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 366 -->
-    <ScalarVariable name="memory_66_x" valueReference="365" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_57_x" valueReference="365" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 367 -->
-    <ScalarVariable name="memory_66_y" valueReference="366" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_57_y" valueReference="366" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 368 -->
-    <ScalarVariable name="memory_66_seen" valueReference="367" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_57_seen" valueReference="367" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 369 -->
-    <ScalarVariable name="memory_67_x" valueReference="368" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_58_x" valueReference="368" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 370 -->
-    <ScalarVariable name="memory_67_y" valueReference="369" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_58_y" valueReference="369" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 371 -->
-    <ScalarVariable name="memory_67_seen" valueReference="370" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_58_seen" valueReference="370" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 372 -->
-    <ScalarVariable name="memory_68_x" valueReference="371" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_59_x" valueReference="371" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 373 -->
-    <ScalarVariable name="memory_68_y" valueReference="372" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_59_y" valueReference="372" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 374 -->
-    <ScalarVariable name="memory_68_seen" valueReference="373" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_59_seen" valueReference="373" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 375 -->
-    <ScalarVariable name="memory_69_x" valueReference="374" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_60_x" valueReference="374" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 376 -->
-    <ScalarVariable name="memory_69_y" valueReference="375" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_60_y" valueReference="375" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 377 -->
-    <ScalarVariable name="memory_69_seen" valueReference="376" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_60_seen" valueReference="376" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 378 -->
-    <ScalarVariable name="memory_70_x" valueReference="377" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_61_x" valueReference="377" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 379 -->
-    <ScalarVariable name="memory_70_y" valueReference="378" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_61_y" valueReference="378" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 380 -->
-    <ScalarVariable name="memory_70_seen" valueReference="379" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_61_seen" valueReference="379" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 381 -->
-    <ScalarVariable name="memory_71_x" valueReference="380" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_62_x" valueReference="380" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 382 -->
-    <ScalarVariable name="memory_71_y" valueReference="381" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_62_y" valueReference="381" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 383 -->
-    <ScalarVariable name="memory_71_seen" valueReference="382" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_62_seen" valueReference="382" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 384 -->
-    <ScalarVariable name="memory_72_x" valueReference="383" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_63_x" valueReference="383" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 385 -->
-    <ScalarVariable name="memory_72_y" valueReference="384" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_63_y" valueReference="384" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 386 -->
-    <ScalarVariable name="memory_72_seen" valueReference="385" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_63_seen" valueReference="385" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 387 -->
-    <ScalarVariable name="memory_73_x" valueReference="386" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_64_x" valueReference="386" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 388 -->
-    <ScalarVariable name="memory_73_y" valueReference="387" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_64_y" valueReference="387" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 389 -->
-    <ScalarVariable name="memory_73_seen" valueReference="388" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_64_seen" valueReference="388" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 390 -->
-    <ScalarVariable name="memory_74_x" valueReference="389" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_65_x" valueReference="389" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 391 -->
-    <ScalarVariable name="memory_74_y" valueReference="390" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_65_y" valueReference="390" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 392 -->
-    <ScalarVariable name="memory_74_seen" valueReference="391" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_65_seen" valueReference="391" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 393 -->
-    <ScalarVariable name="memory_75_x" valueReference="392" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_66_x" valueReference="392" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 394 -->
-    <ScalarVariable name="memory_75_y" valueReference="393" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_66_y" valueReference="393" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 395 -->
-    <ScalarVariable name="memory_75_seen" valueReference="394" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_66_seen" valueReference="394" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 396 -->
-    <ScalarVariable name="memory_76_x" valueReference="395" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_67_x" valueReference="395" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 397 -->
-    <ScalarVariable name="memory_76_y" valueReference="396" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_67_y" valueReference="396" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 398 -->
-    <ScalarVariable name="memory_76_seen" valueReference="397" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_67_seen" valueReference="397" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 399 -->
-    <ScalarVariable name="memory_77_x" valueReference="398" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_68_x" valueReference="398" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 400 -->
-    <ScalarVariable name="memory_77_y" valueReference="399" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_68_y" valueReference="399" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 401 -->
-    <ScalarVariable name="memory_77_seen" valueReference="400" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_68_seen" valueReference="400" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 402 -->
-    <ScalarVariable name="memory_78_x" valueReference="401" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_69_x" valueReference="401" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 403 -->
-    <ScalarVariable name="memory_78_y" valueReference="402" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_69_y" valueReference="402" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 404 -->
-    <ScalarVariable name="memory_78_seen" valueReference="403" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_69_seen" valueReference="403" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 405 -->
-    <ScalarVariable name="memory_79_x" valueReference="404" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_70_x" valueReference="404" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 406 -->
-    <ScalarVariable name="memory_79_y" valueReference="405" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_70_y" valueReference="405" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 407 -->
-    <ScalarVariable name="memory_79_seen" valueReference="406" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_70_seen" valueReference="406" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 408 -->
-    <ScalarVariable name="memory_80_x" valueReference="407" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_71_x" valueReference="407" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 409 -->
-    <ScalarVariable name="memory_80_y" valueReference="408" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_71_y" valueReference="408" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 410 -->
-    <ScalarVariable name="memory_80_seen" valueReference="409" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_71_seen" valueReference="409" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 411 -->
-    <ScalarVariable name="memory_81_x" valueReference="410" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_72_x" valueReference="410" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 412 -->
-    <ScalarVariable name="memory_81_y" valueReference="411" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_72_y" valueReference="411" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 413 -->
-    <ScalarVariable name="memory_81_seen" valueReference="412" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_72_seen" valueReference="412" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 414 -->
-    <ScalarVariable name="memory_82_x" valueReference="413" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_73_x" valueReference="413" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 415 -->
-    <ScalarVariable name="memory_82_y" valueReference="414" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_73_y" valueReference="414" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 416 -->
-    <ScalarVariable name="memory_82_seen" valueReference="415" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_73_seen" valueReference="415" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 417 -->
-    <ScalarVariable name="memory_83_x" valueReference="416" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_74_x" valueReference="416" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 418 -->
-    <ScalarVariable name="memory_83_y" valueReference="417" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_74_y" valueReference="417" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 419 -->
-    <ScalarVariable name="memory_83_seen" valueReference="418" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_74_seen" valueReference="418" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 420 -->
-    <ScalarVariable name="memory_84_x" valueReference="419" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_75_x" valueReference="419" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 421 -->
-    <ScalarVariable name="memory_84_y" valueReference="420" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_75_y" valueReference="420" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 422 -->
-    <ScalarVariable name="memory_84_seen" valueReference="421" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_75_seen" valueReference="421" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 423 -->
-    <ScalarVariable name="memory_85_x" valueReference="422" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_76_x" valueReference="422" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 424 -->
-    <ScalarVariable name="memory_85_y" valueReference="423" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_76_y" valueReference="423" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 425 -->
-    <ScalarVariable name="memory_85_seen" valueReference="424" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_76_seen" valueReference="424" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 426 -->
-    <ScalarVariable name="memory_86_x" valueReference="425" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_77_x" valueReference="425" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 427 -->
-    <ScalarVariable name="memory_86_y" valueReference="426" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_77_y" valueReference="426" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 428 -->
-    <ScalarVariable name="memory_86_seen" valueReference="427" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_77_seen" valueReference="427" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 429 -->
-    <ScalarVariable name="memory_87_x" valueReference="428" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_78_x" valueReference="428" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 430 -->
-    <ScalarVariable name="memory_87_y" valueReference="429" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_78_y" valueReference="429" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 431 -->
-    <ScalarVariable name="memory_87_seen" valueReference="430" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_78_seen" valueReference="430" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 432 -->
-    <ScalarVariable name="memory_88_x" valueReference="431" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_79_x" valueReference="431" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 433 -->
-    <ScalarVariable name="memory_88_y" valueReference="432" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_79_y" valueReference="432" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 434 -->
-    <ScalarVariable name="memory_88_seen" valueReference="433" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_79_seen" valueReference="433" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 435 -->
-    <ScalarVariable name="memory_89_x" valueReference="434" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_80_x" valueReference="434" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 436 -->
-    <ScalarVariable name="memory_89_y" valueReference="435" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_80_y" valueReference="435" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 437 -->
-    <ScalarVariable name="memory_89_seen" valueReference="436" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_80_seen" valueReference="436" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 438 -->
-    <ScalarVariable name="memory_90_x" valueReference="437" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_81_x" valueReference="437" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 439 -->
-    <ScalarVariable name="memory_90_y" valueReference="438" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_81_y" valueReference="438" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 440 -->
-    <ScalarVariable name="memory_90_seen" valueReference="439" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_81_seen" valueReference="439" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 441 -->
-    <ScalarVariable name="memory_91_x" valueReference="440" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_82_x" valueReference="440" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 442 -->
-    <ScalarVariable name="memory_91_y" valueReference="441" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_82_y" valueReference="441" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 443 -->
-    <ScalarVariable name="memory_91_seen" valueReference="442" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_82_seen" valueReference="442" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 444 -->
-    <ScalarVariable name="memory_92_x" valueReference="443" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_83_x" valueReference="443" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 445 -->
-    <ScalarVariable name="memory_92_y" valueReference="444" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_83_y" valueReference="444" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 446 -->
-    <ScalarVariable name="memory_92_seen" valueReference="445" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_83_seen" valueReference="445" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 447 -->
-    <ScalarVariable name="memory_93_x" valueReference="446" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_84_x" valueReference="446" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 448 -->
-    <ScalarVariable name="memory_93_y" valueReference="447" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_84_y" valueReference="447" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 449 -->
-    <ScalarVariable name="memory_93_seen" valueReference="448" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_84_seen" valueReference="448" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 450 -->
-    <ScalarVariable name="memory_94_x" valueReference="449" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_85_x" valueReference="449" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 451 -->
-    <ScalarVariable name="memory_94_y" valueReference="450" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_85_y" valueReference="450" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 452 -->
-    <ScalarVariable name="memory_94_seen" valueReference="451" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_85_seen" valueReference="451" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 453 -->
-    <ScalarVariable name="memory_95_x" valueReference="452" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_86_x" valueReference="452" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 454 -->
-    <ScalarVariable name="memory_95_y" valueReference="453" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_86_y" valueReference="453" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 455 -->
-    <ScalarVariable name="memory_95_seen" valueReference="454" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_86_seen" valueReference="454" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 456 -->
-    <ScalarVariable name="memory_96_x" valueReference="455" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_87_x" valueReference="455" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 457 -->
-    <ScalarVariable name="memory_96_y" valueReference="456" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_87_y" valueReference="456" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 458 -->
-    <ScalarVariable name="memory_96_seen" valueReference="457" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_87_seen" valueReference="457" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 459 -->
-    <ScalarVariable name="memory_97_x" valueReference="458" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_88_x" valueReference="458" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 460 -->
-    <ScalarVariable name="memory_97_y" valueReference="459" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_88_y" valueReference="459" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 461 -->
-    <ScalarVariable name="memory_97_seen" valueReference="460" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_88_seen" valueReference="460" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 462 -->
-    <ScalarVariable name="memory_98_x" valueReference="461" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_89_x" valueReference="461" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 463 -->
-    <ScalarVariable name="memory_98_y" valueReference="462" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_89_y" valueReference="462" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 464 -->
-    <ScalarVariable name="memory_98_seen" valueReference="463" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_89_seen" valueReference="463" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 465 -->
-    <ScalarVariable name="memory_99_x" valueReference="464" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_90_x" valueReference="464" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 466 -->
-    <ScalarVariable name="memory_99_y" valueReference="465" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_90_y" valueReference="465" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 467 -->
-    <ScalarVariable name="memory_99_seen" valueReference="466" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_90_seen" valueReference="466" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 468 -->
-    <ScalarVariable name="memory_100_x" valueReference="467" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_91_x" valueReference="467" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 469 -->
-    <ScalarVariable name="memory_100_y" valueReference="468" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_91_y" valueReference="468" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 470 -->
-    <ScalarVariable name="memory_100_seen" valueReference="469" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_91_seen" valueReference="469" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 471 -->
-    <ScalarVariable name="memory_101_x" valueReference="470" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_92_x" valueReference="470" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 472 -->
-    <ScalarVariable name="memory_101_y" valueReference="471" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_92_y" valueReference="471" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 473 -->
-    <ScalarVariable name="memory_101_seen" valueReference="472" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_92_seen" valueReference="472" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 474 -->
-    <ScalarVariable name="memory_102_x" valueReference="473" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_93_x" valueReference="473" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 475 -->
-    <ScalarVariable name="memory_102_y" valueReference="474" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_93_y" valueReference="474" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 476 -->
-    <ScalarVariable name="memory_102_seen" valueReference="475" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_93_seen" valueReference="475" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 477 -->
-    <ScalarVariable name="memory_103_x" valueReference="476" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_94_x" valueReference="476" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 478 -->
-    <ScalarVariable name="memory_103_y" valueReference="477" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_94_y" valueReference="477" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 479 -->
-    <ScalarVariable name="memory_103_seen" valueReference="478" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_94_seen" valueReference="478" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 480 -->
-    <ScalarVariable name="memory_104_x" valueReference="479" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_95_x" valueReference="479" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 481 -->
-    <ScalarVariable name="memory_104_y" valueReference="480" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_95_y" valueReference="480" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 482 -->
-    <ScalarVariable name="memory_104_seen" valueReference="481" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_95_seen" valueReference="481" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 483 -->
-    <ScalarVariable name="memory_105_x" valueReference="482" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_96_x" valueReference="482" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 484 -->
-    <ScalarVariable name="memory_105_y" valueReference="483" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_96_y" valueReference="483" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 485 -->
-    <ScalarVariable name="memory_105_seen" valueReference="484" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_96_seen" valueReference="484" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 486 -->
-    <ScalarVariable name="memory_106_x" valueReference="485" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_97_x" valueReference="485" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 487 -->
-    <ScalarVariable name="memory_106_y" valueReference="486" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_97_y" valueReference="486" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 488 -->
-    <ScalarVariable name="memory_106_seen" valueReference="487" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_97_seen" valueReference="487" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 489 -->
-    <ScalarVariable name="memory_107_x" valueReference="488" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_98_x" valueReference="488" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 490 -->
-    <ScalarVariable name="memory_107_y" valueReference="489" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_98_y" valueReference="489" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 491 -->
-    <ScalarVariable name="memory_107_seen" valueReference="490" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_98_seen" valueReference="490" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 492 -->
-    <ScalarVariable name="memory_108_x" valueReference="491" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_99_x" valueReference="491" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 493 -->
-    <ScalarVariable name="memory_108_y" valueReference="492" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_99_y" valueReference="492" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 494 -->
-    <ScalarVariable name="memory_108_seen" valueReference="493" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_99_seen" valueReference="493" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 495 -->
-    <ScalarVariable name="memory_109_x" valueReference="494" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_100_x" valueReference="494" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 496 -->
-    <ScalarVariable name="memory_109_y" valueReference="495" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_100_y" valueReference="495" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 497 -->
-    <ScalarVariable name="memory_109_seen" valueReference="496" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_100_seen" valueReference="496" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 498 -->
-    <ScalarVariable name="memory_110_x" valueReference="497" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_101_x" valueReference="497" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 499 -->
-    <ScalarVariable name="memory_110_y" valueReference="498" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_101_y" valueReference="498" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 500 -->
-    <ScalarVariable name="memory_110_seen" valueReference="499" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_101_seen" valueReference="499" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 501 -->
-    <ScalarVariable name="memory_111_x" valueReference="500" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_102_x" valueReference="500" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 502 -->
-    <ScalarVariable name="memory_111_y" valueReference="501" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_102_y" valueReference="501" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 503 -->
-    <ScalarVariable name="memory_111_seen" valueReference="502" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_102_seen" valueReference="502" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 504 -->
-    <ScalarVariable name="memory_112_x" valueReference="503" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_103_x" valueReference="503" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 505 -->
-    <ScalarVariable name="memory_112_y" valueReference="504" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_103_y" valueReference="504" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 506 -->
-    <ScalarVariable name="memory_112_seen" valueReference="505" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_103_seen" valueReference="505" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 507 -->
-    <ScalarVariable name="memory_113_x" valueReference="506" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_104_x" valueReference="506" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 508 -->
-    <ScalarVariable name="memory_113_y" valueReference="507" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_104_y" valueReference="507" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 509 -->
-    <ScalarVariable name="memory_113_seen" valueReference="508" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_104_seen" valueReference="508" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 510 -->
-    <ScalarVariable name="memory_114_x" valueReference="509" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_105_x" valueReference="509" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 511 -->
-    <ScalarVariable name="memory_114_y" valueReference="510" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_105_y" valueReference="510" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 512 -->
-    <ScalarVariable name="memory_114_seen" valueReference="511" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_105_seen" valueReference="511" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 513 -->
-    <ScalarVariable name="memory_115_x" valueReference="512" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_106_x" valueReference="512" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 514 -->
-    <ScalarVariable name="memory_115_y" valueReference="513" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_106_y" valueReference="513" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 515 -->
-    <ScalarVariable name="memory_115_seen" valueReference="514" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_106_seen" valueReference="514" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 516 -->
-    <ScalarVariable name="memory_116_x" valueReference="515" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_107_x" valueReference="515" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 517 -->
-    <ScalarVariable name="memory_116_y" valueReference="516" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_107_y" valueReference="516" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 518 -->
-    <ScalarVariable name="memory_116_seen" valueReference="517" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_107_seen" valueReference="517" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 519 -->
-    <ScalarVariable name="memory_117_x" valueReference="518" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_108_x" valueReference="518" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 520 -->
-    <ScalarVariable name="memory_117_y" valueReference="519" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_108_y" valueReference="519" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 521 -->
-    <ScalarVariable name="memory_117_seen" valueReference="520" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_108_seen" valueReference="520" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 522 -->
-    <ScalarVariable name="memory_118_x" valueReference="521" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_109_x" valueReference="521" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 523 -->
-    <ScalarVariable name="memory_118_y" valueReference="522" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_109_y" valueReference="522" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 524 -->
-    <ScalarVariable name="memory_118_seen" valueReference="523" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_109_seen" valueReference="523" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 525 -->
-    <ScalarVariable name="memory_119_x" valueReference="524" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_110_x" valueReference="524" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 526 -->
-    <ScalarVariable name="memory_119_y" valueReference="525" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_110_y" valueReference="525" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 527 -->
-    <ScalarVariable name="memory_119_seen" valueReference="526" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_110_seen" valueReference="526" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 528 -->
-    <ScalarVariable name="memory_120_x" valueReference="527" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_111_x" valueReference="527" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 529 -->
-    <ScalarVariable name="memory_120_y" valueReference="528" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_111_y" valueReference="528" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 530 -->
-    <ScalarVariable name="memory_120_seen" valueReference="529" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_111_seen" valueReference="529" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 531 -->
-    <ScalarVariable name="memory_121_x" valueReference="530" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_112_x" valueReference="530" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 532 -->
-    <ScalarVariable name="memory_121_y" valueReference="531" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_112_y" valueReference="531" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 533 -->
-    <ScalarVariable name="memory_121_seen" valueReference="532" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_112_seen" valueReference="532" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 534 -->
-    <ScalarVariable name="memory_122_x" valueReference="533" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_113_x" valueReference="533" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 535 -->
-    <ScalarVariable name="memory_122_y" valueReference="534" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_113_y" valueReference="534" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 536 -->
-    <ScalarVariable name="memory_122_seen" valueReference="535" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_113_seen" valueReference="535" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 537 -->
-    <ScalarVariable name="memory_123_x" valueReference="536" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_114_x" valueReference="536" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 538 -->
-    <ScalarVariable name="memory_123_y" valueReference="537" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_114_y" valueReference="537" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 539 -->
-    <ScalarVariable name="memory_123_seen" valueReference="538" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_114_seen" valueReference="538" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 540 -->
-    <ScalarVariable name="memory_124_x" valueReference="539" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_115_x" valueReference="539" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 541 -->
-    <ScalarVariable name="memory_124_y" valueReference="540" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_115_y" valueReference="540" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 542 -->
-    <ScalarVariable name="memory_124_seen" valueReference="541" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_115_seen" valueReference="541" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 543 -->
-    <ScalarVariable name="memory_125_x" valueReference="542" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_116_x" valueReference="542" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 544 -->
-    <ScalarVariable name="memory_125_y" valueReference="543" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_116_y" valueReference="543" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 545 -->
-    <ScalarVariable name="memory_125_seen" valueReference="544" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_116_seen" valueReference="544" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 546 -->
-    <ScalarVariable name="memory_126_x" valueReference="545" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_117_x" valueReference="545" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 547 -->
-    <ScalarVariable name="memory_126_y" valueReference="546" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_117_y" valueReference="546" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 548 -->
-    <ScalarVariable name="memory_126_seen" valueReference="547" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_117_seen" valueReference="547" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 549 -->
-    <ScalarVariable name="memory_127_x" valueReference="548" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_118_x" valueReference="548" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 550 -->
-    <ScalarVariable name="memory_127_y" valueReference="549" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_118_y" valueReference="549" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 551 -->
-    <ScalarVariable name="memory_127_seen" valueReference="550" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_118_seen" valueReference="550" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 552 -->
-    <ScalarVariable name="memory_128_x" valueReference="551" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_119_x" valueReference="551" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 553 -->
-    <ScalarVariable name="memory_128_y" valueReference="552" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_119_y" valueReference="552" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 554 -->
-    <ScalarVariable name="memory_128_seen" valueReference="553" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_119_seen" valueReference="553" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 555 -->
-    <ScalarVariable name="trail_1_x" valueReference="554" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_120_x" valueReference="554" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 556 -->
-    <ScalarVariable name="trail_1_y" valueReference="555" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_120_y" valueReference="555" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 557 -->
-    <ScalarVariable name="trail_2_x" valueReference="556" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_120_seen" valueReference="556" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 558 -->
-    <ScalarVariable name="trail_2_y" valueReference="557" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_121_x" valueReference="557" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 559 -->
-    <ScalarVariable name="trail_3_x" valueReference="558" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_121_y" valueReference="558" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 560 -->
-    <ScalarVariable name="trail_3_y" valueReference="559" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_121_seen" valueReference="559" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 561 -->
-    <ScalarVariable name="trail_4_x" valueReference="560" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_122_x" valueReference="560" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 562 -->
-    <ScalarVariable name="trail_4_y" valueReference="561" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_122_y" valueReference="561" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 563 -->
-    <ScalarVariable name="trail_5_x" valueReference="562" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_122_seen" valueReference="562" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 564 -->
-    <ScalarVariable name="trail_5_y" valueReference="563" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_123_x" valueReference="563" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 565 -->
-    <ScalarVariable name="trail_6_x" valueReference="564" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_123_y" valueReference="564" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 566 -->
-    <ScalarVariable name="trail_6_y" valueReference="565" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_123_seen" valueReference="565" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 567 -->
-    <ScalarVariable name="trail_7_x" valueReference="566" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_124_x" valueReference="566" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 568 -->
-    <ScalarVariable name="trail_7_y" valueReference="567" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_124_y" valueReference="567" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 569 -->
-    <ScalarVariable name="trail_8_x" valueReference="568" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_124_seen" valueReference="568" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 570 -->
-    <ScalarVariable name="trail_8_y" valueReference="569" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_125_x" valueReference="569" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 571 -->
-    <ScalarVariable name="trail_9_x" valueReference="570" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_125_y" valueReference="570" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 572 -->
-    <ScalarVariable name="trail_9_y" valueReference="571" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_125_seen" valueReference="571" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 573 -->
-    <ScalarVariable name="trail_10_x" valueReference="572" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_126_x" valueReference="572" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 574 -->
-    <ScalarVariable name="trail_10_y" valueReference="573" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_126_y" valueReference="573" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 575 -->
-    <ScalarVariable name="trail_11_x" valueReference="574" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_126_seen" valueReference="574" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 576 -->
-    <ScalarVariable name="trail_11_y" valueReference="575" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_127_x" valueReference="575" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 577 -->
-    <ScalarVariable name="trail_12_x" valueReference="576" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_127_y" valueReference="576" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 578 -->
-    <ScalarVariable name="trail_12_y" valueReference="577" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_127_seen" valueReference="577" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 579 -->
-    <ScalarVariable name="trail_13_x" valueReference="578" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_128_x" valueReference="578" description="Obstacle memory: a remembered hit point, world x (live when its index &lt;= memory_count)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 580 -->
-    <ScalarVariable name="trail_13_y" valueReference="579" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="memory_128_y" valueReference="579" description="Obstacle memory: a remembered hit point, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 581 -->
-    <ScalarVariable name="trail_14_x" valueReference="580" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="memory_128_seen" valueReference="580" description="Obstacle memory: the time the point was last detected" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 582 -->
-    <ScalarVariable name="trail_14_y" valueReference="581" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_1_x" valueReference="581" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 583 -->
-    <ScalarVariable name="trail_15_x" valueReference="582" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_1_y" valueReference="582" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 584 -->
-    <ScalarVariable name="trail_15_y" valueReference="583" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_2_x" valueReference="583" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 585 -->
-    <ScalarVariable name="trail_16_x" valueReference="584" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_2_y" valueReference="584" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 586 -->
-    <ScalarVariable name="trail_16_y" valueReference="585" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_3_x" valueReference="585" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 587 -->
-    <ScalarVariable name="trail_17_x" valueReference="586" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_3_y" valueReference="586" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 588 -->
-    <ScalarVariable name="trail_17_y" valueReference="587" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_4_x" valueReference="587" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 589 -->
-    <ScalarVariable name="trail_18_x" valueReference="588" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_4_y" valueReference="588" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 590 -->
-    <ScalarVariable name="trail_18_y" valueReference="589" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_5_x" valueReference="589" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 591 -->
-    <ScalarVariable name="trail_19_x" valueReference="590" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_5_y" valueReference="590" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 592 -->
-    <ScalarVariable name="trail_19_y" valueReference="591" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_6_x" valueReference="591" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 593 -->
-    <ScalarVariable name="trail_20_x" valueReference="592" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_6_y" valueReference="592" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 594 -->
-    <ScalarVariable name="trail_20_y" valueReference="593" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_7_x" valueReference="593" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 595 -->
-    <ScalarVariable name="trail_21_x" valueReference="594" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_7_y" valueReference="594" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 596 -->
-    <ScalarVariable name="trail_21_y" valueReference="595" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_8_x" valueReference="595" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 597 -->
-    <ScalarVariable name="trail_22_x" valueReference="596" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_8_y" valueReference="596" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 598 -->
-    <ScalarVariable name="trail_22_y" valueReference="597" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_9_x" valueReference="597" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 599 -->
-    <ScalarVariable name="trail_23_x" valueReference="598" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_9_y" valueReference="598" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 600 -->
-    <ScalarVariable name="trail_23_y" valueReference="599" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_10_x" valueReference="599" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 601 -->
-    <ScalarVariable name="trail_24_x" valueReference="600" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_10_y" valueReference="600" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 602 -->
-    <ScalarVariable name="trail_24_y" valueReference="601" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_11_x" valueReference="601" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 603 -->
-    <ScalarVariable name="trail_25_x" valueReference="602" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_11_y" valueReference="602" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 604 -->
-    <ScalarVariable name="trail_25_y" valueReference="603" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_12_x" valueReference="603" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 605 -->
-    <ScalarVariable name="trail_26_x" valueReference="604" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_12_y" valueReference="604" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 606 -->
-    <ScalarVariable name="trail_26_y" valueReference="605" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_13_x" valueReference="605" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 607 -->
-    <ScalarVariable name="trail_27_x" valueReference="606" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_13_y" valueReference="606" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 608 -->
-    <ScalarVariable name="trail_27_y" valueReference="607" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_14_x" valueReference="607" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 609 -->
-    <ScalarVariable name="trail_28_x" valueReference="608" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_14_y" valueReference="608" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 610 -->
-    <ScalarVariable name="trail_28_y" valueReference="609" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_15_x" valueReference="609" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 611 -->
-    <ScalarVariable name="trail_29_x" valueReference="610" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_15_y" valueReference="610" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 612 -->
-    <ScalarVariable name="trail_29_y" valueReference="611" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_16_x" valueReference="611" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 613 -->
-    <ScalarVariable name="trail_30_x" valueReference="612" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_16_y" valueReference="612" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 614 -->
-    <ScalarVariable name="trail_30_y" valueReference="613" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_17_x" valueReference="613" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 615 -->
-    <ScalarVariable name="trail_31_x" valueReference="614" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_17_y" valueReference="614" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 616 -->
-    <ScalarVariable name="trail_31_y" valueReference="615" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_18_x" valueReference="615" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 617 -->
-    <ScalarVariable name="trail_32_x" valueReference="616" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_18_y" valueReference="616" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 618 -->
-    <ScalarVariable name="trail_32_y" valueReference="617" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_19_x" valueReference="617" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 619 -->
-    <ScalarVariable name="trail_33_x" valueReference="618" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_19_y" valueReference="618" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 620 -->
-    <ScalarVariable name="trail_33_y" valueReference="619" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_20_x" valueReference="619" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 621 -->
-    <ScalarVariable name="trail_34_x" valueReference="620" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_20_y" valueReference="620" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 622 -->
-    <ScalarVariable name="trail_34_y" valueReference="621" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_21_x" valueReference="621" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 623 -->
-    <ScalarVariable name="trail_35_x" valueReference="622" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_21_y" valueReference="622" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 624 -->
-    <ScalarVariable name="trail_35_y" valueReference="623" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_22_x" valueReference="623" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 625 -->
-    <ScalarVariable name="trail_36_x" valueReference="624" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_22_y" valueReference="624" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 626 -->
-    <ScalarVariable name="trail_36_y" valueReference="625" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_23_x" valueReference="625" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 627 -->
-    <ScalarVariable name="trail_37_x" valueReference="626" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_23_y" valueReference="626" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 628 -->
-    <ScalarVariable name="trail_37_y" valueReference="627" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_24_x" valueReference="627" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 629 -->
-    <ScalarVariable name="trail_38_x" valueReference="628" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_24_y" valueReference="628" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 630 -->
-    <ScalarVariable name="trail_38_y" valueReference="629" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_25_x" valueReference="629" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 631 -->
-    <ScalarVariable name="trail_39_x" valueReference="630" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_25_y" valueReference="630" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 632 -->
-    <ScalarVariable name="trail_39_y" valueReference="631" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_26_x" valueReference="631" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 633 -->
-    <ScalarVariable name="trail_40_x" valueReference="632" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_26_y" valueReference="632" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 634 -->
-    <ScalarVariable name="trail_40_y" valueReference="633" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_27_x" valueReference="633" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 635 -->
-    <ScalarVariable name="trail_41_x" valueReference="634" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_27_y" valueReference="634" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 636 -->
-    <ScalarVariable name="trail_41_y" valueReference="635" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_28_x" valueReference="635" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 637 -->
-    <ScalarVariable name="trail_42_x" valueReference="636" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_28_y" valueReference="636" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 638 -->
-    <ScalarVariable name="trail_42_y" valueReference="637" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_29_x" valueReference="637" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 639 -->
-    <ScalarVariable name="trail_43_x" valueReference="638" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_29_y" valueReference="638" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 640 -->
-    <ScalarVariable name="trail_43_y" valueReference="639" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_30_x" valueReference="639" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 641 -->
-    <ScalarVariable name="trail_44_x" valueReference="640" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_30_y" valueReference="640" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 642 -->
-    <ScalarVariable name="trail_44_y" valueReference="641" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_31_x" valueReference="641" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 643 -->
-    <ScalarVariable name="trail_45_x" valueReference="642" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_31_y" valueReference="642" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 644 -->
-    <ScalarVariable name="trail_45_y" valueReference="643" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_32_x" valueReference="643" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 645 -->
-    <ScalarVariable name="trail_46_x" valueReference="644" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_32_y" valueReference="644" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 646 -->
-    <ScalarVariable name="trail_46_y" valueReference="645" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_33_x" valueReference="645" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 647 -->
-    <ScalarVariable name="trail_47_x" valueReference="646" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_33_y" valueReference="646" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 648 -->
-    <ScalarVariable name="trail_47_y" valueReference="647" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_34_x" valueReference="647" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 649 -->
-    <ScalarVariable name="trail_48_x" valueReference="648" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_34_y" valueReference="648" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 650 -->
-    <ScalarVariable name="trail_48_y" valueReference="649" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_35_x" valueReference="649" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 651 -->
-    <ScalarVariable name="trail_49_x" valueReference="650" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_35_y" valueReference="650" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 652 -->
-    <ScalarVariable name="trail_49_y" valueReference="651" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_36_x" valueReference="651" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 653 -->
-    <ScalarVariable name="trail_50_x" valueReference="652" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_36_y" valueReference="652" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 654 -->
-    <ScalarVariable name="trail_50_y" valueReference="653" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_37_x" valueReference="653" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 655 -->
-    <ScalarVariable name="trail_51_x" valueReference="654" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_37_y" valueReference="654" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 656 -->
-    <ScalarVariable name="trail_51_y" valueReference="655" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_38_x" valueReference="655" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 657 -->
-    <ScalarVariable name="trail_52_x" valueReference="656" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_38_y" valueReference="656" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 658 -->
-    <ScalarVariable name="trail_52_y" valueReference="657" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_39_x" valueReference="657" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 659 -->
-    <ScalarVariable name="trail_53_x" valueReference="658" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_39_y" valueReference="658" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 660 -->
-    <ScalarVariable name="trail_53_y" valueReference="659" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_40_x" valueReference="659" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 661 -->
-    <ScalarVariable name="trail_54_x" valueReference="660" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_40_y" valueReference="660" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 662 -->
-    <ScalarVariable name="trail_54_y" valueReference="661" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_41_x" valueReference="661" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 663 -->
-    <ScalarVariable name="trail_55_x" valueReference="662" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_41_y" valueReference="662" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 664 -->
-    <ScalarVariable name="trail_55_y" valueReference="663" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_42_x" valueReference="663" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 665 -->
-    <ScalarVariable name="trail_56_x" valueReference="664" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_42_y" valueReference="664" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 666 -->
-    <ScalarVariable name="trail_56_y" valueReference="665" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_43_x" valueReference="665" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 667 -->
-    <ScalarVariable name="trail_57_x" valueReference="666" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_43_y" valueReference="666" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 668 -->
-    <ScalarVariable name="trail_57_y" valueReference="667" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_44_x" valueReference="667" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 669 -->
-    <ScalarVariable name="trail_58_x" valueReference="668" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_44_y" valueReference="668" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 670 -->
-    <ScalarVariable name="trail_58_y" valueReference="669" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_45_x" valueReference="669" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 671 -->
-    <ScalarVariable name="trail_59_x" valueReference="670" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_45_y" valueReference="670" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 672 -->
-    <ScalarVariable name="trail_59_y" valueReference="671" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_46_x" valueReference="671" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 673 -->
-    <ScalarVariable name="trail_60_x" valueReference="672" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_46_y" valueReference="672" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 674 -->
-    <ScalarVariable name="trail_60_y" valueReference="673" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_47_x" valueReference="673" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 675 -->
-    <ScalarVariable name="trail_61_x" valueReference="674" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_47_y" valueReference="674" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 676 -->
-    <ScalarVariable name="trail_61_y" valueReference="675" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_48_x" valueReference="675" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 677 -->
-    <ScalarVariable name="trail_62_x" valueReference="676" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_48_y" valueReference="676" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 678 -->
-    <ScalarVariable name="trail_62_y" valueReference="677" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_49_x" valueReference="677" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 679 -->
-    <ScalarVariable name="trail_63_x" valueReference="678" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_49_y" valueReference="678" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 680 -->
-    <ScalarVariable name="trail_63_y" valueReference="679" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_50_x" valueReference="679" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 681 -->
-    <ScalarVariable name="trail_64_x" valueReference="680" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_50_y" valueReference="680" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 682 -->
-    <ScalarVariable name="trail_64_y" valueReference="681" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_51_x" valueReference="681" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 683 -->
-    <ScalarVariable name="trail_65_x" valueReference="682" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_51_y" valueReference="682" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 684 -->
-    <ScalarVariable name="trail_65_y" valueReference="683" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_52_x" valueReference="683" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 685 -->
-    <ScalarVariable name="trail_66_x" valueReference="684" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_52_y" valueReference="684" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 686 -->
-    <ScalarVariable name="trail_66_y" valueReference="685" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_53_x" valueReference="685" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 687 -->
-    <ScalarVariable name="trail_67_x" valueReference="686" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_53_y" valueReference="686" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 688 -->
-    <ScalarVariable name="trail_67_y" valueReference="687" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_54_x" valueReference="687" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 689 -->
-    <ScalarVariable name="trail_68_x" valueReference="688" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_54_y" valueReference="688" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 690 -->
-    <ScalarVariable name="trail_68_y" valueReference="689" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_55_x" valueReference="689" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 691 -->
-    <ScalarVariable name="trail_69_x" valueReference="690" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_55_y" valueReference="690" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 692 -->
-    <ScalarVariable name="trail_69_y" valueReference="691" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_56_x" valueReference="691" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 693 -->
-    <ScalarVariable name="trail_70_x" valueReference="692" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_56_y" valueReference="692" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 694 -->
-    <ScalarVariable name="trail_70_y" valueReference="693" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_57_x" valueReference="693" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 695 -->
-    <ScalarVariable name="trail_71_x" valueReference="694" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_57_y" valueReference="694" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 696 -->
-    <ScalarVariable name="trail_71_y" valueReference="695" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_58_x" valueReference="695" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 697 -->
-    <ScalarVariable name="trail_72_x" valueReference="696" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_58_y" valueReference="696" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 698 -->
-    <ScalarVariable name="trail_72_y" valueReference="697" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_59_x" valueReference="697" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 699 -->
-    <ScalarVariable name="trail_73_x" valueReference="698" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_59_y" valueReference="698" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 700 -->
-    <ScalarVariable name="trail_73_y" valueReference="699" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_60_x" valueReference="699" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 701 -->
-    <ScalarVariable name="trail_74_x" valueReference="700" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_60_y" valueReference="700" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 702 -->
-    <ScalarVariable name="trail_74_y" valueReference="701" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_61_x" valueReference="701" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 703 -->
-    <ScalarVariable name="trail_75_x" valueReference="702" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_61_y" valueReference="702" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 704 -->
-    <ScalarVariable name="trail_75_y" valueReference="703" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_62_x" valueReference="703" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 705 -->
-    <ScalarVariable name="trail_76_x" valueReference="704" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_62_y" valueReference="704" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 706 -->
-    <ScalarVariable name="trail_76_y" valueReference="705" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_63_x" valueReference="705" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 707 -->
-    <ScalarVariable name="trail_77_x" valueReference="706" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_63_y" valueReference="706" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 708 -->
-    <ScalarVariable name="trail_77_y" valueReference="707" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_64_x" valueReference="707" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 709 -->
-    <ScalarVariable name="trail_78_x" valueReference="708" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_64_y" valueReference="708" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 710 -->
-    <ScalarVariable name="trail_78_y" valueReference="709" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_65_x" valueReference="709" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 711 -->
-    <ScalarVariable name="trail_79_x" valueReference="710" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_65_y" valueReference="710" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 712 -->
-    <ScalarVariable name="trail_79_y" valueReference="711" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_66_x" valueReference="711" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 713 -->
-    <ScalarVariable name="trail_80_x" valueReference="712" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_66_y" valueReference="712" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 714 -->
-    <ScalarVariable name="trail_80_y" valueReference="713" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_67_x" valueReference="713" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 715 -->
-    <ScalarVariable name="trail_81_x" valueReference="714" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_67_y" valueReference="714" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 716 -->
-    <ScalarVariable name="trail_81_y" valueReference="715" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_68_x" valueReference="715" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 717 -->
-    <ScalarVariable name="trail_82_x" valueReference="716" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_68_y" valueReference="716" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 718 -->
-    <ScalarVariable name="trail_82_y" valueReference="717" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_69_x" valueReference="717" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 719 -->
-    <ScalarVariable name="trail_83_x" valueReference="718" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_69_y" valueReference="718" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 720 -->
-    <ScalarVariable name="trail_83_y" valueReference="719" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_70_x" valueReference="719" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 721 -->
-    <ScalarVariable name="trail_84_x" valueReference="720" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_70_y" valueReference="720" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 722 -->
-    <ScalarVariable name="trail_84_y" valueReference="721" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_71_x" valueReference="721" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 723 -->
-    <ScalarVariable name="trail_85_x" valueReference="722" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_71_y" valueReference="722" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 724 -->
-    <ScalarVariable name="trail_85_y" valueReference="723" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_72_x" valueReference="723" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 725 -->
-    <ScalarVariable name="trail_86_x" valueReference="724" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_72_y" valueReference="724" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 726 -->
-    <ScalarVariable name="trail_86_y" valueReference="725" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_73_x" valueReference="725" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 727 -->
-    <ScalarVariable name="trail_87_x" valueReference="726" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_73_y" valueReference="726" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 728 -->
-    <ScalarVariable name="trail_87_y" valueReference="727" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_74_x" valueReference="727" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 729 -->
-    <ScalarVariable name="trail_88_x" valueReference="728" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_74_y" valueReference="728" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 730 -->
-    <ScalarVariable name="trail_88_y" valueReference="729" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_75_x" valueReference="729" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 731 -->
-    <ScalarVariable name="trail_89_x" valueReference="730" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_75_y" valueReference="730" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 732 -->
-    <ScalarVariable name="trail_89_y" valueReference="731" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_76_x" valueReference="731" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 733 -->
-    <ScalarVariable name="trail_90_x" valueReference="732" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_76_y" valueReference="732" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 734 -->
-    <ScalarVariable name="trail_90_y" valueReference="733" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_77_x" valueReference="733" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 735 -->
-    <ScalarVariable name="trail_91_x" valueReference="734" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_77_y" valueReference="734" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 736 -->
-    <ScalarVariable name="trail_91_y" valueReference="735" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_78_x" valueReference="735" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 737 -->
-    <ScalarVariable name="trail_92_x" valueReference="736" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_78_y" valueReference="736" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 738 -->
-    <ScalarVariable name="trail_92_y" valueReference="737" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_79_x" valueReference="737" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 739 -->
-    <ScalarVariable name="trail_93_x" valueReference="738" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_79_y" valueReference="738" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 740 -->
-    <ScalarVariable name="trail_93_y" valueReference="739" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_80_x" valueReference="739" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 741 -->
-    <ScalarVariable name="trail_94_x" valueReference="740" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_80_y" valueReference="740" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 742 -->
-    <ScalarVariable name="trail_94_y" valueReference="741" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_81_x" valueReference="741" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 743 -->
-    <ScalarVariable name="trail_95_x" valueReference="742" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_81_y" valueReference="742" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 744 -->
-    <ScalarVariable name="trail_95_y" valueReference="743" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_82_x" valueReference="743" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 745 -->
-    <ScalarVariable name="trail_96_x" valueReference="744" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_82_y" valueReference="744" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 746 -->
-    <ScalarVariable name="trail_96_y" valueReference="745" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_83_x" valueReference="745" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 747 -->
-    <ScalarVariable name="trail_97_x" valueReference="746" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_83_y" valueReference="746" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 748 -->
-    <ScalarVariable name="trail_97_y" valueReference="747" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_84_x" valueReference="747" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 749 -->
-    <ScalarVariable name="trail_98_x" valueReference="748" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_84_y" valueReference="748" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 750 -->
-    <ScalarVariable name="trail_98_y" valueReference="749" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_85_x" valueReference="749" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 751 -->
-    <ScalarVariable name="trail_99_x" valueReference="750" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_85_y" valueReference="750" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 752 -->
-    <ScalarVariable name="trail_99_y" valueReference="751" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_86_x" valueReference="751" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 753 -->
-    <ScalarVariable name="trail_100_x" valueReference="752" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_86_y" valueReference="752" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 754 -->
-    <ScalarVariable name="trail_100_y" valueReference="753" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_87_x" valueReference="753" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 755 -->
-    <ScalarVariable name="trail_101_x" valueReference="754" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_87_y" valueReference="754" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 756 -->
-    <ScalarVariable name="trail_101_y" valueReference="755" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_88_x" valueReference="755" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 757 -->
-    <ScalarVariable name="trail_102_x" valueReference="756" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_88_y" valueReference="756" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 758 -->
-    <ScalarVariable name="trail_102_y" valueReference="757" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_89_x" valueReference="757" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 759 -->
-    <ScalarVariable name="trail_103_x" valueReference="758" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_89_y" valueReference="758" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 760 -->
-    <ScalarVariable name="trail_103_y" valueReference="759" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_90_x" valueReference="759" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 761 -->
-    <ScalarVariable name="trail_104_x" valueReference="760" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_90_y" valueReference="760" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 762 -->
-    <ScalarVariable name="trail_104_y" valueReference="761" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_91_x" valueReference="761" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 763 -->
-    <ScalarVariable name="trail_105_x" valueReference="762" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_91_y" valueReference="762" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 764 -->
-    <ScalarVariable name="trail_105_y" valueReference="763" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_92_x" valueReference="763" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 765 -->
-    <ScalarVariable name="trail_106_x" valueReference="764" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_92_y" valueReference="764" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 766 -->
-    <ScalarVariable name="trail_106_y" valueReference="765" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_93_x" valueReference="765" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 767 -->
-    <ScalarVariable name="trail_107_x" valueReference="766" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_93_y" valueReference="766" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 768 -->
-    <ScalarVariable name="trail_107_y" valueReference="767" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_94_x" valueReference="767" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 769 -->
-    <ScalarVariable name="trail_108_x" valueReference="768" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_94_y" valueReference="768" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 770 -->
-    <ScalarVariable name="trail_108_y" valueReference="769" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_95_x" valueReference="769" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 771 -->
-    <ScalarVariable name="trail_109_x" valueReference="770" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_95_y" valueReference="770" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 772 -->
-    <ScalarVariable name="trail_109_y" valueReference="771" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_96_x" valueReference="771" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 773 -->
-    <ScalarVariable name="trail_110_x" valueReference="772" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_96_y" valueReference="772" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 774 -->
-    <ScalarVariable name="trail_110_y" valueReference="773" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_97_x" valueReference="773" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 775 -->
-    <ScalarVariable name="trail_111_x" valueReference="774" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_97_y" valueReference="774" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 776 -->
-    <ScalarVariable name="trail_111_y" valueReference="775" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_98_x" valueReference="775" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 777 -->
-    <ScalarVariable name="trail_112_x" valueReference="776" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_98_y" valueReference="776" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 778 -->
-    <ScalarVariable name="trail_112_y" valueReference="777" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_99_x" valueReference="777" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 779 -->
-    <ScalarVariable name="trail_113_x" valueReference="778" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_99_y" valueReference="778" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 780 -->
-    <ScalarVariable name="trail_113_y" valueReference="779" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_100_x" valueReference="779" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 781 -->
-    <ScalarVariable name="trail_114_x" valueReference="780" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_100_y" valueReference="780" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 782 -->
-    <ScalarVariable name="trail_114_y" valueReference="781" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_101_x" valueReference="781" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 783 -->
-    <ScalarVariable name="trail_115_x" valueReference="782" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_101_y" valueReference="782" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 784 -->
-    <ScalarVariable name="trail_115_y" valueReference="783" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_102_x" valueReference="783" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 785 -->
-    <ScalarVariable name="trail_116_x" valueReference="784" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_102_y" valueReference="784" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 786 -->
-    <ScalarVariable name="trail_116_y" valueReference="785" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_103_x" valueReference="785" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 787 -->
-    <ScalarVariable name="trail_117_x" valueReference="786" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_103_y" valueReference="786" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 788 -->
-    <ScalarVariable name="trail_117_y" valueReference="787" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_104_x" valueReference="787" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 789 -->
-    <ScalarVariable name="trail_118_x" valueReference="788" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_104_y" valueReference="788" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 790 -->
-    <ScalarVariable name="trail_118_y" valueReference="789" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_105_x" valueReference="789" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 791 -->
-    <ScalarVariable name="trail_119_x" valueReference="790" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_105_y" valueReference="790" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 792 -->
-    <ScalarVariable name="trail_119_y" valueReference="791" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_106_x" valueReference="791" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 793 -->
-    <ScalarVariable name="trail_120_x" valueReference="792" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_106_y" valueReference="792" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 794 -->
-    <ScalarVariable name="trail_120_y" valueReference="793" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_107_x" valueReference="793" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 795 -->
-    <ScalarVariable name="trail_121_x" valueReference="794" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_107_y" valueReference="794" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 796 -->
-    <ScalarVariable name="trail_121_y" valueReference="795" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_108_x" valueReference="795" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 797 -->
-    <ScalarVariable name="trail_122_x" valueReference="796" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_108_y" valueReference="796" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 798 -->
-    <ScalarVariable name="trail_122_y" valueReference="797" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_109_x" valueReference="797" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 799 -->
-    <ScalarVariable name="trail_123_x" valueReference="798" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_109_y" valueReference="798" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 800 -->
-    <ScalarVariable name="trail_123_y" valueReference="799" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_110_x" valueReference="799" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 801 -->
-    <ScalarVariable name="trail_124_x" valueReference="800" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_110_y" valueReference="800" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 802 -->
-    <ScalarVariable name="trail_124_y" valueReference="801" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_111_x" valueReference="801" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 803 -->
-    <ScalarVariable name="trail_125_x" valueReference="802" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_111_y" valueReference="802" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 804 -->
-    <ScalarVariable name="trail_125_y" valueReference="803" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_112_x" valueReference="803" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 805 -->
-    <ScalarVariable name="trail_126_x" valueReference="804" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_112_y" valueReference="804" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 806 -->
-    <ScalarVariable name="trail_126_y" valueReference="805" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_113_x" valueReference="805" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 807 -->
-    <ScalarVariable name="trail_127_x" valueReference="806" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_113_y" valueReference="806" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 808 -->
-    <ScalarVariable name="trail_127_y" valueReference="807" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_114_x" valueReference="807" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 809 -->
-    <ScalarVariable name="trail_128_x" valueReference="808" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_114_y" valueReference="808" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 810 -->
-    <ScalarVariable name="trail_128_y" valueReference="809" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="trail_115_x" valueReference="809" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 811 -->
+    <ScalarVariable name="trail_115_y" valueReference="810" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 812 -->
+    <ScalarVariable name="trail_116_x" valueReference="811" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 813 -->
+    <ScalarVariable name="trail_116_y" valueReference="812" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 814 -->
+    <ScalarVariable name="trail_117_x" valueReference="813" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 815 -->
+    <ScalarVariable name="trail_117_y" valueReference="814" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 816 -->
+    <ScalarVariable name="trail_118_x" valueReference="815" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 817 -->
+    <ScalarVariable name="trail_118_y" valueReference="816" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 818 -->
+    <ScalarVariable name="trail_119_x" valueReference="817" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 819 -->
+    <ScalarVariable name="trail_119_y" valueReference="818" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 820 -->
+    <ScalarVariable name="trail_120_x" valueReference="819" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 821 -->
+    <ScalarVariable name="trail_120_y" valueReference="820" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 822 -->
+    <ScalarVariable name="trail_121_x" valueReference="821" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 823 -->
+    <ScalarVariable name="trail_121_y" valueReference="822" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 824 -->
+    <ScalarVariable name="trail_122_x" valueReference="823" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 825 -->
+    <ScalarVariable name="trail_122_y" valueReference="824" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 826 -->
+    <ScalarVariable name="trail_123_x" valueReference="825" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 827 -->
+    <ScalarVariable name="trail_123_y" valueReference="826" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 828 -->
+    <ScalarVariable name="trail_124_x" valueReference="827" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 829 -->
+    <ScalarVariable name="trail_124_y" valueReference="828" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 830 -->
+    <ScalarVariable name="trail_125_x" valueReference="829" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 831 -->
+    <ScalarVariable name="trail_125_y" valueReference="830" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 832 -->
+    <ScalarVariable name="trail_126_x" valueReference="831" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 833 -->
+    <ScalarVariable name="trail_126_y" valueReference="832" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 834 -->
+    <ScalarVariable name="trail_127_x" valueReference="833" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 835 -->
+    <ScalarVariable name="trail_127_y" valueReference="834" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 836 -->
+    <ScalarVariable name="trail_128_x" valueReference="835" description="Person&apos;s trail: a crumb (ring slot; the newest is trail_head), world x" causality="local" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 837 -->
+    <ScalarVariable name="trail_128_y" valueReference="836" description="Person&apos;s trail: a crumb, world y" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="115" dependencies="56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 109 110 111"/>
-      <Unknown index="116" dependencies="56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 109 110 111"/>
-      <Unknown index="117" dependencies="56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 109 110 111"/>
-      <Unknown index="118" dependencies="56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 109 110 111"/>
-      <Unknown index="119" dependencies="69 74"/>
-      <Unknown index="120" dependencies="70 74"/>
-      <Unknown index="121" dependencies="71"/>
-      <Unknown index="122" dependencies="56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111"/>
-      <Unknown index="123" dependencies="56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111"/>
-      <Unknown index="124" dependencies="74"/>
-      <Unknown index="125" dependencies="58 61 62 63 64 65 71 109"/>
-      <Unknown index="126" dependencies="56 57 59 60 62 63 64 65 66 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111"/>
-      <Unknown index="127" dependencies="56 57 59 60 62 63 64 65 67 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111"/>
-      <Unknown index="128" dependencies="62 63 64 65 68 74 75"/>
-      <Unknown index="129" dependencies="56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106"/>
-      <Unknown index="130" dependencies="56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106"/>
-      <Unknown index="131" dependencies="56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106"/>
-      <Unknown index="132" dependencies="56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106"/>
-      <Unknown index="133" dependencies="56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111"/>
-      <Unknown index="134" dependencies="56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111"/>
-      <Unknown index="135" dependencies="108"/>
-      <Unknown index="136" dependencies="56 69 74"/>
-      <Unknown index="137" dependencies="57 70 74"/>
-      <Unknown index="138" dependencies="58 71"/>
-      <Unknown index="139" dependencies="108"/>
-      <Unknown index="140" dependencies="56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111"/>
-      <Unknown index="141" dependencies="56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111"/>
-      <Unknown index="142" dependencies="56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111"/>
-      <Unknown index="143" dependencies="56"/>
-      <Unknown index="144" dependencies="57"/>
-      <Unknown index="145" dependencies="71"/>
-      <Unknown index="146" dependencies="59"/>
-      <Unknown index="147" dependencies="60"/>
-      <Unknown index="148" dependencies=""/>
-      <Unknown index="149" dependencies="56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111"/>
-      <Unknown index="150" dependencies="56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111"/>
-      <Unknown index="151" dependencies=""/>
-      <Unknown index="152" dependencies=""/>
-      <Unknown index="153" dependencies=""/>
-      <Unknown index="154" dependencies=""/>
-      <Unknown index="155" dependencies="74"/>
-      <Unknown index="156" dependencies="75"/>
-      <Unknown index="157" dependencies=""/>
-      <Unknown index="166" dependencies=""/>
+      <Unknown index="138" dependencies="64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 116 118 119 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="139" dependencies="64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 116 118 119 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="140" dependencies="64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 116 118 119 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="141" dependencies="64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 116 118 119 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="142" dependencies="77 82"/>
+      <Unknown index="143" dependencies="78 82"/>
+      <Unknown index="144" dependencies="79 133"/>
+      <Unknown index="145" dependencies="64 65 67 68 70 71 72 73 77 78 80 81 82 83 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 116 118 119 121 122 123 124 125 126 127 128 129 131 132"/>
+      <Unknown index="146" dependencies="64 65 67 68 70 71 72 73 77 78 80 81 82 83 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 116 118 119 121 122 123 124 125 126 127 128 129 131 132"/>
+      <Unknown index="147" dependencies="82"/>
+      <Unknown index="148" dependencies="66 69 70 71 72 73 79 125 126 127 130 133"/>
+      <Unknown index="149" dependencies="64 65 67 68 70 71 72 73 74 77 78 80 81 82 83 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 116 118 119 121 122 123 124 125 126 127 128 129 131 132"/>
+      <Unknown index="150" dependencies="64 65 67 68 70 71 72 73 75 77 78 80 81 82 83 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 116 118 119 121 122 123 124 125 126 127 128 129 131 132"/>
+      <Unknown index="151" dependencies="70 71 72 73 76 82 83"/>
+      <Unknown index="152" dependencies="64 65 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114"/>
+      <Unknown index="153" dependencies="64 65 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114"/>
+      <Unknown index="154" dependencies="64 65 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114"/>
+      <Unknown index="155" dependencies="64 65 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114"/>
+      <Unknown index="156" dependencies="64 65 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 129 131 132"/>
+      <Unknown index="157" dependencies="64 65 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 129 131 132"/>
+      <Unknown index="158" dependencies="129"/>
+      <Unknown index="159" dependencies="64 77 82"/>
+      <Unknown index="160" dependencies="65 78 82"/>
+      <Unknown index="161" dependencies="66 79 133"/>
+      <Unknown index="162" dependencies="129"/>
+      <Unknown index="163" dependencies="64 65 67 68 70 71 72 73 77 78 80 81 82 83 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 123 126 128 131 132"/>
+      <Unknown index="164" dependencies="64 65 67 68 70 71 72 73 77 78 80 81 82 83 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 116 118 119 121 122 123 124 125 126 127 128 129 131 132"/>
+      <Unknown index="165" dependencies="64 65 67 68 70 71 72 73 77 78 80 81 82 83 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 116 118 119 121 122 123 124 125 126 127 128 129 131 132"/>
+      <Unknown index="166" dependencies="64 65 67 68 77 78 80 81 82 83 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 116 118 119 121 122 123 124 125 126 127 128 131 132"/>
+      <Unknown index="167" dependencies="64 65 67 68 77 78 80 81 82 83 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 116 118 119 121 122 123 124 125 126 127 128 131 132"/>
+      <Unknown index="168" dependencies="125 126 127"/>
+      <Unknown index="169" dependencies="116 118 119 121 122 123 124 125 126 127"/>
+      <Unknown index="170" dependencies="64"/>
+      <Unknown index="171" dependencies="65"/>
+      <Unknown index="172" dependencies="79 133"/>
+      <Unknown index="173" dependencies="67"/>
+      <Unknown index="174" dependencies="68"/>
+      <Unknown index="175" dependencies=""/>
+      <Unknown index="176" dependencies="64 65 67 68 70 71 72 73 77 78 80 81 82 83 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 116 118 119 121 122 123 124 125 126 127 128 129 131 132"/>
+      <Unknown index="177" dependencies="64 65 67 68 70 71 72 73 77 78 80 81 82 83 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 116 118 119 121 122 123 124 125 126 127 128 129 131 132"/>
+      <Unknown index="178" dependencies="125 126 127"/>
+      <Unknown index="179" dependencies=""/>
+      <Unknown index="180" dependencies=""/>
+      <Unknown index="181" dependencies=""/>
+      <Unknown index="182" dependencies="82"/>
+      <Unknown index="183" dependencies="83"/>
+      <Unknown index="184" dependencies=""/>
+      <Unknown index="193" dependencies=""/>
     </Outputs>
     <Derivatives>
-      <Unknown index="112" dependencies="58 61 62 63 64 65 71 109"/>
-      <Unknown index="113" dependencies="56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110"/>
-      <Unknown index="114" dependencies="56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 111"/>
+      <Unknown index="134" dependencies="66 69 71 72 79 125 126 127 130 133"/>
+      <Unknown index="135" dependencies="64 65 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 129 131"/>
+      <Unknown index="136" dependencies="64 65 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 129 132"/>
+      <Unknown index="137" dependencies="125 126 127 133"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="112" dependencies="5 6 7 8 9 29 30 35 37 38 40 58 61 62 63 64 65 71 109 169"/>
-      <Unknown index="113" dependencies="19 20 21 22 23 24 25 26 27 40 51 52 56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 169"/>
-      <Unknown index="114" dependencies="19 20 21 22 23 24 25 26 27 40 51 52 56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 111 169"/>
-      <Unknown index="115" dependencies="3 4 5 6 7 8 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 28 29 30 31 32 33 34 35 36 37 38 39 40 49 50 51 52 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 109 110 111 169 170"/>
-      <Unknown index="116" dependencies="3 4 5 6 7 8 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 28 29 30 31 32 33 34 35 36 37 38 39 40 49 50 51 52 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 109 110 111 169 170"/>
-      <Unknown index="117" dependencies="3 4 5 6 7 8 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 28 29 30 31 32 33 34 35 36 37 38 39 40 49 50 51 52 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 109 110 111 169 170"/>
-      <Unknown index="118" dependencies="3 4 5 6 7 8 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 28 29 30 31 32 33 34 35 36 37 38 39 40 49 50 51 52 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 109 110 111 169 170"/>
-      <Unknown index="119" dependencies="3 4 40 69 74 169"/>
-      <Unknown index="120" dependencies="3 4 40 70 74 169"/>
-      <Unknown index="121" dependencies="5 40 71 169"/>
-      <Unknown index="122" dependencies="3 4 10 11 12 13 19 20 21 22 23 24 25 28 30 39 40 51 52 54 55 56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111 169"/>
-      <Unknown index="123" dependencies="3 4 10 11 12 13 19 20 21 22 23 24 25 28 30 39 40 51 52 54 55 56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111 169"/>
-      <Unknown index="124" dependencies="40 74 169"/>
-      <Unknown index="125" dependencies="5 6 7 8 29 30 35 37 38 40 58 61 62 63 64 65 71 109 169"/>
-      <Unknown index="126" dependencies="3 4 10 11 12 13 14 15 19 20 21 22 23 24 25 28 30 31 39 40 51 52 54 55 56 57 59 60 62 63 64 65 66 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111 169"/>
-      <Unknown index="127" dependencies="3 4 10 11 12 13 14 15 19 20 21 22 23 24 25 28 30 32 39 40 51 52 54 55 56 57 59 60 62 63 64 65 67 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111 169"/>
-      <Unknown index="128" dependencies="16 17 18 33 40 49 50 62 63 64 65 68 74 75 169"/>
-      <Unknown index="129" dependencies="19 21 22 40 51 56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 169"/>
-      <Unknown index="130" dependencies="19 21 22 40 51 56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 169"/>
-      <Unknown index="131" dependencies="20 21 22 40 51 56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 169"/>
-      <Unknown index="132" dependencies="20 21 22 40 51 56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 169"/>
-      <Unknown index="133" dependencies="19 20 21 22 23 24 25 28 40 51 52 54 55 56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111 169"/>
-      <Unknown index="134" dependencies="19 20 21 22 23 24 25 28 40 51 52 54 55 56 57 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111 169"/>
-      <Unknown index="135" dependencies="23 24 25 40 52 108 169"/>
-      <Unknown index="136" dependencies="3 4 40 56 69 74 169"/>
-      <Unknown index="137" dependencies="3 4 40 57 70 74 169"/>
-      <Unknown index="138" dependencies="5 40 58 71 169"/>
-      <Unknown index="139" dependencies="40 41 42 108 169"/>
-      <Unknown index="140" dependencies="3 4 10 11 12 13 19 20 21 22 23 24 25 28 30 39 40 51 54 55 56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111 169"/>
-      <Unknown index="141" dependencies="3 4 10 11 12 13 19 20 21 22 23 24 25 28 30 39 40 51 52 54 55 56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111 169"/>
-      <Unknown index="142" dependencies="3 4 10 11 12 13 19 20 21 22 23 24 25 28 30 39 40 51 52 54 55 56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111 169"/>
-      <Unknown index="143" dependencies="40 56 169"/>
-      <Unknown index="144" dependencies="40 57 169"/>
-      <Unknown index="145" dependencies="5 40 71 169"/>
-      <Unknown index="146" dependencies="40 59 169"/>
-      <Unknown index="147" dependencies="40 60 169"/>
-      <Unknown index="148" dependencies="40 169"/>
-      <Unknown index="149" dependencies="3 4 10 11 12 13 19 20 21 22 23 24 25 28 30 39 40 51 52 54 55 56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111 169"/>
-      <Unknown index="150" dependencies="3 4 10 11 12 13 19 20 21 22 23 24 25 28 30 39 40 51 52 54 55 56 57 59 60 62 63 64 65 69 70 72 73 74 75 76 77 78 79 80 81 82 83 84 85 87 88 90 91 93 94 96 97 99 100 102 103 105 106 108 110 111 169"/>
-      <Unknown index="151" dependencies="40 169"/>
-      <Unknown index="152" dependencies="40 169"/>
-      <Unknown index="153" dependencies="40 169"/>
-      <Unknown index="154" dependencies="40 169"/>
-      <Unknown index="155" dependencies="40 74 169"/>
-      <Unknown index="156" dependencies="40 49 50 75 169"/>
-      <Unknown index="157" dependencies="40 169"/>
-      <Unknown index="166" dependencies="40 169"/>
+      <Unknown index="134" dependencies="5 6 7 8 9 29 30 35 37 38 40 51 52 66 69 71 72 79 125 126 127 130 133 196"/>
+      <Unknown index="135" dependencies="19 20 21 22 23 24 25 26 27 40 51 52 60 64 65 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 129 131 196"/>
+      <Unknown index="136" dependencies="19 20 21 22 23 24 25 26 27 40 51 52 60 64 65 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 129 132 196"/>
+      <Unknown index="137" dependencies="30 40 51 52 54 55 56 57 125 126 127 133 196"/>
+      <Unknown index="138" dependencies="3 4 5 6 7 8 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 28 29 30 31 32 33 34 35 36 37 38 39 40 49 50 51 52 53 54 58 59 60 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 116 118 119 121 122 123 124 125 126 127 128 129 130 131 132 133 196 197"/>
+      <Unknown index="139" dependencies="3 4 5 6 7 8 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 28 29 30 31 32 33 34 35 36 37 38 39 40 49 50 51 52 53 54 58 59 60 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 116 118 119 121 122 123 124 125 126 127 128 129 130 131 132 133 196 197"/>
+      <Unknown index="140" dependencies="3 4 5 6 7 8 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 28 29 30 31 32 33 34 35 36 37 38 39 40 49 50 51 52 53 54 58 59 60 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 116 118 119 121 122 123 124 125 126 127 128 129 130 131 132 133 196 197"/>
+      <Unknown index="141" dependencies="3 4 5 6 7 8 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 28 29 30 31 32 33 34 35 36 37 38 39 40 49 50 51 52 53 54 58 59 60 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 116 118 119 121 122 123 124 125 126 127 128 129 130 131 132 133 196 197"/>
+      <Unknown index="142" dependencies="3 4 40 52 77 82 196"/>
+      <Unknown index="143" dependencies="3 4 40 52 78 82 196"/>
+      <Unknown index="144" dependencies="5 40 52 79 133 196"/>
+      <Unknown index="145" dependencies="3 4 10 11 12 13 19 20 21 22 23 24 25 28 29 30 39 40 51 52 53 54 58 59 60 62 63 64 65 67 68 70 71 72 73 77 78 80 81 82 83 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 116 118 119 121 122 123 124 125 126 127 128 129 131 132 196"/>
+      <Unknown index="146" dependencies="3 4 10 11 12 13 19 20 21 22 23 24 25 28 30 39 40 51 52 53 54 58 59 60 62 63 64 65 67 68 70 71 72 73 77 78 80 81 82 83 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 116 118 119 121 122 123 124 125 126 127 128 129 131 132 196"/>
+      <Unknown index="147" dependencies="40 52 82 196"/>
+      <Unknown index="148" dependencies="5 6 7 8 29 30 35 37 38 40 51 52 54 66 69 70 71 72 73 79 125 126 127 130 133 196"/>
+      <Unknown index="149" dependencies="3 4 10 11 12 13 14 15 19 20 21 22 23 24 25 28 30 31 39 40 51 52 53 54 58 59 60 62 63 64 65 67 68 70 71 72 73 74 77 78 80 81 82 83 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 116 118 119 121 122 123 124 125 126 127 128 129 131 132 196"/>
+      <Unknown index="150" dependencies="3 4 10 11 12 13 14 15 19 20 21 22 23 24 25 28 30 32 39 40 51 52 53 54 58 59 60 62 63 64 65 67 68 70 71 72 73 75 77 78 80 81 82 83 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 116 118 119 121 122 123 124 125 126 127 128 129 131 132 196"/>
+      <Unknown index="151" dependencies="16 17 18 33 40 49 50 52 70 71 72 73 76 82 83 196"/>
+      <Unknown index="152" dependencies="19 21 22 40 51 52 64 65 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 196"/>
+      <Unknown index="153" dependencies="19 21 22 40 51 52 64 65 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 196"/>
+      <Unknown index="154" dependencies="20 21 22 40 51 52 64 65 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 196"/>
+      <Unknown index="155" dependencies="20 21 22 40 51 52 64 65 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 196"/>
+      <Unknown index="156" dependencies="19 20 21 22 23 24 25 28 40 51 52 60 62 63 64 65 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 129 131 132 196"/>
+      <Unknown index="157" dependencies="19 20 21 22 23 24 25 28 40 51 52 60 62 63 64 65 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 129 131 132 196"/>
+      <Unknown index="158" dependencies="23 24 25 40 52 60 129 196"/>
+      <Unknown index="159" dependencies="3 4 40 52 64 77 82 196"/>
+      <Unknown index="160" dependencies="3 4 40 52 65 78 82 196"/>
+      <Unknown index="161" dependencies="5 40 52 66 79 133 196"/>
+      <Unknown index="162" dependencies="40 41 42 52 129 196"/>
+      <Unknown index="163" dependencies="3 4 10 11 12 13 19 20 21 22 23 28 30 39 40 51 52 53 58 59 62 63 64 65 67 68 70 71 72 73 77 78 80 81 82 83 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 123 126 128 131 132 196"/>
+      <Unknown index="164" dependencies="3 4 10 11 12 13 19 20 21 22 23 24 25 28 30 39 40 51 52 53 58 59 60 62 63 64 65 67 68 70 71 72 73 77 78 80 81 82 83 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 116 118 119 121 122 123 124 125 126 127 128 129 131 132 196"/>
+      <Unknown index="165" dependencies="3 4 10 11 12 13 19 20 21 22 23 24 25 28 30 39 40 51 52 53 58 59 60 62 63 64 65 67 68 70 71 72 73 77 78 80 81 82 83 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 116 118 119 121 122 123 124 125 126 127 128 129 131 132 196"/>
+      <Unknown index="166" dependencies="3 4 10 11 13 28 30 40 51 52 53 58 59 62 63 64 65 67 68 77 78 80 81 82 83 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 116 118 119 121 122 123 124 125 126 127 128 131 132 196"/>
+      <Unknown index="167" dependencies="3 4 10 11 13 28 30 40 51 52 53 58 59 62 63 64 65 67 68 77 78 80 81 82 83 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 116 118 119 121 122 123 124 125 126 127 128 131 132 196"/>
+      <Unknown index="168" dependencies="30 40 51 52 54 125 126 127 196"/>
+      <Unknown index="169" dependencies="40 51 52 116 118 119 121 122 123 124 125 126 127 196"/>
+      <Unknown index="170" dependencies="40 52 64 196"/>
+      <Unknown index="171" dependencies="40 52 65 196"/>
+      <Unknown index="172" dependencies="5 40 52 79 133 196"/>
+      <Unknown index="173" dependencies="40 52 67 196"/>
+      <Unknown index="174" dependencies="40 52 68 196"/>
+      <Unknown index="175" dependencies="40 52 196"/>
+      <Unknown index="176" dependencies="3 4 10 11 12 13 19 20 21 22 23 24 25 28 30 39 40 51 52 53 58 59 60 62 63 64 65 67 68 70 71 72 73 77 78 80 81 82 83 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 116 118 119 121 122 123 124 125 126 127 128 129 131 132 196"/>
+      <Unknown index="177" dependencies="3 4 10 11 12 13 19 20 21 22 23 24 25 28 30 39 40 51 52 53 58 59 60 62 63 64 65 67 68 70 71 72 73 77 78 80 81 82 83 84 85 86 87 88 89 90 91 92 93 95 96 98 99 101 102 104 105 107 108 110 111 113 114 116 118 119 121 122 123 124 125 126 127 128 129 131 132 196"/>
+      <Unknown index="178" dependencies="30 40 51 52 54 125 126 127 196"/>
+      <Unknown index="179" dependencies="40 52 196"/>
+      <Unknown index="180" dependencies="40 52 196"/>
+      <Unknown index="181" dependencies="40 52 196"/>
+      <Unknown index="182" dependencies="40 52 82 196"/>
+      <Unknown index="183" dependencies="40 49 50 52 83 196"/>
+      <Unknown index="184" dependencies="40 52 196"/>
+      <Unknown index="193" dependencies="40 52 196"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PersonFollowing" guid="{203f7036-7dee-9fef-541a-889e0800d938}" description="The person-following closed loop (Quadrotor, ProximitySensors, PersonTarget, FollowController, and a tracking-family law when tracker is set) in one Co-Simulation FMU, with the metrics as outputs" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PersonFollowing" guid="{19c51637-30a6-e03b-c507-58f36087e844}" description="The person-following closed loop (Quadrotor, ProximitySensors, PersonTarget, FollowController, and a tracking-family law when tracker is set) in one Co-Simulation FMU, with the metrics as outputs" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PersonFollowing" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -101,209 +101,212 @@
       <Real unit="1/s" min="0.01" max="100.0" start="4.0"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="avoidance_enabled" valueReference="16" description="FollowController: apply seed 000&apos;s repulsive + vortex field" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="avoidance_enabled" valueReference="16" description="FollowController: apply the avoidance chosen by avoidance" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="blending" valueReference="17" description="FollowController heuristic: blending" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="avoidance" valueReference="17" description="FollowController&apos;s avoidance method when avoidance_enabled: vortex (seed 000&apos;s repulsive + vortex field), fuzzy-sections (seed 004&apos;s fuzzy law on a DepthSections camera&apos;s six image sections: the loop gains a DepthSections unit, wiring/person_following_fuzzy.json, or wiring/person_following_tracked_fuzzy.json with tracker set) or apf (seed 001&apos;s repulsion from the rays&apos; points)" causality="parameter" variability="fixed" initial="exact">
+      <String start="vortex"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="hysteresis" valueReference="18" description="FollowController heuristic: hysteresis" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="blending" valueReference="18" description="FollowController heuristic: blending" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="smoothing" valueReference="19" description="FollowController heuristic: smoothing" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hysteresis" valueReference="19" description="FollowController heuristic: hysteresis" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="saturation" valueReference="20" description="FollowController heuristic: saturation" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="smoothing" valueReference="20" description="FollowController heuristic: smoothing" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="follow_dist" valueReference="21" description="Follow distance (FollowController and the follow-error metric)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" max="100.0" start="1.2"/>
+    <ScalarVariable name="saturation" valueReference="21" description="FollowController heuristic: saturation" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="altitude" valueReference="22" description="Desired altitude above the person&apos;s ground" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" max="100.0" start="1.5"/>
+    <ScalarVariable name="follow_dist" valueReference="22" description="Follow distance (FollowController and the follow-error metric)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="100.0" start="1.2"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="drone_radius" valueReference="23" description="Drone radius for the clearance metric" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" max="10.0" start="0.35"/>
+    <ScalarVariable name="altitude" valueReference="23" description="Desired altitude above the person&apos;s ground" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="100.0" start="1.5"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="clearance_threshold" valueReference="24" description="Clearance below which time is counted" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" max="100.0" start="0.3"/>
+    <ScalarVariable name="drone_radius" valueReference="24" description="Drone radius for the clearance metric" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="10.0" start="0.35"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="x" valueReference="25" description="Drone position, world x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="clearance_threshold" valueReference="25" description="Clearance below which time is counted" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="100.0" start="0.3"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="y" valueReference="26" description="Drone position, world y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="x" valueReference="26" description="Drone position, world x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="z" valueReference="27" description="Drone position, world z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="y" valueReference="27" description="Drone position, world y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="roll" valueReference="28" description="Drone roll" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="z" valueReference="28" description="Drone position, world z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="pitch" valueReference="29" description="Drone pitch" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="roll" valueReference="29" description="Drone roll" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="yaw" valueReference="30" description="Drone yaw" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pitch" valueReference="30" description="Drone pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="attitude_norm_error" valueReference="31" description="| |q| - 1 | of the plant&apos;s attitude quaternion (held near 0 by its norm stabilization)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="yaw" valueReference="31" description="Drone yaw" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="person_x" valueReference="32" description="Person position, world x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="attitude_norm_error" valueReference="32" description="| |q| - 1 | of the plant&apos;s attitude quaternion (held near 0 by its norm stabilization)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="person_y" valueReference="33" description="Person position, world y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="person_x" valueReference="33" description="Person position, world x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="person_yaw" valueReference="34" description="Person heading" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
-    </ScalarVariable>
-    <!-- index 36 -->
-    <ScalarVariable name="follow_error" valueReference="35" description="|planar distance(drone, person) - follow_dist|" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="person_y" valueReference="34" description="Person position, world y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="person_yaw" valueReference="35" description="Person heading" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="clearance" valueReference="36" description="Exact clearance: distance to the nearest obstacle surface minus the drone radius" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="follow_error" valueReference="36" description="|planar distance(drone, person) - follow_dist|" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="min_clearance" valueReference="37" description="Smallest clearance so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="clearance" valueReference="37" description="Exact clearance: distance to the nearest obstacle surface minus the drone radius" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="time_below_threshold" valueReference="38" description="Time spent with clearance below clearance_threshold" causality="output" variability="continuous" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="min_clearance" valueReference="38" description="Smallest clearance so far" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="avoidance_switches" valueReference="39" description="Number of avoidance on/off switches so far" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- index 41 -->
-    <ScalarVariable name="saturation_time" valueReference="40" description="Time with any rotor command at its speed limit" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="time_below_threshold" valueReference="39" description="Time spent with clearance below clearance_threshold" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="avoidance_switches" valueReference="40" description="Number of avoidance on/off switches so far" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="longest_saturation" valueReference="41" description="Longest stretch with a rotor command at its speed limit" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="saturation_time" valueReference="41" description="Time with any rotor command at its speed limit" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="last_avoidance_time" valueReference="42" description="Last time the avoidance was active (-1 before the first)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="longest_saturation" valueReference="42" description="Longest stretch with a rotor command at its speed limit" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="saturation_stretch" valueReference="43" description="Length of the current saturation stretch" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="last_avoidance_time" valueReference="43" description="Last time the avoidance was active (-1 before the first)" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="setpoint_x" valueReference="44" description="The controller&apos;s setpoint, world x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="saturation_stretch" valueReference="44" description="Length of the current saturation stretch" causality="local" variability="discrete" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="setpoint_y" valueReference="45" description="The controller&apos;s setpoint, world y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="setpoint_x" valueReference="45" description="The controller&apos;s setpoint, world x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="setpoint_error" valueReference="46" description="Planar distance from the drone to the controller&apos;s setpoint" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="setpoint_y" valueReference="46" description="The controller&apos;s setpoint, world y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="barrier" valueReference="47" description="The controller&apos;s safety barrier h (distance to the nearest known obstacle point less body radius and margin)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="setpoint_error" valueReference="47" description="Planar distance from the drone to the controller&apos;s setpoint" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="min_barrier" valueReference="48" description="Smallest barrier so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="barrier" valueReference="48" description="The controller&apos;s safety barrier h (distance to the nearest known obstacle point less body radius and margin)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="filter_correction" valueReference="49" description="What the safety filter changed in the commanded acceleration" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="min_barrier" valueReference="49" description="Smallest barrier so far" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="filter_active_time" valueReference="50" description="Time with the safety filter&apos;s correction above 0.01 m/s2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="filter_correction" valueReference="50" description="What the safety filter changed in the commanded acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="blocked_time" valueReference="51" description="Time the controller reported blocked" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="filter_active_time" valueReference="51" description="Time with the safety filter&apos;s correction above 0.01 m/s2" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="blocked" valueReference="52" description="The controller holds: the trail ahead is impassable for the drone" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="blocked_time" valueReference="52" description="Time the controller reported blocked" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="collision" valueReference="53" description="True once the clearance has been negative" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="blocked" valueReference="53" description="The controller holds: the trail ahead is impassable for the drone" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="avoidance_active" valueReference="54" description="The controller&apos;s avoidance mode" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="collision" valueReference="54" description="True once the clearance has been negative" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="arrived" valueReference="55" description="The person has reached the goal" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="avoidance_active" valueReference="55" description="The controller&apos;s avoidance mode" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="tracker" valueReference="56" description="Empty: FollowController flies the drone with seed 000&apos;s cascade (wiring/person_following.json). The identifier of a tracking-family FMU (CascadeTracker, GeometricTracker, HierarchicalTracker, PassivityTracker, AsmcTracker, BacksteppingTracker): FollowController guides and that law flies the drone (wiring/person_following_tracked.json)" causality="parameter" variability="fixed" initial="exact">
-      <String start=""/>
+    <ScalarVariable name="arrived" valueReference="56" description="The person has reached the goal" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="layout" valueReference="57" description="Quadrotor and FollowController: the rotor layout, &apos;+&apos; (rotor 1 on the nose, seed 000) or &apos;x&apos; (rotor 1 front-right); both units get it, so the mixer always matches the plant" causality="parameter" variability="fixed" initial="exact">
-      <String start="+"/>
+    <ScalarVariable name="tracker" valueReference="57" description="Empty: FollowController flies the drone with seed 000&apos;s cascade (wiring/person_following.json). The identifier of a tracking-family FMU (CascadeTracker, GeometricTracker, HierarchicalTracker, PassivityTracker, AsmcTracker, BacksteppingTracker): FollowController guides and that law flies the drone (wiring/person_following_tracked.json)" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="rotor_1_clockwise" valueReference="58" description="Quadrotor and FollowController: rotors 1 and 3 spin clockwise seen from above, 2 and 4 counter-clockwise (false: the other way round)" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="layout" valueReference="58" description="Quadrotor and FollowController: the rotor layout, &apos;+&apos; (rotor 1 on the nose, seed 000) or &apos;x&apos; (rotor 1 front-right); both units get it, so the mixer always matches the plant" causality="parameter" variability="fixed" initial="exact">
+      <String start="+"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="wrench_estimator" valueReference="59" description="The tracker&apos;s seed 001 wrench estimator (needs tracker set: FollowController&apos;s own cascade has none)" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="false"/>
+    <ScalarVariable name="rotor_1_clockwise" valueReference="59" description="Quadrotor and FollowController: rotors 1 and 3 spin clockwise seen from above, 2 and 4 counter-clockwise (false: the other way round)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="force_ext_x" valueReference="60" description="External force on the vehicle, world x (east)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+    <ScalarVariable name="wrench_estimator" valueReference="60" description="The tracker&apos;s seed 001 wrench estimator (needs tracker set: FollowController&apos;s own cascade has none)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="force_ext_y" valueReference="61" description="External force on the vehicle, world y (north)" causality="input" variability="continuous">
+    <ScalarVariable name="force_ext_x" valueReference="61" description="External force on the vehicle, world x (east)" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="force_ext_z" valueReference="62" description="External force on the vehicle, world z (up)" causality="input" variability="continuous">
+    <ScalarVariable name="force_ext_y" valueReference="62" description="External force on the vehicle, world y (north)" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="torque_ext_x" valueReference="63" description="External torque, body x (forward)" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="force_ext_z" valueReference="63" description="External force on the vehicle, world z (up)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="torque_ext_y" valueReference="64" description="External torque, body y (left)" causality="input" variability="continuous">
+    <ScalarVariable name="torque_ext_x" valueReference="64" description="External torque, body x (forward)" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="torque_ext_z" valueReference="65" description="External torque, body z (up)" causality="input" variability="continuous">
+    <ScalarVariable name="torque_ext_y" valueReference="65" description="External torque, body y (left)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="torque_ext_z" valueReference="66" description="External torque, body z (up)" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="26" dependencies=""/>
       <Unknown index="27" dependencies=""/>
       <Unknown index="28" dependencies=""/>
       <Unknown index="29" dependencies=""/>
@@ -321,7 +324,7 @@
       <Unknown index="41" dependencies=""/>
       <Unknown index="42" dependencies=""/>
       <Unknown index="43" dependencies=""/>
-      <Unknown index="45" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
       <Unknown index="46" dependencies=""/>
       <Unknown index="47" dependencies=""/>
       <Unknown index="48" dependencies=""/>
@@ -333,38 +336,39 @@
       <Unknown index="54" dependencies=""/>
       <Unknown index="55" dependencies=""/>
       <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="26" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 57 58 59 60"/>
-      <Unknown index="27" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 57 58 59 60"/>
-      <Unknown index="28" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 57 58 59 60"/>
-      <Unknown index="29" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 57 58 59 60"/>
-      <Unknown index="30" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 57 58 59 60"/>
-      <Unknown index="31" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 57 58 59 60"/>
-      <Unknown index="32" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 57 58 59 60"/>
-      <Unknown index="33" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 57 58 59 60"/>
-      <Unknown index="34" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 57 58 59 60"/>
-      <Unknown index="35" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 57 58 59 60"/>
-      <Unknown index="36" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 57 58 59 60"/>
-      <Unknown index="37" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 57 58 59 60"/>
-      <Unknown index="38" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 57 58 59 60"/>
-      <Unknown index="39" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 57 58 59 60"/>
-      <Unknown index="40" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 57 58 59 60"/>
-      <Unknown index="41" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 57 58 59 60"/>
-      <Unknown index="42" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 57 58 59 60"/>
-      <Unknown index="43" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 57 58 59 60"/>
-      <Unknown index="45" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 57 58 59 60"/>
-      <Unknown index="46" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 57 58 59 60"/>
-      <Unknown index="47" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 57 58 59 60"/>
-      <Unknown index="48" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 57 58 59 60"/>
-      <Unknown index="49" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 57 58 59 60"/>
-      <Unknown index="50" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 57 58 59 60"/>
-      <Unknown index="51" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 57 58 59 60"/>
-      <Unknown index="52" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 57 58 59 60"/>
-      <Unknown index="53" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 57 58 59 60"/>
-      <Unknown index="54" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 57 58 59 60"/>
-      <Unknown index="55" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 57 58 59 60"/>
-      <Unknown index="56" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 57 58 59 60"/>
+      <Unknown index="27" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 58 59 60 61"/>
+      <Unknown index="28" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 58 59 60 61"/>
+      <Unknown index="29" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 58 59 60 61"/>
+      <Unknown index="30" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 58 59 60 61"/>
+      <Unknown index="31" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 58 59 60 61"/>
+      <Unknown index="32" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 58 59 60 61"/>
+      <Unknown index="33" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 58 59 60 61"/>
+      <Unknown index="34" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 58 59 60 61"/>
+      <Unknown index="35" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 58 59 60 61"/>
+      <Unknown index="36" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 58 59 60 61"/>
+      <Unknown index="37" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 58 59 60 61"/>
+      <Unknown index="38" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 58 59 60 61"/>
+      <Unknown index="39" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 58 59 60 61"/>
+      <Unknown index="40" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 58 59 60 61"/>
+      <Unknown index="41" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 58 59 60 61"/>
+      <Unknown index="42" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 58 59 60 61"/>
+      <Unknown index="43" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 58 59 60 61"/>
+      <Unknown index="44" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 58 59 60 61"/>
+      <Unknown index="46" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 58 59 60 61"/>
+      <Unknown index="47" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 58 59 60 61"/>
+      <Unknown index="48" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 58 59 60 61"/>
+      <Unknown index="49" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 58 59 60 61"/>
+      <Unknown index="50" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 58 59 60 61"/>
+      <Unknown index="51" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 58 59 60 61"/>
+      <Unknown index="52" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 58 59 60 61"/>
+      <Unknown index="53" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 58 59 60 61"/>
+      <Unknown index="54" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 58 59 60 61"/>
+      <Unknown index="55" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 58 59 60 61"/>
+      <Unknown index="56" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 58 59 60 61"/>
+      <Unknown index="57" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 58 59 60 61"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

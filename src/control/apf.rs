@@ -35,7 +35,7 @@
 
 use nalgebra::Vector3;
 
-use crate::model::Variable;
+use crate::model::{Real, Variable};
 use crate::scene::SurfacePoint;
 
 crate::parameter_set! {
@@ -127,8 +127,14 @@ fn repulsion_magnitude(g: &ApfGains<f64>, escape: Escape, rho: f64) -> f64 {
         // the seed's optimized APF: K_rep (1 - rho/rho0) / rho^2
         Escape::Virtual => g.k_rep * (1.0 - rho / g.rho0) / (rho * rho),
         // Khatib: K_rep (1/rho - 1/rho0) / rho^2
-        Escape::None | Escape::Tangential => g.k_rep * (1.0 / rho - 1.0 / g.rho0) / (rho * rho),
+        Escape::None | Escape::Tangential => khatib(g.k_rep, g.rho0, rho),
     }
+}
+
+/// Khatib's repulsion magnitude K_rep (1/rho - 1/rho0) / rho^2 at distance `rho` <= rho0 (the
+/// seed's F_rep), generic so FollowController's use of it differentiates exactly.
+pub fn khatib<T: Real>(k_rep: T, rho0: T, rho: T) -> T {
+    k_rep * (rho.recip() - rho0.recip()) / (rho * rho)
 }
 
 /// The horizontal unit vector z x u (u turned a quarter counter-clockwise seen from above);

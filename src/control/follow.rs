@@ -3,7 +3,10 @@
 //! [`super::setpoint`]; seed 000's avoidance field, [`super::reference`]), the tracking law
 //! (seed 000's cascade, [`super::cascade`], split at the commanded acceleration), the safety
 //! filter on that acceleration ([`super::safety`]) and the allocation
-//! ([`crate::physics::vehicle::Vehicle::allocate`], seed 000's priority mixer).
+//! ([`crate::physics::vehicle::Vehicle::allocate`], seed 000's priority mixer). The avoidance
+//! is one of seed 000's field, seed 004's fuzzy law on the image sections
+//! ([`super::section_avoidance`]) or seed 001's APF repulsion ([`super::range_apf`]), all
+//! ahead of the same safety filter ([`super::avoidance_method`]).
 //!
 //! Continuous states: the altitude integral and the smoothed avoidance force. Discrete state
 //! ([`Discrete`]), changed only at samples (CS) or events (ME) in place by [`next_discrete_state`]: the
@@ -13,14 +16,19 @@
 use nalgebra::{Quaternion, Vector3};
 
 use super::avoidance::{avoidance_state, vortex_direction};
+pub use super::avoidance_method::AvoidanceMethod;
 use super::blocked::{self, BlockedState, Progress, narrow_gap, trail_ahead};
 pub use super::follow_params::{DiscreteParams, Params};
+use super::fuzzy_sections::{FuzzyConfig, Manoeuvre};
 use super::memory::{MEMORY_CAPACITY, MemoryView, Remembered, remember};
+use super::range_apf::range_repulsion;
 use super::reference::avoidance_field;
 pub use super::reference::{FieldParams, Heuristics};
 use super::safety::filter;
+pub use super::section_avoidance::SectionInputs;
+use super::section_avoidance::section_correction;
 use super::setpoint::virtual_setpoint;
-use super::tracking::{Reference, TrackingLaw, VehicleState, no_law_states};
+use super::tracking::{ExternalWrench, Reference, TrackingLaw, VehicleState, no_law_states};
 use super::trail::{TRAIL_CAPACITY, Trail, extend, point_behind, straight};
 use crate::model::Real;
 use crate::physics::vehicle::Vehicle;
@@ -37,7 +45,11 @@ pub enum SetpointMode {
 /// The controller's switches.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Options {
+    /// Seed 000's heuristics; `heuristics.avoidance` is true exactly when `avoidance` is the
+    /// vortex field.
     pub heuristics: Heuristics,
+    /// The avoidance applied, if any.
+    pub avoidance: Option<AvoidanceMethod>,
     pub safety_filter: bool,
     pub setpoint: SetpointMode,
 }
@@ -46,6 +58,7 @@ impl Options {
     /// Seed 000's controller alone: its heuristics, the rigid setpoint, no safety filter.
     pub const SEED: Self = Self {
         heuristics: Heuristics::ALL,
+        avoidance: Some(AvoidanceMethod::Vortex),
         safety_filter: false,
         setpoint: SetpointMode::Behind,
     };
@@ -56,6 +69,7 @@ impl Options {
             avoidance: false,
             ..Heuristics::ALL
         },
+        avoidance: None,
         safety_filter: true,
         setpoint: SetpointMode::Trail,
     };
@@ -78,6 +92,12 @@ pub struct Inputs<T> {
     pub hits: [[T; 3]; 8],
     pub hit: [bool; 8],
     pub d_min: T,
+    /// DepthSections' readings (avoidance = fuzzy-sections).
+    pub sections: SectionInputs<T>,
+    /// The climb state [m] (avoidance = fuzzy-sections): the altitude reference's rise above
+    /// the follow altitude. A continuous state of the controller, carried here with the other
+    /// values an evaluation reads.
+    pub climb: T,
 }
 
 /// The hysteresis mode and the vortex direction.
@@ -241,6 +261,14 @@ pub struct Output<T> {
     pub filter_correction: T,
     /// The number of trail crumbs newer than the setpoint (trail mode).
     pub setpoint_newer: usize,
+    /// What the fuzzy-sections or apf avoidance added [m/s^2]: horizontally to the commanded
+    /// acceleration ahead of the filter, vertically the climb (0 for the vortex field, whose
+    /// effect is the reference shift, and with no avoidance).
+    pub avoidance_acceleration: Vector3<T>,
+    /// The fuzzy-sections manoeuvre ([`Manoeuvre::Clear`] with any other avoidance).
+    pub manoeuvre: Manoeuvre,
+    /// d(climb)/dt [m/s].
+    pub climb_rate: T,
 }
 
 fn setpoint_velocity<T: Real>(p: &Params<T>, x: &Inputs<T>) -> [T; 2] {
@@ -347,7 +375,7 @@ pub fn evaluate<T: Real>(
 ) -> Output<T> {
     let d = d.known();
     let ([spx, spy], setpoint_v, setpoint_newer) = setpoint(p, o, x, d.trail, spacing);
-    let setpoint = Vector3::new(spx, spy, x.person.z + p.guidance.altitude);
+    let setpoint = Vector3::new(spx, spy, x.person.z + p.guidance.altitude + x.climb);
     let vehicle = [x.position.x, x.position.y];
     let field = avoidance_field(
         &p.field,
@@ -379,11 +407,64 @@ pub fn evaluate<T: Real>(
         reference.velocity = Vector3::zeros();
         reference.shift = [T::zero(); 2];
     }
+    let holding = o.safety_filter && d.blocked.blocked;
+    let method = if holding { None } else { o.avoidance };
+    if method == Some(AvoidanceMethod::Apf) {
+        // seed 001's repulsion as a velocity command, fed to the desired velocity
+        let f = range_repulsion(p.avoidance.apf_k_rep, p.avoidance.apf_rho0, vehicle, &x.hits, &x.hit);
+        reference.velocity.x += f[0];
+        reference.velocity.y += f[1];
+    }
     let state = x.vehicle();
     let law = &p.cascade;
     let mut states = no_law_states();
     states[0] = integral;
-    let nominal = law.acceleration(&state, &reference, &states);
+    let commanded = law.acceleration(&state, &reference, &states);
+    let (mut nominal, mut avoidance_acceleration, mut manoeuvre) = (commanded, Vector3::zeros(), Manoeuvre::Clear);
+    if method == Some(AvoidanceMethod::Apf) {
+        // what the repulsion added through the velocity loop
+        let plain = law.acceleration(
+            &state,
+            &Reference {
+                velocity: Vector3::new(setpoint_v[0], setpoint_v[1], T::zero()),
+                ..reference
+            },
+            &states,
+        );
+        avoidance_acceleration = Vector3::new(commanded[0] - plain[0], commanded[1] - plain[1], T::zero());
+    }
+    if method == Some(AvoidanceMethod::FuzzySections) {
+        let config = FuzzyConfig {
+            k_phi_max: p.avoidance.fuzzy_k_phi_max.re(),
+            thrust_fraction: p.avoidance.fuzzy_thrust_fraction.re(),
+            ..FuzzyConfig::SEED_004
+        };
+        let correction = section_correction(
+            &config,
+            &x.sections,
+            [x.velocity.x, x.velocity.y],
+            commanded,
+            p.cascade.airframe.g,
+        );
+        let a = correction.acceleration;
+        nominal = [commanded[0] + a.x, commanded[1] + a.y];
+        // the climb: k_T = m a_z on the altitude loop's thrust (eq. 21), as a wrench to cancel
+        if a.z.re() != 0.0 {
+            reference.compensation = Some(ExternalWrench {
+                force: Vector3::new(T::zero(), T::zero(), -p.cascade.airframe.mass * a.z),
+                torque: Vector3::zeros(),
+            });
+        }
+        (avoidance_acceleration, manoeuvre) = (a, correction.manoeuvre);
+    }
+    // the climb rises while the manoeuvre climbs (up to fuzzy_climb_max) and is released
+    // otherwise, so the altitude loop holds a climb while the vehicle passes over what made it
+    let g = &p.avoidance;
+    let climb_rate = if avoidance_acceleration.z.re() > 0.0 && x.climb.re() < g.fuzzy_climb_max.re() {
+        g.fuzzy_climb_rate
+    } else {
+        -x.climb / g.fuzzy_climb_release
+    };
     // the barrier is built from the memory alone: the discrete update merges the rays' hits
     // into it at every sample before the outputs are computed, so it holds every point the
     // rays see, and a ray's noise does not make the barrier jump between samples
@@ -404,7 +485,11 @@ pub fn evaluate<T: Real>(
         &p.safety,
         o.safety_filter,
     );
-    let tracked = law.wrench(&state, &reference, filtered.acceleration, &states);
+    let mut tracked = law.wrench(&state, &reference, filtered.acceleration, &states);
+    if avoidance_acceleration.z.re() != 0.0 {
+        // while climbing the altitude integral holds, or it would unwind the climb
+        tracked.state_rates[0] = T::zero();
+    }
     let wrench = tracked.wrench;
     let mixed = p.cascade.airframe.rotor_craft(p.rotors).allocate(&wrench);
     Output {
@@ -433,6 +518,9 @@ pub fn evaluate<T: Real>(
         barrier: filtered.barrier,
         filter_correction: filtered.correction,
         setpoint_newer,
+        avoidance_acceleration,
+        manoeuvre,
+        climb_rate,
     }
 }
 
@@ -567,6 +655,8 @@ mod tests {
             hits,
             hit,
             d_min,
+            sections: SectionInputs::FREE,
+            climb: 0.0,
         }
     }
 

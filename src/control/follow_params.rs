@@ -4,6 +4,7 @@
 //! values (docs/follow-controller.md explains each choice).
 
 use super::airframe_model::AirframeModel;
+use super::avoidance_method::AvoidanceGains;
 use super::cascade::{Cascade, CascadeGains};
 use super::memory::MemoryParams;
 use super::reference::FieldParams;
@@ -50,6 +51,8 @@ pub struct Params<T> {
     pub guidance: Guidance<T>,
     pub scan: YawScan<T>,
     pub field: FieldParams<T>,
+    /// The fuzzy-sections and apf methods' settings.
+    pub avoidance: AvoidanceGains<T>,
     pub cascade: Cascade<T>,
     pub safety: SafetyParams<T>,
     /// The mixer's rotor layout and spins (the plant's, or the mismatch shows).
@@ -61,7 +64,7 @@ impl<T: Real> Params<T> {
     /// safety_margin; its acceleration bound is what the tilt limit allows, g tan-free:
     /// g max_tilt).
     pub fn new(
-        (guidance, scan, field): (Guidance<T>, YawScan<T>, FieldParams<T>),
+        (guidance, scan, field, avoidance): (Guidance<T>, YawScan<T>, FieldParams<T>, AvoidanceGains<T>),
         cascade: Cascade<T>,
         settings: &SafetySettings<T>,
         rotors: RotorLayout,
@@ -71,6 +74,7 @@ impl<T: Real> Params<T> {
             guidance,
             scan,
             field,
+            avoidance,
             safety: SafetyParams {
                 radius,
                 sampling_margin: T::from(sampling_margin(radius.re(), 2.0 * settings.memory_merge.re())),
@@ -91,7 +95,12 @@ impl Params<f64> {
             gains: CascadeGains::defaults(),
             airframe: AirframeModel::defaults(),
         };
-        let sets = (Guidance::defaults(), YawScan::defaults(), FieldParams::defaults());
+        let sets = (
+            Guidance::defaults(),
+            YawScan::defaults(),
+            FieldParams::defaults(),
+            AvoidanceGains::defaults(),
+        );
         Self::new(sets, cascade, &SafetySettings::defaults(), RotorLayout::PLUS)
     }
 }

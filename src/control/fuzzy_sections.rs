@@ -16,6 +16,7 @@
 
 use nalgebra::Vector3;
 
+use crate::model::Real;
 use crate::sensing::{Section, SectionReading};
 
 /// A section whose occupied fraction is at most this is free [-]. It is also the end of the
@@ -34,16 +35,18 @@ pub struct Trapezoid {
 }
 
 impl Trapezoid {
-    /// The membership of `x`, in [0, 1].
-    pub fn membership(&self, x: f64) -> f64 {
-        if x < self.a || x > self.d {
-            0.0
-        } else if x < self.b {
-            (x - self.a) / (self.b - self.a)
-        } else if x <= self.c {
-            1.0
+    /// The membership of `x`, in [0, 1] (generic, so the surface's derivative is exact
+    /// between the corners).
+    pub fn membership<T: Real>(&self, x: T) -> T {
+        let at = x.re();
+        if at < self.a || at > self.d {
+            T::zero()
+        } else if at < self.b {
+            (x - T::from(self.a)) / T::from(self.b - self.a)
+        } else if at <= self.c {
+            T::one()
         } else {
-            (self.d - x) / (self.d - self.c)
+            (T::from(self.d) - x) / T::from(self.d - self.c)
         }
     }
 }
@@ -83,23 +86,24 @@ pub const RULES: [[f64; 3]; 3] = [
 
 /// The surface of Fig. 3b: the Sugeno output for (`ground_speed` [m/s], `coverage_v` [-]),
 /// in [0, 1]. A NaN coverage reads as 1 and a NaN speed as fast (the largest correction).
-pub fn surface(ground_speed: f64, coverage_v: f64) -> f64 {
-    let speed = if ground_speed.is_nan() {
-        f64::INFINITY
+/// Generic over [`Real`] (FollowController differentiates it; the law's samples use f64).
+pub fn surface<T: Real>(ground_speed: T, coverage_v: T) -> T {
+    let speed = if ground_speed.re().is_nan() {
+        T::from(f64::INFINITY)
     } else {
         ground_speed.abs()
     };
-    let coverage = if coverage_v.is_nan() { 1.0 } else { coverage_v };
-    let (mut weighted, mut total) = (0.0, 0.0);
+    let coverage = if coverage_v.re().is_nan() { T::one() } else { coverage_v };
+    let (mut weighted, mut total) = (T::zero(), T::zero());
     for ((_, speed_set), row) in SPEED_SETS.iter().zip(&RULES) {
         let mu_speed = speed_set.membership(speed);
         for ((_, coverage_set), consequent) in COVERAGE_SETS.iter().zip(row) {
             let weight = mu_speed * coverage_set.membership(coverage);
-            weighted += weight * consequent;
+            weighted += weight * T::from(*consequent);
             total += weight;
         }
     }
-    if total > 0.0 { weighted / total } else { 0.0 }
+    if total.re() > 0.0 { weighted / total } else { T::zero() }
 }
 
 /// A side of the image, and of the roll.
@@ -280,13 +284,18 @@ pub fn fuzzy_avoidance(
 /// accelerations: the small-angle eq. (16) about the camera's azimuth psi (the heading axis,
 /// [`crate::sensing::DepthSections::azimuth`]): g k_theta forward, g k_phi to the right, k_T / m up.
 pub fn correction_acceleration(correction: &FuzzyCorrection, azimuth: f64, mass: f64, g: f64) -> Vector3<f64> {
-    let (sin, cos) = azimuth.sin_cos();
-    let (forward, right) = (g * correction.k_theta, g * correction.k_phi);
-    Vector3::new(
-        forward * cos + right * sin,
-        forward * sin - right * cos,
+    about_azimuth(
+        g * correction.k_theta,
+        g * correction.k_phi,
         correction.k_thrust / mass,
+        azimuth,
     )
+}
+
+/// The world-frame vector of `forward` along the azimuth psi, `right` to its right and `up`.
+pub fn about_azimuth<T: Real>(forward: T, right: T, up: T, azimuth: T) -> Vector3<T> {
+    let (sin, cos) = (azimuth.sin(), azimuth.cos());
+    Vector3::new(forward * cos + right * sin, forward * sin - right * cos, up)
 }
 
 #[cfg(test)]

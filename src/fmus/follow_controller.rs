@@ -16,8 +16,10 @@ use std::any::Any;
 
 use super::follow_state;
 use super::ports::{self, PersonSlots, RaySlots, Role, VehicleSlots};
+use super::section_ports::{SECTION_INPUTS, SectionSlots, section_inputs};
 use super::tracking_ports;
 use crate::control::airframe_model::AirframeModel;
+use crate::control::avoidance_method::{AvoidanceGains, AvoidanceMethod};
 use crate::control::blocked::BlockedState;
 use crate::control::cascade::{Cascade, CascadeGains};
 use crate::control::follow::{
@@ -40,7 +42,9 @@ variable_table! {
         setpoint_mode = Variable::text("setpoint_mode", "trail", "Setpoint: trail (follow_dist of path length behind the person along the trail they walked) or behind (seed 000's rigid point behind the person along the heading)"),
         settings[SafetySettings::ROWS] = SafetySettings::rows(),
         scan[YawScan::ROWS] = YawScan::rows(),
-        avoidance_enabled = Variable::flag("avoidance_enabled", false, "Apply seed 000's repulsive + vortex field (off by default: with the safety filter it only pushes the drone off the trail; on with safety_filter off and setpoint_mode behind is seed 000's method)"),
+        avoidance_enabled = Variable::flag("avoidance_enabled", false, "Apply the avoidance chosen by avoidance (off by default: with the safety filter the trail already goes round obstacles; vortex on with safety_filter off and setpoint_mode behind is seed 000's method)"),
+        avoidance = Variable::text("avoidance", "vortex", "Avoidance method when avoidance_enabled: vortex (seed 000's repulsive + vortex reference shift), fuzzy-sections (seed 004's fuzzy roll / pitch / thrust corrections from DepthSections' six image sections: wire min_depth_*, occupied_*, camera_azimuth) or apf (seed 001's Khatib repulsion from the rays' detected points, a velocity command); every method acts ahead of the safety filter"),
+        avoidance_gains[AvoidanceGains::ROWS] = AvoidanceGains::rows(),
         blending = Variable::flag("blending", true, "Heuristic: blend the field in with the cubic weight w(d_min)"),
         hysteresis = Variable::flag("hysteresis", true, "Heuristic: switch avoidance on below d_on and off above d_off (off: on whenever d_min < d_on)"),
         smoothing = Variable::flag("smoothing", true, "Heuristic: low-pass the field (exponential smoothing)"),
@@ -48,13 +52,16 @@ variable_table! {
         vehicle[ports::VEHICLE_STATE] = ports::vehicle_state(Role::From("Quadrotor")),
         person[ports::PERSON] = ports::person("PersonTarget"),
         returns[ports::RAY_RETURNS] = ports::ray_returns(Role::From("ProximitySensors")),
+        sections[SECTION_INPUTS] = section_inputs(),
         d_min = Variable::input("d_min", 5.0, "m", "Nearest detection over the eight rays (ProximitySensors.d_min); with no return on any ray feed the sensors' max_range (any value >= d_off means nothing near); finite, as every input"),
         altitude_integral = Variable::local_state("altitude_integral", 0.0, "m.s", "State: integral of the altitude error"),
         force_x = Variable::local_state("force_x", 0.0, "m", "State: smoothed avoidance reference shift, x"),
         force_y = Variable::local_state("force_y", 0.0, "m", "State: smoothed avoidance reference shift, y"),
+        climb = Variable::local_state("climb", 0.0, "m", "State: avoidance = fuzzy-sections: how far the altitude reference has risen above the follow altitude (rises at fuzzy_climb_rate while the manoeuvre climbs, released with fuzzy_climb_release)"),
         der_altitude_integral = Variable::derivative("der(altitude_integral)", V::altitude_integral.i(), "m", "Altitude error (anti-windup applied)"),
         der_force_x = Variable::derivative("der(force_x)", V::force_x.i(), "m/s", "Rate of the smoothed force, x"),
         der_force_y = Variable::derivative("der(force_y)", V::force_y.i(), "m/s", "Rate of the smoothed force, y"),
+        der_climb = Variable::derivative("der(climb)", V::climb.i(), "m/s", "Rate of the climb"),
         rotor_commands[ports::ROTORS] = ports::rotor_command_outputs(),
         setpoint_x = Variable::output("setpoint_x", "m", "Virtual setpoint x"),
         setpoint_y = Variable::output("setpoint_y", "m", "Virtual setpoint y"),
@@ -80,6 +87,10 @@ variable_table! {
         filter_correction = Variable::output("filter_correction", "m/s2", "Change the safety filter made to the commanded horizontal acceleration (0 with the filter off or inactive)"),
         accel_cmd_x = Variable::output("accel_cmd_x", "m/s2", "Commanded horizontal acceleration after the safety filter, world x"),
         accel_cmd_y = Variable::output("accel_cmd_y", "m/s2", "Commanded horizontal acceleration after the safety filter, world y"),
+        avoidance_accel_x = Variable::output("avoidance_accel_x", "m/s2", "What the fuzzy-sections or apf avoidance added to the commanded acceleration ahead of the safety filter, world x (0 with vortex, whose effect is force_applied, or with avoidance off)"),
+        avoidance_accel_y = Variable::output("avoidance_accel_y", "m/s2", "What the fuzzy-sections or apf avoidance added ahead of the safety filter, world y"),
+        avoidance_accel_z = Variable::output("avoidance_accel_z", "m/s2", "avoidance = fuzzy-sections: the climb k_T / m (seed 004 eq. 20, fuzzy_thrust_fraction g) added to the altitude loop's thrust (its integral holds meanwhile); 0 otherwise"),
+        fuzzy_manoeuvre = Variable::output("fuzzy_manoeuvre", "1", "avoidance = fuzzy-sections: seed 004's manoeuvre from the sections: 0 V free, 1 roll, 2 climb and roll, 3 climb (II free), 4 climb straight up (nothing free); negative when rolling left; 0 otherwise"),
         guided[tracking_ports::REFERENCE] = tracking_ports::reference_outputs(GUIDED),
         blocked = Variable::flag_output("blocked", "The trail ahead leads through a gap narrower than 2 (body_radius + safety_margin), or the filter held the drone without progress for stall_time: the drone holds its position; changed at samples (CS) and time events (ME)"),
         memory_count = Variable::discrete_counter("memory_count", "Obstacle memory: the number of live points (memory_1 .. memory_count)"),
@@ -106,6 +117,7 @@ const GUIDED: &str = ". Guidance for a tracking-family FMU: horizontally the veh
 const VEHICLE: VehicleSlots = VehicleSlots(V::vehicle.i());
 const PERSON: PersonSlots = PersonSlots(V::person.i());
 const RETURNS: RaySlots = RaySlots(V::returns.i());
+const SECTIONS: SectionSlots = SectionSlots(V::sections.i());
 
 /// The controller model; its state lives in the store.
 #[derive(Clone, Debug, Default)]
@@ -120,6 +132,7 @@ fn params<T: Real>(store: &Store, v: &[T]) -> Params<T> {
         Guidance::read(v, V::guidance.i()),
         YawScan::read(v, V::scan.i()),
         FieldParams::read(v, V::field.i()),
+        AvoidanceGains::read(v, V::avoidance_gains.i()),
     );
     Params::new(
         sets,
@@ -133,9 +146,17 @@ fn rotor_layout(store: &Store) -> RotorLayout {
     RotorLayout::from_parameters(&store.strings[V::layout.i()], store.booleans[V::rotor_1_clockwise.i()])
 }
 
+/// The avoidance method the `avoidance` parameter names (vortex when it names none:
+/// `check_parameters` refuses that before any evaluation).
+fn method(store: &Store) -> AvoidanceMethod {
+    AvoidanceMethod::parse(&store.strings[V::avoidance.i()]).unwrap_or(AvoidanceMethod::Vortex)
+}
+
 fn options(store: &Store) -> Options {
+    let enabled = store.booleans[V::avoidance_enabled.i()];
     Options {
         heuristics: heuristics(store),
+        avoidance: enabled.then(|| method(store)),
         safety_filter: store.booleans[V::safety_filter.i()],
         setpoint: if store.strings[V::setpoint_mode.i()] == "behind" {
             SetpointMode::Behind
@@ -233,7 +254,7 @@ fn store_discrete(store: &mut Store, d: &Discrete) {
 fn heuristics(store: &Store) -> Heuristics {
     let b = |slot: V| store.booleans[slot.i()];
     Heuristics {
-        avoidance: b(V::avoidance_enabled),
+        avoidance: b(V::avoidance_enabled) && method(store) == AvoidanceMethod::Vortex,
         blending: b(V::blending),
         hysteresis: b(V::hysteresis),
         smoothing: b(V::smoothing),
@@ -258,6 +279,8 @@ fn inputs<T: Real>(store: &Store, v: &[T]) -> Inputs<T> {
         hits: RETURNS.points(v),
         hit: RETURNS.flags(&store.booleans),
         d_min: v[V::d_min.i()],
+        sections: SECTIONS.read(v),
+        climb: v[V::climb.i()],
     }
 }
 
@@ -313,10 +336,18 @@ fn write_outputs<T: Real>(v: &mut [T], out: &Output<T>, p: &Params<T>, o: &Optio
             (V::der_altitude_integral, out.integral_rate),
             (V::der_force_x, out.force_rate[0]),
             (V::der_force_y, out.force_rate[1]),
+            (V::der_climb, out.climb_rate),
             (V::barrier, out.barrier),
             (V::filter_correction, out.filter_correction),
             (V::accel_cmd_x, out.acceleration[0]),
             (V::accel_cmd_y, out.acceleration[1]),
+            (V::avoidance_accel_x, out.avoidance_acceleration.x),
+            (V::avoidance_accel_y, out.avoidance_acceleration.y),
+            (V::avoidance_accel_z, out.avoidance_acceleration.z),
+            (
+                V::fuzzy_manoeuvre,
+                T::from(crate::control::section_avoidance::manoeuvre_code(out.manoeuvre)),
+            ),
         ],
     );
     let guided = V::guided.i();
@@ -330,7 +361,7 @@ fn write_outputs<T: Real>(v: &mut [T], out: &Output<T>, p: &Params<T>, o: &Optio
         zero,
         out.acceleration[0],
         out.acceleration[1],
-        zero,
+        out.avoidance_acceleration.z,
         zero,
         zero,
         zero,
@@ -370,6 +401,14 @@ impl Model for FollowController {
     fn check_parameters(&self, store: &Store) -> Result<(), ModelError> {
         super::check_layout(&store.strings[V::layout.i()])?;
         let mode = &store.strings[V::setpoint_mode.i()];
+        let avoidance = &store.strings[V::avoidance.i()];
+        if AvoidanceMethod::parse(avoidance).is_none() {
+            return Err(ModelError::InvalidValue {
+                name: "avoidance",
+                value: format!("{avoidance:?}"),
+                reason: format!("must be one of {:?}", AvoidanceMethod::NAMES),
+            });
+        }
         if mode != "trail" && mode != "behind" {
             return Err(ModelError::InvalidValue {
                 name: "setpoint_mode",
@@ -491,9 +530,11 @@ impl Model for FollowController {
 
     fn probe_points(defaults: &Store) -> Vec<Store> {
         // hover near the person with an obstacle point in range and avoidance on, so the
-        // field's dependencies show; a tilted, turning state for the attitude terms
+        // field's dependencies show; a tilted, turning state for the attitude terms; every
+        // avoidance method in turn (k % 3), the fuzzy points with sections whose perturbation
+        // changes the manoeuvre (see `fuzzy_sections_probe`)
         let mut rng = crate::math::rng::SplitMix64::new(0x5eed_0005);
-        (0..4)
+        (0..9)
             .map(|k| {
                 let mut s = defaults.clone();
                 super::vary_rotor_layout(&mut s, V::layout.i(), V::rotor_1_clockwise.i(), k);
@@ -517,6 +558,7 @@ impl Model for FollowController {
                 s.reals[vehicle + VehicleSlots::Z] = rng.uniform(1.2, 1.8);
                 s.reals[person + PersonSlots::YAW] = rng.uniform(-1.0, 1.0);
                 s.reals[V::altitude_integral.i()] = rng.uniform(-0.2, 0.2);
+                s.reals[V::climb.i()] = rng.uniform(0.0, 0.5);
                 s.booleans[V::avoidance_active.i()] = true;
                 s.reals[V::rho.i()] = 1.0;
                 let position = VEHICLE.position(&s.reals);
@@ -530,9 +572,32 @@ impl Model for FollowController {
                     s.reals[z] = position.z;
                 }
                 s.reals[V::d_min.i()] = rng.uniform(1.0, 1.6);
+                let method = AvoidanceMethod::NAMES[k % 3];
+                s.set_string(V::avoidance.i(), method.to_owned());
+                s.booleans[V::avoidance_enabled.i()] = k % 3 != 0 || k == 3;
+                if k % 3 == 1 {
+                    fuzzy_sections_probe(&mut s, k / 3);
+                    s.reals[SECTIONS.0 + 12] = rng.uniform(-1.0, 1.0);
+                }
                 s
             })
             .collect()
+    }
+}
+
+/// Sections at which each input decides (I .. VI, min depth then occupied): `case` 0 a tie of
+/// free IV and VI that the min depths break (a roll, its size on the surface of V), 1 only II
+/// free (a climb: I, III, IV, VI and V each change it when freed, II when closed), 2 a tie of
+/// free I and III that the min depths break (a climb and roll).
+fn fuzzy_sections_probe(s: &mut Store, case: usize) {
+    let (min_depth, occupied) = match case {
+        0 => ([6.0, 6.0, 6.0, 5.0, 2.0, 6.5], [0.5, 0.5, 0.5, 0.0, 0.45, 0.0]),
+        1 => ([2.0; 6], [0.4, 0.02, 0.6, 0.5, 0.5, 0.5]),
+        _ => ([4.0, 3.0, 5.0, 2.0, 2.0, 2.0], [0.0, 0.5, 0.0, 0.5, 0.5, 0.5]),
+    };
+    for k in 0..6 {
+        s.reals[SECTIONS.0 + k] = min_depth[k];
+        s.reals[SECTIONS.0 + 6 + k] = occupied[k];
     }
 }
 

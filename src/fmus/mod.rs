@@ -20,6 +20,7 @@ pub mod person_target;
 pub mod ports;
 pub mod proximity_sensors;
 pub mod quadrotor;
+pub mod section_ports;
 pub mod tilting_ports;
 pub mod tilting_quadrotor;
 pub mod tracker;

@@ -15,8 +15,12 @@ use crate::scene::Scene;
 use crate::variable_table;
 
 use super::ports;
-use super::wiring::{ModelChoice, TRACKED_WIRING_JSON, TRACKER_UNIT, WIRING_JSON, resolve_choosing};
+use super::wiring::{
+    FUZZY_WIRING_JSON, ModelChoice, TRACKED_FUZZY_WIRING_JSON, TRACKED_WIRING_JSON, TRACKER_UNIT, WIRING_JSON,
+    resolve_choosing,
+};
 use super::{by_identifier, load_scene, registry};
+use crate::control::avoidance_method::AvoidanceMethod;
 
 variable_table! {
     pub enum V {
@@ -34,7 +38,8 @@ variable_table! {
         memory_merge = Variable::parameter("memory_merge", SafetySettings::defaults().memory_merge, "m", "FollowController: merge radius of the obstacle memory").min(0.001).max(10.0),
         cbf_delay = Variable::parameter("cbf_delay", SafetySettings::defaults().cbf_delay, "s", "FollowController: prediction horizon of the safety filter").min(0.0).max(1.0),
         cbf_rate = Variable::parameter("cbf_rate", SafetySettings::defaults().cbf_rate, "1/s", "FollowController: pole lambda of the safety filter's barrier dynamics").min(0.01).max(100.0),
-        avoidance_enabled = Variable::flag("avoidance_enabled", false, "FollowController: apply seed 000's repulsive + vortex field"),
+        avoidance_enabled = Variable::flag("avoidance_enabled", false, "FollowController: apply the avoidance chosen by avoidance"),
+        avoidance = Variable::text("avoidance", "vortex", "FollowController's avoidance method when avoidance_enabled: vortex (seed 000's repulsive + vortex field), fuzzy-sections (seed 004's fuzzy law on a DepthSections camera's six image sections: the loop gains a DepthSections unit, wiring/person_following_fuzzy.json, or wiring/person_following_tracked_fuzzy.json with tracker set) or apf (seed 001's repulsion from the rays' points)"),
         blending = Variable::flag("blending", true, "FollowController heuristic: blending"),
         hysteresis = Variable::flag("hysteresis", true, "FollowController heuristic: hysteresis"),
         smoothing = Variable::flag("smoothing", true, "FollowController heuristic: smoothing"),
@@ -278,6 +283,14 @@ impl Model for PersonFollowing {
 
     fn check_parameters(&self, store: &Store) -> Result<(), ModelError> {
         super::check_layout(&store.strings[V::layout.i()])?;
+        let avoidance = &store.strings[V::avoidance.i()];
+        if AvoidanceMethod::parse(avoidance).is_none() {
+            return Err(ModelError::InvalidValue {
+                name: "avoidance",
+                value: format!("{avoidance:?}"),
+                reason: format!("must be one of {:?}", AvoidanceMethod::NAMES),
+            });
+        }
         let tracker = &store.strings[V::tracker.i()];
         if tracker.is_empty() && store.booleans[V::wrench_estimator.i()] {
             return Err(ModelError::InvalidValue {
@@ -304,10 +317,13 @@ impl Model for PersonFollowing {
     fn initialize(&mut self, store: &mut Store, context: &Context) -> Result<(), ModelError> {
         let tracker = &store.strings[V::tracker.i()];
         let tracked = [(TRACKER_UNIT, tracker.as_str())];
-        let (wiring, choices): (&str, &[ModelChoice]) = if tracker.is_empty() {
-            (WIRING_JSON, &[])
-        } else {
-            (TRACKED_WIRING_JSON, &tracked)
+        let fuzzy = store.booleans[V::avoidance_enabled.i()]
+            && AvoidanceMethod::parse(&store.strings[V::avoidance.i()]) == Some(AvoidanceMethod::FuzzySections);
+        let (wiring, choices): (&str, &[ModelChoice]) = match (tracker.is_empty(), fuzzy) {
+            (true, false) => (WIRING_JSON, &[]),
+            (true, true) => (FUZZY_WIRING_JSON, &[]),
+            (false, false) => (TRACKED_WIRING_JSON, &tracked),
+            (false, true) => (TRACKED_FUZZY_WIRING_JSON, &tracked),
         };
         let the_loop = build_loop_choosing(wiring, choices, store, context)?;
         let taps = Taps::resolve(the_loop.wiring())?;

@@ -22,6 +22,13 @@ pub const WIRING_JSON: &str = include_str!("../../wiring/person_following.json")
 /// [`resolve_choosing`] sets it to any member).
 pub const TRACKED_WIRING_JSON: &str = include_str!("../../wiring/person_following_tracked.json");
 
+/// The person-following loop with seed 004's depth camera feeding FollowController's
+/// fuzzy-sections avoidance (`wiring/person_following_fuzzy.json`).
+pub const FUZZY_WIRING_JSON: &str = include_str!("../../wiring/person_following_fuzzy.json");
+
+/// The tracked loop with the depth camera (`wiring/person_following_tracked_fuzzy.json`).
+pub const TRACKED_FUZZY_WIRING_JSON: &str = include_str!("../../wiring/person_following_tracked_fuzzy.json");
+
 /// The unit of the tracked loop that flies the drone.
 pub const TRACKER_UNIT: &str = "Tracker";
 
