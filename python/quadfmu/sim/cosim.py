@@ -27,7 +27,7 @@ from quadfmu.sim.progress import Progress
 from quadfmu.sim.roles import loops
 from quadfmu.sim.scenario import Scenario
 from quadfmu.sim.values import set_values
-from quadfmu.sim.wiring import WIRING_FILE, Wiring, check, check_rotor_layouts, load, start_values
+from quadfmu.sim.wiring import Wiring, check, check_rotor_layouts, load, start_values, wiring_for
 
 RECORD = {  # by part of the loop (quadfmu.sim.roles): every unit playing it is recorded as "<instance>.<variable>"
     # (for the plant, the variables its model has: the TiltingQuadrotor has no "thrust")
@@ -78,15 +78,18 @@ class CoSimulation:
     """The FMU instances of a wiring file (`wiring/person_following.json` unless told),
     stepped by a fixed-step master."""
 
-    def __init__(self, scenario, version: str = "fmi3", fmus: dict | None = None, wiring=WIRING_FILE,
+    def __init__(self, scenario, version: str = "fmi3", fmus: dict | None = None, wiring=None,
                  extra: dict[str, list[str]] | None = None):
         """`scenario`: a Scenario or its dict form; `fmus` may name other .fmu files for some
-        units (the fmpy floor benchmark); `wiring`: a wiring file or a loaded Wiring; `extra`:
+        units (the fmpy floor benchmark); `wiring`: a wiring file or a loaded Wiring (None: the
+        scenario's closed loop, `wiring.wiring_for` its FollowController settings); `extra`:
         more variables to record, unit -> names (after RECORD's). Each unit starts from its
         model's start values in the scenario and its own literal bindings and offsets
         (`wiring.start_values`)."""
         self.scenario = Scenario.of(scenario)
         self.extra = dict(extra or {})
+        if wiring is None:
+            wiring = wiring_for(self.scenario.settings.get("FollowController", {}))
         self.wiring = wiring if isinstance(wiring, Wiring) else load(wiring)
         self.step = self.wiring.step
         self.directory = tempfile.mkdtemp(prefix="quadfmu-cosim-")

@@ -113,7 +113,8 @@ class Scenario:
         return pose
 
     def start_values(self) -> dict[str, dict]:
-        """Start values per FMU of the four-FMU closed loop."""
+        """Start values per FMU of the closed loop (the four FMUs, and DepthSections for the
+        fuzzy-sections loop)."""
         x, y, z, yaw = self.drone_start()
         scene = fmu_scene(self.scene)
         return {
@@ -122,6 +123,8 @@ class Scenario:
                           **self.settings.get("Quadrotor", {})},
             "ProximitySensors": {"scene": scene, **self.settings.get("ProximitySensors", {})},
             "FollowController": dict(self.settings.get("FollowController", {})),
+            # the fuzzy-sections loop's camera (wiring/person_following_fuzzy.json)
+            "DepthSections": {"scene": scene, **self.settings.get("DepthSections", {})},
         }
 
     def changed(self) -> list[str]:

@@ -13,6 +13,8 @@ from dataclasses import dataclass, field
 from quadfmu import ROOT
 
 WIRING_FILE = ROOT / "wiring" / "person_following.json"
+# the same loop with seed 004's DepthSections camera feeding FollowController's fuzzy-sections avoidance
+FUZZY_WIRING_FILE = ROOT / "wiring" / "person_following_fuzzy.json"
 MAX_VEHICLES = 64
 PLACEHOLDER = "{i}"
 _NAME = re.compile(r"[A-Za-z0-9_]+")
@@ -193,6 +195,14 @@ def parse(data: dict) -> Wiring:
                 driven[(tu, tv)] = f"{su}.{sv}"
                 connections.append(Connection(su, sv, tu, tv))
     return Wiring(units=units, step=float(step), connections=connections)
+
+
+def wiring_for(controller: dict):
+    """The closed loop's wiring file for FollowController's start values `controller`: the
+    DepthSections loop when avoidance_enabled is set and avoidance is fuzzy-sections (the camera
+    feeds the law), the four-FMU loop otherwise; PersonFollowing chooses the same way."""
+    fuzzy = bool(controller.get("avoidance_enabled", False)) and controller.get("avoidance", "vortex") == "fuzzy-sections"
+    return FUZZY_WIRING_FILE if fuzzy else WIRING_FILE
 
 
 def load(path=WIRING_FILE) -> Wiring:
