@@ -53,3 +53,17 @@ def test_an_unknown_method_is_refused():
     with pytest.raises(Exception):
         simulate_fmu(str(fmu_path("PersonFollowing", "fmi3")), stop_time=0.1, step_size=0.01,
                      start_values={"avoidance": "potential"})
+
+
+def test_the_ssp_package_of_the_fuzzy_scenario_carries_the_camera_and_the_container_refuses_it():
+    from quadfmu.sim import container, ssp
+    from quadfmu.sim.parameters import ParameterError
+
+    scenario = Scenario("forest-sparse", {"FollowController": {"avoidance_enabled": True,
+                                                               "avoidance": "fuzzy-sections"}})
+    ssd, _ = ssp.system_structure(scenario)
+    assert 'name="DepthSections"' in ssd
+    assert 'name="DepthSections"' not in ssp.system_structure(Scenario("forest-sparse"))[0]
+    # fmpy's container runtime cannot set a String parameter such as avoidance: a clear refusal
+    with pytest.raises(ParameterError, match="avoidance"):
+        container.configuration(scenario)

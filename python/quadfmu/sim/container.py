@@ -16,7 +16,7 @@ from quadfmu import DIST, fmu_path
 from quadfmu.sim.parameters import ParameterError
 from quadfmu.sim.scenario import Scenario
 from quadfmu.sim.ssp import DEFAULT_SCENARIO
-from quadfmu.sim.wiring import WIRING_FILE, load, start_values
+from quadfmu.sim.wiring import load, start_values, wiring_for
 
 OUT = DIST / "fmi3" / "PersonFollowingContainer.fmu"
 # by model: every instance of it exposes "<instance>.<variable>"
@@ -36,7 +36,10 @@ def _variable(name: str, source: ModelVariable, causality: str, start=None) -> M
     return v
 
 
-def configuration(scenario=DEFAULT_SCENARIO, stop: float = 36.0, wiring_file=WIRING_FILE) -> Configuration:
+def configuration(scenario=DEFAULT_SCENARIO, stop: float = 36.0, wiring_file=None) -> Configuration:
+    """The container's configuration for the wiring (None: the scenario's closed loop,
+    `wiring.wiring_for`)."""
+    wiring_file = wiring_file or wiring_for(Scenario.of(scenario).settings.get("FollowController", {}))
     wiring = load(wiring_file)
     components, variables, outputs_of = {}, {}, {}
     for unit in wiring.units:
@@ -86,7 +89,7 @@ def configuration(scenario=DEFAULT_SCENARIO, stop: float = 36.0, wiring_file=WIR
                          connections=connections, variableMappings=mappings)
 
 
-def build(out: pathlib.Path = OUT, scenario=DEFAULT_SCENARIO, wiring_file=WIRING_FILE) -> pathlib.Path:
+def build(out: pathlib.Path = OUT, scenario=DEFAULT_SCENARIO, wiring_file=None) -> pathlib.Path:
     out.parent.mkdir(parents=True, exist_ok=True)
     if out.exists():
         out.unlink()

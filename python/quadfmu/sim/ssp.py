@@ -12,7 +12,7 @@ from fmpy import read_model_description
 
 from quadfmu import DIST, fmu_path
 from quadfmu.sim.scenario import Scenario
-from quadfmu.sim.wiring import WIRING_FILE, load, start_values
+from quadfmu.sim.wiring import WIRING_FILE, load, start_values, wiring_for
 
 SSD = "http://ssp-standard.org/SSP1/SystemStructureDescription"
 SSC = "http://ssp-standard.org/SSP1/SystemStructureCommon"
@@ -35,9 +35,11 @@ def _literal(value) -> str:
     return ("true" if value else "false") if isinstance(value, bool) else repr(value) if isinstance(value, float) else str(value)
 
 
-def system_structure(scenario=DEFAULT_SCENARIO, stop: float = 36.0, wiring_file=WIRING_FILE) -> tuple[str, str]:
-    """The SystemStructure.ssd and the .ssv texts: one component per unit of the wiring, named
-    as the unit, its source the unit's model's FMU."""
+def system_structure(scenario=DEFAULT_SCENARIO, stop: float = 36.0, wiring_file=None) -> tuple[str, str]:
+    """The SystemStructure.ssd and the .ssv texts: one component per unit of the wiring (None:
+    the scenario's closed loop, `wiring.wiring_for`), named as the unit, its source the unit's
+    model's FMU."""
+    wiring_file = wiring_file or wiring_for(Scenario.of(scenario).settings.get("FollowController", {}))
     wiring = load(wiring_file)
     starts = start_values(wiring, Scenario.of(scenario).start_values())
     used: dict[str, dict[str, str]] = {name: {} for name in wiring.order}
@@ -79,7 +81,8 @@ def system_structure(scenario=DEFAULT_SCENARIO, stop: float = 36.0, wiring_file=
     return "\n".join(lines), ssv
 
 
-def build(out: pathlib.Path = DIST / "PersonFollowing.ssp", scenario=DEFAULT_SCENARIO, wiring_file=WIRING_FILE) -> pathlib.Path:
+def build(out: pathlib.Path = DIST / "PersonFollowing.ssp", scenario=DEFAULT_SCENARIO, wiring_file=None) -> pathlib.Path:
+    wiring_file = wiring_file or wiring_for(Scenario.of(scenario).settings.get("FollowController", {}))
     ssd, ssv = system_structure(scenario, wiring_file=wiring_file)
     out.parent.mkdir(parents=True, exist_ok=True)
     with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:
