@@ -1,6 +1,7 @@
 //! The avoidance-augmented cascaded controller of seed 000, one law per function, plain Rust,
 //! seed 001's tracking laws (geometric, hierarchical, passivity-based) and external-wrench
-//! estimator, seed 002's backstepping follower law and extended state observer, seed 003's
+//! estimator, seed 002's backstepping follower law, extended state observer and distributed formation
+//! law (consensus over the graph, repulsion), seed 003's
 //! adaptive sliding-mode law, and seed 004's fuzzy avoidance on image sections.
 //! Generic over [`crate::model::Real`] where the law is smooth, so its Jacobian is exact.
 #![forbid(unsafe_code)]
@@ -18,6 +19,9 @@ pub mod eso;
 pub mod exact;
 pub mod follow;
 pub mod follow_params;
+pub mod formation;
+pub mod formation_graph;
+pub mod formation_repulsion;
 pub mod fuzzy_sections;
 pub mod geometric;
 pub mod hierarchical;
