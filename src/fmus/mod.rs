@@ -24,6 +24,7 @@ pub mod tilting_ports;
 pub mod tilting_quadrotor;
 pub mod tracker;
 pub mod tracking_ports;
+pub mod virtual_leader;
 pub mod wiring;
 
 use std::sync::OnceLock;
@@ -52,6 +53,7 @@ pub fn registry() -> &'static [ModelInfo] {
             ModelInfo::of::<backstepping_tracker::BacksteppingTracker>(),
             ModelInfo::of::<apf_navigator::ApfNavigator>(),
             ModelInfo::of::<mission_trajectory::MissionTrajectory>(),
+            ModelInfo::of::<virtual_leader::VirtualLeader>(),
             ModelInfo::of::<tilting_quadrotor::TiltingQuadrotor>(),
             ModelInfo::of::<holocopter_controller::HolocopterController>(),
             ModelInfo::of::<nmpc_controller::NmpcController>(),
