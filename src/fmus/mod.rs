@@ -9,6 +9,7 @@ pub mod cascade_tracker;
 pub mod depth_sections;
 pub mod follow_controller;
 mod follow_state;
+pub mod formation_guide;
 pub mod geometric_tracker;
 pub mod hierarchical_tracker;
 pub mod holocopter_controller;
@@ -54,6 +55,7 @@ pub fn registry() -> &'static [ModelInfo] {
             ModelInfo::of::<apf_navigator::ApfNavigator>(),
             ModelInfo::of::<mission_trajectory::MissionTrajectory>(),
             ModelInfo::of::<virtual_leader::VirtualLeader>(),
+            ModelInfo::of::<formation_guide::FormationGuide>(),
             ModelInfo::of::<tilting_quadrotor::TiltingQuadrotor>(),
             ModelInfo::of::<holocopter_controller::HolocopterController>(),
             ModelInfo::of::<nmpc_controller::NmpcController>(),
