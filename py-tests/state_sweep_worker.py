@@ -24,11 +24,6 @@ SETUP = {
     "DepthSections": ({"scene": "forest-dense", "update_period": 0.1},
                       lambda t: {"x": -8.0 + 0.8 * t, "y": 0.5 * t, "vx": 0.8, "vy": 0.5}),
     "PersonTarget": ({"scene": "forest-dense", "seed": 11}, lambda t: {}),
-    # stateless: the leader moves +x, followers 1-3 trail their places, follower 1 drifting
-    "FormationGuide": ({}, lambda t: {"ref_x": 5.0 + t, "ref_y": 5.0, "ref_z": 4.0, "ref_vx": 1.0,
-                                      "x_1": 7.0 + 0.9 * t, "y_1": 5.0 + 0.1 * t, "z_1": 4.0, "vx_1": 0.9,
-                                      "x_2": 5.0 + t, "y_2": 7.0, "z_2": 4.0, "vx_2": 1.0,
-                                      "x_3": 5.0 + t, "y_3": 5.0, "z_3": 5.0, "vx_3": 1.0}),
     "FollowController": ({}, lambda t: {"person_x": 1.2 + 0.3 * t, "person_y": 0.1 * t, "vx": 0.2}),
     "TiltingQuadrotor": ({"vx": 1.0, "r": 0.3, "rotor_speed_cmd_1": 797.0, "tilt_cmd_3": 0.2}, lambda t: {}),
     "HolocopterController": ({}, lambda t: {"ref_x": 0.5 * t, "ref_roll": 0.1 * t, "vx": 0.3, "z": 1.5 - 0.05 * t}),

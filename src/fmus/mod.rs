@@ -9,7 +9,6 @@ pub mod cascade_tracker;
 pub mod depth_sections;
 pub mod follow_controller;
 mod follow_state;
-pub mod formation_guide;
 pub mod geometric_tracker;
 pub mod hierarchical_tracker;
 pub mod holocopter_controller;
@@ -26,7 +25,6 @@ pub mod tilting_ports;
 pub mod tilting_quadrotor;
 pub mod tracker;
 pub mod tracking_ports;
-pub mod virtual_leader;
 pub mod wiring;
 
 use std::sync::OnceLock;
@@ -55,8 +53,6 @@ pub fn registry() -> &'static [ModelInfo] {
             ModelInfo::of::<backstepping_tracker::BacksteppingTracker>(),
             ModelInfo::of::<apf_navigator::ApfNavigator>(),
             ModelInfo::of::<mission_trajectory::MissionTrajectory>(),
-            ModelInfo::of::<virtual_leader::VirtualLeader>(),
-            ModelInfo::of::<formation_guide::FormationGuide>(),
             ModelInfo::of::<tilting_quadrotor::TiltingQuadrotor>(),
             ModelInfo::of::<holocopter_controller::HolocopterController>(),
             ModelInfo::of::<nmpc_controller::NmpcController>(),

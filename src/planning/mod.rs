@@ -10,7 +10,6 @@ mod bezier;
 mod bspline;
 mod bspline_timing;
 mod effort;
-mod leader;
 mod mission;
 mod path;
 mod q_grid;
@@ -25,7 +24,6 @@ pub use bspline::{
 };
 pub use bspline_timing::{ARC_PIECES_PER_SPAN, ConstantSpeed, TrajectorySample};
 pub use effort::{Effort, MAX_CLEARANCE_TESTS, MAX_DISTANCE_EVALUATIONS};
-pub use leader::{CLEARANCE_STEP, LeaderPlan, LeaderRequest, grid_over, plan_leader};
 pub use mission::{Derivatives, Mission, MissionSample};
 pub use path::{PathPoint, Segment, SmoothPath, smooth};
 pub use q_grid::{DEFAULT_INFLATION, GridError, MAX_NODES, MOVES_2D, MOVES_3D, Node, QEnvironment, QGrid, move_length};
