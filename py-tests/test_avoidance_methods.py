@@ -50,9 +50,17 @@ def test_every_method_flies_person_following_without_a_collision_in_the_sparse_f
 
 
 def test_an_unknown_method_is_refused():
-    with pytest.raises(Exception):
+    from fmpy.fmi1 import FMICallException
+
+    messages = []
+
+    def log(environment, status, category, message):  # FMI 3's logMessage
+        messages.append(message.decode() if isinstance(message, bytes) else message)
+
+    with pytest.raises(FMICallException, match="fmi3ExitInitializationMode"):
         simulate_fmu(str(fmu_path("PersonFollowing", "fmi3")), stop_time=0.1, step_size=0.01,
-                     start_values={"avoidance": "potential"})
+                     start_values={"avoidance": "potential"}, logger=log)
+    assert any('avoidance = "potential": must be one of' in m for m in messages), messages
 
 
 def test_the_ssp_package_of_the_fuzzy_scenario_carries_the_camera_and_the_container_refuses_it():

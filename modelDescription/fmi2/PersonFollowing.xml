@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PersonFollowing" guid="{19c51637-30a6-e03b-c507-58f36087e844}" description="The person-following closed loop (Quadrotor, ProximitySensors, PersonTarget, FollowController, and a tracking-family law when tracker is set) in one Co-Simulation FMU, with the metrics as outputs" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PersonFollowing" guid="{19c51637-30a6-e03b-c507-58f36087e844}" description="The person-following closed loop (Quadrotor, ProximitySensors, PersonTarget, FollowController, a tracking-family law when tracker is set, and a DepthSections camera when avoidance is fuzzy-sections) in one Co-Simulation FMU, with the metrics as outputs" generationTool="quadfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PersonFollowing" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -45,7 +45,7 @@
       <Real unit="s" min="1e-6" max="0.1" start="0.001"/>
     </ScalarVariable>
     <!-- index 3 -->
-    <ScalarVariable name="scene" valueReference="2" description="Scene: a bundled name or a path (for the sensors and the person)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="scene" valueReference="2" description="Scene: a bundled name or a path (for the sensors, the camera and the person)" causality="parameter" variability="fixed" initial="exact">
       <String start="forest-sparse"/>
     </ScalarVariable>
     <!-- index 4 -->

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="PersonFollowing" instantiationToken="{19c51637-30a6-e03b-c507-58f36087e844}" description="The person-following closed loop (Quadrotor, ProximitySensors, PersonTarget, FollowController, and a tracking-family law when tracker is set) in one Co-Simulation FMU, with the metrics as outputs" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="PersonFollowing" instantiationToken="{19c51637-30a6-e03b-c507-58f36087e844}" description="The person-following closed loop (Quadrotor, ProximitySensors, PersonTarget, FollowController, a tracking-family law when tracker is set, and a DepthSections camera when avoidance is fuzzy-sections) in one Co-Simulation FMU, with the metrics as outputs" generationTool="quadfmu 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="PersonFollowing" canHandleVariableCommunicationStepSize="true" hasEventMode="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" canGetAndSetFMUState="true" canSerializeFMUState="false" providesDirectionalDerivatives="false" providesAdjointDerivatives="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -38,7 +38,7 @@
   <ModelVariables>
     <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
     <Float64 name="internal_step" valueReference="1" description="Co-Simulation: fixed step of the internal RK4 solver (ignored in Model Exchange, and by sampled models, which step at their sample period)" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-6" max="0.1" start="0.001"/>
-    <String name="scene" valueReference="2" description="Scene: a bundled name or a path (for the sensors and the person)" causality="parameter" variability="fixed" initial="exact">
+    <String name="scene" valueReference="2" description="Scene: a bundled name or a path (for the sensors, the camera and the person)" causality="parameter" variability="fixed" initial="exact">
       <Start value="forest-sparse"/>
     </String>
     <Int32 name="person_seed" valueReference="3" description="Seed of the person&apos;s RRT-Connect planner" causality="parameter" variability="fixed" initial="exact" start="5678"/>

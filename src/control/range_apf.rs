@@ -2,7 +2,8 @@
 //! [`super::apf::khatib`]) as FollowController's avoidance on the rays' detected points.
 //!
 //! F = sum over the detected points within rho0 of K_rep (1/rho - 1/rho0) (1/rho^2) (x - x_o) / rho,
-//! planar, rho the distance from the vehicle centre to the point (as the sensors report it),
+//! planar, rho the horizontal distance from the vehicle centre to the point (not the ray's
+//! range: on a tilted drone a body-frame ray's point off the horizontal plane reads nearer),
 //! floored at [`super::apf::RHO_FLOOR`]. The attraction of seed 001's APF is the cascade's own
 //! position loop toward the setpoint, so only the repulsion is added. The force is a velocity
 //! command [m/s], as seed 001's Simulink feeds it to the desired velocity: it adds to the

@@ -379,7 +379,7 @@ fn write_outputs<T: Real>(v: &mut [T], out: &Output<T>, p: &Params<T>, o: &Optio
 
 impl Model for FollowController {
     const IDENTIFIER: &'static str = "FollowController";
-    const DESCRIPTION: &'static str = "Safe person following: setpoint on the person's trail, a safety filter (exponential CBF on remembered range points) on the commanded acceleration, a blocked state; seed 000's cascade (altitude PID, position PD, attitude PD, yaw PD, priority mixer); seed 000's repulsive + vortex field and rigid setpoint selectable";
+    const DESCRIPTION: &'static str = "Safe person following: setpoint on the person's trail, a safety filter (exponential CBF on remembered range points) on the commanded acceleration, a blocked state; seed 000's cascade (altitude PID, position PD, attitude PD, yaw PD, priority mixer); an avoidance method ahead of the filter (seed 000's repulsive + vortex field, seed 004's fuzzy law on DepthSections' image sections, or seed 001's APF repulsion on the rays' points) and seed 000's rigid setpoint selectable";
 
     fn variables() -> Vec<Variable> {
         variable_table()

@@ -24,7 +24,7 @@ use crate::control::avoidance_method::AvoidanceMethod;
 
 variable_table! {
     pub enum V {
-        scene = Variable::text("scene", "forest-sparse", "Scene: a bundled name or a path (for the sensors and the person)"),
+        scene = Variable::text("scene", "forest-sparse", "Scene: a bundled name or a path (for the sensors, the camera and the person)"),
         person_seed = Variable::integer("person_seed", 5678, "Seed of the person's RRT-Connect planner"),
         loop_walk = Variable::flag("loop_walk", false, "The person walks the route as a closed loop (back to the start and on, never arriving)"),
         safety_filter = Variable::flag("safety_filter", true, "FollowController: the safety filter on the commanded acceleration (off: seed 000's method alone)"),
@@ -259,7 +259,7 @@ pub fn build_loop_choosing(
 
 impl Model for PersonFollowing {
     const IDENTIFIER: &'static str = "PersonFollowing";
-    const DESCRIPTION: &'static str = "The person-following closed loop (Quadrotor, ProximitySensors, PersonTarget, FollowController, and a tracking-family law when tracker is set) in one Co-Simulation FMU, with the metrics as outputs";
+    const DESCRIPTION: &'static str = "The person-following closed loop (Quadrotor, ProximitySensors, PersonTarget, FollowController, a tracking-family law when tracker is set, and a DepthSections camera when avoidance is fuzzy-sections) in one Co-Simulation FMU, with the metrics as outputs";
     const DIFFERENTIABLE: bool = false;
     const MODEL_EXCHANGE: bool = false;
     const SERIALIZABLE: bool = false;

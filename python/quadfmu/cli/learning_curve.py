@@ -26,7 +26,7 @@ def main(argv: list[str] | None = None) -> int:
     subprocess.run(["cargo", "build", "--quiet", "--release", "--example", "q_learning_curve"], cwd=ROOT, check=True)
     binary = ROOT / "target" / "release" / "examples" / "q_learning_curve"
     subprocess.run([str(binary), str(out), *map(str, args.seeds)], check=True)
-    print(learning_curve_figure(out, out / "learning-curve.png"))
+    print(learning_curve_figure(out, out / "learning-curve.png", args.seeds))
     return 0
 
 

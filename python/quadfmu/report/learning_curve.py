@@ -19,14 +19,14 @@ def read_curve(path) -> dict[str, list[float]]:
     return {k: [float(r[k]) for r in rows] for k in rows[0]} if rows else {}
 
 
-def learning_curve_figure(folder, out) -> pathlib.Path:
-    """The figure of every `curve-<seed>.csv` in `folder`, written to `out` (PNG)."""
+def learning_curve_figure(folder, out, seeds) -> pathlib.Path:
+    """The figure of `folder`'s `curve-<seed>.csv` for each of `seeds` (in that order; other
+    files in the folder are left out), written to `out` (PNG)."""
     folder = pathlib.Path(folder)
     plt = _pyplot()
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
-    for path in sorted(folder.glob("curve-*.csv")):
-        seed = path.stem.removeprefix("curve-")
-        c = read_curve(path)
+    for seed in seeds:
+        c = read_curve(folder / f"curve-{seed}.csv")
         episodes = c["episode_end"]
         line, = top.plot(episodes, c["mean_reward"], lw=1, label=f"seed {seed}")
         top.fill_between(episodes, c["min_reward"], c["max_reward"], color=line.get_color(), alpha=0.12, lw=0)

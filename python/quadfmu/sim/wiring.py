@@ -200,8 +200,8 @@ def parse(data: dict) -> Wiring:
 def wiring_for(controller: dict):
     """The closed loop's wiring file for FollowController's start values `controller`: the
     DepthSections loop when avoidance_enabled is set and avoidance is fuzzy-sections (the camera
-    feeds the law), the four-FMU loop otherwise; PersonFollowing chooses the same way."""
-    fuzzy = bool(controller.get("avoidance_enabled", False)) and controller.get("avoidance", "vortex") == "fuzzy-sections"
+    feeds the law), the four-FMU loop otherwise; PersonFollowing chooses the same way (both trim the name)."""
+    fuzzy = bool(controller.get("avoidance_enabled", False)) and str(controller.get("avoidance", "vortex")).strip() == "fuzzy-sections"
     return FUZZY_WIRING_FILE if fuzzy else WIRING_FILE
 
 
